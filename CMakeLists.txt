@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(visforce VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VISFORCE_BUILD_TESTS "Build the test suite" ON)
+option(VISFORCE_BUILD_BENCH "Build the benchmarks" OFF)
+option(VISFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VISFORCE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(include/visforce/version.hpp.in ${CMAKE_BINARY_DIR}/generated/visforce/version.hpp @ONLY)
+
+add_library(visforce
+  src/arm.cpp
+  src/camera.cpp
+  src/wall.cpp
+  src/target.cpp
+  src/controller.cpp
+  src/closed_loop.cpp
+  src/simulation.cpp
+  src/scenario.cpp
+  src/scenario_yaml.cpp
+  src/output.cpp
+)
+add_library(visforce::visforce ALIAS visforce)
+target_include_directories(visforce PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(visforce PUBLIC Eigen3::Eigen Boost::boost PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(visforce_cli app/main.cpp)
+set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
+target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(VISFORCE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VISFORCE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs visforce's build and test dependencies from Debian's packages.
+# Idempotent: installs only what is missing; uses sudo when not root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libeigen3-dev          # Eigen 3.4: fixed-size linear algebra
+  libboost-dev           # Boost.Odeint (header-only)
+  libyaml-cpp-dev        # scenario files
+  libcli11-dev           # command line
+  nlohmann-json3-dev     # summary.json
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev       # bench/
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
