@@ -1,1 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One test executable per source file it mirrors.
+set(VISFORCE_TESTS
+  test_arm
+  test_camera
+  test_wall
+  test_target
+  test_visual_force_error
+  test_controller
+  test_storage
+  test_lemma1
+  test_theorem1
+  test_simulation
+  test_scenario
+  test_cli
+)
+
+foreach(name IN LISTS VISFORCE_TESTS)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE visforce::visforce GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    VISFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VISFORCE_CLI="$<TARGET_FILE:visforce_cli>")
+  add_dependencies(${name} visforce_cli)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
