@@ -17,6 +17,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
+# Debian ships NLopt's C and C++ configurations side by side; take the C++ one.
+find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VISFORCE_SANITIZE)
@@ -37,12 +40,17 @@ add_library(visforce
   src/scenario.cpp
   src/scenario_yaml.cpp
   src/output.cpp
+  src/dissipation.cpp
+  src/certificate.cpp
+  src/worst_case.cpp
+  src/certify.cpp
+  src/tune.cpp
 )
 add_library(visforce::visforce ALIAS visforce)
 target_include_directories(visforce PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(visforce PUBLIC Eigen3::Eigen Boost::boost PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(visforce PUBLIC Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json PRIVATE yaml-cpp TBB::tbb NLopt::nlopt_cxx)
 
 add_executable(visforce_cli app/main.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)

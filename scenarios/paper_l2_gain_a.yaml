@@ -25,3 +25,9 @@ analysis:
   eps_xi: [2.0, 2.0]
   eps_s: [0.25, 0.01]
   gamma: 5.54
+  # Where certify checks Theorem 2: the run's path (q1 in [1.51, 1.57], q2 in [-1.57, -1.17])
+  # with a margin of about 0.1 rad, on a 0.005 rad grid.
+  region:
+    q1: [1.4, 1.7]
+    q2: [-1.7, -1.05]
+    n: [61, 131]

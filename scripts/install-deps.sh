@@ -12,6 +12,8 @@ packages=(
   nlohmann-json3-dev     # summary.json
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # bench/
+  libtbb-dev             # oneTBB: parallel worst-case search and sweeps
+  libnlopt-cxx-dev       # NLopt: gain tuning
 )
 
 missing=()

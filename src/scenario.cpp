@@ -46,7 +46,9 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   }
   j["target"] = target;
   if (sc.has_disturbance) {
-    j["disturbance"] = {{"force", pair(p.disturbance.force)}, {"interval", pair(p.disturbance.interval)}};
+    j["disturbance"] = {{"force", pair(p.disturbance.force)},
+                        {"interval", pair(p.disturbance.interval)},
+                        {"frequency", p.disturbance.frequency}};
   }
   const ControllerParameters& c = sc.controller;
   j["controller"] = {{"desired_force", c.desired_force},
@@ -66,6 +68,17 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   J analysis = {{"eps_xi", pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
   analysis["singular_det"] = o.singular_det;
+  analysis["region"] = {{"q1", pair(sc.region.q1)},
+                        {"q2", pair(sc.region.q2)},
+                        {"n", {sc.region.n[0], sc.region.n[1]}},
+                        {"min_det", sc.region.min_det}};
+  const WorstCaseOptions& w = sc.worst_case;
+  analysis["worst_case"] = {{"frequency_range", pair(w.frequency_range)},
+                            {"frequencies", w.frequencies},
+                            {"target_amplitude", w.target_amplitude},
+                            {"force_amplitude", w.force_amplitude},
+                            {"cycles", w.cycles},
+                            {"min_duration", w.min_duration}};
   j["analysis"] = analysis;
   return j;
 }

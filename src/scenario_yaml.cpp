@@ -46,7 +46,8 @@ class Section {
       if (required) problems_.push_back(path_ + ": missing (required section)");
     } else if (!node_.IsMap()) {
       present_ = false;
-      problems_.push_back(path_ + " = " + show(node_) + ": must be a map of keys");
+      problems_.push_back((path_.empty() ? std::string("(top level)") : path_) + " = " + show(node_) +
+                          ": must be a map of keys");
     }
   }
 
@@ -138,8 +139,14 @@ class Section {
     if (!present_) return;
     std::string expected;
     for (const auto& k : read_) expected += (expected.empty() ? "" : ", ") + k;
+    std::set<std::string> seen;
     for (const auto& kv : node_) {
       const std::string k = kv.first.Scalar();
+      // yaml-cpp keeps duplicate keys and lookups see only the first: the other would be ignored.
+      if (!seen.insert(k).second) {
+        problems_.push_back(key_path(k) + ": given more than once (each key may appear only once)");
+        continue;
+      }
       if (!read_.count(k)) {
         problems_.push_back(key_path(k) + ": unknown key (expected one of: " + expected + ")");
       }
@@ -149,6 +156,11 @@ class Section {
  private:
   std::optional<double> to_number(const YAML::Node& n, const std::string& where) {
     double v = 0;
+    // A quoted scalar ("10") is a string in YAML, even when its text reads as a number.
+    if (n.IsScalar() && n.Tag() == "!") {
+      problems_.push_back(where + " = \"" + n.Scalar() + "\": must be a number, not a quoted string");
+      return std::nullopt;
+    }
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !parses_as_number(n.Scalar())) {
       problems_.push_back(where + " = " + show(n) + ": must be a number");
       return std::nullopt;
@@ -261,6 +273,71 @@ void apply_override(YAML::Node& root, const std::string& assignment, Problems& p
 
 // --- the schema ------------------------------------------------------------------------------
 
+// A whole number in [lo, hi] at `key`, or `fallback` when absent.
+int whole_number(Section& s, const std::string& key, int fallback, int lo, int hi) {
+  const auto v = s.number(key);
+  if (!v) return fallback;
+  if (*v != std::floor(*v) || *v < lo || *v > hi) {
+    s.problem(key, shortest(*v), "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return fallback;
+  }
+  return static_cast<int>(*v);
+}
+
+// A range [lo, hi] with lo <= hi at `key`.
+void read_range(Section& s, const std::string& key, std::array<double, 2>& out, bool positive_lo) {
+  if (auto v = s.pair(key)) {
+    if ((*v)[0] > (*v)[1]) {
+      s.problem(key, std::string("[") + shortest((*v)[0]) + ", " + shortest((*v)[1]) + "]",
+                "is empty: must satisfy lo <= hi");
+    } else if (positive_lo && !((*v)[0] > 0)) {
+      s.problem(key + "[0]", shortest((*v)[0]), "must be > 0");
+    }
+    out = *v;
+  }
+}
+
+// analysis.region: the joint-space grid of `certify`. The default spans every q1 and the elbow
+// branch of q2(0) (q2 in [-pi, 0] or [0, pi]); its singular ends are left out by min_det.
+// Returns whether q2 was given: the default needs q(0), which is read later.
+bool read_region(Section s, Scenario& sc) {
+  JointRegion& r = sc.region;
+  r.min_det = sc.simulation.singular_det;
+  read_range(s, "q1", r.q1, false);
+  const bool q2_given = s.has("q2");
+  read_range(s, "q2", r.q2, false);
+  if (auto v = s.pair("n")) {
+    for (int i = 0; i < 2; ++i) {
+      const double n = (*v)[i];
+      if (n != std::floor(n) || n < 1 || n > 100000) {
+        s.problem("n[" + std::to_string(i) + "]", shortest(n), "must be a whole number of points in [1, 100000]");
+      } else {
+        r.n[i] = static_cast<int>(n);
+      }
+    }
+    if (static_cast<double>(r.n[0]) * r.n[1] > 1e8) s.problem("n", show(s.get("n")), "more than 1e8 points");
+  }
+  r.min_det = s.number("min_det", r.min_det);
+  require(s, "min_det", r.min_det, r.min_det >= 0, "must be >= 0");
+  s.finish();
+  return q2_given;
+}
+
+// analysis.worst_case: the family of disturbances of the lower-bound search.
+void read_worst_case(Section s, WorstCaseOptions& o) {
+  read_range(s, "frequency_range", o.frequency_range, true);
+  o.frequencies = whole_number(s, "frequencies", o.frequencies, 1, 10000);
+  o.target_amplitude = s.number("target_amplitude", o.target_amplitude);
+  require(s, "target_amplitude", o.target_amplitude, o.target_amplitude > 0, "must be > 0");
+  o.force_amplitude = s.number("force_amplitude", o.force_amplitude);
+  require(s, "force_amplitude", o.force_amplitude, o.force_amplitude > 0, "must be > 0");
+  o.cycles = s.number("cycles", o.cycles);
+  require(s, "cycles", o.cycles, o.cycles > 0, "must be > 0");
+  o.min_duration = s.number("min_duration", o.min_duration);
+  require(s, "min_duration", o.min_duration, o.min_duration > 0, "must be > 0");
+  s.finish();
+}
+
 Scenario parse(const YAML::Node& root, Problems& problems) {
   Scenario sc;
   Section top(root, "", problems);
@@ -371,9 +448,9 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
     const std::string k = kind.value_or("");
     m.kind = k == "line" ? TargetMotionKind::line : k == "sine" ? TargetMotionKind::sine : TargetMotionKind::static_target;
     auto only_for = [&](const char* key, const char* motion) {
-      if (s.has(key) && k != motion && kind) {
-        s.problem(key, show(s.get(key)), std::string("only allowed with motion: ") + motion);
-      }
+      if (!s.has(key)) return;
+      const YAML::Node n = s.get(key);  // read: a known key, never reported as unknown
+      if (k != motion && kind) s.problem(key, show(n), std::string("only allowed with motion: ") + motion);
     };
     if (k == "line") {
       if (auto v = s.required_pair("velocity")) m.velocity = vec(*v);
@@ -401,6 +478,9 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
       sc.has_disturbance = true;
       if (auto v = s.required_pair("force")) sc.plant.disturbance.force = vec(*v);
       read_interval(s, sc.plant.disturbance.interval);
+      sc.plant.disturbance.frequency = s.number("frequency", 0.0);
+      require(s, "frequency", sc.plant.disturbance.frequency, sc.plant.disturbance.frequency >= 0,
+              "must be >= 0 (0: a constant force)");
     }
     s.finish();
   }
@@ -424,6 +504,7 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
     s.finish();
   }
 
+  bool region_q2_given = false;
   {
     Section s(top.get("analysis"), "analysis", problems, false);
     if (auto v = s.pair("eps_xi")) { require_each(s, "eps_xi", *v, positive, "must be > 0"); sc.weights.eps_xi = vec(*v); }
@@ -434,6 +515,8 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
     }
     sc.simulation.singular_det = s.number("singular_det", 1e-3);
     require(s, "singular_det", sc.simulation.singular_det, sc.simulation.singular_det >= 0, "must be >= 0");
+    region_q2_given = read_region(Section(s.get("region"), s.key_path("region"), problems, false), sc);
+    read_worst_case(Section(s.get("worst_case"), s.key_path("worst_case"), problems, false), sc.worst_case);
     s.finish();
   }
 
@@ -454,6 +537,10 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
     s.finish();
   }
   top.finish();
+  if (!region_q2_given) {
+    sc.region.q2 = sc.q0[1] >= 0 ? std::array<double, 2>{0.0, 3.141592653589793}
+                                 : std::array<double, 2>{-3.141592653589793, 0.0};
+  }
 
   // The controller's own model starts as a copy of the plant's.
   sc.controller.arm = sc.plant.arm;

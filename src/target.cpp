@@ -50,7 +50,8 @@ void TargetMotion::breakpoints(double duration, std::vector<double>& out) const 
 }
 
 Vec2 Disturbance::at(double t) const {
-  return (t >= interval[0] && t < interval[1]) ? force : Vec2::Zero();
+  if (!(t >= interval[0] && t < interval[1])) return Vec2::Zero();
+  return frequency == 0.0 ? force : Vec2(force * std::sin(2.0 * std::numbers::pi * frequency * t));
 }
 
 void Disturbance::breakpoints(double duration, std::vector<double>& out) const {

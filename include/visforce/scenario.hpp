@@ -7,9 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "visforce/certificate.hpp"
 #include "visforce/closed_loop.hpp"
 #include "visforce/controller.hpp"
 #include "visforce/simulation.hpp"
+#include "visforce/worst_case_options.hpp"
 
 namespace visforce {
 
@@ -24,6 +26,8 @@ struct Scenario {
   OutputWeights weights;
   std::optional<double> gamma;  ///< γ of Theorem 2, when the scenario states one
   bool has_disturbance = false;
+  JointRegion region;          ///< analysis.region: where `certify` checks Theorem 2
+  WorstCaseOptions worst_case; ///< analysis.worst_case: the family of the lower-bound search
 };
 
 /// Every problem found in a scenario, each naming the key path, the value and the rule, e.g.

@@ -27,10 +27,12 @@ struct TargetMotion {
   void breakpoints(double duration, std::vector<double>& out) const;
 };
 
-/// A constant force d [N] on the end-effector during [interval[0], interval[1]).
+/// A force d [N] on the end-effector during [interval[0], interval[1]): constant when frequency is 0,
+/// else force · sin(2π frequency t).
 struct Disturbance {
   Vec2 force{0.0, 0.0};
   std::array<double, 2> interval{0.0, 0.0};
+  double frequency = 0.0;  ///< [Hz]
 
   Vec2 at(double t) const;
   void breakpoints(double duration, std::vector<double>& out) const;
