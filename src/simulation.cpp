@@ -94,6 +94,15 @@ class Recorder {
   bool singular_ = false, lost_contact_ = false, outside_ = false;
 };
 
+// The loop on one segment [a, b) between breakpoints: the last stages of a step that ends at b are
+// evaluated at b⁻, so that they see this segment's target motion and disturbance, not the next one's.
+struct Segment {
+  const ClosedLoop& loop;
+  double last;  // the largest double below b
+
+  void operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept { loop(x, dxdt, std::min(t, last)); }
+};
+
 std::vector<double> segment_ends(const ClosedLoop& loop, double duration) {
   std::vector<double> ends;
   loop.plant().parameters().target.breakpoints(duration, ends);
@@ -116,12 +125,13 @@ void run_dopri5(const ClosedLoop& loop, LoopState x, const SimulationOptions& o,
   double t = 0.0;
   LoopState xs;
   for (const double b : ends) {
+    const Segment segment{loop, std::nextafter(b, t)};
     dense.initialize(x, t, std::min(1e-4, b - t));
     while (t < b - eps) {
       if (dense.current_time() + dense.current_time_step() > b) {
         dense.initialize(dense.current_state(), dense.current_time(), b - dense.current_time());
       }
-      const auto [t_old, t_new] = dense.do_step(std::cref(loop));
+      const auto [t_old, t_new] = dense.do_step(std::cref(segment));
       ++r.steps;
       t = t_new;
       if (!all_finite(dense.current_state())) {
@@ -152,11 +162,12 @@ void run_rk4(const ClosedLoop& loop, LoopState x, const SimulationOptions& o, co
   const double h = o.step;
   double t = 0.0;
   for (const double b : ends) {
+    const Segment segment{loop, std::nextafter(b, t)};
     while (t < b - time_tolerance(o)) {
       const double stop = rec.done() ? b : std::min(b, rec.next_time());
       double next = t + h;
       if (next >= stop - 1e-6 * h) next = stop;  // no sliver steps from rounding
-      stepper.do_step(std::cref(loop), x, t, next - t);
+      stepper.do_step(std::cref(segment), x, t, next - t);
       ++r.steps;
       t = next;
       if (!all_finite(x)) {

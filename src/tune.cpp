@@ -100,6 +100,11 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
   r.tuned.controller.K_xi = r.K_xi;
   r.tuned.controller.K_p = r.K_p;
   r.tuned.controller.target_velocity = o.loop;
+  // The tuned γ, rounded up to 4 significant digits, so that certify confirms P(γ) ⪰ 0 with margin.
+  if (r.gamma_after) {
+    const double scale = std::pow(10.0, std::floor(std::log10(*r.gamma_after)) - 3);
+    r.tuned.gamma = std::ceil(*r.gamma_after / scale * (1.0 + 1e-12)) * scale;
+  }
   return r;
 }
 

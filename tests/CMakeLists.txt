@@ -15,6 +15,9 @@ set(VISFORCE_TESTS
   test_simulation
   test_scenario
   test_cli
+  test_dissipation
+  test_certificate
+  test_certify
 )
 
 foreach(name IN LISTS VISFORCE_TESTS)
