@@ -52,7 +52,7 @@ target_include_directories(visforce PUBLIC
   ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(visforce PUBLIC Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json PRIVATE yaml-cpp TBB::tbb NLopt::nlopt_cxx)
 
-add_executable(visforce_cli app/main.cpp)
+add_executable(visforce_cli app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_tune.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
 

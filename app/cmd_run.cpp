@@ -1,0 +1,51 @@
+// `visforce run` and `visforce validate`.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "visforce/output.hpp"
+#include "visforce/scenario.hpp"
+
+namespace visforce::cli {
+
+Command add_run(CLI::App& app) {
+  struct Options : ScenarioOptions {
+    bool dump = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("run", "simulate a scenario, write trajectory.csv and summary.json");
+  o->add_to(cmd);
+  cmd->add_flag("--dump-scenario", o->dump, "print the resolved scenario as YAML and exit");
+  return {cmd, [o] {
+            const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dump) {
+              std::cout << scenario_to_yaml(sc);
+              return kOk;
+            }
+            const std::filesystem::path dir = o->output_dir(sc.name);
+            const ClosedLoop loop = make_closed_loop(sc);
+            const SimulationResult r = simulate(loop, initial_state(sc), sc.simulation);
+            std::filesystem::create_directories(dir);
+            write_file_atomically(dir / "trajectory.csv", trajectory_csv(r));
+            write_file_atomically(dir / "summary.json", run_summary(sc, loop, r).dump(2) + "\n");
+            for (const auto& e : r.events) {
+              std::cerr << "event at t = " << e.t << " s: " << e.kind << ": " << e.detail << "\n";
+            }
+            std::cerr << sc.name << ": " << to_string(r.status) << ", " << r.samples.size() << " samples, "
+                      << r.steps << " steps -> " << dir.string() << "\n";
+            return r.status == RunStatus::ok ? kOk : kAssumptionBroken;
+          }};
+}
+
+Command add_validate(CLI::App& app) {
+  auto o = std::make_shared<ScenarioOptions>();
+  CLI::App* cmd = app.add_subcommand("validate", "check a scenario file, write nothing");
+  o->add_to(cmd, false);
+  return {cmd, [o] {
+            const Scenario sc = load_scenario_file(o->file, o->sets);
+            std::cout << o->file << ": valid (" << sc.name << ")\n";
+            return kOk;
+          }};
+}
+
+}  // namespace visforce::cli
