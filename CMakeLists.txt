@@ -20,6 +20,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
 # Debian ships NLopt's C and C++ configurations side by side; take the C++ one.
 find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
+# MuJoCo 2.2.2 (libmujoco-dev); its CMake config needs libqhull-dev to be installed.
+find_package(mujoco REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VISFORCE_SANITIZE)
@@ -45,14 +47,27 @@ add_library(visforce
   src/worst_case.cpp
   src/certify.cpp
   src/tune.cpp
+  src/mjcf.cpp
+  src/mujoco_plant.cpp
+  src/sweep.cpp
+  src/gamma_map.cpp
+  src/run_data.cpp
+  src/gnuplot.cpp
+  src/plot.cpp
+  src/plot_arm.cpp
+  src/plot_gamma_map.cpp
+  src/report.cpp
+  src/report_render.cpp
 )
 add_library(visforce::visforce ALIAS visforce)
 target_include_directories(visforce PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(visforce PUBLIC Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json PRIVATE yaml-cpp TBB::tbb NLopt::nlopt_cxx)
+# Public, so that the cross-validation tests can call MuJoCo directly.
+target_link_libraries(visforce PUBLIC mujoco::mujoco)
 
-add_executable(visforce_cli app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_tune.cpp)
+add_executable(visforce_cli app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
 

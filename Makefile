@@ -6,6 +6,7 @@ BUILD ?= build
 CMAKE_FLAGS ?=
 
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
+TIMED := bash scripts/timed.sh out/paper/timings.tsv
 
 .PHONY: all deps build test test-sanitize reproduce bench clean
 
@@ -32,9 +33,29 @@ test-sanitize: deps
 
 reproduce: build
 	@mkdir -p out/paper
+	@rm -f out/paper/timings.tsv
 	@for s in $(PAPER_SCENARIOS); do \
-	  ./$(BUILD)/visforce run scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
+	  $(TIMED) "run $$s" ./$(BUILD)/visforce run scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
 	done
+	@# The same scenarios on the MuJoCo plant; summary.json compares them with the analytic plant.
+	@for s in $(PAPER_SCENARIOS); do \
+	  $(TIMED) "run $$s on MuJoCo" ./$(BUILD)/visforce run scenarios/$$s.yaml --set simulation.plant=mujoco \
+	    --out out/paper/$${s}_mujoco || exit $$?; \
+	done
+	@# Figs. 6 and gamma_map need the implementable loop (target velocity unknown) and the certificates.
+	@for s in paper_l2_gain_a paper_l2_gain_b; do \
+	  $(TIMED) "run $$s, target velocity unknown" ./$(BUILD)/visforce run scenarios/$$s.yaml \
+	    --set controller.target_velocity=unknown --out out/paper/$${s}_unknown || exit $$?; \
+	  $(TIMED) "certify $$s" ./$(BUILD)/visforce certify scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
+	done
+	@# Figures (MuJoCo runs, when there are any, are drawn next to the analytic ones) and the report.
+	@$(TIMED) "plot Figs. 4, 5, passivity, torques, image plane" ./$(BUILD)/visforce plot --out out/paper \
+	  --figures xi,s,passivity,torques,image_plane out/paper/paper_stability $$(ls -d out/paper/paper_stability_mujoco 2>/dev/null)
+	@$(TIMED) "plot Fig. 6, gamma map" ./$(BUILD)/visforce plot --out out/paper --figures z,gamma_map \
+	  $$(ls -d out/paper/paper_l2_gain_[ab] out/paper/paper_l2_gain_[ab]_unknown out/paper/paper_l2_gain_[ab]_mujoco 2>/dev/null)
+	@$(TIMED) "plot arm animation and strobe" ./$(BUILD)/visforce plot --out out/paper --figures arm \
+	  out/paper/paper_stability out/paper/paper_l2_gain_a
+	@./$(BUILD)/visforce report out/paper --paper-notes docs/paper-notes.md
 
 bench: deps
 	cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVISFORCE_BUILD_BENCH=ON -DVISFORCE_BUILD_TESTS=OFF

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "visforce/certify.hpp"
+#include "visforce/gamma_map.hpp"
 #include "visforce/output.hpp"
 
 namespace visforce::cli {
@@ -22,6 +23,7 @@ Command add_certify(CLI::App& app) {
             const Certificate c = certify(sc, !o->no_worst_case);
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "certificate.json", certificate_json(c).dump(2) + "\n");
+            write_gamma_maps(sc, dir);  // gamma_map_known.csv, gamma_map_unknown.csv: γ_min(q) over the region
             std::cout << certificate_table(c) << "-> " << (dir / "certificate.json").string() << "\n";
             return kOk;
           }};

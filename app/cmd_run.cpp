@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "visforce/mujoco_plant.hpp"
 #include "visforce/output.hpp"
 #include "visforce/scenario.hpp"
 
@@ -24,10 +25,19 @@ Command add_run(CLI::App& app) {
             }
             const std::filesystem::path dir = o->output_dir(sc.name);
             const ClosedLoop loop = make_closed_loop(sc);
-            const SimulationResult r = simulate(loop, initial_state(sc), sc.simulation);
+            SimulationResult r;
+            nlohmann::ordered_json summary;
+            if (sc.plant_kind == SimulationPlant::mujoco) {
+              MujocoRun run = run_on_mujoco(sc);  // also runs the analytic plant, for the comparison
+              r = std::move(run.result);
+              summary = std::move(run.summary);
+            } else {
+              r = simulate(loop, initial_state(sc), sc.simulation);
+              summary = run_summary(sc, loop, r);
+            }
             std::filesystem::create_directories(dir);
-            write_file_atomically(dir / "trajectory.csv", trajectory_csv(r));
-            write_file_atomically(dir / "summary.json", run_summary(sc, loop, r).dump(2) + "\n");
+            write_trajectory_csv(dir / "trajectory.csv", r);
+            write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
             for (const auto& e : r.events) {
               std::cerr << "event at t = " << e.t << " s: " << e.kind << ": " << e.detail << "\n";
             }

@@ -40,5 +40,10 @@ Command add_run(CLI::App& app);
 Command add_validate(CLI::App& app);
 Command add_certify(CLI::App& app);
 Command add_tune(CLI::App& app);
+Command add_export_mjcf(CLI::App& app);
+Command add_sweep(CLI::App& app);
+Command add_sweep_merge(CLI::App& app);
+Command add_plot(CLI::App& app);
+Command add_report(CLI::App& app);
 
 }  // namespace visforce::cli

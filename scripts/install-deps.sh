@@ -14,6 +14,11 @@ packages=(
   libbenchmark-dev       # bench/
   libtbb-dev             # oneTBB: parallel worst-case search and sweeps
   libnlopt-cxx-dev       # NLopt: gain tuning
+  gnuplot-nox            # visforce plot: the figures (pngcairo, svg, gif terminals)
+  fonts-dejavu-core      # the figures' font
+  chromium               # tests: report.html opened headless, every image loaded
+  libmujoco-dev          # MuJoCo 2.2.2: the second plant (simulation.plant: mujoco)
+  libqhull-dev           # needed by MuJoCo's CMake configuration
 )
 
 missing=()

@@ -40,26 +40,41 @@ TwoLinkArm::TwoLinkArm(const ArmParameters& p) : p_(p) {
   g2_ = m2 * lc2;
 }
 
-void TwoLinkArm::compute(const Vec2& q, const Vec2& dq, ArmData& d) const {
+JointTrig TwoLinkArm::trig(const Vec2& q) {
+  JointTrig t;
+  // sin and cos of the same angle: the compiler makes each pair one sincos call.
+  t.c1 = std::cos(q[0]);
+  t.s1 = std::sin(q[0]);
+  t.c2 = std::cos(q[1]);
+  t.s2 = std::sin(q[1]);
+  t.c12 = t.c1 * t.c2 - t.s1 * t.s2;
+  t.s12 = t.s1 * t.c2 + t.c1 * t.s2;
+  return t;
+}
+
+void TwoLinkArm::compute(const Vec2& q, const Vec2& dq, ArmData& d) const { compute(trig(q), q, dq, d); }
+
+void TwoLinkArm::compute(const JointTrig& t, const Vec2& q, const Vec2& dq, ArmData& d) const {
   const double l1 = p_.lengths[0], l2 = p_.lengths[1];
   d.theta = q[0] + q[1];
-  d.c1 = std::cos(q[0]);
-  d.s1 = std::sin(q[0]);
-  d.c2 = std::cos(q[1]);
-  d.s2 = std::sin(q[1]);
-  d.c12 = std::cos(d.theta);
-  d.s12 = std::sin(d.theta);
-  d.p_wc << l1 * d.c1 + l2 * d.c12, l1 * d.s1 + l2 * d.s12;
-  d.J_p << -l1 * d.s1 - l2 * d.s12, -l2 * d.s12,  //
-      l1 * d.c1 + l2 * d.c12, l2 * d.c12;
+  d.c1 = t.c1;
+  d.s1 = t.s1;
+  d.c2 = t.c2;
+  d.s2 = t.s2;
+  d.c12 = t.c12;
+  d.s12 = t.s12;
+  const double x1 = l1 * t.c1, y1 = l1 * t.s1, x2 = l2 * t.c12, y2 = l2 * t.s12;
+  d.p_wc << x1 + x2, y1 + y2;
+  d.J_p << -y1 - y2, -y2,  //
+      x1 + x2, x2;
   const double dtheta = dq[0] + dq[1];
-  d.dJ_p << -l1 * d.c1 * dq[0] - l2 * d.c12 * dtheta, -l2 * d.c12 * dtheta,  //
-      -l1 * d.s1 * dq[0] - l2 * d.s12 * dtheta, -l2 * d.s12 * dtheta;
-  const double m12 = a3_ + a2_ * d.c2;
-  d.M << a1_ + 2.0 * a2_ * d.c2, m12, m12, a3_;
-  const double h = -a2_ * d.s2;  // h = -m2 l1 lc2 sin q2
+  d.dJ_p << -x1 * dq[0] - x2 * dtheta, -x2 * dtheta,  //
+      -y1 * dq[0] - y2 * dtheta, -y2 * dtheta;
+  const double m12 = a3_ + a2_ * t.c2;
+  d.M << a1_ + 2.0 * a2_ * t.c2, m12, m12, a3_;
+  const double h = -a2_ * t.s2;  // h = -m2 l1 lc2 sin q2
   d.C << h * dq[1], h * dtheta, -h * dq[0], 0.0;
-  d.g << p_.gravity * (g1_ * d.c1 + g2_ * d.c12), p_.gravity * g2_ * d.c12;
+  d.g << p_.gravity * (g1_ * t.c1 + g2_ * t.c12), p_.gravity * g2_ * t.c12;
 }
 
 Vec2 TwoLinkArm::end_effector(const Vec2& q) const {

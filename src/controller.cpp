@@ -4,7 +4,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "visforce/visual_force_error.hpp"
 
 namespace visforce {
 namespace {
@@ -35,17 +34,28 @@ PassivityController::PassivityController(const ControllerParameters& p)
 }
 
 void PassivityController::update(const Measurement& m, ControllerOutput& out) const noexcept {
+  update(m, TwoLinkArm::trig(m.q), out);
+}
+
+void PassivityController::update(const Measurement& m, const JointTrig& trig, ControllerOutput& out) const noexcept {
   ArmData& a = out.arm;
-  arm_.compute(m.q, m.dq, a);
-  const Vec2 dp_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t) : Vec2::Zero();
-  out.s = visual_force_error(m.F, p_.desired_force, a.theta, m.f, p_.desired_image);
-  out.ds = visual_force_error_rate(p_.k_ex, scale_, a.J_p, m.dq, dp_wo);
+  arm_.compute(trig, m.q, m.dq, a);
+  // ṡ (18) needs ṗ_wo, known or taken as zero; only its y enters (K_o).
+  const double dy_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t)[1] : 0.0;
+  // s of (13): F_ex = F_x − F_dx, c_ey = c_y − c_dy with c_y = sin θ f_x + cos θ f_y (7), as in
+  // visual_force_error() but with θ's sine and cosine from the arm's.
+  out.s << m.F[0] - p_.desired_force, a.s12 * m.f[0] + a.c12 * m.f[1] - p_.desired_image;
+  // ṡ of (16), (18), as in visual_force_error_rate().
+  const Vec2 dp_wc = a.J_p * m.dq;
+  out.ds << -p_.k_ex * dp_wc[0], scale_ * (dy_wo - dp_wc[1]);
   const Vec2 Ks = p_.K_Fc.cwiseProduct(out.s);
-  out.u_d = p_.K_p.cwiseProduct(a.J_p.transpose() * Ks);
+  const Vec2 JtKs = a.J_p.transpose() * Ks;
+  out.u_d = p_.K_p.cwiseProduct(JtKs);
   out.du_d = p_.K_p.cwiseProduct(a.dJ_p.transpose() * Ks + a.J_p.transpose() * p_.K_Fc.cwiseProduct(out.ds));
   out.xi = m.dq - out.u_d;
   out.u_xi = -p_.K_xi.cwiseProduct(out.xi);
-  out.tau = control_torque(a, p_.K_Fc, out.s, m.F, out.u_xi, out.u_d, out.du_d);
+  // (19): τ = u_ξ + J_pᵀ K_Fc s + M u̇_d + C u_d + g − J_pᵀ F, as in control_torque().
+  out.tau = out.u_xi + JtKs + a.M * out.du_d + a.C * out.u_d + a.g - a.J_p.transpose() * m.F;
 }
 
 Vec2 PassivityController::update(const Measurement& m) const noexcept {

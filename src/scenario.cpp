@@ -64,7 +64,10 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                      {"integrator", o.integrator == Integrator::rk4 ? "rk4" : "dopri5"},
                      {"rtol", o.rtol},
                      {"atol", o.atol},
-                     {"step", o.step}};
+                     {"step", o.step},
+                     {"plant", to_string(sc.plant_kind)},
+                     {"mujoco_timestep", sc.mujoco.timestep},
+                     {"mujoco_integrator", to_string(sc.mujoco.integrator)}};
   J analysis = {{"eps_xi", pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
   analysis["singular_det"] = o.singular_det;

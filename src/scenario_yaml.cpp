@@ -6,7 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
-#include <regex>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -171,10 +171,30 @@ class Section {
     }
     return v;
   }
-  // yaml-cpp also reads .nan/.inf spellings; anything else must be a plain decimal number.
+  // yaml-cpp also reads .nan/.inf spellings; anything else must be a plain decimal number:
+  // [+-] (digits [. digits] | . digits) [(e|E) [+-] digits].
   static bool parses_as_number(const std::string& s) {
-    static const std::regex number(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN))");
-    return std::regex_match(s, number);
+    if (s == ".nan" || s == ".NaN" || s == ".NAN") return true;
+    std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+    const std::string rest = s.substr(i);
+    if (rest == ".inf" || rest == ".Inf" || rest == ".INF") return true;
+    auto digits = [&] {
+      const std::size_t start = i;
+      while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+      return i - start;
+    };
+    std::size_t mantissa = digits();
+    if (i < s.size() && s[i] == '.') {
+      ++i;
+      mantissa += digits();
+    }
+    if (mantissa == 0) return false;
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+      ++i;
+      if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+      if (digits() == 0) return false;
+    }
+    return i == s.size();
   }
 
   YAML::Node node_;
@@ -204,17 +224,32 @@ struct PathStep {
   std::optional<std::size_t> index;
 };
 
+// One step of a key path: name or name[index], the name an identifier.
+std::optional<PathStep> parse_step(const std::string& part) {
+  const std::size_t bracket = part.find('[');
+  PathStep p{part.substr(0, bracket), std::nullopt};
+  const auto ident = [](unsigned char c) { return std::isalnum(c) || c == '_'; };
+  if (p.key.empty() || std::isdigit(static_cast<unsigned char>(p.key[0])) ||
+      !std::all_of(p.key.begin(), p.key.end(), ident)) {
+    return std::nullopt;
+  }
+  if (bracket == std::string::npos) return p;
+  const std::string index = part.substr(bracket + 1);
+  if (index.size() < 2 || index.back() != ']' || index.size() > 10) return std::nullopt;
+  const std::string number = index.substr(0, index.size() - 1);
+  if (!std::all_of(number.begin(), number.end(), [](unsigned char c) { return std::isdigit(c); })) return std::nullopt;
+  p.index = std::stoul(number);
+  return p;
+}
+
 std::optional<std::vector<PathStep>> parse_path(const std::string& path) {
-  static const std::regex step(R"(([A-Za-z_][A-Za-z0-9_]*)(\[([0-9]+)\])?)");
   std::vector<PathStep> steps;
   std::stringstream ss(path);
   std::string part;
   while (std::getline(ss, part, '.')) {
-    std::smatch m;
-    if (!std::regex_match(part, m, step)) return std::nullopt;
-    PathStep p{m[1].str(), std::nullopt};
-    if (m[3].matched) p.index = std::stoul(m[3].str());
-    steps.push_back(p);
+    const auto p = parse_step(part);
+    if (!p) return std::nullopt;
+    steps.push_back(*p);
   }
   if (steps.empty() || path.back() == '.') return std::nullopt;
   return steps;
@@ -344,8 +379,9 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
   if (!top.present()) return sc;
 
   if (const auto name = top.string("name")) {
-    static const std::regex valid(R"([A-Za-z0-9][A-Za-z0-9_.-]*)");
-    if (!std::regex_match(*name, valid)) {
+    const auto allowed = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '.' || c == '-'; };
+    if (name->empty() || !std::isalnum(static_cast<unsigned char>((*name)[0])) ||
+        !std::all_of(name->begin(), name->end(), allowed)) {
       top.problem("name", *name, "must be letters, digits, '_', '.' or '-' (it names the output folder)");
     }
     sc.name = *name;
@@ -426,6 +462,24 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
     require(s, "step", o.step, o.step > 0, "must be > 0");
     if (o.integrator == Integrator::rk4 && o.step > 0 && o.duration > 0 && o.duration / o.step > 1e9) {
       s.problem("step", shortest(o.step), "needs more than 1e9 steps over the duration");
+    }
+    if (auto c = s.choice("plant", {"analytic", "mujoco"}, "analytic")) {
+      sc.plant_kind = *c == "mujoco" ? SimulationPlant::mujoco : SimulationPlant::analytic;
+    }
+    MujocoOptions& mj = sc.mujoco;
+    mj.timestep = s.number("mujoco_timestep", mj.timestep);
+    require(s, "mujoco_timestep", mj.timestep, mj.timestep > 0 && mj.timestep <= 0.01, "must be in (0, 0.01] s");
+    if (mj.timestep > 0 && o.duration > 0 && o.duration / mj.timestep > 1e9) {
+      s.problem("mujoco_timestep", shortest(mj.timestep), "needs more than 1e9 steps over the duration");
+    }
+    if (auto c = s.choice("mujoco_integrator", {"euler", "rk4"}, "euler")) {
+      mj.integrator = *c == "rk4" ? MujocoIntegrator::rk4 : MujocoIntegrator::euler;
+    }
+    // MuJoCo's frictionless contact pushes along the wall's normal only: it has no tangential spring.
+    if (sc.plant_kind == SimulationPlant::mujoco && sc.plant.wall.stiffness[1] != 0.0) {
+      s.problem("plant", "mujoco",
+                "needs wall.stiffness[1] = 0 (is " + shortest(sc.plant.wall.stiffness[1]) +
+                    "): MuJoCo's frictionless contact has no tangential stiffness k_ey");
     }
     s.finish();
   }

@@ -18,7 +18,18 @@ set(VISFORCE_TESTS
   test_dissipation
   test_certificate
   test_certify
+  test_mujoco_model
+  test_mujoco_plant
+  test_allocation
+  test_sweep
+  test_output
+  test_plot
+  test_report
 )
+
+# These share one costly result between their tests (the paper scenarios' certificates, with
+# the full worst-case search) and so run as one process each.
+set(VISFORCE_WHOLE_EXECUTABLE_TESTS test_certify)
 
 foreach(name IN LISTS VISFORCE_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -28,5 +39,10 @@ foreach(name IN LISTS VISFORCE_TESTS)
     VISFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VISFORCE_CLI="$<TARGET_FILE:visforce_cli>")
   add_dependencies(${name} visforce_cli)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(name IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()

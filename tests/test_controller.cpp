@@ -186,6 +186,31 @@ TEST(ControllerUpdate, PureFunctionOfMeasurement) {
   EXPECT_EQ(a.tau, control_torque(a.arm, sc.controller.K_Fc, a.s, m1.F, a.u_xi, a.u_d, a.du_d));
 }
 
+// The update that takes the sines and cosines computed beforehand (as the closed loop does) is the
+// same function, bit for bit, and s and ṡ are (13) and (16), (18) as visual_force_error() and
+// visual_force_error_rate() compute them. θ's sine and cosine come from the angle-sum formulas in
+// the arm, std::sin(θ) there: they differ by a few ulps, so s2 (|f| ≲ 100 px) agrees to 1e-12 px.
+TEST(ControllerUpdate, PrecomputedTrigAndTheHomesOfSAndSdot) {
+  const Scenario sc = moving_target_scenario(9.81);
+  const PassivityController ctrl(sc.controller);
+  std::mt19937 rng(5);
+  for (int i = 0; i < 100; ++i) {
+    const RandomState st = random_state(rng);
+    const Measurement m{st.t, Vec2(st.x[0], st.x[1]), Vec2(st.x[2], st.x[3]), Vec2(17.0, 0.5), Vec2(12.0, -40.0)};
+    ControllerOutput a, b;
+    ctrl.update(m, a);
+    ctrl.update(m, TwoLinkArm::trig(m.q), b);
+    EXPECT_EQ(a.tau, b.tau);
+    EXPECT_EQ(a.s, b.s);
+    const Vec2 s = visual_force_error(m.F, sc.controller.desired_force, m.q.sum(), m.f, sc.controller.desired_image);
+    EXPECT_EQ(a.s[0], s[0]);
+    EXPECT_NEAR(a.s[1], s[1], 1e-12);
+    const Vec2 ds = visual_force_error_rate(sc.controller.k_ex, ctrl.camera_scale(), a.arm.J_p, m.dq,
+                                            sc.controller.target.velocity_at(m.t));
+    EXPECT_EQ(a.ds, ds);
+  }
+}
+
 TEST(ControllerUpdate, IsNoexcept) {
   const PassivityController ctrl{ControllerParameters{}};
   Measurement m;

@@ -17,6 +17,13 @@ struct ArmParameters {
   double gravity = 0.0;
 };
 
+/// Sines and cosines of q1, q2 and θ = q1 + q2: the only transcendental functions the arm needs.
+/// They depend on the joint angles alone, not on the arm's parameters, so a plant and a controller
+/// with different models of the arm can share them at the same q.
+struct JointTrig {
+  double c1 = 1, s1 = 0, c2 = 1, s2 = 0, c12 = 1, s12 = 0;
+};
+
 /// Everything the arm model computes at one state (q, q̇), from one set of sines and cosines.
 /// The workspace of TwoLinkArm::compute; fixed-size, so filling it never allocates.
 struct ArmData {
@@ -42,6 +49,10 @@ class TwoLinkArm {
 
   /// Fills `data` with kinematics, J_p, J̇_p, M, C and g at (q, q̇).
   void compute(const Vec2& q, const Vec2& dq, ArmData& data) const;
+  /// The same from the sines and cosines of q computed beforehand: `trig` must be trig(q).
+  void compute(const JointTrig& trig, const Vec2& q, const Vec2& dq, ArmData& data) const;
+  /// Two sine/cosine pairs (q1, q2); θ's pair from the angle-sum formulas.
+  static JointTrig trig(const Vec2& q);
 
   /// End-effector position p_wc(q) [m].
   Vec2 end_effector(const Vec2& q) const;

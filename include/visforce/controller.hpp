@@ -70,6 +70,10 @@ class PassivityController {
   /// Allocation-free and never throws.
   void update(const Measurement& m, ControllerOutput& out) const noexcept;
   Vec2 update(const Measurement& m) const noexcept;
+  /// The same with the sines and cosines of the measured angles computed beforehand (by whoever
+  /// holds the measurement, e.g. the closed loop): `trig` must be TwoLinkArm::trig(m.q). The
+  /// controller still evaluates its own model of the arm from them.
+  void update(const Measurement& m, const JointTrig& trig, ControllerOutput& out) const noexcept;
 
  private:
   ControllerParameters p_;

@@ -14,8 +14,14 @@ namespace visforce {
 inline constexpr const char* kTrajectoryHeader =
     "t,q1,q2,dq1,dq2,x,y,theta,xo,yo,Fx,Fy,fx,fy,cx,cy,s1,s2,xi1,xi2,ud1,ud2,tau1,tau2,V,uv,z";
 
+/// Appends v with 17 significant digits (so that it reads back exactly), as trajectory.csv prints
+/// every number; −0 is printed as 0.
+void append_number(std::string& out, double v);
+
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string trajectory_csv(const SimulationResult& result);
+/// The same text written to `path` as write_file_atomically does, through a small buffer.
+void write_trajectory_csv(const std::filesystem::path& path, const SimulationResult& result);
 
 /// summary.json's content for a run of `scenario` (whose closed loop is `loop`).
 nlohmann::ordered_json run_summary(const Scenario& scenario, const ClosedLoop& loop, const SimulationResult& result);

@@ -10,6 +10,7 @@
 #include "visforce/certificate.hpp"
 #include "visforce/closed_loop.hpp"
 #include "visforce/controller.hpp"
+#include "visforce/mujoco_options.hpp"
 #include "visforce/simulation.hpp"
 #include "visforce/worst_case_options.hpp"
 
@@ -28,6 +29,8 @@ struct Scenario {
   bool has_disturbance = false;
   JointRegion region;          ///< analysis.region: where `certify` checks Theorem 2
   WorstCaseOptions worst_case; ///< analysis.worst_case: the family of the lower-bound search
+  SimulationPlant plant_kind = SimulationPlant::analytic;  ///< simulation.plant
+  MujocoOptions mujoco;        ///< simulation.mujoco_*: used when plant_kind is mujoco
 };
 
 /// Every problem found in a scenario, each naming the key path, the value and the rule, e.g.

@@ -1,0 +1,37 @@
+// `visforce export-mjcf`: the scenario's plant as an MJCF model for MuJoCo's own tools.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "visforce/mujoco_plant.hpp"
+#include "visforce/output.hpp"
+#include "visforce/scenario.hpp"
+
+namespace visforce::cli {
+
+Command add_export_mjcf(CLI::App& app) {
+  struct Options {
+    std::string file;
+    std::vector<std::string> sets;
+    std::string out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("export-mjcf", "write the scenario's plant as an MJCF model (MuJoCo XML)");
+  cmd->add_option("scenario", o->file, "scenario file (YAML)")->required();
+  cmd->add_option("-o,--output", o->out, "output file (default: standard output)");
+  cmd->add_option("--set", o->sets, "override a key, e.g. --set arm.masses[1]=2")->take_all();
+  return {cmd, [o] {
+            const Scenario sc = load_scenario_file(o->file, o->sets);
+            // Compiled by MuJoCo before it is written: what is written loads.
+            const std::string xml = export_mjcf(sc);
+            if (o->out.empty()) {
+              std::cout << xml;
+            } else {
+              write_file_atomically(o->out, xml);
+              std::cerr << sc.name << ": MJCF model -> " << o->out << "\n";
+            }
+            return kOk;
+          }};
+}
+
+}  // namespace visforce::cli

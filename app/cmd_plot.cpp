@@ -1,0 +1,65 @@
+// `visforce plot`.
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "visforce/plot.hpp"
+
+namespace visforce::cli {
+namespace {
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream is(s);
+  while (std::getline(is, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+Command add_plot(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out = ".";
+    std::string formats = "png,svg";
+    std::string figures;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("plot", "draw figures (gnuplot) from the folders written by run and certify");
+  cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json)")->required();
+  cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default .)");
+  cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
+  cmd->add_option("--figures", o->figures,
+                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map (default: all with data)");
+  return {cmd, [o] {
+            PlotOptions p;
+            p.out_dir = o->out;
+            p.formats.clear();
+            for (const std::string& f : split_list(o->formats)) {
+              const FigureFormat ff = parse_figure_format(f);
+              if (ff == FigureFormat::gif) throw BadInput("--format gif: only arm is animated (it always is)");
+              p.formats.push_back(ff);
+            }
+            if (p.formats.empty()) throw BadInput("--format: give png, svg or both");
+            p.figures = split_list(o->figures);
+            std::vector<RunData> runs;
+            for (const std::string& d : o->dirs) runs.push_back(load_run(d));
+            const auto files = plot_runs(runs, p);
+            std::size_t figures = 0;
+            for (const auto& f : files) {
+              const std::string ext = f.extension().string();
+              if (ext == ".png" || ext == ".svg" || ext == ".gif") {
+                std::cout << f.string() << "\n";
+                ++figures;
+              }
+            }
+            std::cerr << "plot: " << figures << " figure files -> " << p.out_dir.string() << "\n";
+            return kOk;
+          }};
+}
+
+}  // namespace visforce::cli

@@ -1,0 +1,116 @@
+// `visforce sweep` and `visforce sweep-merge`.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "visforce/sweep.hpp"
+
+namespace visforce::cli {
+namespace {
+
+std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+// Runs done, rate and time left: a bar redrawn in place on a terminal, a plain line every few
+// seconds otherwise (a log file, a batch system).
+class ProgressReport {
+ public:
+  ProgressReport() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+
+  void operator()(const SweepProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool last = p.done == p.total;
+    const auto every = terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5000);
+    if (!last && printed_ && now - last_print_ < every) return;
+    last_print_ = now;
+    printed_ = true;
+    const double ran = static_cast<double>(p.done - p.resumed);
+    const double rate = p.elapsed > 0 ? ran / p.elapsed : 0.0;
+    const double left = rate > 0 ? static_cast<double>(p.total - p.done) / rate : NAN;
+    char line[160];
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = p.total ? static_cast<int>(kWidth * p.done / p.total) : kWidth;
+      std::string bar(filled, '#');
+      bar.resize(kWidth, '.');
+      std::snprintf(line, sizeof line, "\r[%s] %zu/%zu runs  %.1f runs/s  %s left ", bar.c_str(), p.done, p.total,
+                    rate, duration_text(left).c_str());
+      std::cerr << line << (last ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(line, sizeof line, "sweep: %zu/%zu runs, %.1f runs/s, %s left\n", p.done, p.total, rate,
+                    duration_text(left).c_str());
+      std::cerr << line << std::flush;
+    }
+  }
+
+ private:
+  bool terminal_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point last_print_{};
+};
+
+}  // namespace
+
+Command add_sweep(CLI::App& app) {
+  struct Options {
+    std::string file, out, shard;
+    unsigned threads = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("sweep", "run a base scenario over a grid and/or random draws of its keys");
+  cmd->add_option("sweep", o->file, "sweep file (YAML)")->required();
+  cmd->add_option("--out", o->out, "output folder (default out/<sweep file name>)");
+  cmd->add_option("--threads", o->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", o->shard, "run only the I-th of N disjoint parts, e.g. --shard 2/3");
+  return {cmd, [o] {
+            const SweepShard shard = o->shard.empty() ? SweepShard{} : parse_shard(o->shard);
+            const SweepSpec spec = load_sweep_file(o->file);
+            SweepOptions so;
+            so.out = o->out.empty() ? std::filesystem::path("out") / std::filesystem::path(o->file).stem()
+                                    : std::filesystem::path(o->out);
+            so.threads = o->threads;
+            so.shard = shard;
+            std::size_t mine = 0;
+            for (std::size_t i = 0; i < spec.run_count(); ++i) mine += shard.contains(i) ? 1 : 0;
+            std::cout << spec.run_count() << " runs (" << spec.grid_points() << " grid points x "
+                      << spec.runs_per_point << " per point)";
+            if (shard.count > 1) std::cout << "; shard " << shard.index << "/" << shard.count << ": " << mine << " runs";
+            std::cout << " -> " << so.out.string() << std::endl;
+            ProgressReport report;
+            so.progress = [&report](const SweepProgress& p) { report(p); };
+            const SweepProgress p = run_sweep(spec, so);
+            std::cout << p.done << " runs in sweep.csv (" << p.resumed << " resumed from the journal, "
+                      << p.done - p.resumed << " run in " << p.elapsed << " s)" << std::endl;
+            return kOk;
+          }};
+}
+
+Command add_sweep_merge(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out = ".";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("sweep-merge", "join the shards of a sweep into one sweep.csv");
+  cmd->add_option("dirs", o->dirs, "the shards' output folders")->required();
+  cmd->add_option("--out", o->out, "where to write sweep.csv and sweep.json (default: the current folder)");
+  return {cmd, [o] {
+            std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
+            merge_sweeps(dirs, o->out);
+            std::cout << "merged " << dirs.size() << " shards -> " << (std::filesystem::path(o->out) / "sweep.csv").string()
+                      << std::endl;
+            return kOk;
+          }};
+}
+
+}  // namespace visforce::cli

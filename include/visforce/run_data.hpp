@@ -1,0 +1,54 @@
+#pragma once
+// What `visforce run` and `visforce certify` left in a run folder, read back for plots and reports:
+// trajectory.csv, summary.json, and certificate.json and the gamma maps when certify wrote them.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace visforce {
+
+/// A CSV table with a header line, every cell kept as the text written (so a copy is exact) and as
+/// a number (empty or unreadable cells are nullopt).
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> text;  ///< [row][column]
+  /// The index of a column; throws std::runtime_error naming the column if there is none.
+  std::size_t column(const std::string& name) const;
+  /// Cell as a finite number, or nullopt (empty, unreadable, NaN or infinite).
+  std::optional<double> number(std::size_t row, std::size_t column) const;
+  std::size_t rows() const { return text.size(); }
+};
+
+/// Reads a CSV file written by visforce (no quoting). Throws std::runtime_error naming the file.
+CsvTable read_csv(const std::filesystem::path& path);
+
+/// Reads a JSON file. Throws std::runtime_error naming the file.
+nlohmann::json read_json(const std::filesystem::path& path);
+
+/// The plant a run simulated: the analytic model, or MuJoCo when the folder says so.
+enum class RunPlant { analytic, mujoco };
+
+struct RunData {
+  std::filesystem::path dir;
+  std::string folder;              ///< the folder's name, e.g. paper_l2_gain_a_unknown
+  std::string scenario;            ///< summary.json's scenario name
+  std::string target_velocity;     ///< "known" or "unknown" (the controller's loop)
+  RunPlant plant = RunPlant::analytic;
+  nlohmann::json summary;
+  std::optional<nlohmann::json> certificate;
+  CsvTable trajectory;
+
+  const nlohmann::json& resolved() const { return summary.at("resolved_scenario"); }
+  /// DIR/gamma_map_<loop>.csv if certify wrote it.
+  std::optional<std::filesystem::path> gamma_map(const std::string& loop) const;
+  /// "analytic model" or "MuJoCo".
+  std::string plant_name() const;
+};
+
+/// Reads a run folder; throws std::invalid_argument naming the folder and the missing file.
+RunData load_run(const std::filesystem::path& dir);
+
+}  // namespace visforce
