@@ -87,7 +87,7 @@ class CliTest : public ::testing::Test {
   fs::path work() const { return root_ / "work"; }
 
   CliResult run(const std::vector<std::string>& args) const {
-    std::string cmd = "cd " + quote(work().string()) + " && " + quote(kCli);
+    std::string cmd = std::string("cd ") + quote(work().string()) + " && " + quote(kCli);
     for (const auto& a : args) cmd += " " + quote(a);
     cmd += " >" + quote((root_ / "stdout.txt").string()) + " 2>" + quote((root_ / "stderr.txt").string());
     const int rc = std::system(cmd.c_str());
@@ -313,7 +313,7 @@ TEST_F(CliTest, SameScenarioTwiceIsByteIdentical) {
   };
   int i = 0;
   for (const Config& c : configs) {
-    const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    const std::string a = std::string("a") + std::to_string(i), b = std::string("b") + std::to_string(i);
     ++i;
     std::vector<std::string> args_a{"run", c.file, "--out", a}, args_b{"run", c.file, "--out", b};
     args_a.insert(args_a.end(), c.sets.begin(), c.sets.end());
