@@ -88,8 +88,14 @@ class CliTest : public ::testing::Test {
 
   CliResult run(const std::vector<std::string>& args) const {
     std::string cmd = std::string("cd ") + quote(work().string()) + " && " + quote(kCli);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote((root_ / "stdout.txt").string()) + " 2>" + quote((root_ / "stderr.txt").string());
+    for (const auto& a : args) {
+      cmd += ' ';
+      cmd += quote(a);
+    }
+    cmd += " >";
+    cmd += quote((root_ / "stdout.txt").string());
+    cmd += " 2>";
+    cmd += quote((root_ / "stderr.txt").string());
     const int rc = std::system(cmd.c_str());
     CliResult r;
     r.status = (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
