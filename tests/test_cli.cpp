@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "visforce/output.hpp"
+#include "text_files.hpp"
 #include "visforce/scenario.hpp"
 
 namespace {
@@ -41,24 +42,9 @@ std::vector<std::string> shipped_scenarios() {
   return names;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-// Single-quoted for /bin/sh.
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using visforce::test::quote;
+using visforce::test::read_text;
+using visforce::test::write_text;
 
 struct CliResult {
   int status = -1;  // the exit status, or -1 when the process did not exit normally

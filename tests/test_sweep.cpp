@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "text_files.hpp"
 #include "visforce/scenario.hpp"
 #include "visforce/sweep.hpp"
 
@@ -29,23 +30,9 @@ using namespace visforce;
 const std::string kCli = VISFORCE_CLI;
 const std::string kGainA = std::string(VISFORCE_SOURCE_DIR) + "/scenarios/paper_l2_gain_a.yaml";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using visforce::test::quote;
+using visforce::test::read_text;
+using visforce::test::write_text;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
