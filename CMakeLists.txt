@@ -29,45 +29,21 @@ if(VISFORCE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-configure_file(include/visforce/version.hpp.in ${CMAKE_BINARY_DIR}/generated/visforce/version.hpp @ONLY)
+include(GNUInstallDirs)
+include(cmake/visforce_layer.cmake)
 
-add_library(visforce
-  src/arm.cpp
-  src/camera.cpp
-  src/wall.cpp
-  src/target.cpp
-  src/controller.cpp
-  src/closed_loop.cpp
-  src/simulation.cpp
-  src/scenario.cpp
-  src/scenario_yaml.cpp
-  src/output.cpp
-  src/dissipation.cpp
-  src/certificate.cpp
-  src/worst_case.cpp
-  src/certify.cpp
-  src/tune.cpp
-  src/mjcf.cpp
-  src/mujoco_plant.cpp
-  src/sweep.cpp
-  src/gamma_map.cpp
-  src/run_data.cpp
-  src/gnuplot.cpp
-  src/plot.cpp
-  src/plot_arm.cpp
-  src/plot_gamma_map.cpp
-  src/report.cpp
-  src/report_render.cpp
-)
+configure_file(include/visforce/version.hpp.in ${PROJECT_BINARY_DIR}/generated/visforce/version.hpp @ONLY)
+
+add_subdirectory(src)
+
+# The umbrella target: every layer.
+add_library(visforce INTERFACE)
 add_library(visforce::visforce ALIAS visforce)
-target_include_directories(visforce PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(visforce PUBLIC Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json PRIVATE yaml-cpp TBB::tbb NLopt::nlopt_cxx)
-# Public, so that the cross-validation tests can call MuJoCo directly.
-target_link_libraries(visforce PUBLIC mujoco::mujoco)
+get_property(visforce_layers GLOBAL PROPERTY VISFORCE_LAYERS)
+target_link_libraries(visforce INTERFACE ${visforce_layers})
 
-add_executable(visforce_cli app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp)
+add_executable(visforce_cli
+  app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
 

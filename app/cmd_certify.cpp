@@ -3,9 +3,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/certify.hpp"
-#include "visforce/gamma_map.hpp"
-#include "visforce/output.hpp"
+#include "visforce/analysis/certify.hpp"
+#include "visforce/analysis/gamma_map.hpp"
+#include "visforce/io/output.hpp"
+#include "visforce/io/scenario_file.hpp"
 
 namespace visforce::cli {
 
@@ -23,7 +24,9 @@ Command add_certify(CLI::App& app) {
             const Certificate c = certify(sc, !o->no_worst_case);
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "certificate.json", certificate_json(c).dump(2) + "\n");
-            write_gamma_maps(sc, dir);  // gamma_map_known.csv, gamma_map_unknown.csv: γ_min(q) over the region
+            // γ_min(q) over the region, for each loop
+            write_file_atomically(dir / "gamma_map_known.csv", gamma_map_csv(sc, TargetVelocity::known));
+            write_file_atomically(dir / "gamma_map_unknown.csv", gamma_map_csv(sc, TargetVelocity::unknown));
             std::cout << certificate_table(c) << "-> " << (dir / "certificate.json").string() << "\n";
             return kOk;
           }};

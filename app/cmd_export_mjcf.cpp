@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/mujoco_plant.hpp"
-#include "visforce/output.hpp"
-#include "visforce/scenario.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/io/output.hpp"
+#include "visforce/io/scenario_file.hpp"
 
 namespace visforce::cli {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "visforce/plot.hpp"
+#include "visforce/report/plot.hpp"
 
 namespace visforce::cli {
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/report.hpp"
+#include "visforce/report/report.hpp"
 
 namespace visforce::cli {
 

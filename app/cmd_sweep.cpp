@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/sweep.hpp"
+#include "visforce/sweep/sweep.hpp"
 
 namespace visforce::cli {
 namespace {

@@ -5,8 +5,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/output.hpp"
-#include "visforce/tune.hpp"
+#include "visforce/io/output.hpp"
+#include "visforce/io/scenario_file.hpp"
+#include "visforce/analysis/tune.hpp"
 
 namespace visforce::cli {
 namespace {

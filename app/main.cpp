@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "visforce/scenario.hpp"
+#include "visforce/io/scenario_file.hpp"
 #include "visforce/version.hpp"
 
 namespace visforce::cli {

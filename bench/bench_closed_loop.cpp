@@ -4,8 +4,8 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "visforce/output.hpp"
-#include "visforce/scenario.hpp"
+#include "visforce/io/output.hpp"
+#include "visforce/io/scenario_file.hpp"
 
 namespace {
 

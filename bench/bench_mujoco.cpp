@@ -5,8 +5,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include "visforce/mujoco_plant.hpp"
-#include "visforce/scenario.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/io/scenario_file.hpp"
 
 namespace {
 

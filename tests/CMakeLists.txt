@@ -1,45 +1,51 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per source file it mirrors.
+# One test executable per source file it mirrors, in tests/<layer>/ as the sources are in src/<layer>/;
+# the paper's identities in paper/, the command line in cli/.
 set(VISFORCE_TESTS
-  test_arm
-  test_camera
-  test_wall
-  test_target
-  test_visual_force_error
-  test_controller
-  test_storage
-  test_lemma1
-  test_theorem1
-  test_simulation
-  test_scenario
-  test_cli
-  test_dissipation
-  test_certificate
-  test_certify
-  test_mujoco_model
-  test_mujoco_plant
-  test_allocation
-  test_sweep
-  test_output
-  test_plot
-  test_report
+  core/test_arm
+  core/test_camera
+  core/test_controller
+  core/test_format
+  core/test_storage
+  core/test_target
+  core/test_visual_force_error
+  core/test_wall
+  paper/test_lemma1
+  paper/test_theorem1
+  sim/test_allocation
+  sim/test_simulation
+  analysis/test_certificate
+  analysis/test_certify
+  analysis/test_dissipation
+  io/test_scenario
+  mujoco/test_mujoco_model
+  mujoco/test_mujoco_plant
+  sweep/test_sweep
+  report/test_plot
+  report/test_report
+  cli/test_cli
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
 # the full worst-case search) and so run as one process each.
-set(VISFORCE_WHOLE_EXECUTABLE_TESTS test_certify)
+set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify)
 
-foreach(name IN LISTS VISFORCE_TESTS)
-  add_executable(${name} ${name}.cpp)
+foreach(path IN LISTS VISFORCE_TESTS)
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cpp)
   target_link_libraries(${name} PRIVATE visforce::visforce GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  # Tests that call MuJoCo directly link it themselves: the library keeps it private.
+  if(path MATCHES "^mujoco/")
+    target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
   target_compile_definitions(${name} PRIVATE
     VISFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VISFORCE_CLI="$<TARGET_FILE:visforce_cli>")
   add_dependencies(${name} visforce_cli)
-  if(name IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
+  if(path IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
   else()

@@ -16,7 +16,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "visforce/types.hpp"
+#include "visforce/core/types.hpp"
 
 namespace visforce::fd {
 

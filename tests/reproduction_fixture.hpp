@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "visforce/gnuplot.hpp"
+#include "visforce/report/gnuplot.hpp"
 
 namespace visforce::testing {
 

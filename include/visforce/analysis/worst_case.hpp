@@ -1,0 +1,39 @@
+#pragma once
+// A lower bound on the true L2 gain from w to z: the largest empirical ratio √(∫‖z‖²/∫‖w‖²) over a
+// family of disturbances, each applied from x(0) = 0.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "visforce/sim/scenario.hpp"
+#include "visforce/sim/analysis_settings.hpp"
+
+namespace visforce {
+
+/// One disturbance of the family and the ratio it gave.
+struct WorstCaseProbe {
+  double frequency = 0;  ///< [Hz]
+  std::string channel;   ///< target_y | force_x | force_y
+  double gain = 0;       ///< √(∫‖z‖²/∫‖w‖²)
+  RunStatus status = RunStatus::ok;
+};
+
+struct WorstCaseResult {
+  double lower_bound = 0;
+  double frequency = 0;
+  std::string channel;
+  std::vector<WorstCaseProbe> probes;  ///< in the order frequency, then channel
+};
+
+/// The scenario moved to its equilibrium at q(0): q̇(0) = 0, the wall's rest point placed so that
+/// F(0) = (F_dx, 0) and the target so that c_ey(0) = 0, so x(0) = 0. Static target, no disturbance.
+Scenario at_equilibrium(const Scenario& scenario);
+
+/// The frequencies of the search, log-spaced over the range, ends included.
+std::vector<double> worst_case_frequencies(const WorstCaseOptions& options);
+
+/// Runs the family on the equilibrium of `scenario` with the controller's target_velocity set to
+/// `loop`. Probes run in parallel; the result does not depend on the thread count.
+WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& options);
+
+}  // namespace visforce

@@ -1,0 +1,43 @@
+#pragma once
+// Eye-in-hand pinhole camera: eqs. (4), (6) and (7) of the paper.
+#include <array>
+#include <optional>
+
+#include "visforce/core/types.hpp"
+
+namespace visforce {
+
+/// Camera parameters: focal length λ [px], constant target depth z_wo [m], and optionally the
+/// image size [px] with the principal point at its centre.
+struct CameraParameters {
+  double focal_length = 1000.0;
+  double depth = 0.5;
+  std::optional<std::array<double, 2>> image_size;
+};
+
+/// The pinhole camera on the end-effector, looking along the depth axis at the target plane.
+class Camera {
+ public:
+  /// Throws std::invalid_argument naming the parameter when λ, z_wo or an image side is not
+  /// positive and finite.
+  explicit Camera(const CameraParameters& parameters);
+
+  const CameraParameters& parameters() const { return p_; }
+  /// λ / z_wo [px/m]: the image's scale in the target plane.
+  double scale() const { return scale_; }
+
+  /// Image f = (λ/z_wo) Rᵀ(θ)(p_wo − p_wc) of (4) [px].
+  Vec2 image(double theta, const Vec2& p_wc, const Vec2& p_wo) const;
+  /// ḟ of (6): −(λ/z_wo) Rᵀ J_p q̇ − RᵀṘ f + (λ/z_wo) Rᵀ ṗ_wo [px/s], where J_p q̇ = ṗ_wc.
+  Vec2 image_rate(double theta, double dtheta, const Vec2& f, const Vec2& dp_wc, const Vec2& dp_wo) const;
+  /// Virtual image c = R(θ) f of (7) [px].
+  static Vec2 virtual_image(double theta, const Vec2& f);
+  /// Whether f lies inside the image (always true without an image size).
+  bool in_image(const Vec2& f) const;
+
+ private:
+  CameraParameters p_;
+  double scale_;
+};
+
+}  // namespace visforce

@@ -1,0 +1,84 @@
+#pragma once
+// The passivity-based visual force feedback controller: control law (19) with the inputs (26).
+#include "visforce/core/arm.hpp"
+#include "visforce/core/camera.hpp"
+#include "visforce/core/target.hpp"
+#include "visforce/core/types.hpp"
+
+namespace visforce {
+
+/// Whether the controller is told the target's velocity ṗ_wo, which M u̇_d in (19) needs through
+/// ṡ (18). `known` is the loop the paper analyses (21); `unknown` takes ṗ_wo = 0, the law that can
+/// be implemented with Remark 1's measurements alone.
+enum class TargetVelocity { known, unknown };
+
+/// What Remark 1 calls measurable, and the time.
+struct Measurement {
+  double t = 0;  ///< [s]
+  Vec2 q;        ///< joint angles [rad]
+  Vec2 dq;       ///< joint rates [rad/s]
+  Vec2 F;        ///< contact force on the end-effector [N]
+  Vec2 f;        ///< image of the target (4) [px]
+};
+
+/// The controller's own model of the system and its gains. It is separate from the plant's, so
+/// the two may differ.
+struct ControllerParameters {
+  ArmParameters arm;
+  double k_ex = 200.0;          ///< wall stiffness normal to the wall [N/m]
+  CameraParameters camera;      ///< λ and z_wo
+  double desired_force = 18.0;  ///< F_dx [N]
+  double desired_image = 0.0;   ///< c_dy [px]
+  Vec2 K_xi{0.1, 0.1};          ///< diagonal of K_ξ
+  Vec2 K_p{1.0, 0.1};           ///< diagonal of K_p
+  Vec2 K_Fc{10.0, 0.1};         ///< k_F, k_c of K_Fc
+  TargetVelocity target_velocity = TargetVelocity::known;
+  TargetMotion target;          ///< consulted for ṗ_wo only when target_velocity is known
+};
+
+/// Everything one controller update computes.
+struct ControllerOutput {
+  Vec2 tau;    ///< joint torques τ of (19) [N m]
+  Vec2 s;      ///< visual force error (13)
+  Vec2 ds;     ///< the controller's ṡ (18), with ṗ_wo = 0 when unknown
+  Vec2 xi;     ///< ξ = q̇ − u_d (20) [rad/s]
+  Vec2 u_xi;   ///< u_ξ of (26)
+  Vec2 u_d;    ///< u_d of (26) [rad/s]
+  Vec2 du_d;   ///< u̇_d [rad/s^2]
+  ArmData arm; ///< the controller's arm model at the measured state
+};
+
+/// Control law (19): τ = u_ξ + J_pᵀ K_Fc s + M u̇_d + C u_d + g − J_pᵀ F, for general inputs
+/// u = [u_ξ; u_d] and the derivative u̇_d. `arm` holds M, C, g, J_p at the measured state.
+inline Vec2 control_torque(const ArmData& arm, const Vec2& K_Fc, const Vec2& s, const Vec2& F,
+                           const Vec2& u_xi, const Vec2& u_d, const Vec2& du_d) {
+  return u_xi + arm.J_p.transpose() * K_Fc.cwiseProduct(s) + arm.M * du_d + arm.C * u_d + arm.g -
+         arm.J_p.transpose() * F;
+}
+
+class PassivityController {
+ public:
+  /// Throws std::invalid_argument naming the parameter when a gain is not positive, or the
+  /// controller's model is invalid.
+  explicit PassivityController(const ControllerParameters& parameters);
+
+  const ControllerParameters& parameters() const { return p_; }
+  const TwoLinkArm& arm() const { return arm_; }
+  double camera_scale() const { return scale_; }
+
+  /// One update: τ from a measurement, with inputs (26): u_d = K_p J_pᵀ K_Fc s, u_ξ = −K_ξ ξ.
+  /// Allocation-free and never throws.
+  void update(const Measurement& m, ControllerOutput& out) const noexcept;
+  Vec2 update(const Measurement& m) const noexcept;
+  /// The same with the sines and cosines of the measured angles computed beforehand (by whoever
+  /// holds the measurement, e.g. the closed loop): `trig` must be TwoLinkArm::trig(m.q). The
+  /// controller still evaluates its own model of the arm from them.
+  void update(const Measurement& m, const JointTrig& trig, ControllerOutput& out) const noexcept;
+
+ private:
+  ControllerParameters p_;
+  TwoLinkArm arm_;
+  double scale_;  // λ / z_wo of the controller's camera model
+};
+
+}  // namespace visforce

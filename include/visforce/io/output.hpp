@@ -1,0 +1,29 @@
+#pragma once
+// What a run writes: trajectory.csv and summary.json, each written to a temporary name and renamed.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "visforce/sim/scenario.hpp"
+#include "visforce/sim/simulation.hpp"
+
+namespace visforce {
+
+/// The columns of trajectory.csv, in order.
+inline constexpr const char* kTrajectoryHeader =
+    "t,q1,q2,dq1,dq2,x,y,theta,xo,yo,Fx,Fy,fx,fy,cx,cy,s1,s2,xi1,xi2,ud1,ud2,tau1,tau2,V,uv,z";
+
+/// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
+std::string trajectory_csv(const SimulationResult& result);
+/// The same text written to `path` as write_file_atomically does, through a small buffer.
+void write_trajectory_csv(const std::filesystem::path& path, const SimulationResult& result);
+
+/// summary.json's content for a run of `scenario` (whose closed loop is `loop`).
+nlohmann::ordered_json run_summary(const Scenario& scenario, const ClosedLoop& loop, const SimulationResult& result);
+
+/// Writes `content` to `path` through a temporary file in the same folder and a rename, so that a
+/// killed process never leaves a half-written file under the final name. Throws on failure.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+}  // namespace visforce

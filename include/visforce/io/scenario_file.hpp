@@ -1,0 +1,35 @@
+#pragma once
+// Scenario files: the YAML description of one closed-loop experiment, validated strictly.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "visforce/sim/scenario.hpp"
+
+namespace visforce {
+
+/// Every problem found in a scenario, each naming the key path, the value and the rule, e.g.
+/// "arm.masses[1] = -1: must be > 0".
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// Reads, overrides and validates a scenario. `overrides` are "KEY=VALUE" strings (as given to
+/// `--set`), with KEY a path such as controller.K_p or arm.masses[1] and VALUE in YAML; they are
+/// applied to the file's tree before validation. Throws ScenarioError listing every problem.
+Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+Scenario load_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides = {});
+
+/// The resolved scenario as a tree, in the order of the file format.
+nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
+/// The resolved scenario as YAML that load_scenario_text reads back to the same scenario.
+std::string scenario_to_yaml(const Scenario& scenario);
+
+}  // namespace visforce

@@ -1,0 +1,143 @@
+#pragma once
+// The MuJoCo plant: the scenario's arm (1)-(3), wall (8), end-effector and target built as a MuJoCo
+// model, and the closed loop with the same PassivityController (19), (26) as the analytic plant.
+// MuJoCo's own types stay out of this header: they are opaque pointers here.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "visforce/sim/scenario.hpp"
+#include "visforce/sim/simulation.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace visforce {
+
+/// Radius of the tip sphere at the end-effector [m]. The wall's plane geom lies one radius in front
+/// of the undeformed surface x0, so that MuJoCo's penetration equals x0 − x of the sphere's centre.
+inline constexpr double kMujocoTipRadius = 0.01;
+/// Constant impedance d of the contact (solimp[0] = solimp[1]): MuJoCo's smallest. The steady
+/// contact force is then S · pen / ((1 − d) Â), a nearly ideal linear spring (docs/mujoco-plant.md).
+inline constexpr double kMujocoImpedance = 1e-4;
+
+/// The MJCF text of the scenario's plant with solref = (−S, 0): S is solref's direct stiffness.
+std::string mjcf_text(const Scenario& scenario, double solref_stiffness);
+
+/// The scenario's plant as a compiled MuJoCo model and its data. The contact's S is set from the
+/// compiled model, S = k_ex (1 − d) Â with Â = body_invweight0 of the tip's body, so that the steady
+/// contact force is k_ex · penetration. Warnings MuJoCo raises while loading are kept (warnings()).
+class MujocoModel {
+ public:
+  /// Throws std::invalid_argument when the wall has a tangential stiffness (k_ey ≠ 0), which a
+  /// frictionless contact cannot give, and std::runtime_error with MuJoCo's message when the model
+  /// does not compile.
+  explicit MujocoModel(const Scenario& scenario);
+  ~MujocoModel();
+  MujocoModel(const MujocoModel&) = delete;
+  MujocoModel& operator=(const MujocoModel&) = delete;
+
+  mjModel_* model() { return m_; }
+  const mjModel_* model() const { return m_; }
+  mjData_* data() { return d_; }
+  const mjData_* data() const { return d_; }
+
+  /// The MJCF this model was compiled from (what `visforce export-mjcf` writes).
+  const std::string& xml() const { return xml_; }
+  double solref_stiffness() const { return S_; }  ///< S = −solref[0]
+  double inverse_weight() const { return A_; }    ///< Â = body_invweight0 of the tip's body [1/kg]
+  double wall_surface() const { return x0_; }     ///< x0 [m]
+
+  int tip_body() const { return tip_body_; }
+  int tip_geom() const { return tip_geom_; }
+  int wall_geom() const { return wall_geom_; }
+  int end_effector_site() const { return site_; }
+  int target_mocap() const { return mocap_; }
+
+  /// Sets qpos = q, qvel = q̇ (does not run MuJoCo's pipeline).
+  void set_state(const Vec2& q, const Vec2& dq);
+  Vec2 q() const;
+  Vec2 dq() const;
+  /// End-effector site position (x, y) in Σ_w [m] and θ from its orientation, after mj_forward.
+  Vec2 end_effector() const;
+  double end_effector_angle() const;
+  /// The force the wall exerts on the tip in Σ_w [N], from mj_contactForce; zero without contact.
+  Vec2 contact_force() const;
+  /// Whether MuJoCo reports a tip–wall contact.
+  bool has_contact() const;
+  /// M(q) from mj_fullM and J_p from mj_jacSite at the state of the last mj_forward.
+  Mat2 mass_matrix() const;
+  Mat2 jacobian() const;
+
+  /// Warnings MuJoCo raised while compiling the model.
+  const std::vector<std::string>& warnings() const { return load_warnings_; }
+
+ private:
+  mjModel_* m_ = nullptr;
+  mjData_* d_ = nullptr;
+  std::string xml_;
+  double S_ = 0, A_ = 0, x0_ = 0;
+  int tip_body_ = -1, tip_geom_ = -1, wall_geom_ = -1, site_ = -1, mocap_ = -1;
+  std::vector<std::string> load_warnings_;
+};
+
+/// The MJCF of the scenario's plant with the contact stiffness set from the compiled model.
+std::string export_mjcf(const Scenario& scenario);
+
+/// Warnings MuJoCo raised on this thread since the last call, in order; clears them. MuJoCo's
+/// warning and error handlers are installed by the first MujocoModel, so that MuJoCo never prints
+/// them or writes MUJOCO_LOG.TXT; a MuJoCo error becomes a std::runtime_error.
+std::vector<std::string> take_mujoco_warnings();
+
+/// What a MuJoCo run adds to a SimulationResult.
+struct MujocoRunInfo {
+  std::map<std::string, std::uint64_t> warnings;  ///< MuJoCo warning → how many steps raised it
+  bool state_reset = false;  ///< mj_step reset the state after a bad position, velocity or acceleration
+  LoopSample final_sample;   ///< every quantity at final_time, from MuJoCo
+};
+
+/// Simulates the scenario on the MuJoCo plant: one controller update per MuJoCo step (the torque
+/// is held over the step), steps shortened to land on every output sample and every breakpoint of
+/// the target motion and the disturbance. Samples, events and the integrals (LoopState[4..6], by the
+/// trapezoidal rule over the steps) as simulate() gives them for the analytic plant. MuJoCo warnings
+/// become `mujoco_warning` events; a state reset is a `mujoco_state_reset` event and fails the run.
+/// Contact is unilateral on this plant whatever wall.contact says: leaving the wall is always a
+/// `contact_lost` event.
+SimulationResult simulate_mujoco(const Scenario& scenario, MujocoModel& plant, const PassivityController& controller,
+                                 MujocoRunInfo* info = nullptr);
+SimulationResult simulate_mujoco(const Scenario& scenario, MujocoRunInfo* info = nullptr);
+
+/// The largest differences between two runs on their common output samples.
+struct PlantDifference {
+  std::size_t samples = 0;    ///< samples compared (the shorter run's)
+  double max_abs_dq = 0;      ///< max over samples and joints of |Δq| [rad]
+  double max_abs_ddq = 0;     ///< |Δq̇| [rad/s]
+  Vec2 max_abs_ds{0, 0};      ///< per component of s: |Δs1| [N], |Δs2| [px]
+  double max_abs_dp_wc = 0;   ///< ‖Δp_wc‖ [m]
+  Vec2 final_abs_ds{0, 0};    ///< |Δs| at the last common sample
+  double final_abs_dq = 0;    ///< |Δq| at the last common sample [rad]
+};
+PlantDifference compare_runs(const SimulationResult& a, const SimulationResult& b);
+
+/// The first `contact_lost` event of a run, or a negative time when there is none.
+double first_contact_lost(const SimulationResult& r);
+
+/// summary.json of a MuJoCo run: run_summary's fields (final values from MuJoCo's state), the
+/// plant and its settings, MuJoCo's warnings, and `comparison_with_analytic`: the differences from
+/// `analytic`, the analytic plant run on the same scenario.
+nlohmann::ordered_json mujoco_run_summary(const Scenario& scenario, const MujocoModel& plant, const SimulationResult& r,
+                                          const MujocoRunInfo& info, const SimulationResult& analytic);
+
+/// Everything `visforce run` needs for a MuJoCo run: its result and summary.json.
+struct MujocoRun {
+  SimulationResult result;
+  SimulationResult analytic;
+  nlohmann::ordered_json summary;
+};
+MujocoRun run_on_mujoco(const Scenario& scenario);
+
+}  // namespace visforce

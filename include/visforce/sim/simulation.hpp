@@ -1,0 +1,58 @@
+#pragma once
+// Simulation of the closed loop: Boost.Odeint's controlled dopri5 with dense output, or fixed-step
+// RK4; restarts at every breakpoint of the target motion and the disturbance; output on the grid
+// t = k / output_rate.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "visforce/sim/closed_loop.hpp"
+
+namespace visforce {
+
+enum class Integrator { dopri5, rk4 };
+
+struct SimulationOptions {
+  double duration = 10.0;        ///< [s]
+  double output_rate = 1000.0;   ///< [Hz]
+  Integrator integrator = Integrator::dopri5;
+  double rtol = 1e-9;            ///< dopri5
+  double atol = 1e-12;           ///< dopri5
+  double step = 1e-4;            ///< rk4 [s]
+  double singular_det = 1e-3;    ///< |det J_p| below this is reported as near-singular [m^2]
+  std::uint64_t max_steps = 50'000'000;  ///< an integrator that needs more has failed
+};
+
+/// Something that happened during a run that breaks an assumption of the analysis.
+struct Event {
+  double t = 0;
+  std::string kind;    ///< jacobian_near_singular | contact_lost | target_outside_image |
+                       ///< integrator_failure | non_finite
+  std::string detail;
+};
+
+enum class RunStatus {
+  ok,                  ///< finished, no event
+  assumption_violated, ///< finished, with events of the analysis' assumptions
+  failed,              ///< stopped early: integrator failure or a non-finite value
+};
+
+struct SimulationResult {
+  std::vector<LoopSample> samples;  ///< on the output grid, up to the last finite one
+  std::vector<Event> events;
+  LoopState final_state{};          ///< augmented state at final_time
+  double final_time = 0;
+  std::uint64_t steps = 0;          ///< accepted integrator steps
+  std::uint64_t rhs_evaluations = 0;
+  RunStatus status = RunStatus::ok;
+};
+
+/// Number of output samples: k = 0 … ⌊duration · output_rate⌋.
+std::size_t output_sample_count(const SimulationOptions& options);
+
+/// Simulates `loop` from x0 at t = 0. Never throws for a failing integration: that becomes an event.
+SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& options);
+
+const char* to_string(RunStatus status);
+
+}  // namespace visforce

@@ -1,0 +1,50 @@
+#include "visforce/core/camera.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace visforce {
+namespace {
+
+void require_positive(double value, const char* name) {
+  if (!(std::isfinite(value) && value > 0)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "camera." << name << " = " << value << ": must be > 0";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+}  // namespace
+
+Camera::Camera(const CameraParameters& p) : p_(p) {
+  require_positive(p.focal_length, "focal_length");
+  require_positive(p.depth, "depth");
+  if (p.image_size) {
+    require_positive((*p.image_size)[0], "image_size[0]");
+    require_positive((*p.image_size)[1], "image_size[1]");
+  }
+  scale_ = p.focal_length / p.depth;
+}
+
+Vec2 Camera::image(double theta, const Vec2& p_wc, const Vec2& p_wo) const {
+  return scale_ * (rotation(theta).transpose() * (p_wo - p_wc));
+}
+
+Vec2 Camera::image_rate(double theta, double dtheta, const Vec2& f, const Vec2& dp_wc,
+                        const Vec2& dp_wo) const {
+  const Mat2 Rt = rotation(theta).transpose();
+  Mat2 RtdR;  // RᵀṘ, skew-symmetric
+  RtdR << 0.0, -dtheta, dtheta, 0.0;
+  return -scale_ * (Rt * dp_wc) - RtdR * f + scale_ * (Rt * dp_wo);
+}
+
+Vec2 Camera::virtual_image(double theta, const Vec2& f) { return rotation(theta) * f; }
+
+bool Camera::in_image(const Vec2& f) const {
+  if (!p_.image_size) return true;
+  return std::abs(f[0]) <= 0.5 * (*p_.image_size)[0] && std::abs(f[1]) <= 0.5 * (*p_.image_size)[1];
+}
+
+}  // namespace visforce

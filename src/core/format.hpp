@@ -1,0 +1,19 @@
+#pragma once
+// Numbers as text: one exact printer for files that are read back, one shortest printer for YAML a
+// person edits, and one short printer for messages and tables. Private to the library.
+#include <string>
+
+namespace visforce {
+
+/// Appends v with 17 significant digits, printf's %.17g, so that every double reads back exactly;
+/// −0 is printed as 0. Fast: trajectory.csv prints every number through it.
+void append_exact(std::string& out, double v);
+std::string format_exact(double v);
+
+/// The shortest text that reads back to v (std::to_chars without a precision).
+std::string format_shortest(double v);
+
+/// v for a person to read: `digits` significant digits, printf's %.<digits>g.
+std::string format_short(double v, int digits = 6);
+
+}  // namespace visforce

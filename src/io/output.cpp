@@ -1,0 +1,138 @@
+#include "visforce/io/output.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <unistd.h>
+
+#include "core/format.hpp"
+#include "visforce/io/scenario_file.hpp"
+#include "visforce/version.hpp"
+
+namespace visforce {
+namespace {
+
+nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
+
+// The rows of trajectory.csv into `out`, handing it to `flush` whenever it holds more than `chunk`
+// bytes (and once at the end), so that a writer needs only a small buffer.
+template <class Flush>
+void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t chunk, Flush&& flush) {
+  out += kTrajectoryHeader;
+  out += '\n';
+  for (const LoopSample& s : r.samples) {
+    const double row[] = {s.t,      s.q[0],   s.q[1],    s.dq[0],  s.dq[1], s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
+                          s.p_wo[1], s.F[0],  s.F[1],    s.f[0],   s.f[1],  s.c[0],    s.c[1],    s.s[0],  s.s[1],
+                          s.xi[0],  s.xi[1],  s.u_d[0],  s.u_d[1], s.tau[0], s.tau[1], s.V,       s.uv,    s.z_norm};
+    for (std::size_t i = 0; i < std::size(row); ++i) {
+      if (i) out += ',';
+      append_exact(out, row[i]);
+    }
+    out += '\n';
+    if (out.size() > chunk) {
+      flush(out);
+      out.clear();
+    }
+  }
+  flush(out);
+}
+
+// Writes through `write(std::ofstream&)` to a temporary name beside `path`, then renames.
+template <class Write>
+void write_atomically(const std::filesystem::path& path, Write&& write) {
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    write(out);
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
+  }
+}
+
+}  // namespace
+
+std::string trajectory_csv(const SimulationResult& r) {
+  std::string out;
+  out.reserve((r.samples.size() + 1) * 27 * 24);
+  trajectory_rows(r, out, static_cast<std::size_t>(-1), [](const std::string&) {});
+  return out;
+}
+
+void write_trajectory_csv(const std::filesystem::path& path, const SimulationResult& r) {
+  // A 64 KiB buffer instead of the whole text: a long run's file never sits in memory whole.
+  constexpr std::size_t kChunk = 64 * 1024;
+  write_atomically(path, [&](std::ofstream& file) {
+    std::string buffer;
+    buffer.reserve(kChunk + 27 * 32);
+    trajectory_rows(r, buffer, kChunk, [&](const std::string& text) {
+      file.write(text.data(), static_cast<std::streamsize>(text.size()));
+    });
+  });
+}
+
+nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, const SimulationResult& r) {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["scenario"] = sc.name;
+  j["status"] = to_string(r.status);
+  j["visforce_version"] = kVersion;
+
+  LoopSample fin;
+  loop.evaluate(r.final_time, r.final_state, fin);
+  j["final"] = {{"t", r.final_time}, {"q", pair(fin.q)}, {"s", pair(fin.s)}, {"xi", pair(fin.xi)}};
+
+  double max_dq = 0, max_tau = 0, min_det = INFINITY, min_Fx = INFINITY, max_rise = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const LoopSample& s = r.samples[k];
+    max_dq = std::max(max_dq, s.dq.cwiseAbs().maxCoeff());
+    max_tau = std::max(max_tau, s.tau.cwiseAbs().maxCoeff());
+    min_det = std::min(min_det, std::abs(s.det_J));
+    min_Fx = std::min(min_Fx, s.F[0]);
+    if (k) max_rise = std::max(max_rise, s.V - r.samples[k - 1].V);
+  }
+  const double V0 = r.samples.empty() ? fin.V : r.samples.front().V;
+  const double supply = r.final_state[4], z_energy = r.final_state[5], w_energy = r.final_state[6];
+  j["max_abs_dq"] = max_dq;
+  j["max_abs_tau"] = max_tau;
+  j["min_abs_det_J"] = r.samples.empty() ? J() : J(min_det);
+  j["min_Fx"] = r.samples.empty() ? J() : J(min_Fx);
+  j["V_initial"] = V0;
+  j["V_final"] = fin.V;
+  j["V_max_increase"] = max_rise;
+  j["supply_integral"] = supply;
+  j["passivity_residual"] = fin.V - V0 - supply;
+  j["z_energy"] = z_energy;
+  j["w_energy"] = w_energy;
+  j["empirical_l2_gain"] = w_energy > 0 ? J(std::sqrt(z_energy / w_energy)) : J();
+  j["samples"] = r.samples.size();
+  j["steps"] = r.steps;
+  j["rhs_evaluations"] = r.rhs_evaluations;
+  J events = J::array();
+  for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", e.kind}, {"detail", e.detail}});
+  j["events"] = events;
+  j["resolved_scenario"] = scenario_to_json(sc);
+  return j;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  write_atomically(path, [&](std::ofstream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
+}
+
+}  // namespace visforce

@@ -1,0 +1,89 @@
+#include "visforce/io/scenario_file.hpp"
+
+namespace visforce {
+namespace {
+
+nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
+nlohmann::ordered_json pair(const std::array<double, 2>& v) { return {v[0], v[1]}; }
+
+const char* motion_name(TargetMotionKind k) {
+  switch (k) {
+    case TargetMotionKind::line:
+      return "line";
+    case TargetMotionKind::sine:
+      return "sine";
+    case TargetMotionKind::static_target:
+      break;
+  }
+  return "static";
+}
+
+}  // namespace
+
+nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
+  using J = nlohmann::ordered_json;
+  const PlantParameters& p = sc.plant;
+  J j;
+  j["name"] = sc.name;
+  j["arm"] = {{"lengths", pair(p.arm.lengths)},
+              {"masses", pair(p.arm.masses)},
+              {"com", pair(p.arm.com)},
+              {"inertia", pair(p.arm.inertia)},
+              {"gravity", p.arm.gravity}};
+  J camera = {{"focal_length", p.camera.focal_length}, {"depth", p.camera.depth}};
+  if (p.camera.image_size) camera["image_size"] = pair(*p.camera.image_size);
+  j["camera"] = camera;
+  j["wall"] = {{"stiffness", pair(p.wall.stiffness)},
+               {"rest_point", pair(p.wall.rest_point)},
+               {"contact", p.wall.contact == ContactModel::unilateral ? "unilateral" : "bilateral"}};
+  J target = {{"motion", motion_name(p.target.kind)}, {"position", pair(p.target.position)}};
+  if (p.target.kind == TargetMotionKind::line) {
+    target["velocity"] = pair(p.target.velocity);
+    target["interval"] = pair(p.target.interval);
+  } else if (p.target.kind == TargetMotionKind::sine) {
+    target["amplitude"] = pair(p.target.amplitude);
+    target["frequency"] = p.target.frequency;
+  }
+  j["target"] = target;
+  if (sc.has_disturbance) {
+    j["disturbance"] = {{"force", pair(p.disturbance.force)},
+                        {"interval", pair(p.disturbance.interval)},
+                        {"frequency", p.disturbance.frequency}};
+  }
+  const ControllerParameters& c = sc.controller;
+  j["controller"] = {{"desired_force", c.desired_force},
+                     {"desired_image", c.desired_image},
+                     {"K_xi", pair(c.K_xi)},
+                     {"K_p", pair(c.K_p)},
+                     {"K_Fc", pair(c.K_Fc)},
+                     {"target_velocity", c.target_velocity == TargetVelocity::unknown ? "unknown" : "known"}};
+  j["initial"] = {{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};
+  const SimulationOptions& o = sc.simulation;
+  j["simulation"] = {{"duration", o.duration},
+                     {"output_rate", o.output_rate},
+                     {"integrator", o.integrator == Integrator::rk4 ? "rk4" : "dopri5"},
+                     {"rtol", o.rtol},
+                     {"atol", o.atol},
+                     {"step", o.step},
+                     {"plant", to_string(sc.plant_kind)},
+                     {"mujoco_timestep", sc.mujoco.timestep},
+                     {"mujoco_integrator", to_string(sc.mujoco.integrator)}};
+  J analysis = {{"eps_xi", pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
+  if (sc.gamma) analysis["gamma"] = *sc.gamma;
+  analysis["singular_det"] = o.singular_det;
+  analysis["region"] = {{"q1", pair(sc.region.q1)},
+                        {"q2", pair(sc.region.q2)},
+                        {"n", {sc.region.n[0], sc.region.n[1]}},
+                        {"min_det", sc.region.min_det}};
+  const WorstCaseOptions& w = sc.worst_case;
+  analysis["worst_case"] = {{"frequency_range", pair(w.frequency_range)},
+                            {"frequencies", w.frequencies},
+                            {"target_amplitude", w.target_amplitude},
+                            {"force_amplitude", w.force_amplitude},
+                            {"cycles", w.cycles},
+                            {"min_duration", w.min_duration}};
+  j["analysis"] = analysis;
+  return j;
+}
+
+}  // namespace visforce

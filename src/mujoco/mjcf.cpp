@@ -1,0 +1,78 @@
+// The MJCF text of a scenario's plant: two hinges about Z_w, explicit inertials, motors, the tip
+// sphere, the wall plane and the target marker.
+#include <cstdio>
+#include <string>
+
+#include "core/format.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+
+namespace visforce {
+namespace {
+
+std::string vec3(double x, double y, double z) { return format_exact(x) + " " + format_exact(y) + " " + format_exact(z); }
+
+}  // namespace
+
+std::string mjcf_text(const Scenario& sc, double S) {
+  const ArmParameters& a = sc.plant.arm;
+  const WallParameters& w = sc.plant.wall;
+  const double r = kMujocoTipRadius, d = kMujocoImpedance;
+  const double x0 = w.rest_point[0];
+  // Contact parameters on both geoms of the pair, so that MuJoCo's mixing returns them unchanged.
+  const std::string contact = "condim=\"1\" solref=\"" + format_exact(-S) + " 0\" solimp=\"" + format_exact(d) + " " + format_exact(d) +
+                              " 0.001 0.5 2\" margin=\"0\" gap=\"0\"";
+  const Vec2 p_wo = sc.plant.target.position_at(0.0);
+  const char* integrator = sc.mujoco.integrator == MujocoIntegrator::rk4 ? "RK4" : "Euler";
+
+  std::string x;
+  x += "<!-- visforce plant of scenario '" + sc.name + "': two-link planar arm (eqs. 1-3) with an eye-in-hand\n";
+  x += "     camera at the end-effector, pushing on a frictionless compliant wall (eq. 8) of stiffness\n";
+  x += "     k_ex = " + format_exact(w.stiffness[0]) + " N/m with surface at x0 = " + format_exact(x0) + " m.\n";
+  x += "     The plane lies one tip radius in front of x0, so MuJoCo's penetration is x0 - x of the\n";
+  x += "     end-effector; solref's direct stiffness S = k_ex (1 - d) A, A = body_invweight0 of link2,\n";
+  x += "     makes the steady contact force k_ex (x0 - x). Torques: motors tau1, tau2 (gear 1). -->\n";
+  x += "<mujoco model=\"visforce_" + sc.name + "\">\n";
+  x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
+  x += "  <option timestep=\"" + format_exact(sc.mujoco.timestep) + "\" integrator=\"" + integrator + "\" gravity=\"" +
+       vec3(0.0, -a.gravity, 0.0) + "\" solver=\"Newton\" iterations=\"100\" tolerance=\"1e-12\"/>\n";
+  x += "  <visual>\n    <global offwidth=\"640\" offheight=\"480\"/>\n  </visual>\n";
+  x += "  <worldbody>\n";
+  x += "    <light name=\"light\" pos=\"" + vec3(0.3, 0.3, 2.0) + "\" dir=\"0 0 -1\"/>\n";
+  x += "    <!-- the wall: solid for x < x0, normal +X_w -->\n";
+  x += "    <geom name=\"wall\" type=\"plane\" pos=\"" + vec3(x0 - r, 0.0, 0.0) +
+       "\" zaxis=\"1 0 0\" size=\"0.6 0.6 0.01\" rgba=\"0.6 0.6 0.7 0.5\" contype=\"0\" conaffinity=\"1\" " +
+       contact + "/>\n";
+  x += "    <body name=\"link1\" pos=\"0 0 0\">\n";
+  x += "      <joint name=\"q1\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" armature=\"0\"/>\n";
+  x += "      <inertial pos=\"" + vec3(a.com[0], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[0]) + "\" diaginertia=\"" +
+       vec3(a.inertia[0], a.inertia[0], a.inertia[0]) + "\"/>\n";
+  x += "      <geom name=\"link1\" type=\"capsule\" fromto=\"0 0 0 " + vec3(a.lengths[0], 0.0, 0.0) +
+       "\" size=\"0.008\" rgba=\"0.3 0.5 0.8 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+  x += "      <body name=\"link2\" pos=\"" + vec3(a.lengths[0], 0.0, 0.0) + "\">\n";
+  x += "        <joint name=\"q2\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" armature=\"0\"/>\n";
+  x += "        <inertial pos=\"" + vec3(a.com[1], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[1]) + "\" diaginertia=\"" +
+       vec3(a.inertia[1], a.inertia[1], a.inertia[1]) + "\"/>\n";
+  x += "        <geom name=\"link2\" type=\"capsule\" fromto=\"0 0 0 " + vec3(a.lengths[1], 0.0, 0.0) +
+       "\" size=\"0.008\" rgba=\"0.3 0.8 0.5 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+  x += "        <!-- the end-effector: camera, force sensor and contact point -->\n";
+  x += "        <site name=\"end_effector\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"0.004\"/>\n";
+  x += "        <geom name=\"tip\" type=\"sphere\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"" + format_exact(r) +
+       "\" rgba=\"0.9 0.6 0.2 1\" contype=\"1\" conaffinity=\"0\" " + contact + "/>\n";
+  x += "        <camera name=\"eye_in_hand\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" xyaxes=\"1 0 0 0 1 0\"/>\n";
+  x += "      </body>\n";
+  x += "    </body>\n";
+  x += "    <!-- the target, z_wo below the camera; moved each step -->\n";
+  x += "    <body name=\"target\" mocap=\"true\" pos=\"" + vec3(p_wo[0], p_wo[1], -sc.plant.camera.depth) + "\">\n";
+  x += "      <geom name=\"target\" type=\"sphere\" size=\"0.006\" rgba=\"0.9 0.1 0.1 1\" contype=\"0\" "
+       "conaffinity=\"0\"/>\n";
+  x += "    </body>\n";
+  x += "  </worldbody>\n";
+  x += "  <actuator>\n";
+  x += "    <motor name=\"tau1\" joint=\"q1\" gear=\"1\" ctrllimited=\"false\"/>\n";
+  x += "    <motor name=\"tau2\" joint=\"q2\" gear=\"1\" ctrllimited=\"false\"/>\n";
+  x += "  </actuator>\n";
+  x += "</mujoco>\n";
+  return x;
+}
+
+}  // namespace visforce

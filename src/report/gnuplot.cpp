@@ -1,0 +1,156 @@
+#include "visforce/report/gnuplot.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include "visforce/io/output.hpp"
+
+extern char** environ;
+
+namespace visforce {
+
+std::string extension(FigureFormat f) {
+  switch (f) {
+    case FigureFormat::png: return "png";
+    case FigureFormat::svg: return "svg";
+    case FigureFormat::gif: return "gif";
+  }
+  return "png";
+}
+
+FigureFormat parse_figure_format(const std::string& name) {
+  if (name == "png") return FigureFormat::png;
+  if (name == "svg") return FigureFormat::svg;
+  if (name == "gif") return FigureFormat::gif;
+  throw std::invalid_argument("--format " + name + ": must be png or svg");
+}
+
+std::string enhanced_literal(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    if (ch == '_' || ch == '^' || ch == '{' || ch == '}' || ch == '@' || ch == '&' || ch == '~' || ch == '\\') {
+      out += '\\';
+    }
+    out += ch;
+  }
+  return out;
+}
+
+std::string gnuplot_text(const std::string& text) { return gnuplot_label(enhanced_literal(text)); }
+
+std::string gnuplot_label(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (ch == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string safe_file_name(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '-' || ch == '.';
+    out += ok ? ch : '_';
+  }
+  if (out.empty() || out[0] == '.') out.insert(out.begin(), '_');
+  return out;
+}
+
+std::string gnuplot_preamble(const std::string& name, const FigureStyle& s, const std::string& what) {
+  const std::string size = std::to_string(s.width) + "," + std::to_string(s.height);
+  const std::string font = "\"DejaVu Sans," + std::to_string(s.font_size) + "\"";
+  std::string g;
+  g += "# " + what + "\n";
+  g += "# Written by visforce plot. Restyle freely and run it again in this folder:\n";
+  g += "#   gnuplot " + name + ".gp                  (PNG)\n";
+  g += "#   gnuplot -e \"fmt='svg'\" " + name + ".gp   (SVG)\n";
+  g += "if (!exists(\"fmt\")) fmt = \"png\"\n";
+  g += "if (!exists(\"out\")) out = \"" + name + ".\" . fmt\n";
+  g += "set encoding utf8\n";
+  g += "if (fmt eq \"svg\") {\n  set terminal svg size " + size + " dynamic enhanced font " + font +
+       " linewidth 1.2 background rgb \"white\"\n";
+  g += "} else { if (fmt eq \"gif\") {\n  set terminal gif animate delay 4 loop 0 optimize size " + size +
+       " enhanced font " + font + "\n";
+  g += "} else {\n  set terminal pngcairo size " + size + " enhanced font " + font +
+       " linewidth 1.2 background rgb \"white\"\n} }\n";
+  g += "set output out\n";
+  // Okabe-Ito: distinguishable with every common colour-vision deficiency.
+  g += "set style line 1 lc rgb \"#0072B2\" lw 2 dt 1\n";
+  g += "set style line 2 lc rgb \"#D55E00\" lw 2 dt 1\n";
+  g += "set style line 3 lc rgb \"#009E73\" lw 2 dt 1\n";
+  g += "set style line 4 lc rgb \"#CC79A7\" lw 2 dt 1\n";
+  g += "set style line 5 lc rgb \"#0072B2\" lw 2 dt (8,5)\n";
+  g += "set style line 6 lc rgb \"#D55E00\" lw 2 dt (8,5)\n";
+  g += "set style line 7 lc rgb \"#009E73\" lw 2 dt (8,5)\n";
+  g += "set style line 8 lc rgb \"#CC79A7\" lw 2 dt (8,5)\n";
+  g += "set style line 9 lc rgb \"#555555\" lw 1.5 dt (4,4)\n";
+  g += "set grid lc rgb \"#d0d0d0\" lw 1 dt 1\n";
+  g += "set key box opaque samplen 3 spacing 1.2\n";
+  g += "set border lw 1\n";
+  g += "set datafile commentschars \"#\"\n";
+  return g;
+}
+
+int run_child_process(const std::string& program, const std::vector<std::string>& args,
+                      const std::filesystem::path& cwd) {
+  std::vector<std::string> all;
+  all.push_back(program);
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string dir = cwd.string();
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("waiting for " + program + ": " + std::strerror(errno));
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 1;
+}
+
+std::vector<std::filesystem::path> render_figure(const std::filesystem::path& dir, const std::string& name,
+                                                 const std::string& script,
+                                                 const std::vector<FigureFormat>& formats) {
+  write_file_atomically(dir / (name + ".gp"), script);
+  std::vector<std::filesystem::path> written;
+  for (const FigureFormat f : formats) {
+    const std::string ext = extension(f);
+    const std::string tmp = name + ".tmp." + std::to_string(::getpid()) + "." + ext;
+    const std::string vars = "fmt='" + ext + "'; out='" + tmp + "'";
+    const int status = run_child_process("gnuplot", {"-e", vars, name + ".gp"}, dir);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(dir / tmp, ec);
+    if (status != 0 || ec || size == 0) {
+      std::filesystem::remove(dir / tmp, ec);
+      throw std::runtime_error("gnuplot failed on " + (dir / (name + ".gp")).string() + " (exit status " +
+                               std::to_string(status) + ")");
+    }
+    std::filesystem::rename(dir / tmp, dir / (name + "." + ext), ec);
+    if (ec) throw std::runtime_error("cannot rename " + (dir / tmp).string() + ": " + ec.message());
+    written.push_back(dir / (name + "." + ext));
+  }
+  return written;
+}
+
+}  // namespace visforce

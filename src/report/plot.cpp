@@ -1,0 +1,338 @@
+#include "visforce/report/plot.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "core/format.hpp"
+#include "plot_detail.hpp"
+#include "visforce/io/output.hpp"
+
+namespace visforce {
+namespace plot_detail {
+
+std::string trajectory_columns(const RunData& run, const std::vector<std::string>& columns) {
+  std::vector<std::size_t> idx;
+  for (const std::string& c : columns) idx.push_back(run.trajectory.column(c));
+  std::string out = "#";
+  for (const std::string& c : columns) out += " " + c;
+  out += '\n';
+  for (std::size_t r = 0; r < run.trajectory.rows(); ++r) {
+    bool finite = true;
+    for (const std::size_t i : idx) finite = finite && run.trajectory.number(r, i).has_value();
+    if (!finite) continue;
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      if (k) out += ' ';
+      out += run.trajectory.text[r][idx[k]];
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string write_data(const std::filesystem::path& dir, const std::string& name, const std::string& content,
+                       std::vector<std::filesystem::path>& written) {
+  write_file_atomically(dir / name, content);
+  written.push_back(dir / name);
+  return name;
+}
+
+std::string run_label(const RunData& run, const std::vector<const RunData*>& group) {
+  std::set<std::string> scenarios, loops, plants;
+  for (const RunData* r : group) {
+    scenarios.insert(r->scenario);
+    loops.insert(r->target_velocity);
+    plants.insert(r->plant_name());
+  }
+  std::vector<std::string> parts;
+  if (scenarios.size() > 1) parts.push_back(run.scenario);
+  if (loops.size() > 1) parts.push_back("target velocity " + run.target_velocity);
+  if (plants.size() > 1 || parts.empty()) parts.push_back(run.plant_name());
+  std::string s;
+  for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
+  return s;
+}
+
+int line_style(const RunData& run) {
+  const int colour = run.target_velocity == "unknown" ? 2 : 1;
+  return run.plant == RunPlant::mujoco ? colour + 6 : colour;  // MuJoCo: dashed, green or purple
+}
+
+std::string gains_text(const RunData& run) {
+  const auto& a = run.resolved().value("analysis", nlohmann::json::object());
+  if (a.contains("gamma") && a["gamma"].is_number()) {
+    return "stated γ = " + format_short(a["gamma"].get<double>());
+  }
+  return "";
+}
+
+void render(const std::filesystem::path& dir, const std::string& name, const std::string& script,
+            const std::vector<FigureFormat>& formats, std::vector<std::filesystem::path>& written) {
+  const auto files = render_figure(dir, name, script, formats);
+  written.push_back(dir / (name + ".gp"));
+  written.insert(written.end(), files.begin(), files.end());
+}
+
+}  // namespace plot_detail
+
+namespace {
+
+using namespace plot_detail;
+
+/// One quantity drawn against t in one panel, for every run of the panel.
+struct Panel {
+  std::string title;
+  std::string ylabel;
+  std::string column;            ///< trajectory column
+  std::vector<const RunData*> runs;
+  bool log_y = false;
+};
+
+/// A stack of panels over t, the time-series figures (Figs. 4-6, torques).
+void time_figure(const std::string& name, const std::string& what, const std::vector<Panel>& panels,
+                 const PlotOptions& o, std::vector<std::filesystem::path>& written) {
+  FigureStyle style;
+  style.height = panels.size() > 1 ? 380 * static_cast<int>(panels.size()) : 600;
+  std::string g = gnuplot_preamble(name, style, what);
+  g += "set multiplot layout " + std::to_string(panels.size()) + ",1\n";
+  g += "set xlabel \"t [s]\"\nset key top right\n";
+  // One data file per run: t and every column the figure draws of it, copied from trajectory.csv.
+  std::map<const RunData*, std::vector<std::string>> columns;
+  for (const Panel& p : panels) {
+    for (const RunData* r : p.runs) {
+      auto& c = columns[r];
+      if (c.empty()) c.push_back("t");
+      if (std::find(c.begin(), c.end(), p.column) == c.end()) c.push_back(p.column);
+    }
+  }
+  std::map<const RunData*, std::string> files;
+  for (const auto& [r, c] : columns) {
+    files[r] = write_data(o.out_dir, name + "__" + safe_file_name(r->folder) + ".dat", trajectory_columns(*r, c), written);
+  }
+  for (const Panel& p : panels) {
+    g += "set title " + gnuplot_label(p.title) + "\n";
+    g += "set ylabel " + gnuplot_label(p.ylabel) + "\n";
+    // A log axis starts at 1e-8: below it ‖z‖ is at the integrator's tolerance (rtol 1e-9 of O(1) values).
+    g += p.log_y ? "set logscale y\nset format y \"10^{%T}\"\nset yrange [1e-8:*]\n"
+                 : "unset logscale y\nset format y \"%g\"\nset yrange [*:*]\n";
+    std::string plot = "plot ";
+    for (std::size_t i = 0; i < p.runs.size(); ++i) {
+      const RunData& r = *p.runs[i];
+      const auto& c = columns[&r];
+      const std::string col = std::to_string(std::find(c.begin(), c.end(), p.column) - c.begin() + 1);
+      if (i) plot += ", \\\n     ";
+      const std::string y = p.log_y ? "($" + col + " > 0 ? $" + col + " : 1/0)" : col;
+      plot += "\"" + files[&r] + "\" using 1:" + y + " with lines ls " + std::to_string(line_style(r)) +
+              " title " + gnuplot_text(run_label(r, p.runs));
+    }
+    g += plot + "\n";
+  }
+  g += "unset multiplot\n";
+  render(o.out_dir, name, g, o.formats, written);
+}
+
+std::vector<const RunData*> all(const std::vector<RunData>& runs) {
+  std::vector<const RunData*> v;
+  for (const RunData& r : runs) v.push_back(&r);
+  return v;
+}
+
+void plot_xi(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
+  const auto rs = all(runs);
+  time_figure("fig4_xi", "ξ(t) = q̇ − u_d, eq. (20): the paper's Fig. 4",
+              {{"ξ_1(t)", "ξ_1 [rad/s]", "xi1", rs}, {"ξ_2(t)", "ξ_2 [rad/s]", "xi2", rs}}, o, w);
+}
+
+void plot_s(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
+  const auto rs = all(runs);
+  time_figure("fig5_s", "The visual force error s = (F_ex, c_ey), eqs. (13)-(14): the paper's Fig. 5",
+              {{"F_{ex}(t) = F_x − F_{dx}", "F_{ex} [N]", "s1", rs},
+               {"c_{ey}(t) = c_y − c_{dy}", "c_{ey} [px]", "s2", rs}},
+              o, w);
+}
+
+void plot_torques(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
+  const auto rs = all(runs);
+  time_figure("torques", "Joint torques τ of the control law (19)",
+              {{"τ_1(t)", "τ_1 [N m]", "tau1", rs}, {"τ_2(t)", "τ_2 [N m]", "tau2", rs}}, o, w);
+}
+
+void plot_z(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
+  std::map<std::string, std::vector<const RunData*>> by_scenario;
+  for (const RunData& r : runs) by_scenario[r.scenario].push_back(&r);
+  std::vector<Panel> panels;
+  for (auto& [scenario, rs] : by_scenario) {
+    std::stable_sort(rs.begin(), rs.end(), [](const RunData* a, const RunData* b) {
+      return std::pair(a->plant, a->target_velocity) < std::pair(b->plant, b->target_velocity);
+    });
+    const std::string g = gains_text(*rs.front());
+    panels.push_back({enhanced_literal(scenario) + (g.empty() ? "" : " (" + g + ")"), "‖z‖ (log scale)", "z", rs, true});
+  }
+  time_figure("fig6_z", "‖z(t)‖ with z = [ε_ξ ξ; ε_s s] (Theorem 2): the paper's Fig. 6", panels, o, w);
+}
+
+void plot_passivity(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
+  FigureStyle style;
+  style.height = 760;
+  const std::string name = "passivity";
+  std::string g = gnuplot_preamble(name, style, "Lemma 1: V(t) − V(0) = ∫uᵀν dτ; Theorem 1: V decreases to 0");
+  g += "set multiplot layout 2,1\nset xlabel \"t [s]\"\n";
+  std::vector<std::string> files;
+  for (const RunData& r : runs) {
+    const CsvTable& t = r.trajectory;
+    const std::size_t ct = t.column("t"), cV = t.column("V"), cu = t.column("uv");
+    std::string out = "# t V-V(0) integral_of_uv V   (the integral: trapezoidal rule over the samples of uv)\n";
+    double integral = 0, V0 = 0, t_prev = 0, u_prev = 0;
+    bool first = true;
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+      const auto tt = t.number(k, ct), V = t.number(k, cV), u = t.number(k, cu);
+      if (!tt || !V || !u) continue;
+      if (first) {
+        V0 = *V;
+        first = false;
+      } else {
+        integral += 0.5 * (*u + u_prev) * (*tt - t_prev);
+      }
+      t_prev = *tt;
+      u_prev = *u;
+      out += format_exact(*tt) + " " + format_exact(*V - V0) + " " + format_exact(integral) + " " + t.text[k][cV] + "\n";
+    }
+    files.push_back(write_data(o.out_dir, name + "__" + safe_file_name(r.folder) + ".dat", out, w));
+  }
+  const auto rs = all(runs);
+  g += "set title \"Lemma 1: the storage V gained equals the energy supplied\"\n";
+  g += "set ylabel \"energy [J]\"\nset key bottom right\n";
+  std::string plot = "plot ";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string lab = run_label(runs[i], rs);
+    const std::string prefix = runs.size() > 1 ? lab + ": " : "";
+    if (i) plot += ", \\\n     ";
+    plot += "\"" + files[i] + "\" using 1:2 with lines ls " + std::to_string(line_style(runs[i])) + " lw 5 title " +
+            gnuplot_label(enhanced_literal(prefix) + "V(t) − V(0)") + ", \\\n     \"" + files[i] +
+            "\" using 1:3 with lines lc rgb \"#F0E442\" lw 2 dt (6,4) title " +
+            gnuplot_label(enhanced_literal(prefix) + "∫_0^t u^Tν dτ (trapezoidal rule on the samples)");
+  }
+  g += plot + "\n";
+  g += "set title \"Theorem 1: V(t) → 0\"\nset ylabel \"V [J]\"\nset logscale y\nset format y \"10^{%T}\"\n";
+  g += "set key top right\n";
+  plot = "plot ";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (i) plot += ", \\\n     ";
+    plot += "\"" + files[i] + "\" using 1:($4 > 0 ? $4 : 1/0) with lines ls " + std::to_string(line_style(runs[i])) +
+            " title " + gnuplot_label(enhanced_literal(runs.size() > 1 ? run_label(runs[i], rs) + ": " : "") + "V(t)");
+  }
+  g += plot + "\nunset multiplot\n";
+  render(o.out_dir, name, g, o.formats, w);
+}
+
+void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
+                      std::vector<std::filesystem::path>& w) {
+  const std::string name = "image_plane";
+  FigureStyle style;
+  style.height = 800;
+  std::string g = gnuplot_preamble(name, style, "The target's path in the virtual image plane c = R(θ) f, eq. (7)");
+  g += "set xlabel \"c_x [px]\"\nset ylabel \"c_y [px]\"\nset key outside bottom center horizontal maxrows 3\n";
+  g += "set title \"Target in the virtual image plane (o: t = 0, □: end)\"\n";
+  const auto rs = all(runs);
+  std::string plot = "plot ";
+  bool border = false;
+  std::string border_data;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunData& r = runs[i];
+    const std::string file =
+        write_data(o.out_dir, name + "__" + safe_file_name(r.folder) + ".dat", trajectory_columns(r, {"t", "cx", "cy"}), w);
+    const std::string ls = std::to_string(line_style(r));
+    if (i) plot += ", \\\n     ";
+    plot += "\"" + file + "\" using 2:3 with lines ls " + ls + " title " + gnuplot_text(run_label(r, rs)) + ", \\\n     \"" +
+            file + "\" every ::0::0 using 2:3 with points ls " + ls + " pt 7 ps 1.5 notitle, \\\n     \"" + file +
+            "\" every ::" + std::to_string(std::max<std::size_t>(r.trajectory.rows(), 1) - 1) +
+            " using 2:3 with points ls " + ls + " pt 5 ps 1.5 notitle";
+    const auto& cam = r.resolved().at("camera");
+    if (!border && cam.contains("image_size") && cam["image_size"].is_array()) {
+      // The image's border in c = R(θ) f, at the final θ.
+      const double wpx = cam["image_size"][0].get<double>(), hpx = cam["image_size"][1].get<double>();
+      const std::size_t ct = r.trajectory.column("theta");
+      const auto th = r.trajectory.number(r.trajectory.rows() - 1, ct);
+      const double c = std::cos(th.value_or(0.0)), s = std::sin(th.value_or(0.0));
+      const double corners[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+      for (const auto& k : corners) {
+        const double fx = k[0] * wpx / 2, fy = k[1] * hpx / 2;
+        border_data += format_exact(c * fx - s * fy) + " " + format_exact(s * fx + c * fy) + "\n";
+      }
+      border = true;
+    }
+    if (i == 0) {
+      const double cdy = r.resolved().at("controller").value("desired_image", 0.0);
+      plot += ", \\\n     " + format_exact(cdy) + " with lines ls 9 title \"c_y = c_{dy} (desired)\"";
+    }
+  }
+  if (border) {
+    const std::string file = write_data(o.out_dir, name + "__border.dat", "# c_x c_y\n" + border_data, w);
+    plot += ", \\\n     \"" + file + "\" using 1:2 with lines lc rgb \"black\" lw 2 title \"image border at the final θ\"";
+  }
+  g += plot + "\n";
+  render(o.out_dir, name, g, o.formats, w);
+}
+
+}  // namespace
+
+const std::vector<std::string>& figure_names() {
+  static const std::vector<std::string> names = {"xi", "s", "z", "passivity", "torques", "image_plane", "arm", "gamma_map"};
+  return names;
+}
+
+std::string figure_file(const std::string& f) {
+  if (f == "xi") return "fig4_xi";
+  if (f == "s") return "fig5_s";
+  if (f == "z") return "fig6_z";
+  return f;
+}
+
+std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o) {
+  if (runs.empty()) throw std::invalid_argument("no run folder given");
+  const auto& known = figure_names();
+  for (const std::string& f : o.figures) {
+    if (std::find(known.begin(), known.end(), f) == known.end()) {
+      throw std::invalid_argument("--figures " + f + ": not a figure (xi, s, z, passivity, torques, image_plane, arm, gamma_map)");
+    }
+  }
+  // Data files are named after the run folders, so two folders of one name would overwrite each other.
+  std::set<std::string> names;
+  for (const RunData& r : runs) {
+    if (!names.insert(safe_file_name(r.folder)).second) {
+      throw std::invalid_argument("two run folders are named " + r.folder + ": give each run its own folder name");
+    }
+  }
+  const bool any_map = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
+    return r.gamma_map("known").has_value() || r.gamma_map("unknown").has_value();
+  });
+  std::vector<std::string> figures = o.figures;
+  if (figures.empty()) {
+    for (const std::string& f : known) {
+      if (f != "gamma_map" || any_map) figures.push_back(f);
+    }
+  } else if (std::find(figures.begin(), figures.end(), "gamma_map") != figures.end() && !any_map) {
+    throw std::invalid_argument("--figures gamma_map: no run folder holds gamma_map_known.csv or "
+                                "gamma_map_unknown.csv (run visforce certify into it first)");
+  }
+  std::filesystem::create_directories(o.out_dir);
+  std::vector<std::filesystem::path> written;
+  const auto rs = all(runs);
+  for (const std::string& f : figures) {
+    if (f == "xi") plot_xi(runs, o, written);
+    if (f == "s") plot_s(runs, o, written);
+    if (f == "z") plot_z(runs, o, written);
+    if (f == "passivity") plot_passivity(runs, o, written);
+    if (f == "torques") plot_torques(runs, o, written);
+    if (f == "image_plane") plot_image_plane(runs, o, written);
+    if (f == "arm") plot_arm(rs, o, written);
+    if (f == "gamma_map") plot_gamma_map(rs, o, written);
+  }
+  return written;
+}
+
+}  // namespace visforce

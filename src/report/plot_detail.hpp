@@ -1,0 +1,39 @@
+#pragma once
+// Helpers shared by the figure builders of src/plot*.cpp.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/format.hpp"
+#include "visforce/report/plot.hpp"
+
+namespace visforce::plot_detail {
+
+/// The columns `columns` of a run's trajectory, copied as written, as a whitespace-separated data
+/// file with a "# name ..." header. Rows with a non-finite or empty cell are left out.
+std::string trajectory_columns(const RunData& run, const std::vector<std::string>& columns);
+
+/// Writes a data file for a figure into `dir` atomically and returns its name.
+std::string write_data(const std::filesystem::path& dir, const std::string& name, const std::string& content,
+                       std::vector<std::filesystem::path>& written);
+
+/// The legend text of `run` among `group`: the parts (scenario, target velocity, plant) that vary
+/// within the group, or the plant alone when nothing varies.
+std::string run_label(const RunData& run, const std::vector<const RunData*>& group);
+
+/// The line style of a run: solid for the analytic plant (blue: target velocity known, orange:
+/// unknown), dashed for MuJoCo (green: known, purple: unknown).
+int line_style(const RunData& run);
+
+/// "γ = 5.54" style text of a scenario's gains for panel titles.
+std::string gains_text(const RunData& run);
+
+/// Renders and appends what was written.
+void render(const std::filesystem::path& dir, const std::string& name, const std::string& script,
+            const std::vector<FigureFormat>& formats, std::vector<std::filesystem::path>& written);
+
+void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& written);
+void plot_gamma_map(const std::vector<const RunData*>& runs, const PlotOptions& o,
+                    std::vector<std::filesystem::path>& written);
+
+}  // namespace visforce::plot_detail

@@ -1,0 +1,293 @@
+#include "visforce/report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "core/format.hpp"
+#include "report_doc.hpp"
+#include "visforce/io/output.hpp"
+#include "visforce/io/run_data.hpp"
+#include "visforce/version.hpp"
+
+namespace visforce {
+namespace {
+
+using report_detail::Block;
+using Json = nlohmann::json;
+
+/// Every number the report prints from a file, with where it came from, so that a reader (and the
+/// test suite) can check it: report_sources.json.
+class Sources {
+ public:
+  /// `doc`[`pointer`] printed with `format` (printf); "—" and nothing recorded when it is not a number.
+  template <class Doc>
+  std::string number(const Doc& doc, const std::string& file, const std::string& pointer, int digits = 4) {
+    const typename Doc::json_pointer p(pointer);
+    if (!doc.contains(p) || !doc.at(p).is_number()) return "—";
+    std::string text = format_short(doc.at(p).template get<double>(), digits);
+    if (text == "-0") text = "0";
+    const std::string format = "%." + std::to_string(digits) + "g";
+    entries_.push_back({{"text", text}, {"file", file}, {"pointer", pointer}, {"format", format}});
+    return text;
+  }
+  const Json& entries() const { return entries_; }
+
+ private:
+  Json entries_ = Json::array();
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return "";
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+/// The section "Where the paper and the physics disagree, and other loose ends" of paper-notes.md,
+/// verbatim (without its heading), or "" when the file or the section is missing.
+std::string loose_ends(const std::filesystem::path& notes) {
+  const std::string s = slurp(notes);
+  const std::string heading = "## Where the paper and the physics disagree";
+  const auto a = s.find(heading);
+  if (a == std::string::npos) return "";
+  const auto body = s.find('\n', a);
+  auto b = s.find("\n## ", body);
+  std::string text = s.substr(body + 1, b == std::string::npos ? std::string::npos : b - body - 1);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+/// Where the paper itself gives a parameter; everything else is a visforce default or choice.
+bool from_paper(const std::string& key, bool l2_experiment) {
+  // ε_ξ, ε_s and γ are given for the L2-gain experiments (Sec. IV-B) only.
+  if (key.rfind("analysis.eps", 0) == 0) return l2_experiment;
+  static const std::set<std::string> paper = {
+      "wall.stiffness",        "controller.desired_force", "controller.desired_image", "controller.K_xi",
+      "controller.K_p",        "controller.K_Fc",          "initial.q",                "initial.dq",
+      "analysis.eps_xi",       "analysis.eps_s",           "analysis.gamma",           "target.velocity"};
+  return paper.count(key) > 0;
+}
+
+/// The resolved scenario as rows "key | value | given by", every number through `src`.
+void parameter_rows(const nlohmann::ordered_json& doc, const std::string& file, const nlohmann::ordered_json& node,
+                    const std::string& key, const std::string& pointer, bool l2, Sources& src,
+                    std::vector<std::vector<std::string>>& rows) {
+  if (node.is_object()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (it.key() == "name") continue;
+      parameter_rows(doc, file, it.value(), key.empty() ? it.key() : key + "." + it.key(), pointer + "/" + it.key(), l2,
+                     src, rows);
+    }
+    return;
+  }
+  std::string value;
+  if (node.is_array()) {
+    value = "[";
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      if (i) value += ", ";
+      value += node[i].is_number() ? src.number(doc, file, pointer + "/" + std::to_string(i), 6)
+                                   : "`" + node[i].dump() + "`";
+    }
+    value += "]";
+  } else if (node.is_number()) {
+    value = src.number(doc, file, pointer, 6);
+  } else if (node.is_string()) {
+    value = "`" + node.get<std::string>() + "`";
+  } else {
+    value = "`" + node.dump() + "`";
+  }
+  rows.push_back({"`" + key + "`", value, from_paper(key, l2) ? "the paper" : "visforce default or choice"});
+}
+
+/// "(a, b)" of a pair; the numbers are recorded in reading order (the operands of + are not
+/// evaluated in a fixed order, so each is taken in its own statement).
+std::string pair(Sources& src, const Json& doc, const std::string& file, const std::string& pointer) {
+  const std::string a = src.number(doc, file, pointer + "/0", 2);
+  const std::string b = src.number(doc, file, pointer + "/1", 2);
+  return "(" + a + ", " + b + ")";
+}
+
+struct Figure {
+  const char* file;
+  const char* caption;
+};
+
+const Figure kFigures[] = {
+    {"fig4_xi", "Fig. 4 of the paper: ξ(t) = q̇ − u_d (20) for paper_stability. ξ(0) is not 0 (loose end 3): "
+                "u_d = K_p J_pᵀ K_Fc s (26) is large while s(0) ≠ 0."},
+    {"fig5_s", "Fig. 5 of the paper: the visual force error s = (F_ex, c_ey) (13)–(14) for paper_stability, "
+               "which converges to 0 (Theorem 1)."},
+    {"fig6_z", "Fig. 6 of the paper: ‖z(t)‖ for Gain A (top) and Gain B (bottom), each with the target velocity "
+               "known to the controller (the loop the paper analyses) and unknown (the implementable law), on a log "
+               "scale."},
+    {"passivity", "Lemma 1 and Theorem 1 for paper_stability: V(t) − V(0) and ∫uᵀν lie on each other (the integral "
+                  "here is the trapezoidal rule on the output samples; summary.json has the one integrated with the "
+                  "state), and V(t) decreases to the integrator's tolerance."},
+    {"torques", "The joint torques τ(t) of (19) for paper_stability: the paper's stability gains command a large "
+                "transient (loose end 10)."},
+    {"image_plane", "The target's path in the virtual image plane c = R(θ) f (7); the image border is drawn when the "
+                    "scenario sets camera.image_size."},
+    {"gamma_map", "γ_min(q), the smallest γ with P(q) ⪰ 0 (28), over each certified region, for each gain set and "
+                  "loop, with the run's path and the region's worst point. Points without a γ would be grey, points "
+                  "left out for |det J_p| < min_det dark grey; the legend counts them."},
+    {"arm_strobe", "The arm, the wall (x < x0) and the end-effector's path: poses equally spaced along the path, "
+                   "for paper_stability and paper_l2_gain_a."},
+    {"arm", "Animation (real time, 25 frames per second): the arm, the wall, the camera's footprint (of a nominal "
+            "640 × 480 px image when the scenario sets none) and the target, over paper_stability, then "
+            "paper_l2_gain_a."},
+};
+
+}  // namespace
+
+std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
+  std::vector<RunData> runs;
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& e : std::filesystem::directory_iterator(o.dir)) {
+    if (e.is_directory() && std::filesystem::exists(e.path() / "summary.json")) dirs.push_back(e.path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  for (const auto& d : dirs) runs.push_back(load_run(d));
+  if (runs.empty()) throw std::invalid_argument(o.dir.string() + ": no run folder (with summary.json) in it");
+
+  Sources src;
+  std::vector<Block> doc;
+  auto heading = [&](int level, const std::string& t) { doc.push_back({Block::heading, level, t, {}, "", ""}); };
+  auto para = [&](const std::string& t) { doc.push_back({Block::paragraph, 0, t, {}, "", ""}); };
+  auto table = [&](std::vector<std::vector<std::string>> rows) { doc.push_back({Block::table, 0, "", std::move(rows), "", ""}); };
+
+  heading(1, "visforce: reproduction of the paper's experiments");
+  para("Passivity-based visual force feedback control of a two-link planar arm with an eye-in-hand camera pushing on "
+       "a compliant wall. Every number below is read from the `summary.json` and `certificate.json` files in this "
+       "folder (`report_sources.json` lists where each one comes from); the figures are drawn by `visforce plot` "
+       "from the same files, and each one's gnuplot script and data sit next to it.");
+  table({{"run folder", "scenario", "plant", "target velocity", "visforce version", "status"}});
+  for (const RunData& r : runs) {
+    const std::string file = r.folder + "/summary.json";
+    doc.back().rows.push_back({"`" + r.folder + "`", "`" + r.scenario + "`", r.plant_name(), r.target_velocity,
+                               "`" + r.summary.value("visforce_version", std::string(kVersion)) + "`",
+                               r.summary.value("status", "?")});
+  }
+
+  // The paper states / visforce measures.
+  heading(2, "The paper states, visforce measures");
+  std::vector<std::vector<std::string>> rows = {{"quantity", "run folder", "the paper states", "visforce measures", "from"}};
+  for (const RunData& r : runs) {
+    const std::string f = r.folder + "/summary.json";
+    const Json& s = r.summary;
+    rows.push_back({"final s = (F_ex [N], c_ey [px])", "`" + r.folder + "`", "s → 0",
+                    pair(src, s, f, "/final/s"),
+                    "`summary.json` final.s"});
+    rows.push_back({"final ξ [rad/s]", "`" + r.folder + "`", "ξ → 0",
+                    pair(src, s, f, "/final/xi"),
+                    "`summary.json` final.xi"});
+    if (s.value("w_energy", 0.0) == 0.0) {
+      const std::string residual = src.number(s, f, "/passivity_residual", 2);
+      const std::string V0 = src.number(s, f, "/V_initial", 4);
+      rows.push_back({"V(T) − V(0) − ∫uᵀν (Lemma 1) [J]", "`" + r.folder + "`", "0, eq. (25)",
+                      residual + ", with `V_initial` = " + V0,
+                      "`summary.json` passivity_residual"});
+    } else {
+      rows.push_back({"empirical L2 gain √(∫‖z‖²/∫‖w‖²)", "`" + r.folder + "`",
+                      r.target_velocity == "known" ? "below γ" : "— (a loop the paper does not analyse)",
+                      src.number(s, f, "/empirical_l2_gain"), "`summary.json` empirical_l2_gain"});
+    }
+    if (!r.certificate) continue;
+    const Json& c = *r.certificate;
+    const std::string cf = r.folder + "/certificate.json";
+    for (const std::string loop : {"known", "unknown"}) {
+      const std::string p = "/loops/" + loop;
+      const std::string stated = src.number(c, cf, "/gamma", 4);
+      rows.push_back({"certified γ over the run, loop " + loop, "`" + r.folder + "`", "γ = " + stated,
+                      src.number(c, cf, p + "/gamma_min_trajectory"), "`certificate.json` gamma_min_trajectory"});
+      rows.push_back({"certified γ over the region, loop " + loop, "`" + r.folder + "`", "—",
+                      src.number(c, cf, p + "/gamma_min_region"), "`certificate.json` gamma_min_region"});
+      rows.push_back({"empirical L2 gain, loop " + loop, "`" + r.folder + "`", "—",
+                      src.number(c, cf, p + "/empirical_l2_gain"), "`certificate.json` empirical_l2_gain"});
+      const std::string bound = src.number(c, cf, p + "/worst_case_lower_bound");
+      const std::string frequency = src.number(c, cf, p + "/worst_case_frequency", 3);
+      rows.push_back({"worst-case lower bound on the L2 gain, loop " + loop, "`" + r.folder + "`", "—",
+                      bound + (frequency == "—" ? "" : " (at " + frequency + " Hz)"),
+                      "`certificate.json` worst_case_lower_bound"});
+    }
+  }
+  table(rows);
+  para("A “—” is a value the file does not hold (e.g. no worst-case search was run, or no γ works over the region). "
+       "The stated γ of the paper could not be recovered from (28) for visforce's arm (loose end 9): the table "
+       "puts what (28) gives for this arm next to it.");
+
+  heading(2, "Figures");
+  for (const Figure& f : kFigures) {
+    const std::string file = f.file;
+    const std::string image = file == "arm" ? "arm.gif" : file + ".png";
+    if (!std::filesystem::exists(o.dir / image)) continue;
+    const std::string svg = std::filesystem::exists(o.dir / (file + ".svg")) ? file + ".svg" : "";
+    doc.push_back({Block::figure, 0, f.caption, {}, image, svg});
+  }
+
+  heading(2, "Where the paper is loose, and what visforce does");
+  const std::string ends = loose_ends(o.paper_notes);
+  if (ends.empty()) {
+    para("(docs/paper-notes.md was not found; its list of loose ends is not repeated here.)");
+  } else {
+    para("Quoted from `docs/paper-notes.md`:");
+    doc.push_back({Block::markdown, 0, ends, {}, "", ""});
+  }
+
+  heading(2, "Parameters of each scenario, defaults included");
+  para("The resolved scenario of each run (`summary.json` resolved_scenario): every key, with the defaults visforce "
+       "fills in where the paper is silent.");
+  for (const RunData& r : runs) {
+    heading(3, "`" + r.folder + "`");
+    std::vector<std::vector<std::string>> p = {{"key", "value", "given by"}};
+    // In the file's own order (the order of the scenario format), not sorted.
+    const auto summary = nlohmann::ordered_json::parse(slurp(r.dir / "summary.json"));
+    const auto& resolved = summary.at("resolved_scenario");
+    const bool l2 = resolved.contains("analysis") && resolved["analysis"].contains("gamma");
+    parameter_rows(summary, r.folder + "/summary.json", resolved, "", "/resolved_scenario", l2, src, p);
+    table(p);
+  }
+
+  heading(2, "Time each step took");
+  nlohmann::ordered_json timings = nlohmann::ordered_json::object();
+  std::vector<std::vector<std::string>> t = {{"step", "wall-clock time [s]"}};
+  {
+    std::istringstream is(slurp(o.timings));
+    std::string line;
+    while (std::getline(is, line)) {
+      const auto tab = line.find('\t');
+      if (tab == std::string::npos) continue;
+      const std::string step = line.substr(0, tab);
+      char* end = nullptr;
+      const double v = std::strtod(line.c_str() + tab + 1, &end);
+      if (!std::isfinite(v) || step.empty()) continue;
+      timings[step] = v;
+    }
+  }
+  if (!timings.empty()) write_file_atomically(o.dir / "timings.json", timings.dump(2) + "\n");
+  for (auto it = timings.begin(); it != timings.end(); ++it) {
+    t.push_back({"`" + it.key() + "`", src.number(timings, "timings.json", "/" + it.key(), 3)});
+  }
+  if (timings.empty()) {
+    para("No timings were recorded (`make reproduce` measures each step and writes them to `timings.tsv`).");
+  } else {
+    para("Measured by `make reproduce` around each command (wall-clock, on the machine that made this report).");
+    table(t);
+  }
+
+  const std::string md = report_detail::render_markdown(doc);
+  const std::string html = report_detail::render_html(doc, "visforce: reproduction report");
+  write_file_atomically(o.dir / "report.md", md);
+  write_file_atomically(o.dir / "report.html", html);
+  write_file_atomically(o.dir / "report_sources.json", src.entries().dump(2) + "\n");
+  return {o.dir / "report.md", o.dir / "report.html", o.dir / "report_sources.json"};
+}
+
+}  // namespace visforce

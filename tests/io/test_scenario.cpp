@@ -1,0 +1,588 @@
+// Scenario files (issue section 3): strict validation, defaults, --set overrides and the resolved
+// YAML's round trip, tested through load_scenario_text / load_scenario_file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "visforce/io/scenario_file.hpp"
+
+namespace {
+
+using visforce::load_scenario_file;
+using visforce::load_scenario_text;
+using visforce::Scenario;
+using visforce::ScenarioError;
+
+// Every key of the schema given explicitly; each line is unique, so a test case can find it and
+// replace it. The values are those of paper_stability plus the optional sections.
+const std::string kFull = R"(name: full_test
+arm:
+  lengths: [0.3, 0.3]
+  masses: [1.0, 1.0]
+  com: [0.15, 0.15]
+  inertia: [0.0075, 0.0075]
+  gravity: 0.0
+camera:
+  focal_length: 1000.0
+  depth: 0.5
+  image_size: [640, 480]
+wall:
+  stiffness: [200.0, 0.0]
+  rest_point: [0.3, 0.0]
+  contact: bilateral
+target:
+  motion: static
+  position: [0.3, 0.145]
+disturbance:
+  force: [0.5, -0.3]
+  interval: [1.0, 1.5]
+controller:
+  desired_force: 18.0
+  desired_image: 0.0
+  K_xi: [0.1, 0.1]
+  K_p: [1.0, 0.1]
+  K_Fc: [10.0, 0.1]
+  target_velocity: known
+initial:
+  q: [1.5707963267948966, -1.5707963267948966]
+  dq: [0.0, 0.0]
+simulation:
+  duration: 10.0
+  output_rate: 1000
+  integrator: dopri5
+  rtol: 1.0e-9
+  atol: 1.0e-12
+  step: 1.0e-4
+analysis:
+  eps_xi: [2.0, 2.0]
+  eps_s: [0.25, 0.01]
+  gamma: 5.54
+)";
+
+// Only the required keys; the arm's lengths and masses are not the defaults so that the derived
+// defaults (com = l/2, inertia = m l^2 / 12) are distinguishable from the built-in values.
+const std::string kMinimal = R"(name: minimal
+arm:
+  lengths: [0.4, 0.2]
+  masses: [2.0, 3.0]
+wall:
+  stiffness: [150.0, 0.0]
+  rest_point: [0.35, 0.0]
+target:
+  motion: line
+  position: [0.3, 0.1]
+  velocity: [0.0, 0.05]
+controller:
+  desired_force: 10.0
+  K_xi: [0.1, 0.1]
+  K_p: [1.0, 0.1]
+  K_Fc: [10.0, 0.1]
+initial:
+  q: [1.2, -1.0]
+simulation:
+  duration: 3.0
+)";
+
+std::string source_dir() { return VISFORCE_SOURCE_DIR; }
+
+// Replaces the single occurrence of `find` in `text` by `replace`; fails the test when `find`
+// does not occur exactly once (a case whose mutation silently does nothing would test nothing).
+std::string mutate(const std::string& text, const std::string& find, const std::string& replace) {
+  if (find.empty()) return text;
+  const auto pos = text.find(find);
+  EXPECT_NE(pos, std::string::npos) << "mutation target not found: " << find;
+  if (pos == std::string::npos) return text;
+  EXPECT_EQ(text.find(find, pos + 1), std::string::npos) << "mutation target not unique: " << find;
+  std::string out = text;
+  out.replace(pos, find.size(), replace);
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& problems) {
+  std::string out;
+  for (const auto& p : problems) out += "  " + p + "\n";
+  return out;
+}
+
+// The problems a load reports; an empty list (and a test failure) when it does not throw.
+std::vector<std::string> problems_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scenario_text(yaml, overrides);
+  } catch (const ScenarioError& e) {
+    EXPECT_FALSE(e.problems().empty()) << "ScenarioError without problems";
+    return e.problems();
+  }
+  ADD_FAILURE() << "expected ScenarioError, the scenario was accepted:\n" << yaml;
+  return {};
+}
+
+// Whether one single message names both the key path and the rule.
+bool has_problem(const std::vector<std::string>& problems, const std::string& key, const std::string& rule) {
+  return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+    return p.find(key) != std::string::npos && p.find(rule) != std::string::npos;
+  });
+}
+
+// --- the bases are valid ---------------------------------------------------------------------
+
+TEST(ScenarioLoad, FullBaseIsValidAndReadsEveryKey) {
+  const Scenario sc = load_scenario_text(kFull);
+  EXPECT_EQ(sc.name, "full_test");
+  EXPECT_EQ(sc.plant.arm.inertia[1], 0.0075);
+  EXPECT_EQ(sc.plant.camera.image_size.value_or(std::array<double, 2>{0, 0})[0], 640.0);
+  EXPECT_EQ(sc.plant.wall.stiffness[0], 200.0);
+  EXPECT_EQ(sc.plant.target.position[1], 0.145);
+  EXPECT_TRUE(sc.has_disturbance);
+  EXPECT_EQ(sc.plant.disturbance.force[1], -0.3);
+  EXPECT_EQ(sc.plant.disturbance.interval[0], 1.0);
+  EXPECT_EQ(sc.plant.disturbance.interval[1], 1.5);
+  EXPECT_EQ(sc.controller.K_Fc[0], 10.0);
+  EXPECT_EQ(sc.q0[0], 1.5707963267948966);
+  EXPECT_EQ(sc.simulation.step, 1e-4);
+  EXPECT_EQ(sc.weights.eps_s[1], 0.01);
+  ASSERT_TRUE(sc.gamma.has_value());
+  EXPECT_EQ(*sc.gamma, 5.54);
+}
+
+TEST(ScenarioLoad, MinimalBaseIsValid) { EXPECT_NO_THROW(load_scenario_text(kMinimal)); }
+
+TEST(ScenarioLoad, EveryShippedScenarioIsValid) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    EXPECT_NO_THROW(load_scenario_file(e.path().string())) << e.path();
+  }
+  EXPECT_GE(n, 3);  // the three paper scenarios of issue section 4
+}
+
+// --- one bad input per line ------------------------------------------------------------------
+
+struct BadCase {
+  const char* description;
+  const char* find;     // text of kFull to replace ("" for none)
+  const char* replace;  // its replacement
+  std::vector<std::string> overrides;
+  const char* key;      // the key path the message must name (with the value, where there is one)
+  const char* rule;     // the rule the same message must state
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.description; }
+
+class ScenarioBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ScenarioBadInput, IsRejectedNamingTheKeyAndTheRule) {
+  const BadCase& c = GetParam();
+  const std::string yaml = mutate(kFull, c.find, c.replace);
+  const auto problems = problems_of(yaml, c.overrides);
+  EXPECT_TRUE(has_problem(problems, c.key, c.rule))
+      << "no message names \"" << c.key << "\" with \"" << c.rule << "\"; got:\n" << joined(problems);
+}
+
+const BadCase kBadCases[] = {
+    // missing required keys and sections
+    {"missing_name", "name: full_test\n", "", {}, "name", "missing (required)"},
+    {"missing_wall_stiffness", "  stiffness: [200.0, 0.0]\n", "", {}, "wall.stiffness", "missing"},
+    {"missing_wall_rest_point", "  rest_point: [0.3, 0.0]\n", "", {}, "wall.rest_point", "missing"},
+    {"missing_controller_K_p", "  K_p: [1.0, 0.1]\n", "", {}, "controller.K_p", "missing"},
+    {"missing_desired_force", "  desired_force: 18.0\n", "", {}, "controller.desired_force", "missing"},
+    {"missing_initial_q", "  q: [1.5707963267948966, -1.5707963267948966]\n", "", {}, "initial.q", "missing"},
+    {"missing_duration", "  duration: 10.0\n", "", {}, "simulation.duration", "missing"},
+    {"missing_target_position", "  position: [0.3, 0.145]\n", "", {}, "target.position", "missing"},
+    {"missing_wall_section", "wall:\n  stiffness: [200.0, 0.0]\n  rest_point: [0.3, 0.0]\n  contact: bilateral\n", "", {}, "wall", "missing (required section)"},
+    {"missing_disturbance_force", "  force: [0.5, -0.3]\n", "", {}, "disturbance.force", "missing"},
+    // wrong types
+    {"string_for_number", "  duration: 10.0\n", "  duration: ten\n", {}, "simulation.duration = ten", "must be a number"},
+    {"quoted_number", "  duration: 10.0\n", "  duration: \"10\"\n", {}, "simulation.duration", "must be a number"},
+    {"bool_for_number", "  gravity: 0.0\n", "  gravity: true\n", {}, "arm.gravity = true", "must be a number"},
+    {"hex_for_number", "  focal_length: 1000.0\n", "  focal_length: 0x3e8\n", {}, "camera.focal_length = 0x3e8", "must be a number"},
+    {"scalar_for_pair", "  masses: [1.0, 1.0]\n", "  masses: 1.0\n", {}, "arm.masses = 1.0", "must be a list of 2 numbers"},
+    {"list_of_3", "  lengths: [0.3, 0.3]\n", "  lengths: [0.3, 0.3, 0.3]\n", {}, "arm.lengths", "must be a list of 2 numbers"},
+    {"list_of_1", "  dq: [0.0, 0.0]\n", "  dq: [0.0]\n", {}, "initial.dq", "must be a list of 2 numbers"},
+    {"string_in_pair", "  K_p: [1.0, 0.1]\n", "  K_p: [one, 0.1]\n", {}, "controller.K_p[0] = one", "must be a number"},
+    {"list_for_number", "  desired_force: 18.0\n", "  desired_force: [18.0]\n", {}, "controller.desired_force", "must be a number"},
+    {"section_not_map", "camera:\n  focal_length: 1000.0\n  depth: 0.5\n  image_size: [640, 480]\n", "camera: 5\n", {}, "camera = 5", "must be a map"},
+    {"list_for_name", "name: full_test\n", "name: [a, b]\n", {}, "name", "must be a string"},
+    {"name_not_a_folder", "name: full_test\n", "name: ../up\n", {}, "name = ../up", "output folder"},
+    // unknown keys: a typo never falls back to a default
+    {"unknown_top_level", "name: full_test\n", "name: full_test\ncolour: red\n", {}, "colour", "unknown key"},
+    {"typo_arm_mass", "  masses: [1.0, 1.0]\n", "  mass: [1.0, 1.0]\n", {}, "arm.mass", "unknown key"},
+    {"typo_controller_Kp", "  K_p: [1.0, 0.1]\n", "  K_p: [1.0, 0.1]\n  Kp: [1.0, 0.1]\n", {}, "controller.Kp", "unknown key"},
+    {"typo_simulation_key", "  rtol: 1.0e-9\n", "  r_tol: 1.0e-9\n", {}, "simulation.r_tol", "unknown key"},
+    {"duplicate_key", "  masses: [1.0, 1.0]\n", "  masses: [1.0, 1.0]\n  masses: [2.0, 2.0]\n", {}, "arm.masses", "more than once"},
+    // non-positive physical parameters
+    {"zero_length", "  lengths: [0.3, 0.3]\n", "  lengths: [0.0, 0.3]\n", {}, "arm.lengths[0] = 0", "must be > 0"},
+    {"negative_mass", "  masses: [1.0, 1.0]\n", "  masses: [1.0, -1.0]\n", {}, "arm.masses[1] = -1", "must be > 0"},
+    {"zero_inertia", "  inertia: [0.0075, 0.0075]\n", "  inertia: [0.0, 0.0075]\n", {}, "arm.inertia[0] = 0", "must be > 0"},
+    {"negative_gravity", "  gravity: 0.0\n", "  gravity: -9.81\n", {}, "arm.gravity = -9.81", "must be >= 0"},
+    {"zero_focal_length", "  focal_length: 1000.0\n", "  focal_length: 0\n", {}, "camera.focal_length = 0", "must be > 0"},
+    {"negative_depth", "  depth: 0.5\n", "  depth: -0.5\n", {}, "camera.depth = -0.5", "must be > 0"},
+    {"zero_image_side", "  image_size: [640, 480]\n", "  image_size: [640, 0]\n", {}, "camera.image_size[1] = 0", "must be > 0"},
+    {"zero_k_ex", "  stiffness: [200.0, 0.0]\n", "  stiffness: [0.0, 0.0]\n", {}, "wall.stiffness[0] = 0", "must be > 0"},
+    {"negative_k_ey", "  stiffness: [200.0, 0.0]\n", "  stiffness: [200.0, -1.0]\n", {}, "wall.stiffness[1] = -1", "must be >= 0"},
+    {"zero_K_xi", "  K_xi: [0.1, 0.1]\n", "  K_xi: [0.1, 0.0]\n", {}, "controller.K_xi[1] = 0", "must be > 0"},
+    {"negative_K_p", "  K_p: [1.0, 0.1]\n", "  K_p: [-1.0, 0.1]\n", {}, "controller.K_p[0] = -1", "must be > 0"},
+    {"zero_K_Fc", "  K_Fc: [10.0, 0.1]\n", "  K_Fc: [10.0, 0]\n", {}, "controller.K_Fc[1] = 0", "must be > 0"},
+    {"zero_eps_xi", "  eps_xi: [2.0, 2.0]\n", "  eps_xi: [0.0, 2.0]\n", {}, "analysis.eps_xi[0] = 0", "must be > 0"},
+    {"negative_eps_s", "  eps_s: [0.25, 0.01]\n", "  eps_s: [0.25, -0.01]\n", {}, "analysis.eps_s[1] = -0.01", "must be > 0"},
+    {"zero_gamma", "  gamma: 5.54\n", "  gamma: 0\n", {}, "analysis.gamma = 0", "must be > 0"},
+    {"com_beyond_link", "  com: [0.15, 0.15]\n", "  com: [0.5, 0.15]\n", {}, "arm.com[0] = 0.5", "must lie in [0, lengths[0] = 0.3]"},
+    {"negative_com", "  com: [0.15, 0.15]\n", "  com: [0.15, -0.01]\n", {}, "arm.com[1] = -0.01", "must lie in [0"},
+    // NaN and Inf
+    {"nan_mass", "  masses: [1.0, 1.0]\n", "  masses: [1.0, .nan]\n", {}, "arm.masses[1] = .nan", "must be finite"},
+    {"NaN_force", "  desired_force: 18.0\n", "  desired_force: .NaN\n", {}, "controller.desired_force = .NaN", "must be finite"},
+    {"inf_duration", "  duration: 10.0\n", "  duration: .inf\n", {}, "simulation.duration = .inf", "must be finite"},
+    {"minus_inf_rest_point", "  rest_point: [0.3, 0.0]\n", "  rest_point: [-.inf, 0.0]\n", {}, "wall.rest_point[0] = -.inf", "must be finite"},
+    {"overflowing_number", "  depth: 0.5\n", "  depth: 1e400\n", {}, "camera.depth = 1e400", "must be a number"},
+    // simulation settings
+    {"zero_duration", "  duration: 10.0\n", "  duration: 0\n", {}, "simulation.duration = 0", "must be > 0"},
+    {"negative_duration", "  duration: 10.0\n", "  duration: -1\n", {}, "simulation.duration = -1", "must be > 0"},
+    {"zero_output_rate", "  output_rate: 1000\n", "  output_rate: 0\n", {}, "simulation.output_rate = 0", "must be > 0"},
+    {"negative_output_rate", "  output_rate: 1000\n", "  output_rate: -100\n", {}, "simulation.output_rate = -100", "must be > 0"},
+    {"rtol_not_below_one", "  rtol: 1.0e-9\n", "  rtol: 1.5\n", {}, "simulation.rtol = 1.5", "must be in (0, 1)"},
+    {"zero_atol", "  atol: 1.0e-12\n", "  atol: 0\n", {}, "simulation.atol = 0", "must be > 0"},
+    {"zero_step", "  step: 1.0e-4\n", "  step: 0\n", {}, "simulation.step = 0", "must be > 0"},
+    // enumerations
+    {"integrator_euler", "  integrator: dopri5\n", "  integrator: euler\n", {}, "simulation.integrator = euler", "must be one of dopri5 | rk4"},
+    {"contact_sticky", "  contact: bilateral\n", "  contact: sticky\n", {}, "wall.contact = sticky", "must be one of bilateral | unilateral"},
+    {"motion_circle", "  motion: static\n", "  motion: circle\n", {}, "target.motion = circle", "must be one of static | line | sine"},
+    {"target_velocity_maybe", "  target_velocity: known\n", "  target_velocity: maybe\n", {}, "controller.target_velocity = maybe", "must be one of known | unknown"},
+    // target motion and intervals
+    {"line_interval_reversed", "  motion: static\n", "  motion: line\n  velocity: [0.0, 0.05]\n  interval: [2.0, 1.0]\n", {}, "target.interval = [2, 1]", "must satisfy 0 <= t0 < t1"},
+    {"line_interval_empty", "  motion: static\n", "  motion: line\n  velocity: [0.0, 0.05]\n  interval: [1.0, 1.0]\n", {}, "target.interval = [1, 1]", "must satisfy 0 <= t0 < t1"},
+    {"disturbance_interval_reversed", "  interval: [1.0, 1.5]\n", "  interval: [1.5, 1.0]\n", {}, "disturbance.interval = [1.5, 1]", "must satisfy 0 <= t0 < t1"},
+    {"disturbance_interval_negative", "  interval: [1.0, 1.5]\n", "  interval: [-1.0, 1.5]\n", {}, "disturbance.interval = [-1, 1.5]", "must satisfy 0 <= t0 < t1"},
+    {"line_without_velocity", "  motion: static\n", "  motion: line\n", {}, "target.velocity", "missing"},
+    {"velocity_with_static", "  motion: static\n", "  motion: static\n  velocity: [0.0, 0.05]\n", {}, "target.velocity", "only allowed with motion: line"},
+    {"interval_with_static", "  motion: static\n", "  motion: static\n  interval: [0.0, 1.0]\n", {}, "target.interval", "only allowed with motion: line"},
+    {"amplitude_with_line", "  motion: static\n", "  motion: line\n  velocity: [0.0, 0.05]\n  amplitude: [0.0, 0.01]\n", {}, "target.amplitude", "only allowed with motion: sine"},
+    {"sine_zero_frequency", "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.01]\n  frequency: 0\n", {}, "target.frequency = 0", "must be > 0"},
+    {"sine_without_frequency", "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.01]\n", {}, "target.frequency", "missing"},
+    // Assumption 1 at q(0)
+    {"singular_stretched_q0", "  q: [1.5707963267948966, -1.5707963267948966]\n", "  q: [0.5, 0.0]\n", {}, "initial.q = [0.5, 0]", "Assumption 1"},
+    {"singular_folded_q0", "  q: [1.5707963267948966, -1.5707963267948966]\n", "  q: [0.5, 3.141592653589793]\n", {}, "initial.q", "det J_p"},
+    // malformed YAML
+    {"malformed_yaml", "name: full_test\n", "name: [unclosed\n", {}, "not valid YAML", "line"},
+    // --set overrides
+    {"set_negative_mass", "", "", {"arm.masses[1]=-1"}, "arm.masses[1] = -1", "must be > 0"},
+    {"set_bad_type", "", "", {"simulation.duration=abc"}, "simulation.duration = abc", "must be a number"},
+    {"set_list_of_1", "", "", {"controller.K_p=[5]"}, "controller.K_p = [5]", "must be a list of 2 numbers"},
+    {"set_unknown_key", "", "", {"controller.Kp=[5,2.5]"}, "controller.Kp", "unknown key"},
+    {"set_bad_path", "", "", {"arm..masses=1"}, "--set arm..masses", "not a key path"},
+    {"set_bad_path_bracket", "", "", {"arm.masses[x]=1"}, "--set arm.masses[x]", "not a key path"},
+    {"set_index_out_of_range", "", "", {"arm.masses[2]=1"}, "--set arm.masses[2]", "has no element 2"},
+    {"set_index_on_scalar", "", "", {"arm.gravity[0]=1"}, "--set arm.gravity[0]", "has no element 0"},
+    {"set_under_a_value", "", "", {"name.first=x"}, "--set name.first", "lies under a value"},
+    {"set_without_equals", "", "", {"arm.masses"}, "--set arm.masses", "KEY=VALUE"},
+    {"set_bad_yaml", "", "", {"arm.masses=[1,"}, "--set arm.masses", "not valid YAML"},
+};
+
+std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
+  std::string s = info.param.description;
+  for (char& ch : s) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, ScenarioBadInput, ::testing::ValuesIn(kBadCases), case_name);
+
+// --- several errors at once ------------------------------------------------------------------
+
+TEST(ScenarioErrors, AllProblemsOfAFileAreReportedTogether) {
+  std::string yaml = kFull;
+  yaml = mutate(yaml, "  masses: [1.0, 1.0]\n", "  masses: [1.0, -1.0]\n");
+  yaml = mutate(yaml, "  focal_length: 1000.0\n", "  focal_length: 0\n");
+  yaml = mutate(yaml, "  K_p: [1.0, 0.1]\n", "");
+  yaml = mutate(yaml, "  integrator: dopri5\n", "  integrator: euler\n");
+  yaml = mutate(yaml, "  gamma: 5.54\n", "  gamma: 5.54\n  gama: 1\n");
+  const auto problems = problems_of(yaml);
+  EXPECT_TRUE(has_problem(problems, "arm.masses[1] = -1", "must be > 0")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "camera.focal_length = 0", "must be > 0")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "controller.K_p", "missing")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "simulation.integrator = euler", "must be one of")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "analysis.gama", "unknown key")) << joined(problems);
+  // Exactly these five: no duplicates, and no follow-on errors from the bad values.
+  EXPECT_EQ(problems.size(), 5u) << joined(problems);
+}
+
+TEST(ScenarioErrors, EmptyFileReportsEveryRequiredSection) {
+  const auto problems = problems_of("");
+  for (const char* key : {"name", "wall", "target", "controller", "initial", "simulation"}) {
+    EXPECT_TRUE(has_problem(problems, key, "missing")) << key << "\n" << joined(problems);
+  }
+}
+
+TEST(ScenarioErrors, TopLevelNotAMapIsReported) {
+  const auto problems = problems_of("- a\n- b\n");
+  ASSERT_EQ(problems.size(), 1u) << joined(problems);
+  EXPECT_NE(problems[0].find("must be a map"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[0].find("top level"), std::string::npos) << problems[0];
+}
+
+TEST(ScenarioErrors, BadMotionDoesNotMisreportItsKnownKeys) {
+  // With an invalid motion, velocity and interval are still known keys: the only problem is the
+  // motion itself, never "target.velocity: unknown key".
+  const std::string yaml =
+      mutate(kFull, "  motion: static\n", "  motion: circle\n  velocity: [0.0, 0.05]\n  interval: [0.0, 1.0]\n");
+  const auto problems = problems_of(yaml);
+  ASSERT_EQ(problems.size(), 1u) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "target.motion = circle", "must be one of")) << joined(problems);
+}
+
+TEST(ScenarioErrors, SingularInitialPoseExplainsAssumption1) {
+  const std::string yaml =
+      mutate(kFull, "  q: [1.5707963267948966, -1.5707963267948966]\n", "  q: [0.5, 0.0]\n");
+  const auto problems = problems_of(yaml);
+  ASSERT_EQ(problems.size(), 1u) << joined(problems);
+  const std::string& p = problems[0];
+  for (const char* part : {"initial.q = [0.5, 0]", "J_p is singular", "det J_p", "sin q2", "Assumption 1"}) {
+    EXPECT_NE(p.find(part), std::string::npos) << "missing \"" << part << "\" in: " << p;
+  }
+}
+
+TEST(ScenarioErrors, SingularityThresholdIsAnalysisSingularDet) {
+  // q2 = 0.1: |det J_p| = 0.3 * 0.3 * sin 0.1 ≈ 8.99e-3 m^2, above the default 1e-3 and below 1e-2.
+  const std::string yaml = mutate(kFull, "  q: [1.5707963267948966, -1.5707963267948966]\n", "  q: [0.5, 0.1]\n");
+  EXPECT_NO_THROW(load_scenario_text(yaml));
+  const auto problems = problems_of(yaml, {"analysis.singular_det=1e-2"});
+  EXPECT_TRUE(has_problem(problems, "initial.q", "Assumption 1")) << joined(problems);
+}
+
+TEST(ScenarioErrors, MissingFileNamesThePath) {
+  const std::string path = source_dir() + "/scenarios/does_not_exist.yaml";
+  try {
+    load_scenario_file(path);
+    FAIL() << "a missing file was accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_NE(e.problems()[0].find("does_not_exist.yaml"), std::string::npos) << e.problems()[0];
+  }
+}
+
+TEST(ScenarioErrors, ErrorWhatIsTheFirstProblem) {
+  try {
+    load_scenario_text(mutate(kFull, "  masses: [1.0, 1.0]\n", "  masses: [1.0, -1.0]\n"));
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_FALSE(e.problems().empty());
+    EXPECT_EQ(std::string(e.what()), e.problems().front());
+  }
+}
+
+// --- defaults --------------------------------------------------------------------------------
+
+TEST(ScenarioDefaults, AreFilledIn) {
+  const Scenario sc = load_scenario_text(kMinimal);
+  const auto& a = sc.plant.arm;
+  // com = l / 2 and inertia = m l^2 / 12 of the file's lengths and masses (not the built-ins).
+  EXPECT_DOUBLE_EQ(a.com[0], 0.2);
+  EXPECT_DOUBLE_EQ(a.com[1], 0.1);
+  EXPECT_DOUBLE_EQ(a.inertia[0], 2.0 * 0.4 * 0.4 / 12.0);
+  EXPECT_DOUBLE_EQ(a.inertia[1], 3.0 * 0.2 * 0.2 / 12.0);
+  EXPECT_EQ(a.gravity, 0.0);
+  EXPECT_EQ(sc.plant.camera.focal_length, 1000.0);
+  EXPECT_EQ(sc.plant.camera.depth, 0.5);
+  EXPECT_FALSE(sc.plant.camera.image_size.has_value());
+  EXPECT_EQ(sc.plant.wall.contact, visforce::ContactModel::bilateral);
+  // The line's interval defaults to [0, duration].
+  EXPECT_EQ(sc.plant.target.interval[0], 0.0);
+  EXPECT_EQ(sc.plant.target.interval[1], 3.0);
+  EXPECT_FALSE(sc.has_disturbance);
+  EXPECT_EQ(sc.controller.desired_image, 0.0);
+  EXPECT_EQ(sc.controller.target_velocity, visforce::TargetVelocity::known);
+  EXPECT_EQ(sc.dq0, visforce::Vec2(0.0, 0.0));
+  EXPECT_EQ(sc.simulation.integrator, visforce::Integrator::dopri5);
+  EXPECT_EQ(sc.simulation.rtol, 1e-9);
+  EXPECT_EQ(sc.simulation.atol, 1e-12);
+  EXPECT_EQ(sc.simulation.output_rate, 1000.0);
+  EXPECT_EQ(sc.weights.eps_xi, visforce::Vec2(1.0, 1.0));
+  EXPECT_EQ(sc.weights.eps_s, visforce::Vec2(1.0, 1.0));
+  EXPECT_FALSE(sc.gamma.has_value());
+}
+
+TEST(ScenarioDefaults, ControllerModelIsACopyOfThePlant) {
+  const Scenario sc = load_scenario_text(kMinimal);
+  EXPECT_EQ(sc.controller.arm.lengths, sc.plant.arm.lengths);
+  EXPECT_EQ(sc.controller.arm.masses, sc.plant.arm.masses);
+  EXPECT_EQ(sc.controller.arm.com, sc.plant.arm.com);
+  EXPECT_EQ(sc.controller.arm.inertia, sc.plant.arm.inertia);
+  EXPECT_EQ(sc.controller.k_ex, 150.0);
+  EXPECT_EQ(sc.controller.camera.focal_length, sc.plant.camera.focal_length);
+  EXPECT_EQ(sc.controller.camera.depth, sc.plant.camera.depth);
+  EXPECT_EQ(sc.controller.target.velocity, sc.plant.target.velocity);
+}
+
+TEST(ScenarioDefaults, DisturbanceIntervalSpansTheDuration) {
+  const Scenario sc = load_scenario_text(kMinimal + "disturbance:\n  force: [1.0, 0.0]\n");
+  EXPECT_TRUE(sc.has_disturbance);
+  EXPECT_EQ(sc.plant.disturbance.interval[0], 0.0);
+  EXPECT_EQ(sc.plant.disturbance.interval[1], 3.0);
+}
+
+// --- overrides -------------------------------------------------------------------------------
+
+TEST(ScenarioOverrides, ReplaceAListAndAnElement) {
+  const Scenario sc = load_scenario_text(kMinimal, {"controller.K_p=[5,2.5]", "arm.masses[1]=2"});
+  EXPECT_EQ(sc.controller.K_p, visforce::Vec2(5.0, 2.5));
+  EXPECT_EQ(sc.plant.arm.masses[0], 2.0);  // untouched element
+  EXPECT_EQ(sc.plant.arm.masses[1], 2.0);
+  // Overrides are applied before the defaults are derived: inertia follows the new mass.
+  EXPECT_DOUBLE_EQ(sc.plant.arm.inertia[1], 2.0 * 0.2 * 0.2 / 12.0);
+  EXPECT_EQ(sc.controller.arm.masses[1], 2.0);
+}
+
+TEST(ScenarioOverrides, CreateAnOptionalSection) {
+  const Scenario base = load_scenario_text(kMinimal);
+  ASSERT_FALSE(base.has_disturbance);
+  const Scenario sc = load_scenario_text(kMinimal, {"disturbance.force=[1,0]"});
+  EXPECT_TRUE(sc.has_disturbance);
+  EXPECT_EQ(sc.plant.disturbance.force, visforce::Vec2(1.0, 0.0));
+  EXPECT_EQ(sc.plant.disturbance.interval[1], 3.0);
+  // A deeper new path: camera is absent from kMinimal.
+  const Scenario cam = load_scenario_text(kMinimal, {"camera.image_size=[64,48]"});
+  ASSERT_TRUE(cam.plant.camera.image_size.has_value());
+  EXPECT_EQ((*cam.plant.camera.image_size)[1], 48.0);
+}
+
+TEST(ScenarioOverrides, DurationMovesTheDefaultInterval) {
+  const Scenario sc = load_scenario_text(kMinimal, {"simulation.duration=1.5"});
+  EXPECT_EQ(sc.simulation.duration, 1.5);
+  EXPECT_EQ(sc.plant.target.interval[1], 1.5);
+}
+
+TEST(ScenarioOverrides, LaterOverrideWins) {
+  const Scenario sc = load_scenario_text(kMinimal, {"controller.desired_force=5", "controller.desired_force=7"});
+  EXPECT_EQ(sc.controller.desired_force, 7.0);
+}
+
+TEST(ScenarioOverrides, ScalarStringValuesAndEnums) {
+  const Scenario sc = load_scenario_text(kMinimal, {"name=renamed", "wall.contact=unilateral", "simulation.integrator=rk4"});
+  EXPECT_EQ(sc.name, "renamed");
+  EXPECT_EQ(sc.plant.wall.contact, visforce::ContactModel::unilateral);
+  EXPECT_EQ(sc.simulation.integrator, visforce::Integrator::rk4);
+}
+
+TEST(ScenarioOverrides, ApplyToFiles) {
+  const std::string path = source_dir() + "/scenarios/paper_l2_gain_a.yaml";
+  const Scenario file = load_scenario_file(path);
+  const Scenario sc = load_scenario_file(path, {"controller.K_p=[5,2.5]", "simulation.duration=0.25"});
+  EXPECT_EQ(file.controller.K_p, visforce::Vec2(80.0, 40.0));
+  EXPECT_EQ(sc.controller.K_p, visforce::Vec2(5.0, 2.5));
+  EXPECT_EQ(sc.simulation.duration, 0.25);
+  EXPECT_EQ(sc.controller.K_xi, file.controller.K_xi);
+}
+
+TEST(ScenarioOverrides, BadValuesFailNamingTheKey) {
+  // The same validation as the file: a value that is fine in type but breaks a rule, and errors
+  // from several overrides reported together.
+  const auto problems = problems_of(kMinimal, {"arm.masses[1]=-1", "controller.K_Fc=[1, .inf]", "wall.contact=sticky"});
+  EXPECT_TRUE(has_problem(problems, "arm.masses[1] = -1", "must be > 0")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "controller.K_Fc[1] = .inf", "must be finite")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "wall.contact = sticky", "must be one of")) << joined(problems);
+  EXPECT_EQ(problems.size(), 3u) << joined(problems);
+}
+
+TEST(ScenarioOverrides, OverridesOfSeveralBadPathsAreAllReported) {
+  const auto problems = problems_of(kMinimal, {"arm.masses[7]=1", "a..b=1", "noequals"});
+  EXPECT_TRUE(has_problem(problems, "--set arm.masses[7]", "no element 7")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "--set a..b", "not a key path")) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "--set noequals", "KEY=VALUE")) << joined(problems);
+  EXPECT_EQ(problems.size(), 3u) << joined(problems);
+}
+
+// --- the resolved YAML round-trips -----------------------------------------------------------
+
+void expect_round_trip(const std::string& label, const Scenario& sc) {
+  const std::string dump1 = visforce::scenario_to_yaml(sc);
+  Scenario back;
+  try {
+    back = load_scenario_text(dump1);
+  } catch (const ScenarioError& e) {
+    ADD_FAILURE() << label << ": the dump does not load:\n" << joined(e.problems()) << dump1;
+    return;
+  }
+  EXPECT_EQ(visforce::scenario_to_yaml(back), dump1) << label;
+  // Values equal exactly (the shortest round-trip representation loses nothing).
+  EXPECT_EQ(visforce::scenario_to_json(back), visforce::scenario_to_json(sc)) << label;
+  EXPECT_EQ(back.name, sc.name) << label;
+  EXPECT_EQ(back.plant.arm.lengths, sc.plant.arm.lengths) << label;
+  EXPECT_EQ(back.plant.arm.com, sc.plant.arm.com) << label;
+  EXPECT_EQ(back.plant.arm.inertia, sc.plant.arm.inertia) << label;
+  EXPECT_EQ(back.plant.arm.gravity, sc.plant.arm.gravity) << label;
+  EXPECT_EQ(back.plant.camera.image_size, sc.plant.camera.image_size) << label;
+  EXPECT_EQ(back.plant.wall.stiffness, sc.plant.wall.stiffness) << label;
+  EXPECT_EQ(back.plant.wall.rest_point, sc.plant.wall.rest_point) << label;
+  EXPECT_EQ(back.plant.wall.contact, sc.plant.wall.contact) << label;
+  EXPECT_EQ(back.plant.target.kind, sc.plant.target.kind) << label;
+  EXPECT_EQ(back.plant.target.position, sc.plant.target.position) << label;
+  EXPECT_EQ(back.plant.target.velocity, sc.plant.target.velocity) << label;
+  EXPECT_EQ(back.plant.target.interval, sc.plant.target.interval) << label;
+  EXPECT_EQ(back.plant.target.amplitude, sc.plant.target.amplitude) << label;
+  EXPECT_EQ(back.plant.target.frequency, sc.plant.target.frequency) << label;
+  EXPECT_EQ(back.has_disturbance, sc.has_disturbance) << label;
+  EXPECT_EQ(back.plant.disturbance.force, sc.plant.disturbance.force) << label;
+  EXPECT_EQ(back.plant.disturbance.interval, sc.plant.disturbance.interval) << label;
+  EXPECT_EQ(back.controller.desired_force, sc.controller.desired_force) << label;
+  EXPECT_EQ(back.controller.desired_image, sc.controller.desired_image) << label;
+  EXPECT_EQ(back.controller.K_xi, sc.controller.K_xi) << label;
+  EXPECT_EQ(back.controller.K_p, sc.controller.K_p) << label;
+  EXPECT_EQ(back.controller.K_Fc, sc.controller.K_Fc) << label;
+  EXPECT_EQ(back.controller.target_velocity, sc.controller.target_velocity) << label;
+  EXPECT_EQ(back.q0, sc.q0) << label;
+  EXPECT_EQ(back.dq0, sc.dq0) << label;
+  EXPECT_EQ(back.simulation.duration, sc.simulation.duration) << label;
+  EXPECT_EQ(back.simulation.output_rate, sc.simulation.output_rate) << label;
+  EXPECT_EQ(back.simulation.integrator, sc.simulation.integrator) << label;
+  EXPECT_EQ(back.simulation.rtol, sc.simulation.rtol) << label;
+  EXPECT_EQ(back.simulation.atol, sc.simulation.atol) << label;
+  EXPECT_EQ(back.simulation.step, sc.simulation.step) << label;
+  EXPECT_EQ(back.simulation.singular_det, sc.simulation.singular_det) << label;
+  EXPECT_EQ(back.weights.eps_xi, sc.weights.eps_xi) << label;
+  EXPECT_EQ(back.weights.eps_s, sc.weights.eps_s) << label;
+  EXPECT_EQ(back.gamma, sc.gamma) << label;
+}
+
+TEST(ScenarioRoundTrip, FullAndMinimal) {
+  expect_round_trip("full", load_scenario_text(kFull));
+  expect_round_trip("minimal", load_scenario_text(kMinimal));
+}
+
+TEST(ScenarioRoundTrip, ShippedScenarios) {
+  for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
+    if (e.path().extension() == ".yaml") expect_round_trip(e.path().filename().string(), load_scenario_file(e.path().string()));
+  }
+}
+
+TEST(ScenarioRoundTrip, AwkwardValuesAndEveryVariant) {
+  // Values without a short decimal form, tiny and huge magnitudes, and the other enumerations.
+  expect_round_trip("awkward", load_scenario_text(kMinimal, {"arm.lengths=[0.30000000000000004, 0.1]",
+                                                             "initial.q=[0.3333333333333333, -2.718281828459045]",
+                                                             "initial.dq=[-1e-300, 1e+20]",
+                                                             "controller.desired_image=-12.5",
+                                                             "arm.gravity=9.81",
+                                                             "wall.contact=unilateral",
+                                                             "controller.target_velocity=unknown",
+                                                             "simulation.integrator=rk4",
+                                                             "simulation.step=3e-5",
+                                                             "camera.image_size=[640,480]",
+                                                             "disturbance.force=[0.1,-0.7]",
+                                                             "analysis.gamma=2.92"}));
+  std::string sine = mutate(kFull, "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.02]\n  frequency: 0.5\n");
+  expect_round_trip("sine", load_scenario_text(sine));
+}
+
+TEST(ScenarioRoundTrip, DumpStatesTheDefaults) {
+  const std::string dump = visforce::scenario_to_yaml(load_scenario_text(kMinimal));
+  for (const char* line : {"com: [0.2, 0.1]", "focal_length: 1000", "depth: 0.5", "integrator: dopri5",
+                           "interval: [0, 3]", "contact: bilateral", "target_velocity: known"}) {
+    EXPECT_NE(dump.find(line), std::string::npos) << "missing \"" << line << "\" in:\n" << dump;
+  }
+}
+
+}  // namespace

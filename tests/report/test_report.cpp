@@ -1,0 +1,185 @@
+// visforce report: every number in report.md equals the value of the file it names, the loose ends
+// are docs/paper-notes.md's, and report.html opens in a browser with every image loaded.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "reproduction_fixture.hpp"
+#include "visforce/io/run_data.hpp"
+
+namespace visforce {
+namespace {
+
+using testing::Reproduction;
+using testing::read_text;
+
+/// The numbers of a table cell, in order, leaving out `code spans` (keys, folder and version names).
+std::vector<std::string> numbers_in(std::string cell) {
+  static const std::regex code("`[^`]*`");
+  cell = std::regex_replace(cell, code, " ");
+  // A number starts after a character that cannot be part of a name (so the 2 of l2 is not one).
+  static const std::regex number("(^|[^A-Za-z0-9_.])(-?[0-9]+(\\.[0-9]+)?(e[-+]?[0-9]+)?)");
+  std::vector<std::string> out;
+  for (auto it = std::sregex_iterator(cell.begin(), cell.end(), number); it != std::sregex_iterator(); ++it) {
+    out.push_back((*it)[2].str());
+  }
+  return out;
+}
+
+std::vector<std::string> cells_of(const std::string& row) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream is(row.substr(1));
+  while (std::getline(is, cell, '|')) cells.push_back(cell);
+  return cells;
+}
+
+TEST(Report, EveryRecordedNumberEqualsItsSource) {
+  const auto& r = Reproduction::get();
+  const nlohmann::json sources = read_json(r.dir / "report_sources.json");
+  ASSERT_GT(sources.size(), 50u);
+  for (const auto& s : sources) {
+    const std::string file = s.at("file");
+    SCOPED_TRACE(file + " " + s.at("pointer").get<std::string>());
+    const nlohmann::json doc = read_json(r.dir / file);
+    const nlohmann::json::json_pointer p(s.at("pointer").get<std::string>());
+    ASSERT_TRUE(doc.contains(p));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, s.at("format").get<std::string>().c_str(), doc.at(p).get<double>());
+    std::string expected = buf;
+    if (expected == "-0") expected = "0";
+    EXPECT_EQ(s.at("text").get<std::string>(), expected);
+  }
+}
+
+TEST(Report, EveryNumberInItsTablesIsARecordedOne) {
+  const auto& r = Reproduction::get();
+  const nlohmann::json sources = read_json(r.dir / "report_sources.json");
+  std::istringstream md(read_text(r.dir / "report.md"));
+  // What the paper states, quoted as words: these are the paper's, not a file's.
+  const std::vector<std::string> statements = {"s → 0", "ξ → 0", "0, eq. (25)"};
+  std::size_t next = 0, table_numbers = 0;
+  std::string line;
+  while (std::getline(md, line)) {
+    if (line.rfind("|", 0) != 0 || line.rfind("|---", 0) == 0) continue;
+    const auto cells = cells_of(line);
+    // The first cell names the row (a quantity or a key), the others hold values.
+    for (std::size_t c = 1; c < cells.size(); ++c) {
+      std::string cell = cells[c];
+      for (const std::string& s : statements) {
+        if (const auto at = cell.find(s); at != std::string::npos) cell.erase(at, s.size());
+      }
+      for (const std::string& n : numbers_in(cell)) {
+        ++table_numbers;
+        ASSERT_LT(next, sources.size()) << "a number with no source: " << n << " in " << line;
+        EXPECT_EQ(n, sources[next].at("text").get<std::string>()) << line;
+        ++next;
+      }
+    }
+  }
+  EXPECT_EQ(next, sources.size()) << "every recorded number appears in a table, in order";
+  EXPECT_GT(table_numbers, 50u);
+}
+
+TEST(Report, NamesTheVersionOfEachRun) {
+  const auto& r = Reproduction::get();
+  const std::string md = read_text(r.dir / "report.md");
+  for (const char* run : {"paper_stability", "paper_l2_gain_a", "paper_l2_gain_a_unknown"}) {
+    const nlohmann::json s = read_json(r.dir / run / "summary.json");
+    EXPECT_NE(md.find("| `" + std::string(run) + "` | `" + s.at("scenario").get<std::string>() + "` |"), std::string::npos);
+    EXPECT_NE(md.find("`" + s.at("visforce_version").get<std::string>() + "`"), std::string::npos);
+  }
+}
+
+TEST(Report, QuotesTheLooseEndsOfThePaperNotesVerbatim) {
+  const auto& r = Reproduction::get();
+  const std::string notes = read_text(std::string(VISFORCE_SOURCE_DIR) + "/docs/paper-notes.md");
+  const std::string md = read_text(r.dir / "report.md");
+  // The section's body: from the line after its heading to the next "## " heading or the end.
+  const auto heading = notes.find("\n## Where the paper and the physics disagree");
+  ASSERT_NE(heading, std::string::npos);
+  const auto body = notes.find('\n', heading + 1) + 1;
+  const auto next = notes.find("\n## ", body);
+  std::string section = notes.substr(body, next == std::string::npos ? std::string::npos : next - body);
+  while (!section.empty() && (section.back() == '\n' || section.back() == ' ')) section.pop_back();
+  ASSERT_GT(section.size(), 1000u);
+  EXPECT_NE(md.find(section), std::string::npos) << "every number of the loose ends is the notes' own";
+}
+
+TEST(Report, ListsEveryFigureWithACaption) {
+  const auto& r = Reproduction::get();
+  const std::string md = read_text(r.dir / "report.md");
+  for (const char* f : {"fig4_xi.png", "fig5_s.png", "fig6_z.png", "passivity.png", "torques.png", "image_plane.png",
+                        "gamma_map.png", "arm_strobe.png", "arm.gif"}) {
+    EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << f;
+  }
+  EXPECT_NE(md.find("| `run paper_stability` | 0.25 |"), std::string::npos) << "the timings table";
+}
+
+/// chromium, or "" when it is not installed.
+std::string chromium() {
+  for (const char* p : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
+    if (std::filesystem::exists(p)) return p;
+  }
+  return "";
+}
+
+std::vector<std::string> chromium_flags(const std::filesystem::path& profile) {
+  // Without the background-networking flags Chromium tries to reach its services, which fails
+  // on a machine without network.
+  return {"--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+          "--disable-background-networking", "--disable-component-update", "--disable-sync",
+          "--disable-dev-shm-usage", "--user-data-dir=" + profile.string(), "--virtual-time-budget=10000"};
+}
+
+TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
+  const std::string browser = chromium();
+  if (browser.empty()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const auto& r = Reproduction::get();
+  const std::string html = read_text(r.dir / "report.html");
+  std::size_t images = 0;
+  for (auto at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) ++images;
+  ASSERT_EQ(images, 9u);
+  // A copy of the page with a script that, once everything has loaded, writes what it found into
+  // the document: the number of images that decoded and the names of those that did not.
+  std::string page = html;
+  const std::string script =
+      "<script>window.addEventListener('load', () => { const imgs = [...document.images];"
+      " const bad = imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src);"
+      " document.body.setAttribute('data-images', 'loaded ' + (imgs.length - bad.length) + ' broken [' + bad.join(' ') + ']');"
+      " });</script>";
+  page.insert(page.rfind("</body>"), script);
+  { std::ofstream(r.dir / "report_check.html") << page; }
+
+  const auto profile = r.dir / "chromium-profile";
+  std::filesystem::create_directories(profile);
+  auto flags = chromium_flags(profile);
+  const auto dom_file = r.dir / "dom.html";
+  // --dump-dom writes to stdout: run it through a file by a tiny wrapper with no shell of our own.
+  flags.push_back("--dump-dom");
+  flags.push_back("file://" + (r.dir / "report_check.html").string());
+  std::vector<std::string> sh = {"-c", "exec \"$0\" \"$@\" > dom.html 2> chromium.log", browser};
+  sh.insert(sh.end(), flags.begin(), flags.end());
+  ASSERT_EQ(run_child_process("/bin/sh", sh, r.dir), 0) << read_text(r.dir / "chromium.log");
+  const std::string dom = read_text(dom_file);
+  EXPECT_NE(dom.find("data-images=\"loaded 9 broken []\""), std::string::npos)
+      << dom.substr(0, std::min<std::size_t>(dom.size(), 400));
+
+  // A screenshot of the page as a reader sees it: a PNG of the window's size.
+  auto shot = chromium_flags(profile);
+  shot.push_back("--window-size=1280,4000");
+  shot.push_back("--screenshot=" + (r.dir / "report_screenshot.png").string());
+  shot.push_back("file://" + (r.dir / "report.html").string());
+  std::vector<std::string> sh_shot = {"-c", "exec \"$0\" \"$@\" 2> chromium-screenshot.log", browser};
+  sh_shot.insert(sh_shot.end(), shot.begin(), shot.end());
+  ASSERT_EQ(run_child_process("/bin/sh", sh_shot, r.dir), 0) << read_text(r.dir / "chromium-screenshot.log");
+  const auto [w, h] = testing::png_size(read_text(r.dir / "report_screenshot.png"));
+  EXPECT_EQ(w, 1280u);
+  EXPECT_EQ(h, 4000u);
+}
+
+}  // namespace
+}  // namespace visforce

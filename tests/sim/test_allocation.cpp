@@ -1,0 +1,198 @@
+// The hot path never allocates (issue: performance): many controller updates, closed-loop
+// right-hand sides and integrator steps (dopri5 controlled, dopri5 dense output, RK4) under a
+// replaced global operator new that counts.
+//
+// The replacement forwards to malloc and free, so it also works under AddressSanitizer: the
+// executable's operator new takes precedence over the sanitizer runtime's, and the sanitizer still
+// watches the memory through its malloc and free.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <new>
+#include <string>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "visforce/sim/closed_loop.hpp"
+#include "visforce/core/controller.hpp"
+#include "visforce/io/scenario_file.hpp"
+
+namespace {
+
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* allocate(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+
+void* allocate_aligned(std::size_t size, std::align_val_t alignment) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = std::max(static_cast<std::size_t>(alignment), sizeof(void*));
+  void* p = nullptr;
+  if (posix_memalign(&p, a, size == 0 ? 1 : size) != 0) return nullptr;
+  return p;
+}
+
+void* allocate_or_throw(std::size_t size) {
+  void* p = allocate(size);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+void* allocate_aligned_or_throw(std::size_t size, std::align_val_t alignment) {
+  void* p = allocate_aligned(size, alignment);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+/// Counts the allocations made while it lives.
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~AllocationCounter() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+}  // namespace
+
+void* operator new(std::size_t size) { return allocate_or_throw(size); }
+void* operator new[](std::size_t size) { return allocate_or_throw(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
+void* operator new(std::size_t size, std::align_val_t a) { return allocate_aligned_or_throw(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a) { return allocate_aligned_or_throw(size, a); }
+void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return allocate_aligned(size, a);
+}
+void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return allocate_aligned(size, a);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace {
+
+using namespace visforce;
+namespace odeint = boost::numeric::odeint;
+
+// Gain A has everything switched on: a moving target (ṗ_wo known to the controller) and the
+// supply and L2 integrals; paper_stability is the static case.
+Scenario scenario(const char* name) {
+  return load_scenario_file(std::string(VISFORCE_SOURCE_DIR "/scenarios/") + name + ".yaml");
+}
+
+// The counter itself: an explicit call of operator new (which the compiler may not elide) is seen.
+TEST(Allocation, CounterSeesAnAllocation) {
+  long n = 0;
+  {
+    AllocationCounter counter;
+    void* p = ::operator new(64);
+    ::operator delete(p);
+    n = counter.count();
+  }
+  EXPECT_EQ(n, 1);
+}
+
+TEST(Allocation, ControllerUpdateAllocatesNothing) {
+  for (const char* name : {"paper_stability", "paper_l2_gain_a"}) {
+    const Scenario sc = scenario(name);
+    const PassivityController controller(sc.controller);
+    ControllerOutput out;
+    double sum = 0;
+    AllocationCounter counter;
+    for (int i = 0; i < 10000; ++i) {
+      const Measurement m{1e-4 * i, Vec2(1.6 + 1e-5 * i, -1.7), Vec2(0.4, -0.8), Vec2(3.0, 0.0), Vec2(12.0, -250.0)};
+      controller.update(m, out);
+      sum += out.tau[0] + controller.update(m)[1];
+      controller.update(m, TwoLinkArm::trig(m.q), out);
+      sum += out.tau[1];
+    }
+    EXPECT_EQ(counter.count(), 0) << name;
+    EXPECT_TRUE(std::isfinite(sum));
+  }
+}
+
+TEST(Allocation, RightHandSideAndEvaluateAllocateNothing) {
+  for (const char* name : {"paper_stability", "paper_l2_gain_a"}) {
+    const Scenario sc = scenario(name);
+    const ClosedLoop loop = make_closed_loop(sc);
+    LoopState x = initial_state(sc), dx{};
+    LoopSample sample;
+    AllocationCounter counter;
+    for (int i = 0; i < 10000; ++i) {
+      loop(x, dx, 1e-4 * i);
+      loop.evaluate(1e-4 * i, x, sample);
+      x[2] += 1e-6 * dx[2];
+    }
+    EXPECT_EQ(counter.count(), 0) << name;
+    EXPECT_EQ(loop.rhs_evaluations(), 10000u);
+  }
+}
+
+TEST(Allocation, Rk4StepsAllocateNothing) {
+  const Scenario sc = scenario("paper_l2_gain_a");
+  const ClosedLoop loop = make_closed_loop(sc);
+  odeint::runge_kutta4<LoopState> stepper;
+  LoopState x = initial_state(sc);
+  AllocationCounter counter;
+  double t = 0;
+  for (int i = 0; i < 5000; ++i) {
+    stepper.do_step(std::cref(loop), x, t, 1e-4);
+    t += 1e-4;
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(loop.rhs_evaluations(), 0u);
+}
+
+TEST(Allocation, Dopri5ControlledStepsAllocateNothing) {
+  const Scenario sc = scenario("paper_l2_gain_a");
+  const ClosedLoop loop = make_closed_loop(sc);
+  auto stepper = odeint::make_controlled(1e-12, 1e-9, odeint::runge_kutta_dopri5<LoopState>());
+  LoopState x = initial_state(sc);
+  double t = 0, dt = 1e-4;
+  int accepted = 0;
+  AllocationCounter counter;
+  for (int i = 0; i < 5000 && t < 1.0; ++i) {
+    if (stepper.try_step(std::cref(loop), x, t, dt) == odeint::success) ++accepted;
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(accepted, 10);
+}
+
+TEST(Allocation, Dopri5DenseOutputStepsAllocateNothing) {
+  const Scenario sc = scenario("paper_l2_gain_a");
+  const ClosedLoop loop = make_closed_loop(sc);
+  auto dense = odeint::make_dense_output(1e-12, 1e-9, odeint::runge_kutta_dopri5<LoopState>());
+  dense.initialize(initial_state(sc), 0.0, 1e-4);
+  LoopState xs;
+  double checksum = 0;
+  AllocationCounter counter;
+  for (int i = 0; i < 2000 && dense.current_time() < 1.0; ++i) {
+    const auto [t0, t1] = dense.do_step(std::cref(loop));
+    dense.calc_state(0.5 * (t0 + t1), xs);
+    checksum += xs[0];
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(checksum));
+}
+
+}  // namespace
