@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/mujoco/mujoco_plant.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/run/run_scenario.hpp"
 
 namespace visforce::cli {
 
@@ -24,20 +24,11 @@ Command add_run(CLI::App& app) {
               return kOk;
             }
             const std::filesystem::path dir = o->output_dir(sc.name);
-            const ClosedLoop loop = make_closed_loop(sc);
-            SimulationResult r;
-            nlohmann::ordered_json summary;
-            if (sc.plant_kind == SimulationPlant::mujoco) {
-              MujocoRun run = run_on_mujoco(sc);  // also runs the analytic plant, for the comparison
-              r = std::move(run.result);
-              summary = std::move(run.summary);
-            } else {
-              r = simulate(loop, initial_state(sc), sc.simulation);
-              summary = run_summary(sc, loop, r);
-            }
+            const RunResult run = run_scenario(sc);
+            const SimulationResult& r = run.simulation;
             std::filesystem::create_directories(dir);
             write_trajectory_csv(dir / "trajectory.csv", r);
-            write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+            write_file_atomically(dir / "summary.json", run.summary.dump(2) + "\n");
             for (const auto& e : r.events) {
               std::cerr << "event at t = " << e.t << " s: " << e.kind << ": " << e.detail << "\n";
             }

@@ -89,6 +89,6 @@ TEST(Format, ShortAndShortest) {
   EXPECT_EQ(visforce::format_short(2.0 / 3.0, 4), "0.6667");
   EXPECT_EQ(visforce::format_short(1234567.0, 3), "1.23e+06");
   EXPECT_EQ(visforce::format_shortest(0.1), "0.1");
-  EXPECT_EQ(visforce::format_shortest(1e400 * 0.0 + 5e-324), "5e-324");
+  EXPECT_EQ(visforce::format_shortest(std::numeric_limits<double>::denorm_min()), "5e-324");
   EXPECT_EQ(visforce::format_exact(-0.0), "0");
 }
