@@ -30,7 +30,7 @@ Command add_run(CLI::App& app) {
             write_trajectory_csv(dir / "trajectory.csv", r);
             write_file_atomically(dir / "summary.json", run.summary.dump(2) + "\n");
             for (const auto& e : r.events) {
-              std::cerr << "event at t = " << e.t << " s: " << e.kind << ": " << e.detail << "\n";
+              std::cerr << "event at t = " << e.t << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
             }
             std::cerr << sc.name << ": " << to_string(r.status) << ", " << r.samples.size() << " samples, "
                       << r.steps << " steps -> " << dir.string() << "\n";

@@ -106,6 +106,7 @@ std::string verdict(const ConfigurationScan& s, const std::optional<double>& gam
 }  // namespace
 
 Certificate certify(const Scenario& sc, bool worst_case) {
+  require_analytic_plant(sc, "certify");
   Certificate c;
   c.scenario = sc.name;
   c.gamma = sc.gamma;

@@ -2,10 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <tbb/parallel_for.h>
 
 namespace visforce {
+
+void require_analytic_plant(const Scenario& sc, const char* what) {
+  if (sc.plant_kind == SimulationPlant::analytic) return;
+  throw std::invalid_argument(std::string("simulation.plant = ") + to_string(sc.plant_kind) + ": " + what +
+                              " simulates the analytic plant, whose model Theorems 1 and 2 are about; use "
+                              "simulation.plant = analytic (a MuJoCo run is compared with it by visforce run)");
+}
 namespace {
 
 const char* kChannels[] = {"target_y", "force_x", "force_y"};
@@ -63,6 +72,7 @@ std::vector<double> worst_case_frequencies(const WorstCaseOptions& o) {
 }
 
 WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& o) {
+  require_analytic_plant(scenario, "the worst-case search");
   Scenario eq = at_equilibrium(scenario);
   eq.controller.target_velocity = loop;
   const std::vector<double> freqs = worst_case_frequencies(o);

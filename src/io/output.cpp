@@ -125,7 +125,7 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
   j["steps"] = r.steps;
   j["rhs_evaluations"] = r.rhs_evaluations;
   J events = J::array();
-  for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", e.kind}, {"detail", e.detail}});
+  for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
   j["events"] = events;
   j["resolved_scenario"] = scenario_to_json(sc);
   return j;

@@ -8,7 +8,7 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "core/format.hpp"
+#include "visforce/sim/monitor.hpp"
 
 namespace visforce {
 namespace odeint = boost::numeric::odeint;
@@ -18,16 +18,12 @@ bool all_finite(const LoopState& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
-bool sample_finite(const LoopSample& s) {
-  return s.tau.allFinite() && s.ddq.allFinite() && s.s.allFinite() && s.xi.allFinite() && std::isfinite(s.V) &&
-         std::isfinite(s.uv) && std::isfinite(s.z_norm);
-}
-
 // Records the samples, watches the assumptions of the analysis, and owns the result.
 class Recorder {
  public:
   Recorder(const ClosedLoop& loop, const SimulationOptions& o, SimulationResult& r)
-      : loop_(loop), o_(o), r_(r), n_(output_sample_count(o)) {
+      : loop_(loop), o_(o), r_(r), monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
+        n_(output_sample_count(o)) {
     r_.samples.reserve(n_);
   }
 
@@ -38,56 +34,30 @@ class Recorder {
   // Records the sample at next_time() from the state there; false when it is not finite.
   bool record(const LoopState& x) {
     const double t = next_time();
-    if (!all_finite(x)) return fail(t, "non_finite", "the state became non-finite");
+    if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     LoopSample s;
     loop_.evaluate(t, x, s);
-    if (!sample_finite(s)) return fail(t, "non_finite", "a torque, error or storage value became non-finite");
-    watch(s);
+    if (!sample_finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
+    monitor_.watch(s);
     r_.samples.push_back(s);
     last_ = x;
     ++k_;
     return true;
   }
 
-  bool fail(double t, const char* kind, std::string detail) {
-    r_.events.push_back({t, kind, std::move(detail)});
-    r_.status = RunStatus::failed;
+  bool fail(double t, EventKind kind, std::string detail) {
+    monitor_.fail(t, kind, std::move(detail));
     return false;
   }
 
  private:
-  // An event when a condition starts to hold, not at every sample while it holds. The detail is
-  // built only then.
-  template <class Detail>
-  void flag(bool now_bad, bool& was_bad, double t, const char* kind, Detail detail) {
-    if (now_bad && !was_bad) {
-      r_.events.push_back({t, kind, detail()});
-      if (r_.status == RunStatus::ok) r_.status = RunStatus::assumption_violated;
-    }
-    was_bad = now_bad;
-  }
-
-  void watch(const LoopSample& s) {
-    flag(std::abs(s.det_J) < o_.singular_det, singular_, s.t, "jacobian_near_singular", [&] {
-      return "|det J_p| = " + format_short(std::abs(s.det_J)) + " m^2 < " + format_short(o_.singular_det) +
-             " (Assumption 1)";
-    });
-    flag(!s.in_contact, lost_contact_, s.t, "contact_lost", [&] {
-      return "penetration x0 - x = " + format_short(loop_.plant().wall().penetration(s.p_wc)) +
-             " m < 0: the wall no longer touches the end-effector";
-    });
-    flag(!s.in_image, outside_, s.t, "target_outside_image", [&] {
-      return "f = (" + format_short(s.f[0]) + ", " + format_short(s.f[1]) + ") px lies outside the image";
-    });
-  }
-
   const ClosedLoop& loop_;
   const SimulationOptions& o_;
   SimulationResult& r_;
+  AssumptionMonitor monitor_;
   std::size_t n_;
   std::size_t k_ = 0;
   LoopState last_{};
-  bool singular_ = false, lost_contact_ = false, outside_ = false;
 };
 
 // The loop on one segment [a, b) between breakpoints: the last stages of a step that ends at b are
@@ -98,16 +68,6 @@ struct Segment {
 
   void operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept { loop(x, dxdt, std::min(t, last)); }
 };
-
-std::vector<double> segment_ends(const ClosedLoop& loop, double duration) {
-  std::vector<double> ends;
-  loop.plant().parameters().target.breakpoints(duration, ends);
-  loop.plant().parameters().disturbance.breakpoints(duration, ends);
-  ends.push_back(duration);
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  return ends;
-}
 
 // Tolerance for "this time is that time", relative to the time scale of the run.
 double time_tolerance(const SimulationOptions& o) { return 1e-12 * std::max(1.0, o.duration); }
@@ -131,7 +91,7 @@ void run_dopri5(const ClosedLoop& loop, LoopState x, const SimulationOptions& o,
       ++r.steps;
       t = t_new;
       if (!all_finite(dense.current_state())) {
-        rec.fail(t, "non_finite", "the state became non-finite");
+        rec.fail(t, EventKind::non_finite, "the state became non-finite");
         return;
       }
       while (!rec.done() && rec.next_time() <= std::min(t_new, b) + eps) {
@@ -139,7 +99,7 @@ void run_dopri5(const ClosedLoop& loop, LoopState x, const SimulationOptions& o,
         if (!rec.record(xs)) return;
       }
       if (r.steps >= o.max_steps) {
-        rec.fail(t, "integrator_failure", "more than " + std::to_string(o.max_steps) + " steps");
+        rec.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
         return;
       }
       (void)t_old;
@@ -167,14 +127,14 @@ void run_rk4(const ClosedLoop& loop, LoopState x, const SimulationOptions& o, co
       ++r.steps;
       t = next;
       if (!all_finite(x)) {
-        rec.fail(t, "non_finite", "the state became non-finite");
+        rec.fail(t, EventKind::non_finite, "the state became non-finite");
         return;
       }
       if (!rec.done() && t >= rec.next_time() - time_tolerance(o)) {
         if (!rec.record(x)) return;
       }
       if (r.steps >= o.max_steps) {
-        rec.fail(t, "integrator_failure", "more than " + std::to_string(o.max_steps) + " steps");
+        rec.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
         return;
       }
     }
@@ -197,7 +157,7 @@ SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const Sim
   const std::uint64_t evaluations_before = loop.rhs_evaluations();
   r.final_state = x0;
   if (rec.record(x0)) {
-    const std::vector<double> ends = segment_ends(loop, o.duration);
+    const std::vector<double> ends = segment_ends(loop.plant().parameters(), o.duration);
     try {
       if (o.integrator == Integrator::dopri5) {
         run_dopri5(loop, x0, o, ends, rec, r);
@@ -205,7 +165,7 @@ SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const Sim
         run_rk4(loop, x0, o, ends, rec, r);
       }
     } catch (const std::exception& e) {
-      rec.fail(r.samples.empty() ? 0.0 : r.samples.back().t, "integrator_failure", e.what());
+      rec.fail(r.samples.empty() ? 0.0 : r.samples.back().t, EventKind::integrator_failure, e.what());
     }
   }
   if (r.status == RunStatus::failed && !r.samples.empty()) {
@@ -214,18 +174,6 @@ SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const Sim
   }
   r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
   return r;
-}
-
-const char* to_string(RunStatus s) {
-  switch (s) {
-    case RunStatus::ok:
-      return "ok";
-    case RunStatus::assumption_violated:
-      return "assumption_violated";
-    case RunStatus::failed:
-      return "failed";
-  }
-  return "failed";
 }
 
 }  // namespace visforce

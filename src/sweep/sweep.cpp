@@ -617,7 +617,7 @@ std::string sweep_row(const SweepSpec& spec, std::size_t index) {
     results += std::to_string(r.events.size());
     for (const Event& e : r.events) {
       if (!message.empty()) message += "; ";
-      message += "t = " + number17(e.t) + " s: " + e.kind + ": " + e.detail;
+      message += "t = " + number17(e.t) + " s: " + to_string(e.kind) + ": " + e.detail;
     }
     if (spec.certify) {
       const Certificate c = certify(sc, false);

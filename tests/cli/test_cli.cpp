@@ -375,6 +375,9 @@ const BadInvocation kBadInvocations[] = {
     {"validate_zero_duration", {"validate", "@S/paper_l2_gain_a.yaml", "--set", "simulation.duration=0"}, "simulation.duration = 0: must be > 0"},
     {"validate_missing_file", {"validate", "nofile.yaml"}, "nofile.yaml"},
     {"validate_malformed", {"validate", "malformed.yaml"}, "not valid YAML"},
+    // The certificates are of the analytic model: on the MuJoCo plant they are refused, never silently analytic.
+    {"certify_on_mujoco", {"certify", "@S/paper_l2_gain_a.yaml", "--out", "res", "--set", "simulation.plant=mujoco"},
+     "simulation.plant = mujoco: certify simulates the analytic plant"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, CliBadInput, ::testing::ValuesIn(kBadInvocations),

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 
@@ -66,7 +67,7 @@ TEST_P(PaperOnMujoco, ConvergesAndStaysCloseToTheAnalyticPlant) {
   // F_dx = 18 N keeps the tip pressed on the wall: MuJoCo's unilateral contact is never lost, so
   // the bilateral analytic wall is a fair comparison, and no event is raised.
   EXPECT_EQ(r.status, RunStatus::ok);
-  for (const Event& e : r.events) ADD_FAILURE() << e.t << ": " << e.kind << ": " << e.detail;
+  for (const Event& e : r.events) ADD_FAILURE() << e.t << ": " << to_string(e.kind) << ": " << e.detail;
   EXPECT_EQ(run.analytic.status, RunStatus::ok);
 
   // Converged: s and ξ at the end are at the rounding level of the equilibrium (the analytic plant
@@ -163,11 +164,11 @@ simulation: {duration: 0.05, plant: mujoco}
   EXPECT_TRUE(info.state_reset);
   bool reset = false, warning = false;
   for (const Event& e : r.events) {
-    if (e.kind == "mujoco_state_reset") {
+    if (e.kind == EventKind::mujoco_state_reset) {
       reset = true;
       EXPECT_NEAR(e.t, 0.01, 1e-3);
     }
-    if (e.kind == "mujoco_warning") {
+    if (e.kind == EventKind::mujoco_warning) {
       warning = true;
       EXPECT_NE(e.detail.find("QACC"), std::string::npos) << e.detail;
     }
@@ -181,16 +182,37 @@ simulation: {duration: 0.05, plant: mujoco}
   expect_no_mujoco_log();
 }
 
-// A warning raised outside a run is caught by the handler and kept for the caller, not printed and
-// not appended to MUJOCO_LOG.TXT.
-TEST_F(InTemporaryFolder, WarningsNeverWriteTheLog) {
-  const Scenario sc = load_scenario_file(scenario_path("paper_stability"), {"simulation.plant=mujoco"});
-  MujocoModel P(sc);
-  take_mujoco_warnings();
-  mj_warning(P.data(), mjWARN_BADCTRL, 0);
-  const auto w = take_mujoco_warnings();
-  ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find("CTRL"), std::string::npos) << w[0];
+// MuJoCo's handlers are process-wide. visforce installs its own only while it calls MuJoCo, so a
+// host program's handlers are in place before, between and after visforce's calls, and see nothing
+// of what visforce collects.
+int g_host_warnings = 0;
+void host_warning(const char*) { ++g_host_warnings; }
+void host_error(const char* message) { throw std::runtime_error(std::string("host: ") + message); }
+
+TEST_F(InTemporaryFolder, HostHandlersAreRestoredAfterEveryCall) {
+  void (*const before_warning)(const char*) = mju_user_warning;
+  void (*const before_error)(const char*) = mju_user_error;
+  mju_user_warning = &host_warning;
+  mju_user_error = &host_error;
+  g_host_warnings = 0;
+  {
+    const Scenario sc =
+        load_scenario_file(scenario_path("paper_stability"), {"simulation.plant=mujoco", "simulation.duration=0.05"});
+    MujocoModel P(sc);
+    EXPECT_EQ(mju_user_warning, &host_warning);
+    EXPECT_EQ(mju_user_error, &host_error);
+    const SimulationResult r = simulate_mujoco(sc, P, PassivityController(sc.controller));
+    EXPECT_EQ(r.status, RunStatus::ok);
+    EXPECT_EQ(mju_user_warning, &host_warning);
+    EXPECT_EQ(mju_user_error, &host_error);
+    // Outside visforce's calls a warning goes to the host's handler, not into visforce's list.
+    take_mujoco_warnings();
+    mj_warning(P.data(), mjWARN_BADCTRL, 0);
+    EXPECT_EQ(g_host_warnings, 1);
+    EXPECT_TRUE(take_mujoco_warnings().empty());
+  }
+  mju_user_warning = before_warning;
+  mju_user_error = before_error;
   expect_no_mujoco_log();
 }
 

@@ -25,11 +25,11 @@ Scenario scenario(const char* name, const std::vector<std::string>& overrides = 
 
 SimulationResult run(const Scenario& sc) { return simulate(make_closed_loop(sc), initial_state(sc), sc.simulation); }
 
-bool has_event(const SimulationResult& r, const std::string& kind) {
+bool has_event(const SimulationResult& r, EventKind kind) {
   return std::any_of(r.events.begin(), r.events.end(), [&](const Event& e) { return e.kind == kind; });
 }
 
-const Event& first_event(const SimulationResult& r, const std::string& kind) {
+const Event& first_event(const SimulationResult& r, EventKind kind) {
   return *std::find_if(r.events.begin(), r.events.end(), [&](const Event& e) { return e.kind == kind; });
 }
 
@@ -156,9 +156,9 @@ TEST(SimulationEvents, UnilateralWallLosesContact) {
   // F_dx = −5 N asks the wall to pull: a unilateral wall cannot, the arm leaves it.
   const SimulationResult r = run(scenario(
       "paper_stability", {"wall.contact=unilateral", "controller.desired_force=-5", "simulation.duration=2"}));
-  ASSERT_TRUE(has_event(r, "contact_lost"));
+  ASSERT_TRUE(has_event(r, EventKind::contact_lost));
   EXPECT_EQ(r.status, RunStatus::assumption_violated);
-  const Event& e = first_event(r, "contact_lost");
+  const Event& e = first_event(r, EventKind::contact_lost);
   std::printf("[ measured ] contact_lost at t = %g: %s\n", e.t, e.detail.c_str());
   const auto k = static_cast<std::size_t>(std::lround(e.t * 1000));
   EXPECT_FALSE(r.samples[k].in_contact);
@@ -171,10 +171,10 @@ TEST(SimulationEvents, TargetLeavesSmallImage) {
   // (|c_ey| ≈ 1000 px at t ≈ 0.1 s).
   const SimulationResult r =
       run(scenario("paper_stability", {"camera.image_size=[2000, 1000]", "simulation.duration=1"}));
-  ASSERT_TRUE(has_event(r, "target_outside_image"));
+  ASSERT_TRUE(has_event(r, EventKind::target_outside_image));
   EXPECT_EQ(r.status, RunStatus::assumption_violated);
   EXPECT_TRUE(r.samples.front().in_image);
-  const Event& e = first_event(r, "target_outside_image");
+  const Event& e = first_event(r, EventKind::target_outside_image);
   std::printf("[ measured ] target_outside_image at t = %g: %s\n", e.t, e.detail.c_str());
   EXPECT_GT(e.t, 0.0);
   const Vec2 f = r.samples[static_cast<std::size_t>(std::lround(e.t * 1000))].f;
@@ -188,9 +188,9 @@ TEST(SimulationEvents, JacobianNearSingular) {
   // threshold of 0.06 lies between: the start is valid (0.2 would be refused by the scenario's
   // check of q(0)), and the run crosses it.
   const SimulationResult r = run(scenario("paper_stability", {"analysis.singular_det=0.06", "simulation.duration=2"}));
-  ASSERT_TRUE(has_event(r, "jacobian_near_singular"));
+  ASSERT_TRUE(has_event(r, EventKind::jacobian_near_singular));
   EXPECT_EQ(r.status, RunStatus::assumption_violated);
-  const Event& e = first_event(r, "jacobian_near_singular");
+  const Event& e = first_event(r, EventKind::jacobian_near_singular);
   std::printf("[ measured ] jacobian_near_singular at t = %g: %s\n", e.t, e.detail.c_str());
   EXPECT_LT(std::abs(r.samples[static_cast<std::size_t>(std::lround(e.t * 1000))].det_J), 0.06);
   EXPECT_GE(std::abs(r.samples.front().det_J), 0.06);
@@ -211,12 +211,12 @@ TEST(SimulationFailure, BlowUpStopsWithFiniteSamples) {
                                                    "simulation.step=0.01", "simulation.duration=2"});
   const SimulationResult r = run(sc);
   EXPECT_EQ(r.status, RunStatus::failed);
-  EXPECT_TRUE(has_event(r, "non_finite") || has_event(r, "integrator_failure"));
+  EXPECT_TRUE(has_event(r, EventKind::non_finite) || has_event(r, EventKind::integrator_failure));
   ASSERT_FALSE(r.samples.empty());
   EXPECT_LT(r.samples.size(), output_sample_count(sc.simulation));
   for (const LoopSample& s : r.samples) EXPECT_TRUE(all_finite(s)) << "t = " << s.t;
   EXPECT_EQ(r.final_time, r.samples.back().t);
-  std::printf("[ measured ] blow-up: %s at t = %g after %zu samples\n", r.events.back().kind.c_str(), r.events.back().t,
+  std::printf("[ measured ] blow-up: %s at t = %g after %zu samples\n", to_string(r.events.back().kind), r.events.back().t,
               r.samples.size());
   EXPECT_TRUE(std::all_of(r.final_state.begin(), r.final_state.end(), [](double v) { return std::isfinite(v); }));
 }

@@ -31,6 +31,7 @@ struct Certificate {
 };
 
 /// Simulates the scenario with each loop and certifies both. `worst_case` false skips the search.
+/// Throws std::invalid_argument for a scenario on the MuJoCo plant (require_analytic_plant).
 Certificate certify(const Scenario& scenario, bool worst_case = true);
 
 nlohmann::ordered_json certificate_json(const Certificate& certificate);

@@ -25,7 +25,8 @@ struct TuneResult {
   Scenario tuned;                      ///< the scenario with the tuned gains, named <name>_tuned
 };
 
-/// Throws std::invalid_argument naming the bound when lo <= 0 or lo > hi.
+/// Works on the controller's model alone and never simulates, so the gains it finds hold whichever
+/// plant the scenario names. Throws std::invalid_argument naming the bound when lo <= 0 or lo > hi.
 TuneResult tune(const Scenario& scenario, const TuneOptions& options);
 
 }  // namespace visforce

@@ -25,6 +25,10 @@ struct WorstCaseResult {
   std::vector<WorstCaseProbe> probes;  ///< in the order frequency, then channel
 };
 
+/// Throws std::invalid_argument naming simulation.plant unless the scenario runs on the analytic
+/// plant: the analyses simulate the model the theorems are about, and never silently another plant.
+void require_analytic_plant(const Scenario& scenario, const char* what);
+
 /// The scenario moved to its equilibrium at q(0): q̇(0) = 0, the wall's rest point placed so that
 /// F(0) = (F_dx, 0) and the target so that c_ey(0) = 0, so x(0) = 0. Static target, no disturbance.
 Scenario at_equilibrium(const Scenario& scenario);
@@ -32,7 +36,7 @@ Scenario at_equilibrium(const Scenario& scenario);
 /// The frequencies of the search, log-spaced over the range, ends included.
 std::vector<double> worst_case_frequencies(const WorstCaseOptions& options);
 
-/// Runs the family on the equilibrium of `scenario` with the controller's target_velocity set to
+/// Runs the family on the equilibrium of `scenario` (analytic plant only) with the controller's target_velocity set to
 /// `loop`. Probes run in parallel; the result does not depend on the thread count.
 WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& options);
 

@@ -37,14 +37,11 @@ class MujocoModel {
   /// frictionless contact cannot give, and std::runtime_error with MuJoCo's message when the model
   /// does not compile.
   explicit MujocoModel(const Scenario& scenario);
-  ~MujocoModel();
-  MujocoModel(const MujocoModel&) = delete;
-  MujocoModel& operator=(const MujocoModel&) = delete;
 
-  mjModel_* model() { return m_; }
-  const mjModel_* model() const { return m_; }
-  mjData_* data() { return d_; }
-  const mjData_* data() const { return d_; }
+  mjModel_* model() { return m_.get(); }
+  const mjModel_* model() const { return m_.get(); }
+  mjData_* data() { return d_.get(); }
+  const mjData_* data() const { return d_.get(); }
 
   /// The MJCF this model was compiled from (what `visforce export-mjcf` writes).
   const std::string& xml() const { return xml_; }
@@ -77,8 +74,14 @@ class MujocoModel {
   const std::vector<std::string>& warnings() const { return load_warnings_; }
 
  private:
-  mjModel_* m_ = nullptr;
-  mjData_* d_ = nullptr;
+  struct ModelDeleter {
+    void operator()(mjModel_* m) const;
+  };
+  struct DataDeleter {
+    void operator()(mjData_* d) const;
+  };
+  std::unique_ptr<mjModel_, ModelDeleter> m_;
+  std::unique_ptr<mjData_, DataDeleter> d_;
   std::string xml_;
   double S_ = 0, A_ = 0, x0_ = 0;
   int tip_body_ = -1, tip_geom_ = -1, wall_geom_ = -1, site_ = -1, mocap_ = -1;
@@ -88,9 +91,10 @@ class MujocoModel {
 /// The MJCF of the scenario's plant with the contact stiffness set from the compiled model.
 std::string export_mjcf(const Scenario& scenario);
 
-/// Warnings MuJoCo raised on this thread since the last call, in order; clears them. MuJoCo's
-/// warning and error handlers are installed by the first MujocoModel, so that MuJoCo never prints
-/// them or writes MUJOCO_LOG.TXT; a MuJoCo error becomes a std::runtime_error.
+/// Warnings MuJoCo raised on this thread since the last call, in order; clears them. visforce's
+/// warning and error handlers are installed only while it calls MuJoCo (building a MujocoModel,
+/// simulate_mujoco), so that MuJoCo never prints them or writes MUJOCO_LOG.TXT there, and a MuJoCo
+/// error becomes a std::runtime_error; the host program's handlers are restored afterwards.
 std::vector<std::string> take_mujoco_warnings();
 
 /// What a MuJoCo run adds to a SimulationResult.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "visforce/sim/closed_loop.hpp"
+#include "visforce/sim/events.hpp"
 
 namespace visforce {
 
@@ -21,20 +22,6 @@ struct SimulationOptions {
   double step = 1e-4;            ///< rk4 [s]
   double singular_det = 1e-3;    ///< |det J_p| below this is reported as near-singular [m^2]
   std::uint64_t max_steps = 50'000'000;  ///< an integrator that needs more has failed
-};
-
-/// Something that happened during a run that breaks an assumption of the analysis.
-struct Event {
-  double t = 0;
-  std::string kind;    ///< jacobian_near_singular | contact_lost | target_outside_image |
-                       ///< integrator_failure | non_finite
-  std::string detail;
-};
-
-enum class RunStatus {
-  ok,                  ///< finished, no event
-  assumption_violated, ///< finished, with events of the analysis' assumptions
-  failed,              ///< stopped early: integrator failure or a non-finite value
 };
 
 struct SimulationResult {
@@ -52,7 +39,5 @@ std::size_t output_sample_count(const SimulationOptions& options);
 
 /// Simulates `loop` from x0 at t = 0. Never throws for a failing integration: that becomes an event.
 SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& options);
-
-const char* to_string(RunStatus status);
 
 }  // namespace visforce

@@ -1,0 +1,150 @@
+// The scenario's plant as a compiled MuJoCo model.
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+#include <mujoco/mujoco.h>
+
+#include "core/format.hpp"
+#include "mujoco/handlers.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+
+namespace visforce {
+namespace {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+
+// Compiles MJCF text through MuJoCo's virtual file system: nothing is written to disk.
+ModelPtr compile(const std::string& xml) {
+  struct VfsDeleter {
+    void operator()(mjVFS* v) const {
+      mj_deleteVFS(v);
+      delete v;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
+  mj_defaultVFS(vfs.get());
+  const char* name = "visforce_plant.xml";
+  // One byte more than the text, for a terminating zero: the parser always finds the text's end.
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size()) + 1) != 0) {
+    throw std::runtime_error("MuJoCo: cannot create the model in its virtual file system");
+  }
+  const int i = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  static_cast<char*>(vfs->filedata[i])[xml.size()] = '\0';
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  if (!m) throw std::runtime_error(std::string("MuJoCo cannot compile the plant's model: ") + error);
+  return ModelPtr(m);
+}
+
+int id_of(const mjModel* m, int type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw std::runtime_error(std::string("MuJoCo model: no element named ") + name);
+  return id;
+}
+
+}  // namespace
+
+void MujocoModel::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void MujocoModel::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+
+MujocoModel::MujocoModel(const Scenario& sc) : x0_(sc.plant.wall.rest_point[0]) {
+  if (sc.plant.wall.stiffness[1] != 0.0) {
+    throw std::invalid_argument("wall.stiffness[1] = " + format_short(sc.plant.wall.stiffness[1]) +
+                                ": must be 0 for the MuJoCo model (its frictionless contact has no tangential "
+                                "stiffness k_ey)");
+  }
+  const mujoco_detail::HandlerScope handlers;
+  take_mujoco_warnings();
+  // Â depends only on the arm (and qpos0), not on S: compile once to read it, then with S.
+  const double k_ex = sc.plant.wall.stiffness[0];
+  {
+    ModelPtr probe = compile(mjcf_text(sc, k_ex));
+    A_ = probe->body_invweight0[2 * id_of(probe.get(), mjOBJ_BODY, "link2")];
+  }
+  S_ = k_ex * (1.0 - kMujocoImpedance) * A_;
+  xml_ = mjcf_text(sc, S_);
+  m_.reset(compile(xml_).release());
+  d_.reset(mj_makeData(m_.get()));
+  if (!d_) throw std::runtime_error("MuJoCo: cannot allocate the plant's data");
+  tip_body_ = id_of(m_.get(), mjOBJ_BODY, "link2");
+  tip_geom_ = id_of(m_.get(), mjOBJ_GEOM, "tip");
+  wall_geom_ = id_of(m_.get(), mjOBJ_GEOM, "wall");
+  site_ = id_of(m_.get(), mjOBJ_SITE, "end_effector");
+  mocap_ = m_->body_mocapid[id_of(m_.get(), mjOBJ_BODY, "target")];
+  load_warnings_ = take_mujoco_warnings();
+}
+
+void MujocoModel::set_state(const Vec2& q, const Vec2& dq) {
+  d_->qpos[0] = q[0];
+  d_->qpos[1] = q[1];
+  d_->qvel[0] = dq[0];
+  d_->qvel[1] = dq[1];
+}
+
+Vec2 MujocoModel::q() const { return Vec2(d_->qpos[0], d_->qpos[1]); }
+Vec2 MujocoModel::dq() const { return Vec2(d_->qvel[0], d_->qvel[1]); }
+
+Vec2 MujocoModel::end_effector() const {
+  const mjtNum* p = d_->site_xpos + 3 * site_;
+  return Vec2(p[0], p[1]);
+}
+
+double MujocoModel::end_effector_angle() const {
+  // site_xmat is the row-major rotation of the site frame: R(θ) in its top-left block.
+  const mjtNum* R = d_->site_xmat + 9 * site_;
+  return std::atan2(R[3], R[0]);
+}
+
+Vec2 MujocoModel::contact_force() const {
+  Vec2 F = Vec2::Zero();
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const bool tip_is_2 = c.geom2 == tip_geom_ && c.geom1 == wall_geom_;
+    const bool tip_is_1 = c.geom1 == tip_geom_ && c.geom2 == wall_geom_;
+    if (!tip_is_1 && !tip_is_2) continue;
+    mjtNum f[6];
+    mj_contactForce(m_.get(), d_.get(), i, f);
+    // f is in the contact frame, whose rows are the normal (from geom1 to geom2) and two tangents;
+    // a positive normal force pushes geom2 along the normal.
+    const double sign = tip_is_2 ? 1.0 : -1.0;
+    for (int k = 0; k < 3; ++k) {
+      F[0] += sign * f[k] * c.frame[3 * k + 0];
+      F[1] += sign * f[k] * c.frame[3 * k + 1];
+    }
+  }
+  return F;
+}
+
+bool MujocoModel::has_contact() const {
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    if ((c.geom1 == tip_geom_ && c.geom2 == wall_geom_) || (c.geom2 == tip_geom_ && c.geom1 == wall_geom_)) return true;
+  }
+  return false;
+}
+
+Mat2 MujocoModel::mass_matrix() const {
+  mjtNum M[4];
+  mj_fullM(m_.get(), M, d_->qM);
+  Mat2 out;
+  out << M[0], M[1], M[2], M[3];
+  return out;
+}
+
+Mat2 MujocoModel::jacobian() const {
+  mjtNum jacp[6];
+  mj_jacSite(m_.get(), d_.get(), jacp, nullptr, site_);
+  Mat2 J;
+  J << jacp[0], jacp[1], jacp[2], jacp[3];
+  return J;
+}
+
+std::string export_mjcf(const Scenario& sc) { return MujocoModel(sc).xml(); }
+
+}  // namespace visforce
