@@ -1,0 +1,89 @@
+#include "sweep/journal.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <stdexcept>
+#include <utility>
+
+#include "sweep/text.hpp"
+
+namespace visforce::sweep_detail {
+namespace fs = std::filesystem;
+namespace {
+
+std::string journal_header(const SweepSpec& spec, const SweepShard& shard) {
+  return "# visforce sweep journal " + spec.identity + " shard " + std::to_string(shard.index) + "/" +
+         std::to_string(shard.count) + " runs " + std::to_string(spec.run_count()) + "\n";
+}
+
+}  // namespace
+
+Journal::Journal(fs::path path, UniqueFd fd)
+    : path_(std::move(path)), fd_(std::move(fd)), last_sync_(std::chrono::steady_clock::now()) {}
+
+Journal Journal::open(const fs::path& path, const SweepSpec& spec, const SweepShard& shard,
+                      std::map<std::size_t, std::string>& done) {
+  Journal journal(path, UniqueFd(::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644)));
+  if (!journal.fd_) throw std::runtime_error("cannot open " + path.string());
+  const int fd = journal.fd_.get();
+  std::string text;
+  {
+    char buf[1 << 16];
+    ssize_t n;
+    while ((n = ::pread(fd, buf, sizeof buf, static_cast<off_t>(text.size()))) > 0) text.append(buf, n);
+    if (n < 0) throw std::runtime_error("cannot read " + path.string());
+  }
+  const std::string header = journal_header(spec, shard);
+  if (text.empty()) {
+    journal.write_all(header);
+    return journal;
+  }
+  if (text.compare(0, header.size(), header) != 0) {
+    throw std::invalid_argument(path.string() +
+                                " belongs to another sweep (a different sweep file, base scenario or shard): "
+                                "remove the folder or choose another --out");
+  }
+  std::size_t pos = header.size(), complete = header.size();
+  while (pos < text.size()) {
+    const auto nl = text.find('\n', pos);
+    if (nl == std::string::npos) break;  // a row cut short by a kill: run it again
+    const std::string_view line(text.data() + pos, nl - pos);
+    std::size_t index = 0;
+    if (row_index(line, index) && index < spec.run_count() && shard.contains(index)) {
+      done.emplace(index, std::string(line) + "\n");
+    }
+    pos = nl + 1;
+    complete = pos;
+  }
+  if (complete < text.size() && ::ftruncate(fd, static_cast<off_t>(complete)) != 0) {
+    throw std::runtime_error("cannot truncate " + path.string());
+  }
+  return journal;
+}
+
+void Journal::write_all(std::string_view s) {
+  while (!s.empty()) {
+    const ssize_t n = ::write(fd_.get(), s.data(), s.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("cannot write " + path_.string());
+    }
+    s.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+void Journal::append(std::string_view row) {
+  write_all(row);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sync_ > std::chrono::seconds(2)) {
+    ::fdatasync(fd_.get());
+    last_sync_ = now;
+  }
+}
+
+void Journal::sync() { ::fdatasync(fd_.get()); }
+
+}  // namespace visforce::sweep_detail

@@ -1,0 +1,45 @@
+#include "sweep/text.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace visforce::sweep_detail {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path.string() + ": cannot be read (no such file, or no permission)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void append_field(std::string& out, std::string_view v) {
+  const bool quote = v.find_first_of(",\"\n\r") != std::string_view::npos;
+  if (!quote) {
+    out.append(v);
+    return;
+  }
+  out += '"';
+  for (char c : v) {
+    if (c == '"') {
+      out += "\"\"";
+    } else if (c == '\n' || c == '\r') {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  out += '"';
+}
+
+bool row_index(std::string_view line, std::size_t& index) {
+  const auto comma = line.find(',');
+  if (comma == std::string_view::npos || comma == 0) return false;
+  const auto [p, ec] = std::from_chars(line.data(), line.data() + comma, index);
+  return ec == std::errc() && p == line.data() + comma;
+}
+
+}  // namespace visforce::sweep_detail

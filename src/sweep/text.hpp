@@ -1,0 +1,20 @@
+#pragma once
+// Text helpers the sweep's files share: whole files, CSV fields and the index that starts a row.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace visforce::sweep_detail {
+
+/// The whole file; throws std::invalid_argument naming it when it cannot be read.
+std::string read_text(const std::filesystem::path& path);
+
+/// Appends one CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180); line
+/// breaks become spaces so that every row is one line.
+void append_field(std::string& out, std::string_view v);
+
+/// The run index at the start of a row of sweep.csv or the journal; false when the line is not a row.
+bool row_index(std::string_view line, std::size_t& index);
+
+}  // namespace visforce::sweep_detail
