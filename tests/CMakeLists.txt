@@ -22,6 +22,7 @@ set(VISFORCE_TESTS
   io/test_scenario
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
+  sweep/test_sweep_spec
   sweep/test_sweep
   report/test_plot
   report/test_report

@@ -1,24 +1,25 @@
-// Sweeps: the sweep file's validation, the draws, the order of runs, and through the real binary:
-// identical output whatever the thread count, a sweep killed with SIGKILL and started again, and
-// shards merged into the unsharded sweep.csv byte for byte.
+// Running sweeps through the real binary: rows in run order and identical whatever the thread
+// count, each row on the plant it names, a sweep killed with SIGKILL and started again, and shards
+// merged into the unsharded sweep.csv byte for byte.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
-#include "text_files.hpp"
+#include <nlohmann/json.hpp>
+
+#include "sweep_fixture.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/sweep/sweep.hpp"
 
@@ -26,204 +27,67 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace visforce;
-
-const std::string kCli = VISFORCE_CLI;
-const std::string kGainA = std::string(VISFORCE_SOURCE_DIR) + "/scenarios/paper_l2_gain_a.yaml";
-
-using visforce::test::quote;
+using visforce::test::kCli;
+using visforce::test::kGainA;
+using visforce::test::lines;
 using visforce::test::read_text;
-using visforce::test::write_text;
+using visforce::test::small_sweep;
+using visforce::test::SweepTest;
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string line;
-  while (std::getline(ss, line)) out.push_back(line);
+// The fields of one CSV row (RFC 4180 quoting, as sweep.csv writes it).
+std::vector<std::string> csv_fields(const std::string& row) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    const char c = row[i];
+    if (c == '"') {
+      if (quoted && i + 1 < row.size() && row[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else {
+        quoted = !quoted;
+      }
+    } else if (c == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
   return out;
 }
 
-// A short sweep: Gain A cut to 0.3 s, two gain sets, three random keys, `runs` draws per point.
-std::string small_sweep(int runs, const std::string& extra = "") {
-  return "base: " + kGainA + "\nseed: 11\n" +
-         "grid:\n  simulation.duration: [0.3]\n  controller.K_p: [[80, 40], [5, 2.5]]\n"
-         "random:\n  camera.depth: {uniform: [0.4, 0.6]}\n  arm.masses[0]: {normal: [1.0, 0.1]}\n"
-         "  controller.K_Fc[1]: {log_uniform: [0.005, 0.05]}\n"
-         "runs: " + std::to_string(runs) + "\n" + extra;
-}
-
-class SweepTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+// One row of sweep.csv by column name.
+class CsvRow {
+ public:
+  CsvRow(const std::string& header, const std::string& row) : names_(csv_fields(header)), values_(csv_fields(row)) {}
+  std::size_t size() const { return values_.size(); }
+  std::string operator[](const std::string& column) const {
+    const auto it = std::find(names_.begin(), names_.end(), column);
+    if (it == names_.end() || values_.size() != names_.size()) {
+      ADD_FAILURE() << "no column " << column;
+      return "";
     }
-    root_ = fs::temp_directory_path() / ("visforce_sweep_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    return values_[static_cast<std::size_t>(it - names_.begin())];
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-
-  fs::path root() const { return root_; }
-
-  fs::path write_sweep(const std::string& text, const std::string& name = "sweep.yaml") const {
-    write_text(root_ / name, text);
-    return root_ / name;
-  }
-
-  // Runs the binary in root(); returns the exit status, with stdout and stderr in out_ and err_.
-  int run(const std::vector<std::string>& args) {
-    std::string cmd = "cd " + quote(root_.string()) + " && " + quote(kCli);
-    for (const auto& a : args) {
-      cmd += ' ';
-      cmd += quote(a);
-    }
-    cmd += " >";
-    cmd += quote((root_ / "stdout.txt").string());
-    cmd += " 2>";
-    cmd += quote((root_ / "stderr.txt").string());
-    const int rc = std::system(cmd.c_str());
-    out_ = read_text(root_ / "stdout.txt");
-    err_ = read_text(root_ / "stderr.txt");
-    return (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
-  }
-
-  std::string out_, err_;
 
  private:
-  fs::path root_;
+  std::vector<std::string> names_, values_;
 };
 
-SweepSpec load_text(const fs::path& file) { return load_sweep_file(file.string()); }
-
-// The problems load_sweep_file reports for a sweep file, joined; empty when it is valid.
-std::string problems(const fs::path& file) {
-  try {
-    (void)load_sweep_file(file.string());
-  } catch (const ScenarioError& e) {
-    std::string all;
-    for (const auto& p : e.problems()) all += p + "\n";
-    return all;
+// The steps a MuJoCo run of `sc` takes: one per simulation.mujoco_timestep, a step shortened only
+// to land on an output sample or a target or disturbance segment's end. When the timestep divides
+// the output period and every segment end, that is duration / timestep.
+long long mujoco_steps(const Scenario& sc) {
+  const double h = sc.mujoco.timestep;
+  // 1e-9 of a step: far below one step, far above the rounding of these quotients.
+  auto whole = [h](double t) { return std::abs(t / h - std::round(t / h)) < 1e-9; };
+  std::vector<double> ends = {sc.simulation.duration, 1.0 / sc.simulation.output_rate};
+  sc.plant.target.breakpoints(sc.simulation.duration, ends);
+  sc.plant.disturbance.breakpoints(sc.simulation.duration, ends);
+  for (const double t : ends) {
+    if (!whole(t)) ADD_FAILURE() << t << " s is not a whole number of MuJoCo timesteps (" << h << " s)";
   }
-  return "";
-}
-
-// --- the draws -------------------------------------------------------------------------------
-
-TEST(SweepRandom, SameSeedAndIndexGiveTheSameDrawsOthersDiffer) {
-  SweepRandom a(7, 3), b(7, 3), c(7, 4), d(8, 3);
-  const double x = a.uniform01();
-  EXPECT_EQ(x, b.uniform01());
-  EXPECT_NE(x, c.uniform01());
-  EXPECT_NE(x, d.uniform01());
-}
-
-TEST(SweepRandom, DistributionsHaveTheirRangeMeanAndSpread) {
-  // 20000 draws, each from its own run index as in a sweep: the standard error of a mean is
-  // sd / √20000 ≈ 0.007 sd, so 5 standard errors (0.035 sd) bound the sample mean safely while
-  // still catching a wrong formula (e.g. a missing factor 2 or a swapped parameter).
-  constexpr int n = 20000;
-  double su = 0, sn = 0, sn2 = 0, sl = 0;
-  for (int i = 0; i < n; ++i) {
-    SweepRandom r(42, static_cast<std::uint64_t>(i));
-    const double u = r.draw(SweepDistribution::uniform, 2.0, 4.0);
-    ASSERT_GE(u, 2.0);
-    ASSERT_LT(u, 4.0);
-    su += u;
-    const double g = r.draw(SweepDistribution::normal, 1.0, 0.1);
-    sn += g;
-    sn2 += (g - 1.0) * (g - 1.0);
-    const double l = r.draw(SweepDistribution::log_uniform, 0.005, 0.05);
-    ASSERT_GE(l, 0.005);
-    ASSERT_LT(l, 0.05);
-    sl += std::log(l);
-  }
-  EXPECT_NEAR(su / n, 3.0, 0.035 * (2.0 / std::sqrt(12.0)));
-  EXPECT_NEAR(sn / n, 1.0, 0.035 * 0.1);
-  // The sample variance of a normal has relative standard error √(2/n) ≈ 0.01: 5 of them.
-  EXPECT_NEAR(std::sqrt(sn2 / n), 0.1, 0.05 * 0.1);
-  // log of a log-uniform draw is uniform on [ln a, ln b].
-  const double la = std::log(0.005), lb = std::log(0.05);
-  EXPECT_NEAR(sl / n, 0.5 * (la + lb), 0.035 * (lb - la) / std::sqrt(12.0));
-}
-
-// --- the sweep file --------------------------------------------------------------------------
-
-TEST_F(SweepTest, RunsAreGridPointsTimesDrawsLastGridKeyFastest) {
-  const SweepSpec spec = load_text(write_sweep(
-      "base: " + kGainA + "\ngrid:\n  controller.K_p: [[80, 40], [5, 2.5]]\n  wall.stiffness: [[200, 0], [400, 0], [300, 0]]\n"
-      "random:\n  camera.depth: {uniform: [0.4, 0.6]}\nruns: 2\n"));
-  EXPECT_EQ(spec.grid_points(), 6u);
-  EXPECT_EQ(spec.run_count(), 12u);
-  // Run 5 = grid point 2 (K_p first value, stiffness third), draw 1.
-  const auto v = sweep_run_values(spec, 5);
-  ASSERT_EQ(v.size(), 3u);
-  EXPECT_EQ(v[0], "[80, 40]");
-  EXPECT_EQ(v[1], "[300, 0]");
-  EXPECT_EQ(v, sweep_run_values(spec, 5));
-  EXPECT_NE(v[2], sweep_run_values(spec, 4)[2]);
-  const auto cols = sweep_columns(spec);
-  ASSERT_GE(cols.size(), 6u);
-  EXPECT_EQ(cols[0], "index");
-  EXPECT_EQ(cols[1], "controller.K_p");
-  EXPECT_EQ(cols[2], "wall.stiffness");
-  EXPECT_EQ(cols[3], "camera.depth");
-  EXPECT_EQ(cols[4], "status");
-  EXPECT_EQ(cols.back(), "message");
-  // The base is relative to the sweep file.
-  fs::create_directories(root() / "sub");
-  fs::copy_file(kGainA, root() / "base.yaml");
-  const SweepSpec rel = load_text(write_sweep("base: ../base.yaml\n", "sub/rel.yaml"));
-  EXPECT_EQ(rel.run_count(), 1u);
-  EXPECT_EQ(fs::canonical(rel.base), fs::canonical(root() / "base.yaml"));
-}
-
-TEST_F(SweepTest, InvalidSweepFilesNameTheKey) {
-  const std::string base = "base: " + kGainA + "\n";
-  struct Case {
-    std::string text, expect;
-  };
-  const std::vector<Case> cases = {
-      {"seed: 1\n", "base"},
-      {"base: nowhere.yaml\n", "nowhere.yaml"},
-      {base + "gird:\n  controller.K_p: [[1, 1]]\n", "gird: unknown key"},
-      {base + "grid:\n  controller.K_p: [[-5, 2.5]]\n", "controller.K_p[0] = -5"},
-      {base + "grid:\n  controller.K_pp: [[5, 2.5]]\n", "controller.K_pp"},
-      {base + "grid:\n  arm.masses[5]: [1.0]\n", "arm.masses[5]"},
-      {base + "grid:\n  controller.K_p: []\n", "non-empty list"},
-      {base + "random:\n  camera.depth: {uniform: [0.6, 0.4]}\n", "random.camera.depth.uniform"},
-      {base + "random:\n  camera.depth: {normal: [0.5, -1]}\n", "sd >= 0"},
-      {base + "random:\n  camera.depth: {log_uniform: [0, 0.5]}\n", "0 < lo < hi"},
-      {base + "random:\n  camera.depth: {gamma: [1, 2]}\n", "unknown distribution"},
-      {base + "random:\n  camera.depth: {uniform: [0.4]}\n", "two finite numbers"},
-      {base + "random:\n  camera.depth: {uniform: [-0.6, -0.4]}\n", "camera.depth"},
-      {base + "random:\n  controller.K_p: {uniform: [1, 2]}\n", "controller.K_p"},
-      {base + "grid:\n  camera.depth: [0.5]\nrandom:\n  camera.depth: {uniform: [0.4, 0.6]}\n", "varied twice"},
-      {base + "runs: 0\n", "runs = 0"},
-      {base + "runs: 5\n", "runs = 5"},
-      {base + "seed: -3\n", "seed = -3"},
-      {base + "certify: maybe\n", "certify = maybe"},
-      // Each value is valid alone, the combination is not: com 0.25 m on a 0.2 m link.
-      {base + "grid:\n  arm.lengths: [[0.3, 0.3], [0.2, 0.3]]\n  arm.com: [[0.25, 0.15]]\n", "grid point"},
-  };
-  for (const Case& c : cases) {
-    const std::string p = problems(write_sweep(c.text));
-    EXPECT_NE(p.find(c.expect), std::string::npos) << "file:\n" << c.text << "problems:\n" << p;
-  }
-  EXPECT_EQ(problems(write_sweep(small_sweep(3))), "");
-}
-
-TEST_F(SweepTest, InvalidSweepExitsTwoAndRunsNothing) {
-  const fs::path f = write_sweep("base: " + kGainA + "\ngrid:\n  controller.K_p: [[5, 2.5], [-1, 1]]\n");
-  EXPECT_EQ(run({"sweep", f.string(), "--out", (root() / "out").string()}), 2);
-  EXPECT_NE(err_.find("controller.K_p"), std::string::npos) << err_;
-  EXPECT_FALSE(fs::exists(root() / "out"));
-  EXPECT_EQ(run({"sweep", write_sweep(small_sweep(2)).string(), "--shard", "4/3"}), 2);
-  EXPECT_NE(err_.find("--shard"), std::string::npos) << err_;
+  return std::llround(sc.simulation.duration / h);
 }
 
 // --- running ---------------------------------------------------------------------------------
@@ -295,6 +159,70 @@ TEST_F(SweepTest, CertifyAddsTheCertificatesScalars) {
   };
   EXPECT_EQ(fields(rows[1]), fields(rows[0]));
   EXPECT_EQ(fields(rows[2]), fields(rows[0]));
+}
+
+TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
+  // Gain A cut to 0.5 s, once on each plant.
+  const fs::path f = write_sweep("base: " + kGainA +
+                                 "\ngrid:\n  simulation.duration: [0.5]\n  simulation.plant: [analytic, mujoco]\n");
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "p", "--threads", "2"}), 0) << err_;
+  const auto rows = lines(read_text(root() / "p/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  const CsvRow analytic(rows[0], rows[1]), mujoco(rows[0], rows[2]);
+  ASSERT_EQ(analytic["simulation.plant"], "analytic");
+  ASSERT_EQ(mujoco["simulation.plant"], "mujoco");
+  EXPECT_EQ(mujoco["status"], "ok") << rows[2];
+
+  const Scenario sc = load_scenario_file(kGainA, {"simulation.duration=0.5", "simulation.plant=mujoco"});
+  const long long expected_steps = mujoco_steps(sc);
+  EXPECT_EQ(mujoco["steps"], std::to_string(expected_steps));
+  // The analytic plant's adaptive integrator takes another number of steps.
+  EXPECT_NE(analytic["steps"], mujoco["steps"]);
+  EXPECT_NE(analytic["final.q[0]"], mujoco["final.q[0]"]);
+
+  // The same final values as `visforce run` of that scenario on MuJoCo.
+  ASSERT_EQ(run({"run", kGainA, "--out", "direct", "--set", "simulation.duration=0.5", "simulation.plant=mujoco"}), 0)
+      << err_;
+  const auto summary = nlohmann::json::parse(read_text(root() / "direct/summary.json"));
+  const auto& fin = summary["final"];
+  const std::pair<std::string, double> finals[] = {
+      {"final.t", fin["t"].get<double>()},       {"final.q[0]", fin["q"][0].get<double>()},
+      {"final.q[1]", fin["q"][1].get<double>()}, {"final.s[0]", fin["s"][0].get<double>()},
+      {"final.s[1]", fin["s"][1].get<double>()}, {"final.xi[0]", fin["xi"][0].get<double>()},
+      {"final.xi[1]", fin["xi"][1].get<double>()}};
+  // Both print every double with 17 digits, which reads back exactly: equal, not near.
+  for (const auto& [column, value] : finals) EXPECT_EQ(std::stod(mujoco[column]), value) << column;
+  EXPECT_EQ(mujoco["steps"], std::to_string(summary["steps"].get<long long>()));
+  EXPECT_EQ(std::stod(mujoco["V_final"]), summary["V_final"].get<double>());
+}
+
+TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
+  const std::string grid = "base: " + kGainA + "\ncertify: true\ngrid:\n  simulation.duration: [0.3]\n  simulation.plant: ";
+  const fs::path both = write_sweep(grid + "[analytic, mujoco]\n", "both.yaml");
+  const fs::path alone = write_sweep(grid + "[analytic]\n", "alone.yaml");
+  ASSERT_EQ(run({"sweep", both.string(), "--out", "both"}), 0) << err_;
+  ASSERT_EQ(run({"sweep", alone.string(), "--out", "alone"}), 0) << err_;
+  const auto rows = lines(read_text(root() / "both/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  // The analytic row is the one a sweep without the MuJoCo row writes, certificate included.
+  const auto alone_rows = lines(read_text(root() / "alone/sweep.csv"));
+  ASSERT_EQ(alone_rows.size(), 2u);
+  EXPECT_EQ(rows[1], alone_rows[1]);
+  const CsvRow analytic(rows[0], rows[1]), mujoco(rows[0], rows[2]);
+  EXPECT_EQ(analytic["status"], "ok");
+  EXPECT_NE(analytic["certificate.known.region_gamma_min"], "");
+  // The MuJoCo row keeps its own run whether or not it is certified; when the
+  // analysis layer refuses it, its certificate fields are empty and the message says why.
+  ASSERT_EQ(mujoco.size(), csv_fields(rows[0]).size()) << rows[2];
+  EXPECT_EQ(mujoco["status"], "ok") << rows[2];
+  EXPECT_EQ(mujoco["steps"],
+            std::to_string(mujoco_steps(load_scenario_file(kGainA, {"simulation.duration=0.3", "simulation.plant=mujoco"}))));
+  if (mujoco["certificate.known.run_status"].empty()) {
+    EXPECT_EQ(mujoco["certificate.unknown.run_status"], "");
+    EXPECT_NE(mujoco["message"].find("not certified: "), std::string::npos) << rows[2];
+  } else {
+    EXPECT_NE(mujoco["certificate.unknown.run_status"], "");
+  }
 }
 
 TEST_F(SweepTest, KilledAndRestartedSweepEqualsAnUninterruptedOne) {
