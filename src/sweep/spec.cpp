@@ -26,8 +26,8 @@ using sweep_detail::overrides_for;
 using sweep_detail::read_text;
 using sweep_detail::representative;
 
-// The node in one line, for messages. The same as show() in src/io/scenario_yaml.cpp except for
-// an undefined or null node, which a sweep file's keys never are here.
+// The node in one line, for messages. A copy of show() in src/io/scenario_yaml.cpp but for a null
+// node (`seed:` with no value), which this prints as YAML's `~` and show() as `null`.
 std::string yaml_text(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
   YAML::Emitter e;
