@@ -24,6 +24,7 @@ set(VISFORCE_TESTS
   mujoco/test_mujoco_plant
   sweep/test_sweep_spec
   sweep/test_sweep
+  sweep/test_sweep_journal
   report/test_plot
   report/test_report
   cli/test_cli
