@@ -22,7 +22,9 @@ set(VISFORCE_TESTS
   io/test_scenario
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
+  sweep/test_sweep_spec
   sweep/test_sweep
+  sweep/test_sweep_journal
   report/test_plot
   report/test_report
   cli/test_cli
