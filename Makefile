@@ -1,12 +1,14 @@
 # visforce: the two commands of the README, and a few more.
-#   make reproduce   install missing dependencies, build (Release), run the paper's scenarios into out/paper/
-#   make test        install missing dependencies, build, run the whole test suite through ctest
+#   make reproduce   install missing dependencies, build the visforce command (Release), run the paper's
+#                    scenarios into out/paper/
+#   make test        install missing dependencies, build everything (tests too), run the suite through ctest
+# Both use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
 BUILD ?= build
 CMAKE_FLAGS ?=
 
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
-TIMED := bash scripts/timed.sh out/paper/timings.tsv
+TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
 
 .PHONY: all deps build test test-sanitize reproduce bench clean
 
@@ -31,9 +33,11 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
 
-reproduce: build
-	@mkdir -p out/paper
-	@rm -f out/paper/timings.tsv
+# Only the command it runs: the tests are `make test`'s.
+reproduce: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
+	@mkdir -p out/paper/report_data
+	@rm -f out/paper/report_data/timings.tsv
 	@for s in $(PAPER_SCENARIOS); do \
 	  $(TIMED) "run $$s" ./$(BUILD)/visforce run scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
 	done

@@ -15,11 +15,12 @@ Command add_report(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("report", "write report.md and report.html for a folder of runs and figures");
   cmd->add_option("dir", *dir, "the folder with the run folders and the figures (e.g. out/paper)")->required();
   cmd->add_option("--paper-notes", *notes, "docs/paper-notes.md, whose loose ends the report lists");
-  cmd->add_option("--timings", *timings, "a file of \"step<TAB>seconds\" lines (default DIR/timings.tsv if present)");
+  cmd->add_option("--timings", *timings, "a file of \"step<TAB>seconds\" lines (default DIR/report_data/timings.tsv if present)");
   return {cmd, [o, dir, notes, timings] {
             o->dir = *dir;
             o->paper_notes = *notes;
-            o->timings = timings->empty() ? std::filesystem::path(*dir) / "timings.tsv" : std::filesystem::path(*timings);
+            o->timings = timings->empty() ? std::filesystem::path(*dir) / kReportDataFolder / "timings.tsv"
+                                          : std::filesystem::path(*timings);
             if (!std::filesystem::is_directory(o->dir)) throw BadInput(*dir + ": not a folder");
             for (const auto& f : write_report(*o)) std::cout << f.string() << "\n";
             return kOk;

@@ -9,20 +9,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "visforce/report/gnuplot.hpp"
+#include "report/child_process.hpp"
+#include "text_files.hpp"
 
 namespace visforce::testing {
 
-inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using test::read_text;
 
 /// Runs the CLI with `args` in `cwd`; returns its exit status.
 inline int cli(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
@@ -84,7 +79,8 @@ struct Reproduction {
     run({"plot", "--out", ".", "--figures", "xi,s,passivity,torques,image_plane", "paper_stability"});
     run({"plot", "--out", ".", "--figures", "z,gamma_map", "paper_l2_gain_a", "paper_l2_gain_a_unknown"});
     run({"plot", "--out", ".", "--figures", "arm", "paper_stability", "paper_l2_gain_a"});
-    std::ofstream(r.dir / "timings.tsv") << "run paper_stability\t0.25\ncertify paper_l2_gain_a\t1.5\n";
+    fs::create_directories(r.dir / "report_data");
+    std::ofstream(r.dir / "report_data" / "timings.tsv") << "run paper_stability\t0.25\ncertify paper_l2_gain_a\t1.5\n";
     run({"report", ".", "--paper-notes", std::string(VISFORCE_SOURCE_DIR) + "/docs/paper-notes.md"});
     std::error_code ec;
     fs::rename(r.dir, final_dir, ec);

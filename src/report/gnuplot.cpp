@@ -1,17 +1,12 @@
-#include "visforce/report/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 #include <system_error>
 
+#include "report/child_process.hpp"
 #include "visforce/io/output.hpp"
-
-extern char** environ;
 
 namespace visforce {
 
@@ -57,27 +52,16 @@ std::string gnuplot_label(const std::string& text) {
   return out + "\"";
 }
 
-std::string safe_file_name(const std::string& text) {
-  std::string out;
-  for (const char ch : text) {
-    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
-                    ch == '-' || ch == '.';
-    out += ok ? ch : '_';
-  }
-  if (out.empty() || out[0] == '.') out.insert(out.begin(), '_');
-  return out;
-}
-
 std::string gnuplot_preamble(const std::string& name, const FigureStyle& s, const std::string& what) {
   const std::string size = std::to_string(s.width) + "," + std::to_string(s.height);
   const std::string font = "\"DejaVu Sans," + std::to_string(s.font_size) + "\"";
   std::string g;
   g += "# " + what + "\n";
-  g += "# Written by visforce plot. Restyle freely and run it again in this folder:\n";
+  g += "# Written by visforce plot. Restyle freely and run it again in this folder (it draws ../" + name + ".*):\n";
   g += "#   gnuplot " + name + ".gp                  (PNG)\n";
   g += "#   gnuplot -e \"fmt='svg'\" " + name + ".gp   (SVG)\n";
   g += "if (!exists(\"fmt\")) fmt = \"png\"\n";
-  g += "if (!exists(\"out\")) out = \"" + name + ".\" . fmt\n";
+  g += "if (!exists(\"out\")) out = \"../" + name + ".\" . fmt\n";
   g += "set encoding utf8\n";
   g += "if (fmt eq \"svg\") {\n  set terminal svg size " + size + " dynamic enhanced font " + font +
        " linewidth 1.2 background rgb \"white\"\n";
@@ -103,47 +87,23 @@ std::string gnuplot_preamble(const std::string& name, const FigureStyle& s, cons
   return g;
 }
 
-int run_child_process(const std::string& program, const std::vector<std::string>& args,
-                      const std::filesystem::path& cwd) {
-  std::vector<std::string> all;
-  all.push_back(program);
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  const std::string dir = cwd.string();
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("waiting for " + program + ": " + std::strerror(errno));
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 1;
-}
-
 std::vector<std::filesystem::path> render_figure(const std::filesystem::path& dir, const std::string& name,
                                                  const std::string& script,
                                                  const std::vector<FigureFormat>& formats) {
-  write_file_atomically(dir / (name + ".gp"), script);
+  const std::filesystem::path scripts = dir / kScriptFolder;
+  write_file_atomically(scripts / (name + ".gp"), script);
   std::vector<std::filesystem::path> written;
   for (const FigureFormat f : formats) {
     const std::string ext = extension(f);
     const std::string tmp = name + ".tmp." + std::to_string(::getpid()) + "." + ext;
-    const std::string vars = "fmt='" + ext + "'; out='" + tmp + "'";
-    const int status = run_child_process("gnuplot", {"-e", vars, name + ".gp"}, dir);
+    // gnuplot runs in the scripts' folder: the figure is one folder up.
+    const std::string vars = "fmt='" + ext + "'; out='../" + tmp + "'";
+    const int status = run_child_process("gnuplot", {"-e", vars, name + ".gp"}, scripts);
     std::error_code ec;
     const auto size = std::filesystem::file_size(dir / tmp, ec);
     if (status != 0 || ec || size == 0) {
       std::filesystem::remove(dir / tmp, ec);
-      throw std::runtime_error("gnuplot failed on " + (dir / (name + ".gp")).string() + " (exit status " +
+      throw std::runtime_error("gnuplot failed on " + (scripts / (name + ".gp")).string() + " (exit status " +
                                std::to_string(status) + ")");
     }
     std::filesystem::rename(dir / tmp, dir / (name + "." + ext), ec);

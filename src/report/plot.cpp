@@ -9,11 +9,22 @@
 #include <stdexcept>
 
 #include "core/format.hpp"
-#include "plot_detail.hpp"
+#include "report/plot_detail.hpp"
 #include "visforce/io/output.hpp"
 
 namespace visforce {
 namespace plot_detail {
+
+std::string safe_file_name(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '-' || ch == '.';
+    out += ok ? ch : '_';
+  }
+  if (out.empty() || out[0] == '.') out.insert(out.begin(), '_');
+  return out;
+}
 
 std::string trajectory_columns(const RunData& run, const std::vector<std::string>& columns) {
   std::vector<std::size_t> idx;
@@ -36,8 +47,8 @@ std::string trajectory_columns(const RunData& run, const std::vector<std::string
 
 std::string write_data(const std::filesystem::path& dir, const std::string& name, const std::string& content,
                        std::vector<std::filesystem::path>& written) {
-  write_file_atomically(dir / name, content);
-  written.push_back(dir / name);
+  write_file_atomically(dir / kScriptFolder / name, content);
+  written.push_back(dir / kScriptFolder / name);
   return name;
 }
 
@@ -57,6 +68,17 @@ std::string run_label(const RunData& run, const std::vector<const RunData*>& gro
   return s;
 }
 
+std::array<std::array<double, 2>, 5> turned_rectangle(double x, double y, double theta, double half_w, double half_h) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double corners[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+  std::array<std::array<double, 2>, 5> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double fx = corners[i][0] * half_w, fy = corners[i][1] * half_h;
+    out[i] = {x + c * fx - s * fy, y + s * fx + c * fy};
+  }
+  return out;
+}
+
 int line_style(const RunData& run) {
   const int colour = run.target_velocity == "unknown" ? 2 : 1;
   return run.plant == RunPlant::mujoco ? colour + 6 : colour;  // MuJoCo: dashed, green or purple
@@ -73,7 +95,7 @@ std::string gains_text(const RunData& run) {
 void render(const std::filesystem::path& dir, const std::string& name, const std::string& script,
             const std::vector<FigureFormat>& formats, std::vector<std::filesystem::path>& written) {
   const auto files = render_figure(dir, name, script, formats);
-  written.push_back(dir / (name + ".gp"));
+  written.push_back(dir / kScriptFolder / (name + ".gp"));
   written.insert(written.end(), files.begin(), files.end());
 }
 
@@ -257,11 +279,8 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
       const double wpx = cam["image_size"][0].get<double>(), hpx = cam["image_size"][1].get<double>();
       const std::size_t ct = r.trajectory.column("theta");
       const auto th = r.trajectory.number(r.trajectory.rows() - 1, ct);
-      const double c = std::cos(th.value_or(0.0)), s = std::sin(th.value_or(0.0));
-      const double corners[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
-      for (const auto& k : corners) {
-        const double fx = k[0] * wpx / 2, fy = k[1] * hpx / 2;
-        border_data += format_exact(c * fx - s * fy) + " " + format_exact(s * fx + c * fy) + "\n";
+      for (const auto& k : turned_rectangle(0, 0, th.value_or(0.0), wpx / 2, hpx / 2)) {
+        border_data += format_exact(k[0]) + " " + format_exact(k[1]) + "\n";
       }
       border = true;
     }
@@ -319,7 +338,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     throw std::invalid_argument("--figures gamma_map: no run folder holds gamma_map_known.csv or "
                                 "gamma_map_unknown.csv (run visforce certify into it first)");
   }
-  std::filesystem::create_directories(o.out_dir);
+  std::filesystem::create_directories(o.out_dir / kScriptFolder);
   std::vector<std::filesystem::path> written;
   const auto rs = all(runs);
   for (const std::string& f : figures) {

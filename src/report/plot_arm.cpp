@@ -3,14 +3,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plot_detail.hpp"
+#include "report/plot_detail.hpp"
 
 namespace visforce::plot_detail {
 namespace {
 
 constexpr double kFramesPerSecond = 25.0;  // the animation runs in real time at this rate
-constexpr int kStrobePoses = 12;
-constexpr double kWallDepth = 0.15;        // [m] of wall drawn: deeper than the paper's 0.09 m penetration           // poses of the strobe picture, equally spaced in path length
+constexpr int kStrobePoses = 12;           // poses of the strobe picture, equally spaced in path length
+constexpr double kWallDepth = 0.15;        // [m] of wall drawn: deeper than the paper's 0.09 m penetration
 
 /// One pose of the arm and what the camera sees, in the world frame [m].
 struct Pose {
@@ -59,12 +59,10 @@ std::optional<Pose> pose(const RunData& r, const Geometry& g, std::size_t k) {
   p.target[0] = *xo;
   p.target[1] = *yo;
   // p_wo = p_wc + (z_wo/λ) R(θ) f, eq. (4): the image's corners on the target plane.
-  const double c = std::cos(*th), s = std::sin(*th);
-  const double corners[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
-  for (int i = 0; i < 5; ++i) {
-    const double fx = corners[i][0] * g.half_w, fy = corners[i][1] * g.half_h;
-    p.footprint[i][0] = *x + c * fx - s * fy;
-    p.footprint[i][1] = *y + s * fx + c * fy;
+  const auto corners = turned_rectangle(*x, *y, *th, g.half_w, g.half_h);
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    p.footprint[i][0] = corners[i][0];
+    p.footprint[i][1] = corners[i][1];
   }
   return p;
 }

@@ -1,19 +1,25 @@
 #pragma once
-// Helpers shared by the figure builders of src/plot*.cpp.
+// Helpers shared by the figure builders of src/report/plot*.cpp.
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/format.hpp"
+#include "report/gnuplot.hpp"
 #include "visforce/report/plot.hpp"
 
 namespace visforce::plot_detail {
+
+/// A file name made only of letters, digits, '_', '-' and '.', for data files named after runs.
+std::string safe_file_name(const std::string& text);
 
 /// The columns `columns` of a run's trajectory, copied as written, as a whitespace-separated data
 /// file with a "# name ..." header. Rows with a non-finite or empty cell are left out.
 std::string trajectory_columns(const RunData& run, const std::vector<std::string>& columns);
 
-/// Writes a data file for a figure into `dir` atomically and returns its name.
+/// Writes a data file for a figure into `dir`/gnuplot atomically and returns its name (the scripts
+/// read it from there).
 std::string write_data(const std::filesystem::path& dir, const std::string& name, const std::string& content,
                        std::vector<std::filesystem::path>& written);
 
@@ -25,10 +31,14 @@ std::string run_label(const RunData& run, const std::vector<const RunData*>& gro
 /// unknown), dashed for MuJoCo (green: known, purple: unknown).
 int line_style(const RunData& run);
 
+/// The corners of a 2 half_w × 2 half_h rectangle turned by θ about its centre (x, y), the first
+/// repeated to close it: (x, y) + R(θ) f over the image's corners f, as in eqs. (4) and (7).
+std::array<std::array<double, 2>, 5> turned_rectangle(double x, double y, double theta, double half_w, double half_h);
+
 /// "γ = 5.54" style text of a scenario's gains for panel titles.
 std::string gains_text(const RunData& run);
 
-/// Renders and appends what was written.
+/// Renders (render_figure) and appends what was written, the script first.
 void render(const std::filesystem::path& dir, const std::string& name, const std::string& script,
             const std::vector<FigureFormat>& formats, std::vector<std::filesystem::path>& written);
 

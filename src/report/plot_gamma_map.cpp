@@ -5,7 +5,7 @@
 #include <map>
 
 #include "core/format.hpp"
-#include "plot_detail.hpp"
+#include "report/plot_detail.hpp"
 
 namespace visforce::plot_detail {
 namespace {

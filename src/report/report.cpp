@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/format.hpp"
-#include "report_doc.hpp"
+#include "report/report_doc.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/run_data.hpp"
 #include "visforce/version.hpp"
@@ -23,7 +23,7 @@ using report_detail::Block;
 using Json = nlohmann::json;
 
 /// Every number the report prints from a file, with where it came from, so that a reader (and the
-/// test suite) can check it: report_sources.json.
+/// test suite) can check it: report_data/report_sources.json.
 class Sources {
  public:
   /// `doc`[`pointer`] printed with `format` (printf); "—" and nothing recorded when it is not a number.
@@ -166,8 +166,8 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
   heading(1, "visforce: reproduction of the paper's experiments");
   para("Passivity-based visual force feedback control of a two-link planar arm with an eye-in-hand camera pushing on "
        "a compliant wall. Every number below is read from the `summary.json` and `certificate.json` files in this "
-       "folder (`report_sources.json` lists where each one comes from); the figures are drawn by `visforce plot` "
-       "from the same files, and each one's gnuplot script and data sit next to it.");
+       "folder (`report_data/report_sources.json` lists where each one comes from); the figures are drawn by "
+       "`visforce plot` from the same files, and each one's gnuplot script and data are in `gnuplot/`.");
   table({{"run folder", "scenario", "plant", "target velocity", "visforce version", "status"}});
   for (const RunData& r : runs) {
     const std::string file = r.folder + "/summary.json";
@@ -271,12 +271,15 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
       timings[step] = v;
     }
   }
-  if (!timings.empty()) write_file_atomically(o.dir / "timings.json", timings.dump(2) + "\n");
+  const std::filesystem::path data = o.dir / kReportDataFolder;
+  std::filesystem::create_directories(data);
+  if (!timings.empty()) write_file_atomically(data / "timings.json", timings.dump(2) + "\n");
+  const std::string timings_file = std::string(kReportDataFolder) + "/timings.json";
   for (auto it = timings.begin(); it != timings.end(); ++it) {
-    t.push_back({"`" + it.key() + "`", src.number(timings, "timings.json", "/" + it.key(), 3)});
+    t.push_back({"`" + it.key() + "`", src.number(timings, timings_file, "/" + it.key(), 3)});
   }
   if (timings.empty()) {
-    para("No timings were recorded (`make reproduce` measures each step and writes them to `timings.tsv`).");
+    para("No timings were recorded (`make reproduce` measures each step and writes them to `report_data/timings.tsv`).");
   } else {
     para("Measured by `make reproduce` around each command (wall-clock, on the machine that made this report).");
     table(t);
@@ -286,8 +289,8 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
   const std::string html = report_detail::render_html(doc, "visforce: reproduction report");
   write_file_atomically(o.dir / "report.md", md);
   write_file_atomically(o.dir / "report.html", html);
-  write_file_atomically(o.dir / "report_sources.json", src.entries().dump(2) + "\n");
-  return {o.dir / "report.md", o.dir / "report.html", o.dir / "report_sources.json"};
+  write_file_atomically(data / "report_sources.json", src.entries().dump(2) + "\n");
+  return {o.dir / "report.md", o.dir / "report.html", data / "report_sources.json"};
 }
 
 }  // namespace visforce

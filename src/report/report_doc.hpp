@@ -1,5 +1,5 @@
 #pragma once
-// The report as a list of blocks, rendered as Markdown and as HTML (src/report_render.cpp).
+// The report as a list of blocks, rendered as Markdown and as HTML (src/report/report_render.cpp).
 #include <string>
 #include <vector>
 

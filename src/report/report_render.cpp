@@ -1,7 +1,7 @@
 // The report as Markdown and HTML.
 #include <sstream>
 
-#include "report_doc.hpp"
+#include "report/report_doc.hpp"
 
 namespace visforce::report_detail {
 namespace {

@@ -1,5 +1,5 @@
-// visforce plot: every figure is a valid image of the size its style sets, and the data behind each
-// figure is what run and certify wrote.
+// visforce plot: every figure is a valid image of the size its style sets, the data behind each
+// figure is what run and certify wrote, and a script run again in gnuplot/ redraws its figure.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,8 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/gnuplot.hpp"
+#include "report/plot_detail.hpp"
 #include "reproduction_fixture.hpp"
-#include "visforce/report/gnuplot.hpp"
 #include "visforce/io/run_data.hpp"
 
 namespace visforce {
@@ -72,7 +73,7 @@ std::pair<double, double> svg_size(const std::string& s) {
 
 struct Expected {
   const char* file;
-  unsigned width, height;  // [px], set by the figure's style in src/plot*.cpp
+  unsigned width, height;  // [px], set by the figure's style in src/report/plot*.cpp
 };
 
 // Sizes: the default style is 1000 px wide; stacked panels are 380 px high each.
@@ -91,7 +92,7 @@ TEST(Plot, EveryFigureIsAValidPngAndSvgOfItsSize) {
     const auto [sw, sh] = svg_size(read_text(r.dir / (std::string(e.file) + ".svg")));
     EXPECT_EQ(sw, e.width);
     EXPECT_EQ(sh, e.height);
-    EXPECT_TRUE(std::filesystem::exists(r.dir / (std::string(e.file) + ".gp"))) << "the script stays next to it";
+    EXPECT_TRUE(std::filesystem::exists(r.dir / "gnuplot" / (std::string(e.file) + ".gp"))) << "the script is kept";
   }
   const auto [w, h] = testing::png_size(read_text(r.dir / "arm_strobe.png"));
   EXPECT_EQ(w, 1400u);  // two runs side by side, 700 px each
@@ -101,7 +102,7 @@ TEST(Plot, EveryFigureIsAValidPngAndSvgOfItsSize) {
 TEST(Plot, ArmGifIsAnAnimationWithAFrameEveryTwentyFifthOfASecond) {
   const auto& r = Reproduction::get();
   const GifInfo g = gif_info(read_text(r.dir / "arm.gif"));
-  EXPECT_EQ(g.width, 760u);  // the size set in src/plot_arm.cpp
+  EXPECT_EQ(g.width, 760u);  // the size set in src/report/plot_arm.cpp
   EXPECT_EQ(g.height, 900u);
   // 1 s of paper_stability and 2.5 s of Gain A at 25 frames/s, t = 0 included: 26 + 63 frames.
   EXPECT_EQ(g.frames, 26u + 63u);
@@ -110,7 +111,7 @@ TEST(Plot, ArmGifIsAnAnimationWithAFrameEveryTwentyFifthOfASecond) {
 TEST(Plot, TimeSeriesDataAreCopiedFromTrajectoryCsv) {
   const auto& r = Reproduction::get();
   const CsvTable traj = read_csv(r.dir / "paper_stability" / "trajectory.csv");
-  const std::string data = read_text(r.dir / "fig4_xi__paper_stability.dat");
+  const std::string data = read_text(r.dir / "gnuplot" / "fig4_xi__paper_stability.dat");
   std::istringstream is(data);
   std::string line;
   std::getline(is, line);
@@ -129,7 +130,7 @@ TEST(Plot, PassivityDataMatchTheRun) {
   const auto& r = Reproduction::get();
   const CsvTable traj = read_csv(r.dir / "paper_stability" / "trajectory.csv");
   const nlohmann::json summary = read_json(r.dir / "paper_stability" / "summary.json");
-  std::istringstream is(read_text(r.dir / "passivity__paper_stability.dat"));
+  std::istringstream is(read_text(r.dir / "gnuplot" / "passivity__paper_stability.dat"));
   std::string line;
   std::getline(is, line);
   const double V0 = *traj.number(0, traj.column("V"));
@@ -175,7 +176,7 @@ TEST(Plot, GammaMapDataMatchTheCertificate) {
     ASSERT_TRUE(c.at("gamma_min_region").is_number());
     EXPECT_EQ(worst, c.at("gamma_min_region").get<double>());
     // The plot's data are the certifiable rows, copied.
-    std::istringstream is(read_text(r.dir / ("gamma_map__paper_l2_gain_a__" + loop + ".dat")));
+    std::istringstream is(read_text(r.dir / "gnuplot" / ("gamma_map__paper_l2_gain_a__" + loop + ".dat")));
     std::string line;
     std::getline(is, line);
     std::size_t k = 0, rows = 0;
@@ -223,13 +224,32 @@ TEST(Plot, BadInputExitsWith2) {
   EXPECT_EQ(testing::cli({"plot", "paper_stability", "--out", "x", "--figures", "gamma_map"}, r.dir), 2);
 }
 
+TEST(Plot, AScriptRunAgainInItsFolderRedrawsItsFigure) {
+  // As the README says: `cd gnuplot && gnuplot fig4_xi.gp` writes ../fig4_xi.png. Run on a copy, so
+  // that the shared reproduction is not written to while other tests read it.
+  const auto& r = Reproduction::get();
+  const auto dir = std::filesystem::temp_directory_path() / ("visforce_rerun_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(r.dir / "gnuplot", dir / "gnuplot");
+  ASSERT_EQ(run_child_process("gnuplot", {"fig4_xi.gp"}, dir / "gnuplot"), 0);
+  ASSERT_EQ(run_child_process("gnuplot", {"-e", "fmt='svg'", "fig4_xi.gp"}, dir / "gnuplot"), 0);
+  // The same script, data and terminal: the same bytes as visforce plot drew.
+  EXPECT_EQ(read_text(dir / "fig4_xi.png"), read_text(r.dir / "fig4_xi.png"));
+  EXPECT_EQ(read_text(dir / "fig4_xi.svg"), read_text(r.dir / "fig4_xi.svg"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Gnuplot, AFailingScriptThrowsAndLeavesNoFigure) {
   const auto dir = std::filesystem::temp_directory_path() / ("visforce_gnuplot_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir / kScriptFolder);
   EXPECT_THROW(render_figure(dir, "broken", gnuplot_preamble("broken", {}, "x") + "plot \"no_such_file.dat\"\n",
                              {FigureFormat::png}),
                std::runtime_error);
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename(), kScriptFolder) << "no figure, not even a temporary one";
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir / kScriptFolder)) {
     EXPECT_EQ(e.path().filename(), "broken.gp") << "only the script is left";
   }
   std::filesystem::remove_all(dir);
@@ -239,7 +259,7 @@ TEST(Gnuplot, TextIsEscapedForEnhancedMode) {
   EXPECT_EQ(gnuplot_text("paper_l2"), "\"paper\\\\_l2\"");
   EXPECT_EQ(gnuplot_text("a\"b"), "\"a\\\"b\"");
   EXPECT_EQ(gnuplot_label("ξ_1"), "\"ξ_1\"");
-  EXPECT_EQ(safe_file_name("../a b"), "_.._a_b");
+  EXPECT_EQ(plot_detail::safe_file_name("../a b"), "_.._a_b");
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ std::vector<std::string> cells_of(const std::string& row) {
 
 TEST(Report, EveryRecordedNumberEqualsItsSource) {
   const auto& r = Reproduction::get();
-  const nlohmann::json sources = read_json(r.dir / "report_sources.json");
+  const nlohmann::json sources = read_json(r.dir / "report_data" / "report_sources.json");
   ASSERT_GT(sources.size(), 50u);
   for (const auto& s : sources) {
     const std::string file = s.at("file");
@@ -57,7 +57,7 @@ TEST(Report, EveryRecordedNumberEqualsItsSource) {
 
 TEST(Report, EveryNumberInItsTablesIsARecordedOne) {
   const auto& r = Reproduction::get();
-  const nlohmann::json sources = read_json(r.dir / "report_sources.json");
+  const nlohmann::json sources = read_json(r.dir / "report_data" / "report_sources.json");
   std::istringstream md(read_text(r.dir / "report.md"));
   // What the paper states, quoted as words: these are the paper's, not a file's.
   const std::vector<std::string> statements = {"s → 0", "ξ → 0", "0, eq. (25)"};

@@ -1,15 +1,20 @@
 #pragma once
 // `visforce plot`: the figures of a reproduction, drawn by gnuplot from the files that `run` and
-// `certify` wrote. Every figure is NAME.gp (the script, kept so that it can be restyled and run
-// again) plus NAME__*.dat (the data it reads) plus NAME.png / NAME.svg (or arm.gif), in one folder.
+// `certify` wrote. Every figure is NAME.png / NAME.svg (or arm.gif) in the output folder, plus, in
+// its subfolder gnuplot/, NAME.gp (the script, kept so that it can be restyled and run again there)
+// and NAME__*.dat (the data it reads).
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "visforce/report/gnuplot.hpp"
 #include "visforce/io/run_data.hpp"
 
 namespace visforce {
+
+/// An output format of a figure.
+enum class FigureFormat { png, svg, gif };
+/// "png", "svg" or "gif"; throws std::invalid_argument naming the value otherwise.
+FigureFormat parse_figure_format(const std::string& name);
 
 /// The figures `visforce plot` can draw, by the name given to --figures, with the file each writes:
 ///   xi          fig4_xi       ξ1(t), ξ2(t) (the paper's Fig. 4), one curve per run
@@ -26,7 +31,7 @@ const std::vector<std::string>& figure_names();
 std::string figure_file(const std::string& figure);
 
 struct PlotOptions {
-  std::filesystem::path out_dir = ".";
+  std::filesystem::path out_dir = ".";  ///< the figures; their scripts and data go to out_dir/gnuplot
   std::vector<FigureFormat> formats{FigureFormat::png, FigureFormat::svg};
   std::vector<std::string> figures;  ///< empty: every figure the runs have the data for
 };

@@ -6,13 +6,18 @@
 
 namespace visforce {
 
+/// The subfolder of a report's folder for what the report is checked against rather than read:
+/// report_sources.json, the timings (timings.tsv in, timings.json out).
+inline constexpr const char* kReportDataFolder = "report_data";
+
 struct ReportOptions {
   std::filesystem::path dir;          ///< the folder with the run folders and the figures
   std::filesystem::path paper_notes;  ///< docs/paper-notes.md, whose loose ends the report lists
-  std::filesystem::path timings;      ///< timings.tsv: "step<TAB>seconds" lines; optional
+  std::filesystem::path timings;      ///< "step<TAB>seconds" lines (DIR/report_data/timings.tsv); optional
 };
 
-/// Writes DIR/report.md, DIR/report.html and DIR/report_sources.json; returns their paths.
+/// Writes DIR/report.md, DIR/report.html and DIR/report_data/report_sources.json (with
+/// DIR/report_data/timings.json when there are timings); returns the paths of the first three.
 std::vector<std::filesystem::path> write_report(const ReportOptions& options);
 
 }  // namespace visforce
