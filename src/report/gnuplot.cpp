@@ -52,15 +52,20 @@ std::string gnuplot_label(const std::string& text) {
   return out + "\"";
 }
 
-std::string gnuplot_preamble(const std::string& name, const FigureStyle& s, const std::string& what) {
+std::string gnuplot_preamble(const std::string& name, const FigureStyle& s, const std::string& what,
+                             FigureFormat default_format) {
   const std::string size = std::to_string(s.width) + "," + std::to_string(s.height);
   const std::string font = "\"DejaVu Sans," + std::to_string(s.font_size) + "\"";
   std::string g;
   g += "# " + what + "\n";
   g += "# Written by visforce plot. Restyle freely and run it again in this folder (it draws ../" + name + ".*):\n";
-  g += "#   gnuplot " + name + ".gp                  (PNG)\n";
-  g += "#   gnuplot -e \"fmt='svg'\" " + name + ".gp   (SVG)\n";
-  g += "if (!exists(\"fmt\")) fmt = \"png\"\n";
+  if (default_format == FigureFormat::gif) {  // an animation: every other terminal keeps one frame
+    g += "#   gnuplot " + name + ".gp                  (GIF)\n";
+  } else {
+    g += "#   gnuplot " + name + ".gp                  (PNG)\n";
+    g += "#   gnuplot -e \"fmt='svg'\" " + name + ".gp   (SVG)\n";
+  }
+  g += "if (!exists(\"fmt\")) fmt = \"" + extension(default_format) + "\"\n";
   g += "if (!exists(\"out\")) out = \"../" + name + ".\" . fmt\n";
   g += "set encoding utf8\n";
   g += "if (fmt eq \"svg\") {\n  set terminal svg size " + size + " dynamic enhanced font " + font +

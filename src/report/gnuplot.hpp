@@ -24,9 +24,11 @@ struct FigureStyle {
 };
 
 /// The common head of every script: picks the terminal from the variable `fmt` (png, svg or gif,
-/// default png) and the output file from `out` (default ../NAME.fmt, the figure folder), and defines
-/// the line styles 1..8 (a colour-blind-safe palette) used by every figure.
-std::string gnuplot_preamble(const std::string& name, const FigureStyle& style, const std::string& what);
+/// default `default_format`, so that `gnuplot NAME.gp` alone redraws the figure) and the output
+/// file from `out` (default ../NAME.fmt, the figure folder), and defines the line styles 1..8 (a
+/// colour-blind-safe palette) used by every figure.
+std::string gnuplot_preamble(const std::string& name, const FigureStyle& style, const std::string& what,
+                             FigureFormat default_format = FigureFormat::png);
 
 /// A string as a double-quoted gnuplot literal, with enhanced-text control characters escaped, so
 /// that run names such as paper_l2_gain_a print as they are.

@@ -199,7 +199,8 @@ void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std
 
   // The animation.
   FigureStyle style{760, 900, 13};
-  std::string g = gnuplot_preamble("arm", style, "The arm, the wall, the camera's footprint and the target, animated");
+  std::string g = gnuplot_preamble("arm", style, "The arm, the wall, the camera's footprint and the target, animated",
+                                   FigureFormat::gif);
   g += box.ranges(0.05) + "set size ratio -1\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\nset key outside bottom center horizontal maxrows 5 font \",11\"\nset bmargin 10\n";
   std::size_t first = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
