@@ -211,18 +211,15 @@ TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
   const CsvRow analytic(rows[0], rows[1]), mujoco(rows[0], rows[2]);
   EXPECT_EQ(analytic["status"], "ok");
   EXPECT_NE(analytic["certificate.known.region_gamma_min"], "");
-  // The MuJoCo row keeps its own run whether or not it is certified; when the
-  // analysis layer refuses it, its certificate fields are empty and the message says why.
+  // The MuJoCo row keeps its own run; the analysis layer refuses to certify it (the certificates are
+  // of the analytic model), so its certificate fields are empty and the message says why.
   ASSERT_EQ(mujoco.size(), csv_fields(rows[0]).size()) << rows[2];
   EXPECT_EQ(mujoco["status"], "ok") << rows[2];
   EXPECT_EQ(mujoco["steps"],
             std::to_string(mujoco_steps(load_scenario_file(kGainA, {"simulation.duration=0.3", "simulation.plant=mujoco"}))));
-  if (mujoco["certificate.known.run_status"].empty()) {
-    EXPECT_EQ(mujoco["certificate.unknown.run_status"], "");
-    EXPECT_NE(mujoco["message"].find("not certified: "), std::string::npos) << rows[2];
-  } else {
-    EXPECT_NE(mujoco["certificate.unknown.run_status"], "");
-  }
+  EXPECT_EQ(mujoco["certificate.known.run_status"], "") << rows[2];
+  EXPECT_EQ(mujoco["certificate.unknown.run_status"], "") << rows[2];
+  EXPECT_NE(mujoco["message"].find("not certified: simulation.plant = mujoco"), std::string::npos) << rows[2];
 }
 
 TEST_F(SweepTest, KilledAndRestartedSweepEqualsAnUninterruptedOne) {
