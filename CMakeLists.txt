@@ -1,16 +1,18 @@
 cmake_minimum_required(VERSION 3.25)
-project(visforce VERSION 0.1.0 LANGUAGES CXX)
+project(visforce VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(VISFORCE_BUILD_TESTS "Build the test suite" ON)
+# Used through add_subdirectory or FetchContent, visforce builds its libraries and the CLI only.
+option(VISFORCE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(VISFORCE_BUILD_BENCH "Build the benchmarks" OFF)
 option(VISFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VISFORCE_INSTALL "Install the libraries, headers, CLI, CMake package and visforce.pc" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -31,6 +33,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/visforce_layer.cmake)
+include(cmake/visforce_package.cmake)
 
 configure_file(include/visforce/version.hpp.in ${PROJECT_BINARY_DIR}/generated/visforce/version.hpp @ONLY)
 
@@ -46,6 +49,10 @@ add_executable(visforce_cli
   app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(VISFORCE_INSTALL)
+  visforce_install()
+endif()
 
 if(VISFORCE_BUILD_TESTS)
   enable_testing()

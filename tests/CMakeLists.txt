@@ -52,3 +52,8 @@ foreach(path IN LISTS VISFORCE_TESTS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The installed package: examples/ built against `cmake --install` alone, and pkg-config.
+if(VISFORCE_INSTALL)
+  add_subdirectory(install)
+endif()

@@ -1,0 +1,15 @@
+# The examples, built against an installed visforce:
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<where visforce is installed>
+#   cmake --build build-examples
+cmake_minimum_required(VERSION 3.25)
+project(visforce_examples LANGUAGES CXX)
+
+find_package(visforce 0.2 REQUIRED)
+
+# The controller in a hand-written loop: the core layer alone, which needs Eigen only.
+add_executable(01_controller_loop 01_controller_loop.cpp)
+target_link_libraries(01_controller_loop PRIVATE visforce::core)
+
+# A scenario file run as `visforce run` runs it.
+add_executable(02_run_scenario 02_run_scenario.cpp)
+target_link_libraries(02_run_scenario PRIVATE visforce::io visforce::run)

@@ -1,0 +1,48 @@
+#pragma once
+// Every public header of visforce, layer by layer. Link visforce::visforce (or the layers used).
+
+#include "visforce/version.hpp"  // kVersion
+
+// core: the paper's model and control law (Eigen alone).
+#include "visforce/core/types.hpp"               // Vec2, Mat2, R(θ) of (7)
+#include "visforce/core/arm.hpp"                 // TwoLinkArm: (1)-(3), (5)
+#include "visforce/core/camera.hpp"              // Camera: (4), (6), (7)
+#include "visforce/core/wall.hpp"                // Wall: (8)
+#include "visforce/core/target.hpp"              // TargetMotion, Disturbance
+#include "visforce/core/visual_force_error.hpp"  // s of (13)-(14), ṡ of (16)/(18)
+#include "visforce/core/controller.hpp"          // PassivityController: (19) with (26)
+#include "visforce/core/storage.hpp"             // V (23), ν and uᵀν (22), (24), z
+
+// sim: the closed loop (21), its simulation and the scenario as data.
+#include "visforce/sim/closed_loop.hpp"        // Plant, ClosedLoop, LoopSample
+#include "visforce/sim/simulation.hpp"         // simulate(), SimulationResult
+#include "visforce/sim/analysis_settings.hpp"  // JointRegion, WorstCaseOptions
+#include "visforce/sim/mujoco_options.hpp"     // SimulationPlant, MujocoOptions
+#include "visforce/sim/scenario.hpp"           // Scenario, make_closed_loop()
+
+// analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
+#include "visforce/analysis/dissipation.hpp"  // dissipation inequality (28)-(32)
+#include "visforce/analysis/certificate.hpp"  // Theorem 1's preconditions, Theorem 2's certificate
+#include "visforce/analysis/worst_case.hpp"   // lower bound on the L2 gain
+#include "visforce/analysis/certify.hpp"      // `visforce certify`
+#include "visforce/analysis/tune.hpp"         // `visforce tune`
+#include "visforce/analysis/gamma_map.hpp"    // γ_min(q) over a region
+
+// io: scenario files, run outputs, run folders.
+#include "visforce/io/scenario_file.hpp"  // load_scenario_file(), ScenarioError
+#include "visforce/io/output.hpp"         // trajectory.csv, summary.json
+#include "visforce/io/run_data.hpp"       // load_run(), read_csv()
+
+// mujoco: the MuJoCo plant (MuJoCo itself stays private).
+#include "visforce/mujoco/mujoco_plant.hpp"  // MJCF export, MuJoCo closed loop
+
+// run: the one entry that picks the plant.
+#include "visforce/run/run_scenario.hpp"  // run_scenario()
+
+// sweep: grids and random draws of runs.
+#include "visforce/sweep/sweep.hpp"  // `visforce sweep`
+
+// report: figures and reports.
+#include "visforce/report/gnuplot.hpp"  // gnuplot scripts and data
+#include "visforce/report/plot.hpp"     // `visforce plot`
+#include "visforce/report/report.hpp"   // `visforce report`

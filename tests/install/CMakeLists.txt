@@ -1,0 +1,22 @@
+# Installs visforce into a prefix of its own and builds and runs examples/ against it alone.
+# The examples are built with the library's sanitizer flags when it has them, or they would not link.
+set(install_test_flags "")
+if(VISFORCE_SANITIZE)
+  set(install_test_flags "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+endif()
+get_property(layer_targets GLOBAL PROPERTY VISFORCE_LAYERS)
+list(JOIN layer_targets "," layer_targets)  # one argument of the command
+add_test(NAME install.examples
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -DCXX_FLAGS=${install_test_flags}
+    -DVERSION=${PROJECT_VERSION}
+    -DLAYER_TARGETS=${layer_targets}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_examples.cmake)
+set_tests_properties(install.examples PROPERTIES LABELS install TIMEOUT 600)
