@@ -19,6 +19,7 @@ packages=(
   chromium               # tests: report.html opened headless, every image loaded
   libmujoco-dev          # MuJoCo 2.2.2: the second plant (simulation.plant: mujoco)
   libqhull-dev           # needed by MuJoCo's CMake configuration
+  pkg-config             # tests: the installed visforce.pc checked (tests/install/)
 )
 
 missing=()
