@@ -2,7 +2,7 @@
 #       -DCXX=... -DCXX_FLAGS=... -DVERSION=... -DLAYER_TARGETS=a,b,... -P install_examples.cmake
 # Installs the build into WORK_DIR/prefix, checks what is there, builds examples/ against that
 # prefix alone (with CMake, once with find_package(visforce COMPONENTS core) and nothing but Eigen,
-# and with pkg-config), runs the examples and checks what they print against the paper's desired
+# and with pkg-config) and a program of the umbrella target and header, runs the examples and checks what they print against the paper's desired
 # force and against `visforce run` of the installed CLI.
 cmake_minimum_required(VERSION 3.25)
 
@@ -124,6 +124,22 @@ foreach(package IN ITEMS Boost yaml-cpp nlohmann_json TBB NLopt mujoco)
 endforeach()
 checked_build(${core_only} ${core_only}/build ${unfindable})
 
+# The umbrella target and header: every layer's link dependencies resolve to targets (a missing
+# NLopt::nlopt_cxx or mujoco::mujoco would stop the generation), every public header is installed.
+set(umbrella ${WORK_DIR}/umbrella)
+file(MAKE_DIRECTORY ${umbrella})
+file(WRITE ${umbrella}/umbrella.cpp "#include <visforce/visforce.hpp>
+int main() { return visforce::kVersion[0] == 0; }
+")
+file(WRITE ${umbrella}/CMakeLists.txt "cmake_minimum_required(VERSION 3.25)
+project(umbrella LANGUAGES CXX)
+find_package(visforce ${VERSION} REQUIRED)
+add_executable(umbrella umbrella.cpp)
+target_link_libraries(umbrella PRIVATE visforce::visforce)
+")
+checked_build(${umbrella} ${umbrella}/build)
+run(COMMAND ${umbrella}/build/umbrella)
+
 # 4. Example 1: the force converges to the desired force, the image error to zero. The rest point of
 # the sampled loop is exactly F_x = F_dx, c_y = c_dy (at rest the held τ gives
 # (I + K_ξ K_p) J_pᵀ K_Fc s = 0, so s = 0), and the analytic run of this setting ends with |s| below
@@ -192,10 +208,4 @@ string(JSON q2 GET "${summary}" final q 1)
 if(NOT pc_q STREQUAL "${q1} ${q2}")
   fail("example 2 built with pkg-config disagrees with `visforce run` (final q ${q1} ${q2}):\n${out}")
 endif()
-# The umbrella header, with pkg-config's flags: every public header is installed and compiles.
-file(WRITE ${WORK_DIR}/umbrella.cpp "#include <visforce/visforce.hpp>\nint main() { return 0; }\n")
-run(OUT pc_cflags COMMAND ${PKG_CONFIG} --cflags visforce)
-string(STRIP "${pc_cflags}" pc_cflags)
-separate_arguments(pc_cflags UNIX_COMMAND "${pc_cflags}")
-run(COMMAND ${CXX} -std=c++20 -fsyntax-only ${pc_cflags} ${WORK_DIR}/umbrella.cpp)
 message(STATUS "install.examples: installed, built against ${prefix} with CMake and pkg-config, and checked")
