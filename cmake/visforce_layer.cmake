@@ -54,7 +54,7 @@ function(visforce_layer name)
   endforeach()
   target_link_libraries(${target} PUBLIC ${L_PUBLIC} PRIVATE ${private_links})
   set_property(GLOBAL APPEND PROPERTY VISFORCE_LAYERS ${target})
-  # What an installed consumer of this layer must find: visforce_config_file() turns it into
+  # What an installed consumer of this layer must find: visforce_install() turns it into
   # find_dependency() calls.
   set_property(GLOBAL PROPERTY VISFORCE_DEPS_${name} ${installed_deps})
 endfunction()
