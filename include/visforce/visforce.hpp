@@ -15,6 +15,8 @@
 
 // sim: the closed loop (21), its simulation and the scenario as data.
 #include "visforce/sim/closed_loop.hpp"        // Plant, ClosedLoop, LoopSample
+#include "visforce/sim/events.hpp"             // Event, EventKind, RunStatus
+#include "visforce/sim/monitor.hpp"            // AssumptionMonitor, segment_ends()
 #include "visforce/sim/simulation.hpp"         // simulate(), SimulationResult
 #include "visforce/sim/analysis_settings.hpp"  // JointRegion, WorstCaseOptions
 #include "visforce/sim/mujoco_options.hpp"     // SimulationPlant, MujocoOptions
@@ -43,6 +45,5 @@
 #include "visforce/sweep/sweep.hpp"  // `visforce sweep`
 
 // report: figures and reports.
-#include "visforce/report/gnuplot.hpp"  // gnuplot scripts and data
 #include "visforce/report/plot.hpp"     // `visforce plot`
 #include "visforce/report/report.hpp"   // `visforce report`
