@@ -38,7 +38,7 @@ nlohmann::ordered_json gains(const Vec2& K_xi, const Vec2& K_p, const std::optio
 
 Command add_tune(CLI::App& app) {
   struct Options : ScenarioOptions {
-    std::string loop = "unknown";
+    std::string loop = to_string(TargetVelocity::unknown);
     std::vector<std::string> bounds;
   };
   auto o = std::make_shared<Options>();
@@ -48,11 +48,10 @@ Command add_tune(CLI::App& app) {
   cmd->add_option("--bounds", o->bounds, "bounds on each gain, e.g. --bounds K_xi=[0.1,100] K_p=[0.1,100]")
       ->take_all();
   return {cmd, [o] {
-            if (o->loop != "known" && o->loop != "unknown") {
-              throw BadInput("--loop = " + o->loop + ": must be one of known | unknown");
-            }
+            const auto loop = parse_enum<TargetVelocity>(o->loop);
+            if (!loop) throw BadInput("--loop = " + o->loop + ": must be one of " + enum_choices<TargetVelocity>());
             TuneOptions t;
-            t.loop = o->loop == "known" ? TargetVelocity::known : TargetVelocity::unknown;
+            t.loop = *loop;
             for (const std::string& b : o->bounds) {
               const auto eq = b.find('=');
               const std::string key = b.substr(0, eq);

@@ -16,10 +16,12 @@ set(VISFORCE_TESTS
   paper/test_theorem1
   sim/test_allocation
   sim/test_simulation
+  sim/test_simulation_options
   analysis/test_certificate
   analysis/test_certify
   analysis/test_dissipation
   io/test_scenario
+  io/test_scenario_dump
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   sweep/test_sweep
@@ -40,6 +42,10 @@ foreach(path IN LISTS VISFORCE_TESTS)
   # Tests that call MuJoCo directly link it themselves: the library keeps it private.
   if(path MATCHES "^mujoco/")
     target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
+  # The dump test reads its fixture's key paths with yaml-cpp, which io keeps private.
+  if(path STREQUAL "io/test_scenario_dump")
+    target_link_libraries(${name} PRIVATE yaml-cpp)
   endif()
   target_compile_definitions(${name} PRIVATE
     VISFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -6,18 +6,6 @@ namespace {
 nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
 nlohmann::ordered_json pair(const std::array<double, 2>& v) { return {v[0], v[1]}; }
 
-const char* motion_name(TargetMotionKind k) {
-  switch (k) {
-    case TargetMotionKind::line:
-      return "line";
-    case TargetMotionKind::sine:
-      return "sine";
-    case TargetMotionKind::static_target:
-      break;
-  }
-  return "static";
-}
-
 }  // namespace
 
 nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
@@ -35,8 +23,8 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   j["camera"] = camera;
   j["wall"] = {{"stiffness", pair(p.wall.stiffness)},
                {"rest_point", pair(p.wall.rest_point)},
-               {"contact", p.wall.contact == ContactModel::unilateral ? "unilateral" : "bilateral"}};
-  J target = {{"motion", motion_name(p.target.kind)}, {"position", pair(p.target.position)}};
+               {"contact", to_string(p.wall.contact)}};
+  J target = {{"motion", to_string(p.target.kind)}, {"position", pair(p.target.position)}};
   if (p.target.kind == TargetMotionKind::line) {
     target["velocity"] = pair(p.target.velocity);
     target["interval"] = pair(p.target.interval);
@@ -56,12 +44,12 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                      {"K_xi", pair(c.K_xi)},
                      {"K_p", pair(c.K_p)},
                      {"K_Fc", pair(c.K_Fc)},
-                     {"target_velocity", c.target_velocity == TargetVelocity::unknown ? "unknown" : "known"}};
+                     {"target_velocity", to_string(c.target_velocity)}};
   j["initial"] = {{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};
   const SimulationOptions& o = sc.simulation;
   j["simulation"] = {{"duration", o.duration},
                      {"output_rate", o.output_rate},
-                     {"integrator", o.integrator == Integrator::rk4 ? "rk4" : "dopri5"},
+                     {"integrator", to_string(o.integrator)},
                      {"rtol", o.rtol},
                      {"atol", o.atol},
                      {"step", o.step},

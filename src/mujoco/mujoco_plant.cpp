@@ -470,8 +470,8 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoModel&
   mj["version"] = mj_versionString();
   mj["timestep"] = sc.mujoco.timestep;
   mj["integrator"] = to_string(sc.mujoco.integrator);
-  mj["contact"] = "unilateral";
-  mj["scenario_wall_contact"] = sc.plant.wall.contact == ContactModel::unilateral ? "unilateral" : "bilateral";
+  mj["contact"] = to_string(ContactModel::unilateral);  // MuJoCo's contact only pushes
+  mj["scenario_wall_contact"] = to_string(sc.plant.wall.contact);
   mj["tip_radius"] = kMujocoTipRadius;
   mj["solimp_d"] = kMujocoImpedance;
   mj["solref"] = {-P.solref_stiffness(), 0.0};
@@ -503,7 +503,7 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoModel&
   J out;
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (it.key() == "resolved_scenario") {
-      out["plant"] = "mujoco";
+      out["plant"] = to_string(SimulationPlant::mujoco);
       out["mujoco"] = mj;
       out["comparison_with_analytic"] = cmp;
     }

@@ -1,5 +1,5 @@
 # The closed loop (21), its simulation, and the scenario as data.
 visforce_layer(sim
-  SOURCES closed_loop.cpp simulation.cpp scenario.cpp
+  SOURCES closed_loop.cpp simulation.cpp simulation_options.cpp scenario.cpp
   PUBLIC visforce::core
   PRIVATE Boost::boost)

@@ -187,11 +187,13 @@ void run_rk4(const ClosedLoop& loop, LoopState x, const SimulationOptions& o, co
 }  // namespace
 
 std::size_t output_sample_count(const SimulationOptions& o) {
+  check(o);
   // 1e-9 absorbs the rounding of duration · rate when it is meant to be a whole number.
   return static_cast<std::size_t>(std::floor(o.duration * o.output_rate + 1e-9)) + 1;
 }
 
 SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o) {
+  check(o);
   SimulationResult r;
   Recorder rec(loop, o, r);
   const std::uint64_t evaluations_before = loop.rhs_evaluations();

@@ -238,7 +238,9 @@ const BadCase kBadCases[] = {
     {"NaN_force", "  desired_force: 18.0\n", "  desired_force: .NaN\n", {}, "controller.desired_force = .NaN", "must be finite"},
     {"inf_duration", "  duration: 10.0\n", "  duration: .inf\n", {}, "simulation.duration = .inf", "must be finite"},
     {"minus_inf_rest_point", "  rest_point: [0.3, 0.0]\n", "  rest_point: [-.inf, 0.0]\n", {}, "wall.rest_point[0] = -.inf", "must be finite"},
-    {"overflowing_number", "  depth: 0.5\n", "  depth: 1e400\n", {}, "camera.depth = 1e400", "must be a number"},
+    {"overflowing_number", "  depth: 0.5\n", "  depth: 1e400\n", {}, "camera.depth = 1e400", "out of range"},
+    {"overflowing_number_in_pair", "  K_p: [1.0, 0.1]\n", "  K_p: [1.0, -1e400]\n", {}, "controller.K_p[1] = -1e400", "out of range"},
+    {"fractional_image_side", "  image_size: [640, 480]\n", "  image_size: [640.5, 480]\n", {}, "camera.image_size[0] = 640.5", "must be a whole number of pixels"},
     // simulation settings
     {"zero_duration", "  duration: 10.0\n", "  duration: 0\n", {}, "simulation.duration = 0", "must be > 0"},
     {"negative_duration", "  duration: 10.0\n", "  duration: -1\n", {}, "simulation.duration = -1", "must be > 0"},
@@ -247,6 +249,8 @@ const BadCase kBadCases[] = {
     {"rtol_not_below_one", "  rtol: 1.0e-9\n", "  rtol: 1.5\n", {}, "simulation.rtol = 1.5", "must be in (0, 1)"},
     {"zero_atol", "  atol: 1.0e-12\n", "  atol: 0\n", {}, "simulation.atol = 0", "must be > 0"},
     {"zero_step", "  step: 1.0e-4\n", "  step: 0\n", {}, "simulation.step = 0", "must be > 0"},
+    {"zero_singular_det", "", "", {"analysis.singular_det=0"}, "analysis.singular_det = 0", "must be > 0"},
+    {"negative_singular_det", "", "", {"analysis.singular_det=-0.001"}, "analysis.singular_det = -0.001", "must be > 0"},
     // enumerations
     {"integrator_euler", "  integrator: dopri5\n", "  integrator: euler\n", {}, "simulation.integrator = euler", "must be one of dopri5 | rk4"},
     {"contact_sticky", "  contact: bilateral\n", "  contact: sticky\n", {}, "wall.contact = sticky", "must be one of bilateral | unilateral"},
@@ -280,6 +284,10 @@ const BadCase kBadCases[] = {
     {"set_under_a_value", "", "", {"name.first=x"}, "--set name.first", "lies under a value"},
     {"set_without_equals", "", "", {"arm.masses"}, "--set arm.masses", "KEY=VALUE"},
     {"set_bad_yaml", "", "", {"arm.masses=[1,"}, "--set arm.masses", "not valid YAML"},
+    // an empty value would read as "absent" and so remove the key
+    {"set_empty_value", "", "", {"name="}, "--set name = \"\"", "empty value: must be given"},
+    {"set_blank_value", "", "", {"arm.gravity=  "}, "--set arm.gravity = \"  \"", "empty value: must be given"},
+    {"set_null_value", "", "", {"controller.K_p=~"}, "--set controller.K_p = \"~\"", "empty value: must be given"},
 };
 
 std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
@@ -309,6 +317,16 @@ TEST(ScenarioErrors, AllProblemsOfAFileAreReportedTogether) {
   EXPECT_TRUE(has_problem(problems, "analysis.gama", "unknown key")) << joined(problems);
   // Exactly these five: no duplicates, and no follow-on errors from the bad values.
   EXPECT_EQ(problems.size(), 5u) << joined(problems);
+}
+
+// The list of an unknown key's message is the section's whole format, whatever was read: with a
+// static target the line's and the sine's keys are still allowed names (with their motion).
+TEST(ScenarioErrors, UnknownKeyListsEveryKeyOfTheSection) {
+  const auto problems = problems_of(mutate(kFull, "  motion: static\n", "  motion: static\n  speed: [0, 1]\n"));
+  ASSERT_EQ(problems.size(), 1u) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "target.speed",
+                          "unknown key (expected one of: motion, position, velocity, interval, amplitude, frequency)"))
+      << joined(problems);
 }
 
 TEST(ScenarioErrors, EmptyFileReportsEveryRequiredSection) {

@@ -1,7 +1,10 @@
 #pragma once
 // The passivity-based visual force feedback controller: control law (19) with the inputs (26).
+#include <array>
+
 #include "visforce/core/arm.hpp"
 #include "visforce/core/camera.hpp"
+#include "visforce/core/enum_names.hpp"
 #include "visforce/core/target.hpp"
 #include "visforce/core/types.hpp"
 
@@ -11,6 +14,11 @@ namespace visforce {
 /// ṡ (18). `known` is the loop the paper analyses (21); `unknown` takes ṗ_wo = 0, the law that can
 /// be implemented with Remark 1's measurements alone.
 enum class TargetVelocity { known, unknown };
+
+/// `controller.target_velocity`.
+inline constexpr std::array<EnumName<TargetVelocity>, 2> kTargetVelocityNames{{
+    {TargetVelocity::known, "known"}, {TargetVelocity::unknown, "unknown"}}};
+constexpr const auto& enum_names(TargetVelocity) { return kTargetVelocityNames; }
 
 /// What Remark 1 calls measurable, and the time.
 struct Measurement {

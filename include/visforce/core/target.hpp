@@ -4,11 +4,17 @@
 #include <array>
 #include <vector>
 
+#include "visforce/core/enum_names.hpp"
 #include "visforce/core/types.hpp"
 
 namespace visforce {
 
 enum class TargetMotionKind { static_target, line, sine };
+
+/// `target.motion`.
+inline constexpr std::array<EnumName<TargetMotionKind>, 3> kTargetMotionKindNames{{
+    {TargetMotionKind::static_target, "static"}, {TargetMotionKind::line, "line"}, {TargetMotionKind::sine, "sine"}}};
+constexpr const auto& enum_names(TargetMotionKind) { return kTargetMotionKindNames; }
 
 /// static: p_wo = position. line: moves with `velocity` during [interval[0], interval[1]) and rests
 /// outside, p_wo(0) = position. sine: p_wo = position + amplitude · sin(2π frequency t).

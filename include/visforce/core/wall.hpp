@@ -2,6 +2,9 @@
 // Frictionless, elastically compliant wall: eq. (8) of the paper, with the sign of
 // conventions.md (F is the force the wall exerts on the end-effector).
 
+#include <array>
+
+#include "visforce/core/enum_names.hpp"
 #include "visforce/core/types.hpp"
 
 namespace visforce {
@@ -10,6 +13,11 @@ enum class ContactModel {
   bilateral,   ///< the paper's assumption: contact is never lost, the spring also pulls
   unilateral,  ///< F = 0 once the end-effector leaves the wall (x0 − x < 0)
 };
+
+/// `wall.contact`.
+inline constexpr std::array<EnumName<ContactModel>, 2> kContactModelNames{{
+    {ContactModel::bilateral, "bilateral"}, {ContactModel::unilateral, "unilateral"}}};
+constexpr const auto& enum_names(ContactModel) { return kContactModelNames; }
 
 /// Wall parameters: stiffness K_e = diag(k_ex, k_ey) [N/m] and the rest point p_wc0 [m], whose x
 /// is the undeformed surface x0. The wall occupies the half-space x < x0.

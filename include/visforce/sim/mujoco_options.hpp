@@ -1,6 +1,9 @@
 #pragma once
 // Which plant a scenario runs on, and the MuJoCo plant's own settings. No MuJoCo header is needed
 // here: the scenario format knows these keys whether or not a run uses MuJoCo.
+#include <array>
+
+#include "visforce/core/enum_names.hpp"
 
 namespace visforce {
 
@@ -19,7 +22,12 @@ struct MujocoOptions {
   MujocoIntegrator integrator = MujocoIntegrator::euler;
 };
 
-inline const char* to_string(SimulationPlant k) { return k == SimulationPlant::mujoco ? "mujoco" : "analytic"; }
-inline const char* to_string(MujocoIntegrator i) { return i == MujocoIntegrator::rk4 ? "rk4" : "euler"; }
+/// `simulation.plant` and `simulation.mujoco_integrator`.
+inline constexpr std::array<EnumName<SimulationPlant>, 2> kSimulationPlantNames{{
+    {SimulationPlant::analytic, "analytic"}, {SimulationPlant::mujoco, "mujoco"}}};
+constexpr const auto& enum_names(SimulationPlant) { return kSimulationPlantNames; }
+inline constexpr std::array<EnumName<MujocoIntegrator>, 2> kMujocoIntegratorNames{{
+    {MujocoIntegrator::euler, "euler"}, {MujocoIntegrator::rk4, "rk4"}}};
+constexpr const auto& enum_names(MujocoIntegrator) { return kMujocoIntegratorNames; }
 
 }  // namespace visforce

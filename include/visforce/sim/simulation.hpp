@@ -2,15 +2,22 @@
 // Simulation of the closed loop: Boost.Odeint's controlled dopri5 with dense output, or fixed-step
 // RK4; restarts at every breakpoint of the target motion and the disturbance; output on the grid
 // t = k / output_rate.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "visforce/core/enum_names.hpp"
 #include "visforce/sim/closed_loop.hpp"
 
 namespace visforce {
 
 enum class Integrator { dopri5, rk4 };
+
+/// `simulation.integrator`.
+inline constexpr std::array<EnumName<Integrator>, 2> kIntegratorNames{{
+    {Integrator::dopri5, "dopri5"}, {Integrator::rk4, "rk4"}}};
+constexpr const auto& enum_names(Integrator) { return kIntegratorNames; }
 
 struct SimulationOptions {
   double duration = 10.0;        ///< [s]
@@ -22,6 +29,20 @@ struct SimulationOptions {
   double singular_det = 1e-3;    ///< |det J_p| below this is reported as near-singular [m^2]
   std::uint64_t max_steps = 50'000'000;  ///< an integrator that needs more has failed
 };
+
+/// A field of SimulationOptions that breaks its rule, in the struct's own names.
+struct OptionProblem {
+  const char* field;  ///< the member, e.g. "duration"
+  double value;
+  const char* rule;   ///< e.g. "must be > 0"
+};
+
+/// Every field that breaks its rule: duration, output_rate, rtol, atol, step and singular_det
+/// finite and > 0, max_steps > 0. Empty when the options are valid.
+std::vector<OptionProblem> option_problems(const SimulationOptions& options);
+/// Throws std::invalid_argument naming each field that breaks its rule with its value, e.g.
+/// "SimulationOptions: duration = -1: must be > 0".
+void check(const SimulationOptions& options);
 
 /// Something that happened during a run that breaks an assumption of the analysis.
 struct Event {
@@ -47,10 +68,11 @@ struct SimulationResult {
   RunStatus status = RunStatus::ok;
 };
 
-/// Number of output samples: k = 0 … ⌊duration · output_rate⌋.
+/// Number of output samples: k = 0 … ⌊duration · output_rate⌋. Throws as check() does.
 std::size_t output_sample_count(const SimulationOptions& options);
 
-/// Simulates `loop` from x0 at t = 0. Never throws for a failing integration: that becomes an event.
+/// Simulates `loop` from x0 at t = 0. Throws as check() does for invalid options; never throws for
+/// a failing integration: that becomes an event.
 SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& options);
 
 const char* to_string(RunStatus status);

@@ -1,0 +1,27 @@
+#pragma once
+// One reader per section of a scenario file. Each reads into a default-constructed Scenario: a key
+// that is absent keeps the default of the option struct it belongs to, never one of the reader's.
+#include "io/section.hpp"
+#include "visforce/sim/scenario.hpp"
+
+namespace visforce::scenario_io {
+
+void read_arm(Section& top, ArmParameters& a);        // arm
+void read_camera(Section& top, CameraParameters& c);  // camera
+void read_wall(Section& top, WallParameters& w);      // wall
+/// simulation; after the wall, which the MuJoCo plant constrains.
+void read_simulation(Section& top, Scenario& sc);
+/// target and disturbance; after simulation: their default intervals span the duration.
+void read_target(Section& top, Scenario& sc);
+void read_disturbance(Section& top, Scenario& sc);
+void read_controller(Section& top, ControllerParameters& c);
+/// analysis. Returns whether analysis.region.q2 was given: its default needs q(0), read later.
+bool read_analysis(Section& top, Scenario& sc);
+/// initial; after analysis, whose singular_det bounds |det J_p| at q(0).
+void read_initial(Section& top, Scenario& sc);
+
+/// The problems of `o` (SimulationOptions' own rules) among `fields`, each under the key of `s`
+/// of the same name.
+void report_option_problems(Section& s, const SimulationOptions& o, std::initializer_list<const char*> fields);
+
+}  // namespace visforce::scenario_io
