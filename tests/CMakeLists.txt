@@ -20,6 +20,7 @@ set(VISFORCE_TESTS
   analysis/test_certificate
   analysis/test_certify
   analysis/test_dissipation
+  io/test_overrides
   io/test_scenario
   io/test_scenario_dump
   mujoco/test_mujoco_model

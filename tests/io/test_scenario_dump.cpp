@@ -1,6 +1,6 @@
 // --dump-scenario's text (scenario_to_yaml): reading it back gives the same scenario, and dumping
-// that again gives the same bytes, for the shipped scenarios and for a hand-written scenario with
-// every key set to a value other than its default (tests/io/every_key.yaml).
+// that again gives the same bytes, for the shipped scenarios, the texts of test_scenario.cpp and a
+// hand-written scenario with every key set to a value other than its default (every_key.yaml).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,11 +12,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "io/scenario_texts.hpp"
 #include "visforce/io/scenario_file.hpp"
 
 namespace {
 
 using visforce::load_scenario_file;
+using visforce::ScenarioError;
+using namespace visforce::test;
 using visforce::load_scenario_text;
 using visforce::Scenario;
 using visforce::scenario_to_yaml;
@@ -178,6 +181,95 @@ TEST(ScenarioDump, SineTargetReadsBack) {
   EXPECT_EQ(sc.plant.target.kind, visforce::TargetMotionKind::sine);
   EXPECT_EQ(sc.plant.target.amplitude, Vec2(0.002, 0.015));
   EXPECT_EQ(sc.plant.target.frequency, 0.75);
+}
+
+// --- the resolved YAML round-trips -----------------------------------------------------------
+
+void expect_round_trip(const std::string& label, const Scenario& sc) {
+  const std::string dump1 = visforce::scenario_to_yaml(sc);
+  Scenario back;
+  try {
+    back = load_scenario_text(dump1);
+  } catch (const ScenarioError& e) {
+    ADD_FAILURE() << label << ": the dump does not load:\n" << joined(e.problems()) << dump1;
+    return;
+  }
+  EXPECT_EQ(visforce::scenario_to_yaml(back), dump1) << label;
+  // Values equal exactly (the shortest round-trip representation loses nothing).
+  EXPECT_EQ(visforce::scenario_to_json(back), visforce::scenario_to_json(sc)) << label;
+  EXPECT_EQ(back.name, sc.name) << label;
+  EXPECT_EQ(back.plant.arm.lengths, sc.plant.arm.lengths) << label;
+  EXPECT_EQ(back.plant.arm.com, sc.plant.arm.com) << label;
+  EXPECT_EQ(back.plant.arm.inertia, sc.plant.arm.inertia) << label;
+  EXPECT_EQ(back.plant.arm.gravity, sc.plant.arm.gravity) << label;
+  EXPECT_EQ(back.plant.camera.image_size, sc.plant.camera.image_size) << label;
+  EXPECT_EQ(back.plant.wall.stiffness, sc.plant.wall.stiffness) << label;
+  EXPECT_EQ(back.plant.wall.rest_point, sc.plant.wall.rest_point) << label;
+  EXPECT_EQ(back.plant.wall.contact, sc.plant.wall.contact) << label;
+  EXPECT_EQ(back.plant.target.kind, sc.plant.target.kind) << label;
+  EXPECT_EQ(back.plant.target.position, sc.plant.target.position) << label;
+  EXPECT_EQ(back.plant.target.velocity, sc.plant.target.velocity) << label;
+  EXPECT_EQ(back.plant.target.interval, sc.plant.target.interval) << label;
+  EXPECT_EQ(back.plant.target.amplitude, sc.plant.target.amplitude) << label;
+  EXPECT_EQ(back.plant.target.frequency, sc.plant.target.frequency) << label;
+  EXPECT_EQ(back.has_disturbance, sc.has_disturbance) << label;
+  EXPECT_EQ(back.plant.disturbance.force, sc.plant.disturbance.force) << label;
+  EXPECT_EQ(back.plant.disturbance.interval, sc.plant.disturbance.interval) << label;
+  EXPECT_EQ(back.controller.desired_force, sc.controller.desired_force) << label;
+  EXPECT_EQ(back.controller.desired_image, sc.controller.desired_image) << label;
+  EXPECT_EQ(back.controller.K_xi, sc.controller.K_xi) << label;
+  EXPECT_EQ(back.controller.K_p, sc.controller.K_p) << label;
+  EXPECT_EQ(back.controller.K_Fc, sc.controller.K_Fc) << label;
+  EXPECT_EQ(back.controller.target_velocity, sc.controller.target_velocity) << label;
+  EXPECT_EQ(back.q0, sc.q0) << label;
+  EXPECT_EQ(back.dq0, sc.dq0) << label;
+  EXPECT_EQ(back.simulation.duration, sc.simulation.duration) << label;
+  EXPECT_EQ(back.simulation.output_rate, sc.simulation.output_rate) << label;
+  EXPECT_EQ(back.simulation.integrator, sc.simulation.integrator) << label;
+  EXPECT_EQ(back.simulation.rtol, sc.simulation.rtol) << label;
+  EXPECT_EQ(back.simulation.atol, sc.simulation.atol) << label;
+  EXPECT_EQ(back.simulation.step, sc.simulation.step) << label;
+  EXPECT_EQ(back.simulation.singular_det, sc.simulation.singular_det) << label;
+  EXPECT_EQ(back.weights.eps_xi, sc.weights.eps_xi) << label;
+  EXPECT_EQ(back.weights.eps_s, sc.weights.eps_s) << label;
+  EXPECT_EQ(back.gamma, sc.gamma) << label;
+}
+
+TEST(ScenarioRoundTrip, FullAndMinimal) {
+  expect_round_trip("full", load_scenario_text(kFull));
+  expect_round_trip("minimal", load_scenario_text(kMinimal));
+}
+
+TEST(ScenarioRoundTrip, ShippedScenarios) {
+  for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
+    if (e.path().extension() == ".yaml") expect_round_trip(e.path().filename().string(), load_scenario_file(e.path().string()));
+  }
+}
+
+TEST(ScenarioRoundTrip, AwkwardValuesAndEveryVariant) {
+  // Values without a short decimal form, tiny and huge magnitudes, and the other enumerations.
+  expect_round_trip("awkward", load_scenario_text(kMinimal, {"arm.lengths=[0.30000000000000004, 0.1]",
+                                                             "initial.q=[0.3333333333333333, -2.718281828459045]",
+                                                             "initial.dq=[-1e-300, 1e+20]",
+                                                             "controller.desired_image=-12.5",
+                                                             "arm.gravity=9.81",
+                                                             "wall.contact=unilateral",
+                                                             "controller.target_velocity=unknown",
+                                                             "simulation.integrator=rk4",
+                                                             "simulation.step=3e-5",
+                                                             "camera.image_size=[640,480]",
+                                                             "disturbance.force=[0.1,-0.7]",
+                                                             "analysis.gamma=2.92"}));
+  std::string sine = mutate(kFull, "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.02]\n  frequency: 0.5\n");
+  expect_round_trip("sine", load_scenario_text(sine));
+}
+
+TEST(ScenarioRoundTrip, DumpStatesTheDefaults) {
+  const std::string dump = visforce::scenario_to_yaml(load_scenario_text(kMinimal));
+  for (const char* line : {"com: [0.2, 0.1]", "focal_length: 1000", "depth: 0.5", "integrator: dopri5",
+                           "interval: [0, 3]", "contact: bilateral", "target_velocity: known"}) {
+    EXPECT_NE(dump.find(line), std::string::npos) << "missing \"" << line << "\" in:\n" << dump;
+  }
 }
 
 }  // namespace
