@@ -1,5 +1,6 @@
-// Scenario files (issue section 3): strict validation, defaults, --set overrides and the resolved
-// YAML's round trip, tested through load_scenario_text / load_scenario_file.
+// Scenario files (issue section 3): strict validation and defaults, tested through
+// load_scenario_text / load_scenario_file. The --set overrides are in test_overrides.cpp, the
+// resolved YAML's round trip in test_scenario_dump.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/scenario_texts.hpp"
 #include "visforce/io/scenario_file.hpp"
 
 namespace {
@@ -17,116 +19,7 @@ using visforce::load_scenario_file;
 using visforce::load_scenario_text;
 using visforce::Scenario;
 using visforce::ScenarioError;
-
-// Every key of the schema given explicitly; each line is unique, so a test case can find it and
-// replace it. The values are those of paper_stability plus the optional sections.
-const std::string kFull = R"(name: full_test
-arm:
-  lengths: [0.3, 0.3]
-  masses: [1.0, 1.0]
-  com: [0.15, 0.15]
-  inertia: [0.0075, 0.0075]
-  gravity: 0.0
-camera:
-  focal_length: 1000.0
-  depth: 0.5
-  image_size: [640, 480]
-wall:
-  stiffness: [200.0, 0.0]
-  rest_point: [0.3, 0.0]
-  contact: bilateral
-target:
-  motion: static
-  position: [0.3, 0.145]
-disturbance:
-  force: [0.5, -0.3]
-  interval: [1.0, 1.5]
-controller:
-  desired_force: 18.0
-  desired_image: 0.0
-  K_xi: [0.1, 0.1]
-  K_p: [1.0, 0.1]
-  K_Fc: [10.0, 0.1]
-  target_velocity: known
-initial:
-  q: [1.5707963267948966, -1.5707963267948966]
-  dq: [0.0, 0.0]
-simulation:
-  duration: 10.0
-  output_rate: 1000
-  integrator: dopri5
-  rtol: 1.0e-9
-  atol: 1.0e-12
-  step: 1.0e-4
-analysis:
-  eps_xi: [2.0, 2.0]
-  eps_s: [0.25, 0.01]
-  gamma: 5.54
-)";
-
-// Only the required keys; the arm's lengths and masses are not the defaults so that the derived
-// defaults (com = l/2, inertia = m l^2 / 12) are distinguishable from the built-in values.
-const std::string kMinimal = R"(name: minimal
-arm:
-  lengths: [0.4, 0.2]
-  masses: [2.0, 3.0]
-wall:
-  stiffness: [150.0, 0.0]
-  rest_point: [0.35, 0.0]
-target:
-  motion: line
-  position: [0.3, 0.1]
-  velocity: [0.0, 0.05]
-controller:
-  desired_force: 10.0
-  K_xi: [0.1, 0.1]
-  K_p: [1.0, 0.1]
-  K_Fc: [10.0, 0.1]
-initial:
-  q: [1.2, -1.0]
-simulation:
-  duration: 3.0
-)";
-
-std::string source_dir() { return VISFORCE_SOURCE_DIR; }
-
-// Replaces the single occurrence of `find` in `text` by `replace`; fails the test when `find`
-// does not occur exactly once (a case whose mutation silently does nothing would test nothing).
-std::string mutate(const std::string& text, const std::string& find, const std::string& replace) {
-  if (find.empty()) return text;
-  const auto pos = text.find(find);
-  EXPECT_NE(pos, std::string::npos) << "mutation target not found: " << find;
-  if (pos == std::string::npos) return text;
-  EXPECT_EQ(text.find(find, pos + 1), std::string::npos) << "mutation target not unique: " << find;
-  std::string out = text;
-  out.replace(pos, find.size(), replace);
-  return out;
-}
-
-std::string joined(const std::vector<std::string>& problems) {
-  std::string out;
-  for (const auto& p : problems) out += "  " + p + "\n";
-  return out;
-}
-
-// The problems a load reports; an empty list (and a test failure) when it does not throw.
-std::vector<std::string> problems_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  try {
-    load_scenario_text(yaml, overrides);
-  } catch (const ScenarioError& e) {
-    EXPECT_FALSE(e.problems().empty()) << "ScenarioError without problems";
-    return e.problems();
-  }
-  ADD_FAILURE() << "expected ScenarioError, the scenario was accepted:\n" << yaml;
-  return {};
-}
-
-// Whether one single message names both the key path and the rule.
-bool has_problem(const std::vector<std::string>& problems, const std::string& key, const std::string& rule) {
-  return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
-    return p.find(key) != std::string::npos && p.find(rule) != std::string::npos;
-  });
-}
+using namespace visforce::test;
 
 // --- the bases are valid ---------------------------------------------------------------------
 
@@ -238,7 +131,9 @@ const BadCase kBadCases[] = {
     {"NaN_force", "  desired_force: 18.0\n", "  desired_force: .NaN\n", {}, "controller.desired_force = .NaN", "must be finite"},
     {"inf_duration", "  duration: 10.0\n", "  duration: .inf\n", {}, "simulation.duration = .inf", "must be finite"},
     {"minus_inf_rest_point", "  rest_point: [0.3, 0.0]\n", "  rest_point: [-.inf, 0.0]\n", {}, "wall.rest_point[0] = -.inf", "must be finite"},
-    {"overflowing_number", "  depth: 0.5\n", "  depth: 1e400\n", {}, "camera.depth = 1e400", "must be a number"},
+    {"overflowing_number", "  depth: 0.5\n", "  depth: 1e400\n", {}, "camera.depth = 1e400", "out of range"},
+    {"overflowing_number_in_pair", "  K_p: [1.0, 0.1]\n", "  K_p: [1.0, -1e400]\n", {}, "controller.K_p[1] = -1e400", "out of range"},
+    {"fractional_image_side", "  image_size: [640, 480]\n", "  image_size: [640.5, 480]\n", {}, "camera.image_size[0] = 640.5", "must be a whole number of pixels"},
     // simulation settings
     {"zero_duration", "  duration: 10.0\n", "  duration: 0\n", {}, "simulation.duration = 0", "must be > 0"},
     {"negative_duration", "  duration: 10.0\n", "  duration: -1\n", {}, "simulation.duration = -1", "must be > 0"},
@@ -247,6 +142,8 @@ const BadCase kBadCases[] = {
     {"rtol_not_below_one", "  rtol: 1.0e-9\n", "  rtol: 1.5\n", {}, "simulation.rtol = 1.5", "must be in (0, 1)"},
     {"zero_atol", "  atol: 1.0e-12\n", "  atol: 0\n", {}, "simulation.atol = 0", "must be > 0"},
     {"zero_step", "  step: 1.0e-4\n", "  step: 0\n", {}, "simulation.step = 0", "must be > 0"},
+    {"zero_singular_det", "", "", {"analysis.singular_det=0"}, "analysis.singular_det = 0", "must be > 0"},
+    {"negative_singular_det", "", "", {"analysis.singular_det=-0.001"}, "analysis.singular_det = -0.001", "must be > 0"},
     // enumerations
     {"integrator_euler", "  integrator: dopri5\n", "  integrator: euler\n", {}, "simulation.integrator = euler", "must be one of dopri5 | rk4"},
     {"contact_sticky", "  contact: bilateral\n", "  contact: sticky\n", {}, "wall.contact = sticky", "must be one of bilateral | unilateral"},
@@ -280,6 +177,10 @@ const BadCase kBadCases[] = {
     {"set_under_a_value", "", "", {"name.first=x"}, "--set name.first", "lies under a value"},
     {"set_without_equals", "", "", {"arm.masses"}, "--set arm.masses", "KEY=VALUE"},
     {"set_bad_yaml", "", "", {"arm.masses=[1,"}, "--set arm.masses", "not valid YAML"},
+    // an empty value would read as "absent" and so remove the key
+    {"set_empty_value", "", "", {"name="}, "--set name = \"\"", "empty value: must be given"},
+    {"set_blank_value", "", "", {"arm.gravity=  "}, "--set arm.gravity = \"  \"", "empty value: must be given"},
+    {"set_null_value", "", "", {"controller.K_p=~"}, "--set controller.K_p = \"~\"", "empty value: must be given"},
 };
 
 std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
@@ -309,6 +210,16 @@ TEST(ScenarioErrors, AllProblemsOfAFileAreReportedTogether) {
   EXPECT_TRUE(has_problem(problems, "analysis.gama", "unknown key")) << joined(problems);
   // Exactly these five: no duplicates, and no follow-on errors from the bad values.
   EXPECT_EQ(problems.size(), 5u) << joined(problems);
+}
+
+// The list of an unknown key's message is the section's whole format, whatever was read: with a
+// static target the line's and the sine's keys are still allowed names (with their motion).
+TEST(ScenarioErrors, UnknownKeyListsEveryKeyOfTheSection) {
+  const auto problems = problems_of(mutate(kFull, "  motion: static\n", "  motion: static\n  speed: [0, 1]\n"));
+  ASSERT_EQ(problems.size(), 1u) << joined(problems);
+  EXPECT_TRUE(has_problem(problems, "target.speed",
+                          "unknown key (expected one of: motion, position, velocity, interval, amplitude, frequency)"))
+      << joined(problems);
 }
 
 TEST(ScenarioErrors, EmptyFileReportsEveryRequiredSection) {
@@ -423,166 +334,6 @@ TEST(ScenarioDefaults, DisturbanceIntervalSpansTheDuration) {
   EXPECT_TRUE(sc.has_disturbance);
   EXPECT_EQ(sc.plant.disturbance.interval[0], 0.0);
   EXPECT_EQ(sc.plant.disturbance.interval[1], 3.0);
-}
-
-// --- overrides -------------------------------------------------------------------------------
-
-TEST(ScenarioOverrides, ReplaceAListAndAnElement) {
-  const Scenario sc = load_scenario_text(kMinimal, {"controller.K_p=[5,2.5]", "arm.masses[1]=2"});
-  EXPECT_EQ(sc.controller.K_p, visforce::Vec2(5.0, 2.5));
-  EXPECT_EQ(sc.plant.arm.masses[0], 2.0);  // untouched element
-  EXPECT_EQ(sc.plant.arm.masses[1], 2.0);
-  // Overrides are applied before the defaults are derived: inertia follows the new mass.
-  EXPECT_DOUBLE_EQ(sc.plant.arm.inertia[1], 2.0 * 0.2 * 0.2 / 12.0);
-  EXPECT_EQ(sc.controller.arm.masses[1], 2.0);
-}
-
-TEST(ScenarioOverrides, CreateAnOptionalSection) {
-  const Scenario base = load_scenario_text(kMinimal);
-  ASSERT_FALSE(base.has_disturbance);
-  const Scenario sc = load_scenario_text(kMinimal, {"disturbance.force=[1,0]"});
-  EXPECT_TRUE(sc.has_disturbance);
-  EXPECT_EQ(sc.plant.disturbance.force, visforce::Vec2(1.0, 0.0));
-  EXPECT_EQ(sc.plant.disturbance.interval[1], 3.0);
-  // A deeper new path: camera is absent from kMinimal.
-  const Scenario cam = load_scenario_text(kMinimal, {"camera.image_size=[64,48]"});
-  ASSERT_TRUE(cam.plant.camera.image_size.has_value());
-  EXPECT_EQ((*cam.plant.camera.image_size)[1], 48.0);
-}
-
-TEST(ScenarioOverrides, DurationMovesTheDefaultInterval) {
-  const Scenario sc = load_scenario_text(kMinimal, {"simulation.duration=1.5"});
-  EXPECT_EQ(sc.simulation.duration, 1.5);
-  EXPECT_EQ(sc.plant.target.interval[1], 1.5);
-}
-
-TEST(ScenarioOverrides, LaterOverrideWins) {
-  const Scenario sc = load_scenario_text(kMinimal, {"controller.desired_force=5", "controller.desired_force=7"});
-  EXPECT_EQ(sc.controller.desired_force, 7.0);
-}
-
-TEST(ScenarioOverrides, ScalarStringValuesAndEnums) {
-  const Scenario sc = load_scenario_text(kMinimal, {"name=renamed", "wall.contact=unilateral", "simulation.integrator=rk4"});
-  EXPECT_EQ(sc.name, "renamed");
-  EXPECT_EQ(sc.plant.wall.contact, visforce::ContactModel::unilateral);
-  EXPECT_EQ(sc.simulation.integrator, visforce::Integrator::rk4);
-}
-
-TEST(ScenarioOverrides, ApplyToFiles) {
-  const std::string path = source_dir() + "/scenarios/paper_l2_gain_a.yaml";
-  const Scenario file = load_scenario_file(path);
-  const Scenario sc = load_scenario_file(path, {"controller.K_p=[5,2.5]", "simulation.duration=0.25"});
-  EXPECT_EQ(file.controller.K_p, visforce::Vec2(80.0, 40.0));
-  EXPECT_EQ(sc.controller.K_p, visforce::Vec2(5.0, 2.5));
-  EXPECT_EQ(sc.simulation.duration, 0.25);
-  EXPECT_EQ(sc.controller.K_xi, file.controller.K_xi);
-}
-
-TEST(ScenarioOverrides, BadValuesFailNamingTheKey) {
-  // The same validation as the file: a value that is fine in type but breaks a rule, and errors
-  // from several overrides reported together.
-  const auto problems = problems_of(kMinimal, {"arm.masses[1]=-1", "controller.K_Fc=[1, .inf]", "wall.contact=sticky"});
-  EXPECT_TRUE(has_problem(problems, "arm.masses[1] = -1", "must be > 0")) << joined(problems);
-  EXPECT_TRUE(has_problem(problems, "controller.K_Fc[1] = .inf", "must be finite")) << joined(problems);
-  EXPECT_TRUE(has_problem(problems, "wall.contact = sticky", "must be one of")) << joined(problems);
-  EXPECT_EQ(problems.size(), 3u) << joined(problems);
-}
-
-TEST(ScenarioOverrides, OverridesOfSeveralBadPathsAreAllReported) {
-  const auto problems = problems_of(kMinimal, {"arm.masses[7]=1", "a..b=1", "noequals"});
-  EXPECT_TRUE(has_problem(problems, "--set arm.masses[7]", "no element 7")) << joined(problems);
-  EXPECT_TRUE(has_problem(problems, "--set a..b", "not a key path")) << joined(problems);
-  EXPECT_TRUE(has_problem(problems, "--set noequals", "KEY=VALUE")) << joined(problems);
-  EXPECT_EQ(problems.size(), 3u) << joined(problems);
-}
-
-// --- the resolved YAML round-trips -----------------------------------------------------------
-
-void expect_round_trip(const std::string& label, const Scenario& sc) {
-  const std::string dump1 = visforce::scenario_to_yaml(sc);
-  Scenario back;
-  try {
-    back = load_scenario_text(dump1);
-  } catch (const ScenarioError& e) {
-    ADD_FAILURE() << label << ": the dump does not load:\n" << joined(e.problems()) << dump1;
-    return;
-  }
-  EXPECT_EQ(visforce::scenario_to_yaml(back), dump1) << label;
-  // Values equal exactly (the shortest round-trip representation loses nothing).
-  EXPECT_EQ(visforce::scenario_to_json(back), visforce::scenario_to_json(sc)) << label;
-  EXPECT_EQ(back.name, sc.name) << label;
-  EXPECT_EQ(back.plant.arm.lengths, sc.plant.arm.lengths) << label;
-  EXPECT_EQ(back.plant.arm.com, sc.plant.arm.com) << label;
-  EXPECT_EQ(back.plant.arm.inertia, sc.plant.arm.inertia) << label;
-  EXPECT_EQ(back.plant.arm.gravity, sc.plant.arm.gravity) << label;
-  EXPECT_EQ(back.plant.camera.image_size, sc.plant.camera.image_size) << label;
-  EXPECT_EQ(back.plant.wall.stiffness, sc.plant.wall.stiffness) << label;
-  EXPECT_EQ(back.plant.wall.rest_point, sc.plant.wall.rest_point) << label;
-  EXPECT_EQ(back.plant.wall.contact, sc.plant.wall.contact) << label;
-  EXPECT_EQ(back.plant.target.kind, sc.plant.target.kind) << label;
-  EXPECT_EQ(back.plant.target.position, sc.plant.target.position) << label;
-  EXPECT_EQ(back.plant.target.velocity, sc.plant.target.velocity) << label;
-  EXPECT_EQ(back.plant.target.interval, sc.plant.target.interval) << label;
-  EXPECT_EQ(back.plant.target.amplitude, sc.plant.target.amplitude) << label;
-  EXPECT_EQ(back.plant.target.frequency, sc.plant.target.frequency) << label;
-  EXPECT_EQ(back.has_disturbance, sc.has_disturbance) << label;
-  EXPECT_EQ(back.plant.disturbance.force, sc.plant.disturbance.force) << label;
-  EXPECT_EQ(back.plant.disturbance.interval, sc.plant.disturbance.interval) << label;
-  EXPECT_EQ(back.controller.desired_force, sc.controller.desired_force) << label;
-  EXPECT_EQ(back.controller.desired_image, sc.controller.desired_image) << label;
-  EXPECT_EQ(back.controller.K_xi, sc.controller.K_xi) << label;
-  EXPECT_EQ(back.controller.K_p, sc.controller.K_p) << label;
-  EXPECT_EQ(back.controller.K_Fc, sc.controller.K_Fc) << label;
-  EXPECT_EQ(back.controller.target_velocity, sc.controller.target_velocity) << label;
-  EXPECT_EQ(back.q0, sc.q0) << label;
-  EXPECT_EQ(back.dq0, sc.dq0) << label;
-  EXPECT_EQ(back.simulation.duration, sc.simulation.duration) << label;
-  EXPECT_EQ(back.simulation.output_rate, sc.simulation.output_rate) << label;
-  EXPECT_EQ(back.simulation.integrator, sc.simulation.integrator) << label;
-  EXPECT_EQ(back.simulation.rtol, sc.simulation.rtol) << label;
-  EXPECT_EQ(back.simulation.atol, sc.simulation.atol) << label;
-  EXPECT_EQ(back.simulation.step, sc.simulation.step) << label;
-  EXPECT_EQ(back.simulation.singular_det, sc.simulation.singular_det) << label;
-  EXPECT_EQ(back.weights.eps_xi, sc.weights.eps_xi) << label;
-  EXPECT_EQ(back.weights.eps_s, sc.weights.eps_s) << label;
-  EXPECT_EQ(back.gamma, sc.gamma) << label;
-}
-
-TEST(ScenarioRoundTrip, FullAndMinimal) {
-  expect_round_trip("full", load_scenario_text(kFull));
-  expect_round_trip("minimal", load_scenario_text(kMinimal));
-}
-
-TEST(ScenarioRoundTrip, ShippedScenarios) {
-  for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
-    if (e.path().extension() == ".yaml") expect_round_trip(e.path().filename().string(), load_scenario_file(e.path().string()));
-  }
-}
-
-TEST(ScenarioRoundTrip, AwkwardValuesAndEveryVariant) {
-  // Values without a short decimal form, tiny and huge magnitudes, and the other enumerations.
-  expect_round_trip("awkward", load_scenario_text(kMinimal, {"arm.lengths=[0.30000000000000004, 0.1]",
-                                                             "initial.q=[0.3333333333333333, -2.718281828459045]",
-                                                             "initial.dq=[-1e-300, 1e+20]",
-                                                             "controller.desired_image=-12.5",
-                                                             "arm.gravity=9.81",
-                                                             "wall.contact=unilateral",
-                                                             "controller.target_velocity=unknown",
-                                                             "simulation.integrator=rk4",
-                                                             "simulation.step=3e-5",
-                                                             "camera.image_size=[640,480]",
-                                                             "disturbance.force=[0.1,-0.7]",
-                                                             "analysis.gamma=2.92"}));
-  std::string sine = mutate(kFull, "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.02]\n  frequency: 0.5\n");
-  expect_round_trip("sine", load_scenario_text(sine));
-}
-
-TEST(ScenarioRoundTrip, DumpStatesTheDefaults) {
-  const std::string dump = visforce::scenario_to_yaml(load_scenario_text(kMinimal));
-  for (const char* line : {"com: [0.2, 0.1]", "focal_length: 1000", "depth: 0.5", "integrator: dopri5",
-                           "interval: [0, 3]", "contact: bilateral", "target_velocity: known"}) {
-    EXPECT_NE(dump.find(line), std::string::npos) << "missing \"" << line << "\" in:\n" << dump;
-  }
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // the run, and the run's status. Every plant reports them the same way (sim/monitor.hpp).
 #include <array>
 #include <string>
-#include <utility>
+
+#include "visforce/core/enum_names.hpp"
 
 namespace visforce {
 
@@ -17,8 +18,9 @@ enum class EventKind {
   mujoco_state_reset,      ///< mj_step reset a bad state (the MuJoCo plant only)
 };
 
-/// The one name table of EventKind: summary.json, messages and sweeps print these names.
-inline constexpr std::array<std::pair<EventKind, const char*>, 7> kEventKindNames{{
+/// The one name table of EventKind (to_string, core/enum_names.hpp): summary.json, messages and
+/// sweeps print these names.
+inline constexpr std::array<EnumName<EventKind>, 7> kEventKindNames{{
     {EventKind::jacobian_near_singular, "jacobian_near_singular"},
     {EventKind::contact_lost, "contact_lost"},
     {EventKind::target_outside_image, "target_outside_image"},
@@ -28,12 +30,7 @@ inline constexpr std::array<std::pair<EventKind, const char*>, 7> kEventKindName
     {EventKind::mujoco_state_reset, "mujoco_state_reset"},
 }};
 
-constexpr const char* to_string(EventKind k) {
-  for (const auto& [kind, name] : kEventKindNames) {
-    if (kind == k) return name;
-  }
-  return "unknown";
-}
+constexpr const auto& enum_names(EventKind) { return kEventKindNames; }
 
 /// Something that happened during a run that breaks an assumption of the analysis or stops it.
 struct Event {
@@ -48,17 +45,12 @@ enum class RunStatus {
   failed,              ///< stopped early: integrator failure or a non-finite value
 };
 
-inline constexpr std::array<std::pair<RunStatus, const char*>, 3> kRunStatusNames{{
+inline constexpr std::array<EnumName<RunStatus>, 3> kRunStatusNames{{
     {RunStatus::ok, "ok"},
     {RunStatus::assumption_violated, "assumption_violated"},
     {RunStatus::failed, "failed"},
 }};
 
-constexpr const char* to_string(RunStatus s) {
-  for (const auto& [status, name] : kRunStatusNames) {
-    if (status == s) return name;
-  }
-  return "failed";
-}
+constexpr const auto& enum_names(RunStatus) { return kRunStatusNames; }
 
 }  // namespace visforce
