@@ -22,8 +22,8 @@ LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool wor
   const ClosedLoop closed = make_closed_loop(sc);
   const SimulationResult run = simulate(closed, initial_state(sc), sc.simulation);
   c.run_status = run.status;
-  c.z_energy = run.final_state[5];
-  c.w_energy = run.final_state[6];
+  c.z_energy = run.final_state[kZEnergy];
+  c.w_energy = run.final_state[kWEnergy];
   c.V_initial = run.samples.empty() ? 0.0 : run.samples.front().V;
   if (c.w_energy > 0) c.empirical_l2_gain = std::sqrt(c.z_energy / c.w_energy);
   c.K_min_eig = gain_matrix(sc.controller.K_xi, sc.controller.K_p).diagonal().minCoeff();

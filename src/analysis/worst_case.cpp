@@ -88,8 +88,8 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     p.frequency = f;
     p.channel = kChannels[channel];
     p.status = run.status;
-    const double w = run.final_state[6];
-    p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[5] / w) : 0.0;
+    const double w = run.final_state[kWEnergy];
+    p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[kZEnergy] / w) : 0.0;
   });
   for (const WorstCaseProbe& p : r.probes) {
     if (p.status != RunStatus::failed && p.gain > r.lower_bound) {

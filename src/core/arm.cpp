@@ -1,18 +1,17 @@
 #include "visforce/core/arm.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "core/format.hpp"
 
 namespace visforce {
 namespace {
 
 void require(bool ok, const char* name, double value, const char* rule) {
   if (!ok) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "arm." << name << " = " << value << ": " << rule;
-    throw std::invalid_argument(os.str());
+    throw std::invalid_argument(std::string("arm.") + name + " = " + format_shortest(value) + ": " + rule);
   }
 }
 

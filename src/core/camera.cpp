@@ -1,18 +1,17 @@
 #include "visforce/core/camera.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "core/format.hpp"
 
 namespace visforce {
 namespace {
 
 void require_positive(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "camera." << name << " = " << value << ": must be > 0";
-    throw std::invalid_argument(os.str());
+    throw std::invalid_argument(std::string("camera.") + name + " = " + format_shortest(value) + ": must be > 0");
   }
 }
 

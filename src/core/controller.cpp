@@ -1,8 +1,10 @@
 #include "visforce/core/controller.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "core/format.hpp"
 
 
 namespace visforce {
@@ -11,10 +13,8 @@ namespace {
 void require_positive(const Vec2& v, const char* name) {
   for (int i = 0; i < 2; ++i) {
     if (!(std::isfinite(v[i]) && v[i] > 0)) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "controller." << name << "[" << i << "] = " << v[i] << ": must be > 0";
-      throw std::invalid_argument(os.str());
+      throw std::invalid_argument(std::string("controller.") + name + "[" + std::to_string(i) +
+                                  "] = " + format_shortest(v[i]) + ": must be > 0");
     }
   }
 }

@@ -1,17 +1,16 @@
 #include "visforce/core/wall.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "core/format.hpp"
 
 namespace visforce {
 
 Wall::Wall(const WallParameters& p) : p_(p) {
   auto fail = [](const char* name, double value, const char* rule) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "wall." << name << " = " << value << ": " << rule;
-    throw std::invalid_argument(os.str());
+    throw std::invalid_argument(std::string("wall.") + name + " = " + format_shortest(value) + ": " + rule);
   };
   if (!(std::isfinite(p.stiffness[0]) && p.stiffness[0] > 0)) fail("stiffness[0]", p.stiffness[0], "must be > 0");
   if (!(std::isfinite(p.stiffness[1]) && p.stiffness[1] >= 0)) fail("stiffness[1]", p.stiffness[1], "must be >= 0");

@@ -108,7 +108,7 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
     if (k) max_rise = std::max(max_rise, s.V - r.samples[k - 1].V);
   }
   const double V0 = r.samples.empty() ? fin.V : r.samples.front().V;
-  const double supply = r.final_state[4], z_energy = r.final_state[5], w_energy = r.final_state[6];
+  const double supply = r.final_state[kSupplyIntegral], z_energy = r.final_state[kZEnergy], w_energy = r.final_state[kWEnergy];
   j["max_abs_dq"] = max_dq;
   j["max_abs_tau"] = max_tau;
   j["min_abs_det_J"] = r.samples.empty() ? J() : J(min_det);

@@ -45,7 +45,7 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoModel&
   j["final"] = {{"t", r.final_time}, {"q", pair(f.q)}, {"s", pair(f.s)}, {"xi", pair(f.xi)}};
   const double V0 = r.samples.empty() ? f.V : r.samples.front().V;
   j["V_final"] = f.V;
-  j["passivity_residual"] = f.V - V0 - r.final_state[4];
+  j["passivity_residual"] = f.V - V0 - r.final_state[kSupplyIntegral];
   j["rhs_evaluations"] = r.rhs_evaluations;
 
   J mj;

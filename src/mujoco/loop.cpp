@@ -82,7 +82,7 @@ SimulationResult simulate_mujoco(const Scenario& sc, MujocoModel& P, const Passi
   auto sample_time = [&](std::size_t i) { return static_cast<double>(i) / o.output_rate; };
   double t = 0.0;
   LoopSample s, prev;
-  LoopState integrals{};  // [4], [5], [6] as in LoopState
+  LoopState integrals{};  // only the integrals are used
   bool have_prev = false, failed = false;
   std::array<int, mjNWARNING> seen{};
 
@@ -96,9 +96,9 @@ SimulationResult simulate_mujoco(const Scenario& sc, MujocoModel& P, const Passi
       }
       if (have_prev) {
         const double dt = t - prev.t;
-        integrals[4] += 0.5 * dt * (prev.uv + s.uv);
-        integrals[5] += 0.5 * dt * (prev.z_norm * prev.z_norm + s.z_norm * s.z_norm);
-        integrals[6] += 0.5 * dt * (prev.w_norm2 + s.w_norm2);
+        integrals[kSupplyIntegral] += 0.5 * dt * (prev.uv + s.uv);
+        integrals[kZEnergy] += 0.5 * dt * (prev.z_norm * prev.z_norm + s.z_norm * s.z_norm);
+        integrals[kWEnergy] += 0.5 * dt * (prev.w_norm2 + s.w_norm2);
       }
       prev = s;
       have_prev = true;
@@ -180,7 +180,11 @@ SimulationResult simulate_mujoco(const Scenario& sc, MujocoModel& P, const Passi
   info.final_sample = failed && !r.samples.empty() ? r.samples.back() : s;
   r.final_time = info.final_sample.t;
   const LoopSample& f = info.final_sample;
-  r.final_state = {f.q[0], f.q[1], f.dq[0], f.dq[1], integrals[4], integrals[5], integrals[6]};
+  r.final_state = integrals;
+  r.final_state[kQ1] = f.q[0];
+  r.final_state[kQ2] = f.q[1];
+  r.final_state[kDq1] = f.dq[0];
+  r.final_state[kDq2] = f.dq[1];
   r.rhs_evaluations = r.steps;  // one controller update and one MuJoCo step each
   if (info_out) *info_out = std::move(info);
   return r;

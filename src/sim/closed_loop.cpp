@@ -30,8 +30,8 @@ struct Core {
 inline void core(const Plant& plant, const PassivityController& controller, double t, const LoopState& x,
                  Core& c) noexcept {
   const PlantParameters& pp = plant.parameters();
-  c.q << x[0], x[1];
-  c.dq << x[2], x[3];
+  c.q << x[kQ1], x[kQ2];
+  c.dq << x[kDq1], x[kDq2];
   c.trig = TwoLinkArm::trig(c.q);
   plant.arm().compute(c.trig, c.q, c.dq, c.a);
   c.p_wo = pp.target.position_at(t);
@@ -90,13 +90,13 @@ void ClosedLoop::operator()(const LoopState& x, LoopState& dxdt, double t) const
   Core c;
   core(plant_, controller_, t, x, c);
   const ControllerOutput& co = c.co;
-  dxdt[0] = x[2];
-  dxdt[1] = x[3];
-  dxdt[2] = c.ddq[0];
-  dxdt[3] = c.ddq[1];
-  dxdt[4] = supply_rate(c.a.J_p, controller_.parameters().K_Fc, co.xi, co.s, co.u_xi, co.u_d);
-  dxdt[5] = controlled_output(weights_.eps_xi, weights_.eps_s, co.xi, co.s).squaredNorm();
-  dxdt[6] = disturbance_vector(c.d, c.dp_wo).squaredNorm();
+  dxdt[kQ1] = x[kDq1];
+  dxdt[kQ2] = x[kDq2];
+  dxdt[kDq1] = c.ddq[0];
+  dxdt[kDq2] = c.ddq[1];
+  dxdt[kSupplyIntegral] = supply_rate(c.a.J_p, controller_.parameters().K_Fc, co.xi, co.s, co.u_xi, co.u_d);
+  dxdt[kZEnergy] = controlled_output(weights_.eps_xi, weights_.eps_s, co.xi, co.s).squaredNorm();
+  dxdt[kWEnergy] = disturbance_vector(c.d, c.dp_wo).squaredNorm();
 }
 
 }  // namespace visforce

@@ -55,13 +55,7 @@ struct CliResult {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    root_ = fs::temp_directory_path() / ("visforce_cli_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(root_);
+    root_ = visforce::test::fresh_test_folder("visforce_cli");
     fs::create_directories(work());
   }
   void TearDown() override {

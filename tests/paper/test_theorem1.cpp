@@ -112,7 +112,7 @@ TEST(Theorem1, ErrorsConverge) {
 
 TEST(Theorem1, PassivityResidualSmall) {
   const auto& [sc, r] = stability_run();
-  const double V0 = r.samples.front().V, VT = r.samples.back().V, supply = r.final_state[4];
+  const double V0 = r.samples.front().V, VT = r.samples.back().V, supply = r.final_state[kSupplyIntegral];
   ASSERT_EQ(r.final_time, 10.0);
   const double residual = VT - V0 - supply;
   // ∫uᵀν is a state of the ODE with rtol 1e-9 on its size ~V(0): 10 rtol V(0).

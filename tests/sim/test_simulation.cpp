@@ -71,7 +71,7 @@ TEST(SimulationIntegrators, Dopri5AndRk4Agree) {
   // |q̈| h ≈ 1e-2 rad/s in the transient (|q̈| ~ 100 rad/s²).
   EXPECT_LE(worst, 1e-6);
   // ∫uᵀν ≈ −V(0) = −159: both within their relative accuracies.
-  EXPECT_NEAR(a.final_state[4], b.final_state[4], 1e-8 * a.samples[0].V);
+  EXPECT_NEAR(a.final_state[kSupplyIntegral], b.final_state[kSupplyIntegral], 1e-8 * a.samples[0].V);
   std::printf("[ measured ] max |x_dopri5 − x_rk4| over the samples = %.3g\n", worst);
 }
 
@@ -101,7 +101,7 @@ TEST(SimulationBreakpoints, SampleAtTargetStopMatchesRestartedReference) {
   loop.evaluate(5.0, x, ref);
   const double diff5 = max_state_difference(r.samples.back(), ref);
   EXPECT_LE(diff5, 1e-8);
-  EXPECT_NEAR(r.final_state[4], x[4], 1e-9);  // ∫uᵀν ~ 1e-2 here
+  EXPECT_NEAR(r.final_state[kSupplyIntegral], x[4], 1e-9);  // ∫uᵀν ~ 1e-2 here
   std::printf("[ measured ] sample at t = 2 vs reference: %.3g; at t = 5: %.3g\n", diff2, diff5);
 }
 
@@ -135,7 +135,7 @@ TEST(SimulationIntegrals, IntegratedWithTheState) {
   // Runge-Kutta step of a segment that does not straddle t = 2. 1e-9 relative: rounding only.
   const double w_energy = summary["w_energy"].get<double>();
   EXPECT_NEAR(w_energy, 0.05 * 0.05 * 2.0, 1e-9 * 0.005);
-  EXPECT_EQ(w_energy, r.final_state[6]);
+  EXPECT_EQ(w_energy, r.final_state[kWEnergy]);
   // ∫‖z‖² against the trapezoid rule on the 1 ms samples: only approximately equal. The trapezoid
   // error is (Δt²/12) ∫|(‖z‖²)''| dt, plus O(Δt²) from the one interval where ‖z‖² has a kink
   // (t = 2); it measures 6e-6 relative. 1e-4 relative leaves a factor 15.

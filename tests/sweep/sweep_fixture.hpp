@@ -41,14 +41,7 @@ inline std::string small_sweep(int runs, const std::string& extra = "") {
 class SweepTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    root_ = fs::temp_directory_path() / ("visforce_sweep_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = visforce::test::fresh_test_folder("visforce_sweep");
   }
   void TearDown() override {
     std::error_code ec;

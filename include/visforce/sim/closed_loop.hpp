@@ -28,8 +28,19 @@ struct OutputWeights {
   Vec2 eps_s{1.0, 1.0};
 };
 
+/// Where each quantity sits in the state of the augmented ODE.
+enum LoopStateIndex : std::size_t {
+  kQ1 = 0,
+  kQ2,
+  kDq1,
+  kDq2,
+  kSupplyIntegral,  ///< ∫uᵀν dt, the supply of Lemma 1 [J]
+  kZEnergy,         ///< ∫‖z‖² dt of Theorem 2
+  kWEnergy,         ///< ∫‖w‖² dt of Theorem 2
+  kLoopStateSize
+};
 /// State of the augmented ODE: q1, q2, q̇1, q̇2, ∫uᵀν dt, ∫‖z‖² dt, ∫‖w‖² dt.
-using LoopState = std::array<double, 7>;
+using LoopState = std::array<double, kLoopStateSize>;
 
 /// Every quantity of the loop at one instant.
 struct LoopSample {
