@@ -20,6 +20,7 @@ packages=(
   libmujoco-dev          # MuJoCo 2.2.2: the second plant (simulation.plant: mujoco)
   libqhull-dev           # needed by MuJoCo's CMake configuration
   pkg-config             # tests: the installed visforce.pc checked (tests/install/)
+  python3                # tests: the layers' dependencies checked (tests/architecture/)
 )
 
 missing=()

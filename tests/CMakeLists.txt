@@ -66,3 +66,12 @@ endforeach()
 if(VISFORCE_INSTALL)
   add_subdirectory(install)
 endif()
+
+# The layers' dependencies, from the #include lines of include/, src/ and app/; the self-test
+# feeds the checker fake trees with one bad include each, so that it is known to fail.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME architecture.layers
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --root ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
+set_tests_properties(architecture.layers architecture.self_test PROPERTIES LABELS architecture TIMEOUT 60)

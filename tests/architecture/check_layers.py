@@ -1,0 +1,270 @@
+#!/usr/bin/env python3
+"""Checks that every #include in include/, src/ and app/ respects the layers' dependencies.
+
+The layer of a file comes from its path: include/visforce/<layer>/ holds the public headers,
+src/<layer>/ the sources and private headers, app/ the command line. Prints one line per
+violation (file:line: header: rule) and exits 1 if there is any.
+
+  check_layers.py [--root DIR]   check the tree at DIR (default: this repository)
+  check_layers.py --self-test    check fake trees: clean ones must pass, each bad include must be caught
+"""
+
+import argparse
+import pathlib
+import re
+import sys
+import tempfile
+
+# The layers each layer may use (besides itself).
+DEPS = {
+    "core": [],
+    "sim": ["core"],
+    "analysis": ["core", "sim"],
+    "io": ["core", "sim"],
+    "mujoco": ["core", "sim", "io"],
+    "run": ["core", "sim", "io", "mujoco"],
+    "sweep": ["core", "sim", "analysis", "io", "run"],
+    "report": ["core", "sim", "io"],
+}
+# Private headers another layer may include: the one number printer.
+SHARED_PRIVATE = {"core"}
+# Public headers outside the layers: the generated version (no dependencies, usable by all) and
+# the umbrella (every layer, so for users of the library only).
+VERSION_HEADER = "visforce/version.hpp"
+UMBRELLA_HEADER = "visforce/visforce.hpp"
+
+SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in"}
+INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+
+# Third-party libraries by include prefix; each rule takes (kind, layer, path) and returns
+# None when allowed or the rule broken. kind is "public", "source", "app", "umbrella" or "version".
+THIRD_PARTY = [
+    ("Eigen", ("Eigen/", "unsupported/Eigen/"), lambda k, l, p: None),
+    ("Boost", ("boost/",),
+     lambda k, l, p: None if (k == "source" and l == "sim" and p.suffix == ".cpp")
+     else "<boost/...> only in src/sim/*.cpp"),
+    ("yaml-cpp", ("yaml-cpp/",),
+     lambda k, l, p: None if (k == "source" and l in ("io", "sweep"))
+     else "<yaml-cpp/...> only in src/io and src/sweep"),
+    ("TBB", ("tbb/", "oneapi/tbb/", "oneapi/tbb.h", "tbb.h"),
+     lambda k, l, p: None if (k == "source" and l in ("analysis", "sweep"))
+     else "<tbb/...> only in src/analysis and src/sweep"),
+    ("NLopt", ("nlopt.hpp", "nlopt.h"),
+     lambda k, l, p: None if (k == "source" and l == "analysis")
+     else "<nlopt.hpp> only in src/analysis"),
+    ("MuJoCo", ("mujoco/", "mujoco.h"),
+     lambda k, l, p: None if (k == "source" and l == "mujoco")
+     else "<mujoco/...> only in src/mujoco"),
+    # app/ links nlohmann_json itself, and the public headers it includes carry it anyway.
+    ("nlohmann-json", ("nlohmann/",),
+     lambda k, l, p: None if (k in ("public", "source")
+                              and l in ("analysis", "io", "run", "mujoco", "sweep", "report")) or k == "app"
+     else "<nlohmann/...> not in core, sim or the version/umbrella headers"),
+    ("CLI11", ("CLI/",),
+     lambda k, l, p: None if k == "app" else "<CLI/...> only in app/"),
+]
+
+
+def classify(root, path):
+    """(kind, layer) of a file from its path relative to root, or (None, reason)."""
+    rel = path.relative_to(root)
+    parts = rel.parts
+    if parts[0] == "app":
+        return "app", None
+    if parts[0] == "include":
+        inner = "/".join(parts[1:])
+        if inner in (VERSION_HEADER, VERSION_HEADER + ".in"):
+            return "version", None
+        if inner == UMBRELLA_HEADER:
+            return "umbrella", None
+        if len(parts) >= 4 and parts[1] == "visforce" and parts[2] in DEPS:
+            return "public", parts[2]
+        return None, "public header outside include/visforce/<layer>/"
+    if parts[0] == "src":
+        if len(parts) >= 3 and parts[1] in DEPS:
+            return "source", parts[1]
+        return None, "source outside src/<layer>/"
+    return None, "not in include/, src/ or app/"
+
+
+def strip_block_comments(text):
+    """The text with /* */ comments blanked out, line breaks kept so line numbers stay right."""
+    return re.sub(r"/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.S)
+
+
+def check_include(root, path, kind, layer, delim, header):
+    """None when the include is allowed, or the rule it breaks."""
+    own = [layer] if layer else []
+    allowed_layers = own + DEPS.get(layer, []) if kind in ("public", "source") else []
+
+    if header == VERSION_HEADER:
+        return None
+    if header == UMBRELLA_HEADER:
+        return None if kind == "app" else "the umbrella header only outside the library (app/, users)"
+    if header.startswith("visforce/"):
+        target = header.split("/")
+        if len(target) < 3 or target[1] not in DEPS:
+            return "public header outside include/visforce/<layer>/"
+        if kind == "version":
+            return "the version header includes nothing of visforce"
+        if kind in ("app", "umbrella"):
+            return None
+        if target[1] in allowed_layers:
+            return None
+        return f"layer {layer} may use {', '.join(allowed_layers)} only, not {target[1]}"
+
+    first = header.split("/")[0]
+    if first in DEPS and (root / "src" / header).is_file():
+        if kind == "source" and (first == layer or first in SHARED_PRIVATE):
+            return None
+        if kind == "source":
+            return f"private header of {first}: only src/{first} may include it (or any layer, for core)"
+        if kind == "app":
+            return "app/ includes public headers (include/visforce/...) only, no private header of src/"
+        return "public headers include no private header of src/"
+
+    for name, prefixes, rule in THIRD_PARTY:
+        if any(header == p or (p.endswith("/") and header.startswith(p)) for p in prefixes):
+            broken = rule(kind, layer, path)
+            return None if broken is None else f"{name}: {broken}"
+
+    if delim == '"':
+        if kind == "app" and (path.parent / header).is_file() and ".." not in header:
+            return None
+        return "quoted include that is neither a public header, a private header of src/ nor app/'s own"
+    return None  # the standard library and POSIX
+
+
+def check_tree(root, out, stats=None):
+    """Prints the violations under root; returns their count (stats, a dict, gets the files and includes seen)."""
+    root = pathlib.Path(root).resolve()
+    files = []
+    for top in ("include", "src", "app"):
+        base = root / top
+        if base.is_dir():
+            files += [p for p in sorted(base.rglob("*")) if p.is_file() and p.suffix in SOURCE_SUFFIXES]
+    count = 0
+    includes = 0
+    for path in files:
+        rel = path.relative_to(root)
+        kind, layer = classify(root, path)
+        if kind is None:
+            print(f"{rel}: (file): {layer}", file=out)
+            count += 1
+            continue
+        text = strip_block_comments(path.read_text(encoding="utf-8"))
+        for number, line in enumerate(text.splitlines(), start=1):
+            match = INCLUDE_RE.match(line)
+            if not match:
+                continue
+            delim, header = match.groups()
+            includes += 1
+            broken = check_include(root, path, kind, layer, delim, header)
+            if broken:
+                shown = f"<{header}>" if delim == "<" else f'"{header}"'
+                print(f"{rel}:{number}: {shown}: {broken}", file=out)
+                count += 1
+    if stats is not None:
+        stats.update(files=len(files), includes=includes)
+    return count
+
+
+# A small tree that follows every rule; each case below adds one file to it.
+CLEAN_TREE = {
+    "include/visforce/version.hpp.in": "#pragma once\n#include <string_view>\n",
+    "include/visforce/visforce.hpp": '#include "visforce/version.hpp"\n#include "visforce/report/plot.hpp"\n',
+    "include/visforce/core/types.hpp": "#include <Eigen/Core>\n",
+    "include/visforce/sim/closed_loop.hpp": '#include "visforce/core/types.hpp"\n',
+    "include/visforce/io/output.hpp": '#include <nlohmann/json.hpp>\n#include "visforce/sim/closed_loop.hpp"\n',
+    "include/visforce/report/plot.hpp": '#include "visforce/io/output.hpp"\n',
+    "src/core/format.hpp": "#include <string>\n",
+    "src/core/arm.cpp": '#include "visforce/core/types.hpp"\n#include "core/format.hpp"\n',
+    "src/sim/simulation.cpp": '#include <boost/numeric/odeint.hpp>\n#include "core/format.hpp"\n',
+    "src/io/section.hpp": "#include <yaml-cpp/yaml.h>\n",
+    "src/io/scenario.cpp": '#include "io/section.hpp"\n#include "visforce/io/output.hpp"\n'
+                           '/*\n#include "visforce/report/plot.hpp"\n*/\n',
+    "src/mujoco/handlers.hpp": "#include <mujoco/mujoco.h>\n",
+    "src/mujoco/model.cpp": '#include "mujoco/handlers.hpp"\n#include "visforce/io/output.hpp"\n',
+    "src/analysis/tune.cpp": "#include <nlopt.hpp>\n#include <oneapi/tbb/parallel_for.h>\n",
+    "app/commands.hpp": "#include <CLI/CLI.hpp>\n",
+    "app/main.cpp": '#include "commands.hpp"\n#include "visforce/visforce.hpp"\n#include "visforce/version.hpp"\n',
+}
+
+# One bad file each: (path, text, a word the rule printed must contain).
+BAD_CASES = [
+    ("src/core/bad.cpp", '#include "visforce/sim/closed_loop.hpp"\n', "layer core"),
+    ("src/analysis/bad.cpp", '#include "visforce/io/output.hpp"\n', "not io"),
+    ("src/report/bad.cpp", '#include "io/section.hpp"\n', "private header of io"),
+    ("include/visforce/io/bad.hpp", '#include "core/format.hpp"\n', "no private header"),
+    ("include/visforce/sim/bad.hpp", '#include "visforce/io/output.hpp"\n', "layer sim"),
+    ("app/bad.cpp", '#include "core/format.hpp"\n', "app/"),
+    ("src/sim/bad.hpp", "#include <boost/numeric/odeint.hpp>\n", "Boost"),
+    ("include/visforce/sim/bad.hpp", "#include <boost/numeric/odeint.hpp>\n", "Boost"),
+    ("src/report/bad.cpp", "#include <yaml-cpp/yaml.h>\n", "yaml-cpp"),
+    ("src/io/bad.cpp", "#include <tbb/parallel_for.h>\n", "TBB"),
+    ("src/sweep/bad.cpp", "#include <nlopt.hpp>\n", "NLopt"),
+    ("src/run/bad.cpp", "#include <mujoco/mujoco.h>\n", "MuJoCo"),
+    ("include/visforce/mujoco/bad.hpp", "#include <mujoco/mujoco.h>\n", "MuJoCo"),
+    ("src/sim/bad.cpp", "#include <nlohmann/json.hpp>\n", "nlohmann"),
+    ("src/io/bad.cpp", "#include <CLI/CLI.hpp>\n", "CLI11"),
+    ("src/sweep/bad.cpp", '#include "visforce/visforce.hpp"\n', "umbrella"),
+    ("src/io/bad.cpp", '#include "../core/format.hpp"\n', "quoted include"),
+    ("src/widgets/bad.cpp", "#include <string>\n", "outside src/<layer>/"),
+    ("src/io/bad.cpp", '  #  include   "visforce/report/plot.hpp"  // spaced\n', "not report"),
+]
+
+
+def write_tree(root, files):
+    for rel, text in files.items():
+        path = root / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+
+
+def self_test():
+    """0 when the clean tree passes and each bad case is reported, once, with its rule."""
+    failures = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        clean = pathlib.Path(tmp) / "clean"
+        write_tree(clean, CLEAN_TREE)
+        log = _Capture()
+        if check_tree(clean, log) != 0:
+            print("self-test: the clean tree was reported:\n" + log.text, end="")
+            failures += 1
+        for i, (rel, text, word) in enumerate(BAD_CASES):
+            tree = pathlib.Path(tmp) / f"case{i}"
+            write_tree(tree, {**CLEAN_TREE, rel: text})
+            log = _Capture()
+            count = check_tree(tree, log)
+            if count != 1 or rel not in log.text or word not in log.text:
+                print(f"self-test: {rel} with {text.strip()!r}: expected one violation naming {word!r}, "
+                      f"got {count}:\n{log.text}", end="")
+                failures += 1
+    print(f"self-test: clean tree and {len(BAD_CASES)} bad includes, {failures} failure(s)")
+    return 1 if failures else 0
+
+
+class _Capture:
+    def __init__(self):
+        self.text = ""
+
+    def write(self, s):
+        self.text += s
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--root", default=pathlib.Path(__file__).resolve().parents[2])
+    parser.add_argument("--self-test", action="store_true")
+    args = parser.parse_args()
+    if args.self_test:
+        return self_test()
+    stats = {}
+    count = check_tree(args.root, sys.stdout, stats)
+    print(f"check_layers: {stats['files']} files, {stats['includes']} includes, {count} violation(s) "
+          f"in {pathlib.Path(args.root).resolve()}")
+    return 1 if count else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
