@@ -87,9 +87,14 @@ def classify(root, path):
     return None, "not in include/, src/ or app/"
 
 
-def strip_block_comments(text):
-    """The text with /* */ comments blanked out, line breaks kept so line numbers stay right."""
-    return re.sub(r"/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.S)
+# String literals are matched too, so that a "/*" inside one starts no comment.
+TOKEN_RE = re.compile(r'"(?:\\.|[^"\\\n])*"|//[^\n]*|/\*.*?\*/', re.S)
+
+
+def strip_comments(text):
+    """The text with its comments blanked out, line breaks kept so line numbers stay right."""
+    return TOKEN_RE.sub(lambda m: m.group(0) if m.group(0).startswith('"')
+                        else re.sub(r"[^\n]", " ", m.group(0)), text)
 
 
 def check_include(root, path, kind, layer, delim, header):
@@ -152,7 +157,7 @@ def check_tree(root, out, stats=None):
             print(f"{rel}: (file): {layer}", file=out)
             count += 1
             continue
-        text = strip_block_comments(path.read_text(encoding="utf-8"))
+        text = strip_comments(path.read_text(encoding="utf-8"))
         for number, line in enumerate(text.splitlines(), start=1):
             match = INCLUDE_RE.match(line)
             if not match:
@@ -211,6 +216,7 @@ BAD_CASES = [
     ("src/io/bad.cpp", '#include "../core/format.hpp"\n', "quoted include"),
     ("src/widgets/bad.cpp", "#include <string>\n", "outside src/<layer>/"),
     ("src/io/bad.cpp", '  #  include   "visforce/report/plot.hpp"  // spaced\n', "not report"),
+    ("src/io/bad.cpp", 'const char* g = "runs/*.csv";\n#include "visforce/report/plot.hpp"\n', "not report"),
 ]
 
 
@@ -254,15 +260,15 @@ class _Capture:
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--root", default=pathlib.Path(__file__).resolve().parents[2])
+    parser.add_argument("--root", help="the tree to check (default: this repository)")
     parser.add_argument("--self-test", action="store_true")
     args = parser.parse_args()
     if args.self_test:
         return self_test()
+    root = pathlib.Path(args.root or pathlib.Path(__file__).resolve().parents[2]).resolve()
     stats = {}
-    count = check_tree(args.root, sys.stdout, stats)
-    print(f"check_layers: {stats['files']} files, {stats['includes']} includes, {count} violation(s) "
-          f"in {pathlib.Path(args.root).resolve()}")
+    count = check_tree(root, sys.stdout, stats)
+    print(f"check_layers: {stats['files']} files, {stats['includes']} includes, {count} violation(s) in {root}")
     return 1 if count else 0
 
 
