@@ -31,6 +31,7 @@ set(VISFORCE_TESTS
   report/test_plot
   report/test_report
   cli/test_cli
+  cli/test_cli_bad_input
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

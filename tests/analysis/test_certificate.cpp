@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "visforce/analysis/certificate.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -59,7 +60,7 @@ TEST(Certificate, KnownLoopGammaMinMatchesTheBlockDiagonalClosedForm) {
 TEST(Certificate, SingularConfigurationsAreExcludedAndCounted) {
   JointRegion r;
   r.q1 = {0.0, 1.0};
-  r.q2 = {-3.141592653589793, 0.0};  // both ends singular: sin q2 = 0
+  r.q2 = {-std::numbers::pi, 0.0};  // both ends singular: sin q2 = 0
   r.n = {3, 5};
   r.min_det = 1e-3;
   const ConfigurationScan s = scan_region(gain_b(TargetVelocity::known), TwoLinkArm{ArmParameters{}}, r, 2.92);

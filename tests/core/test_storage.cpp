@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <Eigen/LU>
@@ -84,7 +85,7 @@ TEST(StorageOutputMatrix, NonsingularIffJacobianNonsingular) {
     EXPECT_NEAR(N.determinant(), (-J.transpose() * kK_Fc.asDiagonal()).determinant(), 1e-14);
   }
   // At the singular configurations q2 = 0 (stretched) and q2 = π (folded) N loses rank.
-  for (const double q2 : {0.0, std::acos(-1.0), -0.5, 1.2}) {
+  for (const double q2 : {0.0, std::numbers::pi, -0.5, 1.2}) {
     const Mat2 J = kArm.jacobian(Vec2(0.7, q2));
     const Eigen::FullPivLU<Mat4> lu(passivity_output_matrix(J, kK_Fc));
     const bool singular = std::abs(kArm.jacobian_determinant(Vec2(0.7, q2))) < 1e-12;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -35,7 +36,7 @@ struct RandomState {
 };
 
 RandomState random_state(std::mt19937& rng) {
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5.0, 5.0);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi), rate(-5.0, 5.0);
   return {Vec2(angle(rng), angle(rng)), Vec2(rate(rng), rate(rng))};
 }
 
@@ -76,7 +77,7 @@ TEST_P(MujocoDynamics, JacobianAndEndEffectorEqualTheClosedForm) {
     EXPECT_LT((P.jacobian() - arm.jacobian(x.q)).cwiseAbs().maxCoeff(), 1e-12) << "state " << i;
     EXPECT_LT((P.end_effector() - arm.end_effector(x.q)).norm(), 1e-12) << "state " << i;
     // θ = q1 + q2, modulo 2π.
-    EXPECT_LT(std::abs(std::remainder(P.end_effector_angle() - (x.q[0] + x.q[1]), 2 * M_PI)), 1e-12);
+    EXPECT_LT(std::abs(std::remainder(P.end_effector_angle() - (x.q[0] + x.q[1]), 2 * std::numbers::pi)), 1e-12);
   }
 }
 

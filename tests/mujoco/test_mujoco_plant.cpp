@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -178,7 +179,7 @@ simulation: {duration: 0.05, plant: mujoco}
   // The samples stop before the reset: none comes from the reset state.
   ASSERT_FALSE(r.samples.empty());
   EXPECT_LE(r.samples.back().t, 0.0105);
-  for (const LoopSample& s : r.samples) EXPECT_NEAR(s.q[0], M_PI / 2, 0.1);
+  for (const LoopSample& s : r.samples) EXPECT_NEAR(s.q[0], std::numbers::pi / 2, 0.1);
   expect_no_mujoco_log();
 }
 
