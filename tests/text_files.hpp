@@ -4,9 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace visforce::test {
@@ -28,6 +31,33 @@ inline std::string quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+/// What a command printed and how it ended.
+struct CommandResult {
+  int status = -1;  ///< the exit status, or -1 when the process did not exit normally
+  std::string out, err;
+};
+
+/// Runs `program` with `args` in `workdir` through /bin/sh, its stdout and stderr captured in files
+/// of `logdir` (outside `workdir`, so that the command's own files are all that `workdir` holds).
+inline CommandResult run_command(const std::filesystem::path& workdir, const std::filesystem::path& logdir,
+                                 const std::string& program, const std::vector<std::string>& args) {
+  std::string cmd = "cd " + quote(workdir.string()) + " && " + quote(program);
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
+  cmd += " >";
+  cmd += quote((logdir / "stdout.txt").string());
+  cmd += " 2>";
+  cmd += quote((logdir / "stderr.txt").string());
+  const int rc = std::system(cmd.c_str());
+  CommandResult r;
+  r.status = (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
+  r.out = read_text(logdir / "stdout.txt");
+  r.err = read_text(logdir / "stderr.txt");
+  return r;
 }
 
 /// A fresh, empty folder under the system's temporary folder for the running test, named after

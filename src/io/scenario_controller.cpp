@@ -23,18 +23,9 @@ void read_controller(Section& top, ControllerParameters& c) {
   }
   if (auto t = s.choice("target_velocity", c.target_velocity)) c.target_velocity = *t;
   s.finish();
-  // The controller's own checks of what this section holds; its model (a copy of the plant's,
-  // made later) is checked with the plant's sections, so the default one stands in for it here.
-  library_check(s, before, [&] {
-    ControllerParameters own;
-    own.desired_force = c.desired_force;
-    own.desired_image = c.desired_image;
-    own.K_xi = c.K_xi;
-    own.K_p = c.K_p;
-    own.K_Fc = c.K_Fc;
-    own.target_velocity = c.target_velocity;
-    PassivityController{own};
-  });
+  // The controller's own checks of what this section holds. Its model is still the default one
+  // here (the copy of the plant's is made later and checked with the plant's sections).
+  library_check(s, before, [&] { PassivityController{c}; });
 }
 
 void read_initial(Section& top, Scenario& sc) {

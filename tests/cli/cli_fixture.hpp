@@ -46,10 +46,7 @@ using visforce::test::quote;
 using visforce::test::read_text;
 using visforce::test::write_text;
 
-struct CliResult {
-  int status = -1;  // the exit status, or -1 when the process did not exit normally
-  std::string out, err;
-};
+using CliResult = visforce::test::CommandResult;
 
 // A fresh folder per test: root/work is the binary's current directory.
 class CliTest : public ::testing::Test {
@@ -67,21 +64,7 @@ class CliTest : public ::testing::Test {
   fs::path work() const { return root_ / "work"; }
 
   CliResult run(const std::vector<std::string>& args) const {
-    std::string cmd = std::string("cd ") + quote(work().string()) + " && " + quote(kCli);
-    for (const auto& a : args) {
-      cmd += ' ';
-      cmd += quote(a);
-    }
-    cmd += " >";
-    cmd += quote((root_ / "stdout.txt").string());
-    cmd += " 2>";
-    cmd += quote((root_ / "stderr.txt").string());
-    const int rc = std::system(cmd.c_str());
-    CliResult r;
-    r.status = (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
-    r.out = read_text(root_ / "stdout.txt");
-    r.err = read_text(root_ / "stderr.txt");
-    return r;
+    return visforce::test::run_command(work(), root_, kCli, args);
   }
 
   // Every path under work/, relative to it.

@@ -57,19 +57,10 @@ class SweepTest : public ::testing::Test {
 
   // Runs the binary in root(); returns the exit status, with stdout and stderr in out_ and err_.
   int run(const std::vector<std::string>& args) {
-    std::string cmd = "cd " + quote(root_.string()) + " && " + quote(kCli);
-    for (const auto& a : args) {
-      cmd += ' ';
-      cmd += quote(a);
-    }
-    cmd += " >";
-    cmd += quote((root_ / "stdout.txt").string());
-    cmd += " 2>";
-    cmd += quote((root_ / "stderr.txt").string());
-    const int rc = std::system(cmd.c_str());
-    out_ = read_text(root_ / "stdout.txt");
-    err_ = read_text(root_ / "stderr.txt");
-    return (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
+    const visforce::test::CommandResult r = visforce::test::run_command(root_, root_, kCli, args);
+    out_ = r.out;
+    err_ = r.err;
+    return r.status;
   }
 
   std::string out_, err_;

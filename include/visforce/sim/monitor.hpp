@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "visforce/core/target.hpp"
 #include "visforce/sim/closed_loop.hpp"
 #include "visforce/sim/events.hpp"
 #include "visforce/sim/simulation.hpp"
