@@ -40,11 +40,23 @@ void PassivityController::update(const Measurement& m, ControllerOutput& out) co
 void PassivityController::update(const Measurement& m, const JointTrig& trig, ControllerOutput& out) const noexcept {
   ArmData& a = out.arm;
   arm_.compute(trig, m.q, m.dq, a);
-  // ṡ (18) needs ṗ_wo, known or taken as zero; only its y enters (K_o).
-  const double dy_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t)[1] : 0.0;
   // s of (13): F_ex = F_x − F_dx, c_ey = c_y − c_dy with c_y = sin θ f_x + cos θ f_y (7), as in
   // visual_force_error() but with θ's sine and cosine from the arm's.
   out.s << m.F[0] - p_.desired_force, a.s12 * m.f[0] + a.c12 * m.f[1] - p_.desired_image;
+  finish(m, out);
+}
+
+void PassivityController::update_from_error(const Measurement& m, const JointTrig& trig, const Vec2& s,
+                                            ControllerOutput& out) const noexcept {
+  arm_.compute(trig, m.q, m.dq, out.arm);
+  out.s = s;
+  finish(m, out);
+}
+
+void PassivityController::finish(const Measurement& m, ControllerOutput& out) const noexcept {
+  const ArmData& a = out.arm;
+  // ṡ (18) needs ṗ_wo, known or taken as zero; only its y enters (K_o).
+  const double dy_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t)[1] : 0.0;
   // ṡ of (16), (18), as in visual_force_error_rate().
   const Vec2 dp_wc = a.J_p * m.dq;
   out.ds << -p_.k_ex * dp_wc[0], scale_ * (dy_wo - dp_wc[1]);

@@ -25,6 +25,7 @@ nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
 template <class Flush>
 void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t chunk, Flush&& flush) {
   out += kTrajectoryHeader;
+  if (r.sensing) out += kSampledTrajectoryColumns;
   out += '\n';
   for (const LoopSample& s : r.samples) {
     const double row[] = {s.t,      s.q[0],   s.q[1],    s.dq[0],  s.dq[1], s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
@@ -33,6 +34,12 @@ void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t ch
     for (std::size_t i = 0; i < std::size(row); ++i) {
       if (i) out += ',';
       append_exact(out, row[i]);
+    }
+    if (r.sensing) {
+      for (const double v : {s.s_used[0], s.s_used[1], s.frame_age}) {
+        out += ',';
+        append_exact(out, v);
+      }
     }
     out += '\n';
     if (out.size() > chunk) {
@@ -124,6 +131,17 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
   j["samples"] = r.samples.size();
   j["steps"] = r.steps;
   j["rhs_evaluations"] = r.rhs_evaluations;
+  if (r.sensing) {
+    const SensingReport& sr = *r.sensing;
+    J sensing = {{"ticks", sr.ticks},
+                 {"frames_captured", sr.frames_captured},
+                 {"frames_lost", sr.frames_lost},
+                 {"frames_used", sr.frames_used},
+                 {"max_frame_age", sr.max_frame_age},
+                 {"saturated_ticks", sr.saturated_ticks}};
+    if (sc.plant_kind == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
+    j["sensing"] = sensing;
+  }
   J events = J::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
   j["events"] = events;

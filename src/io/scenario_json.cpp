@@ -1,5 +1,7 @@
 #include "visforce/io/scenario_file.hpp"
 
+#include <cmath>
+
 namespace visforce {
 namespace {
 
@@ -71,6 +73,25 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                             {"cycles", w.cycles},
                             {"min_duration", w.min_duration}};
   j["analysis"] = analysis;
+  if (sc.sensing) {
+    const SensingOptions& s = *sc.sensing;
+    // .inf as a string: JSON has no infinity, and "inf" reads back as .inf from YAML too.
+    const auto limit = [](double v) { return std::isinf(v) ? J(".inf") : J(v); };
+    j["sensing"] = {{"control_rate", s.control_rate},
+                    {"camera",
+                     {{"rate", s.camera.rate},
+                      {"latency", s.camera.latency},
+                      {"noise", s.camera.noise},
+                      {"quantization", s.camera.quantization},
+                      {"dropout", s.camera.dropout}}},
+                    {"force_sensor",
+                     {{"latency", s.force_sensor.latency},
+                      {"noise", s.force_sensor.noise},
+                      {"cutoff", s.force_sensor.cutoff}}},
+                    {"torque_limit", {limit(s.torque_limit[0]), limit(s.torque_limit[1])}},
+                    {"seed", s.seed},
+                    {"divergence_rate", s.divergence_rate}};
+  }
   return j;
 }
 

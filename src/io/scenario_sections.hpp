@@ -17,6 +17,8 @@ void read_disturbance(Section& top, Scenario& sc);
 void read_controller(Section& top, ControllerParameters& c);
 /// analysis. Returns whether analysis.region.q2 was given: its default needs q(0), read later.
 bool read_analysis(Section& top, Scenario& sc);
+/// sensing; after simulation, whose duration bounds the number of frames and ticks.
+void read_sensing(Section& top, Scenario& sc);
 /// initial; after analysis, whose singular_det bounds |det J_p| at q(0).
 void read_initial(Section& top, Scenario& sc);
 

@@ -37,7 +37,7 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
   Scenario sc;
   Section top(root, "", problems,
               {"name", "arm", "camera", "wall", "target", "disturbance", "controller", "initial", "simulation",
-               "analysis"});
+               "analysis", "sensing"});
   if (!top.present()) return sc;
   // The order matters where a section's defaults or rules depend on another's values.
   read_name(top, sc);
@@ -50,6 +50,7 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
   scenario_io::read_controller(top, sc.controller);
   const bool region_q2_given = scenario_io::read_analysis(top, sc);
   scenario_io::read_initial(top, sc);
+  scenario_io::read_sensing(top, sc);
   top.finish();
   // analysis.region.q2 defaults to the elbow branch of q(0): q2 in [0, pi] or [-pi, 0].
   if (!region_q2_given) {

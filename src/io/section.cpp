@@ -94,7 +94,7 @@ std::optional<double> Section::required_number(const std::string& key) {
   return number(key);
 }
 
-std::optional<std::array<double, 2>> Section::pair(const std::string& key) {
+std::optional<std::array<double, 2>> Section::pair(const std::string& key, bool allow_infinity) {
   const YAML::Node n = get(key);
   if (!n.IsDefined() || n.IsNull()) return std::nullopt;
   if (!n.IsSequence() || n.size() != 2) {
@@ -104,7 +104,7 @@ std::optional<std::array<double, 2>> Section::pair(const std::string& key) {
   std::array<double, 2> out{};
   bool ok = true;
   for (std::size_t i = 0; i < 2; ++i) {
-    const auto v = to_number(n[i], key_path(key) + "[" + std::to_string(i) + "]");
+    const auto v = to_number(n[i], key_path(key) + "[" + std::to_string(i) + "]", allow_infinity);
     if (v) out[i] = *v; else ok = false;
   }
   return ok ? std::optional(out) : std::nullopt;
@@ -146,7 +146,7 @@ void Section::finish() {
   }
 }
 
-std::optional<double> Section::to_number(const YAML::Node& n, const std::string& where) {
+std::optional<double> Section::to_number(const YAML::Node& n, const std::string& where, bool allow_infinity) {
   double v = 0;
   // A quoted scalar ("10") is a string in YAML, even when its text reads as a number.
   if (n.IsScalar() && n.Tag() == "!") {
@@ -162,8 +162,9 @@ std::optional<double> Section::to_number(const YAML::Node& n, const std::string&
     problems_.push_back(where + " = " + show(n) + ": out of range (a number must be finite, |x| < 1.8e308)");
     return std::nullopt;
   }
+  if (allow_infinity && v == INFINITY) return v;
   if (!std::isfinite(v)) {
-    problems_.push_back(where + " = " + show(n) + ": must be finite");
+    problems_.push_back(where + " = " + show(n) + (allow_infinity ? ": must be a number or .inf" : ": must be finite"));
     return std::nullopt;
   }
   return v;

@@ -47,7 +47,8 @@ class Section {
   /// The number at `key`, or `fallback` (the option struct's own default) when absent or invalid.
   double number(const std::string& key, double fallback) { return number(key).value_or(fallback); }
   std::optional<double> required_number(const std::string& key);
-  std::optional<std::array<double, 2>> pair(const std::string& key);
+  /// With `allow_infinity`, .inf is a value (a limit that is not there); −.inf and NaN are not.
+  std::optional<std::array<double, 2>> pair(const std::string& key, bool allow_infinity = false);
   std::optional<std::array<double, 2>> required_pair(const std::string& key);
   std::optional<std::string> string(const std::string& key);
 
@@ -66,7 +67,7 @@ class Section {
   void finish();
 
  private:
-  std::optional<double> to_number(const YAML::Node& n, const std::string& where);
+  std::optional<double> to_number(const YAML::Node& n, const std::string& where, bool allow_infinity = false);
 
   YAML::Node node_;
   std::string path_;

@@ -4,6 +4,7 @@
 
 #include "visforce/io/output.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/sim/sampled_simulation.hpp"
 
 namespace visforce {
 
@@ -21,7 +22,8 @@ RunResult run_scenario(const Scenario& sc) {
       break;
   }
   const ClosedLoop loop = make_closed_loop(sc);
-  out.simulation = simulate(loop, initial_state(sc), sc.simulation);
+  out.simulation = sc.sensing ? simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing)
+                              : simulate(loop, initial_state(sc), sc.simulation);
   out.summary = run_summary(sc, loop, out.simulation);
   return out;
 }

@@ -27,8 +27,9 @@ struct Core {
   ControllerOutput co;
 };
 
+// `held`: the torque that drives the plant, when it is not the controller's continuous one.
 inline void core(const Plant& plant, const PassivityController& controller, double t, const LoopState& x,
-                 Core& c) noexcept {
+                 Core& c, const Vec2* held = nullptr) noexcept {
   const PlantParameters& pp = plant.parameters();
   c.q << x[kQ1], x[kQ2];
   c.dq << x[kDq1], x[kDq2];
@@ -45,14 +46,23 @@ inline void core(const Plant& plant, const PassivityController& controller, doub
   c.f << k * (c.trig.c12 * r[0] + c.trig.s12 * r[1]), k * (-c.trig.s12 * r[0] + c.trig.c12 * r[1]);
   controller.update(Measurement{t, c.q, c.dq, c.F, c.f}, c.trig, c.co);
   // Plant dynamics (3): every generalised force on the joints.
-  c.ddq = TwoLinkArm::forward_dynamics(c.a, c.dq, c.co.tau + c.a.J_p.transpose() * (c.F + c.d));
+  const Vec2& tau = held ? *held : c.co.tau;
+  c.ddq = TwoLinkArm::forward_dynamics(c.a, c.dq, tau + c.a.J_p.transpose() * (c.F + c.d));
 }
 
 }  // namespace
 
 void ClosedLoop::evaluate(double t, const LoopState& x, LoopSample& o) const noexcept {
+  fill(t, x, nullptr, o);
+}
+
+void ClosedLoop::evaluate(double t, const LoopState& x, const Vec2& tau, LoopSample& o) const noexcept {
+  fill(t, x, &tau, o);
+}
+
+void ClosedLoop::fill(double t, const LoopState& x, const Vec2* held, LoopSample& o) const noexcept {
   Core c;
-  core(plant_, controller_, t, x, c);
+  core(plant_, controller_, t, x, c, held);
   const ArmData& a = c.a;
   o.t = t;
   o.q = c.q;
@@ -74,7 +84,7 @@ void ClosedLoop::evaluate(double t, const LoopState& x, LoopSample& o) const noe
   o.xi = c.co.xi;
   o.u_xi = c.co.u_xi;
   o.u_d = c.co.u_d;
-  o.tau = c.co.tau;
+  o.tau = held ? *held : c.co.tau;
 
   // Storage, supply and the L2 quantities use the plant's (true) model with the controller's gains.
   const Vec2& K_Fc = controller_.parameters().K_Fc;
@@ -85,10 +95,18 @@ void ClosedLoop::evaluate(double t, const LoopState& x, LoopSample& o) const noe
 }
 
 void ClosedLoop::operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept {
+  rhs(x, dxdt, t, nullptr);
+}
+
+void ClosedLoop::derivative(const LoopState& x, LoopState& dxdt, double t, const Vec2& tau) const noexcept {
+  rhs(x, dxdt, t, &tau);
+}
+
+void ClosedLoop::rhs(const LoopState& x, LoopState& dxdt, double t, const Vec2* held) const noexcept {
   ++evaluations_;
   // The lean path: only what the derivative of the augmented state needs (no V, c, det J_p).
   Core c;
-  core(plant_, controller_, t, x, c);
+  core(plant_, controller_, t, x, c, held);
   const ControllerOutput& co = c.co;
   dxdt[kQ1] = x[kDq1];
   dxdt[kQ2] = x[kDq2];

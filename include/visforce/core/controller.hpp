@@ -82,8 +82,16 @@ class PassivityController {
   /// holds the measurement, e.g. the closed loop): `trig` must be TwoLinkArm::trig(m.q). The
   /// controller still evaluates its own model of the arm from them.
   void update(const Measurement& m, const JointTrig& trig, ControllerOutput& out) const noexcept;
+  /// The update from an error s already formed, as a sampled controller forms it from its sensors'
+  /// readings (sim/sampled_controller.hpp): `m.F` is the force reading that enters −J_pᵀF of (19);
+  /// `m.f` is not used. ṡ (18) is from the exact q, q̇ of `m`.
+  void update_from_error(const Measurement& m, const JointTrig& trig, const Vec2& s,
+                         ControllerOutput& out) const noexcept;
 
  private:
+  // Everything after s: ṡ, u_d, u̇_d, ξ, u_ξ, τ, with out.arm and out.s set.
+  void finish(const Measurement& m, ControllerOutput& out) const noexcept;
+
   ControllerParameters p_;
   TwoLinkArm arm_;
   double scale_;  // λ / z_wo of the controller's camera model

@@ -14,6 +14,10 @@ namespace visforce {
 inline constexpr const char* kTrajectoryHeader =
     "t,q1,q2,dq1,dq2,x,y,theta,xo,yo,Fx,Fy,fx,fy,cx,cy,s1,s2,xi1,xi2,ud1,ud2,tau1,tau2,V,uv,z";
 
+/// The columns a sampled run (with `sensing`) adds at the end: the s the controller used at the
+/// last tick, and the age t_k − t_j of that tick's frame [s].
+inline constexpr const char* kSampledTrajectoryColumns = ",s1_used,s2_used,frame_age";
+
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string trajectory_csv(const SimulationResult& result);
 /// The same text written to `path` as write_file_atomically does, through a small buffer.

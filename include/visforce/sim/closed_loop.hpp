@@ -59,6 +59,8 @@ struct LoopSample {
   double z_norm = 0;  ///< ‖z‖
   double w_norm2 = 0; ///< ‖w‖²
   double det_J = 0;   ///< det J_p of the plant
+  Vec2 s_used{0, 0};  ///< sampled loop only: the s the controller used at the last tick
+  double frame_age = 0;  ///< sampled loop only: t_k − t_j of that tick's frame [s]
   bool in_contact = true;
   bool in_image = true;
 };
@@ -92,12 +94,21 @@ class ClosedLoop {
   /// Right-hand side of the augmented ODE, in Boost.Odeint's form.
   void operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept;
 
+  /// The same for the sampled loop: the plant driven by the held torque `tau`; s, ξ, u, V, uᵀν and
+  /// z still follow the continuous loop's formulas at the true state (the columns of trajectory.csv
+  /// and the integrals), and `out.tau` is `tau`.
+  void evaluate(double t, const LoopState& x, const Vec2& tau, LoopSample& out) const noexcept;
+  void derivative(const LoopState& x, LoopState& dxdt, double t, const Vec2& tau) const noexcept;
+
   /// The initial augmented state for (q(0), q̇(0)): the integrals start at 0.
   static LoopState initial_state(const Vec2& q0, const Vec2& dq0);
 
   std::uint64_t rhs_evaluations() const { return evaluations_; }
 
  private:
+  void fill(double t, const LoopState& x, const Vec2* held, LoopSample& out) const noexcept;
+  void rhs(const LoopState& x, LoopState& dxdt, double t, const Vec2* held) const noexcept;
+
   Plant plant_;
   PassivityController controller_;
   OutputWeights weights_;

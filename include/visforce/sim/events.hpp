@@ -16,11 +16,14 @@ enum class EventKind {
   non_finite,              ///< a state or a computed quantity became NaN or infinite
   mujoco_warning,          ///< MuJoCo raised a warning (the MuJoCo plant only)
   mujoco_state_reset,      ///< mj_step reset a bad state (the MuJoCo plant only)
+  torque_saturated,        ///< a sampled controller's torque was clipped to sensing.torque_limit
+  camera_stale,            ///< the frame in use is older than 3 camera periods + the latency
+  diverged,                ///< a sampled loop's joint rate exceeded sensing.divergence_rate
 };
 
 /// The one name table of EventKind (to_string, core/enum_names.hpp): summary.json, messages and
 /// sweeps print these names.
-inline constexpr std::array<EnumName<EventKind>, 7> kEventKindNames{{
+inline constexpr std::array<EnumName<EventKind>, 10> kEventKindNames{{
     {EventKind::jacobian_near_singular, "jacobian_near_singular"},
     {EventKind::contact_lost, "contact_lost"},
     {EventKind::target_outside_image, "target_outside_image"},
@@ -28,6 +31,9 @@ inline constexpr std::array<EnumName<EventKind>, 7> kEventKindNames{{
     {EventKind::non_finite, "non_finite"},
     {EventKind::mujoco_warning, "mujoco_warning"},
     {EventKind::mujoco_state_reset, "mujoco_state_reset"},
+    {EventKind::torque_saturated, "torque_saturated"},
+    {EventKind::camera_stale, "camera_stale"},
+    {EventKind::diverged, "diverged"},
 }};
 
 constexpr const auto& enum_names(EventKind) { return kEventKindNames; }

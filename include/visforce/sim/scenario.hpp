@@ -8,6 +8,7 @@
 #include "visforce/sim/closed_loop.hpp"
 #include "visforce/core/controller.hpp"
 #include "visforce/sim/mujoco_options.hpp"
+#include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
 
 namespace visforce {
@@ -27,6 +28,7 @@ struct Scenario {
   WorstCaseOptions worst_case; ///< analysis.worst_case: the family of the lower-bound search
   SimulationPlant plant_kind = SimulationPlant::analytic;  ///< simulation.plant
   MujocoOptions mujoco;        ///< simulation.mujoco_*: used when plant_kind is mujoco
+  std::optional<SensingOptions> sensing;  ///< absent: the paper's continuous loop
 };
 
 /// The simulation a scenario describes, ready to run.

@@ -4,6 +4,7 @@
 // t = k / output_rate.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,16 @@ std::vector<OptionProblem> option_problems(const SimulationOptions& options);
 /// "SimulationOptions: duration = -1: must be > 0".
 void check(const SimulationOptions& options);
 
+/// What a sampled run adds to its SimulationResult (summary.json's `sensing`).
+struct SensingReport {
+  std::uint64_t ticks = 0;            ///< controller updates
+  std::uint64_t frames_captured = 0;  ///< frames captured, lost ones included
+  std::uint64_t frames_lost = 0;
+  std::uint64_t frames_used = 0;      ///< distinct frames the controller used at some tick
+  double max_frame_age = 0;           ///< max over ticks of t_k − t_j of the frame in use [s]
+  std::uint64_t saturated_ticks = 0;  ///< ticks at which some |τ_i| was clipped
+};
+
 struct SimulationResult {
   std::vector<LoopSample> samples;  ///< on the output grid, up to the last finite one
   std::vector<Event> events;
@@ -53,6 +64,7 @@ struct SimulationResult {
   std::uint64_t steps = 0;          ///< accepted integrator steps
   std::uint64_t rhs_evaluations = 0;
   RunStatus status = RunStatus::ok;
+  std::optional<SensingReport> sensing;  ///< the sampled loop's counts, when the run had `sensing`
 };
 
 /// Number of output samples: k = 0 … ⌊duration · output_rate⌋. Throws as check() does.

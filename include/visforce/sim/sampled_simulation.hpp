@@ -1,0 +1,20 @@
+#pragma once
+// Simulation of the sampled loop on the analytic plant: the plant (3) runs continuously under the
+// torque held since the last tick; the integrator restarts at every tick, every frame capture and
+// every breakpoint of the target motion and the disturbance (docs/sampled-loop.md).
+#include "visforce/sim/closed_loop.hpp"
+#include "visforce/sim/sampled_controller.hpp"
+#include "visforce/sim/sensing.hpp"
+#include "visforce/sim/simulation.hpp"
+
+namespace visforce {
+
+/// Simulates `loop` from x0 at t = 0 under the sampled controller that `sensing` describes (the
+/// controller of `loop`, sampled). Throws as check() does for invalid options; never throws for a
+/// failing integration: that becomes an event. The result's `sensing` holds the sampled loop's
+/// counts; each sample's tau is the torque held at its time, s_used and frame_age those of the last
+/// tick at or before it.
+SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& options,
+                                  const SensingOptions& sensing);
+
+}  // namespace visforce

@@ -1,0 +1,250 @@
+#include "visforce/sim/sampled_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "core/format.hpp"
+#include "visforce/sim/monitor.hpp"
+
+namespace visforce {
+namespace odeint = boost::numeric::odeint;
+namespace {
+
+bool all_finite(const LoopState& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+// The plant under a held torque on one interval [a, b): the last stages of a step that ends at b
+// are evaluated at b⁻, as in the continuous loop's segments.
+struct HeldSegment {
+  const ClosedLoop& loop;
+  double last;  // the largest double below b
+  Vec2 tau;
+
+  void operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept {
+    loop.derivative(x, dxdt, std::min(t, last), tau);
+  }
+};
+
+// Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
+std::string pair_text(const Vec2& v) {
+  std::string out = "(";
+  out += format_short(v[0]);
+  out += ", ";
+  out += format_short(v[1]);
+  out += ")";
+  return out;
+}
+
+// One sampled run: integrates between breakpoints, captures frames and ticks the controller at
+// them, and records the samples. Everything is allocated in the constructor; a tick allocates
+// nothing (events, which are rare, aside).
+class SampledRun {
+ public:
+  SampledRun(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o, const SensingOptions& sensing,
+             SimulationResult& r)
+      : loop_(loop),
+        o_(o),
+        r_(r),
+        sampled_(loop.controller(), sensing, o.duration),
+        monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
+        ends_(segment_ends(loop.plant().parameters(), o.duration)),
+        n_samples_(output_sample_count(o)),
+        x_(x0) {
+    r_.samples.reserve(n_samples_);
+  }
+
+  void run() {
+    act(0.0);  // frame 0 and tick 0
+    if (!record_due(0.0)) return;
+    const double tol = kScheduleTolerance;
+    while (t_ < o_.duration) {
+      // The next breakpoint: a tick, a capture, or an end of the continuous loop's segments.
+      while (end_ + 1 < ends_.size() && ends_[end_] <= t_ + tol) ++end_;
+      double b = std::min({ends_[end_], sampled_.tick_time(sampled_.next_tick()),
+                           sampled_.capture_time(sampled_.next_frame())});
+      if (b > o_.duration - tol) b = o_.duration;
+      const bool ok = o_.integrator == Integrator::dopri5 ? integrate_dopri5(b) : integrate_rk4(b);
+      if (!ok) return;
+      t_ = b;
+      act(b);
+      if (!record_due(b)) return;
+    }
+    r_.final_state = x_;
+    r_.final_time = t_;
+  }
+
+  void finish() {
+    if (r_.status == RunStatus::failed && !r_.samples.empty()) {
+      r_.final_time = r_.samples.back().t;
+      r_.final_state = last_recorded_;
+    }
+    r_.sensing = sampled_.report();
+  }
+
+ private:
+  double sample_time(std::size_t k) const { return static_cast<double>(k) / o_.output_rate; }
+
+  // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
+  void act(double t) {
+    const double tol = kScheduleTolerance;
+    const bool capture = sampled_.capture_time(sampled_.next_frame()) <= t + tol;
+    const bool tick = sampled_.tick_time(sampled_.next_tick()) <= t + tol;
+    if (!capture && !tick) return;
+    loop_.evaluate(t, x_, tau_, now_);
+    while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) sampled_.capture(now_.f, now_.theta);
+    if (!tick) return;
+    const TickResult& k = sampled_.tick(now_.q, now_.dq, now_.F);
+    tau_ = k.tau;
+    if (k.saturated && !saturated_) {
+      saturated_ = true;
+      monitor_.note(k.t, EventKind::torque_saturated,
+                    "tau = " + pair_text(k.controller.tau) + " N m exceeds the limit " +
+                        pair_text(sampled_.sensing().torque_limit) + " N m: clipped");
+    }
+    if (k.stale && !stale_) {
+      monitor_.note(k.t, EventKind::camera_stale,
+                    "the frame in use was captured at " + format_short(k.t - k.frame_age) + " s, " +
+                        format_short(k.frame_age) + " s ago: more than 3 camera periods + the latency");
+    }
+    stale_ = k.stale;
+  }
+
+  // Records the output samples at or before t + tol that are due: the state at t with the torque
+  // held from the tick at t.
+  bool record_due(double t) {
+    while (k_ < n_samples_ && sample_time(k_) <= t + kScheduleTolerance) {
+      if (!record(sample_time(k_), x_)) return false;
+    }
+    return true;
+  }
+
+  bool record(double t, const LoopState& x) {
+    if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    LoopSample s;
+    loop_.evaluate(t, x, tau_, s);
+    s.s_used = sampled_.last_tick().s_used;
+    s.frame_age = sampled_.last_tick().frame_age;
+    if (!sample_finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
+    monitor_.watch(s);
+    r_.samples.push_back(s);
+    last_recorded_ = x;
+    ++k_;
+    return true;
+  }
+
+  bool fail(double t, EventKind kind, std::string detail) {
+    monitor_.fail(t, kind, std::move(detail));
+    return false;
+  }
+
+  bool step_checks(double t, const LoopState& x) {
+    ++r_.steps;
+    if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    const double rate = std::max(std::abs(x[kDq1]), std::abs(x[kDq2]));
+    if (rate > sampled_.sensing().divergence_rate) {
+      return fail(t, EventKind::diverged,
+                  "|dq| = " + format_short(rate) + " rad/s > sensing.divergence_rate = " +
+                      format_short(sampled_.sensing().divergence_rate) + " rad/s: the sampled loop is unstable");
+    }
+    if (r_.steps >= o_.max_steps) {
+      return fail(t, EventKind::integrator_failure, "more than " + std::to_string(o_.max_steps) + " steps");
+    }
+    return true;
+  }
+
+  // dopri5 with dense output from t_ to b: steps end exactly at b, and the samples strictly inside
+  // come from the dense output. Each interval starts with the step the last one ended with.
+  bool integrate_dopri5(double b) {
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_};
+    const double tol = kScheduleTolerance;
+    // 1e-12 of the run's time scale: the rounding of t + (b − t), as in the continuous loop.
+    const double eps = 1e-12 * std::max(1.0, o_.duration);
+    dense_.initialize(x_, t_, std::min(h_, b - t_));
+    LoopState xs;
+    while (dense_.current_time() < b - eps) {
+      if (dense_.current_time() + dense_.current_time_step() > b - eps) {
+        dense_.initialize(dense_.current_state(), dense_.current_time(), b - dense_.current_time());
+      }
+      const double t_new = dense_.do_step(std::cref(segment)).second;
+      if (!step_checks(t_new, dense_.current_state())) return false;
+      h_ = dense_.current_time_step();
+      while (k_ < n_samples_ && sample_time(k_) < b - tol && sample_time(k_) <= t_new) {
+        dense_.calc_state(sample_time(k_), xs);
+        if (!record(sample_time(k_), xs)) return false;
+      }
+    }
+    x_ = dense_.current_state();
+    return true;
+  }
+
+  // Classical RK4 from t_ to b in equal steps no longer than simulation.step that divide each
+  // interval between output samples.
+  bool integrate_rk4(double b) {
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_};
+    const double tol = kScheduleTolerance;
+    double a = t_;
+    while (a < b) {
+      const bool sample_inside = k_ < n_samples_ && sample_time(k_) < b - tol;
+      const double c = sample_inside ? sample_time(k_) : b;
+      // 1e-9: an interval meant to be a whole number of steps is not given one more.
+      const auto n = static_cast<std::uint64_t>(std::max(1.0, std::ceil((c - a) / o_.step - 1e-9)));
+      const double dt = (c - a) / static_cast<double>(n);
+      for (std::uint64_t i = 0; i < n; ++i) {
+        const double t = i + 1 == n ? c : a + static_cast<double>(i + 1) * dt;
+        rk4_.do_step(std::cref(segment), x_, a + static_cast<double>(i) * dt, dt);
+        if (!step_checks(t, x_)) return false;
+      }
+      if (sample_inside && !record(c, x_)) return false;
+      a = c;
+    }
+    return true;
+  }
+
+  const ClosedLoop& loop_;
+  const SimulationOptions& o_;
+  SimulationResult& r_;
+  SampledController sampled_;
+  AssumptionMonitor monitor_;
+  std::vector<double> ends_;
+  std::size_t end_ = 0;
+  std::size_t n_samples_, k_ = 0;
+  LoopState x_, last_recorded_{};
+  double t_ = 0;
+  double h_ = 1e-4;  // the first interval's first step, as the continuous loop's
+  Vec2 tau_{0, 0};
+  LoopSample now_;
+  bool saturated_ = false, stale_ = false;
+  odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<LoopState>>> dense_ =
+      odeint::make_dense_output(o_.atol, o_.rtol, odeint::runge_kutta_dopri5<LoopState>());
+  odeint::runge_kutta4<LoopState> rk4_;
+};
+
+}  // namespace
+
+SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
+                                  const SensingOptions& sensing) {
+  check(o);
+  check(sensing);
+  SimulationResult r;
+  const std::uint64_t evaluations_before = loop.rhs_evaluations();
+  r.final_state = x0;
+  {
+    SampledRun run(loop, x0, o, sensing, r);
+    try {
+      run.run();
+    } catch (const std::exception& e) {
+      r.events.push_back({r.samples.empty() ? 0.0 : r.samples.back().t, EventKind::integrator_failure, e.what()});
+      r.status = RunStatus::failed;
+    }
+    run.finish();
+  }
+  r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
+  return r;
+}
+
+}  // namespace visforce
