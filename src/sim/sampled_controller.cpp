@@ -22,7 +22,8 @@ std::uint64_t camera_seed(std::uint64_t seed) { return 2 * seed; }
 std::uint64_t force_seed(std::uint64_t seed) { return 2 * seed + 1; }
 
 std::size_t frames_in(const SensingOptions& o, double duration) {
-  return static_cast<std::size_t>(std::floor(duration * o.camera.rate + kScheduleTolerance * o.camera.rate)) + 1;
+  // One more than the captures at t_j <= duration + 1e-9, for the rounding of that bound.
+  return static_cast<std::size_t>(std::floor(duration * o.camera.rate + kScheduleTolerance * o.camera.rate)) + 2;
 }
 
 }  // namespace
@@ -75,8 +76,8 @@ void SampledController::capture(const Vec2& f, double theta) noexcept {
   fr.c_y = std::sin(theta) * fr.f[0] + std::cos(theta) * fr.f[1];
   ++report_.frames_captured;
   if (fr.lost) ++report_.frames_lost;
-  // capture() runs at most frames_in(duration) times: the reserve above holds them all.
-  if (frames_.size() < frames_.capacity()) frames_.push_back(fr);
+  // Within the reserve for every capture up to the duration: no allocation.
+  frames_.push_back(fr);
 }
 
 const TickResult& SampledController::tick(const Vec2& q, const Vec2& dq, const Vec2& F) noexcept {
