@@ -30,11 +30,11 @@ Command add_plot(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("plot", "draw figures (gnuplot) from the folders written by run and certify");
-  cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json)")->required();
+  cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json) and sweep folders (with sweep.csv)")->required();
   cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default .)");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,
-                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map (default: all with data)");
+                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map (default: all with data)");
   return {cmd, [o] {
             PlotOptions p;
             p.out_dir = o->out;
@@ -47,8 +47,15 @@ Command add_plot(CLI::App& app) {
             if (p.formats.empty()) throw BadInput("--format: give png, svg or both");
             p.figures = split_list(o->figures);
             std::vector<RunData> runs;
-            for (const std::string& d : o->dirs) runs.push_back(load_run(d));
-            const auto files = plot_runs(runs, p);
+            std::vector<SweepData> sweeps;
+            for (const std::string& d : o->dirs) {
+              if (is_sweep_folder(d)) {
+                sweeps.push_back(load_sweep(d));
+              } else {
+                runs.push_back(load_run(d));
+              }
+            }
+            const auto files = plot_runs(runs, p, sweeps);
             std::size_t figures = 0;
             for (const auto& f : files) {
               const std::string ext = f.extension().string();

@@ -30,6 +30,7 @@ set(VISFORCE_TESTS
   sweep/test_sweep
   sweep/test_sweep_journal
   report/test_plot
+  report/test_plot_sampling_map
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input

@@ -44,6 +44,7 @@ struct Reproduction {
     std::string key;
     for (const fs::path& p : {fs::path(VISFORCE_CLI), fs::path(VISFORCE_SOURCE_DIR) / "scenarios/paper_stability.yaml",
                               fs::path(VISFORCE_SOURCE_DIR) / "scenarios/paper_l2_gain_a.yaml",
+                              fs::path(VISFORCE_SOURCE_DIR) / "scenarios/camera_30hz.yaml",
                               fs::path(VISFORCE_SOURCE_DIR) / "docs/paper-notes.md"}) {
       key += std::to_string(fs::last_write_time(p).time_since_epoch().count()) + ":" + std::to_string(fs::file_size(p));
     }
@@ -76,6 +77,26 @@ struct Reproduction {
     }
     run({"certify", sc + "paper_l2_gain_a.yaml", "--out", "paper_l2_gain_a", "--no-worst-case", "--set",
          "simulation.duration=2.5", "--set", "analysis.region.n=[7,9]"});
+    // On a real camera: Gain A at 30 Hz without latency and one frame late, both loops, into
+    // sampled/; a 2 x 2 sweep over rate and latency (the 50 ms cell diverges) for the map.
+    for (const char* loop : {"known", "unknown"}) {
+      for (const char* latency : {"0", "0.033333333333333333"}) {
+        const std::string folder = std::string("sampled/paper_l2_gain_a_30hz") +
+                                   (latency == std::string("0") ? "" : "_1frame") +
+                                   (loop == std::string("known") ? "" : "_unknown");
+        const int s = cli({"run", sc + "paper_l2_gain_a.yaml", "--out", folder, "--set", "simulation.duration=2.5",
+                           "--set", std::string("controller.target_velocity=") + loop, "--set",
+                           "sensing.control_rate=1000", "--set", "sensing.camera.rate=30", "--set",
+                           std::string("sensing.camera.latency=") + latency},
+                          r.dir);
+        if (s != 0 && s != 3) throw std::runtime_error("visforce exited with " + std::to_string(s));
+      }
+    }
+    std::ofstream(r.dir / "camera.yaml") << "base: " << sc << "camera_30hz.yaml\n"
+                                         << "grid:\n  simulation.duration: [2.5]\n"
+                                         << "  sensing.camera.rate: [30, 60]\n  sensing.camera.latency: [0, 0.05]\n";
+    run({"sweep", "camera.yaml", "--threads", "1", "--out", "camera_sweep"});
+    run({"plot", "--out", ".", "--figures", "sampling_map", "camera_sweep", "paper_l2_gain_a"});
     run({"plot", "--out", ".", "--figures", "xi,s,passivity,torques,image_plane", "paper_stability"});
     run({"plot", "--out", ".", "--figures", "z,gamma_map", "paper_l2_gain_a", "paper_l2_gain_a_unknown"});
     run({"plot", "--out", ".", "--figures", "arm", "paper_stability", "paper_l2_gain_a"});

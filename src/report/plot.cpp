@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -53,15 +55,17 @@ std::string write_data(const std::filesystem::path& dir, const std::string& name
 }
 
 std::string run_label(const RunData& run, const std::vector<const RunData*>& group) {
-  std::set<std::string> scenarios, loops, plants;
+  std::set<std::string> scenarios, loops, plants, sensings;
   for (const RunData* r : group) {
     scenarios.insert(r->scenario);
     loops.insert(r->target_velocity);
     plants.insert(r->plant_name());
+    sensings.insert(sensing_label(*r));
   }
   std::vector<std::string> parts;
   if (scenarios.size() > 1) parts.push_back(run.scenario);
   if (loops.size() > 1) parts.push_back("target velocity " + run.target_velocity);
+  if (sensings.size() > 1) parts.push_back(sensing_label(run));
   if (plants.size() > 1 || parts.empty()) parts.push_back(run.plant_name());
   std::string s;
   for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
@@ -82,6 +86,20 @@ std::array<std::array<double, 2>, 5> turned_rectangle(double x, double y, double
 int line_style(const RunData& run) {
   const int colour = run.target_velocity == "unknown" ? 2 : 1;
   return run.plant == RunPlant::mujoco ? colour + 6 : colour;  // MuJoCo: dashed, green or purple
+}
+
+std::string line_spec(const RunData& run, const std::vector<const RunData*>& group) {
+  if (!run.resolved().contains("sensing")) return "ls " + std::to_string(line_style(run));
+  // Sampled runs: thinner, a colour of their own each (the rest of the Okabe-Ito palette), dotted
+  // when the target velocity is unknown.
+  static const char* colours[] = {"#000000", "#56B4E9", "#E69F00", "#CC79A7", "#009E73", "#999999"};
+  std::size_t i = 0;
+  for (const RunData* r : group) {
+    if (r == &run) break;
+    if (r->resolved().contains("sensing")) ++i;
+  }
+  return std::string("lc rgb \"") + colours[i % std::size(colours)] + "\" lw 1.5 dt " +
+         (run.target_velocity == "unknown" ? "(2,3)" : "1");
 }
 
 std::string gains_text(const RunData& run) {
@@ -148,7 +166,7 @@ void time_figure(const std::string& name, const std::string& what, const std::ve
       const std::string col = std::to_string(std::find(c.begin(), c.end(), p.column) - c.begin() + 1);
       if (i) plot += ", \\\n     ";
       const std::string y = p.log_y ? "($" + col + " > 0 ? $" + col + " : 1/0)" : col;
-      plot += "\"" + files[&r] + "\" using 1:" + y + " with lines ls " + std::to_string(line_style(r)) +
+      plot += "\"" + files[&r] + "\" using 1:" + y + " with lines " + line_spec(r, p.runs) +
               " title " + gnuplot_text(run_label(r, p.runs));
     }
     g += plot + "\n";
@@ -300,7 +318,8 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
 }  // namespace
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> names = {"xi", "s", "z", "passivity", "torques", "image_plane", "arm", "gamma_map"};
+  static const std::vector<std::string> names = {"xi",          "s",   "z",         "passivity",   "torques",
+                                                  "image_plane", "arm", "gamma_map", "sampling_map"};
   return names;
 }
 
@@ -311,12 +330,67 @@ std::string figure_file(const std::string& f) {
   return f;
 }
 
-std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o) {
-  if (runs.empty()) throw std::invalid_argument("no run folder given");
+bool is_sweep_folder(const std::filesystem::path& dir) {
+  return std::filesystem::exists(dir / "sweep.csv") && !std::filesystem::exists(dir / "summary.json");
+}
+
+namespace {
+
+/// The cells of one line of sweep.csv: a field holding a comma or a quote is quoted, "" inside
+/// standing for one quote (values such as [80, 40] and the messages are).
+std::vector<std::string> sweep_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cells.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+}  // namespace
+
+SweepData load_sweep(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "sweep.csv";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(dir.string() + ": no sweep.csv (is it a folder written by visforce sweep?)");
+  SweepData s;
+  s.dir = dir;
+  s.folder = std::filesystem::absolute(dir).lexically_normal().filename().string();
+  if (s.folder.empty()) s.folder = std::filesystem::absolute(dir).lexically_normal().parent_path().filename().string();
+  std::string line;
+  if (!std::getline(in, line)) throw std::invalid_argument(file.string() + ": empty");
+  s.table.header = sweep_cells(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    s.table.text.push_back(sweep_cells(line));
+    if (s.table.text.back().size() != s.table.header.size()) {
+      throw std::invalid_argument(file.string() + ": line " + std::to_string(s.table.text.size() + 1) + " has " +
+                                  std::to_string(s.table.text.back().size()) + " cells, the header " +
+                                  std::to_string(s.table.header.size()));
+    }
+  }
+  return s;
+}
+
+std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o,
+                                             const std::vector<SweepData>& sweeps) {
+  if (runs.empty() && sweeps.empty()) throw std::invalid_argument("no run or sweep folder given");
   const auto& known = figure_names();
   for (const std::string& f : o.figures) {
     if (std::find(known.begin(), known.end(), f) == known.end()) {
-      throw std::invalid_argument("--figures " + f + ": not a figure (xi, s, z, passivity, torques, image_plane, arm, gamma_map)");
+      throw std::invalid_argument("--figures " + f +
+                                  ": not a figure (xi, s, z, passivity, torques, image_plane, arm, gamma_map, "
+                                  "sampling_map)");
     }
   }
   // Data files are named after the run folders, so two folders of one name would overwrite each other.
@@ -326,17 +400,35 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
       throw std::invalid_argument("two run folders are named " + r.folder + ": give each run its own folder name");
     }
   }
+  for (const SweepData& s : sweeps) {
+    if (!names.insert(safe_file_name(s.folder)).second) {
+      throw std::invalid_argument("two folders are named " + s.folder + ": give each sweep its own folder name");
+    }
+  }
   const bool any_map = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
     return r.gamma_map("known").has_value() || r.gamma_map("unknown").has_value();
   });
+  auto has_data = [&](const std::string& f) {
+    if (f == "gamma_map") return any_map;
+    if (f == "sampling_map") return !sweeps.empty();
+    return !runs.empty();
+  };
   std::vector<std::string> figures = o.figures;
   if (figures.empty()) {
     for (const std::string& f : known) {
-      if (f != "gamma_map" || any_map) figures.push_back(f);
+      if (has_data(f)) figures.push_back(f);
     }
-  } else if (std::find(figures.begin(), figures.end(), "gamma_map") != figures.end() && !any_map) {
-    throw std::invalid_argument("--figures gamma_map: no run folder holds gamma_map_known.csv or "
-                                "gamma_map_unknown.csv (run visforce certify into it first)");
+  }
+  for (const std::string& f : figures) {
+    if (has_data(f)) continue;
+    if (f == "gamma_map") {
+      throw std::invalid_argument("--figures gamma_map: no run folder holds gamma_map_known.csv or "
+                                  "gamma_map_unknown.csv (run visforce certify into it first)");
+    }
+    if (f == "sampling_map") {
+      throw std::invalid_argument("--figures sampling_map: no sweep folder (with sweep.csv) given");
+    }
+    throw std::invalid_argument("--figures " + f + ": no run folder (with summary.json) given");
   }
   std::filesystem::create_directories(o.out_dir / kScriptFolder);
   std::vector<std::filesystem::path> written;
@@ -350,6 +442,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "image_plane") plot_image_plane(runs, o, written);
     if (f == "arm") plot_arm(rs, o, written);
     if (f == "gamma_map") plot_gamma_map(rs, o, written);
+    if (f == "sampling_map") plot_sampling_map(rs, sweeps, o, written);
   }
   return written;
 }

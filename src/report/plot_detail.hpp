@@ -30,6 +30,9 @@ std::string run_label(const RunData& run, const std::vector<const RunData*>& gro
 /// The line style of a run: solid for the analytic plant (blue: target velocity known, orange:
 /// unknown), dashed for MuJoCo (green: known, purple: unknown).
 int line_style(const RunData& run);
+/// The gnuplot line style of a run among `group`: `ls line_style(run)` for the continuous loop; for
+/// a sampled run (a `sensing` section) a colour of its own, dotted when the target velocity is unknown.
+std::string line_spec(const RunData& run, const std::vector<const RunData*>& group);
 
 /// The corners of a 2 half_w × 2 half_h rectangle turned by θ about its centre (x, y), the first
 /// repeated to close it: (x, y) + R(θ) f over the image's corners f, as in eqs. (4) and (7).
@@ -42,8 +45,14 @@ std::string gains_text(const RunData& run);
 void render(const std::filesystem::path& dir, const std::string& name, const std::string& script,
             const std::vector<FigureFormat>& formats, std::vector<std::filesystem::path>& written);
 
+/// "continuous loop", or "controller 1000 Hz, camera 30 Hz, latency 33 ms" for a run with a
+/// `sensing` section (its resolved scenario's).
+std::string sensing_label(const RunData& run);
+
 void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 void plot_gamma_map(const std::vector<const RunData*>& runs, const PlotOptions& o,
                     std::vector<std::filesystem::path>& written);
+void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vector<SweepData>& sweeps,
+                       const PlotOptions& o, std::vector<std::filesystem::path>& written);
 
 }  // namespace visforce::plot_detail

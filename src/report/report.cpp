@@ -127,7 +127,8 @@ const Figure kFigures[] = {
                "which converges to 0 (Theorem 1)."},
     {"fig6_z", "Fig. 6 of the paper: ‖z(t)‖ for Gain A (top) and Gain B (bottom), each with the target velocity "
                "known to the controller (the loop the paper analyses) and unknown (the implementable law), on a log "
-               "scale."},
+               "scale. Sampled runs (a 1 kHz controller and a camera), when drawn, are the thinner curves, labelled "
+               "with their rates and latency."},
     {"passivity", "Lemma 1 and Theorem 1 for paper_stability: V(t) − V(0) and ∫uᵀν lie on each other (the integral "
                   "here is the trapezoidal rule on the output samples; summary.json has the one integrated with the "
                   "state), and V(t) decreases to the integrator's tolerance."},
@@ -144,6 +145,40 @@ const Figure kFigures[] = {
             "640 × 480 px image when the scenario sets none) and the target, over paper_stability, then "
             "paper_l2_gain_a."},
 };
+
+/// The sampled runs of a report: DIR/sampled/*/ with a summary.json whose scenario has a `sensing`
+/// section, in name order.
+std::vector<RunData> sampled_runs(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> dirs;
+  if (std::filesystem::is_directory(dir / kSampledFolder)) {
+    for (const auto& e : std::filesystem::directory_iterator(dir / kSampledFolder)) {
+      if (e.is_directory() && std::filesystem::exists(e.path() / "summary.json")) dirs.push_back(e.path());
+    }
+  }
+  std::sort(dirs.begin(), dirs.end());
+  std::vector<RunData> runs;
+  for (const auto& d : dirs) {
+    RunData r = load_run(d);
+    if (r.plant == RunPlant::analytic && r.resolved().contains("sensing")) runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+/// The camera a sampled run had: (rate [Hz], latency [s]).
+std::pair<double, double> camera_of(const RunData& r) {
+  const auto& cam = r.resolved().at("sensing").value("camera", Json::object());
+  return {cam.value("rate", 0.0), cam.value("latency", 0.0)};
+}
+
+/// "camera 30 Hz, latency 33.3 ms (one frame)": the row's name.
+std::string camera_text(double rate, double latency) {
+  std::string t = "camera " + format_short(rate, 4) + " Hz, ";
+  if (latency == 0) return t + "no latency";
+  t += "latency " + format_short(1000 * latency, 3) + " ms";
+  // One frame: the latency 1/rate, as the run was given it (to the schedule's tolerance).
+  if (std::abs(latency - 1 / rate) <= 1e-9) t += " (one frame)";
+  return t;
+}
 
 }  // namespace
 
@@ -230,6 +265,95 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
     if (!std::filesystem::exists(o.dir / image)) continue;
     const std::string svg = std::filesystem::exists(o.dir / (file + ".svg")) ? file + ".svg" : "";
     doc.push_back({Block::figure, 0, f.caption, {}, image, svg});
+  }
+
+  // On a real camera: the sampled runs of DIR/sampled/ next to the continuous runs of their scenario.
+  const std::vector<RunData> sampled = sampled_runs(o.dir);
+  const bool map = std::filesystem::exists(o.dir / "sampling_map.png");
+  if (!sampled.empty() || map) {
+    heading(2, "On a real camera");
+    para("The paper's controller acts continuously on an image known at once. On hardware it runs at a fixed rate "
+         "and holds its torque between ticks, and the camera delivers frames at its own rate, each late by its "
+         "latency (a scenario's `sensing` section, in the README's section on scenario files). The table gives the "
+         "empirical L2 gain √(∫‖z‖²/∫‖w‖²) of the continuous loop and of the sampled ones: without latency the "
+         "frame in use is up to one frame period old, with one frame of latency (1/rate) between one and two. A "
+         "run that diverged (a joint rate above `sensing.divergence_rate`) stopped with status `failed`; its gain "
+         "up to then is not shown.");
+    std::set<std::string> scenarios;
+    for (const RunData& r : sampled) scenarios.insert(r.scenario);
+    for (const std::string& sc : scenarios) {
+      // The rows: the continuous loop, then each camera by rate (fastest first) and latency.
+      std::vector<std::pair<double, double>> cameras;
+      const RunData* first = nullptr;
+      for (const RunData& r : sampled) {
+        if (r.scenario != sc) continue;
+        first = first ? first : &r;
+        if (std::find(cameras.begin(), cameras.end(), camera_of(r)) == cameras.end()) cameras.push_back(camera_of(r));
+      }
+      std::sort(cameras.begin(), cameras.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second < b.second;
+      });
+      heading(3, "`" + sc + "`");
+      para("Controller at " + format_short(first->resolved().at("sensing").value("control_rate", 0.0), 4) +
+           " Hz. The sampled runs are in `" + std::string(kSampledFolder) + "/`, the continuous ones beside them.");
+      std::vector<std::vector<std::string>> rows = {{"loop", "target velocity known: empirical L2 gain", "status",
+                                                     "target velocity unknown: empirical L2 gain", "status", "run folders"}};
+      auto cells = [&](std::vector<std::string>& row, const RunData* r, const std::string& file) {
+        if (!r) {
+          row.push_back("—");
+          row.push_back("not run");
+          return;
+        }
+        const std::string status = r->summary.value("status", "?");
+        row.push_back(status == "failed" ? "— (diverged)" : src.number(r->summary, file, "/empirical_l2_gain"));
+        row.push_back(status);
+      };
+      auto continuous = [&](const std::string& loop) -> const RunData* {
+        for (const RunData& r : runs) {
+          if (r.scenario == sc && r.target_velocity == loop && r.plant == RunPlant::analytic &&
+              !r.resolved().contains("sensing")) {
+            return &r;
+          }
+        }
+        return nullptr;
+      };
+      {
+        std::vector<std::string> row = {"continuous loop"};
+        std::string folders;
+        for (const std::string loop : {"known", "unknown"}) {
+          const RunData* r = continuous(loop);
+          cells(row, r, r ? r->folder + "/summary.json" : "");
+          if (r) folders += (folders.empty() ? "`" : ", `") + r->folder + "`";
+        }
+        row.push_back(folders.empty() ? "—" : folders);
+        rows.push_back(row);
+      }
+      for (const auto& cam : cameras) {
+        std::vector<std::string> row = {camera_text(cam.first, cam.second)};
+        std::string folders;
+        for (const std::string loop : {"known", "unknown"}) {
+          const RunData* r = nullptr;
+          for (const RunData& s : sampled) {
+            if (s.scenario == sc && s.target_velocity == loop && camera_of(s) == cam) r = r ? r : &s;
+          }
+          const std::string file = r ? std::string(kSampledFolder) + "/" + r->folder + "/summary.json" : "";
+          cells(row, r, file);
+          if (r) folders += (folders.empty() ? "`" : ", `") + r->folder + "`";
+        }
+        row.push_back(folders.empty() ? "—" : folders);
+        rows.push_back(row);
+      }
+      table(rows);
+    }
+    if (map) {
+      const std::string svg = std::filesystem::exists(o.dir / "sampling_map.svg") ? "sampling_map.svg" : "";
+      doc.push_back({Block::figure, 0,
+                     "A sweep of the camera (in `make reproduce`, `sweeps/camera_rate_latency.yaml`): the empirical L2 "
+                     "gain over the camera's frame rate and latency (log colour scale), for each target velocity mode. Grey cells with a cross "
+                     "diverged; the dashed line is a latency of one frame; the continuous loop's gain is marked on "
+                     "the colour bar.",
+                     {}, "sampling_map.png", svg});
+    }
   }
 
   heading(2, "Where the paper is loose, and what visforce does");

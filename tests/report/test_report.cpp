@@ -113,10 +113,50 @@ TEST(Report, ListsEveryFigureWithACaption) {
   const auto& r = Reproduction::get();
   const std::string md = read_text(r.dir / "report.md");
   for (const char* f : {"fig4_xi.png", "fig5_s.png", "fig6_z.png", "passivity.png", "torques.png", "image_plane.png",
-                        "gamma_map.png", "arm_strobe.png", "arm.gif"}) {
+                        "gamma_map.png", "sampling_map.png", "arm_strobe.png", "arm.gif"}) {
     EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << f;
   }
   EXPECT_NE(md.find("| `run paper_stability` | 0.25 |"), std::string::npos) << "the timings table";
+}
+
+/// printf("%.4g"), the report's format for a gain, of a summary's empirical L2 gain.
+std::string gain_text(const std::filesystem::path& summary) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", read_json(summary).at("empirical_l2_gain").get<double>());
+  return buf;
+}
+
+TEST(Report, OnARealCameraTabulatesTheSampledRunsBesideTheContinuousOnes) {
+  const auto& r = Reproduction::get();
+  const std::string md = read_text(r.dir / "report.md");
+  const auto section = md.find("## On a real camera");
+  ASSERT_NE(section, std::string::npos);
+  const auto end = md.find("\n## ", section + 1);
+  const std::string s = md.substr(section, end - section);
+  auto row = [&](const std::string& name) {
+    const auto at = s.find("| " + name + " |");
+    if (at == std::string::npos) return std::vector<std::string>{};
+    return cells_of(s.substr(at, s.find('\n', at) - at));
+  };
+  // Rows: the continuous loop, then 30 Hz without latency and one frame (1/30 s = 33.3 ms) late;
+  // columns: loop, known gain, status, unknown gain, status, folders.
+  const auto cont = row("continuous loop");
+  ASSERT_EQ(cont.size(), 6u);
+  EXPECT_EQ(cont[1], " " + gain_text(r.dir / "paper_l2_gain_a" / "summary.json") + " ");
+  EXPECT_EQ(cont[3], " " + gain_text(r.dir / "paper_l2_gain_a_unknown" / "summary.json") + " ");
+  for (const auto& [name, folder] : {std::pair<std::string, std::string>{"camera 30 Hz, no latency", "paper_l2_gain_a_30hz"},
+                                     {"camera 30 Hz, latency 33.3 ms (one frame)", "paper_l2_gain_a_30hz_1frame"}}) {
+    SCOPED_TRACE(name);
+    const auto cells = row(name);
+    ASSERT_EQ(cells.size(), 6u);
+    for (const auto& [column, suffix] : {std::pair<std::size_t, std::string>{1, ""}, {3, "_unknown"}}) {
+      const auto summary = r.dir / "sampled" / (folder + suffix) / "summary.json";
+      const std::string status = read_json(summary).at("status");
+      EXPECT_EQ(cells[column + 1], " " + status + " ");
+      EXPECT_EQ(cells[column], " " + (status == "failed" ? std::string("— (diverged)") : gain_text(summary)) + " ");
+    }
+  }
+  EXPECT_NE(s.find("](sampling_map.png)"), std::string::npos) << "the map is in the section";
 }
 
 /// chromium, or "" when it is not installed.
@@ -142,7 +182,7 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   const std::string html = read_text(r.dir / "report.html");
   std::size_t images = 0;
   for (auto at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) ++images;
-  ASSERT_EQ(images, 9u);
+  ASSERT_EQ(images, 10u);
   // A copy of the page with a script that, once everything has loaded, writes what it found into
   // the document: the number of images that decoded and the names of those that did not.
   std::string page = html;
@@ -165,7 +205,7 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   sh.insert(sh.end(), flags.begin(), flags.end());
   ASSERT_EQ(run_child_process("/bin/sh", sh, r.dir), 0) << read_text(r.dir / "chromium.log");
   const std::string dom = read_text(dom_file);
-  EXPECT_NE(dom.find("data-images=\"loaded 9 broken []\""), std::string::npos)
+  EXPECT_NE(dom.find("data-images=\"loaded 10 broken []\""), std::string::npos)
       << dom.substr(0, std::min<std::size_t>(dom.size(), 400));
 
   // A screenshot of the page as a reader sees it: a PNG of the window's size.

@@ -26,6 +26,9 @@ FigureFormat parse_figure_format(const std::string& name);
 ///   arm         arm           arm.gif (the arm, the wall, the camera's footprint and the target,
 ///                             animated, one run after another) and arm_strobe.png
 ///   gamma_map   gamma_map     γ_min(q) over each certified region and loop, with the run's path
+///   sampling_map sampling_map a sweep's empirical L2 gain over (camera rate, latency), one panel per
+///                             target velocity mode, diverged cells marked, the continuous runs
+///                             given as the reference on the colour bar and in the legend
 const std::vector<std::string>& figure_names();
 /// The file name (without extension) of a figure, e.g. "fig4_xi" for "xi".
 std::string figure_file(const std::string& figure);
@@ -36,9 +39,22 @@ struct PlotOptions {
   std::vector<std::string> figures;  ///< empty: every figure the runs have the data for
 };
 
-/// Draws the figures for `runs`; returns the files written (figures, scripts and data).
-/// A figure whose data no run has (gamma_map without a certified run) is skipped when `figures` is
-/// empty and an error (std::invalid_argument) when it is asked for.
-std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& options);
+/// A sweep's folder read back: the sweep.csv that `visforce sweep` wrote, cells as written.
+struct SweepData {
+  std::filesystem::path dir;
+  std::string folder;  ///< the folder's name, e.g. camera_rate_latency
+  CsvTable table;
+};
+/// Whether DIR is a sweep's folder: it holds sweep.csv and no summary.json.
+bool is_sweep_folder(const std::filesystem::path& dir);
+/// Reads DIR/sweep.csv; throws std::invalid_argument naming the folder when there is none.
+SweepData load_sweep(const std::filesystem::path& dir);
+
+/// Draws the figures for `runs` and `sweeps`; returns the files written (figures, scripts and data).
+/// A figure whose data is missing (gamma_map without a certified run, sampling_map without a sweep,
+/// a time series without a run) is skipped when `figures` is empty and an error
+/// (std::invalid_argument) when it is asked for.
+std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& options,
+                                             const std::vector<SweepData>& sweeps = {});
 
 }  // namespace visforce

@@ -9,6 +9,9 @@ namespace visforce {
 /// The subfolder of a report's folder for what the report is checked against rather than read:
 /// report_sources.json, the timings (timings.tsv in, timings.json out).
 inline constexpr const char* kReportDataFolder = "report_data";
+/// The subfolder of a report's folder whose run folders hold sampled runs (a `sensing` section):
+/// the section "On a real camera" tabulates them beside the continuous runs of their scenario.
+inline constexpr const char* kSampledFolder = "sampled";
 
 struct ReportOptions {
   std::filesystem::path dir;          ///< the folder with the run folders and the figures
