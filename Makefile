@@ -1,6 +1,7 @@
 # visforce: the two commands of the README, and a few more.
 #   make reproduce   install missing dependencies, build the visforce command (Release), run the paper's
-#                    scenarios into out/paper/
+#                    scenarios into out/paper/, and the same loop on a real camera (a 1 kHz controller,
+#                    cameras of 30-240 Hz with latency): camera_30hz, the report's table, the sweep
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 # Both use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
@@ -52,11 +53,21 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	    --set controller.target_velocity=unknown --out out/paper/$${s}_unknown || exit $$?; \
 	  $(TIMED) "certify $$s" ./$(BUILD)/visforce certify scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
 	done
+	@# On a real camera: the 30 Hz scenario, the sampled runs of the report's table, the rate x latency sweep.
+	@$(TIMED) "run camera_30hz" ./$(BUILD)/visforce run scenarios/camera_30hz.yaml --out out/paper/camera_30hz
+	@rm -rf out/paper/sampled out/paper/camera_rate_latency
+	@$(TIMED) "run the report's sampled runs (24: Gains A, B x 2 loops x 120, 60, 30 Hz x 0, 1 frame)" \
+	  bash scripts/sampled-runs.sh ./$(BUILD)/visforce out/paper/sampled paper_l2_gain_a paper_l2_gain_b
+	@$(TIMED) "sweep camera_rate_latency (264 runs)" ./$(BUILD)/visforce sweep sweeps/camera_rate_latency.yaml \
+	  --threads $(JOBS) --out out/paper/camera_rate_latency
+	@$(TIMED) "plot sampling map" ./$(BUILD)/visforce plot --out out/paper --figures sampling_map \
+	  out/paper/camera_rate_latency out/paper/paper_l2_gain_a out/paper/paper_l2_gain_a_unknown
 	@# Figures (MuJoCo runs, when there are any, are drawn next to the analytic ones) and the report.
 	@$(TIMED) "plot Figs. 4, 5, passivity, torques, image plane" ./$(BUILD)/visforce plot --out out/paper \
 	  --figures xi,s,passivity,torques,image_plane out/paper/paper_stability $$(ls -d out/paper/paper_stability_mujoco 2>/dev/null)
 	@$(TIMED) "plot Fig. 6, gamma map" ./$(BUILD)/visforce plot --out out/paper --figures z,gamma_map \
-	  $$(ls -d out/paper/paper_l2_gain_[ab] out/paper/paper_l2_gain_[ab]_unknown out/paper/paper_l2_gain_[ab]_mujoco 2>/dev/null)
+	  $$(ls -d out/paper/paper_l2_gain_[ab] out/paper/paper_l2_gain_[ab]_unknown out/paper/paper_l2_gain_[ab]_mujoco 2>/dev/null) \
+	  out/paper/sampled/paper_l2_gain_[ab]_30hz out/paper/sampled/paper_l2_gain_[ab]_30hz_1frame
 	@$(TIMED) "plot arm animation and strobe" ./$(BUILD)/visforce plot --out out/paper --figures arm \
 	  out/paper/paper_stability out/paper/paper_l2_gain_a
 	@./$(BUILD)/visforce report out/paper --paper-notes docs/paper-notes.md

@@ -55,16 +55,18 @@ std::string write_data(const std::filesystem::path& dir, const std::string& name
 }
 
 std::string run_label(const RunData& run, const std::vector<const RunData*>& group) {
-  std::set<std::string> scenarios, loops, plants, sensings;
+  std::set<std::string> scenarios, loops, plants, sensings, control_rates;
   for (const RunData* r : group) {
     scenarios.insert(r->scenario);
     loops.insert(r->target_velocity);
     plants.insert(r->plant_name());
     sensings.insert(sensing_label(*r));
+    if (!control_rate_label(*r).empty()) control_rates.insert(control_rate_label(*r));
   }
   std::vector<std::string> parts;
   if (scenarios.size() > 1) parts.push_back(run.scenario);
   if (loops.size() > 1) parts.push_back("target velocity " + run.target_velocity);
+  if (control_rates.size() > 1 && !control_rate_label(run).empty()) parts.push_back(control_rate_label(run));
   if (sensings.size() > 1) parts.push_back(sensing_label(run));
   if (plants.size() > 1 || parts.empty()) parts.push_back(run.plant_name());
   std::string s;
@@ -135,11 +137,18 @@ struct Panel {
 /// A stack of panels over t, the time-series figures (Figs. 4-6, torques).
 void time_figure(const std::string& name, const std::string& what, const std::vector<Panel>& panels,
                  const PlotOptions& o, std::vector<std::filesystem::path>& written) {
+  // With sampled runs there are more curves than a legend inside a panel can hold: it goes below.
+  bool sampled = false;
+  for (const Panel& p : panels) {
+    for (const RunData* r : p.runs) sampled = sampled || r->resolved().contains("sensing");
+  }
   FigureStyle style;
-  style.height = panels.size() > 1 ? 380 * static_cast<int>(panels.size()) : 600;
+  style.height = (sampled ? 500 : 380) * static_cast<int>(panels.size());
+  if (panels.size() == 1 && !sampled) style.height = 600;
   std::string g = gnuplot_preamble(name, style, what);
   g += "set multiplot layout " + std::to_string(panels.size()) + ",1\n";
-  g += "set xlabel \"t [s]\"\nset key top right\n";
+  g += sampled ? "set xlabel \"t [s]\"\nset key outside bottom center horizontal maxcols 2 font \",10\" spacing 1.0\n"
+               : "set xlabel \"t [s]\"\nset key top right\n";
   // One data file per run: t and every column the figure draws of it, copied from trajectory.csv.
   std::map<const RunData*, std::vector<std::string>> columns;
   for (const Panel& p : panels) {

@@ -45,9 +45,11 @@ std::string gains_text(const RunData& run);
 void render(const std::filesystem::path& dir, const std::string& name, const std::string& script,
             const std::vector<FigureFormat>& formats, std::vector<std::filesystem::path>& written);
 
-/// "continuous loop", or "controller 1000 Hz, camera 30 Hz, latency 33 ms" for a run with a
+/// "continuous loop", or "camera 30 Hz, 33 ms late" ("camera 30 Hz, no latency") for a run with a
 /// `sensing` section (its resolved scenario's).
 std::string sensing_label(const RunData& run);
+/// "controller 1000 Hz" for a run with a `sensing` section, "" for the continuous loop.
+std::string control_rate_label(const RunData& run);
 
 void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 void plot_gamma_map(const std::vector<const RunData*>& runs, const PlotOptions& o,

@@ -52,12 +52,16 @@ bool failed_status(const std::string& status) {
 std::string sensing_label(const RunData& run) {
   const auto& res = run.resolved();
   if (!res.contains("sensing")) return "continuous loop";
-  const auto& s = res["sensing"];
-  const auto& cam = s.value("camera", nlohmann::json::object());
-  std::string out = "controller " + format_short(s.value("control_rate", 0.0), 4) + " Hz, camera " +
-                    format_short(cam.value("rate", 0.0), 4) + " Hz";
-  out += ", latency " + format_short(1000 * cam.value("latency", 0.0), 3) + " ms";
-  return out;
+  const auto& cam = res["sensing"].value("camera", nlohmann::json::object());
+  const double latency = cam.value("latency", 0.0);
+  return "camera " + format_short(cam.value("rate", 0.0), 4) + " Hz, " +
+         (latency == 0 ? std::string("no latency") : format_short(1000 * latency, 3) + " ms late");
+}
+
+std::string control_rate_label(const RunData& run) {
+  const auto& res = run.resolved();
+  if (!res.contains("sensing")) return "";
+  return "controller " + format_short(res["sensing"].value("control_rate", 0.0), 4) + " Hz";
 }
 
 void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vector<SweepData>& sweeps,

@@ -177,12 +177,21 @@ TEST(SamplingMap, FigSixNamesTheRateAndLatencyOfSampledRuns) {
   o.figures = {"z"};
   plot_runs(runs, o);
   const std::string script = read_text(f.dir / "gnuplot" / "fig6_z.gp");
-  EXPECT_NE(script.find("title \"continuous loop\""), std::string::npos) << script;
-  EXPECT_NE(script.find("title \"controller 1000 Hz, camera 30 Hz, latency 33 ms\""), std::string::npos);
-  EXPECT_NE(script.find("title \"controller 1000 Hz, camera 120 Hz, latency 0 ms\""), std::string::npos);
+  // One controller rate: the labels name the camera alone.
+  EXPECT_NE(script.find("ls 1 title \"continuous loop\""), std::string::npos) << script;
   // The two sampled runs have colours of their own, neither the continuous loop's style 1.
-  EXPECT_NE(script.find("lc rgb \"#000000\" lw 1.5 dt 1 title \"controller 1000 Hz, camera 30"), std::string::npos);
-  EXPECT_NE(script.find("lc rgb \"#56B4E9\" lw 1.5 dt 1 title \"controller 1000 Hz, camera 120"), std::string::npos);
+  EXPECT_NE(script.find("lc rgb \"#000000\" lw 1.5 dt 1 title \"camera 30 Hz, 33 ms late\""), std::string::npos);
+  EXPECT_NE(script.find("lc rgb \"#56B4E9\" lw 1.5 dt 1 title \"camera 120 Hz, no latency\""), std::string::npos);
+  EXPECT_NE(script.find("set key outside bottom"), std::string::npos) << "the legend below the panel";
+
+  // Two controller rates: the labels name them too.
+  std::vector<RunData> two = runs;
+  two[2].summary["resolved_scenario"]["sensing"]["control_rate"] = 2000;
+  plot_runs(two, o);
+  const std::string script2 = read_text(f.dir / "gnuplot" / "fig6_z.gp");
+  EXPECT_NE(script2.find("title \"controller 2000 Hz, camera 120 Hz, no latency\""), std::string::npos) << script2;
+  EXPECT_NE(script2.find("title \"controller 1000 Hz, camera 30 Hz, 33 ms late\""), std::string::npos);
+  EXPECT_NE(script2.find("ls 1 title \"continuous loop\""), std::string::npos);
 }
 
 }  // namespace
