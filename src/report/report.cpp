@@ -231,7 +231,9 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
                       "`summary.json` passivity_residual"});
     } else {
       rows.push_back({"empirical L2 gain √(∫‖z‖²/∫‖w‖²)", "`" + r.folder + "`",
-                      r.target_velocity == "known" ? "below γ" : "— (a loop the paper does not analyse)",
+                      r.resolved().contains("sensing")     ? "— (a sampled loop, which the paper does not analyse)"
+                      : r.target_velocity == "known" ? "below γ"
+                                                     : "— (a loop the paper does not analyse)",
                       src.number(s, f, "/empirical_l2_gain"), "`summary.json` empirical_l2_gain"});
     }
     if (!r.certificate) continue;

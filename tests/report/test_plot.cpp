@@ -222,6 +222,9 @@ TEST(Plot, BadInputExitsWith2) {
   EXPECT_EQ(testing::cli({"plot", "paper_stability", "--out", "x", "--format", "jpeg"}, r.dir), 2);
   // gamma_map needs a certified folder.
   EXPECT_EQ(testing::cli({"plot", "paper_stability", "--out", "x", "--figures", "gamma_map"}, r.dir), 2);
+  // sampling_map needs a sweep folder; a sweep alone has no time series to draw.
+  EXPECT_EQ(testing::cli({"plot", "paper_stability", "--out", "x", "--figures", "sampling_map"}, r.dir), 2);
+  EXPECT_EQ(testing::cli({"plot", "camera_sweep", "--out", "x", "--figures", "xi"}, r.dir), 2);
 }
 
 TEST(Plot, AScriptRunAgainInItsFolderRedrawsItsFigure) {
