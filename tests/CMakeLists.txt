@@ -25,6 +25,7 @@ set(VISFORCE_TESTS
   io/test_scenario_dump
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
+  mujoco/test_mujoco_sampled
   run/test_run_scenario
   sweep/test_sweep_spec
   sweep/test_sweep

@@ -6,6 +6,7 @@
 
 #include "visforce/io/output.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/sim/sampled_simulation.hpp"
 
 namespace visforce {
 
@@ -101,7 +102,9 @@ MujocoRun run_on_mujoco(const Scenario& sc) {
   MujocoRunInfo info;
   run.result = simulate_mujoco(sc, plant, controller, &info);
   const ClosedLoop loop = make_closed_loop(sc);
-  run.analytic = simulate(loop, initial_state(sc), sc.simulation);
+  // The same loop on the analytic plant: sampled when the scenario has `sensing`.
+  run.analytic = sc.sensing ? simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing)
+                            : simulate(loop, initial_state(sc), sc.simulation);
   run.summary = mujoco_run_summary(sc, plant, run.result, info, run.analytic);
   return run;
 }

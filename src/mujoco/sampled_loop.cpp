@@ -1,0 +1,189 @@
+// The sampled loop of `sensing` on the MuJoCo plant: MuJoCo steps of the fixed time step, one tick
+// of the SampledController every control period, its torque held in ctrl between ticks.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "core/format.hpp"
+#include "mujoco/loop_parts.hpp"
+#include "visforce/sim/sampled_controller.hpp"
+
+namespace visforce::mujoco_detail {
+namespace {
+
+// Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
+std::string pair_text(const Vec2& v) {
+  std::string out = "(";
+  out += format_short(v[0]);
+  out += ", ";
+  out += format_short(v[1]);
+  out += ")";
+  return out;
+}
+
+// The scenario reader refuses a time step that does not divide the control period; a caller who
+// builds a Scenario in code gets the same rule here.
+void check_steps_per_tick(double control_rate, double h) {
+  const double per_tick = 1.0 / (control_rate * h);
+  if (std::round(per_tick) < 1.0 || std::abs(per_tick - std::round(per_tick)) > 1e-9 * per_tick) {
+    throw std::invalid_argument("simulation.mujoco_timestep = " + format_shortest(h) +
+                                ": must divide the control period 1/sensing.control_rate = " +
+                                format_shortest(1.0 / control_rate) + " s");
+  }
+}
+
+// The run's sampled controller and the events its ticks raise.
+class Ticker {
+ public:
+  Ticker(const PassivityController& controller, const SensingOptions& so, double duration, AssumptionMonitor& watcher)
+      : sampled_(controller, so, duration), watcher_(watcher) {}
+
+  const SampledController& sampled() const { return sampled_; }
+  double next_tick_time() const { return sampled_.tick_time(sampled_.next_tick()); }
+  const Vec2& tau() const { return tau_; }
+
+  // At a step end t: the frames due (t_j <= t + 1e-9, so each at the first step at or after its
+  // t_j) from MuJoCo's state in `now`, then the tick due at t.
+  void act(double t, const LoopSample& now) {
+    const double tol = kScheduleTolerance;
+    while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) {
+      const std::uint64_t j = sampled_.next_frame();
+      sampled_.capture(now.f, now.theta);
+      if (sampled_.next_frame() == j) break;  // the controller's reserve is full: no frame is due
+    }
+    if (sampled_.tick_time(sampled_.next_tick()) > t + tol) return;
+    const TickResult& k = sampled_.tick(now.q, now.dq, now.F);
+    tau_ = k.tau;
+    if (k.saturated && !saturated_) {
+      saturated_ = true;
+      watcher_.note(k.t, EventKind::torque_saturated,
+                    "tau = " + pair_text(k.controller.tau) + " N m exceeds the limit " +
+                        pair_text(sampled_.sensing().torque_limit) + " N m: clipped");
+    }
+    if (k.stale && !stale_) {
+      watcher_.note(k.t, EventKind::camera_stale,
+                    "the frame in use was captured at " + format_short(k.t - k.frame_age) + " s, " +
+                        format_short(k.frame_age) + " s ago: more than 3 camera periods + the latency");
+    }
+    stale_ = k.stale;
+  }
+
+  // The sample's sampled columns: the held torque and the last tick's s and frame age.
+  void fill(LoopSample& s) const {
+    s.tau = tau_;
+    s.s_used = sampled_.last_tick().s_used;
+    s.frame_age = sampled_.last_tick().frame_age;
+  }
+
+ private:
+  SampledController sampled_;
+  AssumptionMonitor& watcher_;
+  Vec2 tau_{0, 0};
+  bool saturated_ = false, stale_ = false;
+};
+
+}  // namespace
+
+SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
+                                  MujocoRunInfo& info) {
+  const SensingOptions& so = *sc.sensing;
+  check(so);
+  const double h = sc.mujoco.timestep;
+  check_steps_per_tick(so.control_rate, h);
+  SimulationResult r;
+  const SimulationOptions& o = sc.simulation;
+  AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r);
+  const Camera camera(sc.plant.camera);
+  Ticker ticker(controller, so, o.duration, watcher);
+  mjModel* m = P.model();
+  mjData* d = P.data();
+  const std::size_t n = output_sample_count(o);
+  r.samples.reserve(n);
+  for (const std::string& w : P.warnings()) watcher.note(0.0, EventKind::mujoco_warning, w);
+
+  mj_resetData(m, d);
+  P.set_state(sc.q0, sc.dq0);
+  d->time = 0.0;
+  mj_forward(m, d);
+
+  const double eps = 1e-12 * std::max(1.0, o.duration);
+  const std::vector<double> ends = segment_ends(sc.plant, o.duration);
+  std::size_t k = 0;  // next output sample
+  auto sample_time = [&](std::size_t i) { return static_cast<double>(i) / o.output_rate; };
+  double t = 0.0;
+  LoopSample s, prev;
+  LoopState integrals{};
+  bool have_prev = false, failed = false;
+  Stepper stepper(P, watcher, info, r);
+
+  for (const double b : ends) {
+    while (!failed) {
+      measure(sc, P, camera, controller, t, s);
+      ticker.act(t, s);
+      ticker.fill(s);
+      if (!sample_finite(s)) {
+        watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
+        failed = true;
+        break;
+      }
+      if (have_prev) accumulate(integrals, prev, s);
+      prev = s;
+      have_prev = true;
+      const bool on_sample = k < n && t >= sample_time(k) - eps;
+      if (t >= b - eps) {
+        // As in the continuous loop: a segment's last sample is recorded at the next one's start.
+        if (b == ends.back() && on_sample) {
+          s.ddq = Vec2(d->qacc[0], d->qacc[1]);
+          watcher.watch(s);
+          r.samples.push_back(s);
+          ++k;
+        }
+        break;
+      }
+
+      actuate(P, s, ticker.tau());
+      // The step: to the next point of the grid i·h, or to the next tick, output sample or
+      // breakpoint when nearer, without slivers (1e-6 h). Ticks are multiples of h·P, on the grid.
+      const double stop = std::min({b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b, ticker.next_tick_time()});
+      double next = h * (std::floor(t / h + 1e-6) + 1.0);
+      if (next >= stop - 1e-6 * h) next = stop;
+      stepper.step(next - t);
+
+      if (on_sample) {
+        s.ddq = Vec2(d->qacc[0], d->qacc[1]);  // the acceleration of this step, at t
+        watcher.watch(s);
+        r.samples.push_back(s);
+        ++k;
+      }
+      if (!stepper.take(next)) {
+        failed = true;
+        break;
+      }
+      t = next;
+      mj_forward(m, d);
+      const double rate = std::max(std::abs(d->qvel[0]), std::abs(d->qvel[1]));
+      if (rate > so.divergence_rate) {
+        watcher.fail(t, EventKind::diverged,
+                     "|dq| = " + format_short(rate) + " rad/s > sensing.divergence_rate = " +
+                         format_short(so.divergence_rate) + " rad/s: the sampled loop is unstable");
+        failed = true;
+        break;
+      }
+      if (r.steps >= o.max_steps) {
+        watcher.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
+        failed = true;
+        break;
+      }
+    }
+    if (failed) break;
+  }
+  m->opt.timestep = h;
+  finish(r, info, s, failed, integrals);
+  r.sensing = ticker.sampled().report();
+  return r;
+}
+
+}  // namespace visforce::mujoco_detail
