@@ -110,7 +110,10 @@ struct MujocoRunInfo {
 /// trapezoidal rule over the steps) as simulate() gives them for the analytic plant. MuJoCo warnings
 /// become `mujoco_warning` events; a state reset is a `mujoco_state_reset` event and fails the run.
 /// Contact is unilateral on this plant whatever wall.contact says: leaving the wall is always a
-/// `contact_lost` event.
+/// `contact_lost` event. With `sensing`, the sampled loop instead (docs/mujoco-plant.md): one tick of
+/// the SampledController every control period, a whole number of steps, its torque held in ctrl;
+/// frame j captured at the first step at or after t_j; the result's `sensing` its report(). Throws
+/// std::invalid_argument when the time step does not divide the control period.
 SimulationResult simulate_mujoco(const Scenario& scenario, MujocoModel& plant, const PassivityController& controller,
                                  MujocoRunInfo* info = nullptr);
 SimulationResult simulate_mujoco(const Scenario& scenario, MujocoRunInfo* info = nullptr);
