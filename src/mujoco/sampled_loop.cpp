@@ -10,19 +10,10 @@
 #include "core/format.hpp"
 #include "mujoco/loop_parts.hpp"
 #include "visforce/sim/sampled_controller.hpp"
+#include "visforce/sim/sampled_events.hpp"
 
 namespace visforce::mujoco_detail {
 namespace {
-
-// Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
-std::string pair_text(const Vec2& v) {
-  std::string out = "(";
-  out += format_short(v[0]);
-  out += ", ";
-  out += format_short(v[1]);
-  out += ")";
-  return out;
-}
 
 // The scenario reader refuses a time step that does not divide the control period; a caller who
 // builds a Scenario in code gets the same rule here.
@@ -39,7 +30,7 @@ void check_steps_per_tick(double control_rate, double h) {
 class Ticker {
  public:
   Ticker(const PassivityController& controller, const SensingOptions& so, double duration, AssumptionMonitor& watcher)
-      : sampled_(controller, so, duration), watcher_(watcher) {}
+      : sampled_(controller, so, duration), events_(so, watcher) {}
 
   const SampledController& sampled() const { return sampled_; }
   double next_tick_time() const { return sampled_.tick_time(sampled_.next_tick()); }
@@ -57,19 +48,10 @@ class Ticker {
     if (sampled_.tick_time(sampled_.next_tick()) > t + tol) return;
     const TickResult& k = sampled_.tick(now.q, now.dq, now.F);
     tau_ = k.tau;
-    if (k.saturated && !saturated_) {
-      saturated_ = true;
-      watcher_.note(k.t, EventKind::torque_saturated,
-                    "tau = " + pair_text(k.controller.tau) + " N m exceeds the limit " +
-                        pair_text(sampled_.sensing().torque_limit) + " N m: clipped");
-    }
-    if (k.stale && !stale_) {
-      watcher_.note(k.t, EventKind::camera_stale,
-                    "the frame in use was captured at " + format_short(k.t - k.frame_age) + " s, " +
-                        format_short(k.frame_age) + " s ago: more than 3 camera periods + the latency");
-    }
-    stale_ = k.stale;
+    events_.watch(k);
   }
+
+  bool rates_bounded(double t, const Vec2& dq) { return events_.rates_bounded(t, dq); }
 
   // The sample's sampled columns: the held torque and the last tick's s and frame age.
   void fill(LoopSample& s) const {
@@ -80,9 +62,8 @@ class Ticker {
 
  private:
   SampledController sampled_;
-  AssumptionMonitor& watcher_;
+  SampledEventWatch events_;
   Vec2 tau_{0, 0};
-  bool saturated_ = false, stale_ = false;
 };
 
 }  // namespace
@@ -164,11 +145,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
       }
       t = next;
       mj_forward(m, d);
-      const double rate = std::max(std::abs(d->qvel[0]), std::abs(d->qvel[1]));
-      if (rate > so.divergence_rate) {
-        watcher.fail(t, EventKind::diverged,
-                     "|dq| = " + format_short(rate) + " rad/s > sensing.divergence_rate = " +
-                         format_short(so.divergence_rate) + " rad/s: the sampled loop is unstable");
+      if (!ticker.rates_bounded(t, Vec2(d->qvel[0], d->qvel[1]))) {
         failed = true;
         break;
       }

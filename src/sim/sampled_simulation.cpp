@@ -9,6 +9,7 @@
 
 #include "core/format.hpp"
 #include "visforce/sim/monitor.hpp"
+#include "visforce/sim/sampled_events.hpp"
 
 namespace visforce {
 namespace odeint = boost::numeric::odeint;
@@ -30,16 +31,6 @@ struct HeldSegment {
   }
 };
 
-// Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
-std::string pair_text(const Vec2& v) {
-  std::string out = "(";
-  out += format_short(v[0]);
-  out += ", ";
-  out += format_short(v[1]);
-  out += ")";
-  return out;
-}
-
 // One sampled run: integrates between breakpoints, captures frames and ticks the controller at
 // them, and records the samples. Everything is allocated in the constructor; a tick allocates
 // nothing (events, which are rare, aside).
@@ -52,6 +43,7 @@ class SampledRun {
         r_(r),
         sampled_(loop.controller(), sensing, o.duration),
         monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
+        events_(sensing, monitor_),
         ends_(segment_ends(loop.plant().parameters(), o.duration)),
         n_samples_(output_sample_count(o)),
         x_(x0) {
@@ -100,18 +92,7 @@ class SampledRun {
     if (!tick) return;
     const TickResult& k = sampled_.tick(now_.q, now_.dq, now_.F);
     tau_ = k.tau;
-    if (k.saturated && !saturated_) {
-      saturated_ = true;
-      monitor_.note(k.t, EventKind::torque_saturated,
-                    "tau = " + pair_text(k.controller.tau) + " N m exceeds the limit " +
-                        pair_text(sampled_.sensing().torque_limit) + " N m: clipped");
-    }
-    if (k.stale && !stale_) {
-      monitor_.note(k.t, EventKind::camera_stale,
-                    "the frame in use was captured at " + format_short(k.t - k.frame_age) + " s, " +
-                        format_short(k.frame_age) + " s ago: more than 3 camera periods + the latency");
-    }
-    stale_ = k.stale;
+    events_.watch(k);
   }
 
   // Records the output samples at or before t + tol that are due: the state at t with the torque
@@ -145,12 +126,7 @@ class SampledRun {
   bool step_checks(double t, const LoopState& x) {
     ++r_.steps;
     if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
-    const double rate = std::max(std::abs(x[kDq1]), std::abs(x[kDq2]));
-    if (rate > sampled_.sensing().divergence_rate) {
-      return fail(t, EventKind::diverged,
-                  "|dq| = " + format_short(rate) + " rad/s > sensing.divergence_rate = " +
-                      format_short(sampled_.sensing().divergence_rate) + " rad/s: the sampled loop is unstable");
-    }
+    if (!events_.rates_bounded(t, Vec2(x[kDq1], x[kDq2]))) return false;
     if (r_.steps >= o_.max_steps) {
       return fail(t, EventKind::integrator_failure, "more than " + std::to_string(o_.max_steps) + " steps");
     }
@@ -210,6 +186,7 @@ class SampledRun {
   SimulationResult& r_;
   SampledController sampled_;
   AssumptionMonitor monitor_;
+  SampledEventWatch events_;
   std::vector<double> ends_;
   std::size_t end_ = 0;
   std::size_t n_samples_, k_ = 0;
@@ -218,7 +195,6 @@ class SampledRun {
   double h_ = 1e-4;  // the first interval's first step, as the continuous loop's
   Vec2 tau_{0, 0};
   LoopSample now_;
-  bool saturated_ = false, stale_ = false;
   odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<LoopState>>> dense_ =
       odeint::make_dense_output(o_.atol, o_.rtol, odeint::runge_kutta_dopri5<LoopState>());
   odeint::runge_kutta4<LoopState> rk4_;
