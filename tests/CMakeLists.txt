@@ -15,14 +15,18 @@ set(VISFORCE_TESTS
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation
+  sim/test_sampled_controller
+  sim/test_sampled_simulation
   sim/test_simulation
   sim/test_simulation_options
+  sim/test_sensing
   analysis/test_certificate
   analysis/test_certify
   analysis/test_dissipation
   io/test_overrides
   io/test_scenario
   io/test_scenario_dump
+  io/test_scenario_sensing
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   run/test_run_scenario

@@ -66,6 +66,10 @@ const BadInvocation kBadInvocations[] = {
     {"dump_of_bad_scenario", {"run", "typo.yaml", "--dump-scenario"}, "arm.mass"},
     {"validate_typo", {"validate", "typo.yaml"}, "arm.mass: unknown key"},
     {"validate_zero_duration", {"validate", "@S/paper_l2_gain_a.yaml", "--set", "simulation.duration=0"}, "simulation.duration = 0: must be > 0"},
+    {"fractional_force_latency_via_set",
+     {"run", "@S/paper_l2_gain_a.yaml", "--out", "res", "--set", "sensing.control_rate=1000", "--set",
+      "sensing.force_sensor.latency=0.0015"},
+     "sensing.force_sensor.latency = 0.0015: must be a whole number of control periods"},
     {"validate_missing_file", {"validate", "nofile.yaml"}, "nofile.yaml"},
     {"validate_malformed", {"validate", "malformed.yaml"}, "not valid YAML"},
     // The certificates are of the analytic model: on the MuJoCo plant they are refused, never silently analytic.

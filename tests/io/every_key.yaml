@@ -1,6 +1,7 @@
 # Every key of the scenario format, written by hand, each with a value other than its default
 # (simulation.plant: mujoco needs wall.stiffness[1] = 0). target.motion is line, so the sine's keys
 # (amplitude, frequency) are absent: test_scenario_dump.cpp swaps them in for the sine case.
+# sensing.control_rate is 500 Hz: its period, 2 ms, is a whole number of mujoco_timestep.
 name: every_key
 arm:
   lengths: [0.35, 0.25]
@@ -62,3 +63,18 @@ analysis:
     force_amplitude: 0.3
     cycles: 4
     min_duration: 1.5
+sensing:
+  control_rate: 500
+  camera:
+    rate: 60
+    latency: 0.02
+    noise: 0.75
+    quantization: 0.5
+    dropout: 0.05
+  force_sensor:
+    latency: 0.004
+    noise: 0.25
+    cutoff: 40
+  torque_limit: [12, .inf]
+  seed: 42
+  divergence_rate: 750

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -174,6 +175,24 @@ TEST(ScenarioDump, EveryKeyReadsBackFieldByField) {
   num(w.force_amplitude, 0.3, dw.force_amplitude, "analysis.worst_case.force_amplitude");
   num(w.cycles, 4, dw.cycles, "analysis.worst_case.cycles");
   num(w.min_duration, 1.5, dw.min_duration, "analysis.worst_case.min_duration");
+  // sensing: absent by default, so each value is checked against SensingOptions' own defaults.
+  ASSERT_TRUE(sc.sensing.has_value());
+  EXPECT_FALSE(def.sensing.has_value());
+  const visforce::SensingOptions& sn = *sc.sensing;
+  const visforce::SensingOptions ds;
+  num(sn.control_rate, 500, ds.control_rate, "sensing.control_rate");
+  num(sn.camera.rate, 60, ds.camera.rate, "sensing.camera.rate");
+  num(sn.camera.latency, 0.02, ds.camera.latency, "sensing.camera.latency");
+  num(sn.camera.noise, 0.75, ds.camera.noise, "sensing.camera.noise");
+  num(sn.camera.quantization, 0.5, ds.camera.quantization, "sensing.camera.quantization");
+  num(sn.camera.dropout, 0.05, ds.camera.dropout, "sensing.camera.dropout");
+  num(sn.force_sensor.latency, 0.004, ds.force_sensor.latency, "sensing.force_sensor.latency");
+  num(sn.force_sensor.noise, 0.25, ds.force_sensor.noise, "sensing.force_sensor.noise");
+  num(sn.force_sensor.cutoff, 40, ds.force_sensor.cutoff, "sensing.force_sensor.cutoff");
+  vec(sn.torque_limit, {12, INFINITY}, ds.torque_limit, "sensing.torque_limit");
+  EXPECT_EQ(sn.seed, 42u);
+  EXPECT_NE(ds.seed, 42u);
+  num(sn.divergence_rate, 750, ds.divergence_rate, "sensing.divergence_rate");
 }
 
 TEST(ScenarioDump, SineTargetReadsBack) {

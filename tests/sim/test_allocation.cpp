@@ -1,6 +1,7 @@
 // The hot path never allocates (issue: performance): many controller updates, closed-loop
-// right-hand sides and integrator steps (dopri5 controlled, dopri5 dense output, RK4) under a
-// replaced global operator new that counts.
+// right-hand sides and integrator steps (dopri5 controlled, dopri5 dense output, RK4), and the
+// sampled controller's captures and ticks, under a replaced global operator new that counts; a
+// sampled run allocates as much for 4 s as for 1 s.
 //
 // The replacement forwards to malloc and free, so it also works under AddressSanitizer: the
 // executable's operator new takes precedence over the sanitizer runtime's, and the sanitizer still
@@ -20,6 +21,7 @@
 #include "visforce/sim/closed_loop.hpp"
 #include "visforce/core/controller.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/sim/sampled_simulation.hpp"
 
 namespace {
 
@@ -193,6 +195,69 @@ TEST(Allocation, Dopri5DenseOutputStepsAllocateNothing) {
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(checksum));
+}
+
+// Every sensor feature on, so that each of their paths runs: noise, dropouts, quantisation, the
+// force sensor's delay line and filter, and clipping.
+SensingOptions every_sensor() {
+  SensingOptions o;
+  o.control_rate = 1000;
+  o.camera.rate = 30;
+  o.camera.latency = 0.033;
+  o.camera.noise = 0.5;
+  o.camera.quantization = 0.25;
+  o.camera.dropout = 0.2;
+  o.force_sensor.latency = 0.003;
+  o.force_sensor.noise = 0.1;
+  o.force_sensor.cutoff = 50;
+  o.torque_limit = Vec2(1.0, 1.0);
+  return o;
+}
+
+TEST(Allocation, SampledControllerCaptureAndTickAllocateNothing) {
+  const Scenario sc = scenario("paper_l2_gain_a");
+  SampledController c(PassivityController(sc.controller), every_sensor(), 10.0);
+  double sum = 0;
+  AllocationCounter counter;
+  for (int k = 0; k < 10000; ++k) {
+    while (c.capture_time(c.next_frame()) <= c.tick_time(c.next_tick()) + kScheduleTolerance) {
+      c.capture(Vec2(12.0 + 1e-3 * k, -30.0), 0.05);
+    }
+    const TickResult& r = c.tick(Vec2(1.55 + 1e-5 * k, -1.5), Vec2(0.05, -0.1), Vec2(18.5, 0.0));
+    sum += r.tau[0] + r.s_used[1];
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_EQ(c.next_tick(), 10000u);
+  EXPECT_EQ(c.next_frame(), 300u);  // t_j = j / 30 <= 9.999 s
+  EXPECT_GT(c.report().saturated_ticks, 0u);
+}
+
+// The result, the frames and the delay line are sized once for the run: 4 s of ticks (4,000, and
+// 120 frames) cost no more allocations than 1 s. No event fires here (an event's text allocates).
+TEST(Allocation, SampledSimulationAllocationsDoNotGrowWithTheTicks) {
+  const Scenario sc = scenario("paper_l2_gain_a");
+  const ClosedLoop loop = make_closed_loop(sc);
+  SensingOptions o = every_sensor();
+  o.torque_limit = Vec2(INFINITY, INFINITY);
+  long counts[2] = {0, 0};
+  const double durations[2] = {1.0, 4.0};
+  for (int i = 0; i < 2; ++i) {
+    SimulationOptions opt = sc.simulation;
+    opt.duration = durations[i];
+    SimulationResult r;
+    {
+      AllocationCounter counter;
+      r = simulate_sampled(loop, initial_state(sc), opt, o);
+      counts[i] = counter.count();
+    }
+    ASSERT_EQ(r.status, RunStatus::ok) << durations[i];
+    EXPECT_TRUE(r.events.empty()) << durations[i] << " s: " << r.events.front().detail;
+    ASSERT_TRUE(r.sensing.has_value());
+    EXPECT_EQ(r.sensing->ticks, static_cast<std::uint64_t>(1000 * durations[i]) + 1);
+  }
+  EXPECT_EQ(counts[0], counts[1]);
+  EXPECT_GT(counts[0], 0);  // the samples, at least: the counter saw the run
 }
 
 }  // namespace
