@@ -235,10 +235,18 @@ TEST(Allocation, SampledControllerCaptureAndTickAllocateNothing) {
 
 // The result, the frames and the delay line are sized once for the run: 4 s of ticks (4,000, and
 // 120 frames) cost no more allocations than 1 s. No event fires here (an event's text allocates).
+// The target moves over [0, 10] s so that both runs have the same list of breakpoints (just the
+// end): with the scenario's [0, 2] s, the 4 s run's list holds one more and allocates once more.
+// It moves at 0.01 m/s, so that 4 s of motion stay well inside the arm's reach.
 TEST(Allocation, SampledSimulationAllocationsDoNotGrowWithTheTicks) {
-  const Scenario sc = scenario("paper_l2_gain_a");
+  Scenario sc = scenario("paper_l2_gain_a");
+  sc.plant.target.interval = {0.0, 10.0};
+  sc.plant.target.velocity = Vec2(0.0, 0.01);
   const ClosedLoop loop = make_closed_loop(sc);
+  // Without the camera's latency (it makes this loop's gain large) and the limits (the clipping's
+  // event would allocate).
   SensingOptions o = every_sensor();
+  o.camera.latency = 0;
   o.torque_limit = Vec2(INFINITY, INFINITY);
   long counts[2] = {0, 0};
   const double durations[2] = {1.0, 4.0};

@@ -335,14 +335,14 @@ TEST(SampledTorque, ClippingAgainstTheContinuousLaw) {
     const Vec2 q = kQ + Vec2(0.01 * k, -0.02 * k);
     return Measurement{k / 1000.0, q, kDq + Vec2(0.1 * k, 0.05), kF + Vec2(0.2 * k, 0), kImage + Vec2(-2.0 * k, 3.0)};
   };
-  // The limits: |τ_1| of the first measurement halved, so that it is clipped there, and |τ_2| of it
-  // doubled; later measurements move τ, so that either component may be clipped or not.
-  const Vec2 tau0 = law.update(measurement(0));
-  ASSERT_GT(tau0.cwiseAbs().minCoeff(), 1e-3);
+  // Along these measurements |τ_1| grows and |τ_2| rises then falls: limits half-way between the
+  // values of ticks 9 and 10 (τ_1) and 5 and 6 (τ_2) clip some ticks and not others, with no tick
+  // within a rounding of a limit.
+  const auto tau_at = [&](int k) { return law.update(measurement(k)).cwiseAbs(); };
   SensingOptions o;
   o.control_rate = 1000;
   o.camera.rate = 1000;
-  o.torque_limit = Vec2(0.5 * std::abs(tau0[0]), 2.0 * std::abs(tau0[1]));
+  o.torque_limit = Vec2(0.5 * (tau_at(9)[0] + tau_at(10)[0]), 0.5 * (tau_at(5)[1] + tau_at(6)[1]));
   SampledController c(law, o, 1.0);
   std::uint64_t saturated = 0;
   for (int k = 0; k < 20; ++k) {

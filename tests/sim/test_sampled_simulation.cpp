@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -65,12 +64,25 @@ TEST(SampledSimulationSchedule, FrameAgeColumnMatchesTheIntegerTable) {
 // --- convergence to the continuous loop -----------------------------------------------------------
 
 // The camera at the control rate without latency, no noise: the only difference from the paper's
-// loop is the zero-order hold, τ(t) = τ(t_k) on [t_k, t_k + h).
+// loop is the zero-order hold, τ(t) = τ(t_k) on [t_k, t_k + h). Measured on 5 s of paper_l2_gain_a
+// at h = 1/1000 … 1/8000 s, against simulate() on the same 1 kHz output grid:
 //
-// Observed (5 s of paper_l2_gain_a, dopri5 at the scenario's tolerance, h = 1/1000 … 1/8000 s):
-// max |Δq| falls by 2.0 per halving of h: first order. The hold lags τ by h/2 on average, a
-// perturbation h/2 · τ̇ that the loop integrates into a state error proportional to h.
-// The L2 gain's error falls by about 4 per halving: second order. TODO explain once measured.
+// - max |Δq| = 2.57e-5, 1.30e-5, 6.51e-6, 3.26e-6 rad: first order (observed 0.99, 1.00, 1.00). The
+//   hold lags the torque by h/2 on average, a perturbation −(h/2) τ̇ that the loop integrates into a
+//   state error proportional to h.
+// - the L2 gain's error = 0.0158, 0.0039, 9.2e-4, 2.1e-4 (the sampled gain always larger): second
+//   order (observed 2.03, 2.07, 2.15), although z itself is off by O(h) (max |Δz| 0.064 … 0.0047,
+//   halving with h). Exactly, ∫‖z_h‖² − ∫‖z‖² = 2∫ z·Δz + ∫‖Δz‖². Δz lives in ξ, in the fast
+//   transients of the ξ loop (K_ξ = 5 N m s against link inertias of 0.0075 kg m²) just after the target starts
+//   and stops (t = 0 and 2 s: 95 % of the difference comes from 50 ms after each), where the
+//   continuous loop's z is nearly orthogonal to it: measured at 16 kHz output, the first-order cross
+//   term 2∫ z·Δz is −1.1e-6 at 1 kHz (halving with h, about −1.1e-3 · h), the second-order ∫‖Δz‖²
+//   is 5.5e-5 (about 55 · h²), 50 times larger. The two are equal near h = 2e-5 s: only above
+//   50 kHz would the gain's error turn first order. The small negative cross term is why the
+//   observed order creeps above 2 as h falls.
+//
+// The bands: ±0.2 about 1 for q (the higher-order terms move the observed order by 0.01 here) and
+// [1.8, 2.4] for the gain (the cross term and the curvature of √ move it by up to 0.15).
 TEST(SampledSimulationConvergence, ApproachesTheContinuousLoopAsTheRateGrows) {
   const Scenario sc = gain_a();
   const ClosedLoop loop = make_closed_loop(sc);
@@ -89,16 +101,107 @@ TEST(SampledSimulationConvergence, ApproachesTheContinuousLoopAsTheRateGrows) {
     for (std::size_t k = 0; k < r.samples.size(); ++k) {
       dq = std::max(dq, (r.samples[k].q - continuous.samples[k].q).cwiseAbs().maxCoeff());
     }
+    EXPECT_GT(l2_gain(r), gain) << rate << " Hz";
     gain_error.push_back(std::abs(l2_gain(r) - gain));
     q_error.push_back(dq);
-    std::printf("rate %g: gain %.12g (continuous %.12g) error %.4g, signed %.4g; max |dq| %.4g\n", rate, l2_gain(r), gain,
-                gain_error.back(), l2_gain(r) - gain, dq);
   }
   for (std::size_t i = 0; i + 1 < gain_error.size(); ++i) {
     const double p_gain = std::log2(gain_error[i] / gain_error[i + 1]);
     const double p_q = std::log2(q_error[i] / q_error[i + 1]);
-    std::printf("order gain %.3f, q %.3f\n", p_gain, p_q);
+    EXPECT_NEAR(p_q, 1.0, 0.2) << "max |Δq|, halving " << i;
+    EXPECT_GE(p_gain, 1.8) << "L2 gain, halving " << i;
+    EXPECT_LE(p_gain, 2.4) << "L2 gain, halving " << i;
   }
+  // 8 kHz: within 0.1 % of the continuous gain, 3e-6 rad of its path (a tenth of a millidegree).
+  EXPECT_LT(gain_error.back(), 1e-3 * gain);
+  EXPECT_LT(q_error.back(), 1e-5);
+}
+
+// --- the zero-order hold ----------------------------------------------------------------------
+
+// The plant stopped by an arm inertia of 10⁹ kg m² (the controller keeps the true model, so its
+// torques stay those of paper_l2_gain_a, tens of N m, and q̈ ~ 1e-8 rad/s²); the target still
+// moves, so τ changes from tick to tick. 100 Hz ticks, 1 kHz samples: the tau column is constant
+// on each [t_k, t_{k+1}) and equals, at t_k, the continuous law at the state of t_k (the camera at
+// the control rate without latency sees exactly that state).
+TEST(SampledSimulationHold, TorqueIsPiecewiseConstantOnTheTickGrid) {
+  const Scenario sc = gain_a({"simulation.duration=0.5"});
+  PlantParameters heavy = sc.plant;
+  heavy.arm.inertia = {1e9, 1e9};
+  const ClosedLoop loop(Plant(heavy), PassivityController(sc.controller), sc.weights);
+  SensingOptions o;
+  o.control_rate = 100;
+  o.camera.rate = 100;
+  const SimulationResult r = simulate_sampled(loop, initial_state(sc), sc.simulation, o);
+  ASSERT_EQ(r.status, RunStatus::ok);
+  ASSERT_EQ(r.samples.size(), 501u);
+  EXPECT_LT((r.samples.back().q - sc.q0).cwiseAbs().maxCoeff(), 1e-6);  // stopped
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const LoopSample& s = r.samples[k];
+    const LoopSample& tick = r.samples[k - k % 10];  // the sample at the last t_i <= t
+    if (k % 10 != 0) {
+      EXPECT_EQ(s.tau, tick.tau) << "sample " << k << " between ticks";
+      continue;
+    }
+    const LoopState x{s.q[0], s.q[1], s.dq[0], s.dq[1], 0, 0, 0};
+    LoopSample continuous;
+    loop.evaluate(s.t, x, continuous);
+    // The tick forms c_y from its frame, the continuous law from the same f and θ: roundings only.
+    EXPECT_NEAR(s.tau[0], continuous.tau[0], 1e-9 * (1 + std::abs(continuous.tau[0]))) << "tick at sample " << k;
+    EXPECT_NEAR(s.tau[1], continuous.tau[1], 1e-9 * (1 + std::abs(continuous.tau[1]))) << "tick at sample " << k;
+    if (k > 0) {
+      EXPECT_NE(s.tau, r.samples[k - 1].tau) << "tick at sample " << k << " left τ unchanged";
+    }
+  }
+}
+
+// --- clipping ------------------------------------------------------------------------------------
+
+// Limits of 1 N m, below the 5.4 N m (l_1 · 18 N) that −J_pᵀ F needs against the wall at tick 0:
+// tick 0 clips. With one tick per sample (1 kHz), the clipped ticks are the samples whose torque
+// sits exactly on a limit (an unclipped τ equal to ±1 to the last bit aside); none exceeds it; and
+// torque_saturated is noted once, at t = 0.
+TEST(SampledSimulationClipping, TorqueLimitClipsAndIsReported) {
+  Scenario sc = gain_a({"simulation.duration=0.3"});
+  sc.sensing = SensingOptions{};
+  sc.sensing->control_rate = 1000;
+  sc.sensing->camera.rate = 1000;
+  sc.sensing->torque_limit = Vec2(1.0, 1.0);
+  const SimulationResult r = run(sc);
+  ASSERT_FALSE(r.samples.empty());
+  std::uint64_t on_limit = 0;
+  for (const LoopSample& s : r.samples) {
+    EXPECT_LE(s.tau.cwiseAbs().maxCoeff(), 1.0) << s.t;
+    on_limit += s.tau.cwiseAbs().maxCoeff() == 1.0;
+  }
+  ASSERT_TRUE(r.sensing.has_value());
+  EXPECT_EQ(r.sensing->saturated_ticks, on_limit);
+  EXPECT_EQ(r.samples.front().tau[0], 1.0);
+  ASSERT_EQ(count_events(r, EventKind::torque_saturated), 1u);
+  const Event& e = *std::find_if(r.events.begin(), r.events.end(),
+                                 [](const Event& ev) { return ev.kind == EventKind::torque_saturated; });
+  EXPECT_EQ(e.t, 0.0);
+  EXPECT_NE(e.detail.find("(1, 1)"), std::string::npos) << e.detail;
+}
+
+// --- reproducibility ----------------------------------------------------------------------------
+
+TEST(SampledSimulationNoise, SameSeedSameBytesOtherSeedOtherBytes) {
+  const auto csv = [](std::uint64_t seed) {
+    Scenario sc = gain_a({"simulation.duration=1"});
+    sc.sensing = SensingOptions{};
+    sc.sensing->camera.noise = 0.5;
+    sc.sensing->camera.dropout = 0.2;
+    sc.sensing->force_sensor.noise = 0.1;
+    sc.sensing->seed = seed;
+    const SimulationResult r = run(sc);
+    EXPECT_EQ(r.status, RunStatus::ok);
+    return trajectory_csv(r);
+  };
+  const std::string a = csv(11);
+  EXPECT_EQ(a, csv(11));
+  EXPECT_NE(a, csv(12));
+  EXPECT_NE(a.find("s1_used,s2_used,frame_age"), std::string::npos);
 }
 
 }  // namespace
