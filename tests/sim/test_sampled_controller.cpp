@@ -58,20 +58,22 @@ void expect_gaussian(const std::vector<double>& x, double mu, double sigma, cons
 // Rates 1000 Hz / 30 Hz, latency 0.033 s. In units of 1/30000 s, t_k = 30 k, t_j = 1000 j and the
 // latency is 990, all integers: frame j has arrived at tick k when 1000 j + 990 <= 30 k + 3e-5
 // (the 1e-9 s tolerance), i.e. exactly when 1000 j + 990 <= 30 k, since both sides are whole. The
-// frame in use is the largest such j, frame 0 before any has arrived. Frame 3 arrives at exactly
-// t = 0.133 s = tick 133, where the floating-point sum 3/30 + 0.033 may differ from 133/1000 by a
-// rounding: only the tolerance makes the two coincide.
-std::uint64_t frame_in_use(std::uint64_t k) {
+// frame in use is the largest such j, frame 0 before any has arrived.
+//
+// Latency 0.004 s (120 units) as well: there frame 3 arrives at exactly t = 0.104 s = tick 104,
+// but in floating point 3/30 + 0.004 = 0.10400000000000001 > 104/1000: only the tolerance makes
+// the two coincide, as the specification says they must.
+std::uint64_t frame_in_use(std::uint64_t k, std::uint64_t latency_units = 990) {
   std::uint64_t j = 0;
-  while (1000 * (j + 1) + 990 <= 30 * k) ++j;
+  while (1000 * (j + 1) + latency_units <= 30 * k) ++j;
   return j;
 }
 
-SensingOptions camera_30hz() {
+SensingOptions camera_30hz(double latency = 0.033) {
   SensingOptions o;
   o.control_rate = 1000;
   o.camera.rate = 30;
-  o.camera.latency = 0.033;
+  o.camera.latency = latency;
   return o;
 }
 
@@ -83,32 +85,40 @@ const TickResult& tick_at(SampledController& c, std::uint64_t k) {
 }
 
 TEST(SampledSchedule, FrameInUseAtTheFirst200TicksMatchesTheIntegerTable) {
-  SampledController c(PassivityController(gain_a().controller), camera_30hz(), 1.0);
-  double max_age = 0;
-  for (std::uint64_t k = 0; k < 200; ++k) {
-    const TickResult& r = tick_at(c, k);
-    const std::uint64_t j = frame_in_use(k);
-    ASSERT_EQ(r.frame, j) << "tick " << k;
-    // t_k − t_j in exact arithmetic is (30 k − 1000 j) / 30000; the two quotients are each rounded
-    // once, so the difference is within a few 1e-17 s of it.
-    const double age = static_cast<double>(30 * k - 1000 * j) / 30000.0;
-    EXPECT_NEAR(r.frame_age, age, 1e-15) << "tick " << k;
-    EXPECT_FALSE(r.stale) << "tick " << k;
-    max_age = std::max(max_age, age);
-    // The frame's own c_y (θ = 0.1 at capture, f_x = 12 + j) enters s.
-    const double c_y = std::sin(0.1) * (kImage[0] + static_cast<double>(j)) + std::cos(0.1) * kImage[1];
-    EXPECT_NEAR(r.s_used[1], c_y - gain_a().controller.desired_image, 1e-12) << "tick " << k;
+  for (const auto& [latency, units] : {std::pair{0.033, 990u}, std::pair{0.004, 120u}}) {
+    SCOPED_TRACE(latency);
+    SampledController c(PassivityController(gain_a().controller), camera_30hz(latency), 1.0);
+    double max_age = 0;
+    std::uint64_t used = 0;
+    for (std::uint64_t k = 0; k < 200; ++k) {
+      const TickResult& r = tick_at(c, k);
+      const std::uint64_t j = frame_in_use(k, units);
+      ASSERT_EQ(r.frame, j) << "tick " << k;
+      // t_k − t_j in exact arithmetic is (30 k − 1000 j) / 30000; the two quotients are each
+      // rounded once, so the difference is within a few 1e-17 s of it.
+      const double age = static_cast<double>(30 * k - 1000 * j) / 30000.0;
+      EXPECT_NEAR(r.frame_age, age, 1e-15) << "tick " << k;
+      EXPECT_FALSE(r.stale) << "tick " << k;
+      max_age = std::max(max_age, age);
+      used = j + 1;
+      // The frame's own c_y (θ = 0.1 at capture, f_x = 12 + j) enters s.
+      const double c_y = std::sin(0.1) * (kImage[0] + static_cast<double>(j)) + std::cos(0.1) * kImage[1];
+      EXPECT_NEAR(r.s_used[1], c_y - gain_a().controller.desired_image, 1e-12) << "tick " << k;
+    }
+    EXPECT_EQ(c.report().ticks, 200u);
+    EXPECT_EQ(c.report().frames_captured, 6u);  // t_j <= 0.199 s: j = 0 … 5
+    EXPECT_EQ(c.report().frames_used, used);    // every frame up to the last used, none lost
+    EXPECT_NEAR(c.report().max_frame_age, max_age, 1e-15);
   }
-  // Some spot values of the table: frame 1 arrives at tick 67 (66.33 rounded up), frame 3 at 133.
+  // Spot values of the tables: with 33 ms frame 1 arrives at tick 67 (66.33 rounded up), frame 3
+  // at 133, and ticks up to 199 see frames 0 … 4; with 4 ms frame 3 arrives at tick 104.
   EXPECT_EQ(frame_in_use(66), 0u);
   EXPECT_EQ(frame_in_use(67), 1u);
   EXPECT_EQ(frame_in_use(132), 2u);
   EXPECT_EQ(frame_in_use(133), 3u);
   EXPECT_EQ(frame_in_use(199), 4u);
-  EXPECT_EQ(c.report().ticks, 200u);
-  EXPECT_EQ(c.report().frames_captured, 6u);  // t_j <= 0.199 s: j = 0 … 5
-  EXPECT_EQ(c.report().frames_used, 5u);      // frames 0 … 4
-  EXPECT_NEAR(c.report().max_frame_age, max_age, 1e-15);
+  EXPECT_EQ(frame_in_use(103, 120), 2u);
+  EXPECT_EQ(frame_in_use(104, 120), 3u);
 }
 
 // With dropouts the newest frame that has arrived and is not lost is used; the lost flags come
@@ -338,7 +348,7 @@ TEST(SampledTorque, ClippingAgainstTheContinuousLaw) {
   // Along these measurements |τ_1| grows and |τ_2| rises then falls: limits half-way between the
   // values of ticks 9 and 10 (τ_1) and 5 and 6 (τ_2) clip some ticks and not others, with no tick
   // within a rounding of a limit.
-  const auto tau_at = [&](int k) { return law.update(measurement(k)).cwiseAbs(); };
+  const auto tau_at = [&](int k) -> Vec2 { return law.update(measurement(k)).cwiseAbs(); };
   SensingOptions o;
   o.control_rate = 1000;
   o.camera.rate = 1000;
