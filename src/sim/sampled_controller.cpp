@@ -21,8 +21,13 @@ namespace {
 std::uint64_t camera_seed(std::uint64_t seed) { return 2 * seed; }
 std::uint64_t force_seed(std::uint64_t seed) { return 2 * seed + 1; }
 
+// The frames a driver captures over [0, duration]: every j with j / rate <= duration + tolerance,
+// counted with that very comparison. The product duration · rate can round the other way near the
+// boundary, and a frame without room would stall the driver's capture loop.
 std::size_t frames_in(const SensingOptions& o, double duration) {
-  return static_cast<std::size_t>(std::floor(duration * o.camera.rate + kScheduleTolerance * o.camera.rate)) + 1;
+  auto n = static_cast<std::size_t>(std::floor(duration * o.camera.rate + kScheduleTolerance * o.camera.rate)) + 1;
+  while (static_cast<double>(n) / o.camera.rate <= duration + kScheduleTolerance) ++n;
+  return n;
 }
 
 }  // namespace

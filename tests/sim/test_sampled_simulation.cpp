@@ -61,6 +61,23 @@ TEST(SampledSimulationSchedule, FrameAgeColumnMatchesTheIntegerTable) {
   EXPECT_EQ(r.sensing->frames_used, 7u);        // frame 6 arrives at 0.233 s, frame 7 at 0.2663 s
 }
 
+// A duration just below a capture time: 4/15 s − 1e-9 s, where duration · rate rounds below 4 but
+// 4/15 <= duration + 1e-9 s in floating point, so the driver captures frame 4 at the end. The
+// frames reserved for the run must count it (it once had no room, and the run never ended).
+TEST(SampledSimulationSchedule, LastCaptureWithinTheToleranceOfTheEnd) {
+  const double duration = 4.0 / 15.0 - 1e-9;
+  Scenario sc = gain_a();
+  sc.simulation.duration = duration;
+  sc.sensing = SensingOptions{};
+  sc.sensing->camera.rate = 15;
+  const SimulationResult r = run(sc);
+  ASSERT_EQ(r.status, RunStatus::ok);
+  std::uint64_t due = 0;
+  while (static_cast<double>(due) / 15.0 <= duration + kScheduleTolerance) ++due;
+  ASSERT_TRUE(r.sensing.has_value());
+  EXPECT_EQ(r.sensing->frames_captured, due);
+}
+
 // --- convergence to the continuous loop -----------------------------------------------------------
 
 // The camera at the control rate without latency, no noise: the only difference from the paper's
