@@ -201,6 +201,34 @@ TEST(SampledSimulationClipping, TorqueLimitClipsAndIsReported) {
   EXPECT_NE(e.detail.find("(1, 1)"), std::string::npos) << e.detail;
 }
 
+// --- stale frames -------------------------------------------------------------------------------
+
+// Dropouts of 0.7 at 30 Hz leave the controller on old frames: camera_stale is noted at each tick
+// where the frame in use becomes older than 3 periods + the latency (0.1 s here) after a tick where
+// it was not. One tick per sample (1 kHz), so each event's sample shows the transition.
+TEST(SampledSimulationStale, CameraStaleWhenTheFrameInUseGetsTooOld) {
+  Scenario sc = gain_a({"simulation.duration=2"});
+  sc.sensing = SensingOptions{};
+  sc.sensing->camera.dropout = 0.7;
+  sc.sensing->seed = 3;
+  const SimulationResult r = run(sc);
+  ASSERT_NE(r.status, RunStatus::failed);  // finished; the events are reported as assumptions broken
+  const double limit = 3.0 / 30.0 + kScheduleTolerance;
+  std::size_t starts = 0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    starts += r.samples[k].frame_age > limit && r.samples[k - 1].frame_age <= limit;
+  }
+  EXPECT_GT(starts, 0u);
+  EXPECT_EQ(count_events(r, EventKind::camera_stale), starts);
+  for (const Event& e : r.events) {
+    if (e.kind != EventKind::camera_stale) continue;
+    const auto k = static_cast<std::size_t>(std::lround(e.t * 1000));
+    ASSERT_LT(k, r.samples.size());
+    EXPECT_GT(r.samples[k].frame_age, limit) << e.t;
+    EXPECT_LE(r.samples[k - 1].frame_age, limit) << e.t;
+  }
+}
+
 // --- reproducibility ----------------------------------------------------------------------------
 
 TEST(SampledSimulationNoise, SameSeedSameBytesOtherSeedOtherBytes) {
