@@ -175,7 +175,9 @@ TEST(SampledNoise, CameraAndForceStreamsAreTheStatedGenerator) {
     const CameraFrame& fr = c.frame(static_cast<std::uint64_t>(k));
     EXPECT_EQ(fr.lost, k > 0 && u < o.camera.dropout) << "frame " << k;
     // The same operations in the same order: equal to the last bit on any IEEE machine, but a
-    // compiler may contract a·b + c into one fused operation; 4 ulps allow for that.
+    // compiler may contract a·b + c into one fused operation; 4 ulps allow for that. The force
+    // reading passes the filter with α = 1, y_{k−1} + (m_k − y_{k−1}): m_k up to one rounding of
+    // the larger of the two, within 4 ulps of F_x ≈ 18 and 1e-15 of F_y ≈ 0.
     EXPECT_DOUBLE_EQ(fr.f[0], kImage[0] + o.camera.noise * z[0]) << "frame " << k;
     EXPECT_DOUBLE_EQ(fr.f[1], kImage[1] + o.camera.noise * z[1]) << "frame " << k;
     EXPECT_DOUBLE_EQ(r.F_reading[0], kF[0] + o.force_sensor.noise * zf[0]) << "tick " << k;

@@ -1,6 +1,6 @@
 // simulate_sampled(): the frame schedule seen in the trajectory, convergence to the continuous
-// loop as the control rate grows, the zero-order hold, torque clipping and its event, and
-// reproducibility of the noise.
+// loop as the control rate grows, the zero-order hold, torque clipping and its event, stale
+// frames and their event, and reproducibility of the noise.
 #include <gtest/gtest.h>
 
 #include <algorithm>
