@@ -2,6 +2,7 @@
 // it runs on hardware. Absent, the loop is the paper's continuous one.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "io/scenario_sections.hpp"
 #include "visforce/sim/sensing.hpp"
@@ -67,13 +68,9 @@ void read_sensing(Section& top, Scenario& sc) {
     s.problem("control_rate", format_shortest(o.control_rate), "gives more than 1e9 ticks over the duration");
   }
   // The MuJoCo plant ticks at a step end: the control period must be a whole number of steps.
-  if (sc.plant_kind == SimulationPlant::mujoco && o.control_rate > 0 && std::isfinite(o.control_rate) &&
-      sc.mujoco.timestep > 0) {
-    const double h = sc.mujoco.timestep, per_tick = 1.0 / (o.control_rate * h);
-    if (std::round(per_tick) < 1.0 || std::abs(per_tick - std::round(per_tick)) > 1e-9 * per_tick) {
-      top.problems().push_back("simulation.mujoco_timestep = " + format_shortest(h) +
-                               ": must divide the control period 1/sensing.control_rate = " +
-                               format_shortest(1.0 / o.control_rate) + " s (a whole number of MuJoCo steps per tick)");
+  if (sc.plant_kind == SimulationPlant::mujoco) {
+    if (std::string problem = mujoco_timestep_problem(o, sc.mujoco.timestep); !problem.empty()) {
+      top.problems().push_back(std::move(problem));
     }
   }
   s.finish();

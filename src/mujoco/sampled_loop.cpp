@@ -7,24 +7,12 @@
 
 #include <mujoco/mujoco.h>
 
-#include "core/format.hpp"
 #include "mujoco/loop_parts.hpp"
 #include "visforce/sim/sampled_controller.hpp"
 #include "visforce/sim/sampled_events.hpp"
 
 namespace visforce::mujoco_detail {
 namespace {
-
-// The scenario reader refuses a time step that does not divide the control period; a caller who
-// builds a Scenario in code gets the same rule here.
-void check_steps_per_tick(double control_rate, double h) {
-  const double per_tick = 1.0 / (control_rate * h);
-  if (std::round(per_tick) < 1.0 || std::abs(per_tick - std::round(per_tick)) > 1e-9 * per_tick) {
-    throw std::invalid_argument("simulation.mujoco_timestep = " + format_shortest(h) +
-                                ": must divide the control period 1/sensing.control_rate = " +
-                                format_shortest(1.0 / control_rate) + " s");
-  }
-}
 
 // The run's sampled controller and the events its ticks raise.
 class Ticker {
@@ -73,7 +61,8 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   const SensingOptions& so = *sc.sensing;
   check(so);
   const double h = sc.mujoco.timestep;
-  check_steps_per_tick(so.control_rate, h);
+  // The scenario reader refuses such a step; a Scenario built in code meets the same rule here.
+  if (const std::string problem = mujoco_timestep_problem(so, h); !problem.empty()) throw std::invalid_argument(problem);
   SimulationResult r;
   const SimulationOptions& o = sc.simulation;
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r);

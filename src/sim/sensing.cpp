@@ -44,6 +44,14 @@ std::vector<OptionProblem> sensing_problems(const SensingOptions& o) {
   return out;
 }
 
+std::string mujoco_timestep_problem(const SensingOptions& o, double h) {
+  if (!(o.control_rate > 0 && std::isfinite(o.control_rate) && h > 0)) return {};
+  const double per_tick = 1.0 / (o.control_rate * h);
+  if (std::round(per_tick) >= 1.0 && std::abs(per_tick - std::round(per_tick)) <= 1e-9 * per_tick) return {};
+  return "simulation.mujoco_timestep = " + format_shortest(h) + ": must divide the control period 1/sensing.control_rate = " +
+         format_shortest(1.0 / o.control_rate) + " s (a whole number of MuJoCo steps per tick)";
+}
+
 void check(const SensingOptions& o) {
   const std::vector<OptionProblem> problems = sensing_problems(o);
   if (problems.empty()) return;

@@ -14,8 +14,9 @@ enum class SimulationPlant { analytic, mujoco };
 /// `simulation.mujoco_integrator`: MuJoCo's semi-implicit Euler, or its fixed-step RK4.
 enum class MujocoIntegrator { euler, rk4 };
 
-/// `simulation.mujoco_timestep` and `simulation.mujoco_integrator`. The controller runs once per
-/// MuJoCo step (its torque is held over the step), so the time step is also the control period.
+/// `simulation.mujoco_timestep` and `simulation.mujoco_integrator`. Without `sensing` the controller
+/// runs once per MuJoCo step (its torque is held over the step), so the time step is also the
+/// control period; with it, once per sensing.control_rate period, a whole number of steps.
 /// The defaults are justified in docs/mujoco-plant.md.
 struct MujocoOptions {
   double timestep = 1e-4;  ///< [s]

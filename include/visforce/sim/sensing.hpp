@@ -5,6 +5,7 @@
 // the loop is the paper's continuous one. sim/sampled_controller.hpp implements the semantics.
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "visforce/core/types.hpp"
@@ -42,6 +43,11 @@ struct SensingOptions {
 
 /// Tolerance of the sampled loop's schedule [s]: a tick and a capture closer than this coincide.
 inline constexpr double kScheduleTolerance = 1e-9;
+
+/// The MuJoCo plant ticks at a step end: "simulation.mujoco_timestep = h: must divide the control
+/// period ..." when `timestep` is not a whole fraction of 1 / control_rate (to 1e-9 relative), else
+/// an empty string.
+std::string mujoco_timestep_problem(const SensingOptions& sensing, double timestep);
 
 /// Every field that breaks its rule, named by its key under `sensing` ("camera.rate",
 /// "force_sensor.latency", "torque_limit[1]", ...). Empty when the options are valid.
