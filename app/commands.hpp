@@ -37,6 +37,7 @@ struct ScenarioOptions {
 };
 
 Command add_run(CLI::App& app);
+Command add_margins(CLI::App& app);
 Command add_validate(CLI::App& app);
 Command add_certify(CLI::App& app);
 Command add_tune(CLI::App& app);

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   CLI::App app{"visforce: passivity-based visual force feedback control of a two-link planar arm"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(visforce::kVersion));
-  const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app)};
+  const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app)};
 
   try {
     app.parse(argc, argv);

@@ -63,11 +63,46 @@ void read_worst_case(Section& analysis, WorstCaseOptions& o) {
   s.finish();
 }
 
+// analysis.margins: the map and the ranges of `visforce margins`; kept only when given, so that a
+// scenario without it dumps as before.
+void read_margins(Section& analysis, Scenario& sc) {
+  Section s(analysis.get("margins"), analysis.key_path("margins"), analysis.problems(),
+            {"rates", "n_rates", "latencies", "n_latencies", "max_latency", "control_rates"}, false);
+  if (!s.present()) return;
+  MarginsOptions o;
+  read_range(s, "rates", o.rates, true);
+  o.n_rates = whole_number(s, "n_rates", o.n_rates, 1, 1000);
+  read_range(s, "latencies", o.latencies, false);
+  if (o.latencies[0] < 0) s.problem("latencies[0]", format_shortest(o.latencies[0]), "must be >= 0");
+  o.n_latencies = whole_number(s, "n_latencies", o.n_latencies, 1, 1000);
+  o.max_latency = s.number("max_latency", o.max_latency);
+  require(s, "max_latency", o.max_latency, o.max_latency > 0 && o.max_latency <= 10, "must be in (0, 10] s");
+  const YAML::Node rates = s.get("control_rates");
+  if (rates.IsDefined() && !rates.IsNull()) {
+    if (!rates.IsSequence() || rates.size() == 0) {
+      s.problem("control_rates", show(rates), "must be a non-empty list of rates in Hz");
+    } else {
+      o.control_rates.clear();
+      for (std::size_t i = 0; i < rates.size(); ++i) {
+        const std::string key = "control_rates[" + std::to_string(i) + "]";
+        double v = 0;
+        if (!rates[i].IsScalar() || !YAML::convert<double>::decode(rates[i], v) || !std::isfinite(v) || !(v > 0)) {
+          s.problems().push_back(s.key_path(key) + " = " + show(rates[i]) + ": must be a finite rate > 0 Hz");
+        } else {
+          o.control_rates.push_back(v);
+        }
+      }
+    }
+  }
+  s.finish();
+  sc.margins = o;
+}
+
 }  // namespace
 
 bool read_analysis(Section& top, Scenario& sc) {
   Section s(top.get("analysis"), "analysis", top.problems(),
-            {"eps_xi", "eps_s", "gamma", "singular_det", "region", "worst_case"}, false);
+            {"eps_xi", "eps_s", "gamma", "singular_det", "region", "worst_case", "margins"}, false);
   if (auto v = s.pair("eps_xi")) { require_each(s, "eps_xi", *v, positive, "must be > 0"); sc.weights.eps_xi = vec(*v); }
   if (auto v = s.pair("eps_s")) { require_each(s, "eps_s", *v, positive, "must be > 0"); sc.weights.eps_s = vec(*v); }
   if (auto v = s.number("gamma")) {
@@ -78,6 +113,7 @@ bool read_analysis(Section& top, Scenario& sc) {
   report_option_problems(s, sc.simulation, {"singular_det"});
   const bool q2_given = read_region(s, sc);
   read_worst_case(s, sc.worst_case);
+  read_margins(s, sc);
   s.finish();
   return q2_given;
 }

@@ -72,6 +72,15 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                             {"force_amplitude", w.force_amplitude},
                             {"cycles", w.cycles},
                             {"min_duration", w.min_duration}};
+  if (sc.margins) {
+    const MarginsOptions& m = *sc.margins;
+    analysis["margins"] = {{"rates", pair(m.rates)},
+                           {"n_rates", m.n_rates},
+                           {"latencies", pair(m.latencies)},
+                           {"n_latencies", m.n_latencies},
+                           {"max_latency", m.max_latency},
+                           {"control_rates", m.control_rates}};
+  }
   j["analysis"] = analysis;
   if (sc.sensing) {
     const SensingOptions& s = *sc.sensing;

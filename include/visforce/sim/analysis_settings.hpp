@@ -2,6 +2,7 @@
 // What a scenario asks the analysis layer to check: the joint-space region of the certificate and
 // the family of the worst-case search. Plain data, so that a scenario is described without the analysis.
 #include <array>
+#include <vector>
 #include <cstddef>
 #include <numbers>
 
@@ -39,6 +40,16 @@ struct WorstCaseOptions {
   double force_amplitude = 0.5;     ///< sine force d along X_w or Y_w [N]
   double cycles = 3.0;              ///< each probe lasts max(min_duration, cycles / f)
   double min_duration = 2.0;        ///< [s]
+};
+
+/// `analysis.margins`: the map of `visforce margins` and the ranges of its margins.
+struct MarginsOptions {
+  std::array<double, 2> rates{10.0, 240.0};     ///< camera rates [Hz], log-spaced, rounded to whole Hz
+  int n_rates = 24;
+  std::array<double, 2> latencies{0.0, 0.15};   ///< camera latencies [s], evenly spaced
+  int n_latencies = 16;
+  double max_latency = 0.5;                     ///< the delay margins are searched in [0, max_latency] [s]
+  std::vector<double> control_rates{125, 250, 500, 1000, 2000, 4000, 8000};  ///< [Hz]
 };
 
 }  // namespace visforce

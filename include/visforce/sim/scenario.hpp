@@ -29,6 +29,7 @@ struct Scenario {
   SimulationPlant plant_kind = SimulationPlant::analytic;  ///< simulation.plant
   MujocoOptions mujoco;        ///< simulation.mujoco_*: used when plant_kind is mujoco
   std::optional<SensingOptions> sensing;  ///< absent: the paper's continuous loop
+  std::optional<MarginsOptions> margins;  ///< analysis.margins, when the file gives it (else defaults)
 };
 
 /// The simulation a scenario describes, ready to run.

@@ -1,0 +1,122 @@
+#pragma once
+// Local stability of the sampled loop (docs/sampled-loop.md) at its equilibrium: the sampling
+// pattern repeats with the period P, so the loop linearised at the equilibrium is a linear periodic
+// system, and the monodromy Φ over one period decides local exponential stability (ρ(Φ) < 1).
+// The margins are the latencies and the control rate at which ρ reaches 1 (docs/margins.md).
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "visforce/sim/scenario.hpp"
+
+namespace visforce {
+
+/// The equilibrium x* of a scenario: the target at rest where the run ends (p_wo(duration)), s = 0
+/// (F_x = F_dx, c_y = c_dy), q̇ = 0, on the elbow branch of q(0).
+struct Equilibrium {
+  Vec2 q{0, 0};     ///< [rad]
+  Vec2 p_wc{0, 0};  ///< (x0 − F_dx / k_ex, y_wo − c_dy z_wo / λ) [m]
+  Vec2 p_wo{0, 0};  ///< the target at rest [m]
+  Vec2 tau{0, 0};   ///< the controller's torque there, g − J_pᵀF [N m]
+};
+
+/// Throws std::invalid_argument naming the reason when p_wc* is out of the arm's reach or J_p is
+/// singular there (|det J_p| < analysis.singular_det).
+Equilibrium equilibrium(const Scenario& scenario);
+
+/// The period of the sampling pattern: the least common multiple of the control period and the
+/// camera period, as the number of ticks and of frames it holds.
+struct SamplingPeriod {
+  double period = 0;        ///< P [s]
+  std::uint64_t ticks = 0;  ///< P · control_rate
+  std::uint64_t frames = 0; ///< P · camera.rate
+};
+
+/// Throws std::invalid_argument when the rates are not commensurate with P <= 1 s (to 1e-9).
+SamplingPeriod sampling_period(const SensingOptions& sensing);
+
+/// The monodromy of the sampled loop linearised at x*, with noise, dropouts and torque limits off.
+/// Its state at a tick where a capture also happens (the start of the period): δq, δq̇, the c_y of
+/// every frame captured before and still to be used, and the force sensor's filtered readings the
+/// next ticks still need (the filter's state and the delay line).
+struct Monodromy {
+  SamplingPeriod period;
+  Eigen::MatrixXd Phi;
+  std::vector<std::complex<double>> eigenvalues;  ///< by decreasing modulus
+  double rho = 0;         ///< max |eig Φ|
+  double decay_rate = 0;  ///< −ln ρ / P [1/s]
+};
+
+/// The linearisation the monodromy is built from, at x*: the plant under a held torque
+/// (δẋ = A δx + B δτ), what the sensors read (δc_y = C_c δx, δF = C_F δx) and the controller's
+/// torque (δτ = G_x δx + G_F δF̃ + G_c δc_y). Central differences of the nonlinear model.
+struct SampledLinearisation {
+  Equilibrium x_star;
+  Eigen::Matrix4d A;
+  Eigen::Matrix<double, 4, 2> B;
+  Eigen::Matrix<double, 1, 4> C_c;
+  Eigen::Matrix<double, 2, 4> C_F;
+  Eigen::Matrix<double, 2, 4> G_x;
+  Eigen::Matrix2d G_F;
+  Eigen::Matrix<double, 2, 1> G_c;
+};
+
+SampledLinearisation linearise_sampled_loop(const Scenario& scenario);
+
+/// Φ for the scenario's `sensing` (required: throws std::invalid_argument without one).
+Monodromy monodromy(const Scenario& scenario);
+/// Φ from a linearisation, for other sensing options (the margins vary the latencies and rates).
+Monodromy monodromy(const SampledLinearisation& linearisation, const SensingOptions& sensing);
+
+/// Eigenvalues of the continuous loop's Jacobian (21) at x*, by decreasing real part.
+std::vector<std::complex<double>> continuous_eigenvalues(const Scenario& scenario);
+
+/// A margin: the value, or none with the reason.
+struct Margin {
+  std::optional<double> value;
+  std::string reason;  ///< when there is no value
+};
+
+/// The largest camera latency L such that ρ < 1 for every latency in [0, L], at the scenario's
+/// rates: ρ is constant on each interval between consecutive crossings t_k − t_j, scanned upwards
+/// from 0 to `max_latency`.
+Margin camera_delay_margin(const SampledLinearisation& lin, const SensingOptions& sensing, double max_latency);
+/// The same for the force sensor's latency, in whole control periods.
+Margin force_delay_margin(const SampledLinearisation& lin, const SensingOptions& sensing, double max_latency);
+/// The lowest control rate of `rates` at which the loop, and at every higher rate of the list, is
+/// stable.
+Margin control_rate_margin(const SampledLinearisation& lin, const SensingOptions& sensing, std::vector<double> rates);
+
+/// ρ over camera rates × latencies, in parallel; rates outer, latencies inner. A cell whose
+/// period cannot be formed is NaN.
+struct MarginsMap {
+  std::vector<double> rates, latencies;
+  std::vector<double> rho;  ///< rates.size() × latencies.size()
+};
+MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& options);
+
+/// Everything `visforce margins` reports for a scenario with `sensing` (analysis.margins or its
+/// defaults for the ranges).
+struct MarginsReport {
+  SampledLinearisation linearisation;
+  Monodromy at_operating_point;
+  std::vector<std::complex<double>> continuous;
+  Margin camera, force_sensor, control_rate;
+  MarginsMap map;
+};
+/// Throws std::invalid_argument (bad input: exit 2) without `sensing`, on the MuJoCo plant, or when
+/// the equilibrium or the period cannot be formed.
+MarginsReport margins(const Scenario& scenario);
+
+/// margins.json: the keys of docs/margins.md, the resolved scenario last.
+/// `resolved`: the scenario as io dumps it (scenario_to_json), which this layer cannot write.
+nlohmann::ordered_json margins_json(const Scenario& scenario, const MarginsReport& report,
+                                    const nlohmann::ordered_json& resolved);
+/// margins_map.csv: camera_rate,latency,rho; rho empty where the cell has no period.
+std::string margins_map_csv(const MarginsMap& map);
+
+}  // namespace visforce

@@ -1,0 +1,178 @@
+// The equilibrium of a scenario and the sampled loop linearised there.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/format.hpp"
+#include "visforce/analysis/margins.hpp"
+
+namespace visforce {
+namespace {
+
+// The scenario with the target at rest where the run ends and no disturbance: the loop whose
+// equilibrium and linearisation the margins are about.
+Scenario at_rest(const Scenario& sc) {
+  Scenario r = sc;
+  const Vec2 p = sc.plant.target.position_at(sc.simulation.duration);
+  r.plant.target = TargetMotion{};
+  r.plant.target.kind = TargetMotionKind::static_target;
+  r.plant.target.position = p;
+  r.controller.target = r.plant.target;
+  r.plant.disturbance = Disturbance{};
+  r.has_disturbance = false;
+  return r;
+}
+
+LoopState state(const Vec2& q, const Vec2& dq) { return ClosedLoop::initial_state(q, dq); }
+
+// Central differences: the step h = 1e-6 of each variable's scale balances the truncation error
+// (h² |f'''|, about 1e-12 relative) against the rounding (1e-16 |f| / h, about 1e-10 relative).
+constexpr double kStep = 1e-6;
+
+}  // namespace
+
+Equilibrium equilibrium(const Scenario& sc) {
+  Equilibrium e;
+  const PlantParameters& p = sc.plant;
+  e.p_wo = p.target.position_at(sc.simulation.duration);
+  const double k_ex = p.wall.stiffness[0];
+  const Camera camera(p.camera);
+  e.p_wc << p.wall.rest_point[0] - sc.controller.desired_force / k_ex,
+      e.p_wo[1] - sc.controller.desired_image / camera.scale();
+  const double l1 = p.arm.lengths[0], l2 = p.arm.lengths[1];
+  const double r2 = e.p_wc.squaredNorm();
+  const double c2 = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  const std::string where = "the equilibrium p_wc* = (" + format_short(e.p_wc[0]) + ", " + format_short(e.p_wc[1]) + ") m";
+  if (!(std::abs(c2) <= 1.0)) {
+    throw std::invalid_argument(where + " is out of the arm's reach (|p_wc*| = " + format_short(std::sqrt(r2)) +
+                                " m, the links reach [" + format_short(std::abs(l1 - l2)) + ", " +
+                                format_short(l1 + l2) + "] m)");
+  }
+  // The elbow branch of q(0): q2 of the same sign.
+  const double q2 = (sc.q0[1] >= 0 ? 1.0 : -1.0) * std::acos(c2);
+  const double q1 = std::atan2(e.p_wc[1], e.p_wc[0]) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+  e.q << q1, q2;
+  const double det = l1 * l2 * std::sin(q2);
+  if (std::abs(det) < sc.simulation.singular_det) {
+    throw std::invalid_argument(where + " is singular: |det J_p| = " + format_short(std::abs(det)) + " m^2 < " +
+                                format_short(sc.simulation.singular_det) + " (Assumption 1)");
+  }
+  const ClosedLoop loop = make_closed_loop(at_rest(sc));
+  LoopSample s;
+  loop.evaluate(0.0, state(e.q, Vec2::Zero()), s);
+  e.tau = s.tau;
+  return e;
+}
+
+SampledLinearisation linearise_sampled_loop(const Scenario& scenario) {
+  SampledLinearisation L;
+  L.x_star = equilibrium(scenario);
+  const Scenario sc = at_rest(scenario);
+  const ClosedLoop loop = make_closed_loop(sc);
+  const PassivityController& controller = loop.controller();
+  const Vec2 q = L.x_star.q, tau = L.x_star.tau;
+
+  // The plant under a held torque, and what its sensors read, around (x*, τ*).
+  using Vec4d = Eigen::Vector4d;
+  const auto plant = [&](const Vec4d& x, const Vec2& t, Vec4d& dx, double& c_y, Vec2& F) {
+    LoopState xa = state(x.head<2>(), x.tail<2>()), d{};
+    loop.derivative(xa, d, 0.0, t);
+    dx << d[kQ1], d[kQ2], d[kDq1], d[kDq2];
+    LoopSample s;
+    loop.evaluate(0.0, xa, t, s);
+    c_y = s.c[1];
+    F = s.F;
+  };
+  Vec4d x0;
+  x0 << q, 0.0, 0.0;
+  for (int i = 0; i < 6; ++i) {
+    Vec4d xp = x0, xm = x0;
+    Vec2 tp = tau, tm = tau;
+    double h;
+    if (i < 4) {
+      h = kStep * std::max(1.0, std::abs(x0[i]));
+      xp[i] += h;
+      xm[i] -= h;
+    } else {
+      h = kStep * std::max(1.0, std::abs(tau[i - 4]));
+      tp[i - 4] += h;
+      tm[i - 4] -= h;
+    }
+    Vec4d dp, dm;
+    double cp, cm;
+    Vec2 Fp, Fm;
+    plant(xp, tp, dp, cp, Fp);
+    plant(xm, tm, dm, cm, Fm);
+    if (i < 4) {
+      L.A.col(i) = (dp - dm) / (2 * h);
+      L.C_c(0, i) = (cp - cm) / (2 * h);
+      L.C_F.col(i) = (Fp - Fm) / (2 * h);
+    } else {
+      L.B.col(i - 4) = (dp - dm) / (2 * h);
+    }
+  }
+
+  // The controller's torque from exact q, q̇ and the readings F̃, c_y.
+  const ControllerParameters& cp = controller.parameters();
+  LoopSample s0;
+  loop.evaluate(0.0, state(q, Vec2::Zero()), tau, s0);
+  const auto torque = [&](const Vec4d& x, const Vec2& F, double c_y) {
+    const Vec2 qq = x.head<2>(), dq = x.tail<2>();
+    const Vec2 s(F[0] - cp.desired_force, c_y - cp.desired_image);
+    ControllerOutput out;
+    controller.update_from_error(Measurement{0.0, qq, dq, F, Vec2::Zero()}, TwoLinkArm::trig(qq), s, out);
+    return Vec2(out.tau);
+  };
+  const Vec2 F0 = s0.F;
+  const double c0 = s0.c[1];
+  for (int i = 0; i < 7; ++i) {
+    Vec4d xp = x0, xm = x0;
+    Vec2 Fp = F0, Fm = F0;
+    double cpl = c0, cmi = c0, h;
+    if (i < 4) {
+      h = kStep * std::max(1.0, std::abs(x0[i]));
+      xp[i] += h;
+      xm[i] -= h;
+    } else if (i < 6) {
+      h = kStep * std::max(1.0, std::abs(F0[i - 4]));
+      Fp[i - 4] += h;
+      Fm[i - 4] -= h;
+    } else {
+      h = kStep * std::max(1.0, std::abs(c0));
+      cpl += h;
+      cmi -= h;
+    }
+    const Vec2 d = (torque(xp, Fp, cpl) - torque(xm, Fm, cmi)) / (2 * h);
+    if (i < 4) {
+      L.G_x.col(i) = d;
+    } else if (i < 6) {
+      L.G_F.col(i - 4) = d;
+    } else {
+      L.G_c.col(0) = d;
+    }
+  }
+  return L;
+}
+
+std::vector<std::complex<double>> continuous_eigenvalues(const Scenario& scenario) {
+  const Equilibrium e = equilibrium(scenario);
+  const ClosedLoop loop = make_closed_loop(at_rest(scenario));
+  Eigen::Matrix4d J;
+  for (int i = 0; i < 4; ++i) {
+    LoopState xp = state(e.q, Vec2::Zero()), xm = xp, dp{}, dm{};
+    const double h = kStep * std::max(1.0, std::abs(xp[i]));
+    xp[i] += h;
+    xm[i] -= h;
+    loop(xp, dp, 0.0);
+    loop(xm, dm, 0.0);
+    for (int r = 0; r < 4; ++r) J(r, i) = (dp[r] - dm[r]) / (2 * h);
+  }
+  const Eigen::EigenSolver<Eigen::Matrix4d> solver(J, false);
+  std::vector<std::complex<double>> out(solver.eigenvalues().begin(), solver.eigenvalues().end());
+  std::sort(out.begin(), out.end(), [](auto a, auto b) { return a.real() > b.real() || (a.real() == b.real() && a.imag() > b.imag()); });
+  return out;
+}
+
+}  // namespace visforce

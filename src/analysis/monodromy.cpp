@@ -1,0 +1,161 @@
+// The monodromy of the sampled loop linearised at its equilibrium: the exact map of the linear
+// periodic system over one period of the sampling pattern (docs/margins.md).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "core/format.hpp"
+#include "visforce/analysis/margins.hpp"
+
+namespace visforce {
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The frame in use at t_k: the newest j (any integer: the steady pattern has frames from earlier
+// periods) with t_j + latency <= t_k + tolerance, by the sampled controller's own comparison.
+long frame_in_use(double t_k, double rate, double latency) {
+  const double tol = kScheduleTolerance;
+  auto j = static_cast<long>(std::floor((t_k - latency) * rate));
+  while (static_cast<double>(j + 1) / rate + latency <= t_k + tol) ++j;
+  while (static_cast<double>(j) / rate + latency > t_k + tol) --j;
+  return j;
+}
+
+// exp([[A, B], [0, 0]] Δ): the plant's exact step under a held torque, x ← A_d x + B_d τ.
+struct Step {
+  Eigen::Matrix4d Ad;
+  Eigen::Matrix<double, 4, 2> Bd;
+};
+
+class StepCache {
+ public:
+  StepCache(const Eigen::Matrix4d& A, const Eigen::Matrix<double, 4, 2>& B) : A_(A), B_(B) {}
+  const Step& at(double dt) {
+    // Intervals of the same length differ only by the rounding of their ends.
+    const long long key = std::llround(dt * 1e13);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return it->second;
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+    M.topLeftCorner<4, 4>() = A_ * dt;
+    M.topRightCorner<4, 2>() = B_ * dt;
+    const Eigen::Matrix<double, 6, 6> E = M.exp();
+    return cache_.emplace(key, Step{E.topLeftCorner<4, 4>(), E.topRightCorner<4, 2>()}).first->second;
+  }
+
+ private:
+  Eigen::Matrix4d A_;
+  Eigen::Matrix<double, 4, 2> B_;
+  std::map<long long, Step> cache_;
+};
+
+}  // namespace
+
+SamplingPeriod sampling_period(const SensingOptions& s) {
+  check(s);
+  // The fewest ticks N (P = N / control_rate <= 1 s) that hold a whole number of frames.
+  const auto max_ticks = static_cast<std::uint64_t>(std::floor(s.control_rate + 1e-9));
+  for (std::uint64_t n = 1; n <= std::max<std::uint64_t>(max_ticks, 1); ++n) {
+    const double frames = static_cast<double>(n) * s.camera.rate / s.control_rate;
+    if (std::abs(frames - std::round(frames)) <= 1e-9 * std::max(1.0, frames) && std::round(frames) >= 1) {
+      return {static_cast<double>(n) / s.control_rate, n, static_cast<std::uint64_t>(std::llround(frames))};
+    }
+  }
+  throw std::invalid_argument("sensing.camera.rate = " + format_shortest(s.camera.rate) + " Hz and sensing.control_rate = " +
+                              format_shortest(s.control_rate) +
+                              " Hz: no common period of at most 1 s (the rates must be commensurate to 1e-9)");
+}
+
+Monodromy monodromy(const SampledLinearisation& L, const SensingOptions& s) {
+  Monodromy out;
+  out.period = sampling_period(s);
+  const std::uint64_t Nt = out.period.ticks, Nf = out.period.frames;
+  const double rate = s.camera.rate, latency = s.camera.latency, tol = kScheduleTolerance;
+  const auto tick_time = [&](std::uint64_t k) { return static_cast<double>(k) / s.control_rate; };
+  const auto capture_time = [&](long j) { return static_cast<double>(j) / rate; };
+
+  // Force sensor: filter gain α and delay L_f ticks; the filtered readings kept across ticks.
+  const auto Lf = static_cast<long>(std::llround(s.force_sensor.latency * s.control_rate));
+  const double alpha = s.force_sensor.cutoff > 0 ? -std::expm1(-2.0 * std::numbers::pi * s.force_sensor.cutoff / s.control_rate) : 1.0;
+  const long nf = std::max(Lf, alpha < 1.0 ? 1L : 0L);
+
+  // The state at the start of the period: δx, the frames [j0, −1] still to be used, the readings
+  // y_{−nf} … y_{−1}.
+  const long j0 = frame_in_use(0.0, rate, latency);
+  const long m = std::max(0L, -j0);
+  const long first_frame = std::min(j0, 0L);
+  const long n = 4 + m + 2 * nf;
+
+  RowMatrix X = RowMatrix::Zero(4, n);
+  X.leftCols(4).setIdentity();
+  std::vector<Eigen::RowVectorXd> frames(static_cast<std::size_t>(Nf + static_cast<std::uint64_t>(-first_frame)),
+                                         Eigen::RowVectorXd::Zero(n));
+  for (long j = first_frame; j < 0; ++j) frames[static_cast<std::size_t>(j - first_frame)](4 + (j - first_frame)) = 1.0;
+  std::vector<RowMatrix> y(static_cast<std::size_t>(nf) + Nt, RowMatrix::Zero(2, n));
+  for (long k = -nf; k < 0; ++k) {
+    RowMatrix& r = y[static_cast<std::size_t>(k + nf)];
+    r(0, 4 + m + 2 * (k + nf)) = 1.0;
+    r(1, 4 + m + 2 * (k + nf) + 1) = 1.0;
+  }
+
+  StepCache steps(L.A, L.B);
+  long next_frame = 0;  // the next frame of this period to capture
+  const auto capture = [&](long j) { frames[static_cast<std::size_t>(j - first_frame)] = L.C_c * X; };
+  RowMatrix T(2, n), F(2, n);
+  for (std::uint64_t k = 0; k < Nt; ++k) {
+    const double tk = tick_time(k);
+    // Captures due at the tick (t_j <= t_k + tolerance), then the tick.
+    while (next_frame < static_cast<long>(Nf) && capture_time(next_frame) <= tk + tol) capture(next_frame++);
+    const auto ki = static_cast<long>(k);
+    const RowMatrix mk = L.C_F * X;
+    if (nf > 0) {
+      RowMatrix& yk = y[static_cast<std::size_t>(ki + nf)];
+      yk = alpha < 1.0 ? RowMatrix((1.0 - alpha) * y[static_cast<std::size_t>(ki + nf - 1)] + alpha * mk) : mk;
+      F = y[static_cast<std::size_t>(ki - Lf + nf)];
+    } else {
+      F = mk;
+    }
+    const long j = frame_in_use(tk, rate, latency);
+    T = L.G_x * X + L.G_F * F + L.G_c * frames[static_cast<std::size_t>(j - first_frame)];
+    // To the next tick, stopping at the captures between.
+    const double t_next = tick_time(k + 1);
+    double t = tk;
+    while (next_frame < static_cast<long>(Nf) && capture_time(next_frame) < t_next - tol) {
+      const double tj = capture_time(next_frame);
+      const Step& st = steps.at(tj - t);
+      X = st.Ad * X + st.Bd * T;
+      capture(next_frame++);
+      t = tj;
+    }
+    const Step& st = steps.at(t_next - t);
+    X = st.Ad * X + st.Bd * T;
+  }
+
+  // The same quantities one period later: δx, frames [j0 + Nf, Nf − 1], y_{Nt−nf} … y_{Nt−1}.
+  Eigen::MatrixXd Phi(n, n);
+  Phi.topRows(4) = X;
+  for (long i = 0; i < m; ++i) Phi.row(4 + i) = frames[static_cast<std::size_t>(j0 + static_cast<long>(Nf) + i - first_frame)];
+  for (long i = 0; i < nf; ++i) Phi.middleRows(4 + m + 2 * i, 2) = y[static_cast<std::size_t>(static_cast<long>(Nt) - nf + i + nf)];
+  out.Phi = Phi;
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(Phi, false);
+  out.eigenvalues.assign(solver.eigenvalues().begin(), solver.eigenvalues().end());
+  std::sort(out.eigenvalues.begin(), out.eigenvalues.end(), [](auto a, auto b) {
+    return std::abs(a) > std::abs(b) || (std::abs(a) == std::abs(b) && a.imag() > b.imag());
+  });
+  out.rho = out.eigenvalues.empty() ? 0.0 : std::abs(out.eigenvalues.front());
+  out.decay_rate = -std::log(out.rho) / out.period.period;
+  return out;
+}
+
+Monodromy monodromy(const Scenario& sc) {
+  if (!sc.sensing) throw std::invalid_argument("sensing: the monodromy is of the sampled loop; the scenario has no sensing section");
+  return monodromy(linearise_sampled_loop(sc), *sc.sensing);
+}
+
+}  // namespace visforce
