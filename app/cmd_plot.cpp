@@ -29,12 +29,14 @@ Command add_plot(CLI::App& app) {
     std::string figures;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("plot", "draw figures (gnuplot) from the folders written by run and certify");
-  cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json) and sweep folders (with sweep.csv)")->required();
+  CLI::App* cmd = app.add_subcommand("plot", "draw figures (gnuplot) from the folders written by run, certify, sweep and margins");
+  cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json), sweep folders (with sweep.csv) and "
+                 "margins folders (with margins.json)")->required();
   cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default .)");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,
-                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map (default: all with data)");
+                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map "
+                  "(default: all with data)");
   return {cmd, [o] {
             PlotOptions p;
             p.out_dir = o->out;
@@ -48,14 +50,17 @@ Command add_plot(CLI::App& app) {
             p.figures = split_list(o->figures);
             std::vector<RunData> runs;
             std::vector<SweepData> sweeps;
+            std::vector<MarginsData> margins;
             for (const std::string& d : o->dirs) {
-              if (is_sweep_folder(d)) {
+              if (is_margins_folder(d)) {
+                margins.push_back(load_margins(d));
+              } else if (is_sweep_folder(d)) {
                 sweeps.push_back(load_sweep(d));
               } else {
                 runs.push_back(load_run(d));
               }
             }
-            const auto files = plot_runs(runs, p, sweeps);
+            const auto files = plot_runs(runs, p, sweeps, margins);
             std::size_t figures = 0;
             for (const auto& f : files) {
               const std::string ext = f.extension().string();

@@ -36,6 +36,7 @@ set(VISFORCE_TESTS
   sweep/test_sweep_journal
   report/test_plot
   report/test_plot_sampling_map
+  report/test_plot_stability_map
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input

@@ -328,7 +328,8 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
 
 const std::vector<std::string>& figure_names() {
   static const std::vector<std::string> names = {"xi",          "s",   "z",         "passivity",   "torques",
-                                                  "image_plane", "arm", "gamma_map", "sampling_map"};
+                                                  "image_plane", "arm", "gamma_map", "sampling_map",
+                                                  "stability_map"};
   return names;
 }
 
@@ -376,6 +377,10 @@ SweepData load_sweep(const std::filesystem::path& dir) {
   s.dir = dir;
   s.folder = std::filesystem::absolute(dir).lexically_normal().filename().string();
   if (s.folder.empty()) s.folder = std::filesystem::absolute(dir).lexically_normal().parent_path().filename().string();
+  if (std::filesystem::exists(dir / "sweep.json")) {
+    const nlohmann::json meta = read_json(dir / "sweep.json");
+    if (meta.contains("base") && meta["base"].is_string()) s.base = meta["base"].get<std::string>();
+  }
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(file.string() + ": empty");
   s.table.header = sweep_cells(line);
@@ -392,14 +397,17 @@ SweepData load_sweep(const std::filesystem::path& dir) {
 }
 
 std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o,
-                                             const std::vector<SweepData>& sweeps) {
-  if (runs.empty() && sweeps.empty()) throw std::invalid_argument("no run or sweep folder given");
+                                             const std::vector<SweepData>& sweeps,
+                                             const std::vector<MarginsData>& margins) {
+  if (runs.empty() && sweeps.empty() && margins.empty()) {
+    throw std::invalid_argument("no run, sweep or margins folder given");
+  }
   const auto& known = figure_names();
   for (const std::string& f : o.figures) {
     if (std::find(known.begin(), known.end(), f) == known.end()) {
       throw std::invalid_argument("--figures " + f +
                                   ": not a figure (xi, s, z, passivity, torques, image_plane, arm, gamma_map, "
-                                  "sampling_map)");
+                                  "sampling_map, stability_map)");
     }
   }
   // Data files are named after the run folders, so two folders of one name would overwrite each other.
@@ -414,12 +422,20 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
       throw std::invalid_argument("two folders are named " + s.folder + ": give each sweep its own folder name");
     }
   }
+  // Margins folders' data files carry the figure's name, so only margins folders can collide.
+  std::set<std::string> margins_names;
+  for (const MarginsData& m : margins) {
+    if (!margins_names.insert(safe_file_name(m.folder)).second) {
+      throw std::invalid_argument("two margins folders are named " + m.folder + ": give each its own folder name");
+    }
+  }
   const bool any_map = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
     return r.gamma_map("known").has_value() || r.gamma_map("unknown").has_value();
   });
   auto has_data = [&](const std::string& f) {
     if (f == "gamma_map") return any_map;
     if (f == "sampling_map") return !sweeps.empty();
+    if (f == "stability_map") return !margins.empty();
     return !runs.empty();
   };
   std::vector<std::string> figures = o.figures;
@@ -437,6 +453,9 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "sampling_map") {
       throw std::invalid_argument("--figures sampling_map: no sweep folder (with sweep.csv) given");
     }
+    if (f == "stability_map") {
+      throw std::invalid_argument("--figures stability_map: no margins folder (with margins.json) given");
+    }
     throw std::invalid_argument("--figures " + f + ": no run folder (with summary.json) given");
   }
   std::filesystem::create_directories(o.out_dir / kScriptFolder);
@@ -452,6 +471,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "arm") plot_arm(rs, o, written);
     if (f == "gamma_map") plot_gamma_map(rs, o, written);
     if (f == "sampling_map") plot_sampling_map(rs, sweeps, o, written);
+    if (f == "stability_map") plot_stability_map(margins, sweeps, o, written);
   }
   return written;
 }

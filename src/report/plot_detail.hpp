@@ -51,10 +51,17 @@ std::string sensing_label(const RunData& run);
 /// "controller 1000 Hz" for a run with a `sensing` section, "" for the continuous loop.
 std::string control_rate_label(const RunData& run);
 
+/// The edges of the cells around sorted values: midpoints between neighbours (geometric on a log
+/// axis), the outer edges as far out as the inner ones; a lone value spans `single_half_width`
+/// either way (a factor on a log axis).
+std::vector<double> cell_edges(const std::vector<double>& v, bool geometric, double single_half_width);
+
 void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 void plot_gamma_map(const std::vector<const RunData*>& runs, const PlotOptions& o,
                     std::vector<std::filesystem::path>& written);
 void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vector<SweepData>& sweeps,
                        const PlotOptions& o, std::vector<std::filesystem::path>& written);
+void plot_stability_map(const std::vector<MarginsData>& margins, const std::vector<SweepData>& sweeps,
+                        const PlotOptions& o, std::vector<std::filesystem::path>& written);
 
 }  // namespace visforce::plot_detail

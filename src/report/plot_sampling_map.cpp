@@ -24,9 +24,9 @@ struct Cell {
   bool diverged = false;                ///< a row failed or has no gain
 };
 
-/// The edges of the cells around sorted values: midpoints between neighbours (geometric on a log
-/// axis), the outer edges as far out as the inner ones.
-std::vector<double> edges(const std::vector<double>& v, bool geometric, double single_half_width) {
+}  // namespace
+
+std::vector<double> cell_edges(const std::vector<double>& v, bool geometric, double single_half_width) {
   std::vector<double> e(v.size() + 1);
   if (v.size() == 1) {
     e[0] = geometric ? v[0] / single_half_width : v[0] - single_half_width;
@@ -38,6 +38,8 @@ std::vector<double> edges(const std::vector<double>& v, bool geometric, double s
   e.back() = geometric ? v.back() * v.back() / e[v.size() - 1] : 2 * v.back() - e[v.size() - 1];
   return e;
 }
+
+namespace {
 
 std::size_t index_of(const std::vector<double>& v, double x) {
   return static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), x) - v.begin());
@@ -109,7 +111,7 @@ void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vecto
     }
     const std::vector<double> rates(rate_set.begin(), rate_set.end()), latencies(latency_set.begin(), latency_set.end());
     // A lone rate spans a factor 1.1 either way; a lone latency 1 ms either way.
-    const auto re = edges(rates, true, 1.1), le = edges(latencies, false, 0.001);
+    const auto re = cell_edges(rates, true, 1.1), le = cell_edges(latencies, false, 0.001);
     for (const std::string& mode : modes) {
       std::map<std::pair<std::size_t, std::size_t>, Cell> cells;
       for (std::size_t k = 0; k < t.rows(); ++k) {

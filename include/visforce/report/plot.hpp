@@ -29,6 +29,10 @@ FigureFormat parse_figure_format(const std::string& name);
 ///   sampling_map sampling_map a sweep's empirical L2 gain over (camera rate, latency), one panel per
 ///                             target velocity mode, diverged cells marked, the continuous runs
 ///                             given as the reference on the colour bar and in the legend
+///   stability_map stability_map a margins folder's ρ (the sampled loop's monodromy) over (camera
+///                             rate, latency), one panel per margins folder: the ρ = 1 contour, the
+///                             operating point, the delay margin on the map's grid and, with a sweep
+///                             of the same scenario, each simulated cell converged or diverged
 const std::vector<std::string>& figure_names();
 /// The file name (without extension) of a figure, e.g. "fig4_xi" for "xi".
 std::string figure_file(const std::string& figure);
@@ -43,6 +47,7 @@ struct PlotOptions {
 struct SweepData {
   std::filesystem::path dir;
   std::string folder;  ///< the folder's name, e.g. camera_rate_latency
+  std::string base;    ///< sweep.json's base scenario file as written; "" when there is no sweep.json
   CsvTable table;
 };
 /// Whether DIR is a sweep's folder: it holds sweep.csv and no summary.json.
@@ -50,11 +55,25 @@ bool is_sweep_folder(const std::filesystem::path& dir);
 /// Reads DIR/sweep.csv; throws std::invalid_argument naming the folder when there is none.
 SweepData load_sweep(const std::filesystem::path& dir);
 
-/// Draws the figures for `runs` and `sweeps`; returns the files written (figures, scripts and data).
+/// A margins folder read back: margins.json and margins_map.csv, as `visforce margins` wrote them.
+struct MarginsData {
+  std::filesystem::path dir;
+  std::string folder;       ///< the folder's name, e.g. paper_l2_gain_a
+  nlohmann::json margins;   ///< margins.json
+  CsvTable map;             ///< margins_map.csv: camera_rate [Hz], latency [s], rho (empty: not computed)
+};
+/// Whether DIR is a margins folder: it holds margins.json.
+bool is_margins_folder(const std::filesystem::path& dir);
+/// Reads DIR/margins.json and DIR/margins_map.csv; throws std::invalid_argument naming the folder
+/// and the missing file.
+MarginsData load_margins(const std::filesystem::path& dir);
+
+/// Draws the figures for `runs`, `sweeps` and `margins`; returns the files written (figures, scripts and data).
 /// A figure whose data is missing (gamma_map without a certified run, sampling_map without a sweep,
-/// a time series without a run) is skipped when `figures` is empty and an error
+/// stability_map without a margins folder, a time series without a run) is skipped when `figures` is empty and an error
 /// (std::invalid_argument) when it is asked for.
 std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& options,
-                                             const std::vector<SweepData>& sweeps = {});
+                                             const std::vector<SweepData>& sweeps = {},
+                                             const std::vector<MarginsData>& margins = {});
 
 }  // namespace visforce
