@@ -26,15 +26,18 @@ using Json = nlohmann::json;
 /// test suite) can check it: report_data/report_sources.json.
 class Sources {
  public:
-  /// `doc`[`pointer`] printed with `format` (printf); "—" and nothing recorded when it is not a number.
+  /// `doc`[`pointer`] (times `scale`, e.g. 1000 for s → ms) printed with `format` (printf); "—" and
+  /// nothing recorded when it is not a number. A scale other than 1 is recorded beside the entry.
   template <class Doc>
-  std::string number(const Doc& doc, const std::string& file, const std::string& pointer, int digits = 4) {
+  std::string number(const Doc& doc, const std::string& file, const std::string& pointer, int digits = 4,
+                     double scale = 1) {
     const typename Doc::json_pointer p(pointer);
     if (!doc.contains(p) || !doc.at(p).is_number()) return "—";
-    std::string text = format_short(doc.at(p).template get<double>(), digits);
+    std::string text = format_short(doc.at(p).template get<double>() * scale, digits);
     if (text == "-0") text = "0";
     const std::string format = "%." + std::to_string(digits) + "g";
     entries_.push_back({{"text", text}, {"file", file}, {"pointer", pointer}, {"format", format}});
+    if (scale != 1) entries_.back()["scale"] = scale;
     return text;
   }
   const Json& entries() const { return entries_; }
@@ -164,6 +167,60 @@ std::vector<RunData> sampled_runs(const std::filesystem::path& dir) {
   return runs;
 }
 
+/// What `visforce margins` wrote into DIR/margins/*/ (the folders with margins.json), in name order.
+std::vector<std::filesystem::path> margins_folders(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> dirs;
+  if (std::filesystem::is_directory(dir / kMarginsFolder)) {
+    for (const auto& e : std::filesystem::directory_iterator(dir / kMarginsFolder)) {
+      if (e.is_directory() && std::filesystem::exists(e.path() / "margins.json")) dirs.push_back(e.path());
+    }
+  }
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+/// A reason from margins.json as a code span (its own words, numbers included, not the report's).
+std::string reason_text(const Json& node, const char* key) {
+  std::string r = node.is_object() && node.contains(key) && node[key].is_string() ? node[key].get<std::string>()
+                                                                                  : "no reason given";
+  std::replace(r.begin(), r.end(), '`', '\'');
+  std::replace(r.begin(), r.end(), '|', '/');
+  return "none: `" + r + "`";
+}
+
+/// The table of one margins folder: its scenario and operating point, ρ, the decay rate and the
+/// three margins, every number through `src`; a margin that is null prints its reason.
+std::vector<std::vector<std::string>> margins_rows(const Json& m, const std::string& file, Sources& src) {
+  const Json cam = m.value("camera", Json::object()), force = m.value("force_sensor", Json::object());
+  std::vector<std::vector<std::string>> rows = {{"quantity", "value", "from `margins.json`"}};
+  rows.push_back({"scenario", "`" + m.value("scenario", std::string("?")) + "`", "scenario"});
+  rows.push_back({"controller rate [Hz]", src.number(m, file, "/control_rate", 4), "control_rate"});
+  rows.push_back({"camera rate [Hz]", src.number(m, file, "/camera/rate", 4), "camera.rate"});
+  rows.push_back({"camera latency [ms]", src.number(m, file, "/camera/latency", 3, 1000), "camera.latency"});
+  rows.push_back({"ρ, the spectral radius of Φ over one period (< 1: locally stable)", src.number(m, file, "/rho", 4), "rho"});
+  rows.push_back({"decay rate −ln ρ / P [1/s]", src.number(m, file, "/decay_rate", 4), "decay_rate"});
+  std::string camera;
+  if (cam.contains("delay_margin") && cam["delay_margin"].is_number()) {
+    camera = src.number(m, file, "/camera/delay_margin", 3, 1000) + " ms";
+    const std::string frames = src.number(m, file, "/camera/delay_margin_frames", 3);
+    if (frames != "—") camera += " (" + frames + " frames)";
+  } else {
+    camera = reason_text(cam, "reason");
+  }
+  rows.push_back({"camera delay margin", camera, "camera.delay_margin, camera.delay_margin_frames"});
+  rows.push_back({"force sensor delay margin",
+                  force.contains("delay_margin") && force["delay_margin"].is_number()
+                      ? src.number(m, file, "/force_sensor/delay_margin", 3, 1000) + " ms"
+                      : reason_text(force, "reason"),
+                  "force_sensor.delay_margin"});
+  rows.push_back({"control-rate margin (lowest stable control rate) [Hz]",
+                  m.contains("control_rate_margin") && m["control_rate_margin"].is_number()
+                      ? src.number(m, file, "/control_rate_margin", 4)
+                      : reason_text(m, "control_rate_reason"),
+                  "control_rate_margin"});
+  return rows;
+}
+
 /// The camera a sampled run had: (rate [Hz], latency [s]).
 std::pair<double, double> camera_of(const RunData& r) {
   const auto& cam = r.resolved().at("sensing").value("camera", Json::object());
@@ -272,7 +329,9 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
   // On a real camera: the sampled runs of DIR/sampled/ next to the continuous runs of their scenario.
   const std::vector<RunData> sampled = sampled_runs(o.dir);
   const bool map = std::filesystem::exists(o.dir / "sampling_map.png");
-  if (!sampled.empty() || map) {
+  const std::vector<std::filesystem::path> margins = margins_folders(o.dir);
+  const bool stability_map = std::filesystem::exists(o.dir / "stability_map.png");
+  if (!sampled.empty() || map || !margins.empty() || stability_map) {
     heading(2, "On a real camera");
     para("The paper's controller acts continuously on an image known at once. On hardware it runs at a fixed rate "
          "and holds its torque between ticks, and the camera delivers frames at its own rate, each late by its "
@@ -355,6 +414,33 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
                      "diverged; the dashed line is a latency of one frame; the continuous loop's gain is marked on "
                      "the colour bar.",
                      {}, "sampling_map.png", svg});
+    }
+    if (!margins.empty() || stability_map) {
+      heading(3, "Stability margins of the sampled loop");
+      para("At the equilibrium (the target at rest, s = 0) the sampled loop is a linear periodic system; the "
+           "monodromy Φ, its map over one period P of the sampling pattern (the least common multiple of the "
+           "controller's and the camera's periods), decides local exponential stability: ρ = max |eig Φ| < 1. "
+           "`visforce margins` computes it (in `" + std::string(kMarginsFolder) + "/`), with the delay margin (the "
+           "largest latency L such that the loop is stable for every latency in [0, L]) of the camera and of the force "
+           "sensor, and the lowest control rate at which it is still stable. A margin that does not exist is given "
+           "with the reason `margins` states.");
+    }
+    if (stability_map) {
+      const std::string svg = std::filesystem::exists(o.dir / "stability_map.svg") ? "stability_map.svg" : "";
+      doc.push_back({Block::figure, 0,
+                     "ρ over the camera's frame rate and latency (colour: blue stable, red unstable, white ρ = 1), with "
+                     "the ρ = 1 contour, the operating point, the delay margin on the map's grid (for each rate the "
+                     "largest latency of the grid up to which every cell is stable; the exact margin lies between it "
+                     "and the next grid latency) and the exact one at the scenario's rate. Where the camera sweep of the "
+                     "same scenario was given, each simulated cell of the same target velocity mode is marked: a circle "
+                     "converged, a cross diverged.",
+                     {}, "stability_map.png", svg});
+    }
+    for (const auto& d : margins) {
+      const std::string folder = d.filename().string();
+      const std::string file = std::string(kMarginsFolder) + "/" + folder + "/margins.json";
+      heading(4, "`" + folder + "`");
+      table(margins_rows(read_json(d / "margins.json"), file, src));
     }
   }
 

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "reproduction_fixture.hpp"
+#include "text_files.hpp"
 #include "visforce/io/run_data.hpp"
+#include "visforce/report/report.hpp"
 
 namespace visforce {
 namespace {
@@ -48,7 +50,9 @@ TEST(Report, EveryRecordedNumberEqualsItsSource) {
     const nlohmann::json::json_pointer p(s.at("pointer").get<std::string>());
     ASSERT_TRUE(doc.contains(p));
     char buf[64];
-    std::snprintf(buf, sizeof buf, s.at("format").get<std::string>().c_str(), doc.at(p).get<double>());
+    // A number printed in other units (ms of a margin in s) records its scale.
+    std::snprintf(buf, sizeof buf, s.at("format").get<std::string>().c_str(),
+                  doc.at(p).get<double>() * s.value("scale", 1.0));
     std::string expected = buf;
     if (expected == "-0") expected = "0";
     EXPECT_EQ(s.at("text").get<std::string>(), expected);
@@ -157,6 +161,101 @@ TEST(Report, OnARealCameraTabulatesTheSampledRunsBesideTheContinuousOnes) {
     }
   }
   EXPECT_NE(s.find("](sampling_map.png)"), std::string::npos) << "the map is in the section";
+}
+
+/// A report folder made here by hand: one run folder (the report needs one) and two margins folders,
+/// Gain A's with every margin, Gain B's with none (each with its reason), and a stand-in for the
+/// figure stability_map.png (the report links it, it does not read it).
+std::filesystem::path margins_report_folder() {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::fresh_test_folder("visforce_report_margins");
+  fs::create_directories(dir / "run");
+  test::write_text(dir / "run" / "summary.json",
+                   R"({"scenario": "camera_30hz", "status": "ok", "visforce_version": "test",
+                       "resolved_scenario": {"controller": {"target_velocity": "known"}}})");
+  test::write_text(dir / "run" / "trajectory.csv", "t,z\n0,1\n");
+  const nlohmann::json a = {
+      {"scenario", "camera_30hz"}, {"rho", 0.9876}, {"period", 0.1}, {"decay_rate", 0.12479},
+      {"control_rate", 1000},
+      {"camera", {{"rate", 30}, {"latency", 0.033}, {"delay_margin", 0.0453}, {"delay_margin_frames", 1.359}}},
+      {"force_sensor", {{"latency", 0}, {"delay_margin", 0.0021}}},
+      {"control_rate_margin", 250}};
+  const nlohmann::json b = {
+      {"scenario", "paper_l2_gain_b"}, {"rho", 1.25}, {"period", 0.1}, {"decay_rate", -2.2314},
+      {"control_rate", 1000},
+      {"camera", {{"rate", 30}, {"latency", 0.033}, {"delay_margin", nullptr}, {"delay_margin_frames", nullptr},
+                  {"reason", "unstable at latency 0"}}},
+      {"force_sensor", {{"latency", 0}, {"delay_margin", nullptr}, {"reason", "unstable at latency 0"}}},
+      {"control_rate_margin", nullptr}, {"control_rate_reason", "unstable at every rate of [250, 500, 1000] Hz"}};
+  for (const auto& [name, j] : {std::pair<std::string, nlohmann::json>{"paper_l2_gain_a", a}, {"paper_l2_gain_b", b}}) {
+    fs::create_directories(dir / "margins" / name);
+    test::write_text(dir / "margins" / name / "margins.json", j.dump(2));
+    test::write_text(dir / "margins" / name / "margins_map.csv", "camera_rate,latency,rho\n30,0,0.5\n");
+  }
+  test::write_text(dir / "stability_map.png", "stand-in");
+  ReportOptions o;
+  o.dir = dir;
+  write_report(o);
+  return dir;
+}
+
+/// The value cell (the second) of the row `name` of the table under `heading` in `md`; "(no row)"
+/// when there is none.
+std::string row_under(const std::string& md, const std::string& heading, const std::string& name) {
+  const auto h = md.find(heading);
+  if (h == std::string::npos) return "(no heading)";
+  const auto at = md.find("| " + name + " |", h);
+  if (at == std::string::npos) return "(no row)";
+  const auto cells = cells_of(md.substr(at, md.find('\n', at) - at));
+  return cells.size() > 1 ? cells[1] : "(no value)";
+}
+
+TEST(Report, OnARealCameraTabulatesEachMarginsFolderWithTheStabilityMap) {
+  const auto dir = margins_report_folder();
+  const std::string md = read_text(dir / "report.md");
+  const auto section = md.find("## On a real camera");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_NE(md.find("](stability_map.png)", section), std::string::npos) << md;
+  // Gain A: every value is margins.json's, the margins in ms (and frames) to 3 digits.
+  const std::string a = "#### `paper_l2_gain_a`";
+  EXPECT_EQ(row_under(md, a, "scenario") , " `camera_30hz` ");
+  EXPECT_EQ(row_under(md, a, "camera rate [Hz]") , " 30 ");
+  EXPECT_EQ(row_under(md, a, "camera latency [ms]") , " 33 ");
+  EXPECT_EQ(row_under(md, a, "ρ, the spectral radius of Φ over one period (< 1: locally stable)"), " 0.9876 ") << md;
+  EXPECT_EQ(row_under(md, a, "decay rate −ln ρ / P [1/s]") , " 0.1248 ");
+  EXPECT_EQ(row_under(md, a, "camera delay margin") , " 45.3 ms (1.36 frames) ");
+  EXPECT_EQ(row_under(md, a, "force sensor delay margin") , " 2.1 ms ");
+  EXPECT_EQ(row_under(md, a, "control-rate margin (lowest stable control rate) [Hz]") , " 250 ");
+  // Gain B: the null margins print their reasons.
+  const std::string b = "#### `paper_l2_gain_b`";
+  EXPECT_EQ(row_under(md, b, "camera delay margin") , " none: `unstable at latency 0` ");
+  EXPECT_EQ(row_under(md, b, "force sensor delay margin") , " none: `unstable at latency 0` ");
+  EXPECT_EQ(row_under(md, b, "control-rate margin (lowest stable control rate) [Hz]"),
+            " none: `unstable at every rate of [250, 500, 1000] Hz` ");
+  EXPECT_EQ(row_under(md, b, "decay rate −ln ρ / P [1/s]") , " -2.231 ");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Report, EveryMarginsNumberIsRecordedWithItsSourceAndScale) {
+  const auto dir = margins_report_folder();
+  const nlohmann::json sources = read_json(dir / "report_data" / "report_sources.json");
+  std::size_t margins = 0;
+  for (const auto& s : sources) {
+    const std::string file = s.at("file");
+    if (file.rfind("margins/", 0) != 0) continue;
+    ++margins;
+    SCOPED_TRACE(file + " " + s.at("pointer").get<std::string>());
+    const nlohmann::json doc = read_json(dir / file);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, s.at("format").get<std::string>().c_str(),
+                  doc.at(nlohmann::json::json_pointer(s.at("pointer").get<std::string>())).get<double>() *
+                      s.value("scale", 1.0));
+    EXPECT_EQ(s.at("text").get<std::string>(), buf);
+  }
+  // Gain A: controller and camera rates, latency, ρ, decay rate, two for the camera's margin, the
+  // force sensor's and the control rate's: 9; Gain B: the five before the margins.
+  EXPECT_EQ(margins, 14u);
+  std::filesystem::remove_all(dir);
 }
 
 /// chromium, or "" when it is not installed.

@@ -12,6 +12,10 @@ inline constexpr const char* kReportDataFolder = "report_data";
 /// The subfolder of a report's folder whose run folders hold sampled runs (a `sensing` section):
 /// the section "On a real camera" tabulates them beside the continuous runs of their scenario.
 inline constexpr const char* kSampledFolder = "sampled";
+/// The subfolder of a report's folder whose folders hold what `visforce margins` wrote (margins.json,
+/// margins_map.csv): the section "On a real camera" tabulates each one's margins beside the
+/// figure stability_map.
+inline constexpr const char* kMarginsFolder = "margins";
 
 struct ReportOptions {
   std::filesystem::path dir;          ///< the folder with the run folders and the figures
