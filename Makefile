@@ -1,7 +1,8 @@
 # visforce: the two commands of the README, and a few more.
 #   make reproduce   install missing dependencies, build the visforce command (Release), run the paper's
 #                    scenarios into out/paper/, and the same loop on a real camera (a 1 kHz controller,
-#                    cameras of 30-240 Hz with latency): camera_30hz, the report's table, the sweep
+#                    cameras of 30-240 Hz with latency): camera_30hz, the report's table, the sweep,
+#                    the stability margins of both gain sets at 30 Hz and their map
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 # Both use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
@@ -62,6 +63,16 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  --threads $(JOBS) --out out/paper/camera_rate_latency
 	@$(TIMED) "plot sampling map" ./$(BUILD)/visforce plot --out out/paper --figures sampling_map \
 	  out/paper/camera_rate_latency out/paper/paper_l2_gain_a out/paper/paper_l2_gain_a_unknown
+	@# The sampled loop's local stability (monodromy) and margins for both gain sets with the 30 Hz camera one
+	@# frame late, into margins/ (the report's tables); the map with the sweep's simulated cells on it.
+	@rm -rf out/paper/margins
+	@$(TIMED) "margins paper_l2_gain_a (camera_30hz)" ./$(BUILD)/visforce margins scenarios/camera_30hz.yaml \
+	  --out out/paper/margins/paper_l2_gain_a
+	@$(TIMED) "margins paper_l2_gain_b (30 Hz camera)" ./$(BUILD)/visforce margins scenarios/paper_l2_gain_b.yaml \
+	  --set sensing.control_rate=1000 --set sensing.camera.rate=30 --set sensing.camera.latency=0.033 \
+	  --out out/paper/margins/paper_l2_gain_b
+	@$(TIMED) "plot stability map" ./$(BUILD)/visforce plot --out out/paper --figures stability_map \
+	  out/paper/margins/paper_l2_gain_a out/paper/margins/paper_l2_gain_b out/paper/camera_rate_latency
 	@# Figures (MuJoCo runs, when there are any, are drawn next to the analytic ones) and the report.
 	@$(TIMED) "plot Figs. 4, 5, passivity, torques, image plane" ./$(BUILD)/visforce plot --out out/paper \
 	  --figures xi,s,passivity,torques,image_plane out/paper/paper_stability $$(ls -d out/paper/paper_stability_mujoco 2>/dev/null)
