@@ -297,7 +297,7 @@ void plot_stability_map(const std::vector<MarginsData>& margins, const std::vect
   // map of ρ near 1 still has a range.
   const double c = std::clamp(extent, std::log10(1.01), 1.0);
   const std::size_t n = std::max<std::size_t>(panels.size(), 1);
-  FigureStyle style{760 * static_cast<int>(n), 760, 13};
+  FigureStyle style{760 * static_cast<int>(n), 940, 13};
   std::string g = gnuplot_preamble("stability_map", style,
                                    "Local stability of the sampled loop: the spectral radius ρ of its monodromy over "
                                    "the camera's frame rate and latency");
@@ -314,7 +314,8 @@ void plot_stability_map(const std::vector<MarginsData>& margins, const std::vect
     cbtics += (k > -2 ? ", " : "") + std::string("\"") + format_short(std::pow(10.0, v), 3) + "\" " + format_exact(v);
   }
   g += cbtics + ")\n";
-  g += "set key outside bottom center vertical maxrows 4 font \",10\"\n";
+  // The legend below each panel, one entry a line (up to nine), with room for it under the x label.
+  g += "set key outside bottom center vertical maxrows 9 Left reverse font \",10\" spacing 1.1\nset bmargin 13\n";
   for (const Panel& p : panels) {
     const RhoGrid& grid = p.grid;
     if (!grid.rates.empty()) {
@@ -338,7 +339,7 @@ void plot_stability_map(const std::vector<MarginsData>& margins, const std::vect
     plot += "\"" + p.contour + "\" using 1:($2*1000) with lines lc rgb \"black\" lw 2.5 title " +
             gnuplot_label("ρ = 1 (log ρ interpolated between cell centres)") + ", \\\n     ";
     plot += "\"" + p.margin + "\" using 1:($2*1000) with linespoints lc rgb \"#00c8ff\" lw 2 pt 7 ps 0.8 title " +
-            gnuplot_text("delay margin on the map's grid: the largest latency up to which every cell is stable") +
+            gnuplot_text("delay margin on the map's grid (per rate, every cell stable up to it)") +
             ", \\\n     ";
     if (p.n_beyond) {
       plot += "\"" + p.beyond + "\" using 1:($2*1000) with points lc rgb \"#00c8ff\" pt 9 ps 1.6 title " +

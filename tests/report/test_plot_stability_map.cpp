@@ -129,7 +129,7 @@ TEST(StabilityMap, TheHeatMapHoldsEveryComputedCellWithItsEdgesAndLogRho) {
   EXPECT_NE(script.find("not computed (1 cells)"), std::string::npos) << script;
   const auto [w, h] = testing::png_size(read_text(f.dir / "figs" / "stability_map.png"));
   EXPECT_EQ(w, 1520u);  // two panels of 760 px, as src/report/plot_stability_map.cpp sets
-  EXPECT_EQ(h, 760u);
+  EXPECT_EQ(h, 940u);
 }
 
 TEST(StabilityMap, TheContourRunsWhereLogRhoInterpolatesToZero) {
@@ -156,7 +156,7 @@ TEST(StabilityMap, TheGridMarginIsTheLastLatencyOfAnUnbrokenStableRun) {
   expect_rows(rows_of(read_text(g / "stability_map__gain_a__grid_margin_beyond.dat")), {{160, 0.1}});
   // gain_b: unstable (ρ = 1.02) at zero latency, so no margin at all, even though 50 ms is stable.
   expect_rows(rows_of(read_text(g / "stability_map__gain_b__grid_margin.dat")), {{}});
-  EXPECT_NE(read_text(g / "stability_map.gp").find("delay margin on the map's grid"), std::string::npos);
+  EXPECT_NE(read_text(g / "stability_map.gp").find("delay margin on the map's grid (per rate, every cell stable up to it)"), std::string::npos);
 }
 
 TEST(StabilityMap, TheOperatingPointAndTheExactMarginComeFromMarginsJson) {
