@@ -23,6 +23,7 @@ set(VISFORCE_TESTS
   analysis/test_certificate
   analysis/test_certify
   analysis/test_dissipation
+  analysis/test_margins
   io/test_overrides
   io/test_scenario
   io/test_scenario_dump

@@ -29,7 +29,7 @@ LoopState state(const Vec2& q, const Vec2& dq) { return ClosedLoop::initial_stat
 
 // Central differences: the step h = 1e-6 of each variable's scale balances the truncation error
 // (h² |f'''|, about 1e-12 relative) against the rounding (1e-16 |f| / h, about 1e-10 relative).
-constexpr double kStep = 1e-6;
+constexpr double kDefaultStep = 1e-6;
 
 }  // namespace
 
@@ -66,7 +66,7 @@ Equilibrium equilibrium(const Scenario& sc) {
   return e;
 }
 
-SampledLinearisation linearise_sampled_loop(const Scenario& scenario) {
+SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double step) {
   SampledLinearisation L;
   L.x_star = equilibrium(scenario);
   const Scenario sc = at_rest(scenario);
@@ -92,11 +92,11 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario) {
     Vec2 tp = tau, tm = tau;
     double h;
     if (i < 4) {
-      h = kStep * std::max(1.0, std::abs(x0[i]));
+      h = step * std::max(1.0, std::abs(x0[i]));
       xp[i] += h;
       xm[i] -= h;
     } else {
-      h = kStep * std::max(1.0, std::abs(tau[i - 4]));
+      h = step * std::max(1.0, std::abs(tau[i - 4]));
       tp[i - 4] += h;
       tm[i - 4] -= h;
     }
@@ -132,15 +132,15 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario) {
     Vec2 Fp = F0, Fm = F0;
     double cpl = c0, cmi = c0, h;
     if (i < 4) {
-      h = kStep * std::max(1.0, std::abs(x0[i]));
+      h = step * std::max(1.0, std::abs(x0[i]));
       xp[i] += h;
       xm[i] -= h;
     } else if (i < 6) {
-      h = kStep * std::max(1.0, std::abs(F0[i - 4]));
+      h = step * std::max(1.0, std::abs(F0[i - 4]));
       Fp[i - 4] += h;
       Fm[i - 4] -= h;
     } else {
-      h = kStep * std::max(1.0, std::abs(c0));
+      h = step * std::max(1.0, std::abs(c0));
       cpl += h;
       cmi -= h;
     }
@@ -162,7 +162,7 @@ std::vector<std::complex<double>> continuous_eigenvalues(const Scenario& scenari
   Eigen::Matrix4d J;
   for (int i = 0; i < 4; ++i) {
     LoopState xp = state(e.q, Vec2::Zero()), xm = xp, dp{}, dm{};
-    const double h = kStep * std::max(1.0, std::abs(xp[i]));
+    const double h = kDefaultStep * std::max(1.0, std::abs(xp[i]));
     xp[i] += h;
     xm[i] -= h;
     loop(xp, dp, 0.0);

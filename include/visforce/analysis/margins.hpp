@@ -65,7 +65,9 @@ struct SampledLinearisation {
   Eigen::Matrix<double, 2, 1> G_c;
 };
 
-SampledLinearisation linearise_sampled_loop(const Scenario& scenario);
+/// `step`: the relative step of the central differences (the default balances truncation, about
+/// step² relative, against rounding, about 1e-16 / step).
+SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double step = 1e-6);
 
 /// Φ for the scenario's `sensing` (required: throws std::invalid_argument without one).
 Monodromy monodromy(const Scenario& scenario);
