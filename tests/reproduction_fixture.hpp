@@ -97,6 +97,10 @@ struct Reproduction {
                                          << "  sensing.camera.rate: [30, 60]\n  sensing.camera.latency: [0, 0.05]\n";
     run({"sweep", "camera.yaml", "--threads", "1", "--out", "camera_sweep"});
     run({"plot", "--out", ".", "--figures", "sampling_map", "camera_sweep", "paper_l2_gain_a"});
+    // The margins of Gain A at 30 Hz on a small map, and the stability map with the sweep on it.
+    run({"margins", sc + "camera_30hz.yaml", "--out", "margins/paper_l2_gain_a", "--set", "analysis.margins.n_rates=4",
+         "--set", "analysis.margins.n_latencies=3"});
+    run({"plot", "--out", ".", "--figures", "stability_map", "margins/paper_l2_gain_a", "camera_sweep"});
     run({"plot", "--out", ".", "--figures", "xi,s,passivity,torques,image_plane", "paper_stability"});
     run({"plot", "--out", ".", "--figures", "z,gamma_map", "paper_l2_gain_a", "paper_l2_gain_a_unknown"});
     run({"plot", "--out", ".", "--figures", "arm", "paper_stability", "paper_l2_gain_a"});

@@ -281,7 +281,7 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   const std::string html = read_text(r.dir / "report.html");
   std::size_t images = 0;
   for (auto at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) ++images;
-  ASSERT_EQ(images, 10u);
+  ASSERT_EQ(images, 11u);  // nine figures of the runs, the sweep's sampling map, the stability map
   // A copy of the page with a script that, once everything has loaded, writes what it found into
   // the document: the number of images that decoded and the names of those that did not.
   std::string page = html;
@@ -304,7 +304,7 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   sh.insert(sh.end(), flags.begin(), flags.end());
   ASSERT_EQ(run_child_process("/bin/sh", sh, r.dir), 0) << read_text(r.dir / "chromium.log");
   const std::string dom = read_text(dom_file);
-  EXPECT_NE(dom.find("data-images=\"loaded 10 broken []\""), std::string::npos)
+  EXPECT_NE(dom.find("data-images=\"loaded 11 broken []\""), std::string::npos)
       << dom.substr(0, std::min<std::size_t>(dom.size(), 400));
 
   // A screenshot of the page as a reader sees it: a PNG of the window's size.
