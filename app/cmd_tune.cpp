@@ -1,8 +1,10 @@
 // `visforce tune`.
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "visforce/io/output.hpp"
@@ -34,35 +36,83 @@ nlohmann::ordered_json gains(const Vec2& K_xi, const Vec2& K_p, const std::optio
           {"gamma_region", gamma ? nlohmann::ordered_json(*gamma) : nlohmann::ordered_json()}};
 }
 
+nlohmann::ordered_json margin_json(const Margin& m) {
+  if (m.value) return *m.value;
+  return nullptr;
+}
+
+// The sampled loop's side of a set of gains: K_Fc, ρ at the scenario's rates and latency, the margin.
+void add_sampled(nlohmann::ordered_json& j, const Vec2& K_Fc, const std::optional<double>& rho,
+                 const std::optional<Margin>& margin) {
+  j["K_Fc"] = {K_Fc[0], K_Fc[1]};
+  if (rho) j["rho"] = *rho;
+  if (margin) {
+    j["camera_delay_margin"] = margin_json(*margin);
+    if (!margin->value) j["camera_delay_margin_reason"] = margin->reason;
+  }
+}
+
+std::string short_number(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+std::string ms(const std::optional<Margin>& m) {
+  if (!m) return "-";
+  if (m->value) return std::to_string(*m->value * 1e3) + " ms";
+  return "none (" + m->reason + ")";
+}
+
 }  // namespace
 
 Command add_tune(CLI::App& app) {
   struct Options : ScenarioOptions {
     std::string loop = to_string(TargetVelocity::unknown);
     std::vector<std::string> bounds;
+    std::string objective = "gamma";
+    bool tune_K_Fc = false;
+    double target_latency = TuneOptions{}.target_latency;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("tune", "choose K_xi and K_p that minimise the certified gamma over the region");
+  CLI::App* cmd = app.add_subcommand(
+      "tune", "choose K_xi and K_p that minimise the certified gamma over the region, or maximise the camera delay margin");
   o->add_to(cmd);
   cmd->add_option("--loop", o->loop, "known | unknown (default unknown, the implementable loop)");
   cmd->add_option("--bounds", o->bounds, "bounds on each gain, e.g. --bounds K_xi=[0.1,100] K_p=[0.1,100]")
       ->take_all();
+  cmd->add_option("--objective", o->objective,
+                  "gamma (default) | delay_margin: the sampled loop's camera delay margin, certified gamma <= analysis.gamma");
+  cmd->add_flag("--tune-K_Fc", o->tune_K_Fc, "tune K_Fc too (bounds K_Fc=[lo,hi], default [0.001,10])");
+  cmd->add_option("--target-latency", o->target_latency,
+                  "delay_margin: the surrogate's first target latency [s] (default 0.1), raised while reached");
   return {cmd, [o] {
             const auto loop = parse_enum<TargetVelocity>(o->loop);
             if (!loop) throw BadInput("--loop = " + o->loop + ": must be one of " + enum_choices<TargetVelocity>());
             TuneOptions t;
             t.loop = *loop;
+            if (o->objective != "gamma" && o->objective != "delay_margin") {
+              throw BadInput("--objective = " + o->objective + ": must be one of gamma, delay_margin");
+            }
+            t.objective = o->objective == "gamma" ? TuneObjective::gamma : TuneObjective::delay_margin;
+            t.tune_K_Fc = o->tune_K_Fc;
+            t.target_latency = o->target_latency;
             for (const std::string& b : o->bounds) {
               const auto eq = b.find('=');
               const std::string key = b.substr(0, eq);
               std::array<double, 2> range{};
-              if (eq == std::string::npos || (key != "K_xi" && key != "K_p") || !parse_bounds(b.substr(eq + 1), range)) {
-                throw BadInput("--bounds " + b + ": must read K_xi=[lo,hi] or K_p=[lo,hi]");
+              if (eq == std::string::npos || (key != "K_xi" && key != "K_p" && key != "K_Fc") || !parse_bounds(b.substr(eq + 1), range)) {
+                throw BadInput("--bounds " + b + ": must read K_xi=[lo,hi], K_p=[lo,hi] or K_Fc=[lo,hi]");
               }
-              (key == "K_xi" ? t.K_xi_bounds : t.K_p_bounds) = range;
+              (key == "K_xi" ? t.K_xi_bounds : key == "K_p" ? t.K_p_bounds : t.K_Fc_bounds) = range;
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            const auto start = std::chrono::steady_clock::now();
             const TuneResult r = tune(sc, t);
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            // The continuous loop's tune.json keeps its keys; the sampled loop's are added beside them.
+            const bool sampled = sc.sensing.has_value();
             const std::filesystem::path dir = o->output_dir(r.tuned.name);
             nlohmann::ordered_json j;
             j["scenario"] = sc.name;
@@ -71,17 +121,59 @@ Command add_tune(CLI::App& app) {
             j["before"] = gains(r.K_xi_before, r.K_p_before, r.gamma_before);
             j["after"] = gains(r.K_xi, r.K_p, r.gamma_after);
             j["evaluations"] = r.evaluations;
+            if (sampled || t.objective != TuneObjective::gamma) {
+              j["objective"] = o->objective;
+              j["bounds"]["K_Fc"] = t.tune_K_Fc ? nlohmann::ordered_json(t.K_Fc_bounds) : nlohmann::ordered_json("fixed");
+              j["certificate"] = "Theorem 2 over analysis.region for the continuous loop";
+              if (sc.gamma) j["gamma_bound"] = *sc.gamma;
+              add_sampled(j["before"], r.K_Fc_before, r.rho_before, r.margin_before);
+              add_sampled(j["after"], r.K_Fc, r.rho_after, r.margin_after);
+              if (t.objective == TuneObjective::delay_margin) {
+                j["target_latency"] = r.target_latency;
+                j["feasible"] = r.feasible;
+              }
+              j["continuous_optimum_cut"] = r.continuous_optimum_cut;
+              if (r.continuous_optimum_cut) {
+                j["continuous_optimum"] = {{"K_xi", {r.K_xi_continuous[0], r.K_xi_continuous[1]}},
+                                           {"K_p", {r.K_p_continuous[0], r.K_p_continuous[1]}},
+                                           {"rho", r.rho_continuous}};
+              }
+              j["seconds"] = seconds;
+            }
             const std::filesystem::path yaml = dir / (r.tuned.name + ".yaml");
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "tune.json", j.dump(2) + "\n");
             write_file_atomically(yaml, scenario_to_yaml(r.tuned));
+            if (sampled) write_file_atomically(dir / "tradeoff.csv", tradeoff_csv(r));
             auto g = [](const std::optional<double>& v) {
               return v ? std::to_string(*v) : std::string("none (not certifiable)");
             };
             std::cout << sc.name << ", " << o->loop << " loop, gamma over the region: " << g(r.gamma_before)
                       << " -> " << g(r.gamma_after) << "\n  K_xi = [" << r.K_xi[0] << ", " << r.K_xi[1]
                       << "], K_p = [" << r.K_p[0] << ", " << r.K_p[1] << "]  (" << r.evaluations
-                      << " evaluations)\n-> " << yaml.string() << "\n";
+                      << " evaluations)\n";
+            if (sampled || t.objective != TuneObjective::gamma) {
+              std::cout << "  K_Fc = [" << r.K_Fc[0] << ", " << r.K_Fc[1] << "]"
+                        << (t.tune_K_Fc ? "" : " (fixed)") << "\n  gamma is Theorem 2's certificate of the continuous loop"
+                        << (sc.gamma && t.objective == TuneObjective::delay_margin
+                                ? ", kept <= analysis.gamma = " + std::to_string(*sc.gamma)
+                                : std::string())
+                        << "\n  sampled loop at its rates and latency: rho " << (r.rho_before ? short_number(*r.rho_before) : "-")
+                        << " -> " << (r.rho_after ? short_number(*r.rho_after) : "-")
+                        << "\n  camera delay margin (exact): " << ms(r.margin_before) << " -> " << ms(r.margin_after) << "\n";
+              if (!r.feasible) {
+                std::cout << "  no gains within the bounds reached gamma <= analysis.gamma with rho < 1: the gains above "
+                             "are the least infeasible found, not an answer\n";
+              }
+              if (r.continuous_optimum_cut) {
+                std::cout << "  the continuous optimum (K_xi = [" << r.K_xi_continuous[0] << ", " << r.K_xi_continuous[1]
+                          << "], K_p = [" << r.K_p_continuous[0] << ", " << r.K_p_continuous[1]
+                          << "]) was cut: its sampled loop has rho = " << r.rho_continuous << " >= 1\n";
+              }
+              std::cout << "  " << seconds << " s\n";
+              if (sampled) std::cout << "-> " << (dir / "tradeoff.csv").string() << "\n";
+            }
+            std::cout << "-> " << yaml.string() << "\n";
             return kOk;
           }};
 }

@@ -6,33 +6,99 @@
 
 #include <nlopt.hpp>
 
+#include "analysis/tune_sampled.hpp"
 #include "visforce/analysis/certificate.hpp"
 
 namespace visforce {
 namespace {
 
-struct Objective {
-  const Scenario* sc;
-  TargetVelocity loop;
-  TwoLinkArm arm;
-  int evaluations = 0;
+using tune_detail::margin_length;
 
-  ConfigurationScan scan(const Vec2& K_xi, const Vec2& K_p) const {
-    ControllerParameters c = sc->controller;
-    c.K_xi = K_xi;
-    c.K_p = K_p;
-    return scan_region(DissipationModel::from(c, sc->weights, loop), arm, sc->region, std::nullopt);
+struct Gains {
+  Vec2 K_xi, K_p, K_Fc;
+};
+
+struct Objective {
+  Objective(const Scenario& scenario, const TuneOptions& options)
+      : sc(&scenario), o(&options), arm(scenario.controller.arm) {}
+  const Scenario* sc;
+  const TuneOptions* o;
+  TwoLinkArm arm;
+  double max_latency = 0.5;  ///< analysis.margins.max_latency
+  bool require_stable = false;  ///< with sensing: ρ < 1 at the scenario's rates and latency
+  double target_latency = 0;    ///< delay_margin's surrogate
+  int evaluations = 0;
+  // Certified points seen, for the trade-off: the gains, γ, ρ and the score the search saw.
+  std::vector<TunePoint> seen;
+  std::vector<double> seen_score;
+
+  Gains gains(const std::vector<double>& x) const {
+    Gains g{Vec2(std::pow(10.0, x[0]), std::pow(10.0, x[1])), Vec2(std::pow(10.0, x[2]), std::pow(10.0, x[3])),
+            sc->controller.K_Fc};
+    if (x.size() == 6) g.K_Fc = Vec2(std::pow(10.0, x[4]), std::pow(10.0, x[5]));
+    return g;
   }
 
-  // The region's certified γ. Where some configuration has no γ, a penalty above any γ that grows
-  // with the share of such configurations, so that the search is led towards certifiable gains.
+  Scenario with(const Gains& g) const {
+    Scenario s = *sc;
+    s.controller.K_xi = g.K_xi;
+    s.controller.K_p = g.K_p;
+    s.controller.K_Fc = g.K_Fc;
+    s.controller.target_velocity = o->loop;
+    return s;
+  }
+
+  ConfigurationScan scan(const Gains& g) const {
+    ControllerParameters c = sc->controller;
+    c.K_xi = g.K_xi;
+    c.K_p = g.K_p;
+    c.K_Fc = g.K_Fc;
+    return scan_region(DissipationModel::from(c, sc->weights, o->loop), arm, sc->region, std::nullopt);
+  }
+
+  double rho(const Gains& g) const { return monodromy(linearise_sampled_loop(with(g)), *sc->sensing).rho; }
+
+  Margin margin(const Gains& g) const {
+    return camera_delay_margin(linearise_sampled_loop(with(g)), *sc->sensing, max_latency);
+  }
+
+  void record(const Gains& g, double gamma, double rho, double score) {
+    TunePoint p;
+    p.K_xi = g.K_xi;
+    p.K_p = g.K_p;
+    p.K_Fc = g.K_Fc;
+    p.gamma = gamma;
+    p.rho = rho;
+    seen.push_back(p);
+    seen_score.push_back(score);
+  }
+
+  // Minimised. Infeasible points get penalties above every feasible value, ordered so that the
+  // search is led back: not certifiable (1e6..2e6, by the share of such configurations) above
+  // unstable at the operating point (1e5..1e6, by ln ρ) above γ over analysis.gamma (1e4..).
   double operator()(const std::vector<double>& x) {
     ++evaluations;
-    const ConfigurationScan s = scan(Vec2(std::pow(10.0, x[0]), std::pow(10.0, x[1])),
-                                     Vec2(std::pow(10.0, x[2]), std::pow(10.0, x[3])));
-    if (const auto g = s.gamma_min()) return *g;
-    const double share = s.used ? static_cast<double>(s.not_certifiable) / static_cast<double>(s.used) : 1.0;
-    return 1e6 * (1.0 + share);
+    const Gains g = gains(x);
+    const ConfigurationScan s = scan(g);
+    const auto gamma = s.gamma_min();
+    if (!gamma) {
+      const double share = s.used ? static_cast<double>(s.not_certifiable) / static_cast<double>(s.used) : 1.0;
+      return 1e6 * (1.0 + share);
+    }
+    if (o->objective == TuneObjective::gamma) {
+      if (!require_stable) return *gamma;
+      const double r = rho(g);
+      record(g, *gamma, r, r);
+      if (r >= 1.0) return 1e5 * (1.0 + std::min(std::log(r), 9.0));
+      return *gamma;
+    }
+    if (*gamma > *sc->gamma) return 1e4 * (1.0 + (*gamma - *sc->gamma) / *sc->gamma);
+    const SampledLinearisation lin = linearise_sampled_loop(with(g));
+    const double r = monodromy(lin, *sc->sensing).rho;
+    const double w = tune_detail::worst_log_rho(lin, *sc->sensing, target_latency);
+    record(g, *gamma, r, w);
+    // Unstable where the scenario runs: never an answer, whatever its margin elsewhere.
+    return r >= 1.0 ? w + 100.0 : w;
   }
 };
 
@@ -47,32 +113,64 @@ void check_bounds(const std::array<double, 2>& b, const char* name) {
   }
 }
 
+void check_inputs(const Scenario& sc, const TuneOptions& o) {
+  check_bounds(o.K_xi_bounds, "K_xi");
+  check_bounds(o.K_p_bounds, "K_p");
+  if (o.tune_K_Fc) check_bounds(o.K_Fc_bounds, "K_Fc");
+  if (o.objective != TuneObjective::delay_margin) return;
+  if (!sc.sensing) {
+    throw std::invalid_argument(
+        "sensing: missing: --objective delay_margin maximises the sampled loop's camera delay margin (add a sensing section)");
+  }
+  if (!sc.gamma) {
+    throw std::invalid_argument("analysis.gamma: missing: --objective delay_margin keeps the certified gamma at most analysis.gamma");
+  }
+  const double max_latency = sc.margins.value_or(MarginsOptions{}).max_latency;
+  if (!(std::isfinite(o.target_latency) && o.target_latency > 0 && o.target_latency <= max_latency)) {
+    throw std::invalid_argument("--target-latency = " + std::to_string(o.target_latency) +
+                                ": must lie in (0, analysis.margins.max_latency = " + std::to_string(max_latency) + "]");
+  }
+}
+
 }  // namespace
 
 TuneResult tune(const Scenario& sc, const TuneOptions& o) {
-  check_bounds(o.K_xi_bounds, "K_xi");
-  check_bounds(o.K_p_bounds, "K_p");
-  Objective f{&sc, o.loop, TwoLinkArm(sc.controller.arm)};
+  check_inputs(sc, o);
+  Objective f(sc, o);
+  f.max_latency = sc.margins.value_or(MarginsOptions{}).max_latency;
+  f.target_latency = o.target_latency;
+  const bool sampled = sc.sensing.has_value();
   TuneResult r;
-  r.K_xi_before = sc.controller.K_xi;
-  r.K_p_before = sc.controller.K_p;
-  r.gamma_before = f.scan(r.K_xi_before, r.K_p_before).gamma_min();
+  r.objective = o.objective;
+  const Gains before{sc.controller.K_xi, sc.controller.K_p, sc.controller.K_Fc};
+  r.K_xi_before = before.K_xi;
+  r.K_p_before = before.K_p;
+  r.K_Fc_before = before.K_Fc;
+  r.gamma_before = f.scan(before).gamma_min();
+  if (sampled) {
+    r.rho_before = f.rho(before);
+    r.margin_before = f.margin(before);
+  }
 
   // Gains span decades: search their logarithms.
-  const std::vector<double> lo = {std::log10(o.K_xi_bounds[0]), std::log10(o.K_xi_bounds[0]),
-                                  std::log10(o.K_p_bounds[0]), std::log10(o.K_p_bounds[0])};
-  const std::vector<double> hi = {std::log10(o.K_xi_bounds[1]), std::log10(o.K_xi_bounds[1]),
-                                  std::log10(o.K_p_bounds[1]), std::log10(o.K_p_bounds[1])};
-  std::vector<double> x(4);
-  for (int i = 0; i < 4; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
-  double best = 0;
+  const int n = o.tune_K_Fc ? 6 : 4;
+  std::vector<double> lo = {std::log10(o.K_xi_bounds[0]), std::log10(o.K_xi_bounds[0]),
+                            std::log10(o.K_p_bounds[0]), std::log10(o.K_p_bounds[0])};
+  std::vector<double> hi = {std::log10(o.K_xi_bounds[1]), std::log10(o.K_xi_bounds[1]),
+                            std::log10(o.K_p_bounds[1]), std::log10(o.K_p_bounds[1])};
+  if (o.tune_K_Fc) {
+    lo.insert(lo.end(), 2, std::log10(o.K_Fc_bounds[0]));
+    hi.insert(hi.end(), 2, std::log10(o.K_Fc_bounds[1]));
+  }
+  std::vector<double> x(n);
   auto run = [&](nlopt::algorithm algorithm, int evaluations) {
-    nlopt::opt opt(algorithm, 4);
+    nlopt::opt opt(algorithm, n);
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
     opt.set_min_objective(call, &f);
     opt.set_maxeval(evaluations);
     opt.set_xtol_rel(1e-6);
+    double best = 0;
     try {
       opt.optimize(x, best);
     } catch (const nlopt::roundoff_limited&) {
@@ -82,23 +180,108 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
   // The objective is a maximum over a grid: continuous, but not smooth where the worst
   // configuration changes. DIRECT-L needs no gradient and searches the whole box; Subplex then
   // polishes from its optimum without assuming smoothness.
-  run(nlopt::GN_DIRECT_L, o.global_evaluations);
-  run(nlopt::LN_SBPLX, o.local_evaluations);
-  r.evaluations = f.evaluations;
-
-  r.K_xi = Vec2(std::pow(10.0, x[0]), std::pow(10.0, x[1]));
-  r.K_p = Vec2(std::pow(10.0, x[2]), std::pow(10.0, x[3]));
-  r.gamma_after = f.scan(r.K_xi, r.K_p).gamma_min();
-  // Never hand back gains worse than those given.
-  if (r.gamma_before && (!r.gamma_after || *r.gamma_after > *r.gamma_before)) {
-    r.K_xi = r.K_xi_before;
-    r.K_p = r.K_p_before;
-    r.gamma_after = r.gamma_before;
+  auto search = [&] {
+    for (int i = 0; i < n; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
+    run(nlopt::GN_DIRECT_L, o.global_evaluations);
+    run(nlopt::LN_SBPLX, o.local_evaluations);
+  };
+  search();
+  Gains g = f.gains(x);
+  if (o.objective == TuneObjective::gamma && sampled) {
+    // The continuous optimum first; only when its sampled loop is unstable, again with ρ < 1 required.
+    const double rho = f.rho(g);
+    if (rho >= 1.0) {
+      r.continuous_optimum_cut = true;
+      r.K_xi_continuous = g.K_xi;
+      r.K_p_continuous = g.K_p;
+      r.K_Fc_continuous = g.K_Fc;
+      r.rho_continuous = rho;
+      f.require_stable = true;
+      search();
+      g = f.gains(x);
+    }
   }
+  if (o.objective == TuneObjective::delay_margin) {
+    // The surrogate sees latencies up to the target only: while the optimum's exact margin reaches
+    // it, raise the target and polish from there; keep the longest exact margin found.
+    double best = margin_length(f.margin(g), f.max_latency);
+    for (int round = 0; round < 4 && best >= f.target_latency - 1e-9 && f.target_latency < f.max_latency; ++round) {
+      f.target_latency = std::min(f.max_latency, 1.5 * f.target_latency);
+      run(nlopt::LN_SBPLX, o.local_evaluations);
+      const Gains h = f.gains(x);
+      const auto gamma = f.scan(h).gamma_min();
+      const double m = margin_length(f.margin(h), f.max_latency);
+      if (!gamma || *gamma > *sc.gamma || f.rho(h) >= 1.0 || m <= best) break;
+      g = h;
+      best = m;
+    }
+    r.target_latency = f.target_latency;
+  }
+  r.evaluations = f.evaluations;
+  r.K_xi = g.K_xi;
+  r.K_p = g.K_p;
+  r.K_Fc = g.K_Fc;
+  r.gamma_after = f.scan(g).gamma_min();
+  if (sampled) {
+    r.rho_after = f.rho(g);
+    r.margin_after = f.margin(g);
+  }
+
+  // Never hand back gains worse than those given.
+  auto keep_before = [&] {
+    r.K_xi = before.K_xi;
+    r.K_p = before.K_p;
+    r.K_Fc = before.K_Fc;
+    r.gamma_after = r.gamma_before;
+    r.rho_after = r.rho_before;
+    r.margin_after = r.margin_before;
+  };
+  const bool before_stable = !sampled || *r.rho_before < 1.0;
+  const bool after_stable = !sampled || *r.rho_after < 1.0;
+  if (o.objective == TuneObjective::gamma) {
+    if (r.gamma_before && before_stable && (!r.gamma_after || !after_stable || *r.gamma_after > *r.gamma_before)) {
+      keep_before();
+    }
+  } else {
+    const bool before_ok = r.gamma_before && *r.gamma_before <= *sc.gamma && before_stable;
+    const bool after_ok = r.gamma_after && *r.gamma_after <= *sc.gamma && after_stable;
+    r.feasible = after_ok || before_ok;
+    if (before_ok && (!after_ok || margin_length(*r.margin_after, f.max_latency) <
+                                       margin_length(*r.margin_before, f.max_latency))) {
+      keep_before();
+    }
+  }
+
+  if (sampled) {
+    // The trade-off: the points best in (γ, the score the search saw), then the given and the
+    // tuned gains, each with its exact margin.
+    std::vector<double> gammas, scores;
+    for (std::size_t i = 0; i < f.seen.size(); ++i) {
+      gammas.push_back(f.seen[i].gamma);
+      scores.push_back(f.seen_score[i]);
+    }
+    for (const std::size_t i : tune_detail::pareto(gammas, scores, 30)) r.tradeoff.push_back(f.seen[i]);
+    auto add = [&](const Gains& h, const std::optional<double>& gamma, const std::optional<double>& rho) {
+      if (!gamma) return;
+      TunePoint p;
+      p.K_xi = h.K_xi;
+      p.K_p = h.K_p;
+      p.K_Fc = h.K_Fc;
+      p.gamma = *gamma;
+      p.rho = *rho;
+      r.tradeoff.push_back(p);
+    };
+    add(before, r.gamma_before, r.rho_before);
+    add(Gains{r.K_xi, r.K_p, r.K_Fc}, r.gamma_after, r.rho_after);
+    for (TunePoint& p : r.tradeoff) p.delay_margin = f.margin(Gains{p.K_xi, p.K_p, p.K_Fc});
+    tune_detail::mark_frontier(r.tradeoff, f.max_latency);
+  }
+
   r.tuned = sc;
   r.tuned.name = sc.name + "_tuned";
   r.tuned.controller.K_xi = r.K_xi;
   r.tuned.controller.K_p = r.K_p;
+  r.tuned.controller.K_Fc = r.K_Fc;
   r.tuned.controller.target_velocity = o.loop;
   // The tuned γ, rounded up to 4 significant digits, so that certify confirms P(γ) ⪰ 0 with margin.
   if (r.gamma_after) {

@@ -1,32 +1,75 @@
 #pragma once
-// `visforce tune`: the gains K_ξ and K_p (K_Fc and ε fixed) that minimise the certified γ over the
-// scenario's region, within bounds on each gain.
+// `visforce tune`: the gains K_ξ and K_p (and, if asked, K_Fc; ε fixed) that minimise the certified γ
+// over the scenario's region, or that maximise the sampled loop's camera delay margin while that γ
+// stays within analysis.gamma, within bounds on each gain.
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "visforce/analysis/margins.hpp"
 #include "visforce/sim/scenario.hpp"
 
 namespace visforce {
 
+enum class TuneObjective {
+  gamma,         ///< minimise the region's certified γ (Theorem 2)
+  delay_margin,  ///< maximise the camera delay margin subject to that γ <= analysis.gamma
+};
+
 struct TuneOptions {
+  TuneObjective objective = TuneObjective::gamma;
   TargetVelocity loop = TargetVelocity::unknown;
   std::array<double, 2> K_xi_bounds{0.1, 100.0};  ///< each element of K_ξ lies in [lo, hi]
   std::array<double, 2> K_p_bounds{0.1, 100.0};   ///< each element of K_p lies in [lo, hi]
+  bool tune_K_Fc = false;                         ///< else K_Fc stays the scenario's
+  std::array<double, 2> K_Fc_bounds{1e-3, 10.0};  ///< each element of K_Fc lies in [lo, hi]
+  /// delay_margin: the surrogate is the largest ρ over latencies in [0, target_latency] [s]; raised
+  /// while the exact margin of the optimum reaches it.
+  double target_latency = 0.1;
   int global_evaluations = 400;                   ///< NLopt GN_DIRECT_L
   int local_evaluations = 300;                    ///< NLopt LN_SBPLX, from the global optimum
 };
 
+/// One set of gains the search evaluated, for the trade-off between γ and the delay margin.
+struct TunePoint {
+  Vec2 K_xi, K_p, K_Fc;
+  double gamma = 0;                   ///< the region's certified γ
+  double rho = 0;                     ///< ρ at the scenario's rates and latency
+  Margin delay_margin;                ///< exact, at the scenario's control and camera rates
+  bool frontier = false;              ///< no other point has both a lower γ and a longer margin
+};
+
 struct TuneResult {
-  Vec2 K_xi_before, K_p_before, K_xi, K_p;
+  TuneObjective objective = TuneObjective::gamma;
+  Vec2 K_xi_before, K_p_before, K_Fc_before, K_xi, K_p, K_Fc;
   std::optional<double> gamma_before;  ///< the region's certified γ; none if not certifiable
   std::optional<double> gamma_after;
   int evaluations = 0;
   Scenario tuned;                      ///< the scenario with the tuned gains, named <name>_tuned
+
+  // With a `sensing` section only: the sampled loop at the scenario's rates and latency.
+  std::optional<double> rho_before, rho_after;
+  std::optional<Margin> margin_before, margin_after;  ///< exact camera delay margins
+  /// The optimum without the constraint ρ < 1 had ρ >= 1 and was dropped (its gains and ρ).
+  bool continuous_optimum_cut = false;
+  Vec2 K_xi_continuous, K_p_continuous, K_Fc_continuous;
+  double rho_continuous = 0;
+  /// delay_margin: the result has γ <= analysis.gamma and ρ < 1; false when no evaluated gains did
+  /// (the result is then the least infeasible point the search found, not an answer).
+  bool feasible = true;
+  double target_latency = 0;           ///< delay_margin: the surrogate's last target [s]
+  std::vector<TunePoint> tradeoff;     ///< evaluated points with exact margins, by increasing γ
 };
 
 /// Works on the controller's model alone and never simulates, so the gains it finds hold whichever
-/// plant the scenario names. Throws std::invalid_argument naming the bound when lo <= 0 or lo > hi.
+/// plant the scenario names. Throws std::invalid_argument naming the key when a bound has lo <= 0
+/// or lo > hi, or when delay_margin lacks `sensing` or analysis.gamma. The sampled loop is that of
+/// the analytic model linearised at its equilibrium (visforce margins).
 TuneResult tune(const Scenario& scenario, const TuneOptions& options);
+
+/// tradeoff.csv: K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier; delay_margin is
+/// empty where the margin has no value (unstable at zero latency, or stable up to max_latency).
+std::string tradeoff_csv(const TuneResult& result);
 
 }  // namespace visforce
