@@ -23,6 +23,7 @@ set(VISFORCE_TESTS
   analysis/test_certificate
   analysis/test_certify
   analysis/test_dissipation
+  analysis/test_tune
   io/test_overrides
   io/test_scenario
   io/test_scenario_dump
@@ -44,7 +45,7 @@ set(VISFORCE_TESTS
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
 # the full worst-case search) and so run as one process each.
-set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify)
+set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify analysis/test_tune)
 
 foreach(path IN LISTS VISFORCE_TESTS)
   get_filename_component(name ${path} NAME)

@@ -1,0 +1,162 @@
+// `visforce tune` on the sampled loop: the delay margin objective, the filter ρ < 1 on the γ
+// objective, and tradeoff.csv. Evaluation counts are small: these check what the search guarantees
+// (constraints, never worse than the start), not how far it gets.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "visforce/analysis/certificate.hpp"
+#include "visforce/analysis/margins.hpp"
+#include "visforce/analysis/tune.hpp"
+#include "visforce/io/scenario_file.hpp"
+
+namespace visforce {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scenario scenario(const std::string& name, const std::vector<std::string>& sets = {}) {
+  return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/" + name + ".yaml", sets);
+}
+
+TuneOptions small(TuneObjective objective, TargetVelocity loop) {
+  TuneOptions o;
+  o.objective = objective;
+  o.loop = loop;
+  o.global_evaluations = 80;
+  o.local_evaluations = 40;
+  return o;
+}
+
+// The region's certified γ of a scenario's gains, computed here from the certificate alone.
+std::optional<double> region_gamma(const Scenario& sc) {
+  return scan_region(DissipationModel::from(sc.controller, sc.weights, sc.controller.target_velocity),
+                     TwoLinkArm(sc.controller.arm), sc.region, std::nullopt)
+      .gamma_min();
+}
+
+double exact_margin(const Scenario& sc) {
+  const Margin m = camera_delay_margin(linearise_sampled_loop(sc), *sc.sensing, 0.5);
+  return m.value.value_or(m.reason.rfind("unstable", 0) == 0 ? 0.0 : 0.5);
+}
+
+// camera_30hz's known loop (Gain A, 1 kHz, 30 Hz, 33 ms), tuned for its delay margin; shared.
+const TuneResult& delay_tuned() {
+  static const TuneResult r = tune(scenario("camera_30hz"), small(TuneObjective::delay_margin, TargetVelocity::known));
+  return r;
+}
+
+TEST(TuneDelayMargin, TheExactMarginIsNoShorterThanTheStartAndTheGammaBoundHolds) {
+  const Scenario start = scenario("camera_30hz");
+  const TuneResult& r = delay_tuned();
+  ASSERT_TRUE(r.feasible);
+  // Margins are crossing points of the schedule, computed exactly: compared without tolerance.
+  EXPECT_GE(exact_margin(r.tuned), exact_margin(start));
+  // The constraint, recomputed from the tuned scenario as written (not from the search's record);
+  // the written γ is the certified one rounded up, so both are bounded by analysis.gamma.
+  const auto gamma = region_gamma(r.tuned);
+  ASSERT_TRUE(gamma.has_value());
+  EXPECT_LE(*gamma, *start.gamma);
+  ASSERT_TRUE(r.tuned.gamma.has_value());
+  EXPECT_LE(*r.tuned.gamma, *start.gamma);
+  // Stable where the scenario runs.
+  EXPECT_LT(monodromy(r.tuned).rho, 1.0);
+}
+
+TEST(TuneDelayMargin, TradeoffCsvIsWellFormedAndItsFrontierTradesGammaForMargin) {
+  const TuneResult& r = delay_tuned();
+  std::istringstream in(tradeoff_csv(r));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier");
+  std::vector<std::pair<double, double>> frontier;  // (γ, margin)
+  double last_gamma = -1;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 10u) << line;
+    const double gamma = std::stod(cells[6]);
+    EXPECT_GE(gamma, last_gamma) << "rows by increasing gamma";
+    EXPECT_LE(gamma, 5.54) << "only points within analysis.gamma";
+    last_gamma = gamma;
+    ASSERT_TRUE(cells[9] == "0" || cells[9] == "1") << line;
+    if (cells[9] == "1" && !cells[8].empty()) frontier.emplace_back(gamma, std::stod(cells[8]));
+  }
+  EXPECT_GE(rows, 2);  // at least the given and the tuned gains
+  ASSERT_FALSE(frontier.empty());
+  // Along the frontier a longer margin costs a higher γ: margins strictly increase with γ.
+  for (std::size_t i = 1; i < frontier.size(); ++i) EXPECT_GT(frontier[i].second, frontier[i - 1].second);
+}
+
+TEST(TuneGamma, TheFilterRhoBelowOneCutsTheContinuousOptimumThatDivergesAt1kHz) {
+  // paper_l2_gain_a's implementable loop through a 1 kHz controller and a 30 Hz camera without
+  // latency. The reference check: the continuous optimum K_ξ = [100, 100],
+  // K_p = [4.63, 24.2] diverges within 12 ms at 1 kHz (K_ξ T / M₂₂ ≈ 3.3 > 2).
+  const Scenario sc = scenario("paper_l2_gain_a", {"sensing.control_rate=1000", "sensing.camera.rate=30",
+                                                   "controller.target_velocity=unknown"});
+  Scenario reference = sc;
+  reference.controller.K_xi = Vec2(100, 100);
+  reference.controller.K_p = Vec2(4.63, 24.2);
+  ASSERT_GT(monodromy(reference).rho, 1.0) << "the precondition: that optimum is unstable at 1 kHz";
+
+  TuneOptions o = small(TuneObjective::gamma, TargetVelocity::unknown);
+  o.global_evaluations = 400;  // the continuous optimum must be found to be cut: the default count
+  o.local_evaluations = 100;
+  const TuneResult r = tune(sc, o);
+  EXPECT_TRUE(r.continuous_optimum_cut);
+  Scenario continuous = sc;
+  continuous.controller.K_xi = r.K_xi_continuous;
+  continuous.controller.K_p = r.K_p_continuous;
+  EXPECT_GE(monodromy(continuous).rho, 1.0);
+  EXPECT_LT(monodromy(r.tuned).rho, 1.0);
+  ASSERT_TRUE(region_gamma(r.tuned).has_value());
+}
+
+TEST(TuneDelayMargin, RefusesAScenarioWithoutSensingOrGammaNamingTheKey) {
+  const TuneOptions o = small(TuneObjective::delay_margin, TargetVelocity::known);
+  try {
+    tune(scenario("paper_l2_gain_a"), o);
+    ADD_FAILURE() << "no sensing: must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensing"), std::string::npos) << e.what();
+  }
+  Scenario no_gamma = scenario("camera_30hz");
+  no_gamma.gamma.reset();
+  try {
+    tune(no_gamma, o);
+    ADD_FAILURE() << "no analysis.gamma: must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("analysis.gamma"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TuneCli, DelayMarginWithoutSensingExitsTwoNamingTheKey) {
+  const fs::path out = fs::temp_directory_path() / ("visforce_tune_out_" + std::to_string(::getpid()));
+  const fs::path err = fs::temp_directory_path() / ("visforce_tune_err_" + std::to_string(::getpid()));
+  for (const auto& [args, key] : std::vector<std::pair<std::string, std::string>>{
+           {"paper_l2_gain_a.yaml --objective delay_margin", "sensing"},
+           {"camera_30hz.yaml --objective margin", "--objective"},
+           {"camera_30hz.yaml --objective delay_margin --target-latency 0", "--target-latency"}}) {
+    const std::string cmd = std::string(VISFORCE_CLI) + " tune " VISFORCE_SOURCE_DIR "/scenarios/" + args +
+                            " --out " + out.string() + " > /dev/null 2> " + err.string();
+    const int raw = std::system(cmd.c_str());
+    std::ifstream in(err);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 2) << args << "\n" << text;
+    EXPECT_NE(text.find(key), std::string::npos) << args << "\n" << text;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  fs::remove(err);
+}
+
+}  // namespace
+}  // namespace visforce
