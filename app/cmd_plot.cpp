@@ -35,7 +35,7 @@ Command add_plot(CLI::App& app) {
   cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default .)");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,
-                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map "
+                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map,tradeoff "
                   "(default: all with data)");
   return {cmd, [o] {
             PlotOptions p;
@@ -51,8 +51,11 @@ Command add_plot(CLI::App& app) {
             std::vector<RunData> runs;
             std::vector<SweepData> sweeps;
             std::vector<MarginsData> margins;
+            std::vector<TuneData> tunes;
             for (const std::string& d : o->dirs) {
-              if (is_margins_folder(d)) {
+              if (is_tune_folder(d)) {
+                tunes.push_back(load_tune(d));
+              } else if (is_margins_folder(d)) {
                 margins.push_back(load_margins(d));
               } else if (is_sweep_folder(d)) {
                 sweeps.push_back(load_sweep(d));
@@ -60,7 +63,7 @@ Command add_plot(CLI::App& app) {
                 runs.push_back(load_run(d));
               }
             }
-            const auto files = plot_runs(runs, p, sweeps, margins);
+            const auto files = plot_runs(runs, p, sweeps, margins, tunes);
             std::size_t figures = 0;
             for (const auto& f : files) {
               const std::string ext = f.extension().string();

@@ -329,7 +329,7 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
 const std::vector<std::string>& figure_names() {
   static const std::vector<std::string> names = {"xi",          "s",   "z",         "passivity",   "torques",
                                                   "image_plane", "arm", "gamma_map", "sampling_map",
-                                                  "stability_map"};
+                                                  "stability_map", "tradeoff"};
   return names;
 }
 
@@ -398,16 +398,17 @@ SweepData load_sweep(const std::filesystem::path& dir) {
 
 std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o,
                                              const std::vector<SweepData>& sweeps,
-                                             const std::vector<MarginsData>& margins) {
-  if (runs.empty() && sweeps.empty() && margins.empty()) {
-    throw std::invalid_argument("no run, sweep or margins folder given");
+                                             const std::vector<MarginsData>& margins,
+                                             const std::vector<TuneData>& tunes) {
+  if (runs.empty() && sweeps.empty() && margins.empty() && tunes.empty()) {
+    throw std::invalid_argument("no run, sweep, margins or tune folder given");
   }
   const auto& known = figure_names();
   for (const std::string& f : o.figures) {
     if (std::find(known.begin(), known.end(), f) == known.end()) {
       throw std::invalid_argument("--figures " + f +
                                   ": not a figure (xi, s, z, passivity, torques, image_plane, arm, gamma_map, "
-                                  "sampling_map, stability_map)");
+                                  "sampling_map, stability_map, tradeoff)");
     }
   }
   // Data files are named after the run folders, so two folders of one name would overwrite each other.
@@ -436,6 +437,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "gamma_map") return any_map;
     if (f == "sampling_map") return !sweeps.empty();
     if (f == "stability_map") return !margins.empty();
+    if (f == "tradeoff") return !tunes.empty();
     return !runs.empty();
   };
   std::vector<std::string> figures = o.figures;
@@ -456,6 +458,9 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "stability_map") {
       throw std::invalid_argument("--figures stability_map: no margins folder (with margins.json) given");
     }
+    if (f == "tradeoff") {
+      throw std::invalid_argument("--figures tradeoff: no tune folder (with tradeoff.csv) given");
+    }
     throw std::invalid_argument("--figures " + f + ": no run folder (with summary.json) given");
   }
   std::filesystem::create_directories(o.out_dir / kScriptFolder);
@@ -472,6 +477,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "gamma_map") plot_gamma_map(rs, o, written);
     if (f == "sampling_map") plot_sampling_map(rs, sweeps, o, written);
     if (f == "stability_map") plot_stability_map(margins, sweeps, o, written);
+    if (f == "tradeoff") plot_tradeoff(tunes, o, written);
   }
   return written;
 }

@@ -64,4 +64,6 @@ void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vecto
 void plot_stability_map(const std::vector<MarginsData>& margins, const std::vector<SweepData>& sweeps,
                         const PlotOptions& o, std::vector<std::filesystem::path>& written);
 
+void plot_tradeoff(const std::vector<TuneData>& tunes, const PlotOptions& o, std::vector<std::filesystem::path>& written);
+
 }  // namespace visforce::plot_detail

@@ -33,6 +33,9 @@ FigureFormat parse_figure_format(const std::string& name);
 ///                             rate, latency), one panel per margins folder: the ρ = 1 contour, the
 ///                             operating point, the delay margin on the map's grid and, with a sweep
 ///                             of the same scenario, each simulated cell converged or diverged
+///   tradeoff    tradeoff      a tune folder's certified γ against the exact camera delay margin over
+///                             the points of tradeoff.csv, the frontier joined, the given and the
+///                             tuned gains marked, the bound analysis.gamma drawn
 const std::vector<std::string>& figure_names();
 /// The file name (without extension) of a figure, e.g. "fig4_xi" for "xi".
 std::string figure_file(const std::string& figure);
@@ -68,12 +71,26 @@ bool is_margins_folder(const std::filesystem::path& dir);
 /// and the missing file.
 MarginsData load_margins(const std::filesystem::path& dir);
 
+/// A tune folder read back: tune.json and tradeoff.csv, as `visforce tune` wrote them with `sensing`.
+struct TuneData {
+  std::filesystem::path dir;
+  std::string folder;
+  nlohmann::json tune;  ///< tune.json
+  CsvTable tradeoff;    ///< tradeoff.csv: gains, gamma, rho, delay_margin [s] (empty: none), frontier (0/1)
+};
+/// Whether DIR is a tune folder: it holds tradeoff.csv.
+bool is_tune_folder(const std::filesystem::path& dir);
+/// Reads DIR/tune.json and DIR/tradeoff.csv; throws std::invalid_argument naming the folder when
+/// either is missing.
+TuneData load_tune(const std::filesystem::path& dir);
+
 /// Draws the figures for `runs`, `sweeps` and `margins`; returns the files written (figures, scripts and data).
 /// A figure whose data is missing (gamma_map without a certified run, sampling_map without a sweep,
 /// stability_map without a margins folder, a time series without a run) is skipped when `figures` is empty and an error
 /// (std::invalid_argument) when it is asked for.
 std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& options,
                                              const std::vector<SweepData>& sweeps = {},
-                                             const std::vector<MarginsData>& margins = {});
+                                             const std::vector<MarginsData>& margins = {},
+                                             const std::vector<TuneData>& tunes = {});
 
 }  // namespace visforce
