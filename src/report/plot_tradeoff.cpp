@@ -89,12 +89,14 @@ void plot_tradeoff(const std::vector<TuneData>& tunes, const PlotOptions& o, std
     plot += ", \\\n     " + format_exact(*bound) + " with lines lc rgb \"#888888\" dt 2 lw 2 title " +
             gnuplot_label("analysis.gamma = " + format_short(*bound, 4) + " (the bound of the search)");
   }
-  std::string g = gnuplot_preamble("tradeoff", FigureStyle{},
+  std::string g = gnuplot_preamble("tradeoff", FigureStyle{1000, 820, 13},
                                    "Certified γ of the continuous loop against the sampled loop's camera delay margin");
   g += "set xlabel \"camera delay margin at the scenario's rates, exact [ms]\"\n";
-  g += "set ylabel \"certified γ over the region (Theorem 2, continuous loop)\"\n";
-  g += "set title \"Trade-off of the tuned gains: a longer delay margin against a higher certified γ\"\n";
-  g += "set key outside right top vertical Left reverse font \",10\"\nset rmargin 50\n";
+  // Log scale: given gains far outside the bound (Gain A's implementable loop certifies 336) stay
+  // on the figure without flattening the frontier near the bound.
+  g += "set ylabel \"certified γ over the region (Theorem 2, continuous loop; log scale)\"\nset logscale y\n";
+  g += "set title \"Tuned gains: a longer delay margin against a higher certified γ\"\n";
+  g += "set key outside bottom center vertical maxrows 5 Left reverse font \",10\"\nset bmargin 12\n";
   g += plot + "\n";
   render(o.out_dir, "tradeoff", g, o.formats, w);
 }
