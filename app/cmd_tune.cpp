@@ -138,7 +138,6 @@ Command add_tune(CLI::App& app) {
                                            {"K_p", {r.K_p_continuous[0], r.K_p_continuous[1]}},
                                            {"rho", r.rho_continuous}};
               }
-              j["seconds"] = seconds;
             }
             const std::filesystem::path yaml = dir / (r.tuned.name + ".yaml");
             std::filesystem::create_directories(dir);

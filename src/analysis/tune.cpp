@@ -86,10 +86,11 @@ struct Objective {
       return 1e6 * (1.0 + share);
     }
     if (o->objective == TuneObjective::gamma) {
-      if (!require_stable) return *gamma;
+      if (!sc->sensing) return *gamma;
+      // Recorded for the trade-off in both passes; only the second requires ρ < 1.
       const double r = rho(g);
       record(g, *gamma, r, r);
-      if (r >= 1.0) return 1e5 * (1.0 + std::min(std::log(r), 9.0));
+      if (require_stable && r >= 1.0) return 1e5 * (1.0 + std::min(std::log(r), 9.0));
       return *gamma;
     }
     if (*gamma > *sc->gamma) return 1e4 * (1.0 + (*gamma - *sc->gamma) / *sc->gamma);
