@@ -24,6 +24,7 @@ set(VISFORCE_TESTS
   analysis/test_certify
   analysis/test_dissipation
   analysis/test_margins
+  analysis/test_tune
   io/test_overrides
   io/test_scenario
   io/test_scenario_dump
@@ -38,6 +39,7 @@ set(VISFORCE_TESTS
   report/test_plot
   report/test_plot_sampling_map
   report/test_plot_stability_map
+  report/test_plot_tradeoff
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input
@@ -45,7 +47,7 @@ set(VISFORCE_TESTS
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
 # the full worst-case search) and so run as one process each.
-set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify)
+set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify analysis/test_tune)
 
 foreach(path IN LISTS VISFORCE_TESTS)
   get_filename_component(name ${path} NAME)
