@@ -433,7 +433,9 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
                      "largest latency of the grid up to which every cell is stable; the exact margin lies between it "
                      "and the next grid latency) and the exact one at the scenario's rate. Where the camera sweep of the "
                      "same scenario was given, each simulated cell of the same target velocity mode is marked: a circle "
-                     "converged, a cross diverged.",
+                     "converged, a cross diverged. ρ is Φ's over one period P of the sampling pattern, and P differs "
+                     "between rates (0.05 s at 20 Hz, 1 s at 19 Hz with a 1 kHz controller): the colours compare "
+                     "within a column, the boundary ρ = 1 across them.",
                      {}, "stability_map.png", svg});
     }
     for (const auto& d : margins) {
