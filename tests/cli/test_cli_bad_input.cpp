@@ -75,6 +75,20 @@ const BadInvocation kBadInvocations[] = {
     // The certificates are of the analytic model: on the MuJoCo plant they are refused, never silently analytic.
     {"certify_on_mujoco", {"certify", "@S/paper_l2_gain_a.yaml", "--out", "res", "--set", "simulation.plant=mujoco"},
      "simulation.plant = mujoco: certify simulates the analytic plant"},
+    // The margins are those of the sampled loop, linearised on the analytic model, at a reachable equilibrium.
+    {"margins_without_sensing", {"margins", "@S/paper_l2_gain_a.yaml", "--out", "res"}, "sensing: missing"},
+    {"margins_on_mujoco", {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "simulation.plant=mujoco"},
+     "simulation.plant = mujoco: the margins are of the analytic model"},
+    {"margins_out_of_reach", {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "target.position=[0.3,0.9]"},
+     "is out of the arm's reach"},
+    {"margins_incommensurate_rates",
+     {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "sensing.camera.rate=29.97"},
+     "no common period of at most 1 s"},
+    {"margins_bad_map", {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "analysis.margins.n_rates=0"},
+     "analysis.margins.n_rates = 0"},
+    {"margins_negative_latency",
+     {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "analysis.margins.latencies=[-0.1,0.1]"},
+     "analysis.margins.latencies[0] = -0.1: must be >= 0"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, CliBadInput, ::testing::ValuesIn(kBadInvocations),
