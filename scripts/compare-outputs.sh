@@ -5,8 +5,9 @@
 #   scripts/compare-outputs.sh [REF]
 #
 # Builds REF's visforce_cli (Release) in a temporary clone, and this tree's in $BUILD (default
-# build/; configured Release if it is not yet). Runs each scenario of scenarios/ with both, on the
-# analytic plant and with --set simulation.plant=mujoco, plus --dump-scenario of each, and compares
+# build/; configured Release if it is not yet). Runs each scenario of scenarios/ that REF also has
+# with both, on the analytic plant and with --set simulation.plant=mujoco, plus --dump-scenario of
+# each, and compares
 # trajectory.csv, summary.json and the dumps with cmp. summary.json is compared without its
 # "visforce_version" line, which differs by design. Prints one line per file, identical or
 # DIFFERENT; exits 1 on any difference or failed run. A developer check, not part of `make test`.
@@ -48,10 +49,16 @@ declare -A bin=([ref]="$work/ref/build/visforce" [new]="$build/visforce")
 variants=(analytic mujoco)
 declare -A flags=([analytic]="" [mujoco]="--set simulation.plant=mujoco")
 
+# The scenarios both revisions ship: one added since REF is new, not a difference.
+shared=()
+for file in scenarios/*.yaml; do
+  if [ -f "$work/ref/$file" ]; then shared+=("$file"); else echo "compare-outputs: $file is new since $ref: skipped"; fi
+done
+
 failed=0
 for side in ref new; do
   mkdir -p "$work/$side"
-  for file in scenarios/*.yaml; do
+  for file in "${shared[@]}"; do
     s="$(basename "$file" .yaml)"
     for v in "${variants[@]}"; do
       out="$work/$side/$s.$v"
@@ -81,7 +88,7 @@ compare() {  # label, reference file, new file
     different=1
   fi
 }
-for file in scenarios/*.yaml; do
+for file in "${shared[@]}"; do
   s="$(basename "$file" .yaml)"
   for v in "${variants[@]}"; do
     for side in ref new; do
