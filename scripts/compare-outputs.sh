@@ -7,10 +7,9 @@
 # Builds REF's visforce_cli (Release) in a temporary clone, and this tree's in $BUILD (default
 # build/; configured Release if it is not yet). Runs each scenario of scenarios/ that REF also has
 # with both, on the analytic plant and with --set simulation.plant=mujoco, plus --dump-scenario of
-# each, and compares
-# trajectory.csv, summary.json and the dumps with cmp. summary.json is compared without its
-# "visforce_version" line, which differs by design. Prints one line per file, identical or
-# DIFFERENT; exits 1 on any difference or failed run. A developer check, not part of `make test`.
+# each, and compares trajectory.csv, summary.json and the dumps with cmp. summary.json is compared
+# without its "visforce_version" line, which differs by design. Prints one line per file, identical
+# or DIFFERENT; exits 1 on any difference or failed run. A developer check, not part of `make test`.
 set -euo pipefail
 
 ref="${1:-9ce68a8}"
