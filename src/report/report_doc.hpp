@@ -1,7 +1,14 @@
 #pragma once
 // The report as a list of blocks, rendered as Markdown and as HTML (src/report/report_render.cpp).
+#include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/format.hpp"
+#include "visforce/io/run_data.hpp"
 
 namespace visforce::report_detail {
 
@@ -12,6 +19,46 @@ struct Block {
   std::vector<std::vector<std::string>> rows; ///< table: the header first
   std::string image, alternative;             ///< figure: the file shown and one linked (e.g. the SVG)
 };
+
+using Json = nlohmann::json;
+
+/// Every number the report prints from a file, with where it came from, so that a reader (and the
+/// test suite) can check it: report_data/report_sources.json.
+class Sources {
+ public:
+  /// `doc`[`pointer`] (times `scale`, e.g. 1000 for s → ms) printed with `format` (printf); "—" and
+  /// nothing recorded when it is not a number. A scale other than 1 is recorded beside the entry.
+  template <class Doc>
+  std::string number(const Doc& doc, const std::string& file, const std::string& pointer, int digits = 4,
+                     double scale = 1) {
+    const typename Doc::json_pointer p(pointer);
+    if (!doc.contains(p) || !doc.at(p).is_number()) return "—";
+    std::string text = format_short(doc.at(p).template get<double>() * scale, digits);
+    if (text == "-0") text = "0";
+    const std::string format = "%." + std::to_string(digits) + "g";
+    entries_.push_back({{"text", text}, {"file", file}, {"pointer", pointer}, {"format", format}});
+    if (scale != 1) entries_.back()["scale"] = scale;
+    return text;
+  }
+  const Json& entries() const { return entries_; }
+
+ private:
+  Json entries_ = Json::array();
+};
+
+/// The subfolders of `parent` that hold `file`, in name order (none when `parent` is not a folder).
+std::vector<std::filesystem::path> folders_with(const std::filesystem::path& parent, const char* file);
+
+// The section "On a real camera" (src/report/report_camera.cpp).
+/// The sampled runs of a report: DIR/sampled/*/ with a summary.json whose scenario has `sensing`.
+std::vector<RunData> sampled_runs(const std::filesystem::path& dir);
+/// The folders `visforce margins` wrote into DIR/margins/ (those with margins.json).
+std::vector<std::filesystem::path> margins_folders(const std::filesystem::path& dir);
+/// The table of one margins.json, every number through `src`; a null margin prints its reason.
+std::vector<std::vector<std::string>> margins_rows(const Json& margins, const std::string& file, Sources& src);
+/// The camera a sampled run had: (rate [Hz], latency [s]); and its name in a table row.
+std::pair<double, double> camera_of(const RunData& run);
+std::string camera_text(double rate, double latency);
 
 std::string render_markdown(const std::vector<Block>& blocks);
 std::string render_html(const std::vector<Block>& blocks, const std::string& title);
