@@ -21,8 +21,24 @@ void require_positive(const Vec2& v, const char* name) {
 
 }  // namespace
 
+namespace {
+
+// The controller's camera model: its depth is observer.depth when the estimated loop gives one.
+CameraParameters believed_camera(const ControllerParameters& p) {
+  CameraParameters c = p.camera;
+  if (p.target_velocity == TargetVelocity::estimated && p.observer.depth) {
+    if (!(std::isfinite(*p.observer.depth) && *p.observer.depth > 0)) {
+      throw std::invalid_argument("controller.observer.depth = " + format_shortest(*p.observer.depth) + ": must be > 0");
+    }
+    c.depth = *p.observer.depth;
+  }
+  return c;
+}
+
+}  // namespace
+
 PassivityController::PassivityController(const ControllerParameters& p)
-    : p_(p), arm_(p.arm), scale_(Camera(p.camera).scale()) {
+    : p_(p), arm_(p.arm), scale_(Camera(believed_camera(p)).scale()) {
   require_positive(p.K_xi, "K_xi");
   require_positive(p.K_p, "K_p");
   require_positive(p.K_Fc, "K_Fc");
@@ -31,6 +47,10 @@ PassivityController::PassivityController(const ControllerParameters& p)
   }
   if (!std::isfinite(p.desired_force)) throw std::invalid_argument("controller.desired_force: must be finite");
   if (!std::isfinite(p.desired_image)) throw std::invalid_argument("controller.desired_image: must be finite");
+  if (p.image == ImageSource::predicted && p.target_velocity != TargetVelocity::estimated) {
+    throw std::invalid_argument("controller.image = predicted: needs controller.target_velocity = estimated (the "
+                                "prediction is the observer's)");
+  }
 }
 
 void PassivityController::update(const Measurement& m, ControllerOutput& out) const noexcept {
@@ -43,20 +63,40 @@ void PassivityController::update(const Measurement& m, const JointTrig& trig, Co
   // s of (13): F_ex = F_x − F_dx, c_ey = c_y − c_dy with c_y = sin θ f_x + cos θ f_y (7), as in
   // visual_force_error() but with θ's sine and cosine from the arm's.
   out.s << m.F[0] - p_.desired_force, a.s12 * m.f[0] + a.c12 * m.f[1] - p_.desired_image;
-  finish(m, out);
+  finish(m, target_velocity_y(m.t), out);
+}
+
+double PassivityController::target_velocity_y(double t) const noexcept {
+  // ṡ (18) needs ṗ_wo, known or taken as zero; only its y enters (K_o). The estimated loop passes
+  // its estimate through update_estimated(); without one it is zero, as for unknown.
+  return p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(t)[1] : 0.0;
 }
 
 void PassivityController::update_from_error(const Measurement& m, const JointTrig& trig, const Vec2& s,
                                             ControllerOutput& out) const noexcept {
   arm_.compute(trig, m.q, m.dq, out.arm);
   out.s = s;
-  finish(m, out);
+  finish(m, target_velocity_y(m.t), out);
 }
 
-void PassivityController::finish(const Measurement& m, ControllerOutput& out) const noexcept {
+void PassivityController::update_estimated(const Measurement& m, const JointTrig& trig, const Vec2& s,
+                                           const TargetEstimate& e, ControllerOutput& out) const noexcept {
+  arm_.compute(trig, m.q, m.dq, out.arm);
+  out.s = s;
+  if (p_.image == ImageSource::predicted) out.s[1] = predicted_image(out.arm, e.position) - p_.desired_image;
+  finish(m, e.velocity[1], out);
+}
+
+Vec2 PassivityController::target_measurement(const Vec2& q, const Vec2& f) const noexcept {
+  ArmData a;
+  arm_.compute(q, Vec2::Zero(), a);
+  // c = R(θ) f (7); p_wo − p_wc = c / scale from (4).
+  const Vec2 c(a.c12 * f[0] - a.s12 * f[1], a.s12 * f[0] + a.c12 * f[1]);
+  return a.p_wc + c / scale_;
+}
+
+void PassivityController::finish(const Measurement& m, double dy_wo, ControllerOutput& out) const noexcept {
   const ArmData& a = out.arm;
-  // ṡ (18) needs ṗ_wo, known or taken as zero; only its y enters (K_o).
-  const double dy_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t)[1] : 0.0;
   // ṡ of (16), (18), as in visual_force_error_rate().
   const Vec2 dp_wc = a.J_p * m.dq;
   out.ds << -p_.k_ex * dp_wc[0], scale_ * (dy_wo - dp_wc[1]);

@@ -7,10 +7,50 @@
 
 namespace visforce::scenario_io {
 
+namespace {
+
+// controller.observer: only with target_velocity: estimated; each number > 0.
+void read_observer(Section& controller, ControllerParameters& c) {
+  Section s(controller.get("observer"), "controller.observer", controller.problems(),
+            {"model", "process_noise", "measurement_noise", "depth", "initial_velocity_std",
+             "initial_acceleration_std", "rate"},
+            false);
+  const bool estimated = c.target_velocity == TargetVelocity::estimated;
+  if (s.present() && !estimated) {
+    controller.problem("observer", "given", "needs controller.target_velocity = estimated (only that loop has an observer)");
+  }
+  if (c.image == ImageSource::predicted && !estimated) {
+    controller.problem("image", "predicted", "needs controller.target_velocity = estimated (the prediction is the observer's)");
+  }
+  ObserverParameters& o = c.observer;
+  if (auto m = s.choice("model", o.model)) o.model = *m;
+  const auto positive_number = [&](const char* key, double& target) {
+    if (auto v = s.number(key)) {
+      if (!(std::isfinite(*v) && *v > 0)) s.problem(key, format_shortest(*v), "must be > 0");
+      target = *v;
+    }
+  };
+  const auto positive_optional = [&](const char* key, std::optional<double>& target) {
+    if (auto v = s.number(key)) {
+      if (!(std::isfinite(*v) && *v > 0)) s.problem(key, format_shortest(*v), "must be > 0");
+      target = *v;
+    }
+  };
+  positive_number("process_noise", o.process_noise);
+  positive_optional("measurement_noise", o.measurement_noise);
+  positive_optional("depth", o.depth);
+  positive_number("initial_velocity_std", o.initial_velocity_std);
+  positive_number("initial_acceleration_std", o.initial_acceleration_std);
+  positive_number("rate", o.rate);
+  s.finish();
+}
+
+}  // namespace
+
 void read_controller(Section& top, ControllerParameters& c) {
   const std::size_t before = top.problems().size();
   Section s(top.get("controller"), "controller", top.problems(),
-            {"desired_force", "desired_image", "K_xi", "K_p", "K_Fc", "target_velocity"});
+            {"desired_force", "desired_image", "K_xi", "K_p", "K_Fc", "target_velocity", "image", "observer"});
   if (auto v = s.required_number("desired_force")) c.desired_force = *v;
   c.desired_image = s.number("desired_image", c.desired_image);
   const char* gains[] = {"K_xi", "K_p", "K_Fc"};
@@ -22,6 +62,8 @@ void read_controller(Section& top, ControllerParameters& c) {
     }
   }
   if (auto t = s.choice("target_velocity", c.target_velocity)) c.target_velocity = *t;
+  if (auto i = s.choice("image", c.image)) c.image = *i;
+  read_observer(s, c);
   s.finish();
   // The controller's own checks of what this section holds. Its model is still the default one
   // here (the copy of the plant's is made later and checked with the plant's sections).

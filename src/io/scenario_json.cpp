@@ -47,6 +47,18 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                      {"K_p", pair(c.K_p)},
                      {"K_Fc", pair(c.K_Fc)},
                      {"target_velocity", to_string(c.target_velocity)}};
+  // Only the estimated loop has these: the other loops' dumps stay as they were.
+  if (c.target_velocity == TargetVelocity::estimated) {
+    j["controller"]["image"] = to_string(c.image);
+    const ObserverParameters& ob = c.observer;
+    J observer = {{"model", to_string(ob.model)}, {"process_noise", ob.process_noise}};
+    if (ob.measurement_noise) observer["measurement_noise"] = *ob.measurement_noise;
+    if (ob.depth) observer["depth"] = *ob.depth;
+    observer["initial_velocity_std"] = ob.initial_velocity_std;
+    observer["initial_acceleration_std"] = ob.initial_acceleration_std;
+    if (!sc.sensing) observer["rate"] = ob.rate;
+    j["controller"]["observer"] = observer;
+  }
   j["initial"] = {{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};
   const SimulationOptions& o = sc.simulation;
   j["simulation"] = {{"duration", o.duration},

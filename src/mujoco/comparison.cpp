@@ -103,8 +103,7 @@ MujocoRun run_on_mujoco(const Scenario& sc) {
   run.result = simulate_mujoco(sc, plant, controller, &info);
   const ClosedLoop loop = make_closed_loop(sc);
   // The same loop on the analytic plant: sampled when the scenario has `sensing`.
-  run.analytic = sc.sensing ? simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing)
-                            : simulate(loop, initial_state(sc), sc.simulation);
+  run.analytic = simulate(sc, loop);
   run.summary = mujoco_run_summary(sc, plant, run.result, info, run.analytic);
   return run;
 }

@@ -22,8 +22,7 @@ RunResult run_scenario(const Scenario& sc) {
       break;
   }
   const ClosedLoop loop = make_closed_loop(sc);
-  out.simulation = sc.sensing ? simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing)
-                              : simulate(loop, initial_state(sc), sc.simulation);
+  out.simulation = simulate(sc, loop);
   out.summary = run_summary(sc, loop, out.simulation);
   return out;
 }

@@ -25,11 +25,14 @@ struct Core {
   ArmData a;           // the plant's arm at (q, q̇)
   Vec2 p_wo, dp_wo, d, F, f;
   ControllerOutput co;
+  Vec2 tau;                 // the torque that drives the plant
+  TargetEstimate estimate;  // the continuous estimated loop's, predicted to t
 };
 
-// `held`: the torque that drives the plant, when it is not the controller's continuous one.
+// `held`: the torque that drives the plant, when it is not the controller's continuous one;
+// `observer`: the continuous estimated loop's observer, whose prediction to t the controller uses.
 inline void core(const Plant& plant, const PassivityController& controller, double t, const LoopState& x,
-                 Core& c, const Vec2* held = nullptr) noexcept {
+                 Core& c, const Vec2* held, const TargetObserver* observer) noexcept {
   const PlantParameters& pp = plant.parameters();
   c.q << x[kQ1], x[kQ2];
   c.dq << x[kDq1], x[kDq2];
@@ -44,25 +47,43 @@ inline void core(const Plant& plant, const PassivityController& controller, doub
   const Vec2 r = c.p_wo - c.a.p_wc;
   const double k = plant.camera().scale();
   c.f << k * (c.trig.c12 * r[0] + c.trig.s12 * r[1]), k * (-c.trig.s12 * r[0] + c.trig.c12 * r[1]);
-  controller.update(Measurement{t, c.q, c.dq, c.F, c.f}, c.trig, c.co);
+  const Measurement m{t, c.q, c.dq, c.F, c.f};
+  if (observer) {
+    // The torque from the estimate. s, ξ and u (hence V, uᵀν, z) stay those of the true image: with
+    // image: frame they are the estimated update's own, with predicted a second update gives them.
+    c.estimate = observer->predict(t);
+    const ControllerParameters& p = controller.parameters();
+    const Vec2 s(c.F[0] - p.desired_force, c.trig.s12 * c.f[0] + c.trig.c12 * c.f[1] - p.desired_image);
+    controller.update_estimated(m, c.trig, s, c.estimate, c.co);
+    c.tau = c.co.tau;
+    if (p.image == ImageSource::predicted) controller.update(m, c.trig, c.co);
+  } else {
+    controller.update(m, c.trig, c.co);
+    c.tau = c.co.tau;
+  }
+  if (held) c.tau = *held;
   // Plant dynamics (3): every generalised force on the joints.
-  const Vec2& tau = held ? *held : c.co.tau;
-  c.ddq = TwoLinkArm::forward_dynamics(c.a, c.dq, tau + c.a.J_p.transpose() * (c.F + c.d));
+  c.ddq = TwoLinkArm::forward_dynamics(c.a, c.dq, c.tau + c.a.J_p.transpose() * (c.F + c.d));
 }
 
 }  // namespace
 
 void ClosedLoop::evaluate(double t, const LoopState& x, LoopSample& o) const noexcept {
-  fill(t, x, nullptr, o);
+  fill(t, x, nullptr, nullptr, o);
 }
 
 void ClosedLoop::evaluate(double t, const LoopState& x, const Vec2& tau, LoopSample& o) const noexcept {
-  fill(t, x, &tau, o);
+  fill(t, x, &tau, nullptr, o);
 }
 
-void ClosedLoop::fill(double t, const LoopState& x, const Vec2* held, LoopSample& o) const noexcept {
+void ClosedLoop::evaluate(double t, const LoopState& x, const TargetObserver& observer, LoopSample& o) const noexcept {
+  fill(t, x, nullptr, &observer, o);
+}
+
+void ClosedLoop::fill(double t, const LoopState& x, const Vec2* held, const TargetObserver* observer,
+                      LoopSample& o) const noexcept {
   Core c;
-  core(plant_, controller_, t, x, c, held);
+  core(plant_, controller_, t, x, c, held, observer);
   const ArmData& a = c.a;
   o.t = t;
   o.q = c.q;
@@ -84,7 +105,11 @@ void ClosedLoop::fill(double t, const LoopState& x, const Vec2* held, LoopSample
   o.xi = c.co.xi;
   o.u_xi = c.co.u_xi;
   o.u_d = c.co.u_d;
-  o.tau = held ? *held : c.co.tau;
+  o.tau = c.tau;
+  if (observer) {
+    o.p_wo_hat = c.estimate.position;
+    o.dp_wo_hat = c.estimate.velocity;
+  }
 
   // Storage, supply and the L2 quantities use the plant's (true) model with the controller's gains.
   const Vec2& K_Fc = controller_.parameters().K_Fc;
@@ -95,18 +120,23 @@ void ClosedLoop::fill(double t, const LoopState& x, const Vec2* held, LoopSample
 }
 
 void ClosedLoop::operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept {
-  rhs(x, dxdt, t, nullptr);
+  rhs(x, dxdt, t, nullptr, nullptr);
 }
 
 void ClosedLoop::derivative(const LoopState& x, LoopState& dxdt, double t, const Vec2& tau) const noexcept {
-  rhs(x, dxdt, t, &tau);
+  rhs(x, dxdt, t, &tau, nullptr);
 }
 
-void ClosedLoop::rhs(const LoopState& x, LoopState& dxdt, double t, const Vec2* held) const noexcept {
+void ClosedLoop::derivative(const LoopState& x, LoopState& dxdt, double t, const TargetObserver& observer) const noexcept {
+  rhs(x, dxdt, t, nullptr, &observer);
+}
+
+void ClosedLoop::rhs(const LoopState& x, LoopState& dxdt, double t, const Vec2* held,
+                     const TargetObserver* observer) const noexcept {
   ++evaluations_;
   // The lean path: only what the derivative of the augmented state needs (no V, c, det J_p).
   Core c;
-  core(plant_, controller_, t, x, c, held);
+  core(plant_, controller_, t, x, c, held, observer);
   const ControllerOutput& co = c.co;
   dxdt[kQ1] = x[kDq1];
   dxdt[kQ2] = x[kDq2];

@@ -43,6 +43,11 @@ SampledController::SampledController(const PassivityController& controller, cons
   alpha_ = o_.force_sensor.cutoff > 0 ? -std::expm1(-2.0 * std::numbers::pi * o_.force_sensor.cutoff / o_.control_rate)
                                        : 1.0;
   frames_.reserve(frames_in(o_, std::max(0.0, duration)));
+  const ControllerParameters& p = controller.parameters();
+  if (p.target_velocity == TargetVelocity::estimated) {
+    observer_.emplace(p.observer, p.observer.measurement_noise.value_or(default_measurement_noise(
+                                      controller.camera_scale(), o_.camera.noise, o_.camera.quantization)));
+  }
   filtered_.assign(delay_ticks_ + 1, Vec2::Zero());
   reset();
 }
@@ -63,7 +68,14 @@ void SampledController::reset() {
   last_.frame = 0;
   last_.frame_age = 0;
   last_.saturated = last_.stale = false;
+  last_.estimate = TargetEstimate{};
   report_ = SensingReport{};
+  if (observer_) observer_->reset();
+}
+
+void SampledController::capture(const Vec2& f, const Vec2& q) noexcept {
+  capture(f, q[0] + q[1]);
+  if (observer_) frames_.back().p_wo = controller_.target_measurement(q, frames_.back().f);
 }
 
 void SampledController::capture(const Vec2& f, double theta) noexcept {
@@ -101,11 +113,16 @@ const TickResult& SampledController::tick(const Vec2& q, const Vec2& dq, const V
   // Frames arrive in order, so one pass over the new arrivals suffices.
   const double tol = kScheduleTolerance;
   while (arrived_ < frames_.size() && frames_[arrived_].t + o_.camera.latency <= r.t + tol) {
-    if (!frames_[arrived_].lost) in_use_ = arrived_;
+    if (!frames_[arrived_].lost) {
+      in_use_ = arrived_;
+      if (observer_) observer_->update(frames_[arrived_].t, frames_[arrived_].p_wo);
+    }
     ++arrived_;
   }
   static const CameraFrame kNoFrame{};  // only when a driver ticks before capturing frame 0
   const CameraFrame& fr = frames_.empty() ? kNoFrame : frames_[in_use_];
+  // The observer starts from frame 0 when it has not arrived yet, as the frame in use does.
+  if (observer_ && !observer_->initialised() && !frames_.empty()) observer_->update(fr.t, fr.p_wo);
   if (report_.ticks == 0 || in_use_ != last_.frame) ++report_.frames_used;
   r.frame = in_use_;
   r.frame_age = r.t - fr.t;
@@ -114,8 +131,14 @@ const TickResult& SampledController::tick(const Vec2& q, const Vec2& dq, const V
 
   const ControllerParameters& p = controller_.parameters();
   r.s_used << r.F_reading[0] - p.desired_force, fr.c_y - p.desired_image;
-  controller_.update_from_error(Measurement{r.t, q, dq, r.F_reading, fr.f}, TwoLinkArm::trig(q), r.s_used,
-                                r.controller);
+  const Measurement now{r.t, q, dq, r.F_reading, fr.f};
+  if (observer_ && observer_->initialised()) {
+    r.estimate = observer_->predict(r.t);
+    controller_.update_estimated(now, TwoLinkArm::trig(q), r.s_used, r.estimate, r.controller);
+    r.s_used = r.controller.s;  // with image: predicted, ĉ_y in place of the frame's
+  } else {
+    controller_.update_from_error(now, TwoLinkArm::trig(q), r.s_used, r.controller);
+  }
   r.saturated = false;
   for (int i = 0; i < 2; ++i) {
     const double lim = o_.torque_limit[i];

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <boost/numeric/odeint.hpp>
 
 #include "core/format.hpp"
 #include "visforce/sim/monitor.hpp"
+#include "visforce/sim/scenario.hpp"
 #include "visforce/sim/sampled_events.hpp"
 
 namespace visforce {
@@ -25,29 +29,50 @@ struct HeldSegment {
   const ClosedLoop& loop;
   double last;  // the largest double below b
   Vec2 tau;
+  const TargetObserver* observer;  // the continuous estimated loop: the controller runs with it
 
   void operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept {
-    loop.derivative(x, dxdt, std::min(t, last), tau);
+    if (observer) {
+      loop.derivative(x, dxdt, std::min(t, last), *observer);
+    } else {
+      loop.derivative(x, dxdt, std::min(t, last), tau);
+    }
   }
 };
 
+// 5-point Gauss–Legendre on [−1, 1]: exact for polynomials of degree 9, which the estimate is
+// between updates; the target's motion is smooth between its breakpoints.
+constexpr std::array<double, 5> kGaussNodes{-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                            0.9061798459386640};
+constexpr std::array<double, 5> kGaussWeights{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                              0.4786286704993665, 0.2369268850561891};
+
 // One sampled run: integrates between breakpoints, captures frames and ticks the controller at
 // them, and records the samples. Everything is allocated in the constructor; a tick allocates
-// nothing (events, which are rare, aside).
+// nothing (events, which are rare, aside). Without `sensing` it is the continuous estimated loop:
+// no ticks, the controller runs continuously, and the observer takes the exact image at
+// t_j = j / observer.rate.
 class SampledRun {
  public:
-  SampledRun(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o, const SensingOptions& sensing,
+  SampledRun(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o, const SensingOptions* sensing,
              SimulationResult& r)
       : loop_(loop),
         o_(o),
         r_(r),
-        sampled_(loop.controller(), sensing, o.duration),
+        sampled_(loop.controller(), sensing ? *sensing : SensingOptions{}, sensing ? o.duration : 0.0),
+        continuous_(sensing == nullptr),
         monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
-        events_(sensing, monitor_),
+        events_(sensing ? *sensing : SensingOptions{}, monitor_),
         ends_(segment_ends(loop.plant().parameters(), o.duration)),
         n_samples_(output_sample_count(o)),
         x_(x0) {
     r_.samples.reserve(n_samples_);
+    const ControllerParameters& p = loop.controller().parameters();
+    if (continuous_) {
+      observer_.emplace(p.observer, p.observer.measurement_noise.value_or(
+                                        default_measurement_noise(loop.controller().camera_scale(), 0.0, 0.0)));
+    }
+    if (p.target_velocity == TargetVelocity::estimated) r_.observer.emplace();
   }
 
   void run() {
@@ -57,11 +82,11 @@ class SampledRun {
     while (t_ < o_.duration) {
       // The next breakpoint: a tick, a capture, or an end of the continuous loop's segments.
       while (end_ + 1 < ends_.size() && ends_[end_] <= t_ + tol) ++end_;
-      double b = std::min({ends_[end_], sampled_.tick_time(sampled_.next_tick()),
-                           sampled_.capture_time(sampled_.next_frame())});
+      double b = std::min({ends_[end_], next_tick_time(), next_capture_time()});
       if (b > o_.duration - tol) b = o_.duration;
       const bool ok = o_.integrator == Integrator::dopri5 ? integrate_dopri5(b) : integrate_rk4(b);
       if (!ok) return;
+      accumulate_velocity_error(t_, b);
       t_ = b;
       act(b);
       if (!record_due(b)) return;
@@ -75,20 +100,60 @@ class SampledRun {
       r_.final_time = r_.samples.back().t;
       r_.final_state = last_recorded_;
     }
-    r_.sensing = sampled_.report();
+    if (!continuous_) r_.sensing = sampled_.report();
+    if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
 
  private:
   double sample_time(std::size_t k) const { return static_cast<double>(k) / o_.output_rate; }
 
+  double next_tick_time() const {
+    return continuous_ ? std::numeric_limits<double>::infinity() : sampled_.tick_time(sampled_.next_tick());
+  }
+  double next_capture_time() const {
+    return continuous_ ? static_cast<double>(frames_) / observer_->parameters().rate
+                       : sampled_.capture_time(sampled_.next_frame());
+  }
+  // The observer whose estimate the samples report: the sampled controller's or the continuous
+  // loop's own; none without target_velocity: estimated.
+  const TargetObserver* observer() const {
+    if (continuous_) return &*observer_;
+    return sampled_.observer() ? &*sampled_.observer() : nullptr;
+  }
+
+  // The continuous estimated loop's frames due at t: the exact image at t_j, the encoders at t_j.
+  void act_continuous(double t) {
+    const double tol = kScheduleTolerance;
+    if (next_capture_time() > t + tol) return;
+    loop_.evaluate(t, x_, *observer_, now_);
+    while (next_capture_time() <= t + tol) {
+      observer_->update(next_capture_time(), loop_.controller().target_measurement(now_.q, now_.f));
+      ++frames_;
+    }
+  }
+
+  // ∫‖ṗ_wo − ṗ̂_wo‖² dt over [a, b], where the estimate is one prediction.
+  void accumulate_velocity_error(double a, double b) {
+    const TargetObserver* obs = observer();
+    if (!r_.observer || !obs || !obs->initialised() || b <= a) return;
+    const TargetMotion& target = loop_.plant().parameters().target;
+    double sum = 0;
+    for (std::size_t i = 0; i < kGaussNodes.size(); ++i) {
+      const double t = 0.5 * (a + b) + 0.5 * (b - a) * kGaussNodes[i];
+      sum += kGaussWeights[i] * (target.velocity_at(t) - obs->predict(t).velocity).squaredNorm();
+    }
+    r_.observer->velocity_error_energy += 0.5 * (b - a) * sum;
+  }
+
   // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
   void act(double t) {
+    if (continuous_) return act_continuous(t);
     const double tol = kScheduleTolerance;
     const bool capture = sampled_.capture_time(sampled_.next_frame()) <= t + tol;
     const bool tick = sampled_.tick_time(sampled_.next_tick()) <= t + tol;
     if (!capture && !tick) return;
     loop_.evaluate(t, x_, tau_, now_);
-    while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) sampled_.capture(now_.f, now_.theta);
+    while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) sampled_.capture(now_.f, now_.q);
     if (!tick) return;
     const TickResult& k = sampled_.tick(now_.q, now_.dq, now_.F);
     tau_ = k.tau;
@@ -107,9 +172,19 @@ class SampledRun {
   bool record(double t, const LoopState& x) {
     if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     LoopSample s;
-    loop_.evaluate(t, x, tau_, s);
-    s.s_used = sampled_.last_tick().s_used;
-    s.frame_age = sampled_.last_tick().frame_age;
+    if (continuous_) {
+      loop_.evaluate(t, x, *observer_, s);
+    } else {
+      loop_.evaluate(t, x, tau_, s);
+      s.s_used = sampled_.last_tick().s_used;
+      s.frame_age = sampled_.last_tick().frame_age;
+    }
+    if (const TargetObserver* obs = observer(); obs && obs->initialised()) {
+      const TargetEstimate e = obs->predict(t);
+      s.p_wo_hat = e.position;
+      s.dp_wo_hat = e.velocity;
+      r_.observer->max_position_error = std::max(r_.observer->max_position_error, (s.p_wo - e.position).norm());
+    }
     if (!sample_finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
     monitor_.watch(s);
     r_.samples.push_back(s);
@@ -136,7 +211,7 @@ class SampledRun {
   // dopri5 with dense output from t_ to b: steps end exactly at b, and the samples strictly inside
   // come from the dense output. Each interval starts with the step the last one ended with.
   bool integrate_dopri5(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_};
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, continuous_ ? &*observer_ : nullptr};
     const double tol = kScheduleTolerance;
     // 1e-12 of the run's time scale: the rounding of t + (b − t), as in the continuous loop.
     const double eps = 1e-12 * std::max(1.0, o_.duration);
@@ -161,7 +236,7 @@ class SampledRun {
   // Classical RK4 from t_ to b in equal steps no longer than simulation.step that divide each
   // interval between output samples.
   bool integrate_rk4(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_};
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, continuous_ ? &*observer_ : nullptr};
     const double tol = kScheduleTolerance;
     double a = t_;
     while (a < b) {
@@ -185,6 +260,9 @@ class SampledRun {
   const SimulationOptions& o_;
   SimulationResult& r_;
   SampledController sampled_;
+  bool continuous_;
+  std::optional<TargetObserver> observer_;  // the continuous estimated loop's
+  std::uint64_t frames_ = 0;                 // its frames so far
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
   std::vector<double> ends_;
@@ -202,10 +280,10 @@ class SampledRun {
 
 }  // namespace
 
-SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
-                                  const SensingOptions& sensing) {
-  check(o);
-  check(sensing);
+namespace {
+
+SimulationResult simulate_hybrid(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
+                                 const SensingOptions* sensing) {
   SimulationResult r;
   const std::uint64_t evaluations_before = loop.rhs_evaluations();
   r.final_state = x0;
@@ -221,6 +299,31 @@ SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, c
   }
   r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
   return r;
+}
+
+}  // namespace
+
+SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
+                                  const SensingOptions& sensing) {
+  check(o);
+  check(sensing);
+  return simulate_hybrid(loop, x0, o, &sensing);
+}
+
+SimulationResult simulate_observed(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o) {
+  check(o);
+  if (loop.controller().parameters().target_velocity != TargetVelocity::estimated) {
+    throw std::invalid_argument("simulate_observed: controller.target_velocity must be estimated");
+  }
+  return simulate_hybrid(loop, x0, o, nullptr);
+}
+
+SimulationResult simulate(const Scenario& sc, const ClosedLoop& loop) {
+  if (sc.sensing) return simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing);
+  if (sc.controller.target_velocity == TargetVelocity::estimated) {
+    return simulate_observed(loop, initial_state(sc), sc.simulation);
+  }
+  return simulate(loop, initial_state(sc), sc.simulation);
 }
 
 }  // namespace visforce

@@ -9,6 +9,7 @@
 #include "visforce/core/camera.hpp"
 #include "visforce/core/controller.hpp"
 #include "visforce/core/target.hpp"
+#include "visforce/core/target_observer.hpp"
 #include "visforce/core/wall.hpp"
 
 namespace visforce {
@@ -61,6 +62,8 @@ struct LoopSample {
   double det_J = 0;   ///< det J_p of the plant
   Vec2 s_used{0, 0};  ///< sampled loop only: the s the controller used at the last tick
   double frame_age = 0;  ///< sampled loop only: t_k − t_j of that tick's frame [s]
+  Vec2 p_wo_hat{0, 0};   ///< estimated loop only: the observer's p̂_wo predicted to t [m]
+  Vec2 dp_wo_hat{0, 0};  ///< estimated loop only: ṗ̂_wo predicted to t [m/s]
   bool in_contact = true;
   bool in_image = true;
 };
@@ -100,14 +103,22 @@ class ClosedLoop {
   void evaluate(double t, const LoopState& x, const Vec2& tau, LoopSample& out) const noexcept;
   void derivative(const LoopState& x, LoopState& dxdt, double t, const Vec2& tau) const noexcept;
 
+  /// The same for the continuous estimated loop: the controller (19), (26) at the true state with
+  /// the observer's estimate predicted to t (update_estimated); `out.p_wo_hat`, `out.dp_wo_hat` are
+  /// that estimate. The observer is read, never changed.
+  void evaluate(double t, const LoopState& x, const TargetObserver& observer, LoopSample& out) const noexcept;
+  void derivative(const LoopState& x, LoopState& dxdt, double t, const TargetObserver& observer) const noexcept;
+
   /// The initial augmented state for (q(0), q̇(0)): the integrals start at 0.
   static LoopState initial_state(const Vec2& q0, const Vec2& dq0);
 
   std::uint64_t rhs_evaluations() const { return evaluations_; }
 
  private:
-  void fill(double t, const LoopState& x, const Vec2* held, LoopSample& out) const noexcept;
-  void rhs(const LoopState& x, LoopState& dxdt, double t, const Vec2* held) const noexcept;
+  void fill(double t, const LoopState& x, const Vec2* held, const TargetObserver* observer,
+            LoopSample& out) const noexcept;
+  void rhs(const LoopState& x, LoopState& dxdt, double t, const Vec2* held,
+           const TargetObserver* observer) const noexcept;
 
   Plant plant_;
   PassivityController controller_;

@@ -5,6 +5,7 @@
 // plant (the analytic one, MuJoCo) captures each frame from its true state at t_j and calls tick()
 // at each t_k; captures due at t_k come first.
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct CameraFrame {
   double t = 0;    ///< capture time t_j = j / rate [s]
   Vec2 f{0, 0};    ///< the image as delivered: true f(t_j) plus noise, then quantised [px]
   double c_y = 0;  ///< c_{j,y} = sin θ_j f_x + cos θ_j f_y: (7) with θ at capture [px]
+  /// The estimated loop's measurement p_wo,j = p_wc(q_j) + (ẑ_wo/λ) R(θ_j) f_j from the encoders'
+  /// q_j latched with the frame (TargetObserver) [m].
+  Vec2 p_wo{0, 0};
   bool lost = false;
 };
 
@@ -31,6 +35,7 @@ struct TickResult {
   double frame_age = 0;     ///< t_k − t_j [s]
   bool saturated = false;   ///< some |τ_i| exceeded its limit
   bool stale = false;       ///< frame_age > 3 / camera.rate + camera.latency
+  TargetEstimate estimate;  ///< estimated loop: the observer's prediction to t_k
   ControllerOutput controller;  ///< the update itself, τ before clipping
 };
 
@@ -75,9 +80,17 @@ class SampledController {
   /// Captures frame j = next_frame() from the true image f(t_j) [px] and θ(t_j) [rad]: draws its
   /// dropout (frame 0 is never lost) and its noise, in that order, then quantises.
   void capture(const Vec2& f, double theta) noexcept;
+  /// The same with the encoders' q(t_j), which the estimated loop needs for the frame's
+  /// measurement of the target (θ = q1 + q2).
+  void capture(const Vec2& f, const Vec2& q) noexcept;
   /// Tick k = next_tick() at t_k, from the exact q, q̇ and the true contact force F(t_k): the
-  /// force reading, the frame in use, s, τ by (19) and (26), clipped.
+  /// force reading, the frame in use, s, τ by (19) and (26), clipped. The estimated loop first
+  /// updates its observer with each frame that has arrived since the last tick (lost ones are
+  /// skipped), in order, and predicts it to t_k.
   const TickResult& tick(const Vec2& q, const Vec2& dq, const Vec2& F) noexcept;
+
+  /// The estimated loop's observer (none otherwise): updated with the frames arrived by the last tick.
+  const std::optional<TargetObserver>& observer() const { return observer_; }
 
   const TickResult& last_tick() const { return last_; }
   const CameraFrame& frame(std::uint64_t j) const { return frames_[j]; }
@@ -96,6 +109,7 @@ class SampledController {
   std::uint64_t arrived_ = 0;   // frames [0, arrived_) have arrived by the last tick
   TickResult last_;
   SensingReport report_;
+  std::optional<TargetObserver> observer_;
 };
 
 }  // namespace visforce

@@ -17,4 +17,15 @@ namespace visforce {
 SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& options,
                                   const SensingOptions& sensing);
 
+/// The continuous estimated loop (target_velocity: estimated, no `sensing`): the controller runs
+/// continuously with the observer's estimate predicted to t; the observer takes the exact image
+/// and the encoders at t_j = j / observer.rate, where the integration restarts. Throws
+/// std::invalid_argument when the controller is not the estimated one, and as check() does.
+SimulationResult simulate_observed(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& options);
+
+struct Scenario;
+/// The run a scenario describes on the analytic plant: sampled with `sensing`, else the continuous
+/// estimated loop when target_velocity is estimated, else the paper's continuous loop (simulate).
+SimulationResult simulate(const Scenario& scenario, const ClosedLoop& loop);
+
 }  // namespace visforce

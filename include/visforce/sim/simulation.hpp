@@ -56,6 +56,14 @@ struct SensingReport {
   std::uint64_t saturated_ticks = 0;  ///< ticks at which some |τ_i| was clipped
 };
 
+/// What the estimated loop adds to its SimulationResult (summary.json's `observer`). ṗ̂_wo(t) is
+/// the observer's estimate predicted to t from the frames it has used by t.
+struct ObserverReport {
+  double velocity_error_energy = 0;  ///< ∫‖ṗ_wo − ṗ̂_wo‖² dt over the run [m²/s]
+  double max_position_error = 0;     ///< max over the output samples of ‖p_wo − p̂_wo‖ [m]
+  std::uint64_t updates = 0;         ///< frames the observer has used
+};
+
 struct SimulationResult {
   std::vector<LoopSample> samples;  ///< on the output grid, up to the last finite one
   std::vector<Event> events;
@@ -65,6 +73,7 @@ struct SimulationResult {
   std::uint64_t rhs_evaluations = 0;
   RunStatus status = RunStatus::ok;
   std::optional<SensingReport> sensing;  ///< the sampled loop's counts, when the run had `sensing`
+  std::optional<ObserverReport> observer;  ///< the estimated loop's, when target_velocity is estimated
 };
 
 /// Number of output samples: k = 0 … ⌊duration · output_rate⌋. Throws as check() does.
