@@ -10,11 +10,13 @@ set(VISFORCE_TESTS
   core/test_format
   core/test_storage
   core/test_target
+  core/test_target_observer
   core/test_visual_force_error
   core/test_wall
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation
+  sim/test_observed_simulation
   sim/test_sampled_controller
   sim/test_sampled_simulation
   sim/test_simulation

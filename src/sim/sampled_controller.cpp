@@ -60,6 +60,7 @@ void SampledController::reset() {
   next_tick_ = 0;
   in_use_ = 0;
   arrived_ = 0;
+  observed_ = 0;
   // Field by field: ControllerOutput's members are filled by each update, not default-initialised.
   last_.t = 0;
   last_.tau.setZero();
@@ -115,14 +116,21 @@ const TickResult& SampledController::tick(const Vec2& q, const Vec2& dq, const V
   while (arrived_ < frames_.size() && frames_[arrived_].t + o_.camera.latency <= r.t + tol) {
     if (!frames_[arrived_].lost) {
       in_use_ = arrived_;
-      if (observer_) observer_->update(frames_[arrived_].t, frames_[arrived_].p_wo);
+      // Frame 0 may have been used before it arrived (below): each frame updates the filter once.
+      if (observer_ && arrived_ >= observed_) {
+        observer_->update(frames_[arrived_].t, frames_[arrived_].p_wo);
+        observed_ = arrived_ + 1;
+      }
     }
     ++arrived_;
   }
   static const CameraFrame kNoFrame{};  // only when a driver ticks before capturing frame 0
   const CameraFrame& fr = frames_.empty() ? kNoFrame : frames_[in_use_];
   // The observer starts from frame 0 when it has not arrived yet, as the frame in use does.
-  if (observer_ && !observer_->initialised() && !frames_.empty()) observer_->update(fr.t, fr.p_wo);
+  if (observer_ && !observer_->initialised() && !frames_.empty()) {
+    observer_->update(fr.t, fr.p_wo);
+    observed_ = in_use_ + 1;
+  }
   if (report_.ticks == 0 || in_use_ != last_.frame) ++report_.frames_used;
   r.frame = in_use_;
   r.frame_age = r.t - fr.t;

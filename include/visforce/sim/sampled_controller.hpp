@@ -107,6 +107,7 @@ class SampledController {
   std::uint64_t next_tick_ = 0;
   std::uint64_t in_use_ = 0;    // the frame the last tick used
   std::uint64_t arrived_ = 0;   // frames [0, arrived_) have arrived by the last tick
+  std::uint64_t observed_ = 0;  // frames [0, observed_) have updated the observer
   TickResult last_;
   SensingReport report_;
   std::optional<TargetObserver> observer_;
