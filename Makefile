@@ -63,6 +63,15 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  --threads $(JOBS) --out out/paper/camera_rate_latency
 	@$(TIMED) "plot sampling map" ./$(BUILD)/visforce plot --out out/paper --figures sampling_map \
 	  out/paper/camera_rate_latency out/paper/paper_l2_gain_a out/paper/paper_l2_gain_a_unknown
+	@# Estimating the target: the observer's scenarios, the runs of its table (both plants), the depth x latency sweep.
+	@rm -rf out/paper/observer out/paper/observer_depth_latency
+	@$(TIMED) "run observer_30hz, observer_sine_30hz" sh -c './$(BUILD)/visforce run scenarios/observer_30hz.yaml \
+	  --out out/paper/observer_30hz >/dev/null && ./$(BUILD)/visforce run scenarios/observer_sine_30hz.yaml \
+	  --out out/paper/observer_sine_30hz >/dev/null'
+	@$(TIMED) "run the observer's table (34 runs: line, sine x 3 loops x 33, 100 ms, MuJoCo; depths; noise)" \
+	  bash scripts/observer-runs.sh ./$(BUILD)/visforce out/paper/observer
+	@$(TIMED) "sweep observer_depth_latency (55 runs)" ./$(BUILD)/visforce sweep sweeps/observer_depth_latency.yaml \
+	  --threads $(JOBS) --out out/paper/observer_depth_latency
 	@# The sampled loop's local stability (monodromy) and margins for both gain sets with the 30 Hz camera one
 	@# frame late, into margins/ (the report's tables); the map with the sweep's simulated cells on it.
 	@rm -rf out/paper/margins

@@ -9,16 +9,15 @@ namespace visforce::scenario_io {
 
 namespace {
 
-// controller.observer: only with target_velocity: estimated; each number > 0.
+// controller.observer: each number > 0; used by target_velocity: estimated alone.
 void read_observer(Section& controller, ControllerParameters& c) {
   Section s(controller.get("observer"), "controller.observer", controller.problems(),
             {"model", "process_noise", "measurement_noise", "depth", "initial_velocity_std",
              "initial_acceleration_std", "rate"},
             false);
+  // The section may stand with any loop (a sweep over target_velocity keeps one base); only the
+  // estimated loop has an observer, and only its dump writes the section.
   const bool estimated = c.target_velocity == TargetVelocity::estimated;
-  if (s.present() && !estimated) {
-    controller.problem("observer", "given", "needs controller.target_velocity = estimated (only that loop has an observer)");
-  }
   if (c.image == ImageSource::predicted && !estimated) {
     controller.problem("image", "predicted", "needs controller.target_velocity = estimated (the prediction is the observer's)");
   }
