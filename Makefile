@@ -52,6 +52,8 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	@for s in paper_l2_gain_a paper_l2_gain_b; do \
 	  $(TIMED) "run $$s, target velocity unknown" ./$(BUILD)/visforce run scenarios/$$s.yaml \
 	    --set controller.target_velocity=unknown --out out/paper/$${s}_unknown || exit $$?; \
+	  $(TIMED) "run $$s, target velocity estimated" ./$(BUILD)/visforce run scenarios/$$s.yaml \
+	    --set controller.target_velocity=estimated --out out/paper/$${s}_estimated || exit $$?; \
 	  $(TIMED) "certify $$s" ./$(BUILD)/visforce certify scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
 	done
 	@# On a real camera: the 30 Hz scenario, the sampled runs of the report's table, the rate x latency sweep.
@@ -86,7 +88,8 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	@$(TIMED) "plot Figs. 4, 5, passivity, torques, image plane" ./$(BUILD)/visforce plot --out out/paper \
 	  --figures xi,s,passivity,torques,image_plane out/paper/paper_stability $$(ls -d out/paper/paper_stability_mujoco 2>/dev/null)
 	@$(TIMED) "plot Fig. 6, gamma map" ./$(BUILD)/visforce plot --out out/paper --figures z,gamma_map \
-	  $$(ls -d out/paper/paper_l2_gain_[ab] out/paper/paper_l2_gain_[ab]_unknown out/paper/paper_l2_gain_[ab]_mujoco 2>/dev/null) \
+	  $$(ls -d out/paper/paper_l2_gain_[ab] out/paper/paper_l2_gain_[ab]_unknown out/paper/paper_l2_gain_[ab]_estimated \
+	    out/paper/paper_l2_gain_[ab]_mujoco 2>/dev/null) \
 	  out/paper/sampled/paper_l2_gain_[ab]_30hz out/paper/sampled/paper_l2_gain_[ab]_30hz_1frame
 	@$(TIMED) "plot arm animation and strobe" ./$(BUILD)/visforce plot --out out/paper --figures arm \
 	  out/paper/paper_stability out/paper/paper_l2_gain_a

@@ -91,6 +91,10 @@ int line_style(const RunData& run) {
 }
 
 std::string line_spec(const RunData& run, const std::vector<const RunData*>& group) {
+  // The estimated loop: bluish green, beside known (blue) and unknown (vermilion); dashed on MuJoCo.
+  if (run.target_velocity == "estimated" && !run.resolved().contains("sensing")) {
+    return std::string("lc rgb \"#009E73\" lw 2 dt ") + (run.plant == RunPlant::mujoco ? "(8,5)" : "1");
+  }
   if (!run.resolved().contains("sensing")) return "ls " + std::to_string(line_style(run));
   // Sampled runs: thinner, a colour of their own each (the rest of the Okabe-Ito palette), dotted
   // when the target velocity is unknown.
