@@ -74,6 +74,8 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  bash scripts/observer-runs.sh ./$(BUILD)/visforce out/paper/observer
 	@$(TIMED) "sweep observer_depth_latency (55 runs)" ./$(BUILD)/visforce sweep sweeps/observer_depth_latency.yaml \
 	  --threads $(JOBS) --out out/paper/observer_depth_latency
+	@$(TIMED) "plot the observer's estimate" ./$(BUILD)/visforce plot --out out/paper --figures observer \
+	  out/paper/observer_30hz out/paper/observer_sine_30hz
 	@# The sampled loop's local stability (monodromy) and margins for both gain sets with the 30 Hz camera one
 	@# frame late, into margins/ (the report's tables); the map with the sweep's simulated cells on it.
 	@rm -rf out/paper/margins

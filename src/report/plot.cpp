@@ -333,7 +333,7 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
 const std::vector<std::string>& figure_names() {
   static const std::vector<std::string> names = {"xi",          "s",   "z",         "passivity",   "torques",
                                                   "image_plane", "arm", "gamma_map", "sampling_map",
-                                                  "stability_map", "tradeoff"};
+                                                  "stability_map", "tradeoff",  "observer"};
   return names;
 }
 
@@ -412,7 +412,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (std::find(known.begin(), known.end(), f) == known.end()) {
       throw std::invalid_argument("--figures " + f +
                                   ": not a figure (xi, s, z, passivity, torques, image_plane, arm, gamma_map, "
-                                  "sampling_map, stability_map, tradeoff)");
+                                  "sampling_map, stability_map, tradeoff, observer)");
     }
   }
   // Data files are named after the run folders, so two folders of one name would overwrite each other.
@@ -442,6 +442,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "sampling_map") return !sweeps.empty();
     if (f == "stability_map") return !margins.empty();
     if (f == "tradeoff") return !tunes.empty();
+    if (f == "observer") return std::any_of(runs.begin(), runs.end(), [](const RunData& r) { return has_estimate(r); });
     return !runs.empty();
   };
   std::vector<std::string> figures = o.figures;
@@ -465,6 +466,9 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "tradeoff") {
       throw std::invalid_argument("--figures tradeoff: no tune folder (with tradeoff.csv) given");
     }
+    if (f == "observer") {
+      throw std::invalid_argument("--figures observer: no run of the estimated loop (with xo_hat, ..., vyo_hat) given");
+    }
     throw std::invalid_argument("--figures " + f + ": no run folder (with summary.json) given");
   }
   std::filesystem::create_directories(o.out_dir / kScriptFolder);
@@ -482,6 +486,7 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "sampling_map") plot_sampling_map(rs, sweeps, o, written);
     if (f == "stability_map") plot_stability_map(margins, sweeps, o, written);
     if (f == "tradeoff") plot_tradeoff(tunes, o, written);
+    if (f == "observer") plot_observer(rs, o, written);
   }
   return written;
 }

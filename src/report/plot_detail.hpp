@@ -64,6 +64,11 @@ void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vecto
 void plot_stability_map(const std::vector<MarginsData>& margins, const std::vector<SweepData>& sweeps,
                         const PlotOptions& o, std::vector<std::filesystem::path>& written);
 
+/// Whether a run's trajectory.csv has the observer's columns (xo_hat, yo_hat, vxo_hat, vyo_hat).
+bool has_estimate(const RunData& run);
+void plot_observer(const std::vector<const RunData*>& runs, const PlotOptions& o,
+                   std::vector<std::filesystem::path>& written);
+
 void plot_tradeoff(const std::vector<TuneData>& tunes, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 
 }  // namespace visforce::plot_detail

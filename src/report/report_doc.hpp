@@ -60,6 +60,9 @@ std::vector<std::vector<std::string>> margins_rows(const Json& margins, const st
 std::pair<double, double> camera_of(const RunData& run);
 std::string camera_text(double rate, double latency);
 
+/// The section "Estimating the target" (src/report/report_observer.cpp), when DIR/observer/ holds runs.
+void observer_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
+
 std::string render_markdown(const std::vector<Block>& blocks);
 std::string render_html(const std::vector<Block>& blocks, const std::string& title);
 

@@ -36,6 +36,8 @@ FigureFormat parse_figure_format(const std::string& name);
 ///   tradeoff    tradeoff      a tune folder's certified γ against the exact camera delay margin over
 ///                             the points of tradeoff.csv, the frontier joined, the given and the
 ///                             tuned gains marked, the bound analysis.gamma drawn
+///   observer    observer      the estimated loop's ṗ̂_wo,y against the target's ẏ_wo, and the
+///                             position error ‖p_wo − p̂_wo‖ (log scale), one curve per such run
 const std::vector<std::string>& figure_names();
 /// The file name (without extension) of a figure, e.g. "fig4_xi" for "xi".
 std::string figure_file(const std::string& figure);

@@ -17,6 +17,10 @@ inline constexpr const char* kSampledFolder = "sampled";
 /// figure stability_map.
 inline constexpr const char* kMarginsFolder = "margins";
 
+/// The subfolder of a report's folder whose run folders are the observer's table
+/// (scripts/observer-runs.sh: <target>_<loop>_<case>[_mujoco]): the section "Estimating the target".
+inline constexpr const char* kObserverFolder = "observer";
+
 struct ReportOptions {
   std::filesystem::path dir;          ///< the folder with the run folders and the figures
   std::filesystem::path paper_notes;  ///< docs/paper-notes.md, whose loose ends the report lists
