@@ -269,3 +269,38 @@ TEST(Allocation, SampledSimulationAllocationsDoNotGrowWithTheTicks) {
 }
 
 }  // namespace
+
+namespace {
+
+// The estimated loop's hot path: the observer's update and prediction inside the sampled
+// controller's captures and ticks, and the continuous estimated loop's right-hand side.
+TEST(Allocation, EstimatedLoopAllocatesNothing) {
+  Scenario sc = scenario("paper_l2_gain_a");
+  sc.controller.target_velocity = TargetVelocity::estimated;
+  sc.controller.image = ImageSource::predicted;
+  sc.controller.observer.model = MotionModel::ca;
+  SampledController c(PassivityController(sc.controller), every_sensor(), 10.0);
+  const ClosedLoop loop = make_closed_loop(sc);
+  TargetObserver observer(sc.controller.observer, 1e-4);
+  observer.update(0.0, Vec2(0.3, 0.3));
+  observer.update(1 / 30.0, Vec2(0.3, 0.301));
+  LoopState x = ClosedLoop::initial_state(sc.q0, Vec2(0.01, -0.02)), dxdt{};
+  LoopSample s;
+  double sum = 0;
+  AllocationCounter counter;
+  for (int k = 0; k < 10000; ++k) {
+    const Vec2 q(1.55 + 1e-5 * k, -1.5);
+    while (c.capture_time(c.next_frame()) <= c.tick_time(c.next_tick()) + kScheduleTolerance) {
+      c.capture(Vec2(12.0 + 1e-3 * k, -30.0), q);
+    }
+    sum += c.tick(q, Vec2(0.05, -0.1), Vec2(18.5, 0.0)).tau[0];
+    loop.derivative(x, dxdt, 0.05, observer);
+    loop.evaluate(0.05, x, observer, s);
+    sum += dxdt[kDq1] + s.dp_wo_hat[1];
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_GT(c.observer()->updates(), 200u);  // the 300 frames less the lost ones (dropout 0.2) and the last in flight
+}
+
+}  // namespace
