@@ -137,12 +137,15 @@ class SampledRun {
     const TargetObserver* obs = observer();
     if (!r_.observer || !obs || !obs->initialised() || b <= a) return;
     const TargetMotion& target = loop_.plant().parameters().target;
-    double sum = 0;
+    double sum = 0, sum_y = 0;
     for (std::size_t i = 0; i < kGaussNodes.size(); ++i) {
       const double t = 0.5 * (a + b) + 0.5 * (b - a) * kGaussNodes[i];
-      sum += kGaussWeights[i] * (target.velocity_at(t) - obs->predict(t).velocity).squaredNorm();
+      const Vec2 e = target.velocity_at(t) - obs->predict(t).velocity;
+      sum += kGaussWeights[i] * e.squaredNorm();
+      sum_y += kGaussWeights[i] * e[1] * e[1];
     }
     r_.observer->velocity_error_energy += 0.5 * (b - a) * sum;
+    r_.observer->velocity_error_energy_y += 0.5 * (b - a) * sum_y;
   }
 
   // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.

@@ -250,3 +250,33 @@ TEST(SampledSimulationNoise, SameSeedSameBytesOtherSeedOtherBytes) {
 }
 
 }  // namespace
+
+// --- the continuous estimated loop's velocity error ----------------------------------------------
+
+TEST(ObservedSimulation, VelocityErrorEnergySplitsIntoItsComponents) {
+  // A sine target along X_w and Y_w: ∫(ẏ_wo − ẏ̂_wo)² and the rest, ∫(ẋ_wo − ẋ̂_wo)², against the
+  // trapezoidal rule over the 10 kHz output samples. The estimate jumps at each of the 60 frames, so
+  // the rule is off by about h · rate ≈ 3e-3 of each integral: 1e-2.
+  Scenario sc = gain_a({"controller.target_velocity=estimated", "simulation.duration=2",
+                        "simulation.output_rate=10000"});
+  sc.plant.target = TargetMotion{};
+  sc.plant.target.kind = TargetMotionKind::sine;
+  sc.plant.target.position = Vec2(0.3, 0.3);
+  sc.plant.target.amplitude = Vec2(0.01, 0.02);
+  sc.plant.target.frequency = 0.5;
+  const SimulationResult r = simulate_observed(make_closed_loop(sc), initial_state(sc), sc.simulation);
+  ASSERT_EQ(r.status, RunStatus::ok);
+  ASSERT_TRUE(r.observer.has_value());
+  double x = 0, y = 0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    const LoopSample& a = r.samples[k - 1];
+    const LoopSample& b = r.samples[k];
+    const Vec2 ea = a.dp_wo - a.dp_wo_hat, eb = b.dp_wo - b.dp_wo_hat;
+    x += 0.5 * (b.t - a.t) * (ea[0] * ea[0] + eb[0] * eb[0]);
+    y += 0.5 * (b.t - a.t) * (ea[1] * ea[1] + eb[1] * eb[1]);
+  }
+  const ObserverReport& o = *r.observer;
+  EXPECT_NEAR(o.velocity_error_energy_y, y, 1e-2 * y);
+  EXPECT_NEAR(o.velocity_error_energy - o.velocity_error_energy_y, x, 1e-2 * x);
+  EXPECT_GT(x, 0.1 * y);  // both components carry error
+}

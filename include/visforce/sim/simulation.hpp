@@ -60,6 +60,9 @@ struct SensingReport {
 /// the observer's estimate predicted to t from the frames it has used by t.
 struct ObserverReport {
   double velocity_error_energy = 0;  ///< ∫‖ṗ_wo − ṗ̂_wo‖² dt over the run [m²/s]
+  /// ∫(ẏ_wo − ẏ̂_wo)² dt, the part the controller feeds forward (ṡ (18) uses ṗ̂_wo,y only): the
+  /// estimation error's input to the estimated loop's certificate (docs/implementable-loop.md) [m²/s]
+  double velocity_error_energy_y = 0;
   double max_position_error = 0;     ///< max over the output samples of ‖p_wo − p̂_wo‖ [m]
   std::uint64_t updates = 0;         ///< frames the observer has used
 };
