@@ -23,6 +23,7 @@ set(VISFORCE_TESTS
   analysis/test_certificate
   analysis/test_certify
   analysis/test_dissipation
+  analysis/test_two_channel
   analysis/test_margins
   analysis/test_tune
   io/test_overrides

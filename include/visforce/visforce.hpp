@@ -24,6 +24,7 @@
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
 #include "visforce/analysis/dissipation.hpp"  // dissipation inequality (28)-(32)
+#include "visforce/analysis/two_channel.hpp"  // the estimated loop's two-channel supply rate
 #include "visforce/analysis/certificate.hpp"  // Theorem 1's preconditions, Theorem 2's certificate
 #include "visforce/analysis/worst_case.hpp"   // lower bound on the L2 gain
 #include "visforce/analysis/certify.hpp"      // `visforce certify`

@@ -10,7 +10,8 @@
 //   P(γ) = Q − ½ εᵀε − (1/(2γ²)) B Bᵀ,   ε = blockdiag(ε_ξ, ε_s),
 // which is (28) for the known loop. B models the target's input through K_xy as (18) prints it; the
 // physical input (K_o, docs/paper-notes.md) is B · blockdiag(I, diag(0, 1)), so BBᵀ over-bounds it and
-// every certificate here holds for the physics too.
+// every certificate here holds for the physics too. The estimated loop adds a second input, its
+// estimation error (two_channel.hpp).
 #include <optional>
 
 #include "visforce/sim/closed_loop.hpp"
@@ -33,7 +34,9 @@ struct DissipationModel {
 
 /// Q of V̇ = −xᵀQx + xᵀBw.
 Mat4 dissipation_Q(const DissipationModel& m, const Mat2& J_p);
-/// B of V̇ = −xᵀQx + xᵀBw; M enters only for the unknown loop.
+/// B of V̇ = −xᵀQx + xᵀBw; M enters only for the unknown loop. For the estimated loop it is B_w,
+/// the known loop's B: its estimation error is a second channel (two_channel.hpp), so γ_min of the
+/// estimated loop is that of a perfect estimate.
 Mat4 dissipation_B(const DissipationModel& m, const Mat2& J_p, const Mat2& M);
 /// ½ εᵀε.
 Mat4 half_output_weight(const DissipationModel& m);
