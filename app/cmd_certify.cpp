@@ -1,6 +1,9 @@
 // `visforce certify`.
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 
 #include "commands.hpp"
 #include "visforce/analysis/certify.hpp"
@@ -13,15 +16,28 @@ namespace visforce::cli {
 Command add_certify(CLI::App& app) {
   struct Options : ScenarioOptions {
     bool no_worst_case = false;
+    std::optional<double> gamma_w;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("certify", "certify Theorems 1 and 2 for both loops, write certificate.json");
+  CLI::App* cmd = app.add_subcommand(
+      "certify", "certify Theorems 1 and 2 for the known and unknown loops and the estimated loop's two-channel "
+                 "inequality, write certificate.json");
   o->add_to(cmd);
   cmd->add_flag("--no-worst-case", o->no_worst_case, "skip the worst-case search");
+  cmd->add_option("--gamma-w", o->gamma_w,
+                  "the estimated loop's gamma_w, > 0 (default 1.01 x the known loop's gamma_min over the region)");
   return {cmd, [o] {
+            if (o->gamma_w && !(std::isfinite(*o->gamma_w) && *o->gamma_w > 0)) {
+              std::ostringstream v;
+              v << *o->gamma_w;
+              throw BadInput("--gamma-w = " + v.str() + ": must be finite and > 0");
+            }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             const std::filesystem::path dir = o->output_dir(sc.name);
-            const Certificate c = certify(sc, !o->no_worst_case);
+            CertifyOptions co;
+            co.worst_case = !o->no_worst_case;
+            co.gamma_w = o->gamma_w;
+            const Certificate c = certify(sc, co);
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "certificate.json", certificate_json(c).dump(2) + "\n");
             // γ_min(q) over the region, for each loop

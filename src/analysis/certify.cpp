@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
 #include "core/format.hpp"
 #include "visforce/core/storage.hpp"
+#include "visforce/sim/sampled_simulation.hpp"
 
 namespace visforce {
 namespace {
@@ -17,6 +19,7 @@ using J = nlohmann::ordered_json;
 LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool worst_case) {
   Scenario sc = base;
   sc.controller.target_velocity = loop;
+  sc.controller.image = ImageSource::frame;  // predicted needs the estimated loop's observer
   LoopCertificate c;
   c.loop = loop;
   const ClosedLoop closed = make_closed_loop(sc);
@@ -39,8 +42,113 @@ LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool wor
   return c;
 }
 
+// The continuous estimated loop (image: frame, ẑ_wo = z_wo) and its two-channel certificate at γ_w.
+EstimatedLoopCertificate certify_estimated(const Scenario& base, const LoopCertificate& known,
+                                           const CertifyOptions& o) {
+  EstimatedLoopCertificate c;
+  Scenario sc = base;
+  if (sc.sensing) c.not_covered.emplace_back("sensing: the certified run is the continuous loop");
+  if (sc.controller.image == ImageSource::predicted) {
+    c.not_covered.emplace_back("controller.image = predicted: the position error enters s; the certified run uses frame");
+  }
+  if (const auto& z = sc.controller.observer.depth; z && *z != sc.controller.camera.depth) {
+    c.not_covered.emplace_back("controller.observer.depth = " + format_shortest(*z) +
+                               ": the certified run uses the true depth");
+  }
+  sc.sensing.reset();
+  sc.controller.target_velocity = TargetVelocity::estimated;
+  sc.controller.image = ImageSource::frame;
+  sc.controller.observer.depth.reset();
+  const ClosedLoop closed = make_closed_loop(sc);
+  const SimulationResult run = simulate(sc, closed);
+  c.run_status = run.status;
+  c.z_energy = run.final_state[kZEnergy];
+  c.w_energy = run.final_state[kWEnergy];
+  if (run.observer) {
+    c.e_energy = run.observer->velocity_error_energy_y;
+    c.velocity_error_energy = run.observer->velocity_error_energy;
+  }
+  if (!run.samples.empty()) {
+    c.V_initial = run.samples.front().V;
+    c.V_final = run.samples.back().V;
+  }
+  if (c.w_energy > 0) c.empirical_l2_gain = std::sqrt(c.z_energy / c.w_energy);
+
+  c.gamma_w_given = o.gamma_w.has_value();
+  if (o.gamma_w) {
+    c.gamma_w = o.gamma_w;
+  } else if (const auto g = known.region.gamma_min()) {
+    c.gamma_w = 1.01 * *g;  // just above the known loop's γ: A' ≻ 0 over the region, γ_e finite
+  }
+  if (!c.gamma_w) return c;
+  const DissipationModel m = DissipationModel::from(sc.controller, sc.weights, TargetVelocity::estimated);
+  const TwoLinkArm& arm = closed.controller().arm();
+  std::vector<Vec2> qs;
+  qs.reserve(run.samples.size());
+  for (const LoopSample& s : run.samples) qs.push_back(s.q);
+  c.trajectory = scan_two_channel(m, arm, qs, sc.region.min_det, *c.gamma_w);
+  c.region = scan_two_channel(m, arm, sc.region, *c.gamma_w);
+  return c;
+}
+
 J opt(const std::optional<double>& v) { return v ? J(*v) : J(); }
 J vec(const Vec2& q) { return {q[0], q[1]}; }
+
+// ∫‖z‖² ≤ 2(V(0) − V(T)) + γ_w² ∫‖w‖² + γ_e² ∫e_v,y², at the region's γ_e; and with V(T) >= 0 dropped.
+struct EstimatedBound {
+  double gamma_w, gamma_e, storage, w_term, e_term, rhs, rhs_without_V_final;
+};
+std::optional<EstimatedBound> estimated_bound(const EstimatedLoopCertificate& c) {
+  const std::optional<double> ge = c.region.gamma_e();
+  if (!c.gamma_w || !ge) return std::nullopt;
+  EstimatedBound b{*c.gamma_w, *ge, 2.0 * (c.V_initial - c.V_final), (*c.gamma_w) * (*c.gamma_w) * c.w_energy,
+                   (*ge) * (*ge) * c.e_energy, 0, 0};
+  b.rhs = b.storage + b.w_term + b.e_term;
+  b.rhs_without_V_final = 2.0 * c.V_initial + b.w_term + b.e_term;
+  return b;
+}
+
+// P(γ_w, γ_e) ⪰ 0 at every output sample of the run at the region's γ_e (P grows with γ_e), so the
+// bound is the certificate's for this run and not only for runs inside the region.
+bool covers_run(const EstimatedLoopCertificate& c) {
+  const auto r = c.region.gamma_e(), t = c.trajectory.gamma_e();
+  return r && t && *t <= *r && c.trajectory.excluded == 0;
+}
+
+J estimated_json(const EstimatedLoopCertificate& c) {
+  J j;
+  j["certificate"] = "the continuous loop with the estimation error e_v,y as an input; not the sampled loop";
+  j["not_covered"] = c.not_covered;
+  j["gamma_w"] = opt(c.gamma_w);
+  j["gamma_w_source"] = c.gamma_w_given ? "given" : "1.01 x the known loop's gamma_min_region";
+  j["gamma_e_region"] = opt(c.region.gamma_e());
+  j["gamma_e_certifiable_region"] = opt(c.region.gamma_e_certifiable);
+  j["worst_q_region"] = c.region.worst_uncertifiable_q ? vec(*c.region.worst_uncertifiable_q)
+                        : c.region.gamma_e_certifiable ? vec(c.region.gamma_e_worst_q)
+                                                       : J();
+  j["region_points_used"] = c.region.used;
+  j["region_points_excluded"] = c.region.excluded;
+  j["region_points_not_certifiable"] = c.region.not_certifiable;
+  j["gamma_e_trajectory"] = opt(c.trajectory.gamma_e());
+  j["trajectory_points_not_certifiable"] = c.trajectory.not_certifiable;
+  j["run_status"] = to_string(c.run_status);
+  j["empirical_l2_gain"] = opt(c.empirical_l2_gain);
+  j["z_energy"] = c.z_energy;
+  j["w_energy"] = c.w_energy;
+  j["e_energy"] = c.e_energy;
+  j["velocity_error_energy"] = c.velocity_error_energy;
+  j["V_initial"] = c.V_initial;
+  j["V_final"] = c.V_final;
+  if (const auto b = estimated_bound(c)) {
+    j["bound"] = {{"gamma_w", b->gamma_w}, {"gamma_e", b->gamma_e}, {"lhs", c.z_energy},
+                  {"storage_term", b->storage}, {"w_term", b->w_term}, {"e_term", b->e_term},
+                  {"rhs", b->rhs}, {"rhs_without_V_final", b->rhs_without_V_final},
+                  {"holds", c.z_energy <= b->rhs}, {"covers_run", covers_run(c)}};
+  } else {
+    j["bound"] = J();
+  }
+  return j;
+}
 
 J scan_json(const ConfigurationScan& s, const std::optional<double>& gamma, const std::string& suffix, J& j) {
   j["gamma_min_" + suffix] = opt(s.gamma_min());
@@ -105,14 +213,24 @@ std::string verdict(const ConfigurationScan& s, const std::optional<double>& gam
 
 }  // namespace
 
-Certificate certify(const Scenario& sc, bool worst_case) {
+Certificate certify(const Scenario& sc, const CertifyOptions& o) {
   require_analytic_plant(sc, "certify");
+  if (o.gamma_w && !(std::isfinite(*o.gamma_w) && *o.gamma_w > 0)) {
+    throw std::invalid_argument("gamma_w = " + format_shortest(*o.gamma_w) + ": must be finite and > 0");
+  }
   Certificate c;
   c.scenario = sc.name;
   c.gamma = sc.gamma;
-  c.known = certify_loop(sc, TargetVelocity::known, worst_case);
-  c.unknown = certify_loop(sc, TargetVelocity::unknown, worst_case);
+  c.known = certify_loop(sc, TargetVelocity::known, o.worst_case);
+  c.unknown = certify_loop(sc, TargetVelocity::unknown, o.worst_case);
+  c.estimated = certify_estimated(sc, c.known, o);
   return c;
+}
+
+Certificate certify(const Scenario& sc, bool worst_case) {
+  CertifyOptions o;
+  o.worst_case = worst_case;
+  return certify(sc, o);
 }
 
 nlohmann::ordered_json certificate_json(const Certificate& c) {
@@ -120,6 +238,7 @@ nlohmann::ordered_json certificate_json(const Certificate& c) {
   j["scenario"] = c.scenario;
   j["gamma"] = opt(c.gamma);
   j["loops"] = {{"known", loop_json(c.known, c.gamma)}, {"unknown", loop_json(c.unknown, c.gamma)}};
+  j["estimated"] = estimated_json(c.estimated);
   return j;
 }
 
@@ -165,6 +284,28 @@ std::string certificate_table(const Certificate& c) {
     };
     row("band [lower bound, certified]", band(k), band(u));
   }
+  const EstimatedLoopCertificate& e = c.estimated;
+  auto line2 = [&](const char* label, const std::string& a) {
+    std::snprintf(line, sizeof line, "  %-34s %s\n", label, a.c_str());
+    os << line;
+  };
+  os << "  estimated loop: continuous, image: frame, with the estimation error e_v,y as an input\n";
+  line2(e.gamma_w_given ? "gamma_w (given)" : "gamma_w (1.01 x known, region)", num(e.gamma_w));
+  line2("gamma_e over the region / the run", num(e.region.gamma_e()) + " / " + num(e.trajectory.gamma_e()));
+  if (e.region.not_certifiable > 0 && e.region.worst_uncertifiable_q) {
+    line2("  region verdict", "no gamma_e at " + std::to_string(e.region.not_certifiable) +
+                                   " points, worst " + q_str(*e.region.worst_uncertifiable_q));
+  }
+  line2("int e_vy^2 (int |e_v|^2) of the run", num(e.e_energy) + " (" + num(e.velocity_error_energy) + ")");
+  if (const auto b = estimated_bound(e)) {
+    line2("int |z|^2 measured <= bound", num(e.z_energy) + " <= " + num(b->rhs) +
+                                             (e.z_energy <= b->rhs ? " (holds)" : " (BROKEN)"));
+    line2("  2(V(0)-V(T)) + gw^2 W + ge^2 E", num(b->storage) + " + " + num(b->w_term) + " + " + num(b->e_term));
+    line2("  P(gw, ge) >= 0 along the run", covers_run(e) ? "yes" : "NO");
+  } else {
+    line2("int |z|^2 measured", num(e.z_energy) + " (no bound: no gamma_e over the region)");
+  }
+  for (const std::string& n : e.not_covered) line2("  not covered", n);
   return os.str();
 }
 

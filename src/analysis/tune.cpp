@@ -115,6 +115,11 @@ void check_bounds(const std::array<double, 2>& b, const char* name) {
 }
 
 void check_inputs(const Scenario& sc, const TuneOptions& o) {
+  if (o.loop == TargetVelocity::estimated) {
+    // Its certificate has two weights (two_channel.hpp); one γ to minimise would be B_w's, the known loop's.
+    throw std::invalid_argument("--loop = estimated: tune minimises one gamma, the estimated loop's certificate has "
+                                "two (gamma_w, gamma_e: visforce certify); must be known or unknown");
+  }
   check_bounds(o.K_xi_bounds, "K_xi");
   check_bounds(o.K_p_bounds, "K_p");
   if (o.tune_K_Fc) check_bounds(o.K_Fc_bounds, "K_Fc");

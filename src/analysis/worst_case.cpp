@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "visforce/sim/sampled_simulation.hpp"
+
 namespace visforce {
 
 void require_analytic_plant(const Scenario& sc, const char* what) {
@@ -83,7 +85,10 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     const int channel = static_cast<int>(i % 3);
     const Scenario sc = probe_scenario(eq, f, channel, o);
     const ClosedLoop loop_model = make_closed_loop(sc);
-    const SimulationResult run = simulate(loop_model, initial_state(sc), sc.simulation);
+    // The continuous loop; the estimated one with its observer on the exact image (simulate_observed).
+    const SimulationResult run = loop == TargetVelocity::estimated
+                                     ? simulate_observed(loop_model, initial_state(sc), sc.simulation)
+                                     : simulate(loop_model, initial_state(sc), sc.simulation);
     WorstCaseProbe& p = r.probes[i];
     p.frequency = f;
     p.channel = kChannels[channel];

@@ -91,6 +91,39 @@ TEST_P(CertifyPaper, JsonHasEveryField) {
   }
 }
 
+TEST_P(CertifyPaper, TheEstimatedLoopsBoundHoldsOnItsRun) {
+  // ∫‖z‖² ≤ 2(V(0) − V(T)) + γ_w² ∫‖w‖² + γ_e² ∫e_v,y² along the continuous estimated run, at γ_w =
+  // 1.01 × the known loop's γ over the region and the region's γ_e; the run must stay in the region.
+  const Certificate& c = certificate(GetParam());
+  const EstimatedLoopCertificate& e = c.estimated;
+  ASSERT_TRUE(e.gamma_w.has_value());
+  EXPECT_FALSE(e.gamma_w_given);
+  EXPECT_EQ(*e.gamma_w, 1.01 * *c.known.region.gamma_min());
+  ASSERT_TRUE(e.region.gamma_e().has_value());
+  ASSERT_TRUE(e.trajectory.gamma_e().has_value());
+  EXPECT_LE(*e.trajectory.gamma_e(), *e.region.gamma_e());
+  EXPECT_EQ(e.run_status, RunStatus::ok);
+  EXPECT_GT(e.e_energy, 0.0);
+  EXPECT_LE(e.e_energy, e.velocity_error_energy);
+  const double ge = *e.region.gamma_e(), gw = *e.gamma_w;
+  const double rhs = 2 * (e.V_initial - e.V_final) + gw * gw * e.w_energy + ge * ge * e.e_energy;
+  EXPECT_LE(e.z_energy, rhs);
+  // The estimate buys something: the run's ∫‖z‖² lies below the unknown loop's.
+  EXPECT_LT(e.z_energy, c.unknown.z_energy);
+  std::printf("%s: estimated loop gamma_w %.4g, gamma_e %.4g (run %.4g); int|z|^2 %.4g <= %.4g "
+              "(2(V0-VT) %.3g, w %.3g, e %.3g; int e_vy^2 %.4g); unknown int|z|^2 %.4g\n",
+              GetParam().c_str(), gw, ge, *e.trajectory.gamma_e(), e.z_energy, rhs, 2 * (e.V_initial - e.V_final),
+              gw * gw * e.w_energy, ge * ge * e.e_energy, e.e_energy, c.unknown.z_energy);
+  const nlohmann::ordered_json j = certificate_json(c);
+  for (const char* key : {"gamma_w", "gamma_e_region", "gamma_e_trajectory", "worst_q_region", "e_energy",
+                          "velocity_error_energy", "z_energy", "w_energy", "V_initial", "V_final", "bound"}) {
+    EXPECT_TRUE(j["estimated"].contains(key)) << key;
+    EXPECT_FALSE(j["estimated"][key].is_null()) << key;
+  }
+  EXPECT_TRUE(j["estimated"]["bound"]["holds"].get<bool>());
+  EXPECT_TRUE(j["estimated"]["not_covered"].empty());
+}
+
 INSTANTIATE_TEST_SUITE_P(Paper, CertifyPaper, ::testing::Values("paper_l2_gain_a", "paper_l2_gain_b"));
 
 TEST(Certify, Inequality32HoldsForARunThatStartsAwayFromTheEquilibrium) {
@@ -100,6 +133,64 @@ TEST(Certify, Inequality32HoldsForARunThatStartsAwayFromTheEquilibrium) {
   EXPECT_GT(c.known.V_initial, 0.0);
   const double gamma = 1.0;
   EXPECT_LE(c.known.z_energy, gamma * gamma * c.known.w_energy + 2.0 * c.known.V_initial);
+}
+
+Scenario sine_target(Scenario sc) {
+  sc.plant.target = TargetMotion{};
+  sc.plant.target.kind = TargetMotionKind::sine;
+  sc.plant.target.position = Vec2(0.3, 0.3);
+  sc.plant.target.amplitude = Vec2(0.0, 0.02);
+  sc.plant.target.frequency = 0.5;
+  sc.controller.target = sc.plant.target;
+  return sc;
+}
+
+TEST(Certify, TheEstimatedLoopsBoundHoldsForASineTargetAwayFromTheEquilibrium) {
+  // The estimation error never dies out, a force pushes, and x(0) ≠ 0: every term of the bound counts.
+  for (const char* name : {"paper_l2_gain_a", "paper_l2_gain_b"}) {
+    const Scenario sc = sine_target(paper(name, {"initial.dq=[0.2, -0.1]", "disturbance.force=[0.4, -0.3]",
+                                                 "disturbance.interval=[0.5, 1.5]"}));
+    const Certificate c = certify(sc, false);
+    const EstimatedLoopCertificate& e = c.estimated;
+    ASSERT_TRUE(e.gamma_w && e.region.gamma_e()) << name;
+    EXPECT_EQ(e.trajectory.excluded, 0u) << name;
+    // P(γ_w, γ_e) ⪰ 0 along the run at the region's γ_e (P grows with γ_e): the bound applies.
+    ASSERT_TRUE(e.trajectory.gamma_e().has_value());
+    EXPECT_LE(*e.trajectory.gamma_e(), *e.region.gamma_e()) << name;
+    EXPECT_GT(e.V_initial, 0.0) << name;
+    const double ge = *e.region.gamma_e(), gw = *e.gamma_w;
+    EXPECT_LE(e.z_energy, 2 * (e.V_initial - e.V_final) + gw * gw * e.w_energy + ge * ge * e.e_energy) << name;
+    // The same at the run's own γ_e, which Theorem 2's argument also allows.
+    const double gt = *e.trajectory.gamma_e();
+    EXPECT_LE(e.z_energy, 2 * (e.V_initial - e.V_final) + gw * gw * e.w_energy + gt * gt * e.e_energy) << name;
+  }
+}
+
+TEST(Certify, AGammaWBelowTheKnownLoopsLeavesNoGammaEAndSaysWhere) {
+  const Scenario sc = paper("paper_l2_gain_a");
+  CertifyOptions o;
+  o.worst_case = false;
+  o.gamma_w = 0.5;  // below Gain A's known-loop γ over the region, 0.91
+  const Certificate c = certify(sc, o);
+  EXPECT_TRUE(c.estimated.gamma_w_given);
+  EXPECT_GT(c.estimated.region.not_certifiable, 0u);
+  const nlohmann::ordered_json j = certificate_json(c);
+  EXPECT_TRUE(j["estimated"]["gamma_e_region"].is_null());
+  EXPECT_TRUE(j["estimated"]["bound"].is_null());
+  EXPECT_FALSE(j["estimated"]["worst_q_region"].is_null());
+  EXPECT_EQ(j["estimated"]["gamma_w_source"], "given");
+  EXPECT_EQ(j.dump().find("inf"), std::string::npos);
+  o.gamma_w = -1.0;
+  EXPECT_THROW(certify(sc, o), std::invalid_argument);
+}
+
+TEST(Certify, AScenarioWithThePredictedImageIsCertifiedWithTheFrameAndSaysSo) {
+  const Certificate c = certify(paper("paper_l2_gain_a", {"controller.target_velocity=estimated",
+                                                          "controller.image=predicted"}), false);
+  ASSERT_EQ(c.estimated.not_covered.size(), 1u);
+  EXPECT_NE(c.estimated.not_covered[0].find("controller.image = predicted"), std::string::npos);
+  // known and unknown are certified as ever: the image source needs the observer, which they lack.
+  EXPECT_TRUE(c.known.region.gamma_min().has_value());
 }
 
 TEST(Certify, PaperStabilityWithDefaultWeightsIsNotCertifiableAndSaysSo) {
@@ -165,6 +256,9 @@ TEST(CertifyCli, BadInputExitsTwoNamingTheKey) {
       {"certify " + file + " --set analysis.worst_case.frequencies=0", "analysis.worst_case.frequencies"},
       {"tune " + file + " --bounds 'K_p=[10,1]'", "K_p"},
       {"tune " + file + " --loop maybe", "--loop"},
+      {"tune " + file + " --loop estimated", "--loop"},
+      {"certify " + file + " --gamma-w -1", "--gamma-w"},
+      {"certify " + file + " --gamma-w 0", "--gamma-w"},
   };
   for (const auto& [args, key] : cases) {
     const CliResult r = cli(args + " --out " + out.string());

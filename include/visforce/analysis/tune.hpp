@@ -19,7 +19,7 @@ enum class TuneObjective {
 
 struct TuneOptions {
   TuneObjective objective = TuneObjective::gamma;
-  TargetVelocity loop = TargetVelocity::unknown;
+  TargetVelocity loop = TargetVelocity::unknown;  ///< known or unknown; estimated is refused (two γ's)
   std::array<double, 2> K_xi_bounds{0.1, 100.0};  ///< each element of K_ξ lies in [lo, hi]
   std::array<double, 2> K_p_bounds{0.1, 100.0};   ///< each element of K_p lies in [lo, hi]
   bool tune_K_Fc = false;                         ///< else K_Fc stays the scenario's

@@ -37,7 +37,8 @@ Scenario at_equilibrium(const Scenario& scenario);
 std::vector<double> worst_case_frequencies(const WorstCaseOptions& options);
 
 /// Runs the family on the equilibrium of `scenario` (analytic plant only) with the controller's target_velocity set to
-/// `loop`. Probes run in parallel; the result does not depend on the thread count.
+/// `loop` (the continuous loop; the estimated one with its observer on the exact image, as
+/// simulate_observed). Probes run in parallel; the result does not depend on the thread count.
 WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& options);
 
 }  // namespace visforce
