@@ -223,7 +223,7 @@ Certificate certify(const Scenario& sc, const CertifyOptions& o) {
   c.gamma = sc.gamma;
   c.known = certify_loop(sc, TargetVelocity::known, o.worst_case);
   c.unknown = certify_loop(sc, TargetVelocity::unknown, o.worst_case);
-  c.estimated = certify_estimated(sc, c.known, o);
+  if (o.estimated) c.estimated = certify_estimated(sc, c.known, o);
   return c;
 }
 
@@ -238,7 +238,7 @@ nlohmann::ordered_json certificate_json(const Certificate& c) {
   j["scenario"] = c.scenario;
   j["gamma"] = opt(c.gamma);
   j["loops"] = {{"known", loop_json(c.known, c.gamma)}, {"unknown", loop_json(c.unknown, c.gamma)}};
-  j["estimated"] = estimated_json(c.estimated);
+  if (c.estimated) j["estimated"] = estimated_json(*c.estimated);
   return j;
 }
 
@@ -284,7 +284,8 @@ std::string certificate_table(const Certificate& c) {
     };
     row("band [lower bound, certified]", band(k), band(u));
   }
-  const EstimatedLoopCertificate& e = c.estimated;
+  if (!c.estimated) return os.str();
+  const EstimatedLoopCertificate& e = *c.estimated;
   auto line2 = [&](const char* label, const std::string& a) {
     std::snprintf(line, sizeof line, "  %-34s %s\n", label, a.c_str());
     os << line;

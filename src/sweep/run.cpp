@@ -63,7 +63,11 @@ std::string sweep_row(const SweepSpec& spec, std::size_t index) {
     }
     if (spec.certify) {
       try {
-        const Certificate c = certify(sc, false);
+        // The sweep's columns are the known and unknown loops'; the estimated loop's run is skipped.
+        CertifyOptions co;
+        co.worst_case = false;
+        co.estimated = false;
+        const Certificate c = certify(sc, co);
         append_certificate(results, c.known);
         append_certificate(results, c.unknown);
       } catch (const std::invalid_argument& e) {

@@ -95,7 +95,8 @@ TEST_P(CertifyPaper, TheEstimatedLoopsBoundHoldsOnItsRun) {
   // ∫‖z‖² ≤ 2(V(0) − V(T)) + γ_w² ∫‖w‖² + γ_e² ∫e_v,y² along the continuous estimated run, at γ_w =
   // 1.01 × the known loop's γ over the region and the region's γ_e; the run must stay in the region.
   const Certificate& c = certificate(GetParam());
-  const EstimatedLoopCertificate& e = c.estimated;
+  ASSERT_TRUE(c.estimated.has_value());
+  const EstimatedLoopCertificate& e = *c.estimated;
   ASSERT_TRUE(e.gamma_w.has_value());
   EXPECT_FALSE(e.gamma_w_given);
   EXPECT_EQ(*e.gamma_w, 1.01 * *c.known.region.gamma_min());
@@ -151,7 +152,8 @@ TEST(Certify, TheEstimatedLoopsBoundHoldsForASineTargetAwayFromTheEquilibrium) {
     const Scenario sc = sine_target(paper(name, {"initial.dq=[0.2, -0.1]", "disturbance.force=[0.4, -0.3]",
                                                  "disturbance.interval=[0.5, 1.5]"}));
     const Certificate c = certify(sc, false);
-    const EstimatedLoopCertificate& e = c.estimated;
+    ASSERT_TRUE(c.estimated.has_value());
+  const EstimatedLoopCertificate& e = *c.estimated;
     ASSERT_TRUE(e.gamma_w && e.region.gamma_e()) << name;
     EXPECT_EQ(e.trajectory.excluded, 0u) << name;
     // P(γ_w, γ_e) ⪰ 0 along the run at the region's γ_e (P grows with γ_e): the bound applies.
@@ -172,8 +174,9 @@ TEST(Certify, AGammaWBelowTheKnownLoopsLeavesNoGammaEAndSaysWhere) {
   o.worst_case = false;
   o.gamma_w = 0.5;  // below Gain A's known-loop γ over the region, 0.91
   const Certificate c = certify(sc, o);
-  EXPECT_TRUE(c.estimated.gamma_w_given);
-  EXPECT_GT(c.estimated.region.not_certifiable, 0u);
+  ASSERT_TRUE(c.estimated.has_value());
+  EXPECT_TRUE(c.estimated->gamma_w_given);
+  EXPECT_GT(c.estimated->region.not_certifiable, 0u);
   const nlohmann::ordered_json j = certificate_json(c);
   EXPECT_TRUE(j["estimated"]["gamma_e_region"].is_null());
   EXPECT_TRUE(j["estimated"]["bound"].is_null());
@@ -187,8 +190,9 @@ TEST(Certify, AGammaWBelowTheKnownLoopsLeavesNoGammaEAndSaysWhere) {
 TEST(Certify, AScenarioWithThePredictedImageIsCertifiedWithTheFrameAndSaysSo) {
   const Certificate c = certify(paper("paper_l2_gain_a", {"controller.target_velocity=estimated",
                                                           "controller.image=predicted"}), false);
-  ASSERT_EQ(c.estimated.not_covered.size(), 1u);
-  EXPECT_NE(c.estimated.not_covered[0].find("controller.image = predicted"), std::string::npos);
+  ASSERT_TRUE(c.estimated.has_value());
+  ASSERT_EQ(c.estimated->not_covered.size(), 1u);
+  EXPECT_NE(c.estimated->not_covered[0].find("controller.image = predicted"), std::string::npos);
   // known and unknown are certified as ever: the image source needs the observer, which they lack.
   EXPECT_TRUE(c.known.region.gamma_min().has_value());
 }

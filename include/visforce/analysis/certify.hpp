@@ -52,11 +52,12 @@ struct Certificate {
   std::string scenario;
   std::optional<double> gamma;  ///< the scenario's γ
   LoopCertificate known, unknown;
-  EstimatedLoopCertificate estimated;
+  std::optional<EstimatedLoopCertificate> estimated;  ///< none when CertifyOptions::estimated is false
 };
 
 struct CertifyOptions {
   bool worst_case = true;  ///< false skips the search
+  bool estimated = true;   ///< false skips the estimated loop's run and certificate
   /// γ_w of the estimated loop's certificate, > 0; none: 1.01 × the known loop's γ_min over the region.
   std::optional<double> gamma_w;
 };
