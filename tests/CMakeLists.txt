@@ -29,6 +29,7 @@ set(VISFORCE_TESTS
   io/test_scenario
   io/test_scenario_dump
   io/test_scenario_margins
+  io/test_scenario_observer
   io/test_scenario_sensing
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant

@@ -1,5 +1,6 @@
-// The controller's gains and set points, and the initial state of the arm.
+// The controller's gains and set points, its observer, and the initial state of the arm.
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "io/scenario_sections.hpp"
@@ -9,39 +10,55 @@ namespace visforce::scenario_io {
 
 namespace {
 
-// controller.observer: only with target_velocity: estimated; each number > 0.
-void read_observer(Section& controller, ControllerParameters& c) {
-  Section s(controller.get("observer"), "controller.observer", controller.problems(),
+// controller.observer: only with target_velocity: estimated; each number finite and > 0;
+// initial_acceleration_std only with the ca model, rate only without `sensing`: a key that would
+// change nothing is refused, as a misspelt one is. `sampled` says whether the scenario has a
+// `sensing` section, which is read after this one: the caller asks the tree.
+void read_observer(Section& controller, ControllerParameters& c, bool target_velocity_read, bool sampled) {
+  const YAML::Node node = controller.get("observer");
+  Section s(node, "controller.observer", controller.problems(),
             {"model", "process_noise", "measurement_noise", "depth", "initial_velocity_std",
              "initial_acceleration_std", "rate"},
             false);
-  const bool estimated = c.target_velocity == TargetVelocity::estimated;
-  if (s.present() && !estimated) {
-    controller.problem("observer", "given", "needs controller.target_velocity = estimated (only that loop has an observer)");
-  }
-  if (c.image == ImageSource::predicted && !estimated) {
-    controller.problem("image", "predicted", "needs controller.target_velocity = estimated (the prediction is the observer's)");
+  // A misspelt target_velocity is its own problem: observer and image are judged only against one
+  // that was read.
+  if (target_velocity_read && c.target_velocity != TargetVelocity::estimated) {
+    if (controller.has("observer")) {
+      controller.problem("observer", show(node),
+                         "needs controller.target_velocity = estimated (only that loop has an observer)");
+    }
+    if (c.image == ImageSource::predicted) {
+      controller.problem("image", "predicted",
+                         "needs controller.target_velocity = estimated (the prediction is the observer's)");
+    }
   }
   ObserverParameters& o = c.observer;
-  if (auto m = s.choice("model", o.model)) o.model = *m;
-  const auto positive_number = [&](const char* key, double& target) {
-    if (auto v = s.number(key)) {
-      if (!(std::isfinite(*v) && *v > 0)) s.problem(key, format_shortest(*v), "must be > 0");
-      target = *v;
-    }
+  const std::optional<MotionModel> model = s.choice("model", o.model);
+  if (model) o.model = *model;
+  // Section::number already refuses what is not a finite number.
+  const auto positive_number = [&](const char* key) {
+    const std::optional<double> v = s.number(key);
+    if (v && !(*v > 0)) s.problem(key, format_shortest(*v), "must be > 0");
+    return v;
   };
-  const auto positive_optional = [&](const char* key, std::optional<double>& target) {
-    if (auto v = s.number(key)) {
-      if (!(std::isfinite(*v) && *v > 0)) s.problem(key, format_shortest(*v), "must be > 0");
-      target = *v;
+  if (const auto v = positive_number("process_noise")) o.process_noise = *v;
+  if (const auto v = positive_number("measurement_noise")) o.measurement_noise = *v;
+  if (const auto v = positive_number("depth")) o.depth = *v;
+  if (const auto v = positive_number("initial_velocity_std")) o.initial_velocity_std = *v;
+  if (const auto v = positive_number("initial_acceleration_std")) {
+    o.initial_acceleration_std = *v;
+    if (model == MotionModel::cv) {
+      s.problem("initial_acceleration_std", format_shortest(*v),
+                "applies to model ca only (cv has no acceleration in its state)");
     }
-  };
-  positive_number("process_noise", o.process_noise);
-  positive_optional("measurement_noise", o.measurement_noise);
-  positive_optional("depth", o.depth);
-  positive_number("initial_velocity_std", o.initial_velocity_std);
-  positive_number("initial_acceleration_std", o.initial_acceleration_std);
-  positive_number("rate", o.rate);
+  }
+  if (const auto v = positive_number("rate")) {
+    o.rate = *v;
+    if (sampled) {
+      s.problem("rate", format_shortest(*v),
+                "applies only without sensing (with it the camera's rate is sensing.camera.rate)");
+    }
+  }
   s.finish();
 }
 
@@ -61,12 +78,15 @@ void read_controller(Section& top, ControllerParameters& c) {
       *targets[i] = vec(*v);
     }
   }
-  if (auto t = s.choice("target_velocity", c.target_velocity)) c.target_velocity = *t;
+  const auto target_velocity = s.choice("target_velocity", c.target_velocity);
+  if (target_velocity) c.target_velocity = *target_velocity;
   if (auto i = s.choice("image", c.image)) c.image = *i;
-  read_observer(s, c);
+  read_observer(s, c, target_velocity.has_value(), top.has("sensing"));
   s.finish();
   // The controller's own checks of what this section holds. Its model is still the default one
-  // here (the copy of the plant's is made later and checked with the plant's sections).
+  // here (the copy of the plant's is made later and checked with the plant's sections). It runs
+  // only when the readers above found nothing, so it never repeats their messages (image:
+  // predicted without estimated is one of both).
   library_check(s, before, [&] { PassivityController{c}; });
 }
 

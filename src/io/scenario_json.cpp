@@ -55,7 +55,8 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
     if (ob.measurement_noise) observer["measurement_noise"] = *ob.measurement_noise;
     if (ob.depth) observer["depth"] = *ob.depth;
     observer["initial_velocity_std"] = ob.initial_velocity_std;
-    observer["initial_acceleration_std"] = ob.initial_acceleration_std;
+    // Each only where it acts: the reader refuses them elsewhere.
+    if (ob.model == MotionModel::ca) observer["initial_acceleration_std"] = ob.initial_acceleration_std;
     if (!sc.sensing) observer["rate"] = ob.rate;
     j["controller"]["observer"] = observer;
   }

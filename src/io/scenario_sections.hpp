@@ -14,6 +14,8 @@ void read_simulation(Section& top, Scenario& sc);
 /// target and disturbance; after simulation: their default intervals span the duration.
 void read_target(Section& top, Scenario& sc);
 void read_disturbance(Section& top, Scenario& sc);
+/// controller, with its observer; before sensing, so it asks the tree whether `sensing` is there
+/// (observer.rate is refused with it).
 void read_controller(Section& top, ControllerParameters& c);
 /// analysis. Returns whether analysis.region.q2 was given: its default needs q(0), read later.
 bool read_analysis(Section& top, Scenario& sc);
