@@ -25,7 +25,9 @@ set(VISFORCE_TESTS
   analysis/test_dissipation
   analysis/test_margins
   analysis/test_tune
+  io/test_output
   io/test_overrides
+  io/test_run_data
   io/test_scenario
   io/test_scenario_dump
   io/test_scenario_margins

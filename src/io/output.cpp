@@ -26,6 +26,7 @@ template <class Flush>
 void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t chunk, Flush&& flush) {
   out += kTrajectoryHeader;
   if (r.sensing) out += kSampledTrajectoryColumns;
+  if (r.observer) out += kObserverTrajectoryColumns;
   out += '\n';
   for (const LoopSample& s : r.samples) {
     const double row[] = {s.t,      s.q[0],   s.q[1],    s.dq[0],  s.dq[1], s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
@@ -37,6 +38,12 @@ void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t ch
     }
     if (r.sensing) {
       for (const double v : {s.s_used[0], s.s_used[1], s.frame_age}) {
+        out += ',';
+        append_exact(out, v);
+      }
+    }
+    if (r.observer) {
+      for (const double v : {s.p_wo_hat[0], s.p_wo_hat[1], s.dp_wo_hat[0], s.dp_wo_hat[1]}) {
         out += ',';
         append_exact(out, v);
       }
@@ -87,7 +94,8 @@ void write_trajectory_csv(const std::filesystem::path& path, const SimulationRes
   constexpr std::size_t kChunk = 64 * 1024;
   write_atomically(path, [&](std::ofstream& file) {
     std::string buffer;
-    buffer.reserve(kChunk + 27 * 32);
+    // Room for one more row of the widest file: 34 columns of at most 24 characters and a comma.
+    buffer.reserve(kChunk + 34 * 25);
     trajectory_rows(r, buffer, kChunk, [&](const std::string& text) {
       file.write(text.data(), static_cast<std::streamsize>(text.size()));
     });
@@ -142,10 +150,30 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
     if (sc.plant_kind == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
     j["sensing"] = sensing;
   }
+  if (r.observer) j["observer"] = observer_summary(*r.observer);
   J events = J::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
   j["events"] = events;
   j["resolved_scenario"] = scenario_to_json(sc);
+  return j;
+}
+
+// A value that is not finite is null with its reason: JSON has no such number, and nlohmann would
+// write null without a word.
+nlohmann::ordered_json observer_summary(const ObserverReport& o) {
+  using J = nlohmann::ordered_json;
+  J j;
+  const auto value = [&](const char* key, double v) {
+    if (std::isfinite(v)) {
+      j[key] = v;
+    } else {
+      j[key] = J();
+      j[std::string(key) + "_reason"] = "not finite (" + format_shortest(v) + "): the estimate diverged";
+    }
+  };
+  value("velocity_error_energy", o.velocity_error_energy);
+  value("max_position_error", o.max_position_error);
+  j["updates"] = o.updates;
   return j;
 }
 

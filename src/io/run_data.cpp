@@ -35,6 +35,13 @@ std::size_t CsvTable::column(const std::string& name) const {
   throw std::runtime_error("no column " + name);
 }
 
+std::optional<std::size_t> CsvTable::find_column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return i;
+  }
+  return std::nullopt;
+}
+
 std::optional<double> CsvTable::number(std::size_t row, std::size_t column) const {
   if (row >= text.size() || column >= text[row].size()) return std::nullopt;
   const std::string& s = text[row][column];
@@ -77,6 +84,27 @@ std::optional<std::filesystem::path> RunData::gamma_map(const std::string& loop)
   return std::nullopt;
 }
 
+namespace {
+
+// The four columns of kObserverTrajectoryColumns, all or none.
+std::optional<EstimateColumns> estimate_columns(const CsvTable& t, const std::filesystem::path& path) {
+  const char* names[] = {"xo_hat", "yo_hat", "vxo_hat", "vyo_hat"};
+  std::optional<std::size_t> found[4];
+  int n = 0;
+  for (int i = 0; i < 4; ++i) n += (found[i] = t.find_column(names[i])).has_value();
+  if (n == 0) return std::nullopt;
+  if (n < 4) {
+    std::string missing;
+    for (int i = 0; i < 4; ++i) {
+      if (!found[i]) missing += std::string(missing.empty() ? "" : ", ") + names[i];
+    }
+    throw std::runtime_error(path.string() + ": the estimate's columns are incomplete (no " + missing + ")");
+  }
+  return EstimateColumns{*found[0], *found[1], *found[2], *found[3]};
+}
+
+}  // namespace
+
 std::string RunData::plant_name() const { return plant == RunPlant::mujoco ? "MuJoCo" : "analytic model"; }
 
 RunData load_run(const std::filesystem::path& dir) {
@@ -92,6 +120,7 @@ RunData load_run(const std::filesystem::path& dir) {
   r.summary = read_json(dir / "summary.json");
   r.scenario = r.summary.value("scenario", r.folder);
   r.target_velocity = r.resolved().at("controller").value("target_velocity", "known");
+  r.image = r.resolved().at("controller").value("image", "frame");
   // The plant: simulation.plant of the resolved scenario (or a top-level "plant"), else the folder's name.
   std::string plant;
   const auto& sim = r.resolved().value("simulation", nlohmann::json::object());
@@ -101,6 +130,7 @@ RunData load_run(const std::filesystem::path& dir) {
   r.plant = (plant.find("mujoco") != std::string::npos || mujoco_folder) ? RunPlant::mujoco : RunPlant::analytic;
   if (std::filesystem::exists(dir / "certificate.json")) r.certificate = read_json(dir / "certificate.json");
   r.trajectory = read_csv(dir / "trajectory.csv");
+  r.estimate = estimate_columns(r.trajectory, dir / "trajectory.csv");
   return r;
 }
 

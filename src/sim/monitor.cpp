@@ -10,7 +10,8 @@ namespace visforce {
 
 bool sample_finite(const LoopSample& s) {
   return s.q.allFinite() && s.dq.allFinite() && s.ddq.allFinite() && s.tau.allFinite() && s.s.allFinite() &&
-         s.xi.allFinite() && std::isfinite(s.V) && std::isfinite(s.uv) && std::isfinite(s.z_norm);
+         s.xi.allFinite() && std::isfinite(s.V) && std::isfinite(s.uv) && std::isfinite(s.z_norm) &&
+         s.p_wo_hat.allFinite() && s.dp_wo_hat.allFinite();
 }
 
 void AssumptionMonitor::watch(const LoopSample& s) {

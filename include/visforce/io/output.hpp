@@ -18,6 +18,10 @@ inline constexpr const char* kTrajectoryHeader =
 /// last tick, and the age t_k − t_j of that tick's frame [s].
 inline constexpr const char* kSampledTrajectoryColumns = ",s1_used,s2_used,frame_age";
 
+/// The columns a run of the estimated loop (target_velocity: estimated) adds after those: the
+/// observer's estimate p̂_wo [m] and ṗ̂_wo [m/s] predicted to the sample's time.
+inline constexpr const char* kObserverTrajectoryColumns = ",xo_hat,yo_hat,vxo_hat,vyo_hat";
+
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string trajectory_csv(const SimulationResult& result);
 /// The same text written to `path` as write_file_atomically does, through a small buffer.
@@ -25,6 +29,10 @@ void write_trajectory_csv(const std::filesystem::path& path, const SimulationRes
 
 /// summary.json's content for a run of `scenario` (whose closed loop is `loop`).
 nlohmann::ordered_json run_summary(const Scenario& scenario, const ClosedLoop& loop, const SimulationResult& result);
+
+/// summary.json's `observer` of a run of the estimated loop: velocity_error_energy [m²/s],
+/// max_position_error [m], updates; a value that is not finite is null with a `<key>_reason`.
+nlohmann::ordered_json observer_summary(const ObserverReport& report);
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so that a
 /// killed process never leaves a half-written file under the final name. Throws on failure.

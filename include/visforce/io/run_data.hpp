@@ -17,6 +17,8 @@ struct CsvTable {
   std::vector<std::vector<std::string>> text;  ///< [row][column]
   /// The index of a column; throws std::runtime_error naming the column if there is none.
   std::size_t column(const std::string& name) const;
+  /// The index of a column, or nullopt when there is none.
+  std::optional<std::size_t> find_column(const std::string& name) const;
   /// Cell as a finite number, or nullopt (empty, unreadable, NaN or infinite).
   std::optional<double> number(std::size_t row, std::size_t column) const;
   std::size_t rows() const { return text.size(); }
@@ -28,6 +30,12 @@ CsvTable read_csv(const std::filesystem::path& path);
 /// Reads a JSON file. Throws std::runtime_error naming the file.
 nlohmann::json read_json(const std::filesystem::path& path);
 
+/// The columns of the observer's estimate in trajectory.csv (runs of the estimated loop).
+struct EstimateColumns {
+  std::size_t xo_hat, yo_hat;    ///< p̂_wo [m]
+  std::size_t vxo_hat, vyo_hat;  ///< ṗ̂_wo [m/s]
+};
+
 /// The plant a run simulated: the analytic model, or MuJoCo when the folder says so.
 enum class RunPlant { analytic, mujoco };
 
@@ -35,11 +43,14 @@ struct RunData {
   std::filesystem::path dir;
   std::string folder;              ///< the folder's name, e.g. paper_l2_gain_a_unknown
   std::string scenario;            ///< summary.json's scenario name
-  std::string target_velocity;     ///< "known" or "unknown" (the controller's loop)
+  std::string target_velocity;     ///< "known", "unknown" or "estimated" (the controller's loop)
+  std::string image = "frame";     ///< controller.image: "frame", or "predicted" (estimated loop only)
   RunPlant plant = RunPlant::analytic;
   nlohmann::json summary;
   std::optional<nlohmann::json> certificate;
   CsvTable trajectory;
+  /// The estimate's columns when trajectory.csv has them (written by visforce since the observer).
+  std::optional<EstimateColumns> estimate;
 
   const nlohmann::json& resolved() const { return summary.at("resolved_scenario"); }
   /// DIR/gamma_map_<loop>.csv if certify wrote it.
@@ -48,7 +59,8 @@ struct RunData {
   std::string plant_name() const;
 };
 
-/// Reads a run folder; throws std::invalid_argument naming the folder and the missing file.
+/// Reads a run folder; throws std::invalid_argument naming the folder and the missing file, and
+/// std::runtime_error when trajectory.csv has some of the estimate's four columns but not all.
 RunData load_run(const std::filesystem::path& dir);
 
 }  // namespace visforce

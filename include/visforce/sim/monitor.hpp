@@ -10,7 +10,8 @@
 
 namespace visforce {
 
-/// Whether every quantity of a sample that the analysis uses is finite.
+/// Whether every quantity of a sample that the analysis uses, and the observer's estimate (zero
+/// without one), is finite.
 bool sample_finite(const LoopSample& s);
 
 /// Adds events to a run's result and keeps its status: an assumption that starts to hold is reported
