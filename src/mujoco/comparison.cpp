@@ -19,6 +19,8 @@ PlantDifference compare_runs(const SimulationResult& a, const SimulationResult& 
     out.max_abs_ddq = std::max(out.max_abs_ddq, (x.dq - y.dq).cwiseAbs().maxCoeff());
     out.max_abs_ds = out.max_abs_ds.cwiseMax((x.s - y.s).cwiseAbs());
     out.max_abs_dp_wc = std::max(out.max_abs_dp_wc, (x.p_wc - y.p_wc).norm());
+    out.max_dp_wo_hat = std::max(out.max_dp_wo_hat, (x.p_wo_hat - y.p_wo_hat).norm());
+    out.max_ddp_wo_hat = std::max(out.max_ddp_wo_hat, (x.dp_wo_hat - y.dp_wo_hat).norm());
     if (i + 1 == out.samples) {
       out.final_abs_ds = (x.s - y.s).cwiseAbs();
       out.final_abs_dq = (x.q - y.q).cwiseAbs().maxCoeff();
@@ -81,6 +83,13 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoModel&
   const double lost_mj = first_contact_lost(r), lost_an = first_contact_lost(analytic);
   cmp["contact_lost_t"] = lost_mj >= 0 ? J(lost_mj) : J();
   cmp["analytic_contact_lost_t"] = lost_an >= 0 ? J(lost_an) : J();
+  // The estimated loop: how far apart the two plants' estimates are, and the analytic observer's
+  // report beside this run's `observer`.
+  if (r.observer && analytic.observer) {
+    cmp["max_dp_wo_hat"] = dif.max_dp_wo_hat;
+    cmp["max_ddp_wo_hat"] = dif.max_ddp_wo_hat;
+    cmp["analytic_observer"] = observer_summary(*analytic.observer);
+  }
 
   // Insert after "events", before the resolved scenario, so the file reads top-down.
   J out;

@@ -1,5 +1,7 @@
 // The closed loop on the MuJoCo plant, with the same PassivityController as the analytic plant.
 #include <algorithm>
+#include <cstdint>
+#include <optional>
 
 #include <mujoco/mujoco.h>
 
@@ -14,10 +16,45 @@ namespace {
 
 using mujoco_detail::measure;
 
-// The continuous loop: one controller update per MuJoCo step.
+// The estimated loop's observer in the continuous loop: frames of the exact image and the encoders
+// at t_j = j / observer.rate, each a step end (the steps are shortened to land there).
+class ContinuousObserver {
+ public:
+  explicit ContinuousObserver(const PassivityController& controller)
+      : controller_(controller),
+        observer_(controller.parameters().observer,
+                  controller.parameters().observer.measurement_noise.value_or(
+                      default_measurement_noise(controller.camera_scale(), 0.0, 0.0))) {}
+
+  const TargetObserver& observer() const { return observer_; }
+  double next_frame_time() const { return static_cast<double>(frames_) / observer_.parameters().rate; }
+
+  // At t, from MuJoCo's state in `s` (measured): the frames due (t_j <= t + 1e-9), then the torque
+  // from the estimate predicted to t.
+  void act(LoopSample& s) noexcept {
+    while (next_frame_time() <= s.t + kScheduleTolerance) {
+      observer_.update(next_frame_time(), controller_.target_measurement(s.q, s.f));
+      ++frames_;
+    }
+    mujoco_detail::apply_estimate(controller_, observer_, s);
+  }
+
+ private:
+  const PassivityController& controller_;
+  TargetObserver observer_;
+  std::uint64_t frames_ = 0;
+};
+
+// The continuous loop: one controller update per MuJoCo step; with target_velocity estimated the
+// controller uses the observer's estimate (docs/mujoco-plant.md).
 SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
                                      MujocoRunInfo& info) {
   SimulationResult r;
+  std::optional<ContinuousObserver> observer;
+  if (controller.parameters().target_velocity == TargetVelocity::estimated) {
+    observer.emplace(controller);
+    r.observer.emplace();
+  }
   const SimulationOptions& o = sc.simulation;
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r);
   const Camera camera(sc.plant.camera);
@@ -42,10 +79,19 @@ SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const P
   LoopState integrals{};  // only the integrals are used
   bool have_prev = false, failed = false;
   mujoco_detail::Stepper stepper(P, watcher, info, r);
+  const auto record = [&](const LoopSample& sample) {
+    watcher.watch(sample);
+    r.samples.push_back(sample);
+    if (observer) {
+      r.observer->max_position_error =
+          std::max(r.observer->max_position_error, (sample.p_wo - sample.p_wo_hat).norm());
+    }
+  };
 
   for (const double b : ends) {
     while (!failed) {
       measure(sc, P, camera, controller, t, s);
+      if (observer) observer->act(s);
       if (!sample_finite(s)) {
         watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
         failed = true;
@@ -60,24 +106,28 @@ SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const P
         // where the target and the disturbance take their new values; at the end of the run, here.
         if (b == ends.back() && on_sample) {
           s.ddq = Vec2(d->qacc[0], d->qacc[1]);
-          watcher.watch(s);
-          r.samples.push_back(s);
+          record(s);
           ++k;
         }
         break;
       }
 
       mujoco_detail::actuate(P, s, s.tau);
-      // The step: to the next sample or breakpoint when nearer than h, without slivers.
-      const double stop = std::min(b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b);
+      // The step: to the next sample, breakpoint or observer frame when nearer than h, without
+      // slivers.
+      double stop = std::min(b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b);
+      if (observer) stop = std::min(stop, observer->next_frame_time());
       double next = t + h;
       if (next >= stop - 1e-6 * h) next = stop;
+      if (observer) {
+        r.observer->velocity_error_energy +=
+            mujoco_detail::velocity_error_energy(sc.plant.target, observer->observer(), t, next);
+      }
       stepper.step(next - t);
 
       if (on_sample) {
         s.ddq = Vec2(d->qacc[0], d->qacc[1]);  // the acceleration of this step, at t
-        watcher.watch(s);
-        r.samples.push_back(s);
+        record(s);
         ++k;
       }
       if (!stepper.take(next)) {
@@ -96,6 +146,7 @@ SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const P
   }
   m->opt.timestep = h;
   mujoco_detail::finish(r, info, s, failed, integrals);
+  if (observer) r.observer->updates = observer->observer().updates();
   return r;
 }
 

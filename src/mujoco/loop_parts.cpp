@@ -1,6 +1,7 @@
 // The pieces both MuJoCo loops are made of.
 #include "mujoco/loop_parts.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,31 @@ void measure(const Scenario& sc, const MujocoModel& P, const Camera& camera, con
   o.uv = supply_rate(J, K_Fc, o.xi, o.s, o.u_xi, o.u_d);
   o.z_norm = controlled_output(sc.weights.eps_xi, sc.weights.eps_s, o.xi, o.s).norm();
   o.w_norm2 = disturbance_vector(o.d, o.dp_wo).squaredNorm();
+}
+
+void apply_estimate(const PassivityController& controller, const TargetObserver& observer, LoopSample& o) noexcept {
+  const TargetEstimate e = observer.predict(o.t);
+  ControllerOutput co;
+  // o.s is the true image's s: update_estimated replaces its c_y with the prediction when asked to.
+  controller.update_estimated(Measurement{o.t, o.q, o.dq, o.F, o.f}, TwoLinkArm::trig(o.q), o.s, e, co);
+  o.tau = co.tau;
+  o.p_wo_hat = e.position;
+  o.dp_wo_hat = e.velocity;
+}
+
+double velocity_error_energy(const TargetMotion& target, const TargetObserver& observer, double a, double b) noexcept {
+  // Nodes and weights on [−1, 1]; the rule is exact for polynomials up to degree 9.
+  constexpr std::array<double, 5> nodes{-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                        0.9061798459386640};
+  constexpr std::array<double, 5> weights{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                          0.4786286704993665, 0.2369268850561891};
+  if (!(b > a)) return 0.0;
+  double sum = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double t = 0.5 * (a + b) + 0.5 * (b - a) * nodes[i];
+    sum += weights[i] * (target.velocity_at(t) - observer.predict(t).velocity).squaredNorm();
+  }
+  return 0.5 * (b - a) * sum;
 }
 
 void accumulate(LoopState& integrals, const LoopSample& prev, const LoopSample& s) noexcept {

@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include "visforce/core/camera.hpp"
+#include "visforce/core/target_observer.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
 #include "visforce/sim/monitor.hpp"
 
@@ -15,6 +16,15 @@ namespace visforce::mujoco_detail {
 /// controller's torque for it. Mirrors ClosedLoop::evaluate, with the plant's quantities from MuJoCo.
 void measure(const Scenario& sc, const MujocoModel& P, const Camera& camera, const PassivityController& controller,
              double t, LoopSample& o);
+
+/// The estimated loop's torque at the sample `o` that measure() filled: update_estimated with the
+/// observer's estimate predicted to o.t, which goes into o.p_wo_hat, o.dp_wo_hat; o.tau becomes
+/// that torque. s, ξ, u (hence V, uᵀν, z) stay those of the true image, as in ClosedLoop.
+void apply_estimate(const PassivityController& controller, const TargetObserver& observer, LoopSample& o) noexcept;
+
+/// ∫‖ṗ_wo − ṗ̂_wo‖² dt over [a, b] with one prediction of the observer, by 5-point Gauss–Legendre:
+/// exact for the estimate, a polynomial in t, against a target motion that is smooth inside a step.
+double velocity_error_energy(const TargetMotion& target, const TargetObserver& observer, double a, double b) noexcept;
 
 /// ∫uᵀν, ∫‖z‖², ∫‖w‖² over [prev.t, s.t] by the trapezoidal rule.
 void accumulate(LoopState& integrals, const LoopSample& prev, const LoopSample& s) noexcept;

@@ -25,12 +25,18 @@ class Ticker {
   const Vec2& tau() const { return tau_; }
 
   // At a step end t: the frames due (t_j <= t + 1e-9, so each at the first step at or after its
-  // t_j) from MuJoCo's state in `now`, then the tick due at t.
+  // t_j) from MuJoCo's state in `now`, then the tick due at t. The estimated loop's frames carry
+  // the encoders at capture too, for the observer's measurement; the others keep θ of MuJoCo's
+  // site, so that their outputs stay as they were.
   void act(double t, const LoopSample& now) {
     const double tol = kScheduleTolerance;
     while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) {
       const std::uint64_t j = sampled_.next_frame();
-      sampled_.capture(now.f, now.theta);
+      if (sampled_.observer()) {
+        sampled_.capture(now.f, now.q);
+      } else {
+        sampled_.capture(now.f, now.theta);
+      }
       if (sampled_.next_frame() == j) break;  // the controller's reserve is full: no frame is due
     }
     if (sampled_.tick_time(sampled_.next_tick()) > t + tol) return;
@@ -41,11 +47,24 @@ class Ticker {
 
   bool rates_bounded(double t, const Vec2& dq) { return events_.rates_bounded(t, dq); }
 
-  // The sample's sampled columns: the held torque and the last tick's s and frame age.
+  // The sample's sampled columns: the held torque and the last tick's s and frame age; the
+  // estimated loop's estimate predicted to the sample's time.
   void fill(LoopSample& s) const {
     s.tau = tau_;
     s.s_used = sampled_.last_tick().s_used;
     s.frame_age = sampled_.last_tick().frame_age;
+    if (const TargetObserver* o = observer()) {
+      const TargetEstimate e = o->predict(s.t);
+      s.p_wo_hat = e.position;
+      s.dp_wo_hat = e.velocity;
+    }
+  }
+
+  // The observer once it has its first frame (at the first tick); none without target_velocity:
+  // estimated.
+  const TargetObserver* observer() const {
+    const auto& o = sampled_.observer();
+    return o && o->initialised() ? &*o : nullptr;
   }
 
  private:
@@ -88,6 +107,15 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   LoopState integrals{};
   bool have_prev = false, failed = false;
   Stepper stepper(P, watcher, info, r);
+  if (ticker.sampled().observer()) r.observer.emplace();
+  const auto record = [&](const LoopSample& sample) {
+    watcher.watch(sample);
+    r.samples.push_back(sample);
+    if (r.observer && ticker.observer()) {
+      r.observer->max_position_error =
+          std::max(r.observer->max_position_error, (sample.p_wo - sample.p_wo_hat).norm());
+    }
+  };
 
   for (const double b : ends) {
     while (!failed) {
@@ -107,8 +135,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
         // As in the continuous loop: a segment's last sample is recorded at the next one's start.
         if (b == ends.back() && on_sample) {
           s.ddq = Vec2(d->qacc[0], d->qacc[1]);
-          watcher.watch(s);
-          r.samples.push_back(s);
+          record(s);
           ++k;
         }
         break;
@@ -120,12 +147,15 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
       const double stop = std::min({b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b, ticker.next_tick_time()});
       double next = h * (std::floor(t / h + 1e-6) + 1.0);
       if (next >= stop - 1e-6 * h) next = stop;
+      // The estimate over the step is one prediction: the observer changes at ticks only.
+      if (r.observer && ticker.observer()) {
+        r.observer->velocity_error_energy += velocity_error_energy(sc.plant.target, *ticker.observer(), t, next);
+      }
       stepper.step(next - t);
 
       if (on_sample) {
         s.ddq = Vec2(d->qacc[0], d->qacc[1]);  // the acceleration of this step, at t
-        watcher.watch(s);
-        r.samples.push_back(s);
+        record(s);
         ++k;
       }
       if (!stepper.take(next)) {
@@ -149,6 +179,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   m->opt.timestep = h;
   finish(r, info, s, failed, integrals);
   r.sensing = ticker.sampled().report();
+  if (r.observer) r.observer->updates = ticker.sampled().observer()->updates();
   return r;
 }
 

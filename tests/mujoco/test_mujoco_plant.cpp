@@ -1,7 +1,9 @@
 // The closed loop on the MuJoCo plant: the paper's scenarios against the analytic plant, contact
-// lost on a unilateral wall, MuJoCo's warnings as events, and the command line.
+// lost on a unilateral wall, MuJoCo's warnings as events, the estimated loop's observer, and the
+// command line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -103,6 +105,56 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperOnMujoco,
                                            PaperCase{"paper_l2_gain_a", 2e-5, 0.01, 0.012},
                                            PaperCase{"paper_l2_gain_b", 2e-5, 0.01, 0.013}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// The continuous loop with target_velocity: estimated on MuJoCo: the observer's frames are the
+// exact image and the encoders at t_j = j / observer.rate, each a step end, so its estimate is the
+// analytic plant's.
+class EstimatedOnMujoco : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EstimatedOnMujoco, ObserverTakesTheFramesAtTheirTimes) {
+  const Scenario sc = load_scenario_file(scenario_path("paper_l2_gain_a"),
+                                         {"simulation.plant=mujoco", "controller.target_velocity=estimated",
+                                          std::string("controller.image=") + GetParam()});
+  const MujocoRun run = run_on_mujoco(sc);
+  const SimulationResult &mj = run.result, &an = run.analytic;
+  ASSERT_EQ(mj.status, RunStatus::ok);
+  ASSERT_EQ(an.status, RunStatus::ok);
+  ASSERT_TRUE(mj.observer.has_value());
+  ASSERT_TRUE(an.observer.has_value());
+  EXPECT_FALSE(mj.sensing.has_value());
+  // Frames at j / 30 s for j / 30 <= 5 s: j = 0 … 150.
+  EXPECT_EQ(mj.observer->updates, 151u);
+  EXPECT_EQ(an.observer->updates, 151u);
+  // A frame measures p_wc(q) + R(θ) f / scale, the image inverted with the controller's kinematics
+  // at MuJoCo's q: the exact target position up to the difference of the two kinematic chains,
+  // rounding here (test_mujoco_model.cpp bounds it at 1e-9 m over random states). So both observers
+  // hold the same estimate to 1e-10 m and 1e-8 m/s (a velocity is of the order of position
+  // differences over the frame period: 1e-10 m · 30 /s = 3e-9 m/s). A frame taken at the first step end after t_j
+  // instead would be off by |ṗ_wo| δ >= 0.05 m/s · 3.3e-5 s = 1.7e-6 m for two frames in three.
+  const PlantDifference dif = compare_runs(mj, an);
+  EXPECT_LT(dif.max_dp_wo_hat, 1e-10);
+  EXPECT_LT(dif.max_ddp_wo_hat, 1e-8);
+  // The same estimate against the same target, integrated exactly over either partition
+  // (Gauss–Legendre of degree 9 on a piecewise linear target and a linear estimate): rounding.
+  EXPECT_NEAR(mj.observer->velocity_error_energy, an.observer->velocity_error_energy,
+              1e-9 * an.observer->velocity_error_energy);
+  // The L2 gain: the differences of the continuous comparison (contact softness, Euler under the
+  // held torque: 1.4 % with the known loop, docs/mujoco-plant.md); 3 % leaves a factor 2.
+  const double g_mj = std::sqrt(mj.final_state[kZEnergy] / mj.final_state[kWEnergy]);
+  const double g_an = std::sqrt(an.final_state[kZEnergy] / an.final_state[kWEnergy]);
+  EXPECT_NEAR(g_mj, g_an, 0.03 * g_an);
+  // One step more per frame off the 1e-4 s grid: frames at multiples of 0.1 s lie on it (50 of
+  // the 150 after t = 0), the other 100 add a step each.
+  EXPECT_EQ(mj.steps, 50000u + 100u);
+
+  EXPECT_EQ(run.summary.at("observer").at("updates"), 151);
+  EXPECT_EQ(run.summary.at("comparison_with_analytic").at("analytic_observer").at("updates"), 151);
+  std::cout << GetParam() << ": L2 gain " << g_mj << " (MuJoCo), " << g_an << " (analytic); max |dp_wo_hat| "
+            << dif.max_dp_wo_hat << " m, max |ddp_wo_hat| " << dif.max_ddp_wo_hat << " m/s\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Images, EstimatedOnMujoco, ::testing::Values("frame", "predicted"),
+                         [](const auto& info) { return std::string(info.param); });
 
 // The differences come from the plant, not from the comparison: with a smaller MuJoCo time step the
 // L2-gain run moves closer to the analytic one (the controller's sample-and-hold shrinks).

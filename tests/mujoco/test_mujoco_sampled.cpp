@@ -1,6 +1,7 @@
 // The sampled loop (`sensing`) on the MuJoCo plant: both plants agree on the sampled L2-gain run,
 // the time step must divide the control period, frames are captured at the first MuJoCo step at or
-// after their time, and the torque is held on the tick grid.
+// after their time, the torque is held on the tick grid, and the estimated loop's observer gets
+// each frame's measurement.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,6 +84,56 @@ TEST_P(SampledOnBothPlants, AgreeOnTheL2Gain) {
 INSTANTIATE_TEST_SUITE_P(Paper, SampledOnBothPlants,
                          ::testing::Values(SampledCase{"0", 0.02, 3e-5}, SampledCase{"0.033", 0.04, 3e-3}),
                          [](const auto& info) { return info.index == 0 ? std::string("NoLatency") : "Latency33ms"; });
+
+// The estimated loop with the predicted image on scenarios/camera_30hz.yaml (1 kHz, 30 Hz, 33 ms):
+// the MuJoCo plant's frames carry the encoders at capture, so its observer sees the target as the
+// analytic plant's does, and the two runs agree.
+TEST(MujocoSampledObserver, EstimatedPredictedAgreesWithTheAnalyticPlant) {
+  const Scenario sc = load_scenario_file(scenario_path("camera_30hz"), {"simulation.plant=mujoco",
+                                                                        "controller.target_velocity=estimated",
+                                                                        "controller.image=predicted"});
+  const MujocoRun run = run_on_mujoco(sc);
+  const SimulationResult &mj = run.result, &an = run.analytic;
+  ASSERT_EQ(mj.status, RunStatus::ok);
+  ASSERT_EQ(an.status, RunStatus::ok);
+  ASSERT_TRUE(mj.observer.has_value());
+  ASSERT_TRUE(an.observer.has_value());
+  // The same frames arrive by the same ticks on both plants.
+  EXPECT_EQ(mj.observer->updates, an.observer->updates);
+  EXPECT_EQ(mj.sensing->frames_used, an.sensing->frames_used);
+  ASSERT_EQ(mj.samples.size(), an.samples.size());
+
+  // The differences of the plants are those of SampledOnBothPlants: the contact's softness and
+  // Euler under the held torque (1.4 % of the continuous run's gain) and frames captured up to one
+  // step h late. The estimated loop with the prediction takes the latency out of the feedback and
+  // is far from its stability limit (unlike the 33 ms frame loop, 4 % there), so it amplifies
+  // neither: the bound of the well-damped case, 2 %. A frame without the encoders' measurement
+  // (p_wo = 0) or a capture a frame off changes the gain many times over.
+  const double g_mj = l2_gain(mj), g_an = l2_gain(an);
+  EXPECT_NEAR(g_mj, g_an, 0.02 * g_an) << "MuJoCo " << g_mj << ", analytic " << g_an;
+  // Each late frame misplaces the target by at most |ṗ_wo| h = 5e-6 m, 0.15 % of the 1.7 mm it
+  // moves per frame, so the velocity estimate is off by about that fraction and its squared error
+  // by twice it: 1 % of ∫‖ṗ_wo − ṗ̂_wo‖² leaves a factor 3.
+  EXPECT_NEAR(mj.observer->velocity_error_energy, an.observer->velocity_error_energy,
+              0.01 * an.observer->velocity_error_energy);
+  // The largest position error is the prior's: p̂ stays at frame 0's exact position (zero velocity)
+  // until frame 1 arrives at 1/30 s + 33 ms = 66.3 ms, first used by the tick at 67 ms, while the
+  // target moves at 0.05 m/s along Y_w: 0.05 · 0.066 m at the sample of 66 ms, to rounding.
+  EXPECT_NEAR(mj.observer->max_position_error, 0.05 * 0.066, 1e-12);
+  EXPECT_NEAR(an.observer->max_position_error, 0.05 * 0.066, 1e-12);
+
+  const auto& obs = run.summary.at("observer");
+  EXPECT_EQ(obs.at("updates").get<std::uint64_t>(), mj.observer->updates);
+  EXPECT_EQ(obs.at("velocity_error_energy").get<double>(), mj.observer->velocity_error_energy);
+  const auto& cmp = run.summary.at("comparison_with_analytic");
+  EXPECT_EQ(cmp.at("analytic_observer").at("velocity_error_energy").get<double>(),
+            an.observer->velocity_error_energy);
+  EXPECT_EQ(cmp.at("max_dp_wo_hat").get<double>(), compare_runs(mj, an).max_dp_wo_hat);
+  std::cout << "estimated + predicted: L2 gain " << g_mj << " (MuJoCo), " << g_an << " (analytic); "
+            << "velocity error energy " << mj.observer->velocity_error_energy << ", "
+            << an.observer->velocity_error_energy << " m^2/s; max |dp_wo_hat| " << compare_runs(mj, an).max_dp_wo_hat
+            << " m\n";
+}
 
 // --- the time step -------------------------------------------------------------------------------
 

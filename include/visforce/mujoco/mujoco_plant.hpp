@@ -127,6 +127,8 @@ struct PlantDifference {
   double max_abs_dp_wc = 0;   ///< ‖Δp_wc‖ [m]
   Vec2 final_abs_ds{0, 0};    ///< |Δs| at the last common sample
   double final_abs_dq = 0;    ///< |Δq| at the last common sample [rad]
+  double max_dp_wo_hat = 0;   ///< estimated loop: ‖Δp̂_wo‖ [m] (0 for the other loops)
+  double max_ddp_wo_hat = 0;  ///< ‖Δṗ̂_wo‖ [m/s]
 };
 PlantDifference compare_runs(const SimulationResult& a, const SimulationResult& b);
 
