@@ -112,8 +112,11 @@ struct MujocoRunInfo {
 /// Contact is unilateral on this plant whatever wall.contact says: leaving the wall is always a
 /// `contact_lost` event. With `sensing`, the sampled loop instead (docs/mujoco-plant.md): one tick of
 /// the SampledController every control period, a whole number of steps, its torque held in ctrl;
-/// frame j captured at the first step at or after t_j; the result's `sensing` its report(). Throws
-/// std::invalid_argument when the time step does not divide the control period.
+/// frame j captured at the first step at or after t_j; the result's `sensing` its report(). With
+/// target_velocity estimated the observer runs on the frames (without `sensing`: the exact image and
+/// the encoders at t_j = j / observer.rate, where a step ends), the samples hold its estimate and the
+/// result's `observer` its report. Throws std::invalid_argument when the time step does not divide
+/// the control period.
 SimulationResult simulate_mujoco(const Scenario& scenario, MujocoModel& plant, const PassivityController& controller,
                                  MujocoRunInfo* info = nullptr);
 SimulationResult simulate_mujoco(const Scenario& scenario, MujocoRunInfo* info = nullptr);
