@@ -28,10 +28,13 @@ set(VISFORCE_TESTS
   analysis/test_two_channel
   analysis/test_margins
   analysis/test_tune
+  io/test_output
   io/test_overrides
+  io/test_run_data
   io/test_scenario
   io/test_scenario_dump
   io/test_scenario_margins
+  io/test_scenario_observer
   io/test_scenario_sensing
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
