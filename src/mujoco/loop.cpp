@@ -120,8 +120,7 @@ SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const P
       double next = t + h;
       if (next >= stop - 1e-6 * h) next = stop;
       if (observer) {
-        r.observer->velocity_error_energy +=
-            mujoco_detail::velocity_error_energy(sc.plant.target, observer->observer(), t, next);
+        r.observer->add_velocity_error(sc.plant.target, observer->observer(), t, next);
       }
       stepper.step(next - t);
 

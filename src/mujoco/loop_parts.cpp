@@ -56,21 +56,6 @@ void apply_estimate(const PassivityController& controller, const TargetObserver&
   o.dp_wo_hat = e.velocity;
 }
 
-double velocity_error_energy(const TargetMotion& target, const TargetObserver& observer, double a, double b) noexcept {
-  // Nodes and weights on [−1, 1]; the rule is exact for polynomials up to degree 9.
-  constexpr std::array<double, 5> nodes{-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                                        0.9061798459386640};
-  constexpr std::array<double, 5> weights{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                                          0.4786286704993665, 0.2369268850561891};
-  if (!(b > a)) return 0.0;
-  double sum = 0;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const double t = 0.5 * (a + b) + 0.5 * (b - a) * nodes[i];
-    sum += weights[i] * (target.velocity_at(t) - observer.predict(t).velocity).squaredNorm();
-  }
-  return 0.5 * (b - a) * sum;
-}
-
 void accumulate(LoopState& integrals, const LoopSample& prev, const LoopSample& s) noexcept {
   const double dt = s.t - prev.t;
   integrals[kSupplyIntegral] += 0.5 * dt * (prev.uv + s.uv);

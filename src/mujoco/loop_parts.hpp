@@ -22,10 +22,6 @@ void measure(const Scenario& sc, const MujocoModel& P, const Camera& camera, con
 /// that torque. s, ξ, u (hence V, uᵀν, z) stay those of the true image, as in ClosedLoop.
 void apply_estimate(const PassivityController& controller, const TargetObserver& observer, LoopSample& o) noexcept;
 
-/// ∫‖ṗ_wo − ṗ̂_wo‖² dt over [a, b] with one prediction of the observer, by 5-point Gauss–Legendre:
-/// exact for the estimate, a polynomial in t, against a target motion that is smooth inside a step.
-double velocity_error_energy(const TargetMotion& target, const TargetObserver& observer, double a, double b) noexcept;
-
 /// ∫uᵀν, ∫‖z‖², ∫‖w‖² over [prev.t, s.t] by the trapezoidal rule.
 void accumulate(LoopState& integrals, const LoopSample& prev, const LoopSample& s) noexcept;
 

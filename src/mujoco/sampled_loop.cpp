@@ -149,7 +149,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
       if (next >= stop - 1e-6 * h) next = stop;
       // The estimate over the step is one prediction: the observer changes at ticks only.
       if (r.observer && ticker.observer()) {
-        r.observer->velocity_error_energy += velocity_error_energy(sc.plant.target, *ticker.observer(), t, next);
+        r.observer->add_velocity_error(sc.plant.target, *ticker.observer(), t, next);
       }
       stepper.step(next - t);
 

@@ -40,12 +40,7 @@ struct HeldSegment {
   }
 };
 
-// 5-point Gauss–Legendre on [−1, 1]: exact for polynomials of degree 9, which the estimate is
-// between updates; the target's motion is smooth between its breakpoints.
-constexpr std::array<double, 5> kGaussNodes{-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                                            0.9061798459386640};
-constexpr std::array<double, 5> kGaussWeights{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                                              0.4786286704993665, 0.2369268850561891};
+
 
 // One sampled run: integrates between breakpoints, captures frames and ticks the controller at
 // them, and records the samples. Everything is allocated in the constructor; a tick allocates
@@ -136,16 +131,7 @@ class SampledRun {
   void accumulate_velocity_error(double a, double b) {
     const TargetObserver* obs = observer();
     if (!r_.observer || !obs || !obs->initialised() || b <= a) return;
-    const TargetMotion& target = loop_.plant().parameters().target;
-    double sum = 0, sum_y = 0;
-    for (std::size_t i = 0; i < kGaussNodes.size(); ++i) {
-      const double t = 0.5 * (a + b) + 0.5 * (b - a) * kGaussNodes[i];
-      const Vec2 e = target.velocity_at(t) - obs->predict(t).velocity;
-      sum += kGaussWeights[i] * e.squaredNorm();
-      sum_y += kGaussWeights[i] * e[1] * e[1];
-    }
-    r_.observer->velocity_error_energy += 0.5 * (b - a) * sum;
-    r_.observer->velocity_error_energy_y += 0.5 * (b - a) * sum_y;
+    r_.observer->add_velocity_error(loop_.plant().parameters().target, *obs, a, b);
   }
 
   // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
@@ -305,6 +291,25 @@ SimulationResult simulate_hybrid(const ClosedLoop& loop, const LoopState& x0, co
 }
 
 }  // namespace
+
+void ObserverReport::add_velocity_error(const TargetMotion& target, const TargetObserver& observer, double a,
+                                        double b) noexcept {
+  // Nodes and weights on [−1, 1]: exact for polynomials up to degree 9.
+  constexpr std::array<double, 5> nodes{-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                        0.9061798459386640};
+  constexpr std::array<double, 5> weights{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                          0.4786286704993665, 0.2369268850561891};
+  if (!(b > a)) return;
+  double sum = 0, sum_y = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double t = 0.5 * (a + b) + 0.5 * (b - a) * nodes[i];
+    const Vec2 e = target.velocity_at(t) - observer.predict(t).velocity;
+    sum += weights[i] * e.squaredNorm();
+    sum_y += weights[i] * e[1] * e[1];
+  }
+  velocity_error_energy += 0.5 * (b - a) * sum;
+  velocity_error_energy_y += 0.5 * (b - a) * sum_y;
+}
 
 SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
                                   const SensingOptions& sensing) {

@@ -65,6 +65,11 @@ struct ObserverReport {
   double velocity_error_energy_y = 0;
   double max_position_error = 0;     ///< max over the output samples of ‖p_wo − p̂_wo‖ [m]
   std::uint64_t updates = 0;         ///< frames the observer has used
+
+  /// Adds ∫ over [a, b] of the errors, on which the estimate is one prediction of `observer`, by
+  /// 5-point Gauss–Legendre (exact for the estimate's polynomials; the target is smooth between its
+  /// breakpoints, which every plant's integration stops at). Allocation-free, never throws.
+  void add_velocity_error(const TargetMotion& target, const TargetObserver& observer, double a, double b) noexcept;
 };
 
 struct SimulationResult {
