@@ -24,6 +24,8 @@ set(VISFORCE_TESTS
   analysis/test_certify
   analysis/test_dissipation
   analysis/test_margins
+  analysis/test_margins_estimated
+  analysis/test_observer_steady_state
   analysis/test_tune
   io/test_overrides
   io/test_scenario

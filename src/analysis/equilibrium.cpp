@@ -76,7 +76,8 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double ste
 
   // The plant under a held torque, and what its sensors read, around (x*, τ*).
   using Vec4d = Eigen::Vector4d;
-  const auto plant = [&](const Vec4d& x, const Vec2& t, Vec4d& dx, double& c_y, Vec2& F) {
+  // `meas`: the frame's measurement of the target (the estimated loop's), from its image and q.
+  const auto plant = [&](const Vec4d& x, const Vec2& t, Vec4d& dx, double& c_y, Vec2& F, Vec2& meas) {
     LoopState xa = state(x.head<2>(), x.tail<2>()), d{};
     loop.derivative(xa, d, 0.0, t);
     dx << d[kQ1], d[kQ2], d[kDq1], d[kDq2];
@@ -84,7 +85,10 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double ste
     loop.evaluate(0.0, xa, t, s);
     c_y = s.c[1];
     F = s.F;
+    meas = controller.target_measurement(x.head<2>(), s.f);
   };
+  const bool estimated = controller.parameters().target_velocity == TargetVelocity::estimated;
+  Eigen::Matrix<double, 1, 4> C_m = Eigen::Matrix<double, 1, 4>::Zero();
   Vec4d x0;
   x0 << q, 0.0, 0.0;
   for (int i = 0; i < 6; ++i) {
@@ -102,36 +106,57 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double ste
     }
     Vec4d dp, dm;
     double cp, cm;
-    Vec2 Fp, Fm;
-    plant(xp, tp, dp, cp, Fp);
-    plant(xm, tm, dm, cm, Fm);
+    Vec2 Fp, Fm, mp, mm;
+    plant(xp, tp, dp, cp, Fp, mp);
+    plant(xm, tm, dm, cm, Fm, mm);
     if (i < 4) {
       L.A.col(i) = (dp - dm) / (2 * h);
       L.C_c(0, i) = (cp - cm) / (2 * h);
       L.C_F.col(i) = (Fp - Fm) / (2 * h);
+      C_m(0, i) = (mp[1] - mm[1]) / (2 * h);
     } else {
       L.B.col(i - 4) = (dp - dm) / (2 * h);
     }
   }
 
-  // The controller's torque from exact q, q̇ and the readings F̃, c_y.
+  // The controller's torque from exact q, q̇, the readings F̃, c_y and, in the estimated loop, the
+  // observer's p̂_wo (its y: p_y) and ṗ̂_wo,y (v_y) predicted to the tick.
   const ControllerParameters& cp = controller.parameters();
   LoopSample s0;
   loop.evaluate(0.0, state(q, Vec2::Zero()), tau, s0);
-  const auto torque = [&](const Vec4d& x, const Vec2& F, double c_y) {
+  // At x* the posterior is the measurement itself, at rest: p̂_wo* = p_wo(q*, f*), ṗ̂_wo* = 0.
+  const Vec2 p_hat0 = controller.target_measurement(q, s0.f);
+  const auto torque = [&](const Vec4d& x, const Vec2& F, double c_y, double p_y, double v_y) {
     const Vec2 qq = x.head<2>(), dq = x.tail<2>();
     const Vec2 s(F[0] - cp.desired_force, c_y - cp.desired_image);
     ControllerOutput out;
-    controller.update_from_error(Measurement{0.0, qq, dq, F, Vec2::Zero()}, TwoLinkArm::trig(qq), s, out);
+    const Measurement m{0.0, qq, dq, F, Vec2::Zero()};
+    if (estimated) {
+      TargetEstimate e;
+      e.position << p_hat0[0], p_y;
+      e.velocity << 0.0, v_y;
+      controller.update_estimated(m, TwoLinkArm::trig(qq), s, e, out);
+    } else {
+      controller.update_from_error(m, TwoLinkArm::trig(qq), s, out);
+    }
     return Vec2(out.tau);
   };
   const Vec2 F0 = s0.F;
   const double c0 = s0.c[1];
-  for (int i = 0; i < 7; ++i) {
+  Eigen::Matrix<double, 2, 1> G_p = Eigen::Matrix<double, 2, 1>::Zero(), G_v = G_p;
+  for (int i = 0; i < (estimated ? 9 : 7); ++i) {
     Vec4d xp = x0, xm = x0;
     Vec2 Fp = F0, Fm = F0;
-    double cpl = c0, cmi = c0, h;
-    if (i < 4) {
+    double cpl = c0, cmi = c0, pp = p_hat0[1], pm = p_hat0[1], vp = 0, vm = 0, h;
+    if (i == 7) {
+      h = step * std::max(1.0, std::abs(p_hat0[1]));
+      pp += h;
+      pm -= h;
+    } else if (i == 8) {
+      h = step;
+      vp += h;
+      vm -= h;
+    } else if (i < 4) {
       h = step * std::max(1.0, std::abs(x0[i]));
       xp[i] += h;
       xm[i] -= h;
@@ -144,14 +169,31 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double ste
       cpl += h;
       cmi -= h;
     }
-    const Vec2 d = (torque(xp, Fp, cpl) - torque(xm, Fm, cmi)) / (2 * h);
+    const Vec2 d = (torque(xp, Fp, cpl, pp, vp) - torque(xm, Fm, cmi, pm, vm)) / (2 * h);
     if (i < 4) {
       L.G_x.col(i) = d;
     } else if (i < 6) {
       L.G_F.col(i - 4) = d;
-    } else {
+    } else if (i == 6) {
       L.G_c.col(0) = d;
+    } else if (i == 7) {
+      G_p = d;
+    } else {
+      G_v = d;
     }
+  }
+  if (estimated) {
+    ObserverLinearisation& o = L.observer.emplace();
+    o.parameters = cp.observer;
+    // σ_m as the sampled controller resolves it (from the camera when not given).
+    const CameraSensing camera = sc.sensing ? sc.sensing->camera : CameraSensing{};
+    o.parameters.measurement_noise = cp.observer.measurement_noise.value_or(
+        default_measurement_noise(controller.camera_scale(), camera.noise, camera.quantization));
+    o.image = cp.image;
+    o.p_hat = p_hat0[1];
+    o.C_m = C_m;
+    o.G_p = G_p;
+    o.G_v = G_v;
   }
   return L;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -85,12 +86,31 @@ Monodromy monodromy(const SampledLinearisation& L, const SensingOptions& s) {
   const double alpha = s.force_sensor.cutoff > 0 ? -std::expm1(-2.0 * std::numbers::pi * s.force_sensor.cutoff / s.control_rate) : 1.0;
   const long nf = std::max(Lf, alpha < 1.0 ? 1L : 0L);
 
+  // The estimated loop's observer at its steady-state gain for frames every 1 / rate, on the y
+  // axis (p, ṗ and, for ca, p̈): frame j's posterior x̂_j = A_o x̂_{j−1} + K δp_wo,j, formed at
+  // capture (the update at arrival depends on frames alone), and used at tick k with frame j in
+  // use as Φ(t_k − t_j) x̂_j.
+  const ObserverLinearisation* ob = L.observer ? &*L.observer : nullptr;
+  const long no = ob ? (ob->parameters.model == MotionModel::ca ? 3 : 2) : 0;
+  std::optional<TargetObserver> filter;
+  RowMatrix A_o, K_o;
+  if (ob) {
+    filter.emplace(ob->parameters, *ob->parameters.measurement_noise);
+    const SteadyStateObserver ss = steady_state_observer(*filter, 1.0 / rate);
+    A_o = ss.posterior_map.topLeftCorner(no, no);
+    K_o = ss.gain.head(no);
+  }
+
   // The state at the start of the period: δx, the frames [j0, −1] still to be used, the readings
-  // y_{−nf} … y_{−1}.
+  // y_{−nf} … y_{−1}, and with the observer the posteriors of frames [min(j0, −1), −1] (those
+  // still to be used and the last one captured, which frame 0's update starts from).
   const long j0 = frame_in_use(0.0, rate, latency);
   const long m = std::max(0L, -j0);
   const long first_frame = std::min(j0, 0L);
-  const long n = 4 + m + 2 * nf;
+  const long first_posterior = std::min(j0, -1L);
+  const long mo = ob ? -first_posterior : 0;
+  const long n = 4 + m + 2 * nf + no * mo;
+  const long posterior_column = 4 + m + 2 * nf;
 
   RowMatrix X = RowMatrix::Zero(4, n);
   X.leftCols(4).setIdentity();
@@ -104,9 +124,21 @@ Monodromy monodromy(const SampledLinearisation& L, const SensingOptions& s) {
     r(1, 4 + m + 2 * (k + nf) + 1) = 1.0;
   }
 
+  std::vector<RowMatrix> posteriors;
+  if (ob) {
+    posteriors.assign(static_cast<std::size_t>(static_cast<long>(Nf) + mo), RowMatrix::Zero(no, n));
+    for (long j = first_posterior; j < 0; ++j) {
+      posteriors[static_cast<std::size_t>(j - first_posterior)].middleCols(posterior_column + no * (j - first_posterior), no).setIdentity();
+    }
+  }
+  const auto posterior = [&](long j) -> RowMatrix& { return posteriors[static_cast<std::size_t>(j - first_posterior)]; };
+
   StepCache steps(L.A, L.B);
   long next_frame = 0;  // the next frame of this period to capture
-  const auto capture = [&](long j) { frames[static_cast<std::size_t>(j - first_frame)] = L.C_c * X; };
+  const auto capture = [&](long j) {
+    frames[static_cast<std::size_t>(j - first_frame)] = L.C_c * X;
+    if (ob) posterior(j) = A_o * posterior(j - 1) + K_o * (ob->C_m * X);
+  };
   RowMatrix T(2, n), F(2, n);
   for (std::uint64_t k = 0; k < Nt; ++k) {
     const double tk = tick_time(k);
@@ -123,6 +155,10 @@ Monodromy monodromy(const SampledLinearisation& L, const SensingOptions& s) {
     }
     const long j = frame_in_use(tk, rate, latency);
     T = L.G_x * X + L.G_F * F + L.G_c * frames[static_cast<std::size_t>(j - first_frame)];
+    if (ob) {
+      const RowMatrix estimate = filter->transition(tk - capture_time(j)).topLeftCorner(no, no) * posterior(j);
+      T += ob->G_p * estimate.row(0) + ob->G_v * estimate.row(1);
+    }
     // To the next tick, stopping at the captures between.
     const double t_next = tick_time(k + 1);
     double t = tk;
@@ -142,6 +178,7 @@ Monodromy monodromy(const SampledLinearisation& L, const SensingOptions& s) {
   Phi.topRows(4) = X;
   for (long i = 0; i < m; ++i) Phi.row(4 + i) = frames[static_cast<std::size_t>(j0 + static_cast<long>(Nf) + i - first_frame)];
   for (long i = 0; i < nf; ++i) Phi.middleRows(4 + m + 2 * i, 2) = y[static_cast<std::size_t>(static_cast<long>(Nt) - nf + i + nf)];
+  for (long i = 0; i < mo; ++i) Phi.middleRows(posterior_column + no * i, no) = posterior(first_posterior + static_cast<long>(Nf) + i);
   out.Phi = Phi;
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(Phi, false);
   out.eigenvalues.assign(solver.eigenvalues().begin(), solver.eigenvalues().end());

@@ -4,6 +4,7 @@
 // system, and the monodromy Φ over one period decides local exponential stability (ρ(Φ) < 1).
 // The margins are the latencies and the control rate at which ρ reaches 1 (docs/margins.md).
 #include <complex>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "visforce/core/controller.hpp"
+#include "visforce/core/target_observer.hpp"
 #include "visforce/sim/scenario.hpp"
 
 namespace visforce {
@@ -41,8 +44,9 @@ SamplingPeriod sampling_period(const SensingOptions& sensing);
 
 /// The monodromy of the sampled loop linearised at x*, with noise, dropouts and torque limits off.
 /// Its state at a tick where a capture also happens (the start of the period): δq, δq̇, the c_y of
-/// every frame captured before and still to be used, and the force sensor's filtered readings the
-/// next ticks still need (the filter's state and the delay line).
+/// every frame captured before and still to be used, the force sensor's filtered readings the
+/// next ticks still need (the filter's state and the delay line), and with the observer the
+/// posteriors (p̂, ṗ̂, and p̈̂ for ca, of the y axis) of those frames and of the last one captured.
 struct Monodromy {
   SamplingPeriod period;
   Eigen::MatrixXd Phi;
@@ -51,9 +55,24 @@ struct Monodromy {
   double decay_rate = 0;  ///< −ln ρ / P [1/s]
 };
 
+/// The estimated loop's part of the linearisation (target_velocity: estimated): the frame's
+/// measurement of the target, δp_wo,y = C_m δx at capture (PassivityController::
+/// target_measurement of the frame's image and the encoders), and the torque's partials in the
+/// estimate predicted to the tick, p̂_wo,y (image: predicted only) and ṗ̂_wo,y. Only the y axis
+/// enters the law; the x axis's posterior feeds nothing back.
+struct ObserverLinearisation {
+  ObserverParameters parameters;  ///< measurement_noise resolved as the sampled controller does
+  ImageSource image = ImageSource::frame;
+  double p_hat = 0;               ///< p̂_wo,y* = p_wo,y(q*, f*): the measurement at x* [m]
+  Eigen::Matrix<double, 1, 4> C_m;
+  Eigen::Matrix<double, 2, 1> G_p;  ///< ∂τ/∂p̂_wo,y [N m / m]
+  Eigen::Matrix<double, 2, 1> G_v;  ///< ∂τ/∂ṗ̂_wo,y [N m s / m]
+};
+
 /// The linearisation the monodromy is built from, at x*: the plant under a held torque
 /// (δẋ = A δx + B δτ), what the sensors read (δc_y = C_c δx, δF = C_F δx) and the controller's
-/// torque (δτ = G_x δx + G_F δF̃ + G_c δc_y). Central differences of the nonlinear model.
+/// torque (δτ = G_x δx + G_F δF̃ + G_c δc_y, + G_p δp̂_wo,y + G_v δṗ̂_wo,y with the observer).
+/// Central differences of the nonlinear model.
 struct SampledLinearisation {
   Equilibrium x_star;
   Eigen::Matrix4d A;
@@ -63,7 +82,21 @@ struct SampledLinearisation {
   Eigen::Matrix<double, 2, 4> G_x;
   Eigen::Matrix2d G_F;
   Eigen::Matrix<double, 2, 1> G_c;
+  std::optional<ObserverLinearisation> observer;  ///< the estimated loop only
 };
+
+/// The observer's periodic steady state for frames every `frame_period` [s], dropouts off: its
+/// own Riccati recursion (transition, process_covariance and the update of TargetObserver),
+/// from the first frame's prior, iterated until the gain changes by at most 1e-13 of itself.
+/// The posterior then follows x̂_j = A x̂_{j−1} + K p_wo,j on each axis, A = (I − K H) Φ(T).
+struct SteadyStateObserver {
+  Eigen::Vector3d gain = Eigen::Vector3d::Zero();  ///< K on (p, ṗ, p̈); K_3 = 0 for cv
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< the posterior's P
+  Eigen::Matrix3d posterior_map = Eigen::Matrix3d::Zero();  ///< A = (I − K H) Φ(T)
+  std::uint64_t iterations = 0;  ///< frames until convergence
+};
+/// Throws std::invalid_argument when the gain has not converged within 10⁶ frames.
+SteadyStateObserver steady_state_observer(const TargetObserver& observer, double frame_period);
 
 /// `step`: the relative step of the central differences (the default balances truncation, about
 /// step² relative, against rounding, about 1e-16 / step).
