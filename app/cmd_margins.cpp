@@ -51,7 +51,15 @@ Command add_margins(CLI::App& app) {
                       << "\ncontrol rate margin: "
                       << (r.control_rate.value ? std::to_string(static_cast<long long>(*r.control_rate.value)) + " Hz"
                                                : "none (" + r.control_rate.reason + ")")
-                      << "\n-> " << (dir / "margins.json").string() << "\n";
+                      << "\n";
+            if (const auto& ob = r.linearisation.observer) {
+              const TargetObserver filter(ob->parameters, *ob->parameters.measurement_noise);
+              const SteadyStateObserver ss = steady_state_observer(filter, 1.0 / sc.sensing->camera.rate);
+              std::snprintf(line, sizeof line, "observer (%s, image %s): steady-state gain (%.4g, %.4g 1/s, %.4g 1/s^2)\n",
+                            to_string(ob->parameters.model), to_string(ob->image), ss.gain[0], ss.gain[1], ss.gain[2]);
+              std::cout << line;
+            }
+            std::cout << "-> " << (dir / "margins.json").string() << "\n";
             return kOk;
           }};
 }

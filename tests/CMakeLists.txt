@@ -46,6 +46,7 @@ set(VISFORCE_TESTS
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input
+  cli/test_cli_margins
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

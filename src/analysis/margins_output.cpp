@@ -1,5 +1,8 @@
 // margins.json and margins_map.csv.
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Eigenvalues>
 
 #include "core/format.hpp"
 #include "visforce/analysis/margins.hpp"
@@ -17,6 +20,46 @@ J complex_list(const std::vector<std::complex<double>>& v) {
 }
 
 J margin_value(const Margin& m) { return m.value ? J(*m.value) : J(); }
+
+// Eigenvalues by decreasing modulus, as the monodromy's.
+std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, false);
+  std::vector<std::complex<double>> out(solver.eigenvalues().begin(), solver.eigenvalues().end());
+  std::sort(out.begin(), out.end(), [](auto a, auto b) {
+    return std::abs(a) > std::abs(b) || (std::abs(a) == std::abs(b) && a.imag() > b.imag());
+  });
+  return out;
+}
+
+J vector_list(const Eigen::VectorXd& v) {
+  J out = J::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+// The estimated loop's observer as the monodromy uses it: its steady state at the camera's rate.
+J observer_json(const ObserverLinearisation& o, double rate) {
+  const TargetObserver filter(o.parameters, *o.parameters.measurement_noise);
+  const SteadyStateObserver ss = steady_state_observer(filter, 1.0 / rate);
+  const Eigen::Index n = o.parameters.model == MotionModel::ca ? 3 : 2;
+  const Eigen::MatrixXd A = ss.posterior_map.topLeftCorner(n, n);
+  J j;
+  j["model"] = to_string(o.parameters.model);
+  j["image"] = to_string(o.image);
+  j["measurement_noise"] = *o.parameters.measurement_noise;
+  j["process_noise"] = o.parameters.process_noise;
+  j["depth"] = o.parameters.depth ? J(*o.parameters.depth) : J();
+  j["frame_period"] = 1.0 / rate;
+  j["gain"] = vector_list(ss.gain.head(n));
+  j["gain_frames"] = ss.iterations;
+  j["posterior_std"] = vector_list(ss.covariance.diagonal().head(n).cwiseSqrt());
+  j["posterior_map_eigenvalues"] = complex_list(sorted_eigenvalues(A));
+  j["p_hat"] = o.p_hat;
+  j["C_m"] = vector_list(o.C_m.transpose());
+  j["G_p"] = vector_list(o.G_p);
+  j["G_v"] = vector_list(o.G_v);
+  return j;
+}
 
 }  // namespace
 
@@ -48,6 +91,7 @@ nlohmann::ordered_json margins_json(const Scenario& sc, const MarginsReport& r, 
   j["control_rate"] = s.control_rate;
   j["control_rate_margin"] = margin_value(r.control_rate);
   if (!r.control_rate.value) j["control_rate_reason"] = r.control_rate.reason;
+  if (const auto& o = r.linearisation.observer) j["observer"] = observer_json(*o, s.camera.rate);
   j["resolved_scenario"] = resolved;
   return j;
 }

@@ -89,6 +89,11 @@ const BadInvocation kBadInvocations[] = {
     {"margins_negative_latency",
      {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "analysis.margins.latencies=[-0.1,0.1]"},
      "analysis.margins.latencies[0] = -0.1: must be >= 0"},
+    // The estimated loop's margins use the observer's steady-state gain, which must exist.
+    {"margins_observer_without_steady_state",
+     {"margins", "@S/camera_30hz.yaml", "--out", "res", "--set", "controller.target_velocity=estimated", "--set",
+      "controller.observer.process_noise=1e-40"},
+     "controller.observer.process_noise = 1e-40 against measurement_noise = 5e-05 m: the Kalman gain"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, CliBadInput, ::testing::ValuesIn(kBadInvocations),
