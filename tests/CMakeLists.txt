@@ -27,6 +27,8 @@ set(VISFORCE_TESTS
   analysis/test_dissipation
   analysis/test_two_channel
   analysis/test_margins
+  analysis/test_margins_estimated
+  analysis/test_observer_steady_state
   analysis/test_tune
   io/test_output
   io/test_overrides
@@ -50,6 +52,7 @@ set(VISFORCE_TESTS
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input
+  cli/test_cli_margins
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
