@@ -84,6 +84,10 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	@$(TIMED) "margins paper_l2_gain_b (30 Hz camera)" ./$(BUILD)/visforce margins scenarios/paper_l2_gain_b.yaml \
 	  --set sensing.control_rate=1000 --set sensing.camera.rate=30 --set sensing.camera.latency=0.033 \
 	  --out out/paper/margins/paper_l2_gain_b
+	@$(TIMED) "margins observer_30hz (the estimated loop, predicted image)" ./$(BUILD)/visforce margins \
+	  scenarios/observer_30hz.yaml --out out/paper/margins/observer_30hz
+	@$(TIMED) "margins observer_30hz, depth 30 % long" ./$(BUILD)/visforce margins scenarios/observer_30hz.yaml \
+	  --set controller.observer.depth=0.65 --out out/paper/margins/observer_30hz_depth0.65
 	@$(TIMED) "plot stability map" ./$(BUILD)/visforce plot --out out/paper --figures stability_map \
 	  out/paper/margins/paper_l2_gain_a out/paper/margins/paper_l2_gain_b out/paper/camera_rate_latency
 	@# Figures (MuJoCo runs, when there are any, are drawn next to the analytic ones) and the report.
