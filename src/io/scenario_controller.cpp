@@ -45,7 +45,8 @@ void read_observer(Section& controller, ControllerParameters& c, bool target_vel
   if (const auto v = positive_number("initial_velocity_std")) o.initial_velocity_std = *v;
   if (const auto v = positive_number("initial_acceleration_std")) {
     o.initial_acceleration_std = *v;
-    if (o.model == MotionModel::cv) {
+    // Against the model given, or the default when none is: not against a misspelt one.
+    if ((model || !s.has("model")) && o.model == MotionModel::cv) {
       s.problem("initial_acceleration_std", format_shortest(*v),
                 "applies to model ca only (cv has no acceleration in its state)");
     }

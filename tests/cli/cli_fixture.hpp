@@ -101,8 +101,10 @@ inline void expect_no_temporary_files(const fs::path& dir) {
 }
 
 // trajectory.csv: the exact header, `rows` samples on the grid t = k / rate, 27 finite numbers
-// in every row (30 for a sampled run, with `sensing`), and no nan/inf text anywhere.
-inline void expect_valid_trajectory(const std::string& csv, std::size_t rows, double rate, bool sampled = false) {
+// in every row (3 more for a sampled run, with `sensing`, and 4 more for the estimated loop), and no
+// nan/inf text anywhere.
+inline void expect_valid_trajectory(const std::string& csv, std::size_t rows, double rate, bool sampled = false,
+                                    bool estimated = false) {
   EXPECT_EQ(lower(csv).find("nan"), std::string::npos);
   EXPECT_EQ(lower(csv).find("inf"), std::string::npos);
   ASSERT_FALSE(csv.empty());
@@ -110,8 +112,8 @@ inline void expect_valid_trajectory(const std::string& csv, std::size_t rows, do
   const auto lines = split(csv.substr(0, csv.size() - 1), '\n');
   ASSERT_GE(lines.size(), 1u);
   EXPECT_EQ(lines[0], std::string("t,q1,q2,dq1,dq2,x,y,theta,xo,yo,Fx,Fy,fx,fy,cx,cy,s1,s2,xi1,xi2,ud1,ud2,tau1,tau2,V,uv,z") +
-                          (sampled ? ",s1_used,s2_used,frame_age" : ""));
-  const std::size_t columns = sampled ? 30 : 27;
+                          (sampled ? ",s1_used,s2_used,frame_age" : "") + (estimated ? ",xo_hat,yo_hat,vxo_hat,vyo_hat" : ""));
+  const std::size_t columns = 27 + (sampled ? 3 : 0) + (estimated ? 4 : 0);
   ASSERT_EQ(lines.size(), rows + 1) << "header plus one row per sample";
   int bad_rows = 0;
   for (std::size_t k = 1; k < lines.size() && bad_rows < 5; ++k) {

@@ -39,7 +39,8 @@ TEST_P(CliScenario, RunsAndWritesCompleteOutput) {
   const double rows = sc.simulation.duration * sc.simulation.output_rate + 1;
   ASSERT_EQ(rows, std::floor(rows)) << "the paper scenarios have a whole number of samples";
   expect_valid_trajectory(read_text(dir / "trajectory.csv"), static_cast<std::size_t>(rows),
-                          sc.simulation.output_rate, sc.sensing.has_value());
+                          sc.simulation.output_rate, sc.sensing.has_value(),
+                          sc.controller.target_velocity == visforce::TargetVelocity::estimated);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, CliScenario, ::testing::ValuesIn(shipped_scenarios()),

@@ -174,7 +174,11 @@ TEST(SummaryObserver, NonFiniteValuesAreNullWithAReason) {
   EXPECT_NE(j.at("max_position_error_reason").get<std::string>().find("not finite (nan)"), std::string::npos);
   EXPECT_EQ(j.at("updates"), 3);
   // Finite values: no reason.
-  const nlohmann::ordered_json ok = observer_summary(ObserverReport{0.25, 0.5, 2});
+  ObserverReport finite;
+  finite.velocity_error_energy = 0.25;
+  finite.max_position_error = 0.5;
+  finite.updates = 2;
+  const nlohmann::ordered_json ok = observer_summary(finite);
   EXPECT_EQ(ok.dump(), R"({"velocity_error_energy":0.25,"max_position_error":0.5,"updates":2})");
 }
 

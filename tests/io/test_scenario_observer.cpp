@@ -244,8 +244,6 @@ const BadObserver kBad[] = {
      "controller.observer.rate = 60", "the camera's rate is sensing.camera.rate"},
     {"rate_with_empty_sensing", "  gamma: 5.54\n", "  gamma: 5.54\nsensing: {}\n", "controller.observer.rate = 60",
      "applies only without sensing"},
-    {"observer_with_known", "  target_velocity: estimated\n", "  target_velocity: known\n", "controller.observer = {model: ca",
-     "needs controller.target_velocity = estimated"},
     {"predicted_with_unknown", "  target_velocity: estimated\n", "  target_velocity: unknown\n", "controller.image = predicted",
      "needs controller.target_velocity = estimated"},
 };
@@ -274,7 +272,9 @@ TEST(ScenarioObserver, PredictedWithoutEstimatedIsReportedOnce) {
 // The observer section may stand beside any loop (a sweep over target_velocity keeps one base); its
 // keys are still checked, and only the estimated loop's dump writes it.
 TEST(ScenarioObserver, ObserverSectionBesideAnotherLoopIsCheckedButNotUsed) {
-  EXPECT_TRUE(problems_of(mutate(kFull, kKnownLine, "  target_velocity: known\n  observer:\n    model: ca\n")).empty());
+  const Scenario sc = load_scenario_text(mutate(kFull, kKnownLine, "  target_velocity: known\n  observer:\n    model: ca\n"));
+  EXPECT_EQ(sc.controller.observer.model, MotionModel::ca);
+  EXPECT_FALSE(scenario_to_json(sc)["controller"].contains("observer"));
   const auto problems =
       problems_of(mutate(kFull, kKnownLine, "  target_velocity: unknown\n  observer:\n    process_noise: -1\n"));
   EXPECT_TRUE(has_problem(problems, "controller.observer.process_noise = -1", "must be > 0")) << joined(problems);
