@@ -35,7 +35,8 @@ Command add_plot(CLI::App& app) {
   cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default .)");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,
-                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map,tradeoff "
+                  "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map,tradeoff,"
+                  "observer "
                   "(default: all with data)");
   return {cmd, [o] {
             PlotOptions p;

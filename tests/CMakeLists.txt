@@ -49,6 +49,7 @@ set(VISFORCE_TESTS
   report/test_plot_sampling_map
   report/test_plot_stability_map
   report/test_plot_tradeoff
+  report/test_plot_observer
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input

@@ -1,0 +1,111 @@
+// The figure observer and the report's section "Estimating the target", from runs written here by
+// `visforce run`: the figure's data against trajectory.csv and the target's motion, each recomputed
+// here; the section's table against the runs' summaries.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "reproduction_fixture.hpp"
+#include "text_files.hpp"
+#include "visforce/io/run_data.hpp"
+#include "visforce/report/plot.hpp"
+#include "visforce/report/report.hpp"
+
+namespace visforce {
+namespace {
+
+namespace fs = std::filesystem;
+using test::fresh_test_folder;
+using test::read_text;
+
+const std::string kScenarios = VISFORCE_SOURCE_DIR "/scenarios/";
+
+// 0.5 s of observer_30hz (line target at 0.05 m/s along Y_w) at 100 samples per second.
+int run_observer(const fs::path& cwd, const std::string& out, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"run", kScenarios + "observer_30hz.yaml", "--out", out, "--set",
+                                   "simulation.duration=0.5", "--set", "simulation.output_rate=100"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return testing::cli(args, cwd);
+}
+
+TEST(PlotObserver, TheEstimateAgainstTheTargetsVelocityAndThePositionError) {
+  const fs::path dir = fresh_test_folder("visforce_plot_observer");
+  ASSERT_EQ(run_observer(dir, "est"), 0);
+  PlotOptions o;
+  o.out_dir = dir / "figs";
+  o.formats = {FigureFormat::png};
+  o.figures = {"observer"};
+  const RunData run = load_run(dir / "est");
+  plot_runs({run}, o, {}, {}, {});
+  EXPECT_TRUE(fs::exists(dir / "figs" / "observer.png"));
+
+  std::istringstream data(read_text(dir / "figs" / "gnuplot" / "observer__est.dat"));
+  const CsvTable& t = run.trajectory;
+  const std::size_t ct = t.column("t"), cx = t.column("xo"), cy = t.column("yo"), cxh = t.column("xo_hat"),
+                    cyh = t.column("yo_hat"), cv = t.column("vyo_hat");
+  std::size_t k = 0;
+  for (std::string line; std::getline(data, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    double time = 0, vyo = 0, vyo_hat = 0, error_mm = 0;
+    ls >> time >> vyo >> vyo_hat >> error_mm;
+    ASSERT_LT(k, t.rows());
+    // Copied or recomputed from 17-digit text: equal to rounding of a few ulps.
+    EXPECT_DOUBLE_EQ(time, *t.number(k, ct));
+    EXPECT_DOUBLE_EQ(vyo, 0.05) << "the line target moves at 0.05 m/s over [0, 2) s";
+    EXPECT_DOUBLE_EQ(vyo_hat, *t.number(k, cv));
+    const double e = 1000 * std::hypot(*t.number(k, cx) - *t.number(k, cxh), *t.number(k, cy) - *t.number(k, cyh));
+    EXPECT_NEAR(error_mm, e, 1e-12 + 1e-12 * e) << "t = " << time;
+    ++k;
+  }
+  EXPECT_EQ(k, t.rows());
+  fs::remove_all(dir);
+}
+
+TEST(PlotObserver, RefusesRunsWithoutTheObserver) {
+  const fs::path dir = fresh_test_folder("visforce_plot_observer");
+  ASSERT_EQ(run_observer(dir, "unknown", {"--set", "controller.target_velocity=unknown", "--set", "controller.image=frame"}), 0);
+  PlotOptions o;
+  o.out_dir = dir / "figs";
+  o.figures = {"observer"};
+  try {
+    plot_runs({load_run(dir / "unknown")}, o, {}, {}, {});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no run of the estimated loop"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ReportObserver, TheSectionTabulatesTheObserverRuns) {
+  const fs::path dir = fresh_test_folder("visforce_report_observer");
+  ASSERT_EQ(testing::cli({"run", kScenarios + "paper_stability.yaml", "--out", "paper_stability", "--set",
+                          "simulation.duration=0.2"},
+                         dir),
+            0);
+  ASSERT_EQ(run_observer(dir, "observer/line_predicted_33ms"), 0);
+  ASSERT_EQ(run_observer(dir, "observer/line_unknown_33ms",
+                         {"--set", "controller.target_velocity=unknown", "--set", "controller.image=frame"}),
+            0);
+  ReportOptions o;
+  o.dir = dir;
+  write_report(o);
+  const std::string md = read_text(dir / "report.md");
+  ASSERT_NE(md.find("## Estimating the target"), std::string::npos);
+  // The row of the two runs given: their summaries' gains at 4 significant digits, "—" for the
+  // estimated loop with the frame, which was not run.
+  const auto gain = [&](const char* folder) {
+    const RunData r = load_run(dir / "observer" / folder);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", r.summary.at("empirical_l2_gain").get<double>());
+    return std::string(text);
+  };
+  const std::string row = "| line, 33 ms, analytic | " + gain("line_unknown_33ms") + " | — | " + gain("line_predicted_33ms") + " |";
+  EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md.substr(md.find("## Estimating the target"), 1500);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace visforce
