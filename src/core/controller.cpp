@@ -88,11 +88,8 @@ void PassivityController::update_estimated(const Measurement& m, const JointTrig
 }
 
 Vec2 PassivityController::target_measurement(const Vec2& q, const Vec2& f) const noexcept {
-  ArmData a;
-  arm_.compute(q, Vec2::Zero(), a);
-  // c = R(θ) f (7); p_wo − p_wc = c / scale from (4).
-  const Vec2 c(a.c12 * f[0] - a.s12 * f[1], a.s12 * f[0] + a.c12 * f[1]);
-  return a.p_wc + c / scale_;
+  // c = R(θ) f (7) with θ = q1 + q2; p_wo − p_wc = c / scale from (4).
+  return arm_.end_effector(q) + Camera::virtual_image(q[0] + q[1], f) / scale_;
 }
 
 void PassivityController::finish(const Measurement& m, double dy_wo, ControllerOutput& out) const noexcept {

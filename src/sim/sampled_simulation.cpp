@@ -40,8 +40,6 @@ struct HeldSegment {
   }
 };
 
-
-
 // One sampled run: integrates between breakpoints, captures frames and ticks the controller at
 // them, and records the samples. Everything is allocated in the constructor; a tick allocates
 // nothing (events, which are rare, aside). Without `sensing` it is the continuous estimated loop:
@@ -54,16 +52,17 @@ class SampledRun {
       : loop_(loop),
         o_(o),
         r_(r),
-        sampled_(loop.controller(), sensing ? *sensing : SensingOptions{}, sensing ? o.duration : 0.0),
-        continuous_(sensing == nullptr),
         monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
+        // The continuous estimated loop watches the joint rates with the default divergence_rate.
         events_(sensing ? *sensing : SensingOptions{}, monitor_),
         ends_(segment_ends(loop.plant().parameters(), o.duration)),
         n_samples_(output_sample_count(o)),
         x_(x0) {
     r_.samples.reserve(n_samples_);
     const ControllerParameters& p = loop.controller().parameters();
-    if (continuous_) {
+    if (sensing) {
+      sampled_.emplace(loop.controller(), *sensing, o.duration);
+    } else {
       observer_.emplace(p.observer, p.observer.measurement_noise.value_or(
                                         default_measurement_noise(loop.controller().camera_scale(), 0.0, 0.0)));
     }
@@ -95,7 +94,7 @@ class SampledRun {
       r_.final_time = r_.samples.back().t;
       r_.final_state = last_recorded_;
     }
-    if (!continuous_) r_.sensing = sampled_.report();
+    if (sampled_) r_.sensing = sampled_->report();
     if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
 
@@ -103,17 +102,17 @@ class SampledRun {
   double sample_time(std::size_t k) const { return static_cast<double>(k) / o_.output_rate; }
 
   double next_tick_time() const {
-    return continuous_ ? std::numeric_limits<double>::infinity() : sampled_.tick_time(sampled_.next_tick());
+    return sampled_ ? sampled_->tick_time(sampled_->next_tick()) : std::numeric_limits<double>::infinity();
   }
   double next_capture_time() const {
-    return continuous_ ? static_cast<double>(frames_) / observer_->parameters().rate
-                       : sampled_.capture_time(sampled_.next_frame());
+    return sampled_ ? sampled_->capture_time(sampled_->next_frame())
+                    : static_cast<double>(frames_) / observer_->parameters().rate;
   }
   // The observer whose estimate the samples report: the sampled controller's or the continuous
   // loop's own; none without target_velocity: estimated.
   const TargetObserver* observer() const {
-    if (continuous_) return &*observer_;
-    return sampled_.observer() ? &*sampled_.observer() : nullptr;
+    if (!sampled_) return &*observer_;
+    return sampled_->observer() ? &*sampled_->observer() : nullptr;
   }
 
   // The continuous estimated loop's frames due at t: the exact image at t_j, the encoders at t_j.
@@ -130,21 +129,21 @@ class SampledRun {
   // ∫‖ṗ_wo − ṗ̂_wo‖² dt over [a, b], where the estimate is one prediction.
   void accumulate_velocity_error(double a, double b) {
     const TargetObserver* obs = observer();
-    if (!r_.observer || !obs || !obs->initialised() || b <= a) return;
+    if (!r_.observer || !obs || !obs->initialised()) return;
     r_.observer->add_velocity_error(loop_.plant().parameters().target, *obs, a, b);
   }
 
   // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
   void act(double t) {
-    if (continuous_) return act_continuous(t);
+    if (!sampled_) return act_continuous(t);
     const double tol = kScheduleTolerance;
-    const bool capture = sampled_.capture_time(sampled_.next_frame()) <= t + tol;
-    const bool tick = sampled_.tick_time(sampled_.next_tick()) <= t + tol;
+    const bool capture = sampled_->capture_time(sampled_->next_frame()) <= t + tol;
+    const bool tick = sampled_->tick_time(sampled_->next_tick()) <= t + tol;
     if (!capture && !tick) return;
     loop_.evaluate(t, x_, tau_, now_);
-    while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) sampled_.capture(now_.f, now_.q);
+    while (sampled_->capture_time(sampled_->next_frame()) <= t + tol) sampled_->capture(now_.f, now_.q);
     if (!tick) return;
-    const TickResult& k = sampled_.tick(now_.q, now_.dq, now_.F);
+    const TickResult& k = sampled_->tick(now_.q, now_.dq, now_.F);
     tau_ = k.tau;
     events_.watch(k);
   }
@@ -161,12 +160,12 @@ class SampledRun {
   bool record(double t, const LoopState& x) {
     if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     LoopSample s;
-    if (continuous_) {
+    if (!sampled_) {
       loop_.evaluate(t, x, *observer_, s);
     } else {
       loop_.evaluate(t, x, tau_, s);
-      s.s_used = sampled_.last_tick().s_used;
-      s.frame_age = sampled_.last_tick().frame_age;
+      s.s_used = sampled_->last_tick().s_used;
+      s.frame_age = sampled_->last_tick().frame_age;
     }
     if (const TargetObserver* obs = observer(); obs && obs->initialised()) {
       const TargetEstimate e = obs->predict(t);
@@ -200,7 +199,7 @@ class SampledRun {
   // dopri5 with dense output from t_ to b: steps end exactly at b, and the samples strictly inside
   // come from the dense output. Each interval starts with the step the last one ended with.
   bool integrate_dopri5(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, continuous_ ? &*observer_ : nullptr};
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
     const double tol = kScheduleTolerance;
     // 1e-12 of the run's time scale: the rounding of t + (b − t), as in the continuous loop.
     const double eps = 1e-12 * std::max(1.0, o_.duration);
@@ -225,7 +224,7 @@ class SampledRun {
   // Classical RK4 from t_ to b in equal steps no longer than simulation.step that divide each
   // interval between output samples.
   bool integrate_rk4(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, continuous_ ? &*observer_ : nullptr};
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
     const double tol = kScheduleTolerance;
     double a = t_;
     while (a < b) {
@@ -248,9 +247,8 @@ class SampledRun {
   const ClosedLoop& loop_;
   const SimulationOptions& o_;
   SimulationResult& r_;
-  SampledController sampled_;
-  bool continuous_;
-  std::optional<TargetObserver> observer_;  // the continuous estimated loop's
+  std::optional<SampledController> sampled_;  // none: the continuous estimated loop
+  std::optional<TargetObserver> observer_;    // the continuous estimated loop's
   std::uint64_t frames_ = 0;                 // its frames so far
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
