@@ -24,6 +24,8 @@ find_package(TBB REQUIRED)
 find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
 # MuJoCo 2.2.2 (libmujoco-dev); its CMake config needs libqhull-dev to be installed.
 find_package(mujoco REQUIRED CONFIG)
+# OpenCV (core, imgproc, calib3d), EGL and OSMesa for the rendered camera (the vision layer).
+include(cmake/visforce_vision_deps.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VISFORCE_SANITIZE)

@@ -13,6 +13,10 @@ set(_visforce_package_TBB::tbb TBB)
 set(_visforce_package_NLopt::nlopt_cxx NLopt)
 set(_visforce_package_mujoco::mujoco mujoco)
 set(_visforce_package_Boost::boost Boost)
+# The vision layer's libraries: cmake/visforce_vision_deps.cmake, installed with the package.
+foreach(_dep opencv_core opencv_imgproc opencv_calib3d egl osmesa)
+  set(_visforce_package_visforce_deps::${_dep} visforce_vision_deps)
+endforeach()
 set(_visforce_pc_Eigen3 "eigen3 >= 3.4")
 set(_visforce_pc_nlohmann_json "nlohmann_json >= 3")
 set(_visforce_pc_yaml-cpp yaml-cpp)
@@ -20,6 +24,8 @@ set(_visforce_pc_TBB tbb)
 set(_visforce_pc_NLopt nlopt_cxx)
 set(_visforce_pc_mujoco -)
 set(_visforce_pc_Boost "")
+# No .pc files either: linked by name.
+set(_visforce_pc_visforce_vision_deps "-lopencv_calib3d -lopencv_imgproc -lopencv_core -lEGL -lOSMesa")
 
 # visforce_install(): call once every layer is defined.
 function(visforce_install)
@@ -78,7 +84,7 @@ function(visforce_install)
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/visforceConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/visforceConfig.cmake ${PROJECT_BINARY_DIR}/visforceConfigVersion.cmake
-    DESTINATION ${VISFORCE_CMAKE_DIR})
+    ${PROJECT_SOURCE_DIR}/cmake/visforce_vision_deps.cmake DESTINATION ${VISFORCE_CMAKE_DIR})
 
   # pkg-config: one package for the whole library. The layers are static, so a program links their
   # dependencies too: those are in Requires (and Libs, for MuJoCo, which has no .pc file), not in
@@ -90,6 +96,8 @@ function(visforce_install)
     set(pc "${_visforce_pc_${package}}")
     if(pc STREQUAL "-")
       string(APPEND extra_libs " -l${package}")
+    elseif(pc MATCHES "^-l")
+      string(APPEND extra_libs " ${pc}")
     elseif(NOT pc STREQUAL "")
       list(APPEND requires "${pc}")
     endif()

@@ -21,6 +21,11 @@ packages=(
   libqhull-dev           # needed by MuJoCo's CMake configuration
   pkg-config             # tests: the installed visforce.pc checked (tests/install/)
   python3                # tests: the layers' dependencies checked (tests/architecture/)
+  libegl-dev libegl-mesa0  # the rendered camera: a headless GL context on Mesa's EGL (surfaceless)
+  libosmesa6-dev         # ... or on OSMesa (VISFORCE_GL=osmesa)
+  libgl-dev              # the GL headers MuJoCo's renderer and the context need
+  libopencv-imgproc-dev libopencv-calib3d-dev  # the detector: threshold, components, moments, undistortPoints
+  ffmpeg                 # visforce run with a rendered camera: camera.mp4 (H.264) and camera.gif
 )
 
 missing=()

@@ -46,4 +46,16 @@ bool Camera::in_image(const Vec2& f) const {
   return std::abs(f[0]) <= 0.5 * (*p_.image_size)[0] && std::abs(f[1]) <= 0.5 * (*p_.image_size)[1];
 }
 
+Vec2 Camera::pixel(const Vec2& f) const {
+  if (!p_.image_size) throw std::logic_error("Camera::pixel: the camera has no image_size");
+  const auto& [w, h] = *p_.image_size;
+  return {0.5 * (w - 1.0) + f[0], 0.5 * (h - 1.0) - f[1]};
+}
+
+Vec2 Camera::image_of_pixel(const Vec2& uv) const {
+  if (!p_.image_size) throw std::logic_error("Camera::image_of_pixel: the camera has no image_size");
+  const auto& [w, h] = *p_.image_size;
+  return {uv[0] - 0.5 * (w - 1.0), 0.5 * (h - 1.0) - uv[1]};
+}
+
 }  // namespace visforce

@@ -104,15 +104,15 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoModel&
   return out;
 }
 
-MujocoRun run_on_mujoco(const Scenario& sc) {
+MujocoRun run_on_mujoco(const Scenario& sc, FrameSource* source, FrameSource* analytic_source) {
   MujocoRun run;
   MujocoModel plant(sc);
   const PassivityController controller(sc.controller);
   MujocoRunInfo info;
-  run.result = simulate_mujoco(sc, plant, controller, &info);
+  run.result = simulate_mujoco(sc, plant, controller, &info, source);
   const ClosedLoop loop = make_closed_loop(sc);
   // The same loop on the analytic plant: sampled when the scenario has `sensing`.
-  run.analytic = simulate(sc, loop);
+  run.analytic = simulate(sc, loop, analytic_source);
   run.summary = mujoco_run_summary(sc, plant, run.result, info, run.analytic);
   return run;
 }

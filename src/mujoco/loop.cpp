@@ -152,11 +152,11 @@ SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const P
 }  // namespace
 
 SimulationResult simulate_mujoco(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
-                                 MujocoRunInfo* info_out) {
+                                 MujocoRunInfo* info_out, FrameSource* source) {
   const mujoco_detail::HandlerScope handlers;
   take_mujoco_warnings();
   MujocoRunInfo info;
-  SimulationResult r = sc.sensing ? mujoco_detail::simulate_sampled(sc, P, controller, info)
+  SimulationResult r = sc.sensing ? mujoco_detail::simulate_sampled(sc, P, controller, info, source)
                                   : simulate_continuous(sc, P, controller, info);
   if (info_out) *info_out = std::move(info);
   return r;

@@ -56,6 +56,6 @@ void finish(SimulationResult& r, MujocoRunInfo& info, const LoopSample& last, bo
 /// std::invalid_argument for invalid sensing options or a time step that does not divide the
 /// control period.
 SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
-                                  MujocoRunInfo& info);
+                                  MujocoRunInfo& info, FrameSource* source);
 
 }  // namespace visforce::mujoco_detail

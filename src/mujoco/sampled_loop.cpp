@@ -17,8 +17,11 @@ namespace {
 // The run's sampled controller and the events its ticks raise.
 class Ticker {
  public:
-  Ticker(const PassivityController& controller, const SensingOptions& so, double duration, AssumptionMonitor& watcher)
-      : sampled_(controller, so, duration), events_(so, watcher) {}
+  Ticker(const PassivityController& controller, const SensingOptions& so, double duration, AssumptionMonitor& watcher,
+         FrameSource* source, std::vector<CameraFrameRecord>& frames)
+      : sampled_(controller, so, duration), events_(so, watcher), source_(source), frames_(frames) {
+    if (source_) frames_.reserve(sampled_.frame_capacity());
+  }
 
   const SampledController& sampled() const { return sampled_; }
   double next_tick_time() const { return sampled_.tick_time(sampled_.next_tick()); }
@@ -27,22 +30,35 @@ class Ticker {
   // At a step end t: the frames due (t_j <= t + 1e-9, so each at the first step at or after its
   // t_j) from MuJoCo's state in `now`, then the tick due at t. The estimated loop's frames carry
   // the encoders at capture too, for the observer's measurement; the others keep θ of MuJoCo's
-  // site, so that their outputs stay as they were.
-  void act(double t, const LoopSample& now) {
+  // site, so that their outputs stay as they were. A rendered frame is posed from MuJoCo's state
+  // at the step end. False when the run stops: a rendered frame 0 without the target.
+  bool act(double t, const LoopSample& now) {
     const double tol = kScheduleTolerance;
     while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) {
       const std::uint64_t j = sampled_.next_frame();
-      if (sampled_.observer()) {
+      if (source_) {
+        CameraFrameRecord fr;
+        fr.j = j;
+        fr.t = sampled_.capture_time(j);
+        fr.q = now.q;
+        fr.p_wo = now.p_wo;
+        fr.f_model = now.f;
+        fr.capture = source_->capture(fr.j, fr.t, fr.q, fr.p_wo, fr.f_model);
+        sampled_.capture(fr.capture.f, now.q, fr.capture.found);
+        if (frames_.size() < frames_.capacity()) frames_.push_back(fr);
+        if (!events_.frame_found(fr)) return false;
+      } else if (sampled_.observer()) {
         sampled_.capture(now.f, now.q);
       } else {
         sampled_.capture(now.f, now.theta);
       }
       if (sampled_.next_frame() == j) break;  // the controller's reserve is full: no frame is due
     }
-    if (sampled_.tick_time(sampled_.next_tick()) > t + tol) return;
+    if (sampled_.tick_time(sampled_.next_tick()) > t + tol) return true;
     const TickResult& k = sampled_.tick(now.q, now.dq, now.F);
     tau_ = k.tau;
     events_.watch(k);
+    return true;
   }
 
   bool rates_bounded(double t, const Vec2& dq) { return events_.rates_bounded(t, dq); }
@@ -70,13 +86,15 @@ class Ticker {
  private:
   SampledController sampled_;
   SampledEventWatch events_;
+  FrameSource* source_;
+  std::vector<CameraFrameRecord>& frames_;
   Vec2 tau_{0, 0};
 };
 
 }  // namespace
 
 SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
-                                  MujocoRunInfo& info) {
+                                  MujocoRunInfo& info, FrameSource* source) {
   const SensingOptions& so = *sc.sensing;
   check(so);
   const double h = sc.mujoco.timestep;
@@ -86,7 +104,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   const SimulationOptions& o = sc.simulation;
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r);
   const Camera camera(sc.plant.camera);
-  Ticker ticker(controller, so, o.duration, watcher);
+  Ticker ticker(controller, so, o.duration, watcher, source, r.camera_frames);
   mjModel* m = P.model();
   mjData* d = P.data();
   const std::size_t n = output_sample_count(o);
@@ -120,7 +138,10 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   for (const double b : ends) {
     while (!failed) {
       measure(sc, P, camera, controller, t, s);
-      ticker.act(t, s);
+      if (!ticker.act(t, s)) {
+        failed = true;
+        break;
+      }
       ticker.fill(s);
       if (!sample_finite(s)) {
         watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
@@ -179,6 +200,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   m->opt.timestep = h;
   finish(r, info, s, failed, integrals);
   r.sensing = ticker.sampled().report();
+  SampledEventWatch::finish(r);
   if (r.observer) r.observer->updates = ticker.sampled().observer()->updates();
   return r;
 }

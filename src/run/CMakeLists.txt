@@ -2,4 +2,4 @@
 visforce_layer(run
   SOURCES run_scenario.cpp
   PUBLIC visforce::sim nlohmann_json::nlohmann_json
-  PRIVATE visforce::io visforce::mujoco)
+  PRIVATE visforce::io visforce::mujoco visforce::vision)

@@ -74,18 +74,21 @@ void SampledController::reset() {
   if (observer_) observer_->reset();
 }
 
-void SampledController::capture(const Vec2& f, const Vec2& q) noexcept {
-  capture(f, q[0] + q[1]);
+void SampledController::capture(const Vec2& f, const Vec2& q, bool found) noexcept {
+  capture(f, q[0] + q[1], found);
   if (observer_) frames_.back().p_wo = controller_.target_measurement(q, frames_.back().f);
 }
 
-void SampledController::capture(const Vec2& f, double theta) noexcept {
+void SampledController::capture(const Vec2& f, double theta, bool found) noexcept {
   const CameraSensing& c = o_.camera;
   CameraFrame fr;
   fr.t = capture_time(frames_.size());
   const double u = camera_noise_.uniform();
   const Vec2 z = camera_noise_.normal_pair();
-  fr.lost = !frames_.empty() && u < c.dropout;
+  fr.lost = (!frames_.empty() && u < c.dropout) || !found;
+  if (!found) {
+    if (report_.frames_target_lost++ == 0) report_.first_target_lost = fr.t;
+  }
   fr.f = f + c.noise * z;
   if (c.quantization > 0) {
     for (int i = 0; i < 2; ++i) fr.f[i] = c.quantization * std::round(fr.f[i] / c.quantization);

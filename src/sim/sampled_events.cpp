@@ -45,4 +45,27 @@ bool SampledEventWatch::rates_bounded(double t, const Vec2& dq) {
   return false;
 }
 
+bool SampledEventWatch::frame_found(const CameraFrameRecord& fr) {
+  if (fr.capture.found || target_lost_) return true;
+  target_lost_ = true;
+  const std::string what = "frame " + std::to_string(fr.j) + " (t_j = " + format_short(fr.t) + " s): " +
+                           (fr.capture.touches_border ? "the target's blob touches the image border"
+                                                      : "the detector found no target");
+  if (fr.j == 0) {
+    monitor_.fail(fr.t, EventKind::target_lost, what + "; the loop cannot start without a first frame");
+    return false;
+  }
+  monitor_.note(fr.t, EventKind::target_lost, what + "; the controller keeps its last frame");
+  return true;
+}
+
+void SampledEventWatch::finish(SimulationResult& r) {
+  if (!r.sensing || r.sensing->frames_target_lost == 0) return;
+  for (Event& e : r.events) {
+    if (e.kind != EventKind::target_lost) continue;
+    e.detail += " (" + std::to_string(r.sensing->frames_target_lost) + " frames lost to the detector in all)";
+    return;
+  }
+}
+
 }  // namespace visforce

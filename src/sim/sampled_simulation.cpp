@@ -48,8 +48,9 @@ struct HeldSegment {
 class SampledRun {
  public:
   SampledRun(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o, const SensingOptions* sensing,
-             SimulationResult& r)
+             FrameSource* source, SimulationResult& r)
       : loop_(loop),
+        source_(source),
         o_(o),
         r_(r),
         monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
@@ -62,6 +63,7 @@ class SampledRun {
     const ControllerParameters& p = loop.controller().parameters();
     if (sensing) {
       sampled_.emplace(loop.controller(), *sensing, o.duration);
+      if (source_) r_.camera_frames.reserve(sampled_->frame_capacity());
     } else {
       observer_.emplace(p.observer, p.observer.measurement_noise.value_or(
                                         default_measurement_noise(loop.controller().camera_scale(), 0.0, 0.0)));
@@ -70,7 +72,7 @@ class SampledRun {
   }
 
   void run() {
-    act(0.0);  // frame 0 and tick 0
+    if (!act(0.0)) return;  // frame 0 and tick 0
     if (!record_due(0.0)) return;
     const double tol = kScheduleTolerance;
     while (t_ < o_.duration) {
@@ -82,7 +84,7 @@ class SampledRun {
       if (!ok) return;
       accumulate_velocity_error(t_, b);
       t_ = b;
-      act(b);
+      if (!act(b)) return;
       if (!record_due(b)) return;
     }
     r_.final_state = x_;
@@ -95,6 +97,7 @@ class SampledRun {
       r_.final_state = last_recorded_;
     }
     if (sampled_) r_.sensing = sampled_->report();
+    SampledEventWatch::finish(r_);
     if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
 
@@ -133,19 +136,44 @@ class SampledRun {
     r_.observer->add_velocity_error(loop_.plant().parameters().target, *obs, a, b);
   }
 
-  // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
-  void act(double t) {
-    if (!sampled_) return act_continuous(t);
+  // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t. False
+  // when the run stops: a rendered frame 0 without the target.
+  bool act(double t) {
+    if (!sampled_) {
+      act_continuous(t);
+      return true;
+    }
     const double tol = kScheduleTolerance;
     const bool capture = sampled_->capture_time(sampled_->next_frame()) <= t + tol;
     const bool tick = sampled_->tick_time(sampled_->next_tick()) <= t + tol;
-    if (!capture && !tick) return;
+    if (!capture && !tick) return true;
     loop_.evaluate(t, x_, tau_, now_);
-    while (sampled_->capture_time(sampled_->next_frame()) <= t + tol) sampled_->capture(now_.f, now_.q);
-    if (!tick) return;
+    while (sampled_->capture_time(sampled_->next_frame()) <= t + tol) {
+      if (!source_) {
+        sampled_->capture(now_.f, now_.q);
+        continue;
+      }
+      if (!capture_rendered()) return false;
+    }
+    if (!tick) return true;
     const TickResult& k = sampled_->tick(now_.q, now_.dq, now_.F);
     tau_ = k.tau;
     events_.watch(k);
+    return true;
+  }
+
+  // Frame j from the FrameSource, posed from the true state in now_; recorded for camera.csv.
+  bool capture_rendered() {
+    CameraFrameRecord fr;
+    fr.j = sampled_->next_frame();
+    fr.t = sampled_->capture_time(fr.j);
+    fr.q = now_.q;
+    fr.p_wo = now_.p_wo;
+    fr.f_model = now_.f;
+    fr.capture = source_->capture(fr.j, fr.t, fr.q, fr.p_wo, fr.f_model);
+    sampled_->capture(fr.capture.f, now_.q, fr.capture.found);
+    if (r_.camera_frames.size() < r_.camera_frames.capacity()) r_.camera_frames.push_back(fr);
+    return events_.frame_found(fr);
   }
 
   // Records the output samples at or before t + tol that are due: the state at t with the torque
@@ -245,6 +273,7 @@ class SampledRun {
   }
 
   const ClosedLoop& loop_;
+  FrameSource* source_;  // none: the model's image
   const SimulationOptions& o_;
   SimulationResult& r_;
   std::optional<SampledController> sampled_;  // none: the continuous estimated loop
@@ -270,12 +299,12 @@ class SampledRun {
 namespace {
 
 SimulationResult simulate_hybrid(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
-                                 const SensingOptions* sensing) {
+                                 const SensingOptions* sensing, FrameSource* source) {
   SimulationResult r;
   const std::uint64_t evaluations_before = loop.rhs_evaluations();
   r.final_state = x0;
   {
-    SampledRun run(loop, x0, o, sensing, r);
+    SampledRun run(loop, x0, o, sensing, source, r);
     try {
       run.run();
     } catch (const std::exception& e) {
@@ -310,10 +339,10 @@ void ObserverReport::add_velocity_error(const TargetMotion& target, const Target
 }
 
 SimulationResult simulate_sampled(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o,
-                                  const SensingOptions& sensing) {
+                                  const SensingOptions& sensing, FrameSource* source) {
   check(o);
   check(sensing);
-  return simulate_hybrid(loop, x0, o, &sensing);
+  return simulate_hybrid(loop, x0, o, &sensing, source);
 }
 
 SimulationResult simulate_observed(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o) {
@@ -321,11 +350,11 @@ SimulationResult simulate_observed(const ClosedLoop& loop, const LoopState& x0, 
   if (loop.controller().parameters().target_velocity != TargetVelocity::estimated) {
     throw std::invalid_argument("simulate_observed: controller.target_velocity must be estimated");
   }
-  return simulate_hybrid(loop, x0, o, nullptr);
+  return simulate_hybrid(loop, x0, o, nullptr, nullptr);
 }
 
-SimulationResult simulate(const Scenario& sc, const ClosedLoop& loop) {
-  if (sc.sensing) return simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing);
+SimulationResult simulate(const Scenario& sc, const ClosedLoop& loop, FrameSource* source) {
+  if (sc.sensing) return simulate_sampled(loop, initial_state(sc), sc.simulation, *sc.sensing, source);
   if (sc.controller.target_velocity == TargetVelocity::estimated) {
     return simulate_observed(loop, initial_state(sc), sc.simulation);
   }

@@ -22,7 +22,8 @@ DEPS = {
     "analysis": ["core", "sim"],
     "io": ["core", "sim"],
     "mujoco": ["core", "sim", "io"],
-    "run": ["core", "sim", "io", "mujoco"],
+    "vision": ["core", "sim", "io", "mujoco"],
+    "run": ["core", "sim", "io", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run"],
     "report": ["core", "sim", "io"],
 }
@@ -53,8 +54,14 @@ THIRD_PARTY = [
      lambda k, l, p: None if (k == "source" and l == "analysis")
      else "<nlopt.hpp> only in src/analysis"),
     ("MuJoCo", ("mujoco/", "mujoco.h"),
-     lambda k, l, p: None if (k == "source" and l == "mujoco")
-     else "<mujoco/...> only in src/mujoco"),
+     lambda k, l, p: None if (k == "source" and l in ("mujoco", "vision"))
+     else "<mujoco/...> only in src/mujoco and src/vision"),
+    ("OpenCV", ("opencv2/",),
+     lambda k, l, p: None if (k == "source" and l == "vision")
+     else "<opencv2/...> only in src/vision"),
+    ("OpenGL", ("EGL/", "GL/", "GLES"),
+     lambda k, l, p: None if (k == "source" and l == "vision")
+     else "<EGL/...>, <GL/...> only in src/vision"),
     # app/ links nlohmann_json itself, and the public headers it includes carry it anyway.
     ("nlohmann-json", ("nlohmann/",),
      lambda k, l, p: None if (k in ("public", "source")

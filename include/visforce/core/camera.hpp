@@ -35,6 +35,15 @@ class Camera {
   /// Whether f lies inside the image (always true without an image size).
   bool in_image(const Vec2& f) const;
 
+  /// The pixel convention of a rendered or captured frame (README, "The camera's pixels"): (u, v)
+  /// are pixel coordinates with (0, 0) the centre of the top-left pixel, u to the right, v down
+  /// (OpenCV's). The principal point is the image centre c = ((W − 1)/2, (H − 1)/2), the camera's
+  /// x axis points along +u and its y axis along −v: u = c_u + f_x, v = c_v − f_y. Both need an
+  /// image size (std::logic_error without one).
+  Vec2 pixel(const Vec2& f) const;
+  /// The inverse of pixel(): f = (u − c_u, c_v − v) [px].
+  Vec2 image_of_pixel(const Vec2& uv) const;
+
  private:
   CameraParameters p_;
   double scale_;

@@ -116,9 +116,11 @@ struct MujocoRunInfo {
 /// target_velocity estimated the observer runs on the frames (without `sensing`: the exact image and
 /// the encoders at t_j = j / observer.rate, where a step ends), the samples hold its estimate and the
 /// result's `observer` its report. Throws std::invalid_argument when the time step does not divide
-/// the control period.
+/// the control period. With a `source` (a rendered camera, sampled loop only) each frame comes from
+/// it, posed from MuJoCo's state at the step where the frame is captured; the result's camera_frames
+/// lists them.
 SimulationResult simulate_mujoco(const Scenario& scenario, MujocoModel& plant, const PassivityController& controller,
-                                 MujocoRunInfo* info = nullptr);
+                                 MujocoRunInfo* info = nullptr, FrameSource* source = nullptr);
 SimulationResult simulate_mujoco(const Scenario& scenario, MujocoRunInfo* info = nullptr);
 
 /// The largest differences between two runs on their common output samples.
@@ -150,6 +152,8 @@ struct MujocoRun {
   SimulationResult analytic;
   nlohmann::ordered_json summary;
 };
-MujocoRun run_on_mujoco(const Scenario& scenario);
+/// `source` and `analytic_source` are the frames of the MuJoCo run and of its analytic twin (both
+/// or neither; camera.source: rendered).
+MujocoRun run_on_mujoco(const Scenario& scenario, FrameSource* source = nullptr, FrameSource* analytic_source = nullptr);
 
 }  // namespace visforce

@@ -19,11 +19,12 @@ enum class EventKind {
   torque_saturated,        ///< a sampled controller's torque was clipped to sensing.torque_limit
   camera_stale,            ///< the frame in use is older than 3 camera periods + the latency
   diverged,                ///< a sampled loop's joint rate exceeded sensing.divergence_rate
+  target_lost,             ///< the rendered camera's detector found no target in a frame (first time, count)
 };
 
 /// The one name table of EventKind (to_string, core/enum_names.hpp): summary.json, messages and
 /// sweeps print these names.
-inline constexpr std::array<EnumName<EventKind>, 10> kEventKindNames{{
+inline constexpr std::array<EnumName<EventKind>, 11> kEventKindNames{{
     {EventKind::jacobian_near_singular, "jacobian_near_singular"},
     {EventKind::contact_lost, "contact_lost"},
     {EventKind::target_outside_image, "target_outside_image"},
@@ -34,6 +35,7 @@ inline constexpr std::array<EnumName<EventKind>, 10> kEventKindNames{{
     {EventKind::torque_saturated, "torque_saturated"},
     {EventKind::camera_stale, "camera_stale"},
     {EventKind::diverged, "diverged"},
+    {EventKind::target_lost, "target_lost"},
 }};
 
 constexpr const auto& enum_names(EventKind) { return kEventKindNames; }

@@ -69,6 +69,8 @@ class SampledController {
   /// The index of the next tick and of the next frame to capture.
   std::uint64_t next_tick() const { return next_tick_; }
   std::uint64_t next_frame() const { return frames_.size(); }
+  /// The frames reserved for the run's duration: a driver's per-frame records can reserve as many.
+  std::size_t frame_capacity() const { return frames_.capacity(); }
   /// The force sensor's latency in control periods.
   std::uint64_t force_delay_ticks() const { return delay_ticks_; }
   /// α of the force filter y_k = y_{k−1} + α (m_k − y_{k−1}); 1 without a cutoff.
@@ -79,10 +81,13 @@ class SampledController {
 
   /// Captures frame j = next_frame() from the true image f(t_j) [px] and θ(t_j) [rad]: draws its
   /// dropout (frame 0 is never lost) and its noise, in that order, then quantises.
-  void capture(const Vec2& f, double theta) noexcept;
+  /// `found` false (a rendered camera's detector found no target) makes the frame lost as a
+  /// dropout does, and counts it in SensingReport::frames_target_lost; the draws are made all the
+  /// same, so that the noise streams do not depend on what the detector sees.
+  void capture(const Vec2& f, double theta, bool found = true) noexcept;
   /// The same with the encoders' q(t_j), which the estimated loop needs for the frame's
   /// measurement of the target (θ = q1 + q2).
-  void capture(const Vec2& f, const Vec2& q) noexcept;
+  void capture(const Vec2& f, const Vec2& q, bool found = true) noexcept;
   /// Tick k = next_tick() at t_k, from the exact q, q̇ and the true contact force F(t_k): the
   /// force reading, the frame in use, s, τ by (19) and (26), clipped. The estimated loop first
   /// updates its observer with each frame that has arrived since the last tick (lost ones are

@@ -10,6 +10,7 @@
 #include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
+#include "visforce/sim/vision_options.hpp"
 
 namespace visforce {
 
@@ -29,6 +30,7 @@ struct Scenario {
   SimulationPlant plant_kind = SimulationPlant::analytic;  ///< simulation.plant
   MujocoOptions mujoco;        ///< simulation.mujoco_*: used when plant_kind is mujoco
   std::optional<SensingOptions> sensing;  ///< absent: the paper's continuous loop
+  VisionOptions vision;  ///< camera.source and the rendered camera's settings (sampled loops only)
   std::optional<MarginsOptions> margins;  ///< analysis.margins, when the file gives it (else defaults)
 };
 

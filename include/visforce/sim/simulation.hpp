@@ -11,6 +11,7 @@
 #include "visforce/core/enum_names.hpp"
 #include "visforce/sim/closed_loop.hpp"
 #include "visforce/sim/events.hpp"
+#include "visforce/sim/frame_source.hpp"
 
 namespace visforce {
 
@@ -54,6 +55,10 @@ struct SensingReport {
   std::uint64_t frames_used = 0;      ///< distinct frames the controller used at some tick
   double max_frame_age = 0;           ///< max over ticks of t_k − t_j of the frame in use [s]
   std::uint64_t saturated_ticks = 0;  ///< ticks at which some |τ_i| was clipped
+  /// Frames the rendered camera's detector lost (no blob, or a blob on the border): also counted
+  /// in frames_lost.
+  std::uint64_t frames_target_lost = 0;
+  double first_target_lost = -1;  ///< t_j of the first of them [s]; −1 when none
 };
 
 /// What the estimated loop adds to its SimulationResult (summary.json's `observer`). ṗ̂_wo(t) is
@@ -82,6 +87,7 @@ struct SimulationResult {
   RunStatus status = RunStatus::ok;
   std::optional<SensingReport> sensing;  ///< the sampled loop's counts, when the run had `sensing`
   std::optional<ObserverReport> observer;  ///< the estimated loop's, when target_velocity is estimated
+  std::vector<CameraFrameRecord> camera_frames;  ///< a rendered camera's frames (camera.csv); else empty
 };
 
 /// Number of output samples: k = 0 … ⌊duration · output_rate⌋. Throws as check() does.

@@ -1,0 +1,26 @@
+#pragma once
+// What a user sees of a rendered run (docs/vision.md): each frame re-rendered from camera.csv's
+// pose (rendering is deterministic), with the detected centroid, the desired image point and the
+// frame time drawn on it, encoded by the ffmpeg command into camera.mp4 (H.264) and camera.gif,
+// and with save_frames every frame as camera/frame_NNNN.png. Every file is written under a
+// temporary name and renamed.
+#include <filesystem>
+#include <vector>
+
+#include "visforce/sim/frame_source.hpp"
+#include "visforce/sim/scenario.hpp"
+#include "visforce/vision/image.hpp"
+
+namespace visforce {
+
+/// Draws the overlay on a rendered frame: a cross at the detected centroid (none when lost), a
+/// circle at the desired image point f_d = Rᵀ(θ)(0, c_dy) with the line c_y = c_dy through it, and
+/// "t = … s" with "target lost" when it is.
+void annotate_frame(RgbImage& image, const Scenario& scenario, const CameraFrameRecord& frame);
+
+/// Writes camera.mp4 and camera.gif into `dir` (and camera/ with save_frames). Throws
+/// std::runtime_error naming the file or the command when the ffmpeg command fails or is missing.
+void write_camera_video(const Scenario& scenario, const std::vector<CameraFrameRecord>& frames,
+                        const std::filesystem::path& dir, bool save_frames);
+
+}  // namespace visforce
