@@ -1,4 +1,4 @@
-#include "mujoco/handlers.hpp"
+#include "visforce/mujoco/mujoco_handlers.hpp"
 
 #include <mutex>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "mujoco/handlers.hpp"
+#include "visforce/mujoco/mujoco_handlers.hpp"
 #include "mujoco/loop_parts.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"

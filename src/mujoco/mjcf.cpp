@@ -1,6 +1,8 @@
 // The MJCF text of a scenario's plant: two hinges about Z_w, explicit inertials, motors, the tip
-// sphere, the wall plane and the target marker.
+// sphere, the wall plane, the target disc and what the rendered camera needs to see it.
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "core/format.hpp"
@@ -23,6 +25,13 @@ std::string mjcf_text(const Scenario& sc, double S) {
                               " 0.001 0.5 2\" margin=\"0\" gap=\"0\"";
   const Vec2 p_wo = sc.plant.target.position_at(0.0);
   const char* integrator = sc.mujoco.integrator == MujocoIntegrator::rk4 ? "RK4" : "Euler";
+  const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
+  // MuJoCo's fovy is the vertical field of view: tan(fovy / 2) = (H / 2) / λ for square pixels.
+  const double fovy = 2.0 * std::atan(0.5 * image[1] / sc.plant.camera.focal_length) * 180.0 / std::numbers::pi;
+  const TargetAppearance& look = sc.vision.appearance;
+  const std::string target_rgba = format_exact(look.colour[0]) + " " + format_exact(look.colour[1]) + " " +
+                                  format_exact(look.colour[2]) + " 1";
+  const std::string arm_group = " group=\"" + std::to_string(kArmGeomGroup) + "\"";
 
   std::string x;
   x += "<!-- visforce plant of scenario '" + sc.name + "': two-link planar arm (eqs. 1-3) with an eye-in-hand\n";
@@ -35,9 +44,18 @@ std::string mjcf_text(const Scenario& sc, double S) {
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   x += "  <option timestep=\"" + format_exact(sc.mujoco.timestep) + "\" integrator=\"" + integrator + "\" gravity=\"" +
        vec3(0.0, -a.gravity, 0.0) + "\" solver=\"Newton\" iterations=\"100\" tolerance=\"1e-12\"/>\n";
-  x += "  <visual>\n    <global offwidth=\"640\" offheight=\"480\"/>\n  </visual>\n";
+  x += "  <visual>\n";
+  x += "    <global offwidth=\"" + format_exact(image[0]) + "\" offheight=\"" + format_exact(image[1]) + "\"/>\n";
+  x += "    <quality offsamples=\"8\"/>\n";
+  x += "    <headlight active=\"0\" ambient=\"0 0 0\" diffuse=\"0 0 0\" specular=\"0 0 0\"/>\n";
+  x += "  </visual>\n";
   x += "  <worldbody>\n";
-  x += "    <light name=\"light\" pos=\"" + vec3(0.3, 0.3, 2.0) + "\" dir=\"0 0 -1\"/>\n";
+  x += "    <!-- straight down, ambient + diffuse = 1: a face normal to Z_w shows its own colour -->\n";
+  x += "    <light name=\"light\" directional=\"true\" pos=\"" + vec3(0.3, 0.3, 2.0) +
+       "\" dir=\"0 0 -1\" ambient=\"0.3 0.3 0.3\" diffuse=\"0.7 0.7 0.7\" specular=\"0 0 0\" castshadow=\"false\"/>\n";
+  x += "    <!-- the plain background, 1 mm behind the target plane -->\n";
+  x += "    <geom name=\"background\" type=\"box\" pos=\"" + vec3(0.0, 0.0, -sc.plant.camera.depth - 0.001 - 0.005) +
+       "\" size=\"5 5 0.005\" rgba=\"0.55 0.6 0.65 1\" contype=\"0\" conaffinity=\"0\"/>\n";
   x += "    <!-- the wall: solid for x < x0, normal +X_w -->\n";
   x += "    <geom name=\"wall\" type=\"plane\" pos=\"" + vec3(x0 - r, 0.0, 0.0) +
        "\" zaxis=\"1 0 0\" size=\"0.6 0.6 0.01\" rgba=\"0.6 0.6 0.7 0.5\" contype=\"0\" conaffinity=\"1\" " +
@@ -47,24 +65,27 @@ std::string mjcf_text(const Scenario& sc, double S) {
   x += "      <inertial pos=\"" + vec3(a.com[0], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[0]) + "\" diaginertia=\"" +
        vec3(a.inertia[0], a.inertia[0], a.inertia[0]) + "\"/>\n";
   x += "      <geom name=\"link1\" type=\"capsule\" fromto=\"0 0 0 " + vec3(a.lengths[0], 0.0, 0.0) +
-       "\" size=\"0.008\" rgba=\"0.3 0.5 0.8 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+       "\" size=\"0.008\" rgba=\"0.3 0.5 0.8 1\" contype=\"0\" conaffinity=\"0\"" + arm_group + "/>\n";
   x += "      <body name=\"link2\" pos=\"" + vec3(a.lengths[0], 0.0, 0.0) + "\">\n";
   x += "        <joint name=\"q2\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" armature=\"0\"/>\n";
   x += "        <inertial pos=\"" + vec3(a.com[1], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[1]) + "\" diaginertia=\"" +
        vec3(a.inertia[1], a.inertia[1], a.inertia[1]) + "\"/>\n";
   x += "        <geom name=\"link2\" type=\"capsule\" fromto=\"0 0 0 " + vec3(a.lengths[1], 0.0, 0.0) +
-       "\" size=\"0.008\" rgba=\"0.3 0.8 0.5 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+       "\" size=\"0.008\" rgba=\"0.3 0.8 0.5 1\" contype=\"0\" conaffinity=\"0\"" + arm_group + "/>\n";
   x += "        <!-- the end-effector: camera, force sensor and contact point -->\n";
   x += "        <site name=\"end_effector\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"0.004\"/>\n";
   x += "        <geom name=\"tip\" type=\"sphere\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"" + format_exact(r) +
-       "\" rgba=\"0.9 0.6 0.2 1\" contype=\"1\" conaffinity=\"0\" " + contact + "/>\n";
-  x += "        <camera name=\"eye_in_hand\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" xyaxes=\"1 0 0 0 1 0\"/>\n";
+       "\" rgba=\"0.9 0.6 0.2 1\" contype=\"1\" conaffinity=\"0\" " + contact + arm_group + "/>\n";
+  x += "        <!-- looking along -Z_w, x and y of the image along the link's: f of (4) -->\n";
+  x += "        <camera name=\"eye_in_hand\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" +
+       format_exact(fovy) + "\"/>\n";
   x += "      </body>\n";
   x += "    </body>\n";
-  x += "    <!-- the target, z_wo below the camera; moved each step -->\n";
-  x += "    <body name=\"target\" mocap=\"true\" pos=\"" + vec3(p_wo[0], p_wo[1], -sc.plant.camera.depth) + "\">\n";
-  x += "      <geom name=\"target\" type=\"sphere\" size=\"0.006\" rgba=\"0.9 0.1 0.1 1\" contype=\"0\" "
-       "conaffinity=\"0\"/>\n";
+  x += "    <!-- the target: a disc whose face lies on the target plane, z_wo below the camera; moved each step -->\n";
+  x += "    <body name=\"target\" mocap=\"true\" pos=\"" +
+       vec3(p_wo[0], p_wo[1], -sc.plant.camera.depth - kTargetDiscHalfHeight) + "\">\n";
+  x += "      <geom name=\"target\" type=\"cylinder\" size=\"" + format_exact(look.radius) + " " +
+       format_exact(kTargetDiscHalfHeight) + "\" rgba=\"" + target_rgba + "\" contype=\"0\" conaffinity=\"0\"/>\n";
   x += "    </body>\n";
   x += "  </worldbody>\n";
   x += "  <actuator>\n";

@@ -7,7 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/format.hpp"
-#include "mujoco/handlers.hpp"
+#include "visforce/mujoco/mujoco_handlers.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
 
 namespace visforce {
@@ -41,6 +41,12 @@ ModelPtr compile(const std::string& xml) {
   if (!m) throw std::runtime_error(std::string("MuJoCo cannot compile the plant's model: ") + error);
   return ModelPtr(m);
 }
+
+}  // namespace
+
+mjModel* compile_mjcf(const std::string& xml) { return compile(xml).release(); }
+
+namespace {
 
 int id_of(const mjModel* m, int type, const char* name) {
   const int id = mj_name2id(m, type, name);

@@ -25,8 +25,24 @@ inline constexpr double kMujocoTipRadius = 0.01;
 /// contact force is then S · pen / ((1 − d) Â), a nearly ideal linear spring (docs/mujoco-plant.md).
 inline constexpr double kMujocoImpedance = 1e-4;
 
+/// Half the thickness of the target's disc [m]: its face lies on the target plane at depth z_wo, and
+/// so thin that its rim, seen at the edge of the view, widens the disc's image by under 0.01 px.
+inline constexpr double kTargetDiscHalfHeight = 1e-5;
+/// Geom group of the arm (links and tip): the eye-in-hand camera, which sits in the arm's plane,
+/// does not render it.
+inline constexpr int kArmGeomGroup = 1;
+
 /// The MJCF text of the scenario's plant with solref = (−S, 0): S is solref's direct stiffness.
+/// Besides the dynamics it is the rendered camera's scene (docs/vision.md): the eye-in-hand camera
+/// with the field of view of λ and camera.image_size, the target as a disc of target.appearance on
+/// the target plane, a plain background just behind that plane, and one directional light from
+/// the camera's side with no headlight, so that a face of the plane of motion is seen in exactly
+/// its colour. None of it collides or has mass: the dynamics do not see it.
 std::string mjcf_text(const Scenario& scenario, double solref_stiffness);
+
+/// Compiles MJCF text through MuJoCo's virtual file system (nothing is written to disk). The caller
+/// owns the model (mj_deleteModel). Throws std::runtime_error with MuJoCo's message when it fails.
+mjModel_* compile_mjcf(const std::string& xml);
 
 /// The scenario's plant as a compiled MuJoCo model and its data. The contact's S is set from the
 /// compiled model, S = k_ex (1 − d) Â with Â = body_invweight0 of the tip's body, so that the steady

@@ -1,5 +1,6 @@
 #pragma once
-// MuJoCo's process-wide error and warning handlers, installed only while visforce calls MuJoCo.
+// MuJoCo's process-wide error and warning handlers, installed only while visforce calls MuJoCo
+// (the plant here, the renderer in the vision layer).
 namespace visforce::mujoco_detail {
 
 /// While one exists (on any thread), MuJoCo's warnings are collected per thread (take_mujoco_warnings)

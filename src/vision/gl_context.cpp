@@ -1,0 +1,141 @@
+// Headless OpenGL contexts. EGL is the default: Mesa's surfaceless platform needs no display, no
+// window system and no buffer of our own, and the same code reaches a GPU driver where one exists.
+// OSMesa renders into client memory with Mesa's software rasteriser only, and is kept as the
+// fallback for systems whose EGL has no usable platform.
+#include "visforce/vision/gl_context.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+namespace visforce {
+namespace {
+
+std::string hex(unsigned v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%04x", v);
+  return b;
+}
+
+[[noreturn]] void egl_failed(const std::string& what) {
+  throw RenderingUnavailable("no OpenGL context for the rendered camera: EGL (Mesa, libEGL.so.1): " + what + " (EGL error " +
+                             hex(static_cast<unsigned>(eglGetError())) +
+                             "); install libegl-mesa0, or set VISFORCE_GL=osmesa to render with OSMesa "
+                             "(libosmesa6)");
+}
+
+}  // namespace
+
+GlBackend gl_backend_from_environment() {
+  const char* v = std::getenv("VISFORCE_GL");
+  if (!v || !*v) return GlBackend::egl;
+  const std::string s = v;
+  if (s == "egl") return GlBackend::egl;
+  if (s == "osmesa") return GlBackend::osmesa;
+  throw RenderingUnavailable("VISFORCE_GL = " + s + ": must be egl or osmesa (unset: egl)");
+}
+
+const char* to_string(GlBackend b) { return b == GlBackend::egl ? "egl" : "osmesa"; }
+
+struct GlContext::Impl {
+  GlBackend backend;
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext egl = EGL_NO_CONTEXT;
+  OSMesaContext osmesa = nullptr;
+  std::vector<unsigned char> buffer;  // OSMesa's default framebuffer; MuJoCo renders offscreen
+  int width = 0, height = 0;
+  std::string renderer;
+
+  void make_egl() {
+    // The surfaceless platform first (no display at all), then whatever EGL picks by default.
+    const auto get_platform_display =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (get_platform_display) display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display == EGL_NO_DISPLAY) display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    if (display == EGL_NO_DISPLAY) egl_failed("no display: neither Mesa's surfaceless platform nor a default one");
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display, &major, &minor)) {
+      display = EGL_NO_DISPLAY;
+      egl_failed("eglInitialize failed on the surfaceless platform");
+    }
+    const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+                                 EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig config;
+    EGLint n = 0;
+    if (!eglChooseConfig(display, attributes, &config, 1, &n) || n < 1) {
+      egl_failed("no configuration with 8-bit RGBA, a 24-bit depth buffer and desktop OpenGL");
+    }
+    if (!eglBindAPI(EGL_OPENGL_API)) egl_failed("eglBindAPI(EGL_OPENGL_API) failed");
+    egl = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
+    if (egl == EGL_NO_CONTEXT) egl_failed("eglCreateContext failed");
+    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl)) {
+      egl_failed("eglMakeCurrent without a surface failed (EGL_KHR_surfaceless_context missing?)");
+    }
+  }
+
+  void make_osmesa() {
+    // A compatibility profile: MuJoCo 2.2's renderer uses the fixed-function pipeline.
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
+                              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    osmesa = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!osmesa) {
+      throw RenderingUnavailable(
+          "no OpenGL context for the rendered camera: OSMesa (libOSMesa.so.8): OSMesaCreateContextAttribs failed; "
+          "install libosmesa6, or unset VISFORCE_GL to use EGL");
+    }
+    buffer.assign(static_cast<std::size_t>(width) * height * 4, 0);
+    if (!OSMesaMakeCurrent(osmesa, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+      throw RenderingUnavailable("no OpenGL context for the rendered camera: OSMesa: OSMesaMakeCurrent failed for " +
+                                 std::to_string(width) + " x " + std::to_string(height));
+    }
+  }
+
+  void current() noexcept {
+    if (backend == GlBackend::egl) {
+      if (eglGetCurrentContext() != egl) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl);
+    } else if (OSMesaGetCurrentContext() != osmesa) {
+      OSMesaMakeCurrent(osmesa, buffer.data(), GL_UNSIGNED_BYTE, width, height);
+    }
+  }
+
+  ~Impl() {
+    if (egl != EGL_NO_CONTEXT) {
+      if (eglGetCurrentContext() == egl) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglDestroyContext(display, egl);
+    }
+    // The display is not terminated: EGL displays are shared by every context of the process.
+    if (osmesa) OSMesaDestroyContext(osmesa);
+  }
+};
+
+GlContext::GlContext(GlBackend backend, int width, int height) : impl_(std::make_unique<Impl>()) {
+  impl_->backend = backend;
+  impl_->width = width;
+  impl_->height = height;
+  if (backend == GlBackend::egl) {
+    impl_->make_egl();
+  } else {
+    impl_->make_osmesa();
+  }
+  // Through the backend's own loader: OSMesa's GL and the EGL vendor's are different libraries.
+  using GetString = const GLubyte* (*)(GLenum);
+  const auto get_string = backend == GlBackend::egl
+                              ? reinterpret_cast<GetString>(eglGetProcAddress("glGetString"))
+                              : reinterpret_cast<GetString>(OSMesaGetProcAddress("glGetString"));
+  const auto* r = get_string ? reinterpret_cast<const char*>(get_string(GL_RENDERER)) : nullptr;
+  impl_->renderer = r ? r : "unknown";
+}
+
+GlContext::~GlContext() = default;
+
+GlBackend GlContext::backend() const { return impl_->backend; }
+void GlContext::make_current() noexcept { impl_->current(); }
+const std::string& GlContext::renderer() const { return impl_->renderer; }
+
+}  // namespace visforce

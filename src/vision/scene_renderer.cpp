@@ -1,0 +1,206 @@
+// The eye-in-hand view rendered by MuJoCo's offscreen renderer from the scene's own model and data
+// (the plant's are never touched), read back, flipped to rows from the top, and remapped through
+// the lens when there is one.
+#include "visforce/vision/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "visforce/mujoco/mujoco_handlers.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/vision/lens.hpp"
+
+namespace visforce {
+namespace {
+
+// The background's colour (mjcf_text), for the pixels a lens brings in from outside the render.
+const cv::Scalar kBackground(0.55 * 255, 0.6 * 255, 0.65 * 255);
+
+int id_of(const mjModel* m, int type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw std::runtime_error(std::string("the rendered camera's scene has no element named ") + name);
+  return id;
+}
+
+std::array<int, 2> image_size(const Scenario& sc) {
+  const std::array<double, 2> s = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
+  for (int i = 0; i < 2; ++i) {
+    if (!(s[i] >= 16 && s[i] <= 4096 && s[i] == std::floor(s[i]))) {
+      throw std::invalid_argument("camera.image_size[" + std::to_string(i) + "] = " + std::to_string(s[i]) +
+                                  ": the rendered camera needs a whole number of pixels in [16, 4096]");
+    }
+  }
+  return {static_cast<int>(s[0]), static_cast<int>(s[1])};
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  int width, height;          // the camera's image
+  int margin = 0;             // rendered on each side beyond it, for the lens to draw from
+  int render_width, render_height;
+  double focal_length, depth;
+  std::unique_ptr<GlContext> gl;
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  mjvScene scene;
+  mjvOption option;
+  mjvCamera camera;
+  mjrContext context;
+  int mocap = -1;
+  std::vector<unsigned char> readback;  // MuJoCo's rows, from the bottom
+  RgbImage ideal;                       // the pinhole view, rows from the top (render size)
+  RgbImage out;                         // the camera's image
+  cv::Mat map_u, map_v;                 // out(u, v) = ideal(map_u(u, v), map_v(u, v))
+  bool distorted = false;
+  bool has_scene = false, has_context = false;
+
+  // The ideal pixel each distorted one shows: (u_d − c)/λ undistorted by OpenCV's iteration, run
+  // long enough that its residual is far below the bilinear interpolation's own error.
+  void build_lens_map(const LensDistortion& lens) {
+    const double cu = 0.5 * (width - 1.0), cv_ = 0.5 * (height - 1.0);
+    std::vector<cv::Point2f> pixels;
+    pixels.reserve(static_cast<std::size_t>(width) * height);
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width; ++u) pixels.emplace_back(static_cast<float>(u), static_cast<float>(v));
+    }
+    const cv::Matx33d K(focal_length, 0, cu, 0, focal_length, cv_, 0, 0, 1);
+    const cv::Mat coefficients(1, 5, CV_64F, const_cast<double*>(lens.data()));
+    std::vector<cv::Point2f> ideal_points;
+    cv::undistortPoints(pixels, ideal_points, K, coefficients, cv::noArray(), K,
+                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+    double overflow = 0;
+    for (const cv::Point2f& p : ideal_points) {
+      const double x = p.x, y = p.y;
+      overflow = std::max({overflow, -x, x - (width - 1.0), -y, y - (height - 1.0)});
+    }
+    // Enough to cover every source pixel, up to half the image more on each side.
+    margin = std::clamp(static_cast<int>(std::ceil(overflow)) + 2, 0, std::max(width, height) / 2);
+    map_u.create(height, width, CV_32FC1);
+    map_v.create(height, width, CV_32FC1);
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width; ++u) {
+        const cv::Point2f& p = ideal_points[static_cast<std::size_t>(v) * width + u];
+        map_u.at<float>(v, u) = p.x + static_cast<float>(margin);
+        map_v.at<float>(v, u) = p.y + static_cast<float>(margin);
+      }
+    }
+    distorted = true;
+  }
+
+  ~Impl() {
+    if (gl) gl->make_current();
+    if (has_context) mjr_freeContext(&context);
+    if (has_scene) mjv_freeScene(&scene);
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+};
+
+SceneRenderer::SceneRenderer(const Scenario& sc, GlBackend backend) : impl_(std::make_unique<Impl>()) {
+  Impl& r = *impl_;
+  const auto [w, h] = image_size(sc);
+  r.width = w;
+  r.height = h;
+  r.focal_length = sc.plant.camera.focal_length;
+  r.depth = sc.plant.camera.depth;
+  if (!is_pinhole(sc.vision.distortion)) r.build_lens_map(sc.vision.distortion);
+  r.render_width = w + 2 * r.margin;
+  r.render_height = h + 2 * r.margin;
+  mjv_defaultScene(&r.scene);
+  mjr_defaultContext(&r.context);
+
+  r.gl = std::make_unique<GlContext>(backend, r.render_width, r.render_height);
+  const mujoco_detail::HandlerScope handlers;
+  // The scene's S is irrelevant (nothing is simulated): k_ex keeps the text valid.
+  r.m = compile_mjcf(mjcf_text(sc, sc.plant.wall.stiffness[0]));
+  r.d = mj_makeData(r.m);
+  if (!r.d) throw std::runtime_error("MuJoCo: cannot allocate the rendered camera's scene data");
+  const int cam = id_of(r.m, mjOBJ_CAMERA, "eye_in_hand");
+  r.mocap = r.m->body_mocapid[id_of(r.m, mjOBJ_BODY, "target")];
+  // The render's own size, with the lens's margin, at the same λ: tan(fovy / 2) = (H' / 2) / λ.
+  r.m->cam_fovy[cam] = 2.0 * std::atan(0.5 * r.render_height / r.focal_length) * 180.0 / std::numbers::pi;
+  r.m->vis.global.offwidth = r.render_width;
+  r.m->vis.global.offheight = r.render_height;
+  // Clipping planes 5 mm and 50 m from the camera (MuJoCo scales them by the model's extent): the
+  // arm's own geoms at the camera are hidden by their group anyway.
+  r.m->vis.map.znear = static_cast<float>(0.005 / r.m->stat.extent);
+  r.m->vis.map.zfar = static_cast<float>(50.0 / r.m->stat.extent);
+
+  mjv_defaultOption(&r.option);
+  r.option.geomgroup[kArmGeomGroup] = 0;
+  for (int i = 0; i < mjNGROUP; ++i) r.option.sitegroup[i] = 0;
+  mjv_defaultCamera(&r.camera);
+  r.camera.type = mjCAMERA_FIXED;
+  r.camera.fixedcamid = cam;
+  mjv_makeScene(r.m, &r.scene, 100);
+  r.has_scene = true;
+  r.scene.flags[mjRND_SHADOW] = 0;
+  r.scene.flags[mjRND_REFLECTION] = 0;
+  r.scene.flags[mjRND_SKYBOX] = 0;
+  r.scene.flags[mjRND_FOG] = 0;
+  r.scene.flags[mjRND_HAZE] = 0;
+  mjr_makeContext(r.m, &r.context, mjFONTSCALE_100);
+  r.has_context = true;
+  if (r.context.offWidth < r.render_width || r.context.offHeight < r.render_height) {
+    throw RenderingUnavailable("MuJoCo's offscreen buffer is " + std::to_string(r.context.offWidth) + " x " +
+                               std::to_string(r.context.offHeight) + ", not the " + std::to_string(r.render_width) +
+                               " x " + std::to_string(r.render_height) + " the camera needs");
+  }
+  mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
+  if (r.context.currentBuffer != mjFB_OFFSCREEN) {
+    throw RenderingUnavailable("MuJoCo could not select its offscreen framebuffer on the " +
+                               std::string(to_string(backend)) + " context (" + r.gl->renderer() + ")");
+  }
+  r.readback.assign(static_cast<std::size_t>(r.render_width) * r.render_height * 3, 0);
+  r.ideal = RgbImage(r.render_width, r.render_height);
+  r.out = RgbImage(w, h);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+int SceneRenderer::width() const { return impl_->width; }
+int SceneRenderer::height() const { return impl_->height; }
+const GlContext& SceneRenderer::context() const { return *impl_->gl; }
+
+const RgbImage& SceneRenderer::render(const Vec2& q, const Vec2& p_wo) noexcept {
+  Impl& r = *impl_;
+  r.gl->make_current();
+  r.d->qpos[0] = q[0];
+  r.d->qpos[1] = q[1];
+  r.d->mocap_pos[3 * r.mocap + 0] = p_wo[0];
+  r.d->mocap_pos[3 * r.mocap + 1] = p_wo[1];
+  r.d->mocap_pos[3 * r.mocap + 2] = -r.depth - kTargetDiscHalfHeight;
+  mj_kinematics(r.m, r.d);
+  mj_camlight(r.m, r.d);
+  mjv_updateScene(r.m, r.d, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  const mjrRect viewport{0, 0, r.render_width, r.render_height};
+  mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
+  mjr_render(viewport, &r.scene, &r.context);
+  mjr_readPixels(r.readback.data(), nullptr, viewport, &r.context);
+  // GL's rows start at the bottom; the pixel convention's at the top.
+  RgbImage& flipped = r.distorted ? r.ideal : r.out;
+  const std::size_t row = static_cast<std::size_t>(r.render_width) * 3;
+  for (int v = 0; v < r.render_height; ++v) {
+    std::memcpy(flipped.data.data() + static_cast<std::size_t>(v) * row,
+                r.readback.data() + static_cast<std::size_t>(r.render_height - 1 - v) * row, row);
+  }
+  if (r.distorted) {
+    const cv::Mat src(r.render_height, r.render_width, CV_8UC3, r.ideal.data.data());
+    cv::Mat dst(r.height, r.width, CV_8UC3, r.out.data.data());
+    cv::remap(src, dst, r.map_u, r.map_v, cv::INTER_LINEAR, cv::BORDER_CONSTANT, kBackground);
+  }
+  return r.out;
+}
+
+}  // namespace visforce
