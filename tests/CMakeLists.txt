@@ -41,6 +41,7 @@ set(VISFORCE_TESTS
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   mujoco/test_mujoco_sampled
+  vision/test_scene_renderer
   run/test_run_scenario
   sweep/test_sweep_spec
   sweep/test_sweep

@@ -4,6 +4,8 @@
 #include "visforce/vision/scene_renderer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -14,7 +16,6 @@
 #include <mujoco/mujoco.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "visforce/mujoco/mujoco_handlers.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
@@ -24,7 +25,7 @@ namespace visforce {
 namespace {
 
 // The background's colour (mjcf_text), for the pixels a lens brings in from outside the render.
-const cv::Scalar kBackground(0.55 * 255, 0.6 * 255, 0.65 * 255);
+constexpr std::array<std::uint8_t, 3> kBackground{140, 153, 166};
 
 int id_of(const mjModel* m, int type, const char* name) {
   const int id = mj_name2id(m, type, name);
@@ -61,7 +62,12 @@ struct SceneRenderer::Impl {
   std::vector<unsigned char> readback;  // MuJoCo's rows, from the bottom
   RgbImage ideal;                       // the pinhole view, rows from the top (render size)
   RgbImage out;                         // the camera's image
-  cv::Mat map_u, map_v;                 // out(u, v) = ideal(map_u(u, v), map_v(u, v))
+  // The lens as a bilinear resampling, out(u, v) = Σ w_i ideal(s + offset_i): for each output
+  // pixel the index of its source's top-left neighbour (−1: outside the render) and the four
+  // weights. cv::remap would do the same but allocates on every call (4 blocks single-threaded,
+  // 20 through its thread pool, measured with OpenCV 4.6), which the per-frame path must not.
+  std::vector<std::int64_t> source;
+  std::vector<std::array<float, 4>> weights;
   bool distorted = false;
   bool has_scene = false, has_context = false;
 
@@ -86,14 +92,16 @@ struct SceneRenderer::Impl {
     }
     // Enough to cover every source pixel, up to half the image more on each side.
     margin = std::clamp(static_cast<int>(std::ceil(overflow)) + 2, 0, std::max(width, height) / 2);
-    map_u.create(height, width, CV_32FC1);
-    map_v.create(height, width, CV_32FC1);
-    for (int v = 0; v < height; ++v) {
-      for (int u = 0; u < width; ++u) {
-        const cv::Point2f& p = ideal_points[static_cast<std::size_t>(v) * width + u];
-        map_u.at<float>(v, u) = p.x + static_cast<float>(margin);
-        map_v.at<float>(v, u) = p.y + static_cast<float>(margin);
-      }
+    const int rw = width + 2 * margin, rh = height + 2 * margin;
+    source.assign(ideal_points.size(), -1);
+    weights.assign(ideal_points.size(), {0, 0, 0, 0});
+    for (std::size_t i = 0; i < ideal_points.size(); ++i) {
+      const double x = ideal_points[i].x + margin, y = ideal_points[i].y + margin;
+      const double x0 = std::floor(x), y0 = std::floor(y);
+      if (!(x0 >= 0 && y0 >= 0 && x0 + 1 < rw && y0 + 1 < rh)) continue;
+      const auto a = static_cast<float>(x - x0), b = static_cast<float>(y - y0);
+      source[i] = static_cast<std::int64_t>(y0) * rw + static_cast<std::int64_t>(x0);
+      weights[i] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
     }
     distorted = true;
   }
@@ -196,9 +204,21 @@ const RgbImage& SceneRenderer::render(const Vec2& q, const Vec2& p_wo) noexcept 
                 r.readback.data() + static_cast<std::size_t>(r.render_height - 1 - v) * row, row);
   }
   if (r.distorted) {
-    const cv::Mat src(r.render_height, r.render_width, CV_8UC3, r.ideal.data.data());
-    cv::Mat dst(r.height, r.width, CV_8UC3, r.out.data.data());
-    cv::remap(src, dst, r.map_u, r.map_v, cv::INTER_LINEAR, cv::BORDER_CONSTANT, kBackground);
+    const std::uint8_t* in = r.ideal.data.data();
+    std::uint8_t* out = r.out.data.data();
+    const std::int64_t down = static_cast<std::int64_t>(r.render_width) * 3;
+    for (std::size_t i = 0; i < r.source.size(); ++i, out += 3) {
+      if (r.source[i] < 0) {
+        for (int c = 0; c < 3; ++c) out[c] = kBackground[c];
+        continue;
+      }
+      const std::uint8_t* s = in + r.source[i] * 3;
+      const std::array<float, 4>& w = r.weights[i];
+      for (int c = 0; c < 3; ++c) {
+        const float v = w[0] * s[c] + w[1] * s[c + 3] + w[2] * s[c + down] + w[3] * s[c + down + 3];
+        out[c] = static_cast<std::uint8_t>(std::lround(v));
+      }
+    }
   }
   return r.out;
 }
