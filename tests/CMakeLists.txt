@@ -41,6 +41,9 @@ set(VISFORCE_TESTS
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   mujoco/test_mujoco_sampled
+  vision/test_lens
+  vision/test_target_detector
+  vision/test_vision_allocation
   run/test_run_scenario
   sweep/test_sweep_spec
   sweep/test_sweep
@@ -68,6 +71,11 @@ foreach(path IN LISTS VISFORCE_TESTS)
   # Tests that call MuJoCo directly link it themselves: the library keeps it private.
   if(path MATCHES "^mujoco/")
     target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
+  # Tests that call OpenCV directly link it themselves: the vision layer keeps it private.
+  if(path MATCHES "^vision/")
+    target_link_libraries(${name} PRIVATE visforce_deps::opencv_core visforce_deps::opencv_imgproc
+                                          visforce_deps::opencv_calib3d)
   endif()
   # The dump test reads its fixture's key paths with yaml-cpp, which io keeps private.
   if(path STREQUAL "io/test_scenario_dump")
