@@ -107,6 +107,10 @@ bench: deps
 	cmake --build build-bench -j$(JOBS)
 	./build-bench/bench/visforce_bench --benchmark_out=bench/results.json --benchmark_out_format=json \
 	  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	@# The rendered camera once more on OSMesa: a process renders with one GL backend.
+	VISFORCE_GL=osmesa ./build-bench/bench/visforce_bench --benchmark_filter='BM_Render' \
+	  --benchmark_out=bench/results_osmesa.json --benchmark_out_format=json \
+	  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 clean:
 	rm -rf $(BUILD) build-sanitize build-bench out

@@ -1,9 +1,11 @@
 // Speed of the rendered camera (docs/vision.md): one frame rendered by MuJoCo's offscreen renderer
-// and read back (BM_Render), and with the detector (BM_RenderDetect), on both headless contexts
-// (0: EGL, 1: OSMesa) at 320 x 240 and 640 x 480. The frames per second are 1 / the time.
+// and read back (BM_Render), and with the detector (BM_RenderDetect), at 320 x 240 and 640 x 480,
+// on the headless context VISFORCE_GL names (a process renders with one: `make bench` runs these
+// once with each). The frames per second are 1 / the time.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 
 #include "visforce/core/arm.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -32,24 +34,24 @@ struct Sweep {
   }
 };
 
-GlBackend backend(const benchmark::State& state) { return state.range(0) ? GlBackend::osmesa : GlBackend::egl; }
 
 void BM_Render(benchmark::State& state) {
-  const Scenario sc = scenario(static_cast<int>(state.range(1)));
-  SceneRenderer renderer(sc, backend(state));
+  const Scenario sc = scenario(static_cast<int>(state.range(0)));
+  SceneRenderer renderer(sc);
   Sweep sweep{sc};
   Vec2 q, p;
   for (auto _ : state) {
     sweep.next(q, p);
     benchmark::DoNotOptimize(renderer.render(q, p).data.data());
   }
-  state.SetLabel(renderer.context().renderer());
+  state.SetLabel(std::string(to_string(renderer.context().backend())) + ", " + renderer.context().renderer());
 }
-BENCHMARK(BM_Render)->ArgsProduct({{0, 1}, {320, 640}})->ArgNames({"osmesa", "width"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render)->Arg(320)->Arg(640)->ArgName("width")->Unit(benchmark::kMillisecond);
 
 void BM_RenderDetect(benchmark::State& state) {
-  const Scenario sc = scenario(static_cast<int>(state.range(1)));
-  RenderedCamera camera(sc, backend(state));
+  const Scenario sc = scenario(static_cast<int>(state.range(0)));
+  RenderedCamera camera(sc);
+  state.SetLabel(to_string(gl_backend_from_environment()));
   Sweep sweep{sc};
   Vec2 q, p;
   for (auto _ : state) {
@@ -57,6 +59,6 @@ void BM_RenderDetect(benchmark::State& state) {
     benchmark::DoNotOptimize(camera.capture(0, 0.0, q, p, Vec2::Zero()).f);
   }
 }
-BENCHMARK(BM_RenderDetect)->ArgsProduct({{0, 1}, {320, 640}})->ArgNames({"osmesa", "width"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderDetect)->Arg(320)->Arg(640)->ArgName("width")->Unit(benchmark::kMillisecond);
 
 }  // namespace

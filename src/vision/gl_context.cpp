@@ -4,6 +4,7 @@
 // fallback for systems whose EGL has no usable platform.
 #include "visforce/vision/gl_context.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -29,6 +30,11 @@ std::string hex(unsigned v) {
                              "); install libegl-mesa0, or set VISFORCE_GL=osmesa to render with OSMesa "
                              "(libosmesa6)");
 }
+
+// MuJoCo's GL loader binds the GL entry points of the first context it sees, once per process: a
+// context of the other backend would then call into the wrong library (measured: "Default
+// framebuffer is not complete" from an OSMesa context made after an EGL one). -1: none yet.
+std::atomic<int> g_process_backend{-1};
 
 }  // namespace
 
@@ -115,6 +121,13 @@ struct GlContext::Impl {
 };
 
 GlContext::GlContext(GlBackend backend, int width, int height) : impl_(std::make_unique<Impl>()) {
+  int expected = -1;
+  const int wanted = static_cast<int>(backend);
+  if (!g_process_backend.compare_exchange_strong(expected, wanted) && expected != wanted) {
+    throw RenderingUnavailable(std::string("no OpenGL context for the rendered camera: this process already renders "
+                                           "with ") + to_string(static_cast<GlBackend>(expected)) + ", not " +
+                               to_string(backend) + ": MuJoCo binds one GL backend per process");
+  }
   impl_->backend = backend;
   impl_->width = width;
   impl_->height = height;

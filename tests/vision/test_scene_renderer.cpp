@@ -135,19 +135,17 @@ TEST(SceneRenderer, AnUnknownBackendIsRefusedByName) {
   EXPECT_EQ(gl_backend_from_environment(), GlBackend::egl);
 }
 
-TEST(SceneRenderer, BothBackendsRenderTheSameScene) {
+TEST(SceneRenderer, OneProcessRendersWithOneBackend) {
   const Scenario sc = scenario();
-  const Pose p = pose(sc, sc.q0, Vec2(-75, 33));
-  SceneRenderer egl(sc, GlBackend::egl);
-  const RgbImage a = egl.render(p.q, p.p_wo);
-  SceneRenderer osmesa(sc, GlBackend::osmesa);
-  const RgbImage b = osmesa.render(p.q, p.p_wo);
-  EXPECT_EQ(osmesa.context().backend(), GlBackend::osmesa);
-  // Both are Mesa's llvmpipe here; another driver may differ in its multisampling, so the check is
-  // on the disc's centroid, to a quarter of the binary centroid's pixelisation.
-  const Vec2 ca = red_centroid(a), cb = red_centroid(b);
-  EXPECT_NEAR(ca[0], cb[0], 0.05);
-  EXPECT_NEAR(ca[1], cb[1], 0.05);
+  SceneRenderer first(sc, GlBackend::egl);
+  try {
+    SceneRenderer other(sc, GlBackend::osmesa);
+    ADD_FAILURE() << "an OSMesa context was made after an EGL one";
+  } catch (const RenderingUnavailable& e) {
+    EXPECT_NE(std::string(e.what()).find("already renders with egl, not osmesa"), std::string::npos) << e.what();
+  }
+  SceneRenderer second(sc, GlBackend::egl);  // the same backend again is fine
+  EXPECT_EQ(second.context().backend(), GlBackend::egl);
 }
 
 }  // namespace

@@ -21,7 +21,9 @@ class RenderingUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One context, current on the thread that made it or last called make_current().
+/// One context, current on the thread that made it or last called make_current(). A process renders
+/// with one backend: MuJoCo's GL loader binds the entry points of the first, so a context of the
+/// other backend is refused (RenderingUnavailable).
 class GlContext {
  public:
   /// A context whose default framebuffer (OSMesa) or none (EGL, surfaceless) is at least
