@@ -38,6 +38,8 @@ set(VISFORCE_TESTS
   io/test_scenario_margins
   io/test_scenario_observer
   io/test_scenario_sensing
+  io/test_scenario_vision
+  io/test_camera_output
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   mujoco/test_mujoco_sampled

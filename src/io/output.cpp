@@ -148,6 +148,11 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
                  {"max_frame_age", sr.max_frame_age},
                  {"saturated_ticks", sr.saturated_ticks}};
     if (sc.plant_kind == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
+    // Only the rendered camera's detector loses a target: the model camera's summaries stay as they were.
+    if (sc.vision.source == CameraSource::rendered) {
+      sensing["frames_target_lost"] = sr.frames_target_lost;
+      sensing["first_target_lost"] = sr.first_target_lost >= 0 ? J(sr.first_target_lost) : J();
+    }
     j["sensing"] = sensing;
   }
   if (r.observer) j["observer"] = observer_summary(*r.observer);
@@ -156,6 +161,96 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
   j["events"] = events;
   j["resolved_scenario"] = scenario_to_json(sc);
   return j;
+}
+
+std::string camera_csv(const std::vector<CameraFrameRecord>& frames) {
+  std::string out = kCameraCsvHeader;
+  out += '\n';
+  out.reserve(frames.size() * 15 * 25 + out.size());
+  const auto cell = [&](double v) {
+    out += ',';
+    append_exact(out, v);
+  };
+  for (const CameraFrameRecord& fr : frames) {
+    const FrameCapture& c = fr.capture;
+    out += std::to_string(fr.j);
+    cell(fr.t);
+    out += c.found ? ",1" : ",0";
+    out += c.touches_border ? ",1" : ",0";
+    if (c.found) {
+      cell(c.pixel[0]);
+      cell(c.pixel[1]);
+    } else {
+      out += ",,";
+    }
+    cell(c.area);
+    if (c.found) {
+      cell(c.f[0]);
+      cell(c.f[1]);
+    } else {
+      out += ",,";
+    }
+    for (const double v : {fr.f_model[0], fr.f_model[1], fr.q[0], fr.q[1], fr.p_wo[0], fr.p_wo[1]}) cell(v);
+    out += '\n';
+  }
+  return out;
+}
+
+void write_camera_csv(const std::filesystem::path& path, const std::vector<CameraFrameRecord>& frames) {
+  write_file_atomically(path, camera_csv(frames));
+}
+
+nlohmann::ordered_json detection_summary(const std::vector<CameraFrameRecord>& frames) {
+  using J = nlohmann::ordered_json;
+  std::uint64_t found = 0, border = 0, none = 0;
+  double sum = 0, max = 0;
+  for (const CameraFrameRecord& fr : frames) {
+    if (fr.capture.found) {
+      const double e = (fr.capture.f - fr.f_model).norm();
+      ++found;
+      sum += e;
+      max = std::max(max, e);
+    } else if (fr.capture.touches_border) {
+      ++border;
+    } else {
+      ++none;
+    }
+  }
+  J j;
+  j["frames"] = frames.size();
+  j["frames_found"] = found;
+  j["frames_on_border"] = border;
+  j["frames_without_target"] = none;
+  j["mean_error_px"] = found ? J(sum / static_cast<double>(found)) : J();
+  j["max_error_px"] = found ? J(max) : J();
+  return j;
+}
+
+nlohmann::ordered_json camera_summary(const Scenario& sc, const SimulationResult& r, const std::string& gl,
+                                      const std::string& renderer) {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["source"] = to_string(sc.vision.source);
+  const auto& size = sc.plant.camera.image_size;
+  j["image_size"] = size ? J{(*size)[0], (*size)[1]} : J();
+  j["gl"] = gl;
+  j["renderer"] = renderer;
+  j["detection"] = detection_summary(r.camera_frames);
+  return j;
+}
+
+void insert_before_events(nlohmann::ordered_json& summary, const std::string& key, nlohmann::ordered_json value) {
+  nlohmann::ordered_json out;
+  bool done = false;
+  for (auto it = summary.begin(); it != summary.end(); ++it) {
+    if (!done && it.key() == "events") {
+      out[key] = std::move(value);
+      done = true;
+    }
+    if (it.key() != key) out[it.key()] = it.value();
+  }
+  if (!done) out[key] = std::move(value);
+  summary = std::move(out);
 }
 
 // A value that is not finite is null with its reason: JSON has no such number, and nlohmann would

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "visforce/io/output.hpp"
+
 namespace visforce {
 namespace {
 
@@ -121,6 +123,7 @@ RunData load_run(const std::filesystem::path& dir) {
   r.scenario = r.summary.value("scenario", r.folder);
   r.target_velocity = r.resolved().at("controller").value("target_velocity", "known");
   r.image = r.resolved().at("controller").value("image", "frame");
+  r.camera_source = r.resolved().value("camera", nlohmann::json::object()).value("source", "model");
   // The plant: simulation.plant of the resolved scenario (or a top-level "plant"), else the folder's name.
   std::string plant;
   const auto& sim = r.resolved().value("simulation", nlohmann::json::object());
@@ -131,6 +134,14 @@ RunData load_run(const std::filesystem::path& dir) {
   if (std::filesystem::exists(dir / "certificate.json")) r.certificate = read_json(dir / "certificate.json");
   r.trajectory = read_csv(dir / "trajectory.csv");
   r.estimate = estimate_columns(r.trajectory, dir / "trajectory.csv");
+  if (std::filesystem::exists(dir / "camera.csv")) {
+    r.camera = read_csv(dir / "camera.csv");
+    std::istringstream columns(kCameraCsvHeader);
+    std::string c;
+    while (std::getline(columns, c, ',')) {
+      if (!r.camera->find_column(c)) throw std::runtime_error((dir / "camera.csv").string() + ": no column " + c);
+    }
+  }
   return r;
 }
 

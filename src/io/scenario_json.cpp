@@ -7,6 +7,12 @@ namespace {
 
 nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
 nlohmann::ordered_json pair(const std::array<double, 2>& v) { return {v[0], v[1]}; }
+template <std::size_t N>
+nlohmann::ordered_json list(const std::array<double, N>& v) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const double x : v) out.push_back(x);
+  return out;
+}
 
 }  // namespace
 
@@ -22,6 +28,13 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
               {"gravity", p.arm.gravity}};
   J camera = {{"focal_length", p.camera.focal_length}, {"depth", p.camera.depth}};
   if (p.camera.image_size) camera["image_size"] = pair(*p.camera.image_size);
+  // The rendered camera's keys only where they act: a model camera's dump stays as it was.
+  const bool rendered = sc.vision.source == CameraSource::rendered;
+  if (rendered) {
+    camera["source"] = to_string(sc.vision.source);
+    camera["distortion"] = list(sc.vision.distortion);
+    if (sc.vision.assumed_distortion) camera["assumed_distortion"] = list(*sc.vision.assumed_distortion);
+  }
   j["camera"] = camera;
   j["wall"] = {{"stiffness", pair(p.wall.stiffness)},
                {"rest_point", pair(p.wall.rest_point)},
@@ -33,6 +46,9 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   } else if (p.target.kind == TargetMotionKind::sine) {
     target["amplitude"] = pair(p.target.amplitude);
     target["frequency"] = p.target.frequency;
+  }
+  if (rendered) {
+    target["appearance"] = {{"radius", sc.vision.appearance.radius}, {"colour", list(sc.vision.appearance.colour)}};
   }
   j["target"] = target;
   if (sc.has_disturbance) {

@@ -15,11 +15,28 @@ void read_interval(Section& s, double duration, std::array<double, 2>& out) {
   }
 }
 
+// target.appearance: the disc the rendered camera sees (read for any camera, used by the rendered one).
+void read_appearance(Section& target, TargetAppearance& a) {
+  Section s(target.get("appearance"), "target.appearance", target.problems(), {"radius", "colour"}, false);
+  a.radius = s.number("radius", a.radius);
+  require(s, "radius", a.radius, a.radius > 0, "must be > 0 (the disc's radius in m)");
+  if (auto c = s.list("colour", 3)) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double v = (*c)[i];
+      if (!(v >= 0 && v <= 1)) {
+        s.problem("colour[" + std::to_string(i) + "]", format_shortest(v), "must lie in [0, 1] (RGB)");
+      }
+      a.colour[i] = v;
+    }
+  }
+  s.finish();
+}
+
 }  // namespace
 
 void read_target(Section& top, Scenario& sc) {
   Section s(top.get("target"), "target", top.problems(),
-            {"motion", "position", "velocity", "interval", "amplitude", "frequency"});
+            {"motion", "position", "velocity", "interval", "amplitude", "frequency", "appearance"});
   TargetMotion& m = sc.plant.target;
   const auto kind = s.choice("motion", m.kind);
   if (auto v = s.required_pair("position")) m.position = vec(*v);
@@ -47,6 +64,7 @@ void read_target(Section& top, Scenario& sc) {
     only_for("amplitude", TargetMotionKind::sine);
     only_for("frequency", TargetMotionKind::sine);
   }
+  read_appearance(s, sc.vision.appearance);
   s.finish();
 }
 

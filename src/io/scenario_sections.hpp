@@ -7,7 +7,8 @@
 namespace visforce::scenario_io {
 
 void read_arm(Section& top, ArmParameters& a);        // arm
-void read_camera(Section& top, CameraParameters& c);  // camera
+/// camera, with the rendered camera's keys (source, distortion, assumed_distortion).
+void read_camera(Section& top, CameraParameters& c, VisionOptions& v);
 void read_wall(Section& top, WallParameters& w);      // wall
 /// simulation; after the wall, which the MuJoCo plant constrains.
 void read_simulation(Section& top, Scenario& sc);
@@ -21,6 +22,11 @@ void read_controller(Section& top, ControllerParameters& c);
 bool read_analysis(Section& top, Scenario& sc);
 /// sensing; after simulation, whose duration bounds the number of frames and ticks.
 void read_sensing(Section& top, Scenario& sc);
+/// camera.source: rendered: the rules that need `sensing` (read before), and camera.image_size's
+/// default, kDefaultRenderedImageSize. Nothing for the model camera.
+void read_rendered_camera(Section& top, Scenario& sc);
+/// The rendered camera's image sides [px]: MuJoCo's offscreen buffer is that size.
+inline constexpr double kMinRenderedImageSide = 16, kMaxRenderedImageSide = 4096;
 /// initial; after analysis, whose singular_det bounds |det J_p| at q(0).
 void read_initial(Section& top, Scenario& sc);
 

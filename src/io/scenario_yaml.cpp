@@ -42,7 +42,7 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
   // The order matters where a section's defaults or rules depend on another's values.
   read_name(top, sc);
   scenario_io::read_arm(top, sc.plant.arm);
-  scenario_io::read_camera(top, sc.plant.camera);
+  scenario_io::read_camera(top, sc.plant.camera, sc.vision);
   scenario_io::read_wall(top, sc.plant.wall);
   scenario_io::read_simulation(top, sc);
   scenario_io::read_target(top, sc);
@@ -51,6 +51,7 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
   const bool region_q2_given = scenario_io::read_analysis(top, sc);
   scenario_io::read_initial(top, sc);
   scenario_io::read_sensing(top, sc);
+  scenario_io::read_rendered_camera(top, sc);
   top.finish();
   // analysis.region.q2 defaults to the elbow branch of q(0): q2 in [0, pi] or [-pi, 0].
   if (!region_q2_given) {

@@ -118,6 +118,22 @@ std::optional<std::array<double, 2>> Section::required_pair(const std::string& k
   return pair(key);
 }
 
+std::optional<std::vector<double>> Section::list(const std::string& key, std::size_t n) {
+  const YAML::Node node = get(key);
+  if (!node.IsDefined() || node.IsNull()) return std::nullopt;
+  if (!node.IsSequence() || node.size() != n) {
+    problem(key, show(node), "must be a list of " + std::to_string(n) + " numbers");
+    return std::nullopt;
+  }
+  std::vector<double> out(n);
+  bool ok = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = to_number(node[i], key_path(key) + "[" + std::to_string(i) + "]");
+    if (v) out[i] = *v; else ok = false;
+  }
+  return ok ? std::optional(out) : std::nullopt;
+}
+
 std::optional<std::string> Section::string(const std::string& key) {
   const YAML::Node n = get(key);
   if (!n.IsDefined() || n.IsNull()) return std::nullopt;

@@ -50,6 +50,8 @@ class Section {
   /// With `allow_infinity`, .inf is a value (a limit that is not there); −.inf and NaN are not.
   std::optional<std::array<double, 2>> pair(const std::string& key, bool allow_infinity = false);
   std::optional<std::array<double, 2>> required_pair(const std::string& key);
+  /// A list of exactly `n` finite numbers at `key`; nullopt when absent, or (with a problem) when not.
+  std::optional<std::vector<double>> list(const std::string& key, std::size_t n);
   std::optional<std::string> string(const std::string& key);
 
   /// The enumerator named at `key`; `fallback` when absent; nullopt (with a problem) when the

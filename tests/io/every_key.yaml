@@ -2,6 +2,7 @@
 # (simulation.plant: mujoco needs wall.stiffness[1] = 0). target.motion is line, so the sine's keys
 # (amplitude, frequency) are absent: test_scenario_dump.cpp swaps them in for the sine case.
 # sensing.control_rate is 500 Hz: its period, 2 ms, is a whole number of mujoco_timestep.
+# camera.source is rendered: the rendered camera's keys are dumped only then.
 name: every_key
 arm:
   lengths: [0.35, 0.25]
@@ -12,7 +13,10 @@ arm:
 camera:
   focal_length: 800
   depth: 0.6
-  image_size: [640, 480]
+  image_size: [800, 600]
+  source: rendered
+  distortion: [-0.25, 0.08, 0.001, -0.0005, 0.002]
+  assumed_distortion: [-0.2, 0.05, 0, 0, 0]
 wall:
   stiffness: [250, 0]
   rest_point: [0.32, 0.05]
@@ -22,6 +26,9 @@ target:
   position: [0.31, 0.12]
   velocity: [0.001, 0.02]
   interval: [0.5, 2.5]
+  appearance:
+    radius: 0.0125
+    colour: [0.2, 0.8, 0.4]
 disturbance:
   force: [0.4, -0.2]
   interval: [1, 1.75]

@@ -218,7 +218,7 @@ TEST(ScenarioErrors, UnknownKeyListsEveryKeyOfTheSection) {
   const auto problems = problems_of(mutate(kFull, "  motion: static\n", "  motion: static\n  speed: [0, 1]\n"));
   ASSERT_EQ(problems.size(), 1u) << joined(problems);
   EXPECT_TRUE(has_problem(problems, "target.speed",
-                          "unknown key (expected one of: motion, position, velocity, interval, amplitude, frequency)"))
+                          "unknown key (expected one of: motion, position, velocity, interval, amplitude, frequency, appearance)"))
       << joined(problems);
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// What a run writes: trajectory.csv and summary.json, each written to a temporary name and renamed.
+// What a run writes: trajectory.csv and summary.json (and camera.csv for a rendered camera), each
+// written to a temporary name and renamed.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +28,32 @@ inline constexpr const char* kObserverTrajectoryColumns = ",xo_hat,yo_hat,vxo_ha
 std::string trajectory_csv(const SimulationResult& result);
 /// The same text written to `path` as write_file_atomically does, through a small buffer.
 void write_trajectory_csv(const std::filesystem::path& path, const SimulationResult& result);
+
+/// The columns of camera.csv (a run with camera.source: rendered), one row per frame: its index j and
+/// capture time t [s]; found and touches_border (0/1); the detected centroid (u, v) before
+/// undistortion [px], the blob's area [px²] and the detected image f [px]; the model's image f (4);
+/// the pose the frame was rendered from, q [rad] and p_wo [m]. A lost frame (found = 0) leaves u, v,
+/// fx and fy empty (the detector's values mean nothing then); its area is the blob's, 0 without one.
+inline constexpr const char* kCameraCsvHeader = "j,t,found,touches_border,u,v,area,fx,fy,fx_model,fy_model,q1,q2,xo,yo";
+
+/// camera.csv: the header, then one row per frame, numbers with 17 significant digits.
+std::string camera_csv(const std::vector<CameraFrameRecord>& frames);
+/// The same text written to `path` atomically.
+void write_camera_csv(const std::filesystem::path& path, const std::vector<CameraFrameRecord>& frames);
+
+/// How well the detector found the target in `frames`: frames, frames_found, frames_on_border (lost
+/// because the blob touched the border), frames_without_target (no blob), and over the found frames
+/// mean_error_px and max_error_px of ‖f − f_model‖ (null without a found frame).
+nlohmann::ordered_json detection_summary(const std::vector<CameraFrameRecord>& frames);
+
+/// summary.json's `camera` of a rendered run: source, image_size [px], gl (the GL backend's name),
+/// renderer (GL_RENDERER) and detection (detection_summary of the run's camera_frames).
+nlohmann::ordered_json camera_summary(const Scenario& scenario, const SimulationResult& result, const std::string& gl,
+                                      const std::string& renderer);
+
+/// Puts `value` under `key` in `summary` just before its "events" (at the end when there are none),
+/// so that the file reads top-down.
+void insert_before_events(nlohmann::ordered_json& summary, const std::string& key, nlohmann::ordered_json value);
 
 /// summary.json's content for a run of `scenario` (whose closed loop is `loop`).
 nlohmann::ordered_json run_summary(const Scenario& scenario, const ClosedLoop& loop, const SimulationResult& result);

@@ -1,6 +1,7 @@
 #pragma once
 // What `visforce run` and `visforce certify` left in a run folder, read back for plots and reports:
-// trajectory.csv, summary.json, and certificate.json and the gamma maps when certify wrote them.
+// trajectory.csv, summary.json, camera.csv for a rendered camera, and certificate.json and the gamma
+// maps when certify wrote them.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -45,12 +46,15 @@ struct RunData {
   std::string scenario;            ///< summary.json's scenario name
   std::string target_velocity;     ///< "known", "unknown" or "estimated" (the controller's loop)
   std::string image = "frame";     ///< controller.image: "frame", or "predicted" (estimated loop only)
+  std::string camera_source = "model";  ///< camera.source: "model", or "rendered"
   RunPlant plant = RunPlant::analytic;
   nlohmann::json summary;
   std::optional<nlohmann::json> certificate;
   CsvTable trajectory;
   /// The estimate's columns when trajectory.csv has them (written by visforce since the observer).
   std::optional<EstimateColumns> estimate;
+  /// camera.csv (io/output.hpp's kCameraCsvHeader) when the run had a rendered camera.
+  std::optional<CsvTable> camera;
 
   const nlohmann::json& resolved() const { return summary.at("resolved_scenario"); }
   /// DIR/gamma_map_<loop>.csv if certify wrote it.
@@ -60,7 +64,8 @@ struct RunData {
 };
 
 /// Reads a run folder; throws std::invalid_argument naming the folder and the missing file, and
-/// std::runtime_error when trajectory.csv has some of the estimate's four columns but not all.
+/// std::runtime_error when trajectory.csv has some of the estimate's four columns but not all, or
+/// camera.csv lacks one of kCameraCsvHeader's columns.
 RunData load_run(const std::filesystem::path& dir);
 
 }  // namespace visforce
