@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/version.hpp"
+#include "visforce/vision/gl_context.hpp"
 
 namespace visforce::cli {
 
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
+  } catch (const visforce::RenderingUnavailable& e) {
+    // No GL context for the rendered camera: the machine lacks what the scenario asks for.
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
   } catch (const visforce::ScenarioError& e) {
     for (const auto& p : e.problems()) std::cerr << "error: " << p << "\n";
     return kBadInput;

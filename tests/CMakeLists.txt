@@ -43,6 +43,7 @@ set(VISFORCE_TESTS
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   mujoco/test_mujoco_sampled
+  vision/test_camera_video
   run/test_run_scenario
   sweep/test_sweep_spec
   sweep/test_sweep
@@ -56,6 +57,7 @@ set(VISFORCE_TESTS
   cli/test_cli
   cli/test_cli_bad_input
   cli/test_cli_margins
+  cli/test_cli_vision
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

@@ -137,15 +137,27 @@ inline void expect_valid_trajectory(const std::string& csv, std::size_t rows, do
 }
 
 // No NaN may hide in summary.json either: nlohmann writes a NaN as null, so a null is allowed only
-// for empirical_l2_gain, and only when w_energy = 0.
+// where it means "none": empirical_l2_gain when w_energy = 0; a rendered camera's
+// sensing.first_target_lost when no frame was lost to the detector, and its detection errors when no
+// frame was found.
 inline void expect_finite_json(const Json& j, const std::string& where, const Json& summary) {
   if (j.is_object()) {
     for (const auto& [k, v] : j.items()) expect_finite_json(v, where + "/" + k, summary);
   } else if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i) expect_finite_json(j[i], where + "/" + std::to_string(i), summary);
   } else if (j.is_null()) {
-    EXPECT_EQ(where, "/empirical_l2_gain") << "null (perhaps a NaN) at " << where;
-    EXPECT_EQ(summary.value("w_energy", -1.0), 0.0) << "empirical_l2_gain is null but w_energy is not 0";
+    const auto count = [&](const char* pointer) {
+      const Json::json_pointer p(pointer);
+      return summary.contains(p) ? summary.at(p).get<double>() : -1.0;
+    };
+    if (where == "/sensing/first_target_lost") {
+      EXPECT_EQ(count("/sensing/frames_target_lost"), 0) << "first_target_lost is null but frames were lost";
+    } else if (where.size() > 9 && where.rfind("/camera/", 0) == 0 && where.find("_error_px") != std::string::npos) {
+      EXPECT_EQ(count((where.substr(0, where.rfind('/')) + "/frames_found").c_str()), 0) << where;
+    } else {
+      EXPECT_EQ(where, "/empirical_l2_gain") << "null (perhaps a NaN) at " << where;
+      EXPECT_EQ(summary.value("w_energy", -1.0), 0.0) << "empirical_l2_gain is null but w_energy is not 0";
+    }
   } else if (j.is_number_float()) {
     EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
   }

@@ -41,6 +41,10 @@ TEST_P(CliScenario, RunsAndWritesCompleteOutput) {
   expect_valid_trajectory(read_text(dir / "trajectory.csv"), static_cast<std::size_t>(rows),
                           sc.simulation.output_rate, sc.sensing.has_value(),
                           sc.controller.target_velocity == visforce::TargetVelocity::estimated);
+  // A rendered camera's files; a model camera writes none of them.
+  const bool rendered = sc.vision.source == visforce::CameraSource::rendered;
+  for (const char* f : {"camera.csv", "camera.mp4", "camera.gif"}) EXPECT_EQ(fs::exists(dir / f), rendered) << f;
+  EXPECT_EQ(s.contains("camera"), rendered);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, CliScenario, ::testing::ValuesIn(shipped_scenarios()),

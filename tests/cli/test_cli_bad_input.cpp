@@ -70,6 +70,11 @@ const BadInvocation kBadInvocations[] = {
      {"run", "@S/paper_l2_gain_a.yaml", "--out", "res", "--set", "sensing.control_rate=1000", "--set",
       "sensing.force_sensor.latency=0.0015"},
      "sensing.force_sensor.latency = 0.0015: must be a whole number of control periods"},
+    // The rendered camera's frames are the sampled loop's: without `sensing` there is no camera rate.
+    {"rendered_without_sensing", {"run", "@S/paper_l2_gain_a.yaml", "--out", "res", "--set", "camera.source=rendered"},
+     "camera.source = rendered: needs a `sensing` section"},
+    {"rendered_image_too_small", {"run", "@S/vision_30hz.yaml", "--out", "res", "--set", "camera.image_size=[8,8]"},
+     "camera.image_size[0] = 8: must be in [16, 4096] px"},
     {"validate_missing_file", {"validate", "nofile.yaml"}, "nofile.yaml"},
     {"validate_malformed", {"validate", "malformed.yaml"}, "not valid YAML"},
     // The certificates are of the analytic model: on the MuJoCo plant they are refused, never silently analytic.

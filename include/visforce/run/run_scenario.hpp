@@ -20,7 +20,10 @@ struct RunResult {
 /// Runs `scenario` on the plant it names: the analytic model with its integrator, or MuJoCo (which
 /// also runs the analytic plant, for summary.json's comparison). Never throws for a failing
 /// integration: that is an event and RunStatus::failed. Throws std::invalid_argument when the
-/// scenario cannot be built on its plant (a MuJoCo wall with a tangential stiffness).
+/// scenario cannot be built on its plant (a MuJoCo wall with a tangential stiffness). With
+/// camera.source: rendered every frame comes from a RenderedCamera (two on the MuJoCo plant: the run
+/// and its analytic twin), the result's camera_frames lists them and summary.json gets `camera`;
+/// throws RenderingUnavailable (vision/gl_context.hpp) when no GL context can be made.
 RunResult run_scenario(const Scenario& scenario);
 
 }  // namespace visforce

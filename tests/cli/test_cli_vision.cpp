@@ -1,0 +1,106 @@
+// `visforce run` with a rendered camera (camera.source: rendered), through the real binary: a short
+// vision_30hz writes camera.csv (a row per frame), camera.mp4, camera.gif and with --save-frames
+// camera/frame_NNNN.png, each whole (its format's signature) and no temporary left; summary.json's
+// `camera`. Without a usable GL backend (VISFORCE_GL names none) the run exits 2 naming
+// VISFORCE_GL and writes nothing; without ffmpeg it exits 1 naming it, and no file appears.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace visforce::cli_test;
+namespace fs = std::filesystem;
+
+// Sets an environment variable for a scope (the binary inherits it through std::system).
+class Env {
+ public:
+  Env(const char* name, const std::string& value) : name_(name) {
+    if (const char* v = std::getenv(name)) old_ = v;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~Env() {
+    if (old_) ::setenv(name_, old_->c_str(), 1);
+    else ::unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+std::string head(const fs::path& p, std::size_t n) { return read_text(p).substr(0, n); }
+
+// 0.2 s at 30 Hz: frames j = 0 … 6 (t_j = j / 30 <= 0.2).
+const std::vector<std::string> kShort = {"--set", "simulation.duration=0.2", "--set", "simulation.output_rate=100"};
+
+TEST_F(CliTest, RenderedRunWritesTheCameraFiles) {
+  std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "res", "--save-frames"};
+  args.insert(args.end(), kShort.begin(), kShort.end());
+  const CliResult r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = work() / "res";
+  expect_no_temporary_files(dir);
+  // camera.csv: the header and one row per frame.
+  const std::string csv = read_text(dir / "camera.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), visforce::kCameraCsvHeader);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 7) << csv;
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  // The files' signatures: an MP4's first box is ftyp, a GIF starts GIF89a, a PNG with \x89PNG.
+  EXPECT_EQ(read_text(dir / "camera.mp4").substr(4, 4), "ftyp");
+  EXPECT_EQ(head(dir / "camera.gif", 6), "GIF89a");
+  for (int j = 0; j < 7; ++j) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", j);
+    ASSERT_TRUE(fs::exists(dir / "camera" / name)) << name;
+    EXPECT_EQ(head(dir / "camera" / name, 4), "\x89PNG") << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "camera" / "frame_0007.png"));
+  const Json s = read_summary(dir / "summary.json");
+  ASSERT_TRUE(s.contains("camera")) << s.dump(2);
+  EXPECT_EQ(s["camera"]["source"], "rendered");
+  EXPECT_EQ(s["camera"]["image_size"], Json({640.0, 480.0}));
+  EXPECT_TRUE(s["camera"]["gl"] == "egl" || s["camera"]["gl"] == "osmesa") << s["camera"].dump();
+  EXPECT_EQ(s["camera"]["detection"]["frames"], 7);
+  EXPECT_EQ(s["sensing"]["frames_captured"], 7);
+  EXPECT_TRUE(s["sensing"].contains("frames_target_lost"));
+}
+
+// Without --save-frames: no camera/ folder.
+TEST_F(CliTest, RenderedRunWithoutSaveFramesHasNoFrameFolder) {
+  std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "res"};
+  args.insert(args.end(), kShort.begin(), kShort.end());
+  ASSERT_EQ(run(args).status, 0);
+  EXPECT_TRUE(fs::exists(work() / "res" / "camera.mp4"));
+  EXPECT_FALSE(fs::exists(work() / "res" / "camera"));
+}
+
+TEST_F(CliTest, UnusableGlBackendExitsTwoNamingItAndWritesNothing) {
+  const Env gl("VISFORCE_GL", "nonsense");
+  const CliResult r = run({"run", scenario_path("vision_30hz"), "--out", "res"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("VISFORCE_GL"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nonsense"), std::string::npos) << r.err;
+  EXPECT_TRUE(listing().empty());
+  // The model camera needs no GL: the same variable does not matter to it.
+  const CliResult m = run({"run", scenario_path("vision_30hz"), "--out", "model", "--set", "camera.source=model",
+                           "--set", "simulation.duration=0.1"});
+  EXPECT_EQ(m.status, 0) << m.err;
+}
+
+TEST_F(CliTest, MissingFfmpegExitsOneNamingItAndWritesNoFile) {
+  const Env path("PATH", (root() / "empty").string());
+  std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "res"};
+  args.insert(args.end(), kShort.begin(), kShort.end());
+  const CliResult r = run(args);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot start ffmpeg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("camera.mp4"), std::string::npos) << r.err;
+  EXPECT_TRUE(listing().empty()) << "the run folder is removed with what it held";
+}
+
+}  // namespace
