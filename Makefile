@@ -2,7 +2,8 @@
 #   make reproduce   install missing dependencies, build the visforce command (Release), run the paper's
 #                    scenarios into out/paper/, and the same loop on a real camera (a 1 kHz controller,
 #                    cameras of 30-240 Hz with latency): camera_30hz, the report's table, the sweep,
-#                    the stability margins of both gain sets at 30 Hz and their map
+#                    the stability margins of both gain sets at 30 Hz and their map, and vision_30hz on
+#                    the rendered camera (MuJoCo's offscreen renderer, OpenCV's detector) with its video
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 # Both use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
@@ -76,6 +77,15 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  --threads $(JOBS) --out out/paper/observer_depth_latency
 	@$(TIMED) "plot the observer's estimate" ./$(BUILD)/visforce plot --out out/paper --figures observer \
 	  out/paper/observer_30hz out/paper/observer_sine_30hz
+	@# The rendered camera: vision_30hz (frames rendered and detected) and its twin on the model camera,
+	@# into vision/ (the report's section "The rendered camera"), and the detected-against-model figure.
+	@rm -rf out/paper/vision
+	@$(TIMED) "run vision_30hz (rendered camera, with its video)" ./$(BUILD)/visforce run scenarios/vision_30hz.yaml \
+	  --out out/paper/vision/vision_30hz
+	@$(TIMED) "run vision_30hz on the model camera" ./$(BUILD)/visforce run scenarios/vision_30hz.yaml \
+	  --set camera.source=model --out out/paper/vision/vision_30hz_model
+	@$(TIMED) "plot the rendered camera" ./$(BUILD)/visforce plot --out out/paper/vision --figures image_plane \
+	  out/paper/vision/vision_30hz out/paper/vision/vision_30hz_model
 	@# The sampled loop's local stability (monodromy) and margins for both gain sets with the 30 Hz camera one
 	@# frame late, into margins/ (the report's tables); the map with the sweep's simulated cells on it.
 	@rm -rf out/paper/margins

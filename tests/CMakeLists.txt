@@ -53,6 +53,7 @@ set(VISFORCE_TESTS
   report/test_plot_stability_map
   report/test_plot_tradeoff
   report/test_plot_observer
+  report/test_plot_camera
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input

@@ -55,9 +55,10 @@ std::string write_data(const std::filesystem::path& dir, const std::string& name
 }
 
 std::string run_label(const RunData& run, const std::vector<const RunData*>& group) {
-  std::set<std::string> scenarios, loops, plants, sensings, control_rates;
+  std::set<std::string> scenarios, loops, plants, sensings, control_rates, sources;
   for (const RunData* r : group) {
     scenarios.insert(r->scenario);
+    sources.insert(r->camera_source);
     loops.insert(r->target_velocity);
     plants.insert(r->plant_name());
     sensings.insert(sensing_label(*r));
@@ -68,6 +69,7 @@ std::string run_label(const RunData& run, const std::vector<const RunData*>& gro
   if (loops.size() > 1) parts.push_back("target velocity " + run.target_velocity);
   if (control_rates.size() > 1 && !control_rate_label(run).empty()) parts.push_back(control_rate_label(run));
   if (sensings.size() > 1) parts.push_back(sensing_label(run));
+  if (sources.size() > 1) parts.push_back(run.camera_source + " camera");
   if (plants.size() > 1 || parts.empty()) parts.push_back(run.plant_name());
   std::string s;
   for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
@@ -315,6 +317,13 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
       }
       border = true;
     }
+    if (has_camera(r)) {
+      // A rendered camera's detections, in c as the controller used them.
+      const std::string det =
+          write_data(o.out_dir, name + "__" + safe_file_name(r.folder) + "__detected.dat", detected_virtual_image(r), w);
+      plot += ", \\\n     \"" + det + "\" using 1:2 with points ls " + ls + " pt 6 ps 0.8 title " +
+              gnuplot_text(run_label(r, rs) + ": detected in the rendered frames");
+    }
     if (i == 0) {
       const double cdy = r.resolved().at("controller").value("desired_image", 0.0);
       plot += ", \\\n     " + format_exact(cdy) + " with lines ls 9 title \"c_y = c_{dy} (desired)\"";
@@ -480,7 +489,12 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "z") plot_z(runs, o, written);
     if (f == "passivity") plot_passivity(runs, o, written);
     if (f == "torques") plot_torques(runs, o, written);
-    if (f == "image_plane") plot_image_plane(runs, o, written);
+    if (f == "image_plane") {
+      plot_image_plane(runs, o, written);
+      if (std::any_of(runs.begin(), runs.end(), [](const RunData& r) { return has_camera(r); })) {
+        plot_image_plane_camera(rs, o, written);
+      }
+    }
     if (f == "arm") plot_arm(rs, o, written);
     if (f == "gamma_map") plot_gamma_map(rs, o, written);
     if (f == "sampling_map") plot_sampling_map(rs, sweeps, o, written);

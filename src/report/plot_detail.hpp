@@ -69,6 +69,15 @@ bool has_estimate(const RunData& run);
 void plot_observer(const std::vector<const RunData*>& runs, const PlotOptions& o,
                    std::vector<std::filesystem::path>& written);
 
+/// Whether a run has camera.csv (a rendered camera).
+bool has_camera(const RunData& run);
+/// "# cx cy" rows of the detected target in the virtual image plane, c = R(θ) f, one per found frame.
+std::string detected_virtual_image(const RunData& run);
+/// image_plane_camera: the detected f against the model's f over time, lost frames marked, and the
+/// detection error, for each run with camera.csv. Throws std::invalid_argument when none has one.
+void plot_image_plane_camera(const std::vector<const RunData*>& runs, const PlotOptions& o,
+                             std::vector<std::filesystem::path>& written);
+
 void plot_tradeoff(const std::vector<TuneData>& tunes, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 
 }  // namespace visforce::plot_detail

@@ -342,6 +342,7 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
   }
 
   report_detail::observer_section(o.dir, doc, src);
+  report_detail::vision_section(o.dir, doc, src);
 
   heading(2, "Where the paper is loose, and what visforce does");
   const std::string ends = loose_ends(o.paper_notes);

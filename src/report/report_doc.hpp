@@ -63,6 +63,9 @@ std::string camera_text(double rate, double latency);
 /// The section "Estimating the target" (src/report/report_observer.cpp), when DIR/observer/ holds runs.
 void observer_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
 
+/// The section "The rendered camera" (src/report/report_vision.cpp), when DIR/vision/ holds runs.
+void vision_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
+
 std::string render_markdown(const std::vector<Block>& blocks);
 std::string render_html(const std::vector<Block>& blocks, const std::string& title);
 

@@ -22,7 +22,10 @@ FigureFormat parse_figure_format(const std::string& name);
 ///   z           fig6_z        ‖z(t)‖, one panel per scenario, one curve per loop and plant (Fig. 6)
 ///   passivity   passivity     V(t) − V(0) against ∫uᵀν (Lemma 1) and V(t) on a log scale (Theorem 1)
 ///   torques     torques       τ1(t), τ2(t)
-///   image_plane image_plane   the target's path in the virtual image plane c
+///   image_plane image_plane   the target's path in the virtual image plane c (a rendered camera's
+///                             detections as points on it), and for runs with camera.csv also
+///               image_plane_camera the detected f against the model's f over time, lost frames
+///                             marked, and the detection error ‖f − f_model‖
 ///   arm         arm           arm.gif (the arm, the wall, the camera's footprint and the target,
 ///                             animated, one run after another) and arm_strobe.png
 ///   gamma_map   gamma_map     γ_min(q) over each certified region and loop, with the run's path

@@ -21,6 +21,11 @@ inline constexpr const char* kMarginsFolder = "margins";
 /// (scripts/observer-runs.sh: <target>_<loop>_<case>[_mujoco]): the section "Estimating the target".
 inline constexpr const char* kObserverFolder = "observer";
 
+/// The subfolder of a report's folder whose run folders are the rendered camera's (vision_30hz with
+/// camera.source rendered and model) and whose figures are theirs (image_plane_camera): the section
+/// "The rendered camera".
+inline constexpr const char* kVisionFolder = "vision";
+
 struct ReportOptions {
   std::filesystem::path dir;          ///< the folder with the run folders and the figures
   std::filesystem::path paper_notes;  ///< docs/paper-notes.md, whose loose ends the report lists
