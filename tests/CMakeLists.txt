@@ -38,9 +38,12 @@ set(VISFORCE_TESTS
   io/test_scenario_margins
   io/test_scenario_observer
   io/test_scenario_sensing
+  io/test_scenario_vision
+  io/test_camera_output
   mujoco/test_mujoco_model
   mujoco/test_mujoco_plant
   mujoco/test_mujoco_sampled
+  vision/test_camera_video
   vision/test_lens
   vision/test_scene_renderer
   vision/test_rendered_camera
@@ -55,10 +58,12 @@ set(VISFORCE_TESTS
   report/test_plot_stability_map
   report/test_plot_tradeoff
   report/test_plot_observer
+  report/test_plot_camera
   report/test_report
   cli/test_cli
   cli/test_cli_bad_input
   cli/test_cli_margins
+  cli/test_cli_vision
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
