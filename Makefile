@@ -85,8 +85,12 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  --out out/paper/vision/vision_30hz
 	@$(TIMED) "run vision_30hz on the model camera" ./$(BUILD)/visforce run scenarios/vision_30hz.yaml \
 	  --set camera.source=model --out out/paper/vision/vision_30hz_model
+	@$(TIMED) "run vision_30hz on MuJoCo (rendered camera)" ./$(BUILD)/visforce run scenarios/vision_30hz.yaml \
+	  --set simulation.plant=mujoco --out out/paper/vision/vision_30hz_mujoco
+	@$(TIMED) "run vision_30hz on MuJoCo, model camera" ./$(BUILD)/visforce run scenarios/vision_30hz.yaml \
+	  --set simulation.plant=mujoco --set camera.source=model --out out/paper/vision/vision_30hz_mujoco_model
 	@$(TIMED) "plot the rendered camera" ./$(BUILD)/visforce plot --out out/paper/vision --figures image_plane \
-	  out/paper/vision/vision_30hz out/paper/vision/vision_30hz_model
+	  out/paper/vision/vision_30hz out/paper/vision/vision_30hz_model out/paper/vision/vision_30hz_mujoco
 	@# The sampled loop's local stability (monodromy) and margins for both gain sets with the 30 Hz camera one
 	@# frame late, into margins/ (the report's tables); the map with the sweep's simulated cells on it.
 	@rm -rf out/paper/margins

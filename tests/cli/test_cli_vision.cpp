@@ -92,6 +92,27 @@ TEST_F(CliTest, UnusableGlBackendExitsTwoNamingItAndWritesNothing) {
   EXPECT_EQ(m.status, 0) << m.err;
 }
 
+// A machine without a usable GL: glvnd finds no EGL vendor (no display at all), or Mesa's EGL
+// finds no driver (eglInitialize fails). Either way the run stops before it starts, with 2 and a
+// message that names EGL, the step that failed and the way out.
+TEST_F(CliTest, NoGlContextExitsTwoNamingWhatIsMissing) {
+  {
+    const Env vendors("__EGL_VENDOR_LIBRARY_FILENAMES", (root() / "no-vendor.json").string());
+    const CliResult r = run({"run", scenario_path("vision_30hz"), "--out", "res"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("EGL"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("VISFORCE_GL=osmesa"), std::string::npos) << r.err;
+  }
+  {
+    const Env drivers("LIBGL_DRIVERS_PATH", (root() / "no-drivers").string());
+    const CliResult r = run({"run", scenario_path("vision_30hz"), "--out", "res"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("eglInitialize failed"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(listing().empty());
+}
+
 TEST_F(CliTest, MissingFfmpegExitsOneNamingItAndWritesNoFile) {
   const Env path("PATH", (root() / "empty").string());
   std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "res"};
