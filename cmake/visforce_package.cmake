@@ -14,9 +14,10 @@ set(_visforce_package_NLopt::nlopt_cxx NLopt)
 set(_visforce_package_mujoco::mujoco mujoco)
 set(_visforce_package_Boost::boost Boost)
 # The vision layer's libraries: cmake/visforce_vision_deps.cmake, installed with the package.
-foreach(_dep opencv_core opencv_imgproc opencv_calib3d egl osmesa)
+foreach(_dep opencv_core opencv_imgproc opencv_calib3d egl_headers osmesa_headers)
   set(_visforce_package_visforce_deps::${_dep} visforce_vision_deps)
 endforeach()
+set(_visforce_package_dl visforce_vision_deps)  # dlopen of the GL backend (CMAKE_DL_LIBS)
 set(_visforce_pc_Eigen3 "eigen3 >= 3.4")
 set(_visforce_pc_nlohmann_json "nlohmann_json >= 3")
 set(_visforce_pc_yaml-cpp yaml-cpp)
@@ -25,7 +26,7 @@ set(_visforce_pc_NLopt nlopt_cxx)
 set(_visforce_pc_mujoco -)
 set(_visforce_pc_Boost "")
 # No .pc files either: linked by name.
-set(_visforce_pc_visforce_vision_deps "-lopencv_calib3d -lopencv_imgproc -lopencv_core -lEGL -lOSMesa")
+set(_visforce_pc_visforce_vision_deps "-lopencv_calib3d -lopencv_imgproc -lopencv_core -ldl")
 
 # visforce_install(): call once every layer is defined.
 function(visforce_install)

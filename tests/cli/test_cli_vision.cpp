@@ -92,6 +92,23 @@ TEST_F(CliTest, UnusableGlBackendExitsTwoNamingItAndWritesNothing) {
   EXPECT_EQ(m.status, 0) << m.err;
 }
 
+// The two headless backends are two routes to the same rasteriser here (Mesa's llvmpipe): the
+// same run on OSMesa writes the same detections and the same trajectory, byte for byte.
+TEST_F(CliTest, OsmesaAndEglGiveTheSameRun) {
+  std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "egl"};
+  args.insert(args.end(), kShort.begin(), kShort.end());
+  const CliResult e = run(args);
+  ASSERT_EQ(e.status, 0) << e.err;
+  const Env gl("VISFORCE_GL", "osmesa");
+  args[3] = "osmesa";
+  const CliResult o = run(args);
+  ASSERT_EQ(o.status, 0) << o.err;
+  for (const char* f : {"camera.csv", "trajectory.csv"}) {
+    EXPECT_EQ(read_text(work() / "osmesa" / f), read_text(work() / "egl" / f)) << f;
+  }
+  EXPECT_NE(read_text(work() / "osmesa" / "summary.json").find("\"gl\": \"osmesa\""), std::string::npos);
+}
+
 // A machine without a usable GL: glvnd finds no EGL vendor (no display at all), or Mesa's EGL
 // finds no driver (eglInitialize fails). Either way the run stops before it starts, with 2 and a
 // message that names EGL, the step that failed and the way out.
