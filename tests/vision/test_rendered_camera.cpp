@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <random>
 
-#include "visforce/core/arm.hpp"
+#include "vision/vision_fixture.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
@@ -19,25 +19,9 @@
 namespace {
 
 using namespace visforce;
-
-Scenario scenario() {
-  Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml");
-  sc.plant.camera.image_size = kDefaultRenderedImageSize;
-  return sc;
-}
-
-struct Pose {
-  Vec2 q, p_wo, f;
-};
-
-// The target placed where the model's image of it is f at joint angles q.
-Pose pose(const Scenario& sc, const Vec2& q, const Vec2& f) {
-  const TwoLinkArm arm(sc.plant.arm);
-  const Camera camera(sc.plant.camera);
-  const Vec2 p_wc = arm.end_effector(q);
-  const Vec2 p_wo = p_wc + rotation(q[0] + q[1]) * f / camera.scale();
-  return {q, p_wo, camera.image(q[0] + q[1], p_wc, p_wo)};
-}
+using vision_test::pose;
+using vision_test::Pose;
+using vision_test::scenario;
 
 // ≥ 50 seeded poses over the arm's working range (the paper's runs and beyond), each with the
 // target somewhere in view: f uniform over the image less the disc's radius and a 5 px margin,

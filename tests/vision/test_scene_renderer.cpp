@@ -7,7 +7,7 @@
 #include <string>
 
 #include "allocation_counter.hpp"
-#include "visforce/core/arm.hpp"
+#include "vision/vision_fixture.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/vision/scene_renderer.hpp"
@@ -15,12 +15,9 @@
 namespace {
 
 using namespace visforce;
-
-Scenario scenario() {
-  Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml");
-  sc.plant.camera.image_size = kDefaultRenderedImageSize;
-  return sc;
-}
+using vision_test::pose;
+using vision_test::Pose;
+using vision_test::scenario;
 
 // The centroid of the pixels redder than the background by half the disc's contrast, by plain
 // summation: an independent check of where the disc lands, not the detector.
@@ -38,19 +35,6 @@ Vec2 red_centroid(const RgbImage& im, double* count = nullptr) {
   }
   if (count) *count = n;
   return {su / n, sv / n};
-}
-
-struct Pose {
-  Vec2 q, p_wo, f;
-};
-
-// The target placed where the model's image of it is f at joint angles q.
-Pose pose(const Scenario& sc, const Vec2& q, const Vec2& f) {
-  const TwoLinkArm arm(sc.plant.arm);
-  const Camera camera(sc.plant.camera);
-  const Vec2 p_wc = arm.end_effector(q);
-  const Vec2 p_wo = p_wc + rotation(q[0] + q[1]) * f / camera.scale();
-  return {q, p_wo, camera.image(q[0] + q[1], p_wc, p_wo)};
 }
 
 TEST(SceneRenderer, TheDiscLandsWhereThePixelConventionPutsIt) {

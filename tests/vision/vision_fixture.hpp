@@ -1,0 +1,31 @@
+#pragma once
+// What the rendered-camera tests share: paper_l2_gain_a's scene at the default rendered image
+// size, and a pose that puts the target where the model's image of it is a given f.
+#include "visforce/core/arm.hpp"
+#include "visforce/core/camera.hpp"
+#include "visforce/io/scenario_file.hpp"
+#include "visforce/sim/scenario.hpp"
+
+namespace visforce::vision_test {
+
+inline Scenario scenario() {
+  Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml");
+  sc.plant.camera.image_size = kDefaultRenderedImageSize;
+  return sc;
+}
+
+struct Pose {
+  Vec2 q, p_wo, f;
+};
+
+/// The target placed where the model's image (4) of it is f at joint angles q; `f` of the result
+/// is the model's image itself (f to rounding).
+inline Pose pose(const Scenario& sc, const Vec2& q, const Vec2& f) {
+  const TwoLinkArm arm(sc.plant.arm);
+  const Camera camera(sc.plant.camera);
+  const Vec2 p_wc = arm.end_effector(q);
+  const Vec2 p_wo = p_wc + rotation(q[0] + q[1]) * f / camera.scale();
+  return {q, p_wo, camera.image(q[0] + q[1], p_wc, p_wo)};
+}
+
+}  // namespace visforce::vision_test
