@@ -66,6 +66,7 @@ struct EglApi {
   PFNEGLGETCURRENTCONTEXTPROC GetCurrentContext;
   PFNEGLDESTROYCONTEXTPROC DestroyContext;
   PFNEGLGETERRORPROC GetError;
+  PFNEGLRELEASETHREADPROC ReleaseThread;
 
   static const EglApi& get() {
     static const EglApi api = [] {
@@ -82,6 +83,7 @@ struct EglApi {
       a.GetCurrentContext = symbol<PFNEGLGETCURRENTCONTEXTPROC>(h, n, "eglGetCurrentContext");
       a.DestroyContext = symbol<PFNEGLDESTROYCONTEXTPROC>(h, n, "eglDestroyContext");
       a.GetError = symbol<PFNEGLGETERRORPROC>(h, n, "eglGetError");
+      a.ReleaseThread = symbol<PFNEGLRELEASETHREADPROC>(h, n, "eglReleaseThread");
       return a;
     }();
     return api;
@@ -211,6 +213,9 @@ struct GlContext::Impl {
     if (egl != EGL_NO_CONTEXT) {
       if (egl_api->GetCurrentContext() == egl) egl_api->MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       egl_api->DestroyContext(display, egl);
+      // The thread's own EGL state, freed now rather than by its exit handlers: a sweep's worker
+      // threads outlive their runs, and those handlers freed it twice at process exit.
+      egl_api->ReleaseThread();
     }
     // The display is not terminated: EGL displays are shared by every context of the process.
     if (osmesa) osmesa_api->DestroyContext(osmesa);

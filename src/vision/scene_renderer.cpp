@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -31,6 +32,14 @@ int id_of(const mjModel* m, int type, const char* name) {
   const int id = mj_name2id(m, type, name);
   if (id < 0) throw std::runtime_error(std::string("the rendered camera's scene has no element named ") + name);
   return id;
+}
+
+// MuJoCo's GL loader (run by mjr_makeContext) keeps its state in globals: contexts made or freed on
+// two threads at once (a sweep's runs) corrupted its heap ("double free", seen under ASan). Making
+// and freeing are serialised; rendering on a context of one's own needs no lock.
+std::mutex& gl_setup_mutex() {
+  static std::mutex m;
+  return m;
 }
 
 std::array<int, 2> image_size(const Scenario& sc) {
@@ -107,6 +116,7 @@ struct SceneRenderer::Impl {
   }
 
   ~Impl() {
+    const std::lock_guard<std::mutex> lock(gl_setup_mutex());
     if (gl) gl->make_current();
     if (has_context) mjr_freeContext(&context);
     if (has_scene) mjv_freeScene(&scene);
@@ -128,6 +138,7 @@ SceneRenderer::SceneRenderer(const Scenario& sc, GlBackend backend) : impl_(std:
   mjv_defaultScene(&r.scene);
   mjr_defaultContext(&r.context);
 
+  const std::lock_guard<std::mutex> lock(gl_setup_mutex());
   r.gl = std::make_unique<GlContext>(backend, r.render_width, r.render_height);
   const mujoco_detail::HandlerScope handlers;
   // The scene's S is irrelevant (nothing is simulated): k_ex keeps the text valid.
