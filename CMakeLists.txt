@@ -13,6 +13,7 @@ option(VISFORCE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(VISFORCE_BUILD_BENCH "Build the benchmarks" OFF)
 option(VISFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VISFORCE_INSTALL "Install the libraries, headers, CLI, CMake package and visforce.pc" ${PROJECT_IS_TOP_LEVEL})
+option(VISFORCE_PYTHON "Build the Python package visforce when pybind11, Python 3's headers and numpy are found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -51,6 +52,16 @@ add_executable(visforce_cli
   app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_margins.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The Python package (python/), its own layer on the public API of all the others.
+if(VISFORCE_PYTHON)
+  include(cmake/visforce_python.cmake)
+  if(VISFORCE_PYTHON_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "visforce: the Python package is not built (needs pybind11-dev, python3-dev, python3-numpy)")
+  endif()
+endif()
 
 if(VISFORCE_INSTALL)
   visforce_install()

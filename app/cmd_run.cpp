@@ -3,10 +3,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
-#include "visforce/vision/camera_video.hpp"
+#include "visforce/run/write_run.hpp"
 
 namespace visforce::cli {
 
@@ -32,22 +31,7 @@ Command add_run(CLI::App& app) {
             const std::filesystem::path dir = o->output_dir(sc.name);
             const RunResult run = run_scenario(sc);
             const SimulationResult& r = run.simulation;
-            const bool new_dir = !std::filesystem::exists(dir);
-            std::filesystem::create_directories(dir);
-            // The video first and summary.json last: a folder with summary.json holds every file whole.
-            if (sc.vision.source == CameraSource::rendered) {
-              try {
-                if (!r.camera_frames.empty()) write_camera_video(sc, r.camera_frames, dir, o->save_frames);
-              } catch (...) {
-                // Nothing of this run is left: the folder too when this run made it.
-                std::error_code ec;
-                if (new_dir) std::filesystem::remove_all(dir, ec);
-                throw;
-              }
-              write_camera_csv(dir / "camera.csv", r.camera_frames);
-            }
-            write_trajectory_csv(dir / "trajectory.csv", r);
-            write_file_atomically(dir / "summary.json", run.summary.dump(2) + "\n");
+            write_run(sc, run, dir, o->save_frames);
             for (const auto& e : r.events) {
               std::cerr << "event at t = " << e.t << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
             }

@@ -30,28 +30,6 @@ bool parse_bounds(const std::string& text, std::array<double, 2>& out) {
   return true;
 }
 
-nlohmann::ordered_json gains(const Vec2& K_xi, const Vec2& K_p, const std::optional<double>& gamma) {
-  return {{"K_xi", {K_xi[0], K_xi[1]}},
-          {"K_p", {K_p[0], K_p[1]}},
-          {"gamma_region", gamma ? nlohmann::ordered_json(*gamma) : nlohmann::ordered_json()}};
-}
-
-nlohmann::ordered_json margin_json(const Margin& m) {
-  if (m.value) return *m.value;
-  return nullptr;
-}
-
-// The sampled loop's side of a set of gains: K_Fc, ρ at the scenario's rates and latency, the margin.
-void add_sampled(nlohmann::ordered_json& j, const Vec2& K_Fc, const std::optional<double>& rho,
-                 const std::optional<Margin>& margin) {
-  j["K_Fc"] = {K_Fc[0], K_Fc[1]};
-  if (rho) j["rho"] = *rho;
-  if (margin) {
-    j["camera_delay_margin"] = margin_json(*margin);
-    if (!margin->value) j["camera_delay_margin_reason"] = margin->reason;
-  }
-}
-
 std::string short_number(double v) {
   std::ostringstream out;
   out.precision(6);
@@ -111,34 +89,9 @@ Command add_tune(CLI::App& app) {
             const auto start = std::chrono::steady_clock::now();
             const TuneResult r = tune(sc, t);
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            // The continuous loop's tune.json keeps its keys; the sampled loop's are added beside them.
             const bool sampled = sc.sensing.has_value();
             const std::filesystem::path dir = o->output_dir(r.tuned.name);
-            nlohmann::ordered_json j;
-            j["scenario"] = sc.name;
-            j["loop"] = o->loop;
-            j["bounds"] = {{"K_xi", t.K_xi_bounds}, {"K_p", t.K_p_bounds}};
-            j["before"] = gains(r.K_xi_before, r.K_p_before, r.gamma_before);
-            j["after"] = gains(r.K_xi, r.K_p, r.gamma_after);
-            j["evaluations"] = r.evaluations;
-            if (sampled || t.objective != TuneObjective::gamma) {
-              j["objective"] = o->objective;
-              j["bounds"]["K_Fc"] = t.tune_K_Fc ? nlohmann::ordered_json(t.K_Fc_bounds) : nlohmann::ordered_json("fixed");
-              j["certificate"] = "Theorem 2 over analysis.region for the continuous loop";
-              if (sc.gamma) j["gamma_bound"] = *sc.gamma;
-              add_sampled(j["before"], r.K_Fc_before, r.rho_before, r.margin_before);
-              add_sampled(j["after"], r.K_Fc, r.rho_after, r.margin_after);
-              if (t.objective == TuneObjective::delay_margin) {
-                j["target_latency"] = r.target_latency;
-                j["feasible"] = r.feasible;
-              }
-              j["continuous_optimum_cut"] = r.continuous_optimum_cut;
-              if (r.continuous_optimum_cut) {
-                j["continuous_optimum"] = {{"K_xi", {r.K_xi_continuous[0], r.K_xi_continuous[1]}},
-                                           {"K_p", {r.K_p_continuous[0], r.K_p_continuous[1]}},
-                                           {"rho", r.rho_continuous}};
-              }
-            }
+            const nlohmann::ordered_json j = tune_json(sc, t, r);
             const std::filesystem::path yaml = dir / (r.tuned.name + ".yaml");
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "tune.json", j.dump(2) + "\n");

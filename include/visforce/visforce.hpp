@@ -41,6 +41,7 @@
 
 // run: the one entry that picks the plant.
 #include "visforce/run/run_scenario.hpp"  // run_scenario()
+#include "visforce/run/write_run.hpp"     // write_run(): the files of `visforce run`
 
 // sweep: grids and random draws of runs.
 #include "visforce/sweep/sweep.hpp"  // `visforce sweep`

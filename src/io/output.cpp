@@ -20,6 +20,13 @@ namespace {
 
 nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
 
+// The number of columns of the widest trajectory.csv: 27, 3 sampled, 4 of the observer.
+constexpr std::size_t kMaxTrajectoryColumns = 34;
+
+std::size_t trajectory_column_count(const SimulationResult& r) {
+  return 27 + (r.sensing ? 3 : 0) + (r.observer ? 4 : 0);
+}
+
 // The rows of trajectory.csv into `out`, handing it to `flush` whenever it holds more than `chunk`
 // bytes (and once at the end), so that a writer needs only a small buffer.
 template <class Flush>
@@ -28,25 +35,13 @@ void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t ch
   if (r.sensing) out += kSampledTrajectoryColumns;
   if (r.observer) out += kObserverTrajectoryColumns;
   out += '\n';
+  const std::size_t n = trajectory_column_count(r);
+  std::array<double, kMaxTrajectoryColumns> row{};
   for (const LoopSample& s : r.samples) {
-    const double row[] = {s.t,      s.q[0],   s.q[1],    s.dq[0],  s.dq[1], s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
-                          s.p_wo[1], s.F[0],  s.F[1],    s.f[0],   s.f[1],  s.c[0],    s.c[1],    s.s[0],  s.s[1],
-                          s.xi[0],  s.xi[1],  s.u_d[0],  s.u_d[1], s.tau[0], s.tau[1], s.V,       s.uv,    s.z_norm};
-    for (std::size_t i = 0; i < std::size(row); ++i) {
+    trajectory_row(r, s, row.data());
+    for (std::size_t i = 0; i < n; ++i) {
       if (i) out += ',';
       append_exact(out, row[i]);
-    }
-    if (r.sensing) {
-      for (const double v : {s.s_used[0], s.s_used[1], s.frame_age}) {
-        out += ',';
-        append_exact(out, v);
-      }
-    }
-    if (r.observer) {
-      for (const double v : {s.p_wo_hat[0], s.p_wo_hat[1], s.dp_wo_hat[0], s.dp_wo_hat[1]}) {
-        out += ',';
-        append_exact(out, v);
-      }
     }
     out += '\n';
     if (out.size() > chunk) {
@@ -82,6 +77,37 @@ void write_atomically(const std::filesystem::path& path, Write&& write) {
 
 }  // namespace
 
+std::vector<std::string> trajectory_columns(const SimulationResult& r) {
+  std::string header = kTrajectoryHeader;
+  if (r.sensing) header += kSampledTrajectoryColumns;
+  if (r.observer) header += kObserverTrajectoryColumns;
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  for (std::size_t comma; (comma = header.find(',', begin)) != std::string::npos; begin = comma + 1) {
+    names.push_back(header.substr(begin, comma - begin));
+  }
+  names.push_back(header.substr(begin));
+  return names;
+}
+
+void trajectory_row(const SimulationResult& r, const LoopSample& s, double* row) noexcept {
+  const double main[] = {s.t,       s.q[0],    s.q[1],   s.dq[0],  s.dq[1],  s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
+                         s.p_wo[1], s.F[0],    s.F[1],   s.f[0],   s.f[1],   s.c[0],    s.c[1],    s.s[0],  s.s[1],
+                         s.xi[0],   s.xi[1],   s.u_d[0], s.u_d[1], s.tau[0], s.tau[1],  s.V,       s.uv,    s.z_norm};
+  row = std::copy(std::begin(main), std::end(main), row);
+  if (r.sensing) {
+    *row++ = s.s_used[0];
+    *row++ = s.s_used[1];
+    *row++ = s.frame_age;
+  }
+  if (r.observer) {
+    *row++ = s.p_wo_hat[0];
+    *row++ = s.p_wo_hat[1];
+    *row++ = s.dp_wo_hat[0];
+    *row++ = s.dp_wo_hat[1];
+  }
+}
+
 std::string trajectory_csv(const SimulationResult& r) {
   std::string out;
   out.reserve((r.samples.size() + 1) * 27 * 24);
@@ -94,8 +120,8 @@ void write_trajectory_csv(const std::filesystem::path& path, const SimulationRes
   constexpr std::size_t kChunk = 64 * 1024;
   write_atomically(path, [&](std::ofstream& file) {
     std::string buffer;
-    // Room for one more row of the widest file: 34 columns of at most 24 characters and a comma.
-    buffer.reserve(kChunk + 34 * 25);
+    // Room for one more row of the widest file: its columns of at most 24 characters and a comma.
+    buffer.reserve(kChunk + kMaxTrajectoryColumns * 25);
     trajectory_rows(r, buffer, kChunk, [&](const std::string& text) {
       file.write(text.data(), static_cast<std::streamsize>(text.size()));
     });

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "visforce/analysis/margins.hpp"
 #include "visforce/sim/scenario.hpp"
 
@@ -67,6 +69,11 @@ struct TuneResult {
 /// or lo > hi, or when delay_margin lacks `sensing` or analysis.gamma. The sampled loop is that of
 /// the analytic model linearised at its equilibrium (visforce margins).
 TuneResult tune(const Scenario& scenario, const TuneOptions& options);
+
+/// tune.json: the scenario, the loop, the bounds, the gains and γ before and after, the evaluations;
+/// for a sampled scenario or the delay_margin objective also the objective, K_Fc, ρ, the camera
+/// delay margins, feasibility and the continuous optimum when it was cut.
+nlohmann::ordered_json tune_json(const Scenario& scenario, const TuneOptions& options, const TuneResult& result);
 
 /// tradeoff.csv: K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier; delay_margin is
 /// empty where the margin has no value (unstable at zero latency, or stable up to max_latency).

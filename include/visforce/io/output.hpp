@@ -24,6 +24,14 @@ inline constexpr const char* kSampledTrajectoryColumns = ",s1_used,s2_used,frame
 /// observer's estimate p̂_wo [m] and ṗ̂_wo [m/s] predicted to the sample's time.
 inline constexpr const char* kObserverTrajectoryColumns = ",xo_hat,yo_hat,vxo_hat,vyo_hat";
 
+/// The columns of `result`'s trajectory.csv, in order: kTrajectoryHeader's, then the sampled and
+/// the observer's columns when the run has them.
+std::vector<std::string> trajectory_columns(const SimulationResult& result);
+/// One sample's row of trajectory.csv as numbers, into `row` (trajectory_columns(result).size()
+/// of them): the values the CSV prints, so that the text and the arrays built from this agree bit
+/// for bit. Allocation-free.
+void trajectory_row(const SimulationResult& result, const LoopSample& sample, double* row) noexcept;
+
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string trajectory_csv(const SimulationResult& result);
 /// The same text written to `path` as write_file_atomically does, through a small buffer.

@@ -1,0 +1,28 @@
+#pragma once
+// The extension visforce._visforce: one bind_* per part of the library, and the conversions they share.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/pybind11.h>
+
+namespace visforce::python {
+
+namespace py = pybind11;
+
+/// A JSON tree as Python objects (dict, list, float, int, bool, str, None), in the tree's key order.
+py::object to_python(const nlohmann::ordered_json& value);
+
+/// `overrides` as `--set` strings "KEY=VALUE": a mapping {key: value} (a str value is YAML text as
+/// given, anything else is written as JSON, which is YAML) or a sequence of "KEY=VALUE" strings.
+/// Raises TypeError for anything else.
+std::vector<std::string> override_strings(const py::handle& overrides);
+
+void bind_errors(py::module_& m);    // ScenarioError, RenderingUnavailable
+void bind_scenario(py::module_& m);  // Scenario
+void bind_run(py::module_& m);       // run, run_many, RunResult
+void bind_analysis(py::module_& m);  // certify, margins, tune
+void bind_sweep(py::module_& m);     // sweep
+void bind_blocks(py::module_& m);    // TwoLinkArm, Camera, Wall, PassivityController
+
+}  // namespace visforce::python

@@ -1,0 +1,125 @@
+"""visforce.run, visforce.run_many and the Run they return."""
+
+import os
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _visforce
+from ._scenario_arg import ScenarioLike, as_scenario
+
+# Columns that belong together, as (n, 2) views: name -> the two trajectory.csv columns.
+_PAIRS = {
+    "q": ("q1", "q2"),
+    "dq": ("dq1", "dq2"),
+    "p_wc": ("x", "y"),
+    "p_wo": ("xo", "yo"),
+    "F": ("Fx", "Fy"),
+    "f": ("fx", "fy"),
+    "c": ("cx", "cy"),
+    "s": ("s1", "s2"),
+    "xi": ("xi1", "xi2"),
+    "u_d": ("ud1", "ud2"),
+    "tau": ("tau1", "tau2"),
+    "s_used": ("s1_used", "s2_used"),
+    "p_wo_hat": ("xo_hat", "yo_hat"),
+    "dp_wo_hat": ("vxo_hat", "vyo_hat"),
+}
+
+
+class Run:
+    """One finished run of a scenario: its trajectory as numpy arrays, its summary and its events.
+
+    Every column of trajectory.csv is an attribute (run.t, run.q1, run.Fx, run.cy, ...; run.columns
+    lists them in order), and pairs are (n, 2) arrays (run.q, run.dq, run.F, run.f, run.c, run.s,
+    run.xi, run.u_d, run.tau, run.p_wc, run.p_wo, and run.s_used / run.p_wo_hat / run.dp_wo_hat when
+    the run has them). All are read-only views of one (columns x samples) float64 block that the run
+    owns (run.data): filled once from the C++ samples, never copied again.
+
+    run.summary is summary.json's content as a dict, run.events a list of {t, kind, detail},
+    run.status "ok", "assumption_violated" or "failed", and run.write(folder) writes the files of
+    `visforce run` (trajectory.csv, summary.json; camera.csv and the video with a rendered camera).
+    """
+
+    def __init__(self, result: "_visforce._RunResult"):
+        self._result = result
+        data = result.data
+        data.flags.writeable = False
+        self._data = data
+        self._index = {name: i for i, name in enumerate(result.columns)}
+
+    @property
+    def data(self) -> np.ndarray:
+        """The whole trajectory, shape (len(columns), samples), row i is column columns[i]."""
+        return self._data
+
+    @property
+    def columns(self) -> List[str]:
+        """trajectory.csv's columns, in order."""
+        return list(self._result.columns)
+
+    @property
+    def scenario(self) -> "_visforce.Scenario":
+        return self._result.scenario
+
+    @property
+    def summary(self) -> Dict[str, Any]:
+        """summary.json's content (a new dict each time)."""
+        return self._result.summary
+
+    @property
+    def events(self) -> List[Dict[str, Any]]:
+        return self._result.events
+
+    @property
+    def status(self) -> str:
+        return self._result.status
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        index = self.__dict__.get("_index", {})
+        if name in index:
+            return self._data[index[name]]
+        pair = _PAIRS.get(name)
+        if pair and pair[0] in index:
+            i = index[pair[0]]
+            return self._data[i : i + 2].T
+        raise AttributeError(f"Run has no column or attribute {name!r} (columns: {', '.join(index)})")
+
+    def __dir__(self):
+        pairs = [p for p, (a, _) in _PAIRS.items() if a in self._index]
+        return sorted(set(super().__dir__()) | set(self._index) | set(pairs))
+
+    def __len__(self) -> int:
+        return self._data.shape[1]
+
+    def as_dict(self) -> Dict[str, np.ndarray]:
+        """{column: array} in trajectory.csv's order (views, no copies)."""
+        return {name: self._data[i] for name, i in self._index.items()}
+
+    def write(self, folder: Union[str, "os.PathLike[str]"], save_frames: bool = False) -> None:
+        """Writes the files `visforce run --out folder` writes, byte for byte (the folder is made when missing)."""
+        self._result.write(os.fspath(folder), save_frames)
+
+    def __repr__(self) -> str:
+        return f"<visforce.Run '{self.scenario.name}': {self.status}, {len(self)} samples>"
+
+
+def run(scenario: ScenarioLike) -> Run:
+    """Runs `scenario` (a Scenario, or a scenario file's path) on the plant it names, as `visforce run` does.
+
+    The GIL is released while it runs, so Python threads can run scenarios in parallel. Raises
+    ScenarioError for an invalid file, ValueError when the scenario cannot be built on its plant, and
+    RenderingUnavailable when a rendered camera finds no GL context. A run whose assumptions break
+    or whose integration fails still returns, with run.status and run.events saying so.
+    """
+    return Run(_visforce._run(as_scenario(scenario)))
+
+
+def run_many(scenarios: Sequence[ScenarioLike], threads: Optional[int] = None) -> List[Run]:
+    """Runs every scenario, in parallel in C++ on `threads` threads (None: every core), and returns
+    the runs in input order; each is what run() returns, whatever the thread count. When a run raises,
+    the first such error in input order is raised after all have finished."""
+    if threads is not None and (not isinstance(threads, int) or threads < 1):
+        raise ValueError(f"threads = {threads!r}: must be an int >= 1, or None for every core")
+    resolved = [as_scenario(s) for s in scenarios]
+    return [Run(r) for r in _visforce._run_many(resolved, threads or 0)]

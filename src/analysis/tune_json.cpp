@@ -1,0 +1,61 @@
+// tune.json, the file `visforce tune` writes (and visforce.tune returns).
+#include "visforce/analysis/tune.hpp"
+
+namespace visforce {
+namespace {
+
+using J = nlohmann::ordered_json;
+
+J gains(const Vec2& K_xi, const Vec2& K_p, const std::optional<double>& gamma) {
+  return {{"K_xi", {K_xi[0], K_xi[1]}}, {"K_p", {K_p[0], K_p[1]}}, {"gamma_region", gamma ? J(*gamma) : J()}};
+}
+
+J margin_json(const Margin& m) {
+  if (m.value) return *m.value;
+  return nullptr;
+}
+
+// The sampled loop's side of a set of gains: K_Fc, ρ at the scenario's rates and latency, the margin.
+void add_sampled(J& j, const Vec2& K_Fc, const std::optional<double>& rho, const std::optional<Margin>& margin) {
+  j["K_Fc"] = {K_Fc[0], K_Fc[1]};
+  if (rho) j["rho"] = *rho;
+  if (margin) {
+    j["camera_delay_margin"] = margin_json(*margin);
+    if (!margin->value) j["camera_delay_margin_reason"] = margin->reason;
+  }
+}
+
+}  // namespace
+
+J tune_json(const Scenario& sc, const TuneOptions& t, const TuneResult& r) {
+  // The continuous loop's tune.json keeps its keys; the sampled loop's are added beside them.
+  const bool sampled = sc.sensing.has_value();
+  J j;
+  j["scenario"] = sc.name;
+  j["loop"] = to_string(t.loop);
+  j["bounds"] = {{"K_xi", t.K_xi_bounds}, {"K_p", t.K_p_bounds}};
+  j["before"] = gains(r.K_xi_before, r.K_p_before, r.gamma_before);
+  j["after"] = gains(r.K_xi, r.K_p, r.gamma_after);
+  j["evaluations"] = r.evaluations;
+  if (sampled || t.objective != TuneObjective::gamma) {
+    j["objective"] = t.objective == TuneObjective::gamma ? "gamma" : "delay_margin";
+    j["bounds"]["K_Fc"] = t.tune_K_Fc ? J(t.K_Fc_bounds) : J("fixed");
+    j["certificate"] = "Theorem 2 over analysis.region for the continuous loop";
+    if (sc.gamma) j["gamma_bound"] = *sc.gamma;
+    add_sampled(j["before"], r.K_Fc_before, r.rho_before, r.margin_before);
+    add_sampled(j["after"], r.K_Fc, r.rho_after, r.margin_after);
+    if (t.objective == TuneObjective::delay_margin) {
+      j["target_latency"] = r.target_latency;
+      j["feasible"] = r.feasible;
+    }
+    j["continuous_optimum_cut"] = r.continuous_optimum_cut;
+    if (r.continuous_optimum_cut) {
+      j["continuous_optimum"] = {{"K_xi", {r.K_xi_continuous[0], r.K_xi_continuous[1]}},
+                                 {"K_p", {r.K_p_continuous[0], r.K_p_continuous[1]}},
+                                 {"rho", r.rho_continuous}};
+    }
+  }
+  return j;
+}
+
+}  // namespace visforce

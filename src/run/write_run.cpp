@@ -1,0 +1,28 @@
+#include "visforce/run/write_run.hpp"
+
+#include <system_error>
+
+#include "visforce/io/output.hpp"
+#include "visforce/vision/camera_video.hpp"
+
+namespace visforce {
+
+void write_run(const Scenario& sc, const RunResult& run, const std::filesystem::path& dir, bool save_frames) {
+  const SimulationResult& r = run.simulation;
+  const bool new_dir = !std::filesystem::exists(dir);
+  std::filesystem::create_directories(dir);
+  if (sc.vision.source == CameraSource::rendered) {
+    try {
+      if (!r.camera_frames.empty()) write_camera_video(sc, r.camera_frames, dir, save_frames);
+    } catch (...) {
+      std::error_code ec;
+      if (new_dir) std::filesystem::remove_all(dir, ec);
+      throw;
+    }
+    write_camera_csv(dir / "camera.csv", r.camera_frames);
+  }
+  write_trajectory_csv(dir / "trajectory.csv", r);
+  write_file_atomically(dir / "summary.json", run.summary.dump(2) + "\n");
+}
+
+}  // namespace visforce
