@@ -113,3 +113,8 @@ add_test(NAME architecture.layers
 add_test(NAME architecture.self_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 set_tests_properties(architecture.layers architecture.self_test PROPERTIES LABELS architecture TIMEOUT 60)
+
+# The Python package's tests (pytest), when the package is built.
+if(TARGET visforce_python)
+  add_subdirectory(python)
+endif()
