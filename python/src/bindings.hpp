@@ -14,7 +14,7 @@ namespace py = pybind11;
 py::object to_python(const nlohmann::ordered_json& value);
 
 /// `overrides` as `--set` strings "KEY=VALUE": a mapping {key: value} (a str value is YAML text as
-/// given, anything else is written as JSON, which is YAML) or a sequence of "KEY=VALUE" strings.
+/// given, anything else is written as YAML flow text) or a sequence of "KEY=VALUE" strings.
 /// Raises TypeError for anything else.
 std::vector<std::string> override_strings(const py::handle& overrides);
 

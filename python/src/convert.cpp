@@ -1,4 +1,5 @@
 // JSON trees to Python objects, override mappings to `--set` strings, and the exceptions.
+#include <cmath>
 #include <stdexcept>
 
 #include "bindings.hpp"
@@ -8,28 +9,37 @@
 namespace visforce::python {
 namespace {
 
-nlohmann::ordered_json to_json(const py::handle& value);
-
-// A Python value as JSON, for the text of an override; numpy scalars and arrays through tolist().
-nlohmann::ordered_json to_json(const py::handle& v) {
-  if (v.is_none()) return nullptr;
-  if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
-  if (py::isinstance<py::int_>(v)) return v.cast<long long>();
-  if (py::isinstance<py::float_>(v)) return v.cast<double>();
-  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-  if (py::hasattr(v, "tolist")) return to_json(v.attr("tolist")());
+// A Python value as YAML flow text, for an override's VALUE: numbers as Python's repr (the shortest
+// text that reads back to the same double; inf and nan as YAML's .inf and .nan, so that the schema's
+// rule refuses them by name rather than a JSON writer turning them into null), str elements
+// quoted, numpy scalars and arrays through tolist().
+std::string to_yaml(const py::handle& v) {
+  if (v.is_none()) return "null";
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return py::str(v).cast<std::string>();
+  if (py::isinstance<py::float_>(v)) {
+    const double x = v.cast<double>();
+    if (std::isnan(x)) return ".nan";
+    if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+    return py::repr(py::float_(x)).cast<std::string>();
+  }
+  if (py::isinstance<py::str>(v)) return nlohmann::json(v.cast<std::string>()).dump();
+  if (py::hasattr(v, "tolist")) return to_yaml(v.attr("tolist")());
   if (py::isinstance<py::dict>(v)) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::object();
-    for (const auto& kv : v.cast<py::dict>()) j[py::str(kv.first).cast<std::string>()] = to_json(kv.second);
-    return j;
+    std::string out = "{";
+    for (const auto& kv : v.cast<py::dict>()) {
+      out += (out.size() > 1 ? ", " : "") + nlohmann::json(py::str(kv.first).cast<std::string>()).dump() + ": " +
+             to_yaml(kv.second);
+    }
+    return out + "}";
   }
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::array();
-    for (const auto& e : v) j.push_back(to_json(e));
-    return j;
+    std::string out = "[";
+    for (const auto& e : v) out += (out.size() > 1 ? ", " : "") + to_yaml(e);
+    return out + "]";
   }
   throw py::type_error("an override's value must be a number, bool, str, None, or a list or dict of them, not " +
-                       py::str(py::type::of(v)).cast<std::string>());
+                       py::str(py::type::of(v).attr("__name__")).cast<std::string>());
 }
 
 }  // namespace
@@ -64,7 +74,7 @@ std::vector<std::string> override_strings(const py::handle& overrides) {
       if (!py::isinstance<py::str>(kv.first)) throw py::type_error("an override's key must be a str such as \"controller.K_p\"");
       const std::string key = kv.first.cast<std::string>();
       const py::handle v = kv.second;
-      out.push_back(key + "=" + (py::isinstance<py::str>(v) ? v.cast<std::string>() : to_json(v).dump()));
+      out.push_back(key + "=" + (py::isinstance<py::str>(v) ? v.cast<std::string>() : to_yaml(v)));
     }
     return out;
   }

@@ -79,7 +79,7 @@ Scenario.from_yaml(text); a bad key or value raises ScenarioError listing every 
 
 overrides: {key: value}, e.g. {"controller.K_p": [5, 2.5], "simulation.plant": "mujoco"}, with keys
 as for `visforce run --set` (arm.masses[1] sets one element); a str value is YAML text, anything
-else is written as JSON. A list of "KEY=VALUE" strings is taken too.
+else is written as YAML (floats exactly, nan as .nan). A list of "KEY=VALUE" strings is taken too.
 Raises ScenarioError (a ValueError) naming every bad key and value.)doc")
       .def_static(
           "from_yaml",

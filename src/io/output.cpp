@@ -91,6 +91,7 @@ std::vector<std::string> trajectory_columns(const SimulationResult& r) {
 }
 
 void trajectory_row(const SimulationResult& r, const LoopSample& s, double* row) noexcept {
+  double* const first = row;
   const double main[] = {s.t,       s.q[0],    s.q[1],   s.dq[0],  s.dq[1],  s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
                          s.p_wo[1], s.F[0],    s.F[1],   s.f[0],   s.f[1],   s.c[0],    s.c[1],    s.s[0],  s.s[1],
                          s.xi[0],   s.xi[1],   s.u_d[0], s.u_d[1], s.tau[0], s.tau[1],  s.V,       s.uv,    s.z_norm};
@@ -106,6 +107,8 @@ void trajectory_row(const SimulationResult& r, const LoopSample& s, double* row)
     *row++ = s.dp_wo_hat[0];
     *row++ = s.dp_wo_hat[1];
   }
+  // −0 as +0, as the text prints it (x + 0.0 changes nothing else, NaN included).
+  for (double* v = first; v != row; ++v) *v += 0.0;
 }
 
 std::string trajectory_csv(const SimulationResult& r) {

@@ -28,8 +28,8 @@ inline constexpr const char* kObserverTrajectoryColumns = ",xo_hat,yo_hat,vxo_ha
 /// the observer's columns when the run has them.
 std::vector<std::string> trajectory_columns(const SimulationResult& result);
 /// One sample's row of trajectory.csv as numbers, into `row` (trajectory_columns(result).size()
-/// of them): the values the CSV prints, so that the text and the arrays built from this agree bit
-/// for bit. Allocation-free.
+/// of them): the values the CSV prints (−0 as +0), so that the text and the arrays built from this
+/// agree bit for bit. Allocation-free.
 void trajectory_row(const SimulationResult& result, const LoopSample& sample, double* row) noexcept;
 
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.

@@ -1,0 +1,123 @@
+"""visforce.run and visforce.run_many: the command line's run, to the last bit."""
+
+import filecmp
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import visforce
+from conftest import read_csv_exact, read_json, run_cli
+
+# The paper's three scenarios and a sampled-data one (1 kHz controller, 30 Hz camera with latency).
+PARITY = ["paper_stability", "paper_l2_gain_a", "paper_l2_gain_b", "camera_30hz"]
+
+
+def bits(values):
+    """The float64 bit patterns: equal bits, not merely equal values (and NaN-safe)."""
+    return np.asarray(values, dtype=np.float64).view(np.uint64)
+
+
+@pytest.mark.parametrize("name", PARITY)
+def test_every_column_and_the_summary_equal_the_command_lines(name, scenarios, tmp_path):
+    path = scenarios / f"{name}.yaml"
+    run_cli("run", path, "--out", tmp_path / "cli", check=False)  # exit 3 when an assumption broke
+    csv = read_csv_exact(tmp_path / "cli" / "trajectory.csv")
+    run = visforce.run(path)
+    assert run.columns == list(csv)
+    assert len(run) == len(csv["t"]) > 1000
+    for column in run.columns:
+        np.testing.assert_array_equal(bits(getattr(run, column)), bits(csv[column]), err_msg=column)
+    assert run.summary == read_json(tmp_path / "cli" / "summary.json")
+    assert run.events == run.summary["events"]
+
+
+@pytest.mark.parametrize("name", ["paper_stability", "camera_30hz"])
+def test_write_gives_the_command_lines_files(name, scenarios, tmp_path):
+    path = scenarios / f"{name}.yaml"
+    run_cli("run", path, "--out", tmp_path / "cli", check=False)
+    visforce.run(visforce.Scenario.load(path)).write(tmp_path / "py")
+    assert sorted(p.name for p in (tmp_path / "py").iterdir()) == ["summary.json", "trajectory.csv"]
+    assert filecmp.cmp(tmp_path / "cli" / "trajectory.csv", tmp_path / "py" / "trajectory.csv", shallow=False)
+    # summary.json records the version of the program that ran: the same build here.
+    assert filecmp.cmp(tmp_path / "cli" / "summary.json", tmp_path / "py" / "summary.json", shallow=False)
+
+
+def test_the_mujoco_plant_from_python_equals_the_command_lines(scenarios, tmp_path):
+    path = scenarios / "paper_stability.yaml"
+    overrides = {"simulation.plant": "mujoco", "simulation.duration": 2.0}
+    run_cli("run", path, "--set", "simulation.plant=mujoco", "--set", "simulation.duration=2.0",
+            "--out", tmp_path, check=False)
+    run = visforce.run(visforce.Scenario.load(path, overrides=overrides))
+    csv = read_csv_exact(tmp_path / "trajectory.csv")
+    for column in run.columns:
+        np.testing.assert_array_equal(bits(getattr(run, column)), bits(csv[column]), err_msg=column)
+    assert run.summary == read_json(tmp_path / "summary.json")
+
+
+def test_arrays_are_read_only_views_of_one_block(scenarios):
+    run = visforce.run(scenarios / "camera_30hz.yaml")
+    assert run.data.shape == (len(run.columns), len(run))
+    assert run.data.dtype == np.float64 and run.data.flags.c_contiguous
+    # Views, not copies: each column shares the run's block.
+    assert np.shares_memory(run.Fx, run.data) and np.shares_memory(run.q, run.data)
+    np.testing.assert_array_equal(run.q, np.column_stack([run.q1, run.q2]))
+    np.testing.assert_array_equal(run.s_used[:, 1], run.s2_used)
+    with pytest.raises(ValueError, match="read-only"):
+        run.Fx[0] = 0.0
+    assert list(run.as_dict()) == run.columns
+    with pytest.raises(AttributeError, match="no column or attribute 'Fz'"):
+        run.Fz
+    assert not hasattr(visforce.run(scenarios / "paper_stability.yaml"), "s_used")  # a continuous run has none
+    assert "frame_age" in dir(run)
+
+
+def test_a_failing_assumption_is_a_status_not_an_exception(scenarios):
+    # With these gains paper_stability passes near a singular configuration (Assumption 1's monitor).
+    run = visforce.run(visforce.Scenario.load(scenarios / "paper_stability.yaml",
+                                              overrides={"controller.K_p": [5, 2.5]}))
+    assert run.status == run.summary["status"] == "assumption_violated"
+    assert run.events and run.events[0]["kind"] == "jacobian_near_singular"
+    assert run.events == run.summary["events"]
+
+
+def test_no_gl_context_raises_rendering_unavailable_from_run_and_run_many(scenarios):
+    # In a process of its own: the GL backend is chosen once per process. run_many raises the
+    # failure of its second scenario after the others have run.
+    code = (
+        "import visforce, sys\n"
+        f"sc = visforce.Scenario.load({str(scenarios / 'vision_30hz.yaml')!r})\n"
+        f"good = visforce.Scenario.load({str(scenarios / 'paper_stability.yaml')!r})\n"
+        "for call in (lambda: visforce.run(sc), lambda: visforce.run_many([good, sc, good], threads=2)):\n"
+        "    try:\n        call()\n        sys.exit(1)\n"
+        "    except visforce.RenderingUnavailable as e:\n        print(e)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env=dict(os.environ, VISFORCE_GL="bogus"))
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.count("VISFORCE_GL = bogus: must be egl or osmesa") == 2, done.stdout
+
+
+def test_not_a_scenario_is_a_type_error():
+    with pytest.raises(TypeError, match="visforce.Scenario or a scenario file"):
+        visforce.run(3.5)
+    with pytest.raises(TypeError):
+        visforce.run_many([3.5])
+
+
+def test_run_many_is_in_input_order_and_independent_of_threads(scenarios):
+    base = visforce.Scenario.load(scenarios / "paper_l2_gain_a.yaml", overrides={"simulation.duration": 2.0})
+    grid = [base.with_overrides({"controller.K_p": [k, k / 2]}) for k in (0.5, 1.0, 2.0, 4.0, 8.0)]
+    one = visforce.run_many(grid, threads=1)
+    two = visforce.run_many(grid, threads=2)
+    every = visforce.run_many(grid)
+    for i, sc in enumerate(grid):
+        alone = visforce.run(sc)
+        for many in (one, two, every):
+            assert many[i].scenario == sc
+            np.testing.assert_array_equal(bits(many[i].data), bits(alone.data))
+            assert many[i].summary == alone.summary
+    with pytest.raises(ValueError, match="threads = 0"):
+        visforce.run_many(grid, threads=0)
