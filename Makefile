@@ -29,11 +29,12 @@ build: deps $(BUILD)/CMakeCache.txt
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder.
+# The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
+# without the Python package, whose extension the (uninstrumented) interpreter cannot load.
 # -g1: line tables for the sanitizers' stack traces, without the full debug information, which
 # takes a quarter of the compile time.
 test-sanitize: deps
-	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON \
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 	cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -128,6 +129,11 @@ bench: deps
 	VISFORCE_GL=osmesa ./build-bench/bench/visforce_bench --benchmark_filter='BM_Render' \
 	  --benchmark_out=bench/results_osmesa.json --benchmark_out_format=json \
 	  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	@# The Python package: one PassivityController.update call, and visforce.run against run_scenario in C++.
+	PYTHONPATH=build-bench/python $$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' build-bench/CMakeCache.txt) \
+	  bench/python/bench_update.py
+	PYTHONPATH=build-bench/python $$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' build-bench/CMakeCache.txt) \
+	  bench/python/bench_run.py bench/results.json
 
 clean:
 	rm -rf $(BUILD) build-sanitize build-bench out

@@ -1,11 +1,13 @@
 // Speed of the hot path: one controller update, one closed-loop right-hand side, one RK4 step,
-// and a whole paper_stability run (simulation only, and with the output files' text).
+// and a whole paper_stability run (simulation only, with the output files' text, and run_scenario,
+// the call visforce.run of the Python package makes: bench/python/bench_run.py compares the two).
 #include <benchmark/benchmark.h>
 
 #include <boost/numeric/odeint.hpp>
 
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/run/run_scenario.hpp"
 
 namespace {
 
@@ -77,5 +79,14 @@ void BM_PaperStabilityRunWithOutput(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PaperStabilityRunWithOutput)->Unit(benchmark::kMillisecond);
+
+void BM_PaperStabilityRunScenario(benchmark::State& state) {
+  const Scenario sc = paper_stability();
+  for (auto _ : state) {
+    RunResult r = run_scenario(sc);
+    benchmark::DoNotOptimize(r.simulation.samples.data());
+  }
+}
+BENCHMARK(BM_PaperStabilityRunScenario)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -26,6 +26,9 @@ packages=(
   libgl-dev              # the GL headers MuJoCo's renderer and the context need
   libopencv-imgproc-dev libopencv-calib3d-dev  # the detector: threshold, components, moments, undistortPoints
   ffmpeg                 # visforce run with a rendered camera: camera.mp4 (H.264) and camera.gif
+  pybind11-dev python3-dev python3-numpy  # the Python package (python/): the extension and its arrays
+  python3-pytest         # tests/python/
+  python3-matplotlib     # examples/python/: the figures (run by tests/python/test_examples.py)
 )
 
 missing=()

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Checks that every #include in include/, src/ and app/ respects the layers' dependencies.
+"""Checks that every #include in include/, src/, app/ and python/src/ respects the layers' dependencies.
 
 The layer of a file comes from its path: include/visforce/<layer>/ holds the public headers,
-src/<layer>/ the sources and private headers, app/ the command line. Prints one line per
+src/<layer>/ the sources and private headers, app/ the command line, python/src/ the Python
+package's bindings (like app/, on the public headers only). Prints one line per
 violation (file:line: header: rule) and exits 1 if there is any.
 
   check_layers.py [--root DIR]   check the tree at DIR (default: this repository)
@@ -48,8 +49,8 @@ THIRD_PARTY = [
      lambda k, l, p: None if (k == "source" and l in ("io", "sweep"))
      else "<yaml-cpp/...> only in src/io and src/sweep"),
     ("TBB", ("tbb/", "oneapi/tbb/", "oneapi/tbb.h", "tbb.h"),
-     lambda k, l, p: None if (k == "source" and l in ("analysis", "sweep"))
-     else "<tbb/...> only in src/analysis and src/sweep"),
+     lambda k, l, p: None if (k == "source" and l in ("analysis", "sweep")) or k == "python"
+     else "<tbb/...> only in src/analysis, src/sweep and python/src"),
     ("NLopt", ("nlopt.hpp", "nlopt.h"),
      lambda k, l, p: None if (k == "source" and l == "analysis")
      else "<nlopt.hpp> only in src/analysis"),
@@ -65,10 +66,12 @@ THIRD_PARTY = [
     # app/ links nlohmann_json itself, and the public headers it includes carry it anyway.
     ("nlohmann-json", ("nlohmann/",),
      lambda k, l, p: None if (k in ("public", "source")
-                              and l in ("analysis", "io", "run", "mujoco", "sweep", "report")) or k == "app"
+                              and l in ("analysis", "io", "run", "mujoco", "sweep", "report")) or k in ("app", "python")
      else "<nlohmann/...> not in core, sim or the version/umbrella headers"),
     ("CLI11", ("CLI/",),
      lambda k, l, p: None if k == "app" else "<CLI/...> only in app/"),
+    ("pybind11", ("pybind11/",),
+     lambda k, l, p: None if k == "python" else "<pybind11/...> only in python/src"),
 ]
 
 
@@ -78,6 +81,8 @@ def classify(root, path):
     parts = rel.parts
     if parts[0] == "app":
         return "app", None
+    if parts[:2] == ("python", "src"):
+        return "python", None
     if parts[0] == "include":
         inner = "/".join(parts[1:])
         if inner in (VERSION_HEADER, VERSION_HEADER + ".in"):
@@ -91,7 +96,7 @@ def classify(root, path):
         if len(parts) >= 3 and parts[1] in DEPS:
             return "source", parts[1]
         return None, "source outside src/<layer>/"
-    return None, "not in include/, src/ or app/"
+    return None, "not in include/, src/, app/ or python/src/"
 
 
 # String literals are matched too, so that a "/*" inside one starts no comment.
@@ -119,7 +124,7 @@ def check_include(root, path, kind, layer, delim, header):
             return "public header outside include/visforce/<layer>/"
         if kind == "version":
             return "the version header includes nothing of visforce"
-        if kind in ("app", "umbrella"):
+        if kind in ("app", "umbrella", "python"):
             return None
         if target[1] in allowed_layers:
             return None
@@ -131,8 +136,9 @@ def check_include(root, path, kind, layer, delim, header):
             return None
         if kind == "source":
             return f"private header of {first}: only src/{first} may include it (or any layer, for core)"
-        if kind == "app":
-            return "app/ includes public headers (include/visforce/...) only, no private header of src/"
+        if kind in ("app", "python"):
+            where = "app/" if kind == "app" else "python/src"
+            return f"{where} includes public headers (include/visforce/...) only, no private header of src/"
         return "public headers include no private header of src/"
 
     for name, prefixes, rule in THIRD_PARTY:
@@ -141,7 +147,7 @@ def check_include(root, path, kind, layer, delim, header):
             return None if broken is None else f"{name}: {broken}"
 
     if delim == '"':
-        if kind == "app" and (path.parent / header).is_file() and ".." not in header:
+        if kind in ("app", "python") and (path.parent / header).is_file() and ".." not in header:
             return None
         return "quoted include that is neither a public header, a private header of src/ nor app/'s own"
     return None  # the standard library and POSIX
@@ -151,7 +157,7 @@ def check_tree(root, out, stats=None):
     """Prints the violations under root; returns their count (stats, a dict, gets the files and includes seen)."""
     root = pathlib.Path(root).resolve()
     files = []
-    for top in ("include", "src", "app"):
+    for top in ("include", "src", "app", "python/src"):
         base = root / top
         if base.is_dir():
             files += [p for p in sorted(base.rglob("*")) if p.is_file() and p.suffix in SOURCE_SUFFIXES]
@@ -200,6 +206,9 @@ CLEAN_TREE = {
     "src/analysis/tune.cpp": "#include <nlopt.hpp>\n#include <oneapi/tbb/parallel_for.h>\n",
     "app/commands.hpp": "#include <CLI/CLI.hpp>\n",
     "app/main.cpp": '#include "commands.hpp"\n#include "visforce/visforce.hpp"\n#include "visforce/version.hpp"\n',
+    "python/src/bindings.hpp": "#include <pybind11/pybind11.h>\n#include <nlohmann/json.hpp>\n",
+    "python/src/run.cpp": '#include "bindings.hpp"\n#include <oneapi/tbb/parallel_for.h>\n'
+                          '#include "visforce/run/run_scenario.hpp"\n',
 }
 
 # One bad file each: (path, text, a word the rule printed must contain).
@@ -219,6 +228,9 @@ BAD_CASES = [
     ("include/visforce/mujoco/bad.hpp", "#include <mujoco/mujoco.h>\n", "MuJoCo"),
     ("src/sim/bad.cpp", "#include <nlohmann/json.hpp>\n", "nlohmann"),
     ("src/io/bad.cpp", "#include <CLI/CLI.hpp>\n", "CLI11"),
+    ("src/run/bad.cpp", "#include <pybind11/pybind11.h>\n", "pybind11"),
+    ("python/src/bad.cpp", '#include "io/section.hpp"\n', "python/src"),
+    ("python/src/bad.cpp", "#include <CLI/CLI.hpp>\n", "CLI11"),
     ("src/sweep/bad.cpp", '#include "visforce/visforce.hpp"\n', "umbrella"),
     ("src/io/bad.cpp", '#include "../core/format.hpp"\n', "quoted include"),
     ("src/widgets/bad.cpp", "#include <string>\n", "outside src/<layer>/"),

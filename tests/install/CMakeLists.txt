@@ -6,6 +6,10 @@ if(VISFORCE_SANITIZE)
 endif()
 get_property(layer_targets GLOBAL PROPERTY VISFORCE_LAYERS)
 list(JOIN layer_targets "," layer_targets)  # one argument of the command
+set(python_args "")
+if(TARGET visforce_python AND NOT IS_ABSOLUTE "${VISFORCE_PYTHON_INSTALL_DIR}")
+  set(python_args -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${VISFORCE_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME install.examples
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -18,5 +22,6 @@ add_test(NAME install.examples
     -DCXX_FLAGS=${install_test_flags}
     -DVERSION=${PROJECT_VERSION}
     -DLAYER_TARGETS=${layer_targets}
+    ${python_args}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_examples.cmake)
 set_tests_properties(install.examples PROPERTIES LABELS install TIMEOUT 600)

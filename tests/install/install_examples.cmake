@@ -1,5 +1,6 @@
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DLIBDIR=... -DINCLUDEDIR=... -DBINDIR=...
-#       -DCXX=... -DCXX_FLAGS=... -DVERSION=... -DLAYER_TARGETS=a,b,... -P install_examples.cmake
+#       -DCXX=... -DCXX_FLAGS=... -DVERSION=... -DLAYER_TARGETS=a,b,... [-DPYTHON=... -DPYTHON_DIR=...]
+#       -P install_examples.cmake
 # Installs the build into WORK_DIR/prefix, checks what is there, builds examples/ against that
 # prefix alone (with CMake, once with find_package(visforce COMPONENTS core) and nothing but Eigen,
 # and with pkg-config) and a program of the umbrella target and header, runs the examples and checks what they print against the paper's desired
@@ -207,5 +208,37 @@ string(JSON q1 GET "${summary}" final q 0)
 string(JSON q2 GET "${summary}" final q 1)
 if(NOT pc_q STREQUAL "${q1} ${q2}")
   fail("example 2 built with pkg-config disagrees with `visforce run` (final q ${q1} ${q2}):\n${out}")
+endif()
+
+# 7. The Python package, when the build has it: imported in a fresh environment (no PYTHONPATH but
+# the prefix's package folder, run from outside both trees) from the prefix, not from the build
+# tree, and its run of paper_stability ends where the installed CLI's did, to the last bit.
+if(PYTHON AND PYTHON_DIR)
+  if(IS_ABSOLUTE "${PYTHON_DIR}")
+    message(FATAL_ERROR "install.examples: give the test a relative VISFORCE_PYTHON_INSTALL_DIR")
+  endif()
+  set(package ${prefix}/${PYTHON_DIR}/visforce)
+  if(NOT EXISTS ${package}/__init__.py OR NOT EXISTS ${package}/_visforce.pyi)
+    fail("`cmake --install` did not install the Python package into ${package}")
+  endif()
+  file(GLOB extension ${package}/_visforce*.so)
+  if(NOT extension)
+    fail("`cmake --install` did not install the extension _visforce into ${package}")
+  endif()
+  file(MAKE_DIRECTORY ${WORK_DIR}/python-cwd)
+  file(READ ${WORK_DIR}/run_analytic/summary.json summary)
+  string(JSON q1 GET "${summary}" final q 0)
+  string(JSON q2 GET "${summary}" final q 1)
+  run(OUT out COMMAND env -i PATH=/usr/bin:/bin PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
+      "import visforce; print('module', visforce.__file__); r = visforce.run('${scenario}'); print('final_q', '%.17g %.17g' % tuple(r.summary['final']['q']))"
+      WORKING_DIRECTORY ${WORK_DIR}/python-cwd)
+  value(module "${out}" module)
+  value(py_q "${out}" final_q)
+  if(NOT module STREQUAL "${package}/__init__.py")
+    fail("import visforce found ${module}, not the installed ${package}/__init__.py")
+  endif()
+  if(NOT py_q STREQUAL "${q1} ${q2}")
+    fail("the installed Python package disagrees with `visforce run` (final q ${q1} ${q2}):\n${out}")
+  endif()
 endif()
 message(STATUS "install.examples: installed, built against ${prefix} with CMake and pkg-config, and checked")

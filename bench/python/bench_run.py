@@ -1,0 +1,51 @@
+"""visforce.run of paper_stability from Python against the same run in C++ (run_scenario).
+
+    PYTHONPATH=build-bench/python python3 bench/python/bench_run.py [bench/results.json]
+
+The C++ figure is BM_PaperStabilityRunScenario's median from Google Benchmark's JSON output (make
+bench writes it first); the Python figure is the median of visforce.run over as many calls. The
+difference is what the package adds: the GIL's release, the (columns x samples) numpy block filled
+from the samples, the Run object. No per-sample Python object is made.
+"""
+
+import json
+import pathlib
+import statistics
+import sys
+import time
+
+import visforce
+
+SOURCE = pathlib.Path(__file__).resolve().parents[2]
+
+
+def median_seconds(call, repeats=50):
+    call()  # warm: the first call loads and allocates
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main():
+    results = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else SOURCE / "bench" / "results.json"
+    sc = visforce.Scenario.load(SOURCE / "scenarios" / "paper_stability.yaml")
+    python_s = median_seconds(lambda: visforce.run(sc))
+    cxx_ms = None
+    if results.is_file():
+        for b in json.loads(results.read_text())["benchmarks"]:
+            if b["name"] == "BM_PaperStabilityRunScenario_median":
+                cxx_ms = b["real_time"] if b["time_unit"] == "ms" else None
+    print(f"visforce.run(paper_stability) from Python: {python_s * 1e3:.3f} ms (median of 50)")
+    if cxx_ms is None:
+        print(f"  C++ run_scenario: no BM_PaperStabilityRunScenario_median in {results}; run make bench")
+        return 0
+    print(f"run_scenario(paper_stability) in C++:     {cxx_ms:.3f} ms (Google Benchmark, median)")
+    print(f"Python / C++: {python_s * 1e3 / cxx_ms:.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
