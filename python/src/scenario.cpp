@@ -53,7 +53,10 @@ nlohmann::ordered_json at_key(const Scenario& sc, const std::string& key) {
         fail("index " + std::to_string(i) + " outside " + path + " (" + std::to_string(node.is_array() ? node.size() : 0) + " elements)");
       }
       node = nlohmann::ordered_json(node[static_cast<std::size_t>(i)]);
-      path += "[" + std::to_string(i) + "]";
+      // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on "[" + std::to_string(i).
+      path += '[';
+      path += std::to_string(i);
+      path += ']';
     }
   }
   return node;
