@@ -94,6 +94,13 @@ void bind_errors(py::module_& m) {
       py::exception<ScenarioError>(m, "ScenarioError", PyExc_ValueError).release().ptr();
   static PyObject* rendering_unavailable =
       py::exception<RenderingUnavailable>(m, "RenderingUnavailable", PyExc_RuntimeError).release().ptr();
+  py::handle(scenario_error).attr("__doc__") =
+      "A scenario (or sweep file) that breaks the schema's rules: a ValueError whose message lists every problem, "
+      "one per line, in the command line's words, each naming the key, the value and the rule; `problems` holds "
+      "them as a list.";
+  py::handle(rendering_unavailable).attr("__doc__") =
+      "camera.source: rendered, and no OpenGL context could be made: the message names what is missing and what "
+      "to install or set (VISFORCE_GL=osmesa).";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

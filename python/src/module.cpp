@@ -1,4 +1,6 @@
 // visforce._visforce: the compiled half of the Python package (the other half is visforce/*.py).
+#include <string>
+
 #include "bindings.hpp"
 
 #include "visforce/version.hpp"
@@ -13,4 +15,12 @@ PYBIND11_MODULE(_visforce, m) {
   visforce::python::bind_analysis(m);
   visforce::python::bind_sweep(m);
   visforce::python::bind_blocks(m);
+  // The public classes and exceptions under the name users import them by (visforce.Scenario, not
+  // visforce._visforce.Scenario): in help(), in tracebacks and in pickles.
+  for (const auto& item : m.attr("__dict__").cast<pybind11::dict>()) {
+    const std::string name = pybind11::str(item.first);
+    if (!name.empty() && name[0] != '_' && pybind11::isinstance<pybind11::type>(item.second)) {
+      item.second.attr("__module__") = "visforce";
+    }
+  }
 }

@@ -61,20 +61,24 @@ py::list events_of(const SimulationResult& r) {
 
 void bind_run(py::module_& m) {
   py::class_<RunHandle>(m, "_RunResult", "The compiled half of visforce.Run; use visforce.Run's attributes.")
-      .def_readonly("scenario", &RunHandle::scenario)
-      .def_readonly("columns", &RunHandle::columns)
-      .def_readonly("data", &RunHandle::data)
-      .def_property_readonly("status", [](const RunHandle& h) { return to_string(h.result->simulation.status); })
-      .def_property_readonly("summary", [](const RunHandle& h) { return to_python(h.result->summary); })
-      .def_property_readonly("events", [](const RunHandle& h) { return events_of(h.result->simulation); })
-      .def_property_readonly("steps", [](const RunHandle& h) { return h.result->simulation.steps; })
+      .def_readonly("scenario", &RunHandle::scenario, "The scenario that ran.")
+      .def_readonly("columns", &RunHandle::columns, "trajectory.csv's columns, in order.")
+      .def_readonly("data", &RunHandle::data, "The trajectory, (columns x samples) float64.")
+      .def_property_readonly(
+          "status", [](const RunHandle& h) { return to_string(h.result->simulation.status); }, "The run's status.")
+      .def_property_readonly(
+          "summary", [](const RunHandle& h) { return to_python(h.result->summary); }, "summary.json's content.")
+      .def_property_readonly(
+          "events", [](const RunHandle& h) { return events_of(h.result->simulation); }, "The run's events.")
+      .def_property_readonly(
+          "steps", [](const RunHandle& h) { return h.result->simulation.steps; }, "Accepted integrator steps.")
       .def(
           "write",
           [](const RunHandle& h, const std::filesystem::path& dir, bool save_frames) {
             py::gil_scoped_release free;
             write_run(h.scenario, *h.result, dir, save_frames);
           },
-          py::arg("folder"), py::arg("save_frames") = false);
+          py::arg("folder"), py::arg("save_frames") = false, "The files of `visforce run --out folder`.");
 
   m.def(
       "_run",
@@ -86,7 +90,7 @@ void bind_run(py::module_& m) {
         }
         return make_handle(sc, std::move(*r));
       },
-      py::arg("scenario"));
+      py::arg("scenario"), "run_scenario with the GIL released; visforce.run wraps it.");
 
   m.def(
       "_run_many",
@@ -115,7 +119,8 @@ void bind_run(py::module_& m) {
         for (std::size_t i = 0; i < scenarios.size(); ++i) out.append(make_handle(scenarios[i], std::move(*results[i])));
         return out;
       },
-      py::arg("scenarios"), py::arg("threads") = 0);
+      py::arg("scenarios"), py::arg("threads") = 0,
+      "run_scenario of each, in parallel on `threads` threads (0: every core); visforce.run_many wraps it.");
 }
 
 }  // namespace visforce::python

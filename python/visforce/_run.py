@@ -60,6 +60,7 @@ class Run:
 
     @property
     def scenario(self) -> "_visforce.Scenario":
+        """The scenario that ran."""
         return self._result.scenario
 
     @property
@@ -69,10 +70,12 @@ class Run:
 
     @property
     def events(self) -> List[Dict[str, Any]]:
+        """The run's events in time order, each {"t": s, "kind": ..., "detail": ...} (summary.json's "events")."""
         return self._result.events
 
     @property
     def status(self) -> str:
+        """"ok", "assumption_violated" (finished, with events of the analysis' assumptions) or "failed"."""
         return self._result.status
 
     def __getattr__(self, name: str) -> np.ndarray:
