@@ -7,7 +7,8 @@ set(package_files __init__.py _scenario_arg.py _run.py _analysis.py _sweep.py _v
 # NO_EXTRAS: no link-time optimisation (minutes of linking on two cores for nothing measurable) and
 # no stripping (the sanitizers' stack traces need the symbols).
 pybind11_add_module(visforce_python MODULE NO_EXTRAS
-  src/module.cpp src/convert.cpp src/scenario.cpp src/run.cpp src/analysis.cpp src/sweep.cpp src/blocks.cpp)
+  src/module.cpp src/convert.cpp src/scenario.cpp src/run.cpp src/analysis.cpp src/sweep.cpp src/blocks.cpp
+  src/blocks_args.cpp src/blocks_controller.cpp)
 set_target_properties(visforce_python PROPERTIES OUTPUT_NAME _visforce LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(visforce_python PRIVATE visforce TBB::tbb)
 
