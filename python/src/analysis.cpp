@@ -1,5 +1,144 @@
-// placeholder: replaced by the analysis bindings
+// visforce.certify, visforce.margins and visforce.tune: the analysis layer's calls with the GIL
+// released, their JSON trees (the files `visforce certify|margins|tune` write) as Python objects.
+// The options are checked in visforce/_analysis.py, which names the Python arguments.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
 #include "bindings.hpp"
+#include "visforce/analysis/certify.hpp"
+#include "visforce/analysis/margins.hpp"
+#include "visforce/analysis/tune.hpp"
+#include "visforce/io/scenario_file.hpp"
+
 namespace visforce::python {
-void bind_analysis(py::module_&) {}
+namespace {
+
+py::array_t<double> array_of(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+// margins_map.csv's columns: one row per (rate, latency), rates outer; rho NaN where the cell has
+// no period (the file's empty field).
+py::dict map_columns(const MarginsMap& map) {
+  const std::size_t nl = map.latencies.size();
+  std::vector<double> rate(map.rho.size()), latency(map.rho.size()), rho(map.rho.size());
+  for (std::size_t i = 0; i < map.rho.size(); ++i) {
+    rate[i] = map.rates[i / nl];
+    latency[i] = map.latencies[i % nl];
+    rho[i] = std::isfinite(map.rho[i]) ? map.rho[i] : NAN;
+  }
+  py::dict d;
+  d["camera_rate"] = array_of(rate);
+  d["latency"] = array_of(latency);
+  d["rho"] = array_of(rho);
+  return d;
+}
+
+// tradeoff.csv's columns; delay_margin NaN where the margin has no value, frontier as bool.
+py::dict tradeoff_columns(const std::vector<TunePoint>& points) {
+  const char* names[] = {"K_xi1", "K_xi2", "K_p1", "K_p2", "K_Fc1", "K_Fc2", "gamma", "rho", "delay_margin"};
+  std::vector<std::vector<double>> c(std::size(names), std::vector<double>(points.size()));
+  py::array_t<bool> frontier(static_cast<py::ssize_t>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const TunePoint& p = points[i];
+    const double row[] = {p.K_xi[0], p.K_xi[1], p.K_p[0], p.K_p[1], p.K_Fc[0], p.K_Fc[1], p.gamma, p.rho,
+                          p.delay_margin.value ? *p.delay_margin.value : NAN};
+    for (std::size_t k = 0; k < std::size(names); ++k) c[k][i] = row[k];
+    frontier.mutable_data()[i] = p.frontier;
+  }
+  py::dict d;
+  for (std::size_t k = 0; k < std::size(names); ++k) d[names[k]] = array_of(c[k]);
+  d["frontier"] = frontier;
+  return d;
+}
+
+}  // namespace
+
+void bind_analysis(py::module_& m) {
+  m.def(
+      "_certify",
+      [](const Scenario& sc, bool worst_case, std::optional<double> gamma_w) {
+        nlohmann::ordered_json j;
+        {
+          py::gil_scoped_release free;
+          CertifyOptions o;
+          o.worst_case = worst_case;
+          o.gamma_w = gamma_w;
+          j = certificate_json(certify(sc, o));
+        }
+        return to_python(j);
+      },
+      py::arg("scenario"), py::arg("worst_case") = true, py::arg("gamma_w") = py::none(),
+      "certificate.json's tree of `visforce certify`; use visforce.certify.");
+
+  m.def(
+      "_margins",
+      [](const Scenario& sc) {
+        std::optional<MarginsReport> r;
+        nlohmann::ordered_json j;
+        {
+          py::gil_scoped_release free;
+          r.emplace(margins(sc));
+          j = margins_json(sc, *r, scenario_to_json(sc));
+        }
+        return py::make_tuple(to_python(j), map_columns(r->map));
+      },
+      py::arg("scenario"), "(margins.json's tree, margins_map.csv's columns); use visforce.margins.");
+
+  m.def(
+      "_tune",
+      [](const Scenario& sc, const std::string& loop, const std::string& objective, std::optional<std::array<double, 2>> K_xi_bounds,
+         std::optional<std::array<double, 2>> K_p_bounds, std::optional<std::array<double, 2>> K_Fc_bounds, bool tune_K_Fc,
+         double target_latency) {
+        TuneOptions t;
+        t.loop = loop == "known" ? TargetVelocity::known : TargetVelocity::unknown;
+        t.objective = objective == "gamma" ? TuneObjective::gamma : TuneObjective::delay_margin;
+        // A bound not given keeps TuneOptions' default, as on the command line.
+        if (K_xi_bounds) t.K_xi_bounds = *K_xi_bounds;
+        if (K_p_bounds) t.K_p_bounds = *K_p_bounds;
+        if (K_Fc_bounds) t.K_Fc_bounds = *K_Fc_bounds;
+        t.tune_K_Fc = tune_K_Fc;
+        t.target_latency = target_latency;
+        if (t.objective == TuneObjective::delay_margin && sc.sensing) {
+          // The scenario's side of the rule, which visforce/_analysis.py cannot see; named as in Python.
+          const double max_latency = sc.margins.value_or(MarginsOptions{}).max_latency;
+          if (!(target_latency <= max_latency)) {
+            throw std::invalid_argument("target_latency = " + number_text(target_latency) +
+                                        ": must lie in (0, analysis.margins.max_latency = " + number_text(max_latency) +
+                                        "]");
+          }
+        }
+        std::optional<TuneResult> r;
+        nlohmann::ordered_json j;
+        {
+          py::gil_scoped_release free;
+          r.emplace(tune(sc, t));
+          j = tune_json(sc, t, *r);
+        }
+        // tradeoff.csv is written for a scenario with `sensing` only.
+        py::object tradeoff = sc.sensing ? py::object(tradeoff_columns(r->tradeoff)) : py::object(py::none());
+        return py::make_tuple(to_python(j), r->tuned, tradeoff);
+      },
+      py::arg("scenario"), py::arg("loop"), py::arg("objective"), py::arg("K_xi_bounds"), py::arg("K_p_bounds"),
+      py::arg("K_Fc_bounds"), py::arg("tune_K_Fc"), py::arg("target_latency"),
+      "(tune.json's tree, the tuned Scenario, tradeoff.csv's columns or None); use visforce.tune.");
+}
+
 }  // namespace visforce::python

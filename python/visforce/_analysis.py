@@ -1,4 +1,161 @@
-"""placeholder"""
-def certify(*a, **k): raise NotImplementedError
-def margins(*a, **k): raise NotImplementedError
-def tune(*a, **k): raise NotImplementedError
+"""visforce.certify, visforce.margins and visforce.tune: the files `visforce certify|margins|tune`
+write, as Python objects.
+
+Each returns a dict equal to the command line's JSON file read with json.load (same keys in the
+same order, same numbers to the last bit). What the command line writes beside it is an attribute
+of the returned dict: margins(...).map (margins_map.csv), tune(...).scenario (the tuned scenario's
+YAML) and tune(...).tradeoff (tradeoff.csv).
+"""
+
+import math
+import numbers
+from typing import Any, Dict, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _visforce
+from ._scenario_arg import ScenarioLike, as_scenario
+
+
+def _real(value: Any, name: str) -> float:
+    """`value` as a float; TypeError naming `name` for anything that is not a real number (bool neither)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} = {value!r}: must be a real number, not {type(value).__name__}")
+    return float(value)
+
+
+def _choice(value: Any, name: str, choices: Sequence[str]) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"{name} = {value!r}: must be a str, one of {', '.join(choices)}")
+    if value not in choices:
+        raise ValueError(f"{name} = {value!r}: must be one of {', '.join(choices)}")
+    return value
+
+
+def certify(scenario: ScenarioLike, worst_case: bool = True, gamma_w: Optional[float] = None) -> Dict[str, Any]:
+    """Certifies Theorems 1 and 2 for the scenario's known and unknown loops and the estimated loop's
+    two-channel inequality, as `visforce certify` does; returns certificate.json's content.
+
+    scenario: a Scenario or a scenario file's path. worst_case=False skips the worst-case search
+    (`--no-worst-case`). gamma_w: the estimated loop's gamma_w, finite and > 0 (`--gamma-w`); None
+    takes 1.01 x the known loop's gamma_min over the region.
+
+    The dict equals certificate.json read with json.load. The GIL is released while it computes.
+    Raises ValueError for a bad gamma_w or a scenario on the MuJoCo plant (the certificate is the
+    analytic model's), ScenarioError for an invalid scenario file.
+    """
+    if not isinstance(worst_case, bool):
+        raise TypeError(f"worst_case = {worst_case!r}: must be True or False")
+    if gamma_w is not None:
+        gamma_w = _real(gamma_w, "gamma_w")
+        if not (math.isfinite(gamma_w) and gamma_w > 0):
+            raise ValueError(f"gamma_w = {gamma_w!r}: must be finite and > 0")
+    return _visforce._certify(as_scenario(scenario), worst_case, gamma_w)
+
+
+class MarginsResult(dict):
+    """margins.json's content (a dict equal to the file read with json.load), with the map of
+    margins_map.csv as `.map`: {"camera_rate", "latency", "rho"}, float64 arrays of its rows (rates
+    outer, latencies inner, so rho.reshape(len(set(camera_rate)), -1) is the grid), rho NaN where the
+    file's field is empty (no common period)."""
+
+    map: Dict[str, np.ndarray]
+
+
+def margins(scenario: ScenarioLike) -> MarginsResult:
+    """Local stability of the sampled loop at its equilibrium, as `visforce margins` reports it: the
+    monodromy's spectral radius, the camera and force sensor delay margins, the control rate margin
+    and rho over camera rates x latencies (docs/margins.md).
+
+    Returns a MarginsResult: a dict equal to margins.json, with margins_map.csv's columns as `.map`.
+    The GIL is released while it computes. Raises ValueError for a scenario without a `sensing`
+    section, on the MuJoCo plant, or whose equilibrium or sampling period cannot be formed.
+    """
+    tree, rho_map = _visforce._margins(as_scenario(scenario))
+    result = MarginsResult(tree)
+    result.map = rho_map
+    return result
+
+
+class TuneResult(dict):
+    """tune.json's content (a dict equal to the file read with json.load), with what `visforce tune`
+    writes beside it: `.scenario`, the tuned Scenario (named <name>_tuned, the YAML file's), and
+    `.tradeoff`, tradeoff.csv's columns as numpy arrays (K_xi1, K_xi2, K_p1, K_p2, K_Fc1, K_Fc2, gamma,
+    rho, delay_margin as float64, NaN where the margin has no value; frontier as bool), or None for
+    a scenario without `sensing` (the command line writes no tradeoff.csv then)."""
+
+    scenario: "_visforce.Scenario"
+    tradeoff: Optional[Dict[str, np.ndarray]]
+
+
+_BOUND_KEYS = ("K_xi", "K_p", "K_Fc")
+
+
+def _bounds(bounds: Optional[Mapping[str, Tuple[float, float]]], tune_K_Fc: bool) -> Dict[str, Tuple[float, float]]:
+    if bounds is None:
+        return {}
+    if not isinstance(bounds, Mapping):
+        raise TypeError(f"bounds must be a dict such as {{'K_p': (0.1, 100)}}, not {type(bounds).__name__}")
+    out = {}
+    for key, pair in bounds.items():
+        if key not in _BOUND_KEYS:
+            raise ValueError(f"bounds[{key!r}]: unknown gain; must be one of {', '.join(_BOUND_KEYS)}")
+        if key == "K_Fc" and not tune_K_Fc:
+            raise ValueError("bounds['K_Fc'] is given but tune_K_Fc is False: K_Fc stays the scenario's")
+        name = f"bounds[{key!r}]"
+        is_pair = isinstance(pair, (Sequence, np.ndarray)) and not isinstance(pair, (str, bytes))
+        if not is_pair:
+            raise TypeError(f"{name} = {pair!r}: must be a pair (lo, hi)")
+        if len(pair) != 2:
+            raise ValueError(f"{name} = {pair!r}: must be a pair (lo, hi), not {len(pair)} values")
+        lo, hi = (_real(v, name) for v in pair)
+        # The command line's rule (--bounds): a log-scaled search needs 0 < lo <= hi.
+        if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo <= hi):
+            raise ValueError(f"{name} = ({lo!r}, {hi!r}): must satisfy 0 < lo <= hi, both finite")
+        out[key] = (lo, hi)
+    return out
+
+
+def tune(
+    scenario: ScenarioLike,
+    loop: str = "unknown",
+    bounds: Optional[Mapping[str, Tuple[float, float]]] = None,
+    objective: str = "gamma",
+    tune_K_Fc: bool = False,
+    target_latency: float = 0.1,
+) -> TuneResult:
+    """Chooses K_xi and K_p (and K_Fc with tune_K_Fc=True) as `visforce tune` does: minimising the
+    certified gamma over analysis.region (objective="gamma"), or maximising the sampled loop's camera
+    delay margin with that gamma <= analysis.gamma (objective="delay_margin", needs `sensing`).
+
+    loop: "unknown" (the implementable loop, default) or "known". bounds: {gain: (lo, hi)} for any of
+    "K_xi", "K_p", "K_Fc" with 0 < lo <= hi (default (0.1, 100) for K_xi and K_p, (0.001, 10) for
+    K_Fc); every element of the gain lies in it. target_latency [s]: delay_margin's first target, in
+    (0, analysis.margins.max_latency].
+
+    Returns a TuneResult: a dict equal to tune.json, with the tuned Scenario as `.scenario` and
+    tradeoff.csv's columns as `.tradeoff`. The GIL is released while it searches. Raises ValueError
+    naming the argument for a bad option, TypeError for a wrong type.
+    """
+    loop = _choice(loop, "loop", ("known", "unknown"))
+    objective = _choice(objective, "objective", ("gamma", "delay_margin"))
+    if not isinstance(tune_K_Fc, bool):
+        raise TypeError(f"tune_K_Fc = {tune_K_Fc!r}: must be True or False")
+    target_latency = _real(target_latency, "target_latency")
+    if not (math.isfinite(target_latency) and target_latency > 0):
+        raise ValueError(f"target_latency = {target_latency!r}: must be finite and > 0")
+    b = _bounds(bounds, tune_K_Fc)
+    tree, tuned, tradeoff = _visforce._tune(
+        as_scenario(scenario),
+        loop,
+        objective,
+        b.get("K_xi"),
+        b.get("K_p"),
+        b.get("K_Fc"),
+        tune_K_Fc,
+        target_latency,
+    )
+    result = TuneResult(tree)
+    result.scenario = tuned
+    result.tradeoff = tradeoff
+    return result

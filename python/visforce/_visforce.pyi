@@ -56,3 +56,28 @@ class _RunResult:
 
 def _run(scenario: Scenario) -> _RunResult: ...
 def _run_many(scenarios: Sequence[Scenario], threads: int = 0) -> List[_RunResult]: ...
+
+# --- analysis -----------------------------------------------------------------------------------
+
+def _certify(scenario: Scenario, worst_case: bool = True, gamma_w: Optional[float] = None) -> Dict[str, Any]: ...
+def _margins(scenario: Scenario) -> Tuple[Dict[str, Any], Dict[str, npt.NDArray[np.float64]]]: ...
+def _tune(
+    scenario: Scenario,
+    loop: str,
+    objective: str,
+    K_xi_bounds: Optional[Tuple[float, float]],
+    K_p_bounds: Optional[Tuple[float, float]],
+    K_Fc_bounds: Optional[Tuple[float, float]],
+    tune_K_Fc: bool,
+    target_latency: float,
+) -> Tuple[Dict[str, Any], Scenario, Optional[Dict[str, npt.NDArray[Any]]]]: ...
+
+# --- sweeps -------------------------------------------------------------------------------------
+
+def _sweep(
+    file: Union[str, os.PathLike[str]],
+    out: Union[str, os.PathLike[str]],
+    threads: int = 0,
+    shard: Optional[str] = None,
+    progress: Optional[Any] = None,
+) -> Tuple[Dict[str, npt.NDArray[Any]], int, int, float]: ...

@@ -1,0 +1,183 @@
+"""visforce.certify, visforce.margins and visforce.tune against the files of `visforce certify|margins|tune`."""
+
+import json
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import visforce
+from conftest import read_csv_exact, read_json, run_cli
+
+
+def same_tree(got, expected):
+    """Equal as dicts, and in the same key order: json.dumps of both is the same text (floats as
+    repr, the shortest text that reads back to the same double, so equal text is equal bits)."""
+    return got == expected and json.dumps(got) == json.dumps(expected)
+
+
+def same_column(got, expected):
+    """A numpy column equal to a read_csv_exact column, NaN where the file's field is empty."""
+    want = np.array([math.nan if v is None else v for v in expected])
+    return got.shape == want.shape and np.array_equal(got, want, equal_nan=True)
+
+
+# --- certify -------------------------------------------------------------------------------------
+
+
+def test_certify_equals_certificate_json(tmp_path, scenarios):
+    path = scenarios / "paper_l2_gain_a.yaml"
+    run_cli("certify", path, "--no-worst-case", "--out", tmp_path)
+    got = visforce.certify(path, worst_case=False)
+    assert same_tree(got, read_json(tmp_path / "certificate.json"))
+    # A Scenario is taken as well as a path, with the same result.
+    assert visforce.certify(visforce.Scenario.load(path), worst_case=False) == got
+
+
+def test_certify_gamma_w_equals_the_command_line(tmp_path, scenarios):
+    path = scenarios / "paper_l2_gain_a.yaml"
+    run_cli("certify", path, "--no-worst-case", "--gamma-w", "7.5", "--out", tmp_path)
+    got = visforce.certify(path, worst_case=False, gamma_w=7.5)
+    assert got["estimated"]["gamma_w"] == 7.5
+    assert same_tree(got, read_json(tmp_path / "certificate.json"))
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.nan, math.inf])
+def test_certify_refuses_a_bad_gamma_w(scenarios, bad):
+    with pytest.raises(ValueError, match=r"gamma_w = .*must be finite and > 0"):
+        visforce.certify(scenarios / "paper_l2_gain_a.yaml", worst_case=False, gamma_w=bad)
+
+
+def test_certify_refuses_wrong_types(scenarios):
+    with pytest.raises(TypeError, match="gamma_w"):
+        visforce.certify(scenarios / "paper_l2_gain_a.yaml", gamma_w="2")
+    with pytest.raises(TypeError, match="worst_case"):
+        visforce.certify(scenarios / "paper_l2_gain_a.yaml", worst_case=None)
+    with pytest.raises(TypeError, match="Scenario"):
+        visforce.certify(42)
+
+
+def test_certify_releases_the_gil(scenarios):
+    """A Python thread keeps counting while certify computes in C++.
+
+    The counter's count during certify is compared with its count during a sleep as long. Held, the
+    GIL stops the counter for the whole C++ call but a switch interval or two at its ends (measured:
+    a ratio of 0.02 to 0.03); released, the counter runs beside the call (measured: about 0.5 on two
+    busy cores). 0.2 lies between with room for load either way. The run is 50 s long so that the
+    call (about 0.3 s) dwarfs the switch interval (5 ms).
+    """
+    sc = visforce.Scenario.load(scenarios / "paper_l2_gain_a.yaml", overrides={"simulation.duration": 50.0})
+    count = [0]
+    stop = threading.Event()
+
+    def counter():
+        while not stop.is_set():
+            count[0] += 1
+
+    worker = threading.Thread(target=counter)
+    worker.start()
+    try:
+        start, t0 = count[0], time.perf_counter()
+        visforce.certify(sc, worst_case=False)
+        during, seconds = count[0] - start, time.perf_counter() - t0
+        start = count[0]
+        time.sleep(seconds)
+        idle = count[0] - start
+    finally:
+        stop.set()
+        worker.join()
+    assert idle > 0
+    assert during / idle > 0.2, f"counter advanced {during} times during certify, {idle} during a sleep as long"
+
+
+# --- margins -------------------------------------------------------------------------------------
+
+
+def test_margins_equal_margins_json_and_the_map(tmp_path, scenarios):
+    path = scenarios / "camera_30hz.yaml"
+    run_cli("margins", path, "--out", tmp_path)
+    got = visforce.margins(path)
+    assert isinstance(got, dict)
+    assert same_tree(dict(got), read_json(tmp_path / "margins.json"))
+    expected = read_csv_exact(tmp_path / "margins_map.csv")
+    assert list(got.map) == list(expected)
+    for name, column in expected.items():
+        assert got.map[name].dtype == np.float64
+        assert same_column(got.map[name], column), name
+
+
+def test_margins_needs_a_sensing_section(scenarios):
+    with pytest.raises(ValueError, match="sensing"):
+        visforce.margins(scenarios / "paper_l2_gain_a.yaml")
+
+
+# --- tune ----------------------------------------------------------------------------------------
+
+
+# Theorem 2 checked on a 13 x 27 grid of analysis.region rather than the scenarios' 61 x 131: the
+# same search (the command line's, on the same coarse region), about 20 times faster.
+COARSE = "analysis.region.n=[13,27]"
+
+
+def test_tune_equals_tune_json(tmp_path, scenarios):
+    path = scenarios / "paper_l2_gain_a.yaml"
+    run_cli("tune", path, "--set", COARSE, "--loop", "known", "--bounds", "K_xi=[1,10]", "K_p=[10,100]", "--out", tmp_path)
+    sc = visforce.Scenario.load(path, overrides=[COARSE])
+    got = visforce.tune(sc, loop="known", bounds={"K_xi": (1, 10), "K_p": [10, 100]})
+    assert same_tree(dict(got), read_json(tmp_path / "tune.json"))
+    assert got["after"]["K_p"] != got["before"]["K_p"]
+    # The tuned scenario is the YAML file the command line writes beside tune.json.
+    assert got.scenario.name == "paper_l2_gain_a_tuned"
+    assert got.scenario == visforce.Scenario.load(tmp_path / "paper_l2_gain_a_tuned.yaml")
+    assert got.scenario["controller.K_p"] == got["after"]["K_p"]
+    assert got.tradeoff is None  # no sensing: the command line writes no tradeoff.csv
+
+
+def test_tune_delay_margin_equals_tune_json_and_tradeoff_csv(tmp_path, scenarios):
+    path = scenarios / "camera_30hz.yaml"
+    run_cli("tune", path, "--set", COARSE, "--objective", "delay_margin", "--tune-K_Fc", "--bounds", "K_Fc=[0.01,5]",
+            "--target-latency", "0.05", "--out", tmp_path)
+    sc = visforce.Scenario.load(path, overrides=[COARSE])
+    got = visforce.tune(sc, objective="delay_margin", tune_K_Fc=True, bounds={"K_Fc": (0.01, 5)}, target_latency=0.05)
+    assert same_tree(dict(got), read_json(tmp_path / "tune.json"))
+    assert got["feasible"] and got["after"]["camera_delay_margin"] > got["before"]["camera_delay_margin"]
+    assert got.scenario == visforce.Scenario.load(tmp_path / "camera_30hz_tuned.yaml")
+    expected = read_csv_exact(tmp_path / "tradeoff.csv")
+    assert list(got.tradeoff) == list(expected)
+    for name, column in expected.items():
+        if name == "frontier":
+            assert got.tradeoff[name].dtype == np.bool_
+            assert list(got.tradeoff[name]) == [v == 1 for v in column]
+        else:
+            # tradeoff.csv holds the shortest text that reads back to each double: exact too.
+            assert same_column(got.tradeoff[name], column), name
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, message",
+    [
+        ({"loop": "estimated"}, ValueError, r"loop = 'estimated': must be one of known, unknown"),
+        ({"loop": 1}, TypeError, r"loop = 1"),
+        ({"objective": "speed"}, ValueError, r"objective = 'speed'"),
+        ({"bounds": {"K_p": (0, 10)}}, ValueError, r"bounds\['K_p'\] = \(0.0, 10.0\): must satisfy 0 < lo <= hi"),
+        ({"bounds": {"K_xi": (5, 1)}}, ValueError, r"bounds\['K_xi'\]"),
+        ({"bounds": {"K_xi": (1, math.inf)}}, ValueError, r"bounds\['K_xi'\]"),
+        ({"bounds": {"K_xi": (1, 2, 3)}}, ValueError, r"bounds\['K_xi'\].*pair"),
+        ({"bounds": {"K_xi": ("1", 2)}}, TypeError, r"bounds\['K_xi'\]"),
+        ({"bounds": {"K_q": (1, 2)}}, ValueError, r"bounds\['K_q'\]: unknown gain"),
+        ({"bounds": {"K_Fc": (0.1, 1)}}, ValueError, r"tune_K_Fc is False"),
+        ({"bounds": [(1, 2)]}, TypeError, r"bounds"),
+        ({"target_latency": -0.1}, ValueError, r"target_latency = -0.1"),
+        ({"objective": "delay_margin"}, ValueError, r"sensing: missing"),
+    ],
+)
+def test_tune_refuses_bad_options(scenarios, kwargs, error, message):
+    with pytest.raises(error, match=message):
+        visforce.tune(scenarios / "paper_l2_gain_a.yaml", **kwargs)
+
+
+def test_tune_target_latency_within_the_scenarios_max_latency(scenarios):
+    with pytest.raises(ValueError, match=r"target_latency = 5: must lie in \(0, analysis.margins.max_latency"):
+        visforce.tune(scenarios / "camera_30hz.yaml", objective="delay_margin", target_latency=5.0)
