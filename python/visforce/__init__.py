@@ -10,8 +10,9 @@ the long calls release the GIL.
     run.t, run.Fx, run.cy          # numpy views, one per trajectory.csv column
     run.summary["empirical_l2_gain"]
 
-Scenarios: Scenario, ScenarioError. Runs: run, run_many, Run. Analysis: certify, margins, tune,
-sweep. Building blocks for a loop of one's own: TwoLinkArm, Camera, Wall, PassivityController.
+Scenarios: Scenario, ScenarioError. Runs: run, run_many, Run. Analysis: certify, margins
+(MarginsResult), tune (TuneResult), sweep (SweepTable). Building blocks for a loop of one's own:
+TwoLinkArm, Camera, Wall, PassivityController.
 """
 
 from ._visforce import (  # noqa: F401
@@ -25,8 +26,8 @@ from ._visforce import (  # noqa: F401
     __version__,
 )
 from ._run import Run, run, run_many  # noqa: F401
-from ._analysis import certify, margins, tune  # noqa: F401
-from ._sweep import sweep  # noqa: F401
+from ._analysis import MarginsResult, TuneResult, certify, margins, tune  # noqa: F401
+from ._sweep import SweepTable, sweep  # noqa: F401
 
 __all__ = [
     "Scenario",
@@ -37,8 +38,11 @@ __all__ = [
     "run_many",
     "certify",
     "margins",
+    "MarginsResult",
     "tune",
+    "TuneResult",
     "sweep",
+    "SweepTable",
     "TwoLinkArm",
     "Camera",
     "Wall",

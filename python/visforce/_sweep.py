@@ -45,6 +45,19 @@ def _plain(value: Any) -> Any:
     raise TypeError(f"{value!r} ({type(value).__name__}) is not a str, number, bool, list or dict")
 
 
+def _write_atomically(path: str, text: str) -> None:
+    """`text` into `path` through a temporary name and a rename, as every visforce output is written."""
+    tmp = f"{path}.tmp.{os.getpid()}"
+    try:
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.remove(tmp)
+        raise
+
+
 def _write_sweep_dict(spec: Mapping[str, Any], folder: str) -> str:
     """Writes the dict form as folder/sweep.yaml (JSON, which is YAML) and returns its path."""
     spec = dict(spec)
@@ -61,11 +74,9 @@ def _write_sweep_dict(spec: Mapping[str, Any], folder: str) -> str:
     except ValueError as e:
         raise ValueError(f"a sweep dict's numbers must be finite: {e}") from None
     if isinstance(base, _visforce.Scenario):
-        with open(os.path.join(folder, "base.yaml"), "w") as f:
-            f.write(base.to_yaml())
+        _write_atomically(os.path.join(folder, "base.yaml"), base.to_yaml())
     path = os.path.join(folder, "sweep.yaml")
-    with open(path, "w") as f:
-        f.write(text + "\n")
+    _write_atomically(path, text + "\n")
     return path
 
 
