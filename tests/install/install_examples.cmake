@@ -229,9 +229,14 @@ if(PYTHON AND PYTHON_DIR)
   file(READ ${WORK_DIR}/run_analytic/summary.json summary)
   string(JSON q1 GET "${summary}" final q 0)
   string(JSON q2 GET "${summary}" final q 1)
-  run(OUT out COMMAND env -i PATH=/usr/bin:/bin PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
-      "import visforce; print('module', visforce.__file__); r = visforce.run('${scenario}'); print('final_q', '%.17g %.17g' % tuple(r.summary['final']['q']))"
-      WORKING_DIRECTORY ${WORK_DIR}/python-cwd)
+  # A file, not -c: a CMake list would split the program at its semicolons.
+  file(WRITE ${WORK_DIR}/python-cwd/check.py "import visforce
+print('module', visforce.__file__)
+run = visforce.run('${scenario}')
+print('final_q', '%.17g %.17g' % tuple(run.summary['final']['q']))
+")
+  run(OUT out COMMAND env -i PATH=/usr/bin:/bin PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON}
+      ${WORK_DIR}/python-cwd/check.py)
   value(module "${out}" module)
   value(py_q "${out}" final_q)
   if(NOT module STREQUAL "${package}/__init__.py")
