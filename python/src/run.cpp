@@ -1,4 +1,4 @@
-// visforce.run and visforce.run_many: run_scenario with the GIL released, the samples as one numpy block.
+// visforce.run and visforce.run_many: run_scenario with the GIL released, the samples seen through numpy views.
 #include <exception>
 #include <memory>
 #include <optional>
@@ -17,32 +17,50 @@
 namespace visforce::python {
 namespace {
 
-// One finished run: the scenario, the C++ result (kept for write()), and its trajectory as one
-// C-contiguous float64 block of (columns × samples), so that each column is a contiguous view.
+// One finished run: the scenario and the C++ result, whose samples the trajectory's arrays view.
 struct RunHandle {
   Scenario scenario;
   std::shared_ptr<const RunResult> result;
   std::vector<std::string> columns;
-  py::array_t<double> data;
+  std::vector<py::ssize_t> offsets;  // of each column's value within a LoopSample [bytes]
 };
 
-// Called with the GIL held (it makes the numpy block); fills it with the GIL released.
+// Runs `sc` (the GIL is released by the caller) and gives the samples +0 for −0, as the text has it.
+RunResult run_for_python(const Scenario& sc) {
+  RunResult r = run_scenario(sc);
+  clear_negative_zeros(r.simulation);
+  return r;
+}
+
 RunHandle make_handle(const Scenario& sc, RunResult&& r) {
   RunHandle h{sc, std::make_shared<const RunResult>(std::move(r)), {}, {}};
   const SimulationResult& sim = h.result->simulation;
   h.columns = trajectory_columns(sim);
-  const std::size_t nc = h.columns.size(), n = sim.samples.size();
-  h.data = py::array_t<double>({static_cast<py::ssize_t>(nc), static_cast<py::ssize_t>(n)});
-  double* out = h.data.mutable_data();
-  {
-    py::gil_scoped_release free;
-    std::vector<double> row(nc);
-    for (std::size_t k = 0; k < n; ++k) {
-      trajectory_row(sim, sim.samples[k], row.data());
-      for (std::size_t c = 0; c < nc; ++c) out[c * n + k] = row[c];
-    }
+  // The offsets are those of any sample: the samples are one array of one struct.
+  const LoopSample probe;
+  std::vector<const double*> values(h.columns.size());
+  trajectory_values(sim, probe, values.data());
+  for (const double* v : values) {
+    h.offsets.push_back(reinterpret_cast<const char*>(v) - reinterpret_cast<const char*>(&probe));
   }
   return h;
+}
+
+// A view of `shape` doubles from the samples' `offset`, kept alive by `owner` (the Python run).
+py::array samples_view(const RunHandle& h, const py::object& owner, py::ssize_t offset, bool pair) {
+  const auto& samples = h.result->simulation.samples;
+  const auto n = static_cast<py::ssize_t>(samples.size());
+  const auto stride = static_cast<py::ssize_t>(sizeof(LoopSample));
+  const char* first = samples.empty() ? nullptr : reinterpret_cast<const char*>(samples.data()) + offset;
+  std::vector<py::ssize_t> shape{n}, strides{stride};
+  if (pair) {
+    shape.push_back(2);
+    strides.push_back(static_cast<py::ssize_t>(sizeof(double)));
+  }
+  py::array view(py::dtype::of<double>(), shape, strides, reinterpret_cast<const double*>(first), owner);
+  // The samples are the run's record: no view may change them.
+  view.attr("flags").attr("writeable") = false;
+  return view;
 }
 
 py::list events_of(const SimulationResult& r) {
@@ -63,7 +81,25 @@ void bind_run(py::module_& m) {
   py::class_<RunHandle>(m, "_RunResult", "The compiled half of visforce.Run; use visforce.Run's attributes.")
       .def_readonly("scenario", &RunHandle::scenario, "The scenario that ran.")
       .def_readonly("columns", &RunHandle::columns, "trajectory.csv's columns, in order.")
-      .def_readonly("data", &RunHandle::data, "The trajectory, (columns x samples) float64.")
+      .def(
+          "column",
+          [](const py::object& self, std::size_t i) {
+            const auto& h = self.cast<const RunHandle&>();
+            if (i >= h.columns.size()) throw py::index_error("column " + std::to_string(i) + " of " + std::to_string(h.columns.size()));
+            return samples_view(h, self, h.offsets[i], false);
+          },
+          py::arg("i"), "Column i as a read-only float64 view of the run's samples, shape (samples,).")
+      .def(
+          "pair",
+          [](const py::object& self, std::size_t i) {
+            const auto& h = self.cast<const RunHandle&>();
+            if (i + 1 >= h.columns.size() || h.offsets[i + 1] != h.offsets[i] + static_cast<py::ssize_t>(sizeof(double))) {
+              throw py::value_error("columns " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                                    " are not the two elements of one vector");
+            }
+            return samples_view(h, self, h.offsets[i], true);
+          },
+          py::arg("i"), "Columns i and i + 1, the elements of one vector, as a read-only (samples, 2) view.")
       .def_property_readonly(
           "status", [](const RunHandle& h) { return to_string(h.result->simulation.status); }, "The run's status.")
       .def_property_readonly(
@@ -86,7 +122,7 @@ void bind_run(py::module_& m) {
         std::optional<RunResult> r;
         {
           py::gil_scoped_release free;
-          r.emplace(run_scenario(sc));
+          r.emplace(run_for_python(sc));
         }
         return make_handle(sc, std::move(*r));
       },
@@ -104,7 +140,7 @@ void bind_run(py::module_& m) {
           arena.execute([&] {
             tbb::parallel_for(std::size_t{0}, scenarios.size(), [&](std::size_t i) {
               try {
-                results[i].emplace(run_scenario(scenarios[i]));
+                results[i].emplace(run_for_python(scenarios[i]));
               } catch (...) {
                 errors[i] = std::current_exception();
               }

@@ -33,8 +33,9 @@ class Run:
     Every column of trajectory.csv is an attribute (run.t, run.q1, run.Fx, run.cy, ...; run.columns
     lists them in order), and pairs are (n, 2) arrays (run.q, run.dq, run.F, run.f, run.c, run.s,
     run.xi, run.u_d, run.tau, run.p_wc, run.p_wo, and run.s_used / run.p_wo_hat / run.dp_wo_hat when
-    the run has them). All are read-only views of one (columns x samples) float64 block that the run
-    owns (run.data): filled once from the C++ samples, never copied again.
+    the run has them). All are read-only views of the run's own samples in C++ (strided: one sample
+    is one struct), so nothing is copied; np.ascontiguousarray(run.Fx) gives a packed copy, and
+    run.data all columns as one (columns x samples) copy.
 
     run.summary is summary.json's content as a dict, run.events a list of {t, kind, detail},
     run.status "ok", "assumption_violated" or "failed", and run.write(folder) writes the files of
@@ -43,15 +44,14 @@ class Run:
 
     def __init__(self, result: "_visforce._RunResult"):
         self._result = result
-        data = result.data
-        data.flags.writeable = False
-        self._data = data
         self._index = {name: i for i, name in enumerate(result.columns)}
+        self._views = [result.column(i) for i in range(len(self._index))]
+        self._pairs: Dict[str, np.ndarray] = {}
 
     @property
     def data(self) -> np.ndarray:
-        """The whole trajectory, shape (len(columns), samples), row i is column columns[i]."""
-        return self._data
+        """Every column in one new C-contiguous float64 array of shape (len(columns), samples): a copy."""
+        return np.stack(self._views) if self._views else np.empty((0, 0))
 
     @property
     def columns(self) -> List[str]:
@@ -81,11 +81,12 @@ class Run:
     def __getattr__(self, name: str) -> np.ndarray:
         index = self.__dict__.get("_index", {})
         if name in index:
-            return self._data[index[name]]
+            return self._views[index[name]]
         pair = _PAIRS.get(name)
         if pair and pair[0] in index:
-            i = index[pair[0]]
-            return self._data[i : i + 2].T
+            if name not in self._pairs:
+                self._pairs[name] = self._result.pair(index[pair[0]])
+            return self._pairs[name]
         raise AttributeError(f"Run has no column or attribute {name!r} (columns: {', '.join(index)})")
 
     def __dir__(self):
@@ -93,11 +94,11 @@ class Run:
         return sorted(set(super().__dir__()) | set(self._index) | set(pairs))
 
     def __len__(self) -> int:
-        return self._data.shape[1]
+        return len(self._views[0]) if self._views else 0
 
     def as_dict(self) -> Dict[str, np.ndarray]:
         """{column: array} in trajectory.csv's order (views, no copies)."""
-        return {name: self._data[i] for name, i in self._index.items()}
+        return {name: self._views[i] for name, i in self._index.items()}
 
     def write(self, folder: Union[str, "os.PathLike[str]"], save_frames: bool = False) -> None:
         """Writes the files `visforce run --out folder` writes, byte for byte (the folder is made when missing)."""

@@ -43,7 +43,8 @@ class Scenario:
 class _RunResult:
     scenario: Scenario
     columns: List[str]
-    data: npt.NDArray[np.float64]
+    def column(self, i: int) -> npt.NDArray[np.float64]: ...
+    def pair(self, i: int) -> npt.NDArray[np.float64]: ...
     @property
     def status(self) -> str: ...
     @property

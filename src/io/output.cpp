@@ -90,25 +90,49 @@ std::vector<std::string> trajectory_columns(const SimulationResult& r) {
   return names;
 }
 
-void trajectory_row(const SimulationResult& r, const LoopSample& s, double* row) noexcept {
-  double* const first = row;
-  const double main[] = {s.t,       s.q[0],    s.q[1],   s.dq[0],  s.dq[1],  s.p_wc[0], s.p_wc[1], s.theta, s.p_wo[0],
-                         s.p_wo[1], s.F[0],    s.F[1],   s.f[0],   s.f[1],   s.c[0],    s.c[1],    s.s[0],  s.s[1],
-                         s.xi[0],   s.xi[1],   s.u_d[0], s.u_d[1], s.tau[0], s.tau[1],  s.V,       s.uv,    s.z_norm};
-  row = std::copy(std::begin(main), std::end(main), row);
+void trajectory_values(const SimulationResult& r, const LoopSample& s, const double** out) noexcept {
+  const double* const main[] = {&s.t,      &s.q[0],   &s.q[1],   &s.dq[0],  &s.dq[1], &s.p_wc[0], &s.p_wc[1],
+                                &s.theta,  &s.p_wo[0], &s.p_wo[1], &s.F[0],   &s.F[1],  &s.f[0],    &s.f[1],
+                                &s.c[0],   &s.c[1],   &s.s[0],   &s.s[1],   &s.xi[0], &s.xi[1],   &s.u_d[0],
+                                &s.u_d[1], &s.tau[0], &s.tau[1], &s.V,      &s.uv,    &s.z_norm};
+  out = std::copy(std::begin(main), std::end(main), out);
   if (r.sensing) {
-    *row++ = s.s_used[0];
-    *row++ = s.s_used[1];
-    *row++ = s.frame_age;
+    *out++ = &s.s_used[0];
+    *out++ = &s.s_used[1];
+    *out++ = &s.frame_age;
   }
   if (r.observer) {
-    *row++ = s.p_wo_hat[0];
-    *row++ = s.p_wo_hat[1];
-    *row++ = s.dp_wo_hat[0];
-    *row++ = s.dp_wo_hat[1];
+    *out++ = &s.p_wo_hat[0];
+    *out++ = &s.p_wo_hat[1];
+    *out++ = &s.dp_wo_hat[0];
+    *out++ = &s.dp_wo_hat[1];
   }
+}
+
+void trajectory_row(const SimulationResult& r, const LoopSample& s, double* row) noexcept {
+  std::array<const double*, kMaxTrajectoryColumns> values{};
+  trajectory_values(r, s, values.data());
+  const std::size_t n = trajectory_column_count(r);
   // −0 as +0, as the text prints it (x + 0.0 changes nothing else, NaN included).
-  for (double* v = first; v != row; ++v) *v += 0.0;
+  for (std::size_t i = 0; i < n; ++i) row[i] = *values[i] + 0.0;
+}
+
+void clear_negative_zeros(SimulationResult& r) noexcept {
+  if (r.samples.empty()) return;
+  // The columns' places in one sample hold for all: the samples are one array of one struct.
+  std::array<const double*, kMaxTrajectoryColumns> values{};
+  trajectory_values(r, r.samples.front(), values.data());
+  const std::size_t n = trajectory_column_count(r);
+  std::array<std::ptrdiff_t, kMaxTrajectoryColumns> offsets{};
+  auto* const front = reinterpret_cast<char*>(r.samples.data());
+  for (std::size_t i = 0; i < n; ++i) offsets[i] = reinterpret_cast<const char*>(values[i]) - front;
+  for (LoopSample& s : r.samples) {
+    char* const base = reinterpret_cast<char*>(&s);
+    for (std::size_t i = 0; i < n; ++i) {
+      double& v = *reinterpret_cast<double*>(base + offsets[i]);
+      if (v == 0.0) v = 0.0;  // written only where it is zero: −0 becomes +0, nothing else changes
+    }
+  }
 }
 
 std::string trajectory_csv(const SimulationResult& r) {

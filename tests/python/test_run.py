@@ -57,21 +57,38 @@ def test_the_mujoco_plant_from_python_equals_the_command_lines(scenarios, tmp_pa
     assert run.summary == read_json(tmp_path / "summary.json")
 
 
-def test_arrays_are_read_only_views_of_one_block(scenarios):
+def test_arrays_are_read_only_views_of_the_runs_samples(scenarios):
     run = visforce.run(scenarios / "camera_30hz.yaml")
-    assert run.data.shape == (len(run.columns), len(run))
-    assert run.data.dtype == np.float64 and run.data.flags.c_contiguous
-    # Views, not copies: each column shares the run's block.
-    assert np.shares_memory(run.Fx, run.data) and np.shares_memory(run.q, run.data)
-    np.testing.assert_array_equal(run.q, np.column_stack([run.q1, run.q2]))
-    np.testing.assert_array_equal(run.s_used[:, 1], run.s2_used)
+    # Views, not copies: no array owns its data, and a column's stride is that of one sample.
+    assert not run.Fx.flags.owndata and not run.q.flags.owndata
+    assert run.Fx.dtype == np.float64 and run.Fx.strides[0] == run.q.strides[0] > 8
+    assert run.q.shape == (len(run), 2)
+    np.testing.assert_array_equal(bits(run.q), bits(np.column_stack([run.q1, run.q2])))
+    np.testing.assert_array_equal(bits(run.s_used[:, 1]), bits(run.s2_used))
     with pytest.raises(ValueError, match="read-only"):
         run.Fx[0] = 0.0
+    with pytest.raises(ValueError, match="read-only"):
+        run.q[0, 1] = 0.0
+    # run.data is the one copy: every column, packed.
+    assert run.data.shape == (len(run.columns), len(run)) and run.data.flags.c_contiguous
+    np.testing.assert_array_equal(bits(run.data[run.columns.index("cy")]), bits(run.cy))
     assert list(run.as_dict()) == run.columns
     with pytest.raises(AttributeError, match="no column or attribute 'Fz'"):
         run.Fz
     assert not hasattr(visforce.run(scenarios / "paper_stability.yaml"), "s_used")  # a continuous run has none
     assert "frame_age" in dir(run)
+
+
+def test_a_view_keeps_its_run_alive(scenarios):
+    import gc
+
+    expected = visforce.run(scenarios / "paper_stability.yaml").Fx.copy()
+    Fx = visforce.run(scenarios / "paper_stability.yaml").Fx  # the Run itself is gone at once
+    q = visforce.run(scenarios / "paper_stability.yaml").q
+    gc.collect()
+    visforce.run(scenarios / "paper_l2_gain_a.yaml")  # reuses freed memory, were the samples freed
+    np.testing.assert_array_equal(bits(Fx), bits(expected))
+    assert np.isfinite(q).all()
 
 
 def test_a_failing_assumption_is_a_status_not_an_exception(scenarios):

@@ -27,10 +27,16 @@ inline constexpr const char* kObserverTrajectoryColumns = ",xo_hat,yo_hat,vxo_ha
 /// The columns of `result`'s trajectory.csv, in order: kTrajectoryHeader's, then the sampled and
 /// the observer's columns when the run has them.
 std::vector<std::string> trajectory_columns(const SimulationResult& result);
-/// One sample's row of trajectory.csv as numbers, into `row` (trajectory_columns(result).size()
-/// of them): the values the CSV prints (−0 as +0), so that the text and the arrays built from this
-/// agree bit for bit. Allocation-free.
+/// Where one sample's trajectory.csv values live, in column order, into `out`
+/// (trajectory_columns(result).size() pointers into `sample`): the one table of the columns, which
+/// the text and the Python package's views of the samples both read. Allocation-free.
+void trajectory_values(const SimulationResult& result, const LoopSample& sample, const double** out) noexcept;
+/// One sample's row of trajectory.csv as numbers, into `row`: the values the text prints, −0 as +0.
 void trajectory_row(const SimulationResult& result, const LoopSample& sample, double* row) noexcept;
+/// Writes +0 over every −0 among the samples' trajectory.csv values, the one change the text makes
+/// (it prints −0 as 0), so that the samples then hold what trajectory.csv reads back as, bit for bit.
+/// Nothing else changes, and neither does the text.
+void clear_negative_zeros(SimulationResult& result) noexcept;
 
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string trajectory_csv(const SimulationResult& result);
