@@ -3,7 +3,7 @@
     PYTHONPATH=build-bench/python python3 bench/python/bench_run.py [bench/results.json]
 
 The C++ figure is BM_PaperStabilityRunScenario's median from Google Benchmark's JSON output (make
-bench writes it first); the Python figure is the median of visforce.run over as many calls. The
+bench writes it first); the Python figure is the median of visforce.run over 150 calls. The
 difference is what the package adds: the GIL's release, the (columns x samples) numpy block filled
 from the samples, the Run object. No per-sample Python object is made.
 """
@@ -19,7 +19,7 @@ import visforce
 SOURCE = pathlib.Path(__file__).resolve().parents[2]
 
 
-def median_seconds(call, repeats=50):
+def median_seconds(call, repeats=150):
     call()  # warm: the first call loads and allocates
     times = []
     for _ in range(repeats):
@@ -38,7 +38,7 @@ def main():
         for b in json.loads(results.read_text())["benchmarks"]:
             if b["name"] == "BM_PaperStabilityRunScenario_median":
                 cxx_ms = b["real_time"] if b["time_unit"] == "ms" else None
-    print(f"visforce.run(paper_stability) from Python: {python_s * 1e3:.3f} ms (median of 50)")
+    print(f"visforce.run(paper_stability) from Python: {python_s * 1e3:.3f} ms (median of 150)")
     if cxx_ms is None:
         print(f"  C++ run_scenario: no BM_PaperStabilityRunScenario_median in {results}; run make bench")
         return 0
