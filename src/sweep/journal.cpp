@@ -46,15 +46,40 @@ Journal Journal::open(const fs::path& path, const SweepSpec& spec, const SweepSh
                                 " belongs to another sweep (a different sweep file, base scenario or shard): "
                                 "remove the folder or choose another --out");
   }
-  std::size_t pos = header.size(), complete = header.size();
+  // Every complete line must be a row of this shard, once: a line that is not one means the file
+  // was changed by something other than visforce, and its rows are not merged on trust.
+  const std::size_t fields = sweep_columns(spec).size();
+  std::map<std::size_t, std::size_t> line_of;  // run index -> its line in the file
+  std::size_t pos = header.size(), complete = header.size(), line_number = 1;
+  auto refuse = [&](std::string_view line, const std::string& why) {
+    std::string shown(line.substr(0, 60));
+    if (line.size() > 60) shown += "...";
+    throw std::invalid_argument(path.string() + ":" + std::to_string(line_number) + ": " + why + ": \"" + shown +
+                                "\"; the journal was not written by this sweep as it stands: remove the line (or the "
+                                "folder, to start again)");
+  };
   while (pos < text.size()) {
     const auto nl = text.find('\n', pos);
     if (nl == std::string::npos) break;  // a row cut short by a kill: run it again
+    ++line_number;
     const std::string_view line(text.data() + pos, nl - pos);
     std::size_t index = 0;
-    if (row_index(line, index) && index < spec.run_count() && shard.contains(index)) {
-      done.emplace(index, std::string(line) + "\n");
+    if (!row_index(line, index)) refuse(line, "not a row (a row starts with its run index)");
+    if (index >= spec.run_count()) {
+      refuse(line, "run " + std::to_string(index) + " is outside the sweep's " + std::to_string(spec.run_count()) + " runs");
     }
+    if (!shard.contains(index)) {
+      refuse(line, "run " + std::to_string(index) + " is not in shard " + std::to_string(shard.index) + "/" +
+                       std::to_string(shard.count));
+    }
+    if (const std::size_t n = csv_field_count(line); n != fields) {
+      refuse(line, n == 0 ? std::string("not a CSV row (a quote is not closed)")
+                          : std::to_string(n) + " fields, where this sweep's rows have " + std::to_string(fields));
+    }
+    if (const auto [it, fresh] = line_of.emplace(index, line_number); !fresh) {
+      refuse(line, "run " + std::to_string(index) + " again (first on line " + std::to_string(it->second) + ")");
+    }
+    done.emplace(index, std::string(line) + "\n");
     pos = nl + 1;
     complete = pos;
   }

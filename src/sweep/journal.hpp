@@ -16,9 +16,12 @@ namespace visforce::sweep_detail {
 class Journal {
  public:
   /// Opens (creating or checking) the journal at `path`, puts the finished rows of this shard read
-  /// back from it into `done` (by run index) and drops a partly written last line. Throws
-  /// std::invalid_argument when it belongs to another sweep or shard, std::runtime_error when it
-  /// cannot be opened, read, written or truncated.
+  /// back from it into `done` (by run index) and drops a partly written last line, which is run
+  /// again. Throws std::invalid_argument, naming the file and the line, when it belongs to another
+  /// sweep or shard, or when a complete line is not a row of this shard (not a row, a run outside
+  /// the sweep or the shard, the wrong number of fields, a run twice): such a journal was changed by
+  /// something else, and its rows are not merged. std::runtime_error when it cannot be opened, read,
+  /// written or truncated.
   static Journal open(const std::filesystem::path& path, const SweepSpec& spec, const SweepShard& shard,
                       std::map<std::size_t, std::string>& done);
 

@@ -15,6 +15,7 @@
 #include "sweep/columns.hpp"
 #include "sweep/draws.hpp"
 #include "sweep/journal.hpp"
+#include "sweep/lock.hpp"
 #include "sweep/text.hpp"
 #include "visforce/analysis/certify.hpp"
 #include "visforce/io/output.hpp"
@@ -99,6 +100,7 @@ std::string sweep_row(const SweepSpec& spec, std::size_t index) {
 SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   fs::create_directories(o.out);
+  const FolderLock folder_lock(o.out);  // before the journal: a second sweep on the folder reads nothing
   std::map<std::size_t, std::string> done;
   Journal journal = Journal::open(o.out / "sweep.journal", spec, o.shard, done);
 

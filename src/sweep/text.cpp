@@ -35,6 +35,35 @@ void append_field(std::string& out, std::string_view v) {
   out += '"';
 }
 
+std::size_t csv_field_count(std::string_view line) {
+  std::size_t fields = 1;
+  bool quoted = false, field_start = true, closed = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c != '"') continue;
+      if (i + 1 < line.size() && line[i + 1] == '"') {
+        ++i;  // a doubled quote inside the field
+      } else {
+        quoted = false;
+        closed = true;
+      }
+    } else if (c == ',') {
+      ++fields;
+      field_start = true;
+      closed = false;
+      continue;
+    } else if (c == '"') {
+      if (!field_start) return 0;
+      quoted = true;
+    } else if (closed) {
+      return 0;  // text after a field's closing quote
+    }
+    field_start = false;
+  }
+  return quoted ? 0 : fields;
+}
+
 bool row_index(std::string_view line, std::size_t& index) {
   const auto comma = line.find(',');
   if (comma == std::string_view::npos || comma == 0) return false;

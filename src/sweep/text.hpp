@@ -14,6 +14,10 @@ std::string read_text(const std::filesystem::path& path);
 /// breaks become spaces so that every row is one line.
 void append_field(std::string& out, std::string_view v);
 
+/// The number of fields of one CSV line as append_field writes them (RFC 4180 quoting); 0 when a
+/// quoted field is not closed or a quote stands inside an unquoted field.
+std::size_t csv_field_count(std::string_view line);
+
 /// The run index at the start of a row of sweep.csv or the journal; false when the line is not a row.
 bool row_index(std::string_view line, std::size_t& index);
 

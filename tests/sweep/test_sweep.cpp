@@ -32,6 +32,7 @@ using visforce::test::kGainA;
 using visforce::test::lines;
 using visforce::test::read_text;
 using visforce::test::small_sweep;
+using visforce::test::write_text;
 using visforce::test::SweepTest;
 
 // The fields of one CSV row (RFC 4180 quoting, as sweep.csv writes it).
@@ -264,6 +265,58 @@ TEST_F(SweepTest, KilledAndRestartedSweepEqualsAnUninterruptedOne) {
   ASSERT_EQ(run({"sweep", f.string(), "--out", out.string()}), 0) << err_;
   EXPECT_NE(out_.find("300 resumed"), std::string::npos) << out_;
   EXPECT_EQ(read_text(out / "sweep.csv"), whole);
+}
+
+// A second `visforce sweep` on a folder in use is refused at once, naming the holder's process id;
+// once the first has ended (killed here), the folder is free again and the sweep resumes.
+TEST_F(SweepTest, ASecondSweepOnAFolderInUseIsRefusedAtOnce) {
+  // 1,000 runs on one thread: seconds, so that the first is still running when the second starts.
+  const fs::path f = write_sweep(small_sweep(500));
+  const fs::path out = root() / "busy";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string log = (root() / "busy.log").string();
+    std::freopen(log.c_str(), "w", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    ::execl(kCli.c_str(), kCli.c_str(), "sweep", f.c_str(), "--out", out.c_str(), "--threads", "1",
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  // Wait until the first holds the lock (its process id is in the file) and has rows in its journal.
+  const std::string holder = std::to_string(pid) + "\n";
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (fs::exists(out / "sweep.lock") && read_text(out / "sweep.lock") == holder && fs::exists(out / "sweep.journal") &&
+        lines(read_text(out / "sweep.journal")).size() >= 3) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const int second = run({"sweep", f.string(), "--out", out.string()});
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the first sweep finished before the second started";
+  EXPECT_EQ(second, 2) << err_;
+  EXPECT_NE(err_.find("is in use by another visforce sweep (process " + std::to_string(pid) + ","), std::string::npos)
+      << err_;
+  EXPECT_FALSE(fs::exists(out / "sweep.csv"));
+  ASSERT_EQ(run({"sweep", f.string(), "--out", out.string(), "--threads", "2"}), 0) << err_;
+  EXPECT_NE(out_.find("resumed"), std::string::npos) << out_;
+}
+
+// A journal edited by something else is refused with exit 2; the file's line is named.
+TEST_F(SweepTest, AJournalWithAForeignLineIsRefused) {
+  const fs::path f = write_sweep(small_sweep(2));
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "edited"}), 0) << err_;
+  const fs::path journal = root() / "edited" / "sweep.journal";
+  const auto rows = lines(read_text(journal));
+  ASSERT_EQ(rows.size(), 5u);  // the header and 4 runs
+  write_text(journal, rows[0] + "\n" + rows[1] + "\n" + rows[1] + "\n");
+  EXPECT_EQ(run({"sweep", f.string(), "--out", "edited"}), 2);
+  EXPECT_NE(err_.find("sweep.journal:3: run"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("again (first on line 2)"), std::string::npos) << err_;
 }
 
 TEST_F(SweepTest, AnotherSweepsJournalIsRefused) {

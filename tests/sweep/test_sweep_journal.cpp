@@ -1,5 +1,6 @@
 // The sweep journal and the descriptor it holds: rows read back on resume, a row cut short by a
-// kill dropped, another sweep's journal refused, and no descriptor left open on any way out.
+// kill dropped, another sweep's journal and any line that is not a row of this shard refused, and
+// no descriptor left open on any way out; the folder's lock.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "sweep/journal.hpp"
+#include "sweep/lock.hpp"
 #include "sweep/unique_fd.hpp"
 #include "text_files.hpp"
 
@@ -19,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using visforce::SweepShard;
 using visforce::SweepSpec;
+using visforce::sweep_detail::FolderLock;
 using visforce::sweep_detail::Journal;
 using visforce::sweep_detail::UniqueFd;
 using visforce::test::read_text;
@@ -44,6 +47,11 @@ SweepSpec spec_of(const std::string& identity, std::size_t runs) {
   s.identity = identity;
   s.runs_per_point = runs;  // no grid: run_count() = runs
   return s;
+}
+
+// A row of `spec` for run `index`: its index, empty fields, and `tag` as the message.
+std::string row(const SweepSpec& spec, std::size_t index, const std::string& tag) {
+  return std::to_string(index) + std::string(visforce::sweep_columns(spec).size() - 1, ',') + tag + "\n";
 }
 
 TEST(UniqueFd, ClosesOnDestructionAndOnReassignmentMovesLeaveNothingBehind) {
@@ -76,25 +84,88 @@ TEST(Journal, ReadsBackTheShardsRowsAndDropsARowCutShort) {
   const fs::path path = dir / "sweep.journal";
   const SweepSpec spec = spec_of("0123456789abcdef", 6);
   const SweepShard shard{2, 2};  // runs 1, 3, 5
+  const std::string r1 = row(spec, 1, "a"), r3 = row(spec, 3, "\"b, with a comma\""), r5 = row(spec, 5, "c");
   std::map<std::size_t, std::string> done;
   {
     Journal j = Journal::open(path, spec, shard, done);
     EXPECT_TRUE(done.empty());
-    j.append("3,b\n");
-    j.append("1,a\n");
+    j.append(r3);
+    j.append(r1);
     j.sync();
   }
   const std::string header = "# visforce sweep journal 0123456789abcdef shard 2/2 runs 6\n";
-  ASSERT_EQ(read_text(path), header + "3,b\n1,a\n");
-  // A kill in the middle of a write: the last row is cut short.
-  write_text(path, header + "3,b\n1,a\n4,not this shard\n5,cut sho");
+  ASSERT_EQ(read_text(path), header + r3 + r1);
+  // A kill in the middle of a write: the last row is cut short, and is dropped to be run again.
+  write_text(path, header + r3 + r1 + r5.substr(0, 7));
   {
     Journal j = Journal::open(path, spec, shard, done);
-    const std::map<std::size_t, std::string> expect = {{1, "1,a\n"}, {3, "3,b\n"}};
+    const std::map<std::size_t, std::string> expect = {{1, r1}, {3, r3}};
     EXPECT_EQ(done, expect);
-    j.append("5,c\n");
+    j.append(r5);
   }
-  EXPECT_EQ(read_text(path), header + "3,b\n1,a\n4,not this shard\n5,c\n");
+  EXPECT_EQ(read_text(path), header + r3 + r1 + r5);
+  fs::remove_all(dir);
+}
+
+// Each line that is not a row of this shard stops the start with the file, its line and the reason,
+// and nothing of the journal is taken (nor changed: a refused journal is left as it was).
+TEST(Journal, ALineThatIsNotARowOfThisShardIsRefusedNamingItsLine) {
+  const fs::path dir = scratch("refused");
+  fs::create_directories(dir);
+  const fs::path path = dir / "sweep.journal";
+  const SweepSpec spec = spec_of("0123456789abcdef", 6);
+  const SweepShard shard{2, 2};  // runs 1, 3, 5
+  const std::string header = "# visforce sweep journal 0123456789abcdef shard 2/2 runs 6\n";
+  const std::string good = row(spec, 1, "a");
+  struct Case {
+    std::string line, words;
+  };
+  const std::vector<Case> cases = {
+      {"garbage here\n", "not a row"},
+      {"\n", "not a row"},
+      {row(spec, 4, "x"), "not in shard 2/2"},
+      {row(spec, 7, "x"), "outside the sweep's 6 runs"},
+      {"3,too,few\n", "3 fields, where this sweep's rows have"},
+      {row(spec, 3, "x").insert(2, ","), "fields, where this sweep's rows have"},
+      {row(spec, 3, "\"never closed"), "a quote is not closed"},
+      {good, "run 1 again (first on line 2)"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = header + good + c.line + row(spec, 5, "after");
+    write_text(path, text);
+    std::map<std::size_t, std::string> done;
+    try {
+      (void)Journal::open(path, spec, shard, done);
+      ADD_FAILURE() << "accepted: " << c.line;
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path.string() + ":3: "), std::string::npos) << what;
+      EXPECT_NE(what.find(c.words), std::string::npos) << what;
+    }
+    EXPECT_TRUE(done.empty() || done.size() == 1u);  // at most the good line before it, never merged
+    EXPECT_EQ(read_text(path), text);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(FolderLock, ASecondLockOnTheFolderIsRefusedNamingTheHoldersProcess) {
+  const fs::path dir = scratch("lock");
+  fs::create_directories(dir);
+  {
+    const FolderLock first(dir);
+    EXPECT_EQ(read_text(dir / "sweep.lock"), std::to_string(::getpid()) + "\n");
+    // flock belongs to the open file: a second open, even in this process, is refused at once.
+    try {
+      const FolderLock second(dir);
+      ADD_FAILURE() << "a second lock was taken";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("in use by another visforce sweep (process " + std::to_string(::getpid())), std::string::npos)
+          << what;
+    }
+  }
+  // Released with its holder: the folder can be locked again.
+  EXPECT_NO_THROW(FolderLock again(dir));
   fs::remove_all(dir);
 }
 

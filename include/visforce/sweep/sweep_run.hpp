@@ -49,7 +49,9 @@ struct SweepOptions {
 /// `sweep.journal`, so a sweep killed at any moment and started again with the same arguments
 /// runs only what is missing; at the end `sweep.csv` (rows in run order) and `sweep.json` (what
 /// sweep-merge needs) are written atomically. The output does not depend on the thread count.
-/// Throws std::invalid_argument when the folder holds another sweep's journal.
+/// Throws std::invalid_argument when another sweep runs in the folder (its sweep.lock is held), when
+/// the folder holds another sweep's journal, or when a complete line of the journal is not a row of
+/// this sweep's shard (the message names the line; nothing of such a journal is merged).
 SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& options);
 
 /// Joins the outputs of the N shards of one sweep (their folders, in any order) into `out`'s
