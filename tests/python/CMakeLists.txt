@@ -5,7 +5,8 @@ foreach(file IN LISTS python_tests)
   get_filename_component(stem ${file} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${stem})
   add_test(NAME python.${name}
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${CMAKE_CURRENT_SOURCE_DIR}/pytest.ini
+            --confcutdir=${CMAKE_CURRENT_SOURCE_DIR} ${file}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python.${name} PROPERTIES
     LABELS python TIMEOUT 600

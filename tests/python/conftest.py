@@ -7,7 +7,8 @@ import subprocess
 
 import pytest
 
-SOURCE = pathlib.Path(os.environ.get("VISFORCE_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+# The tree this file is in (tests/python/ of it), unless ctest says where it is.
+SOURCE = pathlib.Path(os.environ.get("VISFORCE_SOURCE_DIR") or pathlib.Path(__file__).resolve().parent.parent.parent)
 CLI = os.environ.get("VISFORCE_CLI", str(SOURCE / "build" / "visforce"))
 
 
