@@ -223,6 +223,19 @@ TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
   EXPECT_NE(mujoco["message"].find("not certified: simulation.plant = mujoco"), std::string::npos) << rows[2];
 }
 
+// `visforce sweep FILE --out OUT --threads 1` in a child process writing to `log`; its process id.
+pid_t start_sweep(const fs::path& file, const fs::path& out, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    ::execl(kCli.c_str(), kCli.c_str(), "sweep", file.c_str(), "--out", out.c_str(), "--threads", "1",
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  return pid;
+}
+
 TEST_F(SweepTest, KilledAndRestartedSweepEqualsAnUninterruptedOne) {
   const fs::path f = write_sweep(small_sweep(150));
   ASSERT_EQ(run({"sweep", f.string(), "--out", "whole", "--threads", "2"}), 0) << err_;
@@ -231,16 +244,8 @@ TEST_F(SweepTest, KilledAndRestartedSweepEqualsAnUninterruptedOne) {
 
   const fs::path out = root() / "killed";
   const fs::path journal = out / "sweep.journal";
-  const pid_t pid = ::fork();
+  const pid_t pid = start_sweep(f, out, root() / "killed.log");
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string log = (root() / "killed.log").string();
-    std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    ::execl(kCli.c_str(), kCli.c_str(), "sweep", f.c_str(), "--out", out.c_str(), "--threads", "1",
-            static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
   // Kill it once a few rows are in the journal (polling; the sweep takes far longer than that).
   std::size_t seen = 0;
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -273,16 +278,8 @@ TEST_F(SweepTest, ASecondSweepOnAFolderInUseIsRefusedAtOnce) {
   // 1,000 runs on one thread: seconds, so that the first is still running when the second starts.
   const fs::path f = write_sweep(small_sweep(500));
   const fs::path out = root() / "busy";
-  const pid_t pid = ::fork();
+  const pid_t pid = start_sweep(f, out, root() / "busy.log");
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string log = (root() / "busy.log").string();
-    std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    ::execl(kCli.c_str(), kCli.c_str(), "sweep", f.c_str(), "--out", out.c_str(), "--threads", "1",
-            static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
   // Wait until the first holds the lock (its process id is in the file) and has rows in its journal.
   const std::string holder = std::to_string(pid) + "\n";
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
