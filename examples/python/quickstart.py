@@ -1,4 +1,4 @@
-"""visforce from Python in twenty lines: load a scenario, run it, change a gain, run again, plot.
+"""visforce from Python in a few lines: load a scenario, run it, change a gain, run again, plot.
 
     python3 examples/python/quickstart.py [figure.png]
 """

@@ -22,7 +22,7 @@ struct RunHandle {
   Scenario scenario;
   std::shared_ptr<const RunResult> result;
   std::vector<std::string> columns;
-  std::vector<py::ssize_t> offsets;  // of each column's value within a LoopSample [bytes]
+  std::vector<std::ptrdiff_t> offsets;  // of each column's value within a LoopSample [bytes]
 };
 
 // Runs `sc` (the GIL is released by the caller) and gives the samples +0 for −0, as the text has it.
@@ -36,18 +36,13 @@ RunHandle make_handle(const Scenario& sc, RunResult&& r) {
   RunHandle h{sc, std::make_shared<const RunResult>(std::move(r)), {}, {}};
   const SimulationResult& sim = h.result->simulation;
   h.columns = trajectory_columns(sim);
-  // The offsets are those of any sample: the samples are one array of one struct.
-  const LoopSample probe;
-  std::vector<const double*> values(h.columns.size());
-  trajectory_values(sim, probe, values.data());
-  for (const double* v : values) {
-    h.offsets.push_back(reinterpret_cast<const char*>(v) - reinterpret_cast<const char*>(&probe));
-  }
+  h.offsets.resize(h.columns.size());
+  trajectory_offsets(sim, h.offsets.data());
   return h;
 }
 
 // A view of `shape` doubles from the samples' `offset`, kept alive by `owner` (the Python run).
-py::array samples_view(const RunHandle& h, const py::object& owner, py::ssize_t offset, bool pair) {
+py::array samples_view(const RunHandle& h, const py::object& owner, std::ptrdiff_t offset, bool pair) {
   const auto& samples = h.result->simulation.samples;
   const auto n = static_cast<py::ssize_t>(samples.size());
   const auto stride = static_cast<py::ssize_t>(sizeof(LoopSample));
@@ -93,7 +88,7 @@ void bind_run(py::module_& m) {
           "pair",
           [](const py::object& self, std::size_t i) {
             const auto& h = self.cast<const RunHandle&>();
-            if (i + 1 >= h.columns.size() || h.offsets[i + 1] != h.offsets[i] + static_cast<py::ssize_t>(sizeof(double))) {
+            if (i + 1 >= h.columns.size() || h.offsets[i + 1] != h.offsets[i] + static_cast<std::ptrdiff_t>(sizeof(double))) {
               throw py::value_error("columns " + std::to_string(i) + " and " + std::to_string(i + 1) +
                                     " are not the two elements of one vector");
             }

@@ -117,15 +117,21 @@ void trajectory_row(const SimulationResult& r, const LoopSample& s, double* row)
   for (std::size_t i = 0; i < n; ++i) row[i] = *values[i] + 0.0;
 }
 
-void clear_negative_zeros(SimulationResult& r) noexcept {
-  if (r.samples.empty()) return;
+std::size_t trajectory_offsets(const SimulationResult& r, std::ptrdiff_t* out) noexcept {
   // The columns' places in one sample hold for all: the samples are one array of one struct.
+  const LoopSample probe;
   std::array<const double*, kMaxTrajectoryColumns> values{};
-  trajectory_values(r, r.samples.front(), values.data());
+  trajectory_values(r, probe, values.data());
   const std::size_t n = trajectory_column_count(r);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = reinterpret_cast<const char*>(values[i]) - reinterpret_cast<const char*>(&probe);
+  }
+  return n;
+}
+
+void clear_negative_zeros(SimulationResult& r) noexcept {
   std::array<std::ptrdiff_t, kMaxTrajectoryColumns> offsets{};
-  auto* const front = reinterpret_cast<char*>(r.samples.data());
-  for (std::size_t i = 0; i < n; ++i) offsets[i] = reinterpret_cast<const char*>(values[i]) - front;
+  const std::size_t n = trajectory_offsets(r, offsets.data());
   for (LoopSample& s : r.samples) {
     char* const base = reinterpret_cast<char*>(&s);
     for (std::size_t i = 0; i < n; ++i) {

@@ -31,6 +31,9 @@ std::vector<std::string> trajectory_columns(const SimulationResult& result);
 /// (trajectory_columns(result).size() pointers into `sample`): the one table of the columns, which
 /// the text and the Python package's views of the samples both read. Allocation-free.
 void trajectory_values(const SimulationResult& result, const LoopSample& sample, const double** out) noexcept;
+/// The same places as byte offsets within a LoopSample, into `out` (trajectory_columns(result).size()
+/// of them); returns their count. They hold for every sample of `result`.
+std::size_t trajectory_offsets(const SimulationResult& result, std::ptrdiff_t* out) noexcept;
 /// One sample's row of trajectory.csv as numbers, into `row`: the values the text prints, −0 as +0.
 void trajectory_row(const SimulationResult& result, const LoopSample& sample, double* row) noexcept;
 /// Writes +0 over every −0 among the samples' trajectory.csv values, the one change the text makes
