@@ -5,7 +5,8 @@
 #                    the stability margins of both gain sets at 30 Hz and their map, and vision_30hz on
 #                    the rendered camera (MuJoCo's offscreen renderer, OpenCV's detector) with its video
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
-# Both use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
+#   make test-slurm  the README's Slurm job array on a single-node Slurm started for the test (tests/slurm/)
+# They use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
 BUILD ?= build
 CMAKE_FLAGS ?=
@@ -13,7 +14,7 @@ CMAKE_FLAGS ?=
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
 TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
 
-.PHONY: all deps build test test-sanitize reproduce bench clean
+.PHONY: all deps build test test-sanitize test-slurm reproduce bench clean
 
 all: build
 
@@ -40,6 +41,12 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
+
+# The README's Slurm job array and merge (examples/slurm/) on a single-node Slurm started in a
+# temporary folder; needs only the command.
+test-slurm: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
+	VISFORCE_CLI=$(BUILD)/visforce bash tests/slurm/test_slurm.sh
 
 # Only the command it runs: the tests are `make test`'s.
 reproduce: deps $(BUILD)/CMakeCache.txt
