@@ -147,15 +147,15 @@ expect_done() {  # every task of the job completed with status 0
   bad=$(scontrol -o show job "$1" | grep -v 'JobState=COMPLETED .*ExitCode=0:0' || true)
   [ -z "$bad" ] || fail "job $1 did not complete: $bad"
 }
-rows() { echo $(($(wc -l <"$1") - 1)); }  # a journal's complete rows (its first line is the header)
+rows() { echo $(($(wc -l <"$1") - 1)); }  # complete rows of a journal or sweep.csv (below its header)
 same() {  # the merged sweep.csv and sweep.json are the one-machine sweep's, byte for byte
   cmp "$tmp/one/sweep.csv" "$1/sweep.csv" || fail "$1/sweep.csv differs from the one-machine sweep.csv"
   cmp "$tmp/one/sweep.json" "$1/sweep.json" || fail "$1/sweep.json differs from the one-machine sweep.json"
 }
 
 # --- the reference: one machine
-"$cli" sweep "$sweep" --threads 2 --out "$tmp/one" >"$tmp/one.out" || fail "the one-machine sweep failed"
-[ "$(($(wc -l <"$tmp/one/sweep.csv") - 1))" -eq $((parts * runs_per_part)) ] || fail "the sweep is not of 600 runs"
+"$cli" sweep "$sweep" --threads 2 --out "$tmp/one" >"$tmp/one.out" 2>&1 || fail "the one-machine sweep failed"
+[ "$(rows "$tmp/one/sweep.csv")" -eq $((parts * runs_per_part)) ] || fail "$sweep is not of $((parts * runs_per_part)) runs"
 lap "one-machine sweep, 600 runs, 2 threads"
 
 # --- 1. the array and its merge
