@@ -68,6 +68,8 @@ stop_daemons() {
   exit "$status"
 }
 trap stop_daemons EXIT
+trap 'exit 130' INT  # through the EXIT trap
+trap 'exit 143' TERM
 
 # --- munge: its own key, socket, pid, log and seed files, in the foreground so $! is its process id
 dd if=/dev/urandom of="$tmp/munge.key" bs=1024 count=1 status=none
