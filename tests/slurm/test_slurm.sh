@@ -39,11 +39,13 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/visforce-slurm.XXXXXX")
 # munged requires every directory above its socket to be searchable by all.
 chmod 755 "$tmp"
 daemons=()  # process ids, in the order started
+reference=  # the one-machine sweep's, while it runs
 
 stop_daemons() {
   local status=$? pid i
   trap - EXIT
   set +e
+  [ -n "$reference" ] && kill -KILL "$reference" 2>/dev/null
   if ((${#daemons[@]} > 1)); then
     # Jobs first (a failed check may leave some running), then whatever of them slurmd still tracks.
     scancel --quiet --user "$(id -un)" 2>/dev/null
@@ -120,6 +122,10 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF=$tmp/slurm.conf
 
+# The reference, on one machine, while the daemons start.
+"$cli" sweep "$sweep" --threads 2 --out "$tmp/one" >"$tmp/one.out" 2>&1 &
+reference=$!
+
 slurmctld -D -i >"$tmp/slurmctld.out" 2>&1 &
 daemons+=($!)
 slurmd -D >"$tmp/slurmd.out" 2>&1 &
@@ -155,10 +161,10 @@ same() {  # the merged sweep.csv and sweep.json are the one-machine sweep's, byt
   cmp "$tmp/one/sweep.json" "$1/sweep.json" || fail "$1/sweep.json differs from the one-machine sweep.json"
 }
 
-# --- the reference: one machine
-"$cli" sweep "$sweep" --threads 2 --out "$tmp/one" >"$tmp/one.out" 2>&1 || fail "the one-machine sweep failed"
+wait "$reference" || fail "the one-machine sweep failed: $(cat "$tmp/one.out")"
+reference=
 [ "$(rows "$tmp/one/sweep.csv")" -eq $((parts * runs_per_part)) ] || fail "$sweep is not of $((parts * runs_per_part)) runs"
-lap "one-machine sweep, 600 runs, 2 threads"
+lap "one-machine sweep done (600 runs, 2 threads, begun with them)"
 
 # --- 1. the array and its merge
 job=$(submit --array=1-$parts --cpus-per-task=1 examples/slurm/sweep-array.sh "$sweep" $parts "$tmp/p1")
