@@ -138,9 +138,10 @@ done
 lap "munged, slurmctld and slurmd up, node idle"
 
 # --- helpers
-submit() {  # sbatch's job id
-  local id
-  id=$(sbatch --parsable --output="$tmp/jobs/%A_%a.out" "$@") || fail "sbatch $* refused"
+submit() {  # sbatch's job id; the job's output in jobs/JOB_TASK.out (an array's) or jobs/JOB.out
+  local id out=%j
+  [[ " $* " == *" --array="* ]] && out=%A_%a
+  id=$(sbatch --parsable --output="$tmp/jobs/$out.out" "$@") || fail "sbatch $* refused"
   echo "${id%%;*}"
 }
 wait_jobs() {  # until none of the jobs is pending or running
@@ -152,7 +153,8 @@ wait_jobs() {  # until none of the jobs is pending or running
 }
 expect_done() {  # every task of the job completed with status 0
   local bad
-  bad=$(scontrol -o show job "$1" | grep -v 'JobState=COMPLETED .*ExitCode=0:0' || true)
+  bad=$(scontrol -o show job "$1" | grep -v 'JobState=COMPLETED .*ExitCode=0:0' \
+    | grep -oE '(JobId|ArrayTaskId|JobState|ExitCode)=[^ ]*' | tr '\n' ' ' || true)
   [ -z "$bad" ] || fail "job $1 did not complete: $bad"
 }
 rows() { echo $(($(wc -l <"$1") - 1)); }  # complete rows of a journal or sweep.csv (below its header)
