@@ -13,6 +13,7 @@ namespace visforce::cli {
 // Exit statuses of every command.
 inline constexpr int kOk = 0;
 inline constexpr int kInternal = 1;
+inline constexpr int kFileError = 1;  ///< a file could not be written or read (a full disk, ...)
 inline constexpr int kBadInput = 2;
 inline constexpr int kAssumptionBroken = 3;
 

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/version.hpp"
 #include "visforce/vision/gl_context.hpp"
@@ -52,6 +53,13 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
+  } catch (const visforce::FileError& e) {
+    // The machine failed (a full disk, a file-size limit, a permission): no internal error.
+    std::cerr << "error: " << e.what() << "\n";
+    return kFileError;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kFileError;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return kInternal;

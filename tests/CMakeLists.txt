@@ -64,6 +64,7 @@ set(VISFORCE_TESTS
   cli/test_cli_bad_input
   cli/test_cli_margins
   cli/test_cli_vision
+  cli/test_cli_full_disk
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

@@ -6,12 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+
 #include "core/format.hpp"
+#include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/version.hpp"
 
@@ -52,26 +53,61 @@ void trajectory_rows(const SimulationResult& r, std::string& out, std::size_t ch
   flush(out);
 }
 
-// Writes through `write(std::ofstream&)` to a temporary name beside `path`, then renames.
+// The temporary file's descriptor: every write checked, the error reported under the final name.
+class TempFile {
+ public:
+  TempFile(const std::filesystem::path& path, const std::filesystem::path& tmp) : path_(path) {
+    // O_EXCL | O_NOFOLLOW: a file or symlink planted at the temporary name is never written
+    // through. Such a name is left by a process with this one's id, or planted: unlinked (a
+    // symlink itself, not its target) and tried once more.
+    constexpr int kFlags = O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC;
+    fd_ = ::open(tmp.c_str(), kFlags, 0644);
+    if (fd_ < 0 && errno == EEXIST && ::unlink(tmp.c_str()) == 0) fd_ = ::open(tmp.c_str(), kFlags, 0644);
+    if (fd_ < 0) throw FileError("write", path_, errno);
+  }
+  ~TempFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+
+  void write(const char* data, std::size_t n) {
+    while (n > 0) {
+      const ssize_t w = ::write(fd_, data, n);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        throw FileError("write", path_, errno);
+      }
+      data += w;
+      n -= static_cast<std::size_t>(w);
+    }
+  }
+  /// Closes, checked: a file system that reports a failed write late (NFS) reports it here.
+  void close() {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0 && errno != EINTR) throw FileError("write", path_, errno);
+  }
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
+// Writes through `write(TempFile&)` to a temporary name beside `path`, then renames. On any
+// failure the temporary file is removed and the final name is left as it was; a FileError names
+// `path`. The rename replaces whatever is at `path`, a symlink included, never writing through it.
 template <class Write>
 void write_atomically(const std::filesystem::path& path, Write&& write) {
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    write(out);
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
+  try {
+    TempFile file(path, tmp);
+    write(file);
+    file.close();
+    if (::rename(tmp.c_str(), path.c_str()) != 0) throw FileError("write", path, errno);
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
   }
 }
 
@@ -151,12 +187,12 @@ std::string trajectory_csv(const SimulationResult& r) {
 void write_trajectory_csv(const std::filesystem::path& path, const SimulationResult& r) {
   // A 64 KiB buffer instead of the whole text: a long run's file never sits in memory whole.
   constexpr std::size_t kChunk = 64 * 1024;
-  write_atomically(path, [&](std::ofstream& file) {
+  write_atomically(path, [&](TempFile& file) {
     std::string buffer;
     // Room for one more row of the widest file: its columns of at most 24 characters and a comma.
     buffer.reserve(kChunk + kMaxTrajectoryColumns * 25);
     trajectory_rows(r, buffer, kChunk, [&](const std::string& text) {
-      file.write(text.data(), static_cast<std::streamsize>(text.size()));
+      file.write(text.data(), text.size());
     });
   });
 }
@@ -332,7 +368,7 @@ nlohmann::ordered_json observer_summary(const ObserverReport& o) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
-  write_atomically(path, [&](std::ofstream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
+  write_atomically(path, [&](TempFile& out) { out.write(content.data(), content.size()); });
 }
 
 }  // namespace visforce

@@ -1,11 +1,13 @@
 #include "visforce/io/run_data.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "visforce/io/file_error.hpp"
 #include "visforce/io/output.hpp"
 
 namespace visforce {
@@ -22,7 +24,7 @@ std::vector<std::string> split(const std::string& line) {
 
 std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
+  if (!in) throw FileError("read", path, errno);
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();

@@ -1,9 +1,6 @@
 #include "report/gnuplot.hpp"
 
-#include <unistd.h>
-
 #include <stdexcept>
-#include <system_error>
 
 #include "report/child_process.hpp"
 #include "visforce/io/output.hpp"
@@ -100,20 +97,19 @@ std::vector<std::filesystem::path> render_figure(const std::filesystem::path& di
   std::vector<std::filesystem::path> written;
   for (const FigureFormat f : formats) {
     const std::string ext = extension(f);
-    const std::string tmp = name + ".tmp." + std::to_string(::getpid()) + "." + ext;
-    // gnuplot runs in the scripts' folder: the figure is one folder up.
-    const std::string vars = "fmt='" + ext + "'; out='../" + tmp + "'";
-    const int status = run_child_process("gnuplot", {"-e", vars, name + ".gp"}, scripts);
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(dir / tmp, ec);
-    if (status != 0 || ec || size == 0) {
-      std::filesystem::remove(dir / tmp, ec);
+    // gnuplot draws to its standard output, read here and written as every other file is (a
+    // temporary name and a rename): a full disk is then a FileError naming the figure, where
+    // gnuplot itself would leave a cut file and exit 0. The figure's bytes are the same.
+    std::string image;
+    const std::string vars = "fmt='" + ext + "'; out='/dev/stdout'";
+    const int status = run_child_process("gnuplot", {"-e", vars, name + ".gp"}, scripts, &image);
+    if (status != 0 || image.empty()) {
       throw std::runtime_error("gnuplot failed on " + (scripts / (name + ".gp")).string() + " (exit status " +
                                std::to_string(status) + ")");
     }
-    std::filesystem::rename(dir / tmp, dir / (name + "." + ext), ec);
-    if (ec) throw std::runtime_error("cannot rename " + (dir / tmp).string() + ": " + ec.message());
-    written.push_back(dir / (name + "." + ext));
+    const std::filesystem::path figure = dir / (name + "." + ext);
+    write_file_atomically(figure, image);
+    written.push_back(figure);
   }
   return written;
 }

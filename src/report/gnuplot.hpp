@@ -43,9 +43,10 @@ std::string enhanced_literal(const std::string& text);
 std::string gnuplot_label(const std::string& text);
 
 /// Writes `dir/gnuplot/NAME.gp` and renders it once per format with gnuplot started as a child
-/// process (no shell) in `dir/gnuplot`: gnuplot writes to a temporary name in `dir`, which is renamed
-/// to `dir/NAME.EXT` only when gnuplot exits with status 0 and the file is not empty. Throws
-/// std::runtime_error with gnuplot's exit status otherwise. Returns the figure files written.
+/// process (no shell) in `dir/gnuplot`: gnuplot draws to its standard output, which is written to
+/// `dir/NAME.EXT` (a temporary name and a rename) only when gnuplot exits with status 0 and drew
+/// something. Throws std::runtime_error with gnuplot's exit status otherwise, FileError naming the
+/// figure when it cannot be written. Returns the figure files written.
 std::vector<std::filesystem::path> render_figure(const std::filesystem::path& dir, const std::string& name,
                                                  const std::string& script,
                                                  const std::vector<FigureFormat>& formats);

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "sweep/text.hpp"
+#include "visforce/io/file_error.hpp"
 
 namespace visforce::sweep_detail {
 namespace fs = std::filesystem;
@@ -27,18 +28,21 @@ Journal::Journal(fs::path path, UniqueFd fd)
 Journal Journal::open(const fs::path& path, const SweepSpec& spec, const SweepShard& shard,
                       std::map<std::size_t, std::string>& done) {
   Journal journal(path, UniqueFd(::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644)));
-  if (!journal.fd_) throw std::runtime_error("cannot open " + path.string());
+  if (!journal.fd_) throw FileError("open", path, errno);
   const int fd = journal.fd_.get();
   std::string text;
   {
     char buf[1 << 16];
     ssize_t n;
     while ((n = ::pread(fd, buf, sizeof buf, static_cast<off_t>(text.size()))) > 0) text.append(buf, n);
-    if (n < 0) throw std::runtime_error("cannot read " + path.string());
+    if (n < 0) throw FileError("read", path, errno);
   }
   const std::string header = journal_header(spec, shard);
-  if (text.empty()) {
-    journal.write_all(header);
+  // Empty, or a header cut short (the disk was full when it was written): written afresh.
+  if (text.size() < header.size() && header.compare(0, text.size(), text) == 0) {
+    if (!text.empty() && ::ftruncate(fd, 0) != 0) throw FileError("truncate", path, errno);
+    journal.size_ = 0;
+    journal.append(header);
     return journal;
   }
   if (text.compare(0, header.size(), header) != 0) {
@@ -84,31 +88,38 @@ Journal Journal::open(const fs::path& path, const SweepSpec& spec, const SweepSh
     complete = pos;
   }
   if (complete < text.size() && ::ftruncate(fd, static_cast<off_t>(complete)) != 0) {
-    throw std::runtime_error("cannot truncate " + path.string());
+    throw FileError("truncate", path, errno);
   }
+  journal.size_ = complete;
   return journal;
 }
 
-void Journal::write_all(std::string_view s) {
-  while (!s.empty()) {
-    const ssize_t n = ::write(fd_.get(), s.data(), s.size());
+void Journal::append(std::string_view row) {
+  // One write() on a local file system; a short one (a full disk) continues, and a failure cuts the
+  // file back to its last whole line. Should that fail too, the part written is a last line cut
+  // short, which the next start drops.
+  std::string_view rest = row;
+  while (!rest.empty()) {
+    const ssize_t n = ::write(fd_.get(), rest.data(), rest.size());
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error("cannot write " + path_.string());
+      const int error = errno;
+      [[maybe_unused]] const int cut = ::ftruncate(fd_.get(), static_cast<off_t>(size_));
+      throw FileError("write", path_, error);
     }
-    s.remove_prefix(static_cast<std::size_t>(n));
+    rest.remove_prefix(static_cast<std::size_t>(n));
   }
-}
-
-void Journal::append(std::string_view row) {
-  write_all(row);
+  size_ += row.size();
   const auto now = std::chrono::steady_clock::now();
   if (now - last_sync_ > std::chrono::seconds(2)) {
-    ::fdatasync(fd_.get());
+    sync();
     last_sync_ = now;
   }
 }
 
-void Journal::sync() { ::fdatasync(fd_.get()); }
+void Journal::sync() {
+  // A file system that reports a failed write late (NFS) reports it here.
+  if (::fdatasync(fd_.get()) != 0 && errno != EINVAL) throw FileError("write", path_, errno);
+}
 
 }  // namespace visforce::sweep_detail

@@ -20,23 +20,24 @@ class Journal {
   /// again. Throws std::invalid_argument, naming the file and the line, when it belongs to another
   /// sweep or shard, or when a complete line is not a row of this shard (not a row, a run outside
   /// the sweep or the shard, the wrong number of fields, a run twice): such a journal was changed by
-  /// something else, and its rows are not merged. std::runtime_error when it cannot be opened, read,
+  /// something else, and its rows are not merged. FileError when it cannot be opened, read,
   /// written or truncated.
   static Journal open(const std::filesystem::path& path, const SweepSpec& spec, const SweepShard& shard,
                       std::map<std::size_t, std::string>& done);
 
   /// Appends one row in one write: a kill leaves at most the last row cut short, which the next
-  /// start drops and runs again. Flushed to the disk every few seconds.
+  /// start drops and runs again; a failed write (a full disk) takes the part written back off and
+  /// throws FileError naming the journal. Flushed to the disk every few seconds.
   void append(std::string_view row);
   /// Flushes what was appended to the disk.
   void sync();
 
  private:
   Journal(std::filesystem::path path, UniqueFd fd);
-  void write_all(std::string_view s);
 
   std::filesystem::path path_;
   UniqueFd fd_;
+  std::size_t size_ = 0;  // the bytes of whole lines in the file
   std::chrono::steady_clock::time_point last_sync_;
 };
 

@@ -8,17 +8,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "visforce/io/file_error.hpp"
+
 namespace visforce::sweep_detail {
 
 FolderLock::FolderLock(const std::filesystem::path& folder) {
   const std::filesystem::path path = folder / "sweep.lock";
   fd_.reset(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
-  if (!fd_) throw std::runtime_error("cannot open " + path.string());
+  if (!fd_) throw FileError("open", path, errno);
   int status;
   while ((status = ::flock(fd_.get(), LOCK_EX | LOCK_NB)) != 0 && errno == EINTR) {
   }
   if (status != 0) {
-    if (errno != EWOULDBLOCK) throw std::runtime_error("cannot lock " + path.string());
+    if (errno != EWOULDBLOCK) throw FileError("lock", path, errno);
     // The holder wrote its process id when it took the lock.
     char text[32] = {};
     const ssize_t n = ::pread(fd_.get(), text, sizeof text - 1, 0);
@@ -30,7 +32,7 @@ FolderLock::FolderLock(const std::filesystem::path& folder) {
   }
   const std::string pid = std::to_string(::getpid()) + "\n";
   if (::ftruncate(fd_.get(), 0) != 0 || ::pwrite(fd_.get(), pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
-    throw std::runtime_error("cannot write " + path.string());
+    throw FileError("write", path, errno);
   }
 }
 

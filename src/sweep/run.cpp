@@ -1,4 +1,5 @@
 // Running a sweep: one row per run, in parallel, into the journal, then sweep.csv and sweep.json.
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <map>
@@ -115,8 +116,10 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   std::vector<std::string> rows(pending.size());
   std::mutex mutex;
   std::exception_ptr failure;
+  std::atomic<bool> failed{false};  // the runs not yet started are skipped once the journal fails
 
   auto body = [&](std::size_t k) {
+    if (failed.load(std::memory_order_relaxed)) return;
     rows[k] = sweep_row(spec, pending[k]);
     const std::lock_guard lock(mutex);
     if (failure) return;
@@ -127,6 +130,7 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
       if (o.progress) o.progress(progress);
     } catch (...) {
       failure = std::current_exception();
+      failed = true;
     }
   };
   const int threads = o.threads == 0 ? tbb::task_arena::automatic : static_cast<int>(o.threads);

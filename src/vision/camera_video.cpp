@@ -23,6 +23,7 @@
 
 #include "core/format.hpp"
 #include "visforce/core/camera.hpp"
+#include "visforce/io/file_error.hpp"
 #include "visforce/vision/lens.hpp"
 #include "visforce/vision/scene_renderer.hpp"
 
@@ -168,8 +169,9 @@ class Ffmpeg {
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    throw std::runtime_error("ffmpeg failed to write " + what_ + " (" + how + "): " + tail_of(log_) +
-                             "; the command was: " + command_text(args_));
+    // Its own message says why (a full disk: "File too large", "No space left on device").
+    throw FileError("write", what_, "ffmpeg failed (" + how + "): " + tail_of(log_) + "; the command was: " +
+                                        command_text(args_));
   }
 
  private:
@@ -285,11 +287,14 @@ void write_camera_video(const Scenario& sc, const std::vector<CameraFrameRecord>
                      log, false, gif.string());
     gif_maker.finish();
   }
-  std::filesystem::rename(mp4_tmp, mp4);
-  std::filesystem::rename(gif_tmp, gif);
+  const auto commit = [](const std::filesystem::path& from, const std::filesystem::path& to) {
+    if (::rename(from.c_str(), to.c_str()) != 0) throw FileError("write", to, errno);
+  };
+  commit(mp4_tmp, mp4);
+  commit(gif_tmp, gif);
   if (save_frames) {
     std::filesystem::remove_all(pngs);
-    std::filesystem::rename(pngs_tmp, pngs);
+    commit(pngs_tmp, pngs);
   }
 }
 

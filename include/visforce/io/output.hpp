@@ -80,7 +80,8 @@ nlohmann::ordered_json run_summary(const Scenario& scenario, const ClosedLoop& l
 nlohmann::ordered_json observer_summary(const ObserverReport& report);
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so that a
-/// killed process never leaves a half-written file under the final name. Throws on failure.
+/// killed process never leaves a half-written file under the final name. Throws FileError naming
+/// `path` when it cannot be written (the temporary file removed, `path` left as it was).
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace visforce
