@@ -1,10 +1,14 @@
 // visforce: the command line.
+#include <signal.h>
+#include <unistd.h>
+
 #include <iostream>
 #include <vector>
 
 #include "commands.hpp"
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/io/temp_files.hpp"
 #include "visforce/version.hpp"
 #include "visforce/vision/gl_context.hpp"
 
@@ -19,6 +23,31 @@ void ScenarioOptions::add_to(CLI::App* app, bool with_out) {
 std::filesystem::path ScenarioOptions::output_dir(const std::string& name) const {
   return out_dir.empty() ? std::filesystem::path("out") / name : std::filesystem::path(out_dir);
 }
+
+namespace {
+
+// SIGINT / SIGTERM: the children killed, the temporary files removed, exit 128 + the signal (130,
+// 143). Async-signal-safe, on whichever thread (a oneTBB worker too) the signal lands.
+extern "C" void on_interrupt(int signo) {
+  visforce::clean_up_for_signal();
+  ::_exit(128 + signo);
+}
+
+void install_interrupt_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);
+  sigaddset(&action.sa_mask, SIGTERM);
+  for (const int signo : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    // A signal ignored by the parent (`nohup`, a shell's background job) stays ignored.
+    if (::sigaction(signo, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    ::sigaction(signo, &action, nullptr);
+  }
+}
+
+}  // namespace
 
 }  // namespace visforce::cli
 
@@ -36,6 +65,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
 
+  install_interrupt_handlers();
   try {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();

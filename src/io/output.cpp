@@ -14,6 +14,7 @@
 #include "core/format.hpp"
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/io/temp_files.hpp"
 #include "visforce/version.hpp"
 
 namespace visforce {
@@ -100,6 +101,7 @@ class TempFile {
 template <class Write>
 void write_atomically(const std::filesystem::path& path, Write&& write) {
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  const TempFileGuard registered(tmp);  // removed by a SIGINT / SIGTERM while it exists
   try {
     TempFile file(path, tmp);
     write(file);

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "visforce/io/temp_files.hpp"
+
 extern char** environ;
 
 namespace visforce {
@@ -39,6 +41,7 @@ int run_child_process(const std::string& program, const std::vector<std::string>
     if (output) ::close(fds[0]);
     throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
   }
+  const ChildGuard registered(pid);  // killed by the CLI's SIGINT / SIGTERM handler
   if (output) {
     char buf[1 << 16];
     for (;;) {

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "core/format.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/io/file_error.hpp"
+#include "visforce/io/temp_files.hpp"
 #include "visforce/vision/lens.hpp"
 #include "visforce/vision/scene_renderer.hpp"
 
@@ -120,6 +122,7 @@ class Ffmpeg {
                                " (install it: the Debian package ffmpeg)");
     }
     in_ = with_input ? fds[1] : -1;
+    registered_ = std::make_unique<ChildGuard>(pid_);  // killed by the CLI's SIGINT / SIGTERM handler
   }
   ~Ffmpeg() {
     if (in_ >= 0) ::close(in_);
@@ -166,6 +169,7 @@ class Ffmpeg {
       if (errno != EINTR) throw std::runtime_error("waiting for ffmpeg (" + what_ + "): " + std::strerror(errno));
     }
     pid_ = -1;
+    registered_.reset();
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -180,6 +184,7 @@ class Ffmpeg {
   std::string what_;
   pid_t pid_ = -1;
   int in_ = -1;
+  std::unique_ptr<ChildGuard> registered_;
 };
 
 /// The temporary files of one video, removed unless committed.
@@ -249,6 +254,8 @@ void write_camera_video(const Scenario& sc, const std::vector<CameraFrameRecord>
   const std::filesystem::path mp4_tmp = dir / ("camera.mp4.tmp." + pid), gif_tmp = dir / ("camera.gif.tmp." + pid),
                               pngs_tmp = dir / ("camera.tmp." + pid), log = dir / ("camera.ffmpeg.log.tmp." + pid);
   Temporaries temporaries{{mp4_tmp, gif_tmp, pngs_tmp, log}};
+  // The files (not the frames' folder) are removed by the CLI's SIGINT / SIGTERM handler too.
+  const TempFileGuard registered[] = {TempFileGuard(mp4_tmp), TempFileGuard(gif_tmp), TempFileGuard(log)};
   if (save_frames) std::filesystem::create_directories(pngs_tmp);
 
   // One process: raw RGB frames in; H.264 (yuv420p wants even sides: padded) and the PNGs out.

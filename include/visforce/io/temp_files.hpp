@@ -1,0 +1,41 @@
+#pragma once
+// The temporary files and child processes in progress, for a signal handler: on SIGINT or SIGTERM
+// the command line kills the children and removes the files before it exits. Fixed-size and
+// lock-free, so that the handler may read it on any thread at any moment.
+#include <sys/types.h>
+
+#include <filesystem>
+
+namespace visforce {
+
+/// Registers `path` (before the file is created) until the guard goes (after its rename or
+/// removal). A full registry (more than 64 at once) registers nothing: the file is then left
+/// behind by a signal, as it would be by a kill.
+class TempFileGuard {
+ public:
+  explicit TempFileGuard(const std::filesystem::path& path) noexcept;
+  ~TempFileGuard();
+  TempFileGuard(const TempFileGuard&) = delete;
+  TempFileGuard& operator=(const TempFileGuard&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+/// Registers a child process (gnuplot, ffmpeg) while it runs, until the guard goes.
+class ChildGuard {
+ public:
+  explicit ChildGuard(pid_t pid) noexcept;
+  ~ChildGuard();
+  ChildGuard(const ChildGuard&) = delete;
+  ChildGuard& operator=(const ChildGuard&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+/// Async-signal-safe: kills (SIGKILL) and reaps every registered child, then unlinks every
+/// registered temporary file.
+void clean_up_for_signal() noexcept;
+
+}  // namespace visforce
