@@ -66,6 +66,7 @@ set(VISFORCE_TESTS
   cli/test_cli_vision
   cli/test_cli_full_disk
   cli/test_cli_signals
+  cli/test_cli_paths
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

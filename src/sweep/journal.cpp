@@ -27,7 +27,7 @@ Journal::Journal(fs::path path, UniqueFd fd)
 
 Journal Journal::open(const fs::path& path, const SweepSpec& spec, const SweepShard& shard,
                       std::map<std::size_t, std::string>& done) {
-  Journal journal(path, UniqueFd(::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644)));
+  Journal journal(path, UniqueFd(::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644)));
   if (!journal.fd_) throw FileError("open", path, errno);
   const int fd = journal.fd_.get();
   std::string text;
