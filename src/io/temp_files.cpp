@@ -1,5 +1,6 @@
 #include "visforce/io/temp_files.hpp"
 
+#include <pthread.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,6 +65,16 @@ ChildGuard::ChildGuard(pid_t pid) noexcept {
 }
 
 ChildGuard::~ChildGuard() { release(g_children, slot_); }
+
+InterruptsBlocked::InterruptsBlocked() noexcept {
+  sigset_t interrupts;
+  sigemptyset(&interrupts);
+  sigaddset(&interrupts, SIGINT);
+  sigaddset(&interrupts, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &interrupts, &old_);
+}
+
+InterruptsBlocked::~InterruptsBlocked() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
 
 void clean_up_for_signal() noexcept {
   // The children first: a child still running could create its output after the unlink.

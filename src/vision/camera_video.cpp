@@ -112,7 +112,13 @@ class Ffmpeg {
     sigemptyset(&none);
     posix_spawnattr_setsigmask(&attr, &none);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, &attr, argv.data(), environ);
+    int rc = 0;
+    {
+      const InterruptsBlocked blocked;  // no handler between the start and the registration
+      rc = posix_spawnp(&pid_, "ffmpeg", &actions, &attr, argv.data(), environ);
+      // killed by the CLI's SIGINT / SIGTERM handler
+      if (rc == 0) registered_ = std::make_unique<ChildGuard>(pid_);
+    }
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attr);
     if (with_input) ::close(fds[0]);
@@ -122,7 +128,6 @@ class Ffmpeg {
                                " (install it: the Debian package ffmpeg)");
     }
     in_ = with_input ? fds[1] : -1;
-    registered_ = std::make_unique<ChildGuard>(pid_);  // killed by the CLI's SIGINT / SIGTERM handler
   }
   ~Ffmpeg() {
     if (in_ >= 0) ::close(in_);

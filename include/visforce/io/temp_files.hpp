@@ -2,6 +2,7 @@
 // The temporary files and child processes in progress, for a signal handler: on SIGINT or SIGTERM
 // the command line kills the children and removes the files before it exits. Fixed-size and
 // lock-free, so that the handler may read it on any thread at any moment.
+#include <signal.h>
 #include <sys/types.h>
 
 #include <filesystem>
@@ -32,6 +33,20 @@ class ChildGuard {
 
  private:
   int slot_ = -1;
+};
+
+/// SIGINT and SIGTERM blocked on this thread while it lives: a child started under it is registered
+/// before the handler can run here (a signal sent meanwhile waits). Start the child with an empty
+/// signal mask (POSIX_SPAWN_SETSIGMASK).
+class InterruptsBlocked {
+ public:
+  InterruptsBlocked() noexcept;
+  ~InterruptsBlocked();
+  InterruptsBlocked(const InterruptsBlocked&) = delete;
+  InterruptsBlocked& operator=(const InterruptsBlocked&) = delete;
+
+ private:
+  sigset_t old_;
 };
 
 /// Async-signal-safe: kills (SIGKILL) and reaps every registered child, then unlinks every
