@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@
 
 #include "core/format.hpp"
 #include "visforce/core/camera.hpp"
+#include "visforce/io/file_error.hpp"
+#include "visforce/io/temp_files.hpp"
 #include "visforce/vision/lens.hpp"
 #include "visforce/vision/scene_renderer.hpp"
 
@@ -109,7 +112,13 @@ class Ffmpeg {
     sigemptyset(&none);
     posix_spawnattr_setsigmask(&attr, &none);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, &attr, argv.data(), environ);
+    int rc = 0;
+    {
+      const InterruptsBlocked blocked;  // no handler between the start and the registration
+      rc = posix_spawnp(&pid_, "ffmpeg", &actions, &attr, argv.data(), environ);
+      // killed by the CLI's SIGINT / SIGTERM handler
+      if (rc == 0) registered_ = std::make_unique<ChildGuard>(pid_);
+    }
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attr);
     if (with_input) ::close(fds[0]);
@@ -165,11 +174,13 @@ class Ffmpeg {
       if (errno != EINTR) throw std::runtime_error("waiting for ffmpeg (" + what_ + "): " + std::strerror(errno));
     }
     pid_ = -1;
+    registered_.reset();
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    throw std::runtime_error("ffmpeg failed to write " + what_ + " (" + how + "): " + tail_of(log_) +
-                             "; the command was: " + command_text(args_));
+    // Its own message says why (a full disk: "File too large", "No space left on device").
+    throw FileError("write", what_, "ffmpeg failed (" + how + "): " + tail_of(log_) + "; the command was: " +
+                                        command_text(args_));
   }
 
  private:
@@ -178,6 +189,7 @@ class Ffmpeg {
   std::string what_;
   pid_t pid_ = -1;
   int in_ = -1;
+  std::unique_ptr<ChildGuard> registered_;
 };
 
 /// The temporary files of one video, removed unless committed.
@@ -247,6 +259,8 @@ void write_camera_video(const Scenario& sc, const std::vector<CameraFrameRecord>
   const std::filesystem::path mp4_tmp = dir / ("camera.mp4.tmp." + pid), gif_tmp = dir / ("camera.gif.tmp." + pid),
                               pngs_tmp = dir / ("camera.tmp." + pid), log = dir / ("camera.ffmpeg.log.tmp." + pid);
   Temporaries temporaries{{mp4_tmp, gif_tmp, pngs_tmp, log}};
+  // The files (not the frames' folder) are removed by the CLI's SIGINT / SIGTERM handler too.
+  const TempFileGuard registered[] = {TempFileGuard(mp4_tmp), TempFileGuard(gif_tmp), TempFileGuard(log)};
   if (save_frames) std::filesystem::create_directories(pngs_tmp);
 
   // One process: raw RGB frames in; H.264 (yuv420p wants even sides: padded) and the PNGs out.
@@ -285,11 +299,14 @@ void write_camera_video(const Scenario& sc, const std::vector<CameraFrameRecord>
                      log, false, gif.string());
     gif_maker.finish();
   }
-  std::filesystem::rename(mp4_tmp, mp4);
-  std::filesystem::rename(gif_tmp, gif);
+  const auto commit = [](const std::filesystem::path& from, const std::filesystem::path& to) {
+    if (::rename(from.c_str(), to.c_str()) != 0) throw FileError("write", to, errno);
+  };
+  commit(mp4_tmp, mp4);
+  commit(gif_tmp, gif);
   if (save_frames) {
     std::filesystem::remove_all(pngs);
-    std::filesystem::rename(pngs_tmp, pngs);
+    commit(pngs_tmp, pngs);
   }
 }
 
