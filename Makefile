@@ -13,7 +13,7 @@ CMAKE_FLAGS ?=
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
 TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
 
-.PHONY: all deps build test test-sanitize reproduce bench clean
+.PHONY: all deps build test test-sanitize test-tsan reproduce bench clean
 
 all: build
 
@@ -40,6 +40,16 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
+
+# The tests of the parallel parts (tests/CMakeLists.txt's VISFORCE_TSAN_TESTS: sweeps, the stress test,
+# the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
+# only them; without the Python package, for the same reason as above. A report fails its test.
+test-tsan: deps
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+	cmake --build build-tsan -j$(JOBS)
+	TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \
+	  ctest --test-dir build-tsan -L tsan --output-on-failure -j$(JOBS)
 
 # Only the command it runs: the tests are `make test`'s.
 reproduce: deps $(BUILD)/CMakeCache.txt
@@ -136,4 +146,4 @@ bench: deps
 	  bench/python/bench_run.py bench/results.json
 
 clean:
-	rm -rf $(BUILD) build-sanitize build-bench out
+	rm -rf $(BUILD) build-sanitize build-tsan build-bench out

@@ -27,6 +27,7 @@ set(VISFORCE_TESTS
   analysis/test_dissipation
   analysis/test_two_channel
   analysis/test_margins
+  analysis/test_worst_case
   analysis/test_margins_estimated
   analysis/test_observer_steady_state
   analysis/test_tune
@@ -53,6 +54,7 @@ set(VISFORCE_TESTS
   sweep/test_sweep_spec
   sweep/test_sweep
   sweep/test_sweep_journal
+  sweep/test_sweep_stress
   report/test_plot
   report/test_plot_sampling_map
   report/test_plot_stability_map
@@ -69,6 +71,28 @@ set(VISFORCE_TESTS
 # These share one costly result between their tests (the paper scenarios' certificates, with
 # the full worst-case search) and so run as one process each.
 set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify analysis/test_tune)
+
+# The tests of the parallel parts (oneTBB's parallel_for in the sweep, the worst-case search and the
+# margins map), as path=gtest filter of the tests in it that run threads, labelled tsan. With
+# VISFORCE_TSAN (make test-tsan) they are all that is built: ThreadSanitizer slows a run 5-15 times, and
+# the sequential rest has nothing for it to find. Python's run_many is not among them: its extension
+# cannot be loaded into an uninstrumented interpreter.
+set(VISFORCE_TSAN_TESTS
+  analysis/test_margins=Margins.DeterministicWhateverTheThreadCount
+  analysis/test_worst_case=*
+  sweep/test_sweep=*
+  sweep/test_sweep_stress=*
+)
+set(tsan_paths "")
+foreach(entry IN LISTS VISFORCE_TSAN_TESTS)
+  string(REGEX REPLACE "=.*" "" tsan_path "${entry}")
+  string(REGEX REPLACE "^[^=]*=" "" tsan_filter "${entry}")
+  list(APPEND tsan_paths ${tsan_path})
+  set(tsan_filter_${tsan_path} "${tsan_filter}")
+endforeach()
+if(VISFORCE_TSAN)
+  set(VISFORCE_TESTS ${tsan_paths})
+endif()
 
 foreach(path IN LISTS VISFORCE_TESTS)
   get_filename_component(name ${path} NAME)
@@ -95,10 +119,21 @@ foreach(path IN LISTS VISFORCE_TESTS)
   if(path IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+  elseif(path IN_LIST tsan_paths)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${tsan_filter_${path}}"
+                         PROPERTIES TIMEOUT 600 LABELS tsan)
+    # The rest of the executable, unlabelled, in the ordinary build only.
+    if(NOT VISFORCE_TSAN AND NOT tsan_filter_${path} STREQUAL "*")
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${tsan_filter_${path}}" PROPERTIES TIMEOUT 600)
+    endif()
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+if(VISFORCE_TSAN)
+  return()
+endif()
 
 # The installed package: examples/ built against `cmake --install` alone, and pkg-config.
 if(VISFORCE_INSTALL)

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -36,6 +37,20 @@ inline std::string small_sweep(int runs, const std::string& extra = "") {
          "random:\n  camera.depth: {uniform: [0.4, 0.6]}\n  arm.masses[0]: {normal: [1.0, 0.1]}\n"
          "  controller.K_Fc[1]: {log_uniform: [0.005, 0.05]}\n"
          "runs: " + std::to_string(runs) + "\n" + extra;
+}
+
+// `visforce sweep FILE --out OUT --threads N` in a child process writing to `log`; its process id.
+inline pid_t start_sweep(const fs::path& file, const fs::path& out, const fs::path& log, int threads = 1) {
+  const std::string n = std::to_string(threads);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    ::execl(kCli.c_str(), kCli.c_str(), "sweep", file.c_str(), "--out", out.c_str(), "--threads", n.c_str(),
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  return pid;
 }
 
 class SweepTest : public ::testing::Test {

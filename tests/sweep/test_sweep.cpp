@@ -32,6 +32,7 @@ using visforce::test::kGainA;
 using visforce::test::lines;
 using visforce::test::read_text;
 using visforce::test::small_sweep;
+using visforce::test::start_sweep;
 using visforce::test::write_text;
 using visforce::test::SweepTest;
 
@@ -223,17 +224,21 @@ TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
   EXPECT_NE(mujoco["message"].find("not certified: simulation.plant = mujoco"), std::string::npos) << rows[2];
 }
 
-// `visforce sweep FILE --out OUT --threads 1` in a child process writing to `log`; its process id.
-pid_t start_sweep(const fs::path& file, const fs::path& out, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    ::execl(kCli.c_str(), kCli.c_str(), "sweep", file.c_str(), "--out", out.c_str(), "--threads", "1",
-            static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
-  return pid;
+// Rendered cameras on the sweep's worker threads: each run makes, uses and frees its own GL context
+// and MuJoCo renderer while another run renders (make test-tsan runs this under ThreadSanitizer).
+TEST_F(SweepTest, ARenderedSweepIsTheSameOnOneAndTwoThreads) {
+  // vision_30hz cut to 0.3 s (10 frames) at 160 x 120: a few tenths of a second per run.
+  const fs::path f = write_sweep("base: " + std::string(VISFORCE_SOURCE_DIR) + "/scenarios/vision_30hz.yaml\n" +
+                                 "seed: 5\ngrid:\n  simulation.duration: [0.3]\n  simulation.output_rate: [100]\n"
+                                 "  camera.image_size: [[160, 120]]\n  controller.K_p: [[80, 40], [60, 30]]\n"
+                                 "random:\n  camera.depth: {uniform: [0.45, 0.55]}\nruns: 3\n");
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "one", "--threads", "1"}), 0) << err_;
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "two", "--threads", "2"}), 0) << err_;
+  const std::string one = read_text(root() / "one/sweep.csv");
+  EXPECT_EQ(read_text(root() / "two/sweep.csv"), one);
+  const auto rows = lines(one);
+  ASSERT_EQ(rows.size(), 7u);
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(CsvRow(rows[0], rows[i])["status"], "ok") << rows[i];
 }
 
 TEST_F(SweepTest, KilledAndRestartedSweepEqualsAnUninterruptedOne) {
