@@ -36,7 +36,10 @@ int id_of(const mjModel* m, int type, const char* name) {
 
 // MuJoCo's GL loader (run by mjr_makeContext) keeps its state in globals: contexts made or freed on
 // two threads at once (a sweep's runs) corrupted its heap ("double free", seen under ASan). Making
-// and freeing are serialised; rendering on a context of one's own needs no lock.
+// and freeing are serialised; rendering on a context of one's own needs no lock. Its table of GL
+// entry points, which every frame calls through, is filled once per process by the first context
+// (MuJoCo 2.2.2: 506 eglGetProcAddress calls for the first mjr_makeContext, none for later ones),
+// so later contexts made under this lock do not rewrite it while other threads render.
 std::mutex& gl_setup_mutex() {
   static std::mutex m;
   return m;
