@@ -89,12 +89,29 @@ JournalCheck check_journal(const fs::path& path, const std::map<std::size_t, std
   return c;
 }
 
+// Waits until the sweep started as `pid` holds the folder (sweep.lock names it): from then on it
+// reads the journal, runs and writes. False when the process ended first.
+bool wait_until_it_holds(const fs::path& out, pid_t pid) {
+  const std::string holder = std::to_string(pid) + "\n";
+  while (!(fs::exists(out / "sweep.lock") && read_text(out / "sweep.lock") == holder)) {
+    siginfo_t info{};  // left unreaped (WNOWAIT): the caller waits for it
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 || info.si_pid != 0) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
+}
+
 TEST_F(SweepTest, TwentyKillsAndResumesEndWithTheUninterruptedSweep) {
   const auto wall_start = std::chrono::steady_clock::now();
-  // The uninterrupted sweep: the expected sweep.csv, and how long a sweep takes on this machine.
-  const auto t0 = std::chrono::steady_clock::now();
+  // The uninterrupted sweep: the expected sweep.csv, and how long a sweep takes on this machine
+  // once it holds its folder (the process's start-up, loading its libraries and checking the sweep
+  // file, is not counted: twenty of them would take as long as the runs).
   const pid_t whole_pid = start_sweep(kStressSweep, root() / "whole", root() / "whole.log", kThreads);
   ASSERT_GT(whole_pid, 0);
+  ASSERT_TRUE(wait_until_it_holds(root() / "whole", whole_pid)) << read_text(root() / "whole.log");
+  const auto t0 = std::chrono::steady_clock::now();
   int status = 0;
   ASSERT_EQ(::waitpid(whole_pid, &status, 0), whole_pid);
   const double expected = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -104,9 +121,10 @@ TEST_F(SweepTest, TwentyKillsAndResumesEndWithTheUninterruptedSweep) {
   ASSERT_EQ(reference.size(), kRuns);
   ASSERT_EQ(reference.rbegin()->first, kRuns - 1);
 
-  // Twenty moments within the sweep's duration, as times of running summed over the processes:
-  // process k is killed after the k-th moment minus the one before. Each restart repeats the
-  // start-up and the runs in flight, so the sweep is still unfinished at the last kill, usually.
+  // Twenty moments within the sweep's duration, as times of holding the folder summed over the
+  // processes: process k is killed the k-th moment minus the one before after it holds the folder.
+  // Each restart reads the journal again and loses the runs in flight, so the sweep is still
+  // unfinished at the last kill, usually.
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> moment(0.0, expected);
   std::vector<double> moments(kKills);
@@ -124,7 +142,9 @@ TEST_F(SweepTest, TwentyKillsAndResumesEndWithTheUninterruptedSweep) {
     const fs::path log = root() / ("killed_" + std::to_string(k + 1) + ".log");
     const pid_t pid = start_sweep(kStressSweep, out, log, kThreads);
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(moments[k] - previous));
+    if (wait_until_it_holds(out, pid)) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(moments[k] - previous));
+    }
     previous = moments[k];
     ::kill(pid, SIGKILL);
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -139,7 +159,7 @@ TEST_F(SweepTest, TwentyKillsAndResumesEndWithTheUninterruptedSweep) {
     if (WIFEXITED(status) || rows_before == kRuns) {
       ++after_the_end;  // exited before its moment came, or had nothing left to run
     } else if (c.rows == rows_before) {
-      ++at_start_up;  // before its first row reached the journal
+      ++at_start_up;  // before its first row reached the journal (reading it, or the runs in flight)
     } else {
       ++mid_sweep;
     }
