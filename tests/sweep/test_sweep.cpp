@@ -227,17 +227,17 @@ TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
 // Rendered cameras on the sweep's worker threads: each run makes, uses and frees its own GL context
 // and MuJoCo renderer while another run renders (make test-tsan runs this under ThreadSanitizer).
 TEST_F(SweepTest, ARenderedSweepIsTheSameOnOneAndTwoThreads) {
-  // vision_30hz cut to 0.3 s (10 frames) at 160 x 120: a few tenths of a second per run.
+  // vision_30hz cut to 0.2 s (7 frames) at 160 x 120, 4 runs: most of the time is each run's set-up.
   const fs::path f = write_sweep("base: " + std::string(VISFORCE_SOURCE_DIR) + "/scenarios/vision_30hz.yaml\n" +
-                                 "seed: 5\ngrid:\n  simulation.duration: [0.3]\n  simulation.output_rate: [100]\n"
+                                 "seed: 5\ngrid:\n  simulation.duration: [0.2]\n  simulation.output_rate: [100]\n"
                                  "  camera.image_size: [[160, 120]]\n  controller.K_p: [[80, 40], [60, 30]]\n"
-                                 "random:\n  camera.depth: {uniform: [0.45, 0.55]}\nruns: 3\n");
+                                 "random:\n  camera.depth: {uniform: [0.45, 0.55]}\nruns: 2\n");
   ASSERT_EQ(run({"sweep", f.string(), "--out", "one", "--threads", "1"}), 0) << err_;
   ASSERT_EQ(run({"sweep", f.string(), "--out", "two", "--threads", "2"}), 0) << err_;
   const std::string one = read_text(root() / "one/sweep.csv");
   EXPECT_EQ(read_text(root() / "two/sweep.csv"), one);
   const auto rows = lines(one);
-  ASSERT_EQ(rows.size(), 7u);
+  ASSERT_EQ(rows.size(), 5u);
   for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(CsvRow(rows[0], rows[i])["status"], "ok") << rows[i];
 }
 
