@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/format.hpp"
+#include "core/tsan.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce {
@@ -108,7 +109,9 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
   for (int i = 0; i < o.n_latencies; ++i) map.latencies.push_back(JointRegion::lerp(o.latencies, i, o.n_latencies));
   const std::size_t nl = map.latencies.size();
   map.rho.assign(map.rates.size() * nl, std::nan(""));
+  detail::tsan_release(&map);
   tbb::parallel_for(std::size_t{0}, map.rho.size(), [&](std::size_t i) {
+    detail::tsan_acquire(&map);
     SensingOptions s = sensing;
     s.camera.rate = map.rates[i / nl];
     s.camera.latency = map.latencies[i % nl];
@@ -117,7 +120,9 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
     } catch (const std::invalid_argument&) {
       // No common period: the cell stays NaN (written empty).
     }
+    detail::tsan_release(&map);
   });
+  detail::tsan_acquire(&map);
   return map;
 }
 

@@ -12,6 +12,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "core/format.hpp"
+#include "core/tsan.hpp"
 #include "sweep/columns.hpp"
 #include "sweep/draws.hpp"
 #include "sweep/journal.hpp"
@@ -134,13 +135,18 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
   tbb::task_arena arena(threads);
+  detail::tsan_release(&rows);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t k = r.begin(); k != r.end(); ++k) body(k);
-                      },
-                      tbb::simple_partitioner());
+    tbb::parallel_for(
+        std::size_t{0}, pending.size(), std::size_t{1},
+        [&](std::size_t k) {
+          detail::tsan_acquire(&rows);
+          body(k);
+          detail::tsan_release(&rows);
+        },
+        tbb::simple_partitioner());
   });
+  detail::tsan_acquire(&rows);
   if (failure) std::rethrow_exception(failure);
   journal.sync();
 
