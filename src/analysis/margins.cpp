@@ -109,9 +109,8 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
   for (int i = 0; i < o.n_latencies; ++i) map.latencies.push_back(JointRegion::lerp(o.latencies, i, o.n_latencies));
   const std::size_t nl = map.latencies.size();
   map.rho.assign(map.rates.size() * nl, std::nan(""));
-  detail::tsan_release(&map);
-  tbb::parallel_for(std::size_t{0}, map.rho.size(), [&](std::size_t i) {
-    detail::tsan_acquire(&map);
+  const auto cell = [&](std::size_t i) {
+    detail::tsan_task_begins();
     SensingOptions s = sensing;
     s.camera.rate = map.rates[i / nl];
     s.camera.latency = map.latencies[i % nl];
@@ -120,9 +119,11 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
     } catch (const std::invalid_argument&) {
       // No common period: the cell stays NaN (written empty).
     }
-    detail::tsan_release(&map);
-  });
-  detail::tsan_acquire(&map);
+    detail::tsan_task_ends();
+  };
+  detail::tsan_before_tasks(&cell);
+  tbb::parallel_for(std::size_t{0}, map.rho.size(), cell);
+  detail::tsan_after_tasks();
   return map;
 }
 

@@ -81,9 +81,8 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
   const std::vector<double> freqs = worst_case_frequencies(o);
   WorstCaseResult r;
   r.probes.resize(freqs.size() * 3);
-  detail::tsan_release(&r);
-  tbb::parallel_for(std::size_t{0}, r.probes.size(), [&](std::size_t i) {
-    detail::tsan_acquire(&r);
+  const auto probe = [&](std::size_t i) {
+    detail::tsan_task_begins();
     const double f = freqs[i / 3];
     const int channel = static_cast<int>(i % 3);
     const Scenario sc = probe_scenario(eq, f, channel, o);
@@ -98,9 +97,11 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     p.status = run.status;
     const double w = run.final_state[kWEnergy];
     p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[kZEnergy] / w) : 0.0;
-    detail::tsan_release(&r);
-  });
-  detail::tsan_acquire(&r);
+    detail::tsan_task_ends();
+  };
+  detail::tsan_before_tasks(&probe);
+  tbb::parallel_for(std::size_t{0}, r.probes.size(), probe);
+  detail::tsan_after_tasks();
   for (const WorstCaseProbe& p : r.probes) {
     if (p.status != RunStatus::failed && p.gain > r.lower_bound) {
       r.lower_bound = p.gain;

@@ -135,18 +135,14 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
   tbb::task_arena arena(threads);
-  detail::tsan_release(&rows);
-  arena.execute([&] {
-    tbb::parallel_for(
-        std::size_t{0}, pending.size(), std::size_t{1},
-        [&](std::size_t k) {
-          detail::tsan_acquire(&rows);
-          body(k);
-          detail::tsan_release(&rows);
-        },
-        tbb::simple_partitioner());
-  });
-  detail::tsan_acquire(&rows);
+  const auto task = [&](std::size_t k) {
+    detail::tsan_task_begins();
+    body(k);
+    detail::tsan_task_ends();
+  };
+  detail::tsan_before_tasks(&task);
+  arena.execute([&] { tbb::parallel_for(std::size_t{0}, pending.size(), std::size_t{1}, task, tbb::simple_partitioner()); });
+  detail::tsan_after_tasks();
   if (failure) std::rethrow_exception(failure);
   journal.sync();
 
