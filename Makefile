@@ -32,10 +32,11 @@ test: build
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
 # without the Python package, whose extension the (uninstrumented) interpreter cannot load.
 # -g1: line tables for the sanitizers' stack traces, without the full debug information, which
-# takes a quarter of the compile time.
+# takes a quarter of the compile time. The test executables at -O1: most of their compile time is
+# the optimiser's, and most of their run time is the libraries' (-O2).
 test-sanitize: deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
 	cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \

@@ -82,9 +82,16 @@ endif()
 option(VISFORCE_TEST_PCH "Precompile the headers common to the test executables" ${visforce_test_pch_default})
 set(visforce_test_pch "")
 
+# Compile flags of the test executables alone, after the build's own (the libraries they test keep
+# theirs): `make test-sanitize` compiles the tests at -O1, their thin bodies calling into the -O2
+# libraries.
+set(VISFORCE_TEST_CXX_FLAGS "" CACHE STRING "Compile flags added to the test executables' own")
+separate_arguments(visforce_test_cxx_flags UNIX_COMMAND "${VISFORCE_TEST_CXX_FLAGS}")
+
 foreach(path IN LISTS VISFORCE_TESTS)
   get_filename_component(name ${path} NAME)
   add_executable(${name} ${path}.cpp)
+  target_compile_options(${name} PRIVATE ${visforce_test_cxx_flags})
   if(VISFORCE_TEST_PCH)
     if(visforce_test_pch)
       target_precompile_headers(${name} REUSE_FROM ${visforce_test_pch})
