@@ -70,18 +70,6 @@ set(VISFORCE_TESTS
 # the full worst-case search) and so run as one process each.
 set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify analysis/test_tune)
 
-# The headers most tests include, parsed once into a precompiled header that every test reuses
-# (the test executables' compile flags are the same), instead of once per test.
-# Off by default under ccache, which caches no compile that uses a precompiled header unless told
-# to (sloppiness pch_defines,time_macros).
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  set(visforce_test_pch_default OFF)
-else()
-  set(visforce_test_pch_default ON)
-endif()
-option(VISFORCE_TEST_PCH "Precompile the headers common to the test executables" ${visforce_test_pch_default})
-set(visforce_test_pch "")
-
 # Compile flags of the test executables alone, after the build's own (the libraries they test keep
 # theirs): `make test-sanitize` compiles the tests at -O1, their thin bodies calling into the -O2
 # libraries.
@@ -92,17 +80,6 @@ foreach(path IN LISTS VISFORCE_TESTS)
   get_filename_component(name ${path} NAME)
   add_executable(${name} ${path}.cpp)
   target_compile_options(${name} PRIVATE ${visforce_test_cxx_flags})
-  if(VISFORCE_TEST_PCH)
-    if(visforce_test_pch)
-      target_precompile_headers(${name} REUSE_FROM ${visforce_test_pch})
-    else()
-      set(visforce_test_pch ${name})
-      target_precompile_headers(${name} PRIVATE
-        <algorithm> <cmath> <filesystem> <fstream> <random> <sstream> <string> <vector>
-        <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
-        <visforce/io/scenario_file.hpp> <visforce/sim/sampled_simulation.hpp>)
-    endif()
-  endif()
   target_link_libraries(${name} PRIVATE visforce::visforce GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   # Tests that call MuJoCo directly link it themselves: the library keeps it private.
