@@ -32,8 +32,8 @@ test: build
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
 # without the Python package, whose extension the (uninstrumented) interpreter cannot load.
 # -g1: line tables for the sanitizers' stack traces, without the full debug information, which
-# takes a quarter of the compile time. The test executables at -O1: most of their compile time is
-# the optimiser's, and most of their run time is the libraries' (-O2).
+# takes a quarter of the compile time. The test executables at -O1 (VISFORCE_TEST_CXX_FLAGS): a
+# quarter to a third less compile time each, the -O2 libraries doing the tests' heavy work.
 test-sanitize: deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
