@@ -97,9 +97,16 @@ if(VISFORCE_TSAN)
   set(VISFORCE_TESTS ${tsan_paths})
 endif()
 
+# Compile flags of the test executables alone, after the build's own (the libraries they test keep
+# theirs): `make test-sanitize` compiles the tests at -O1, their thin bodies calling into the -O2
+# libraries.
+set(VISFORCE_TEST_CXX_FLAGS "" CACHE STRING "Compile flags added to the test executables' own")
+separate_arguments(visforce_test_cxx_flags UNIX_COMMAND "${VISFORCE_TEST_CXX_FLAGS}")
+
 foreach(path IN LISTS VISFORCE_TESTS)
   get_filename_component(name ${path} NAME)
   add_executable(${name} ${path}.cpp)
+  target_compile_options(${name} PRIVATE ${visforce_test_cxx_flags})
   target_link_libraries(${name} PRIVATE visforce::visforce GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   # Tests that call MuJoCo directly link it themselves: the library keeps it private.
