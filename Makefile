@@ -13,7 +13,10 @@ CMAKE_FLAGS ?=
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
 TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
 
-.PHONY: all deps build test test-sanitize reproduce bench clean
+FUZZ_TIME  ?= 300
+FUZZ_BUILD ?= build-fuzz
+
+.PHONY: all deps build test test-sanitize fuzz fuzz-smoke reproduce bench clean
 
 all: build
 
@@ -40,6 +43,17 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
+
+# Coverage-guided fuzzing (docs/fuzzing.md): the fuzz targets of fuzz/ built with clang, libFuzzer,
+# ASan and UBSan in FUZZ_BUILD, each run FUZZ_TIME seconds, JOBS at a time; fails on any finding.
+fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
+	bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_TIME) $(JOBS)
+
+# CI's: each target 60 s from the committed corpus, two at a time.
+fuzz-smoke: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
+	bash scripts/fuzz.sh run $(FUZZ_BUILD) 60 2
 
 # Only the command it runs: the tests are `make test`'s.
 reproduce: deps $(BUILD)/CMakeCache.txt
@@ -136,4 +150,4 @@ bench: deps
 	  bench/python/bench_run.py bench/results.json
 
 clean:
-	rm -rf $(BUILD) build-sanitize build-bench out
+	rm -rf $(BUILD) build-sanitize build-bench $(FUZZ_BUILD) out

@@ -29,6 +29,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy  # the Python package (python/): the extension and its arrays
   python3-pytest         # tests/python/
   python3-matplotlib     # examples/python/: the figures (run by tests/python/test_examples.py)
+  clang libfuzzer-14-dev  # make fuzz / fuzz-smoke: the fuzz targets of fuzz/ (libFuzzer needs clang)
 )
 
 missing=()
