@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   } runs[] = {{"paper_stability", "paper_stability.yaml", {}},
               {"camera_30hz", "camera_30hz.yaml", {}},
               {"observer_30hz", "observer_30hz.yaml", {}},
-              {"unknown_sine", "paper_l2_gain_a.yaml", {"controller.target_velocity=unknown", "target.motion=sine"}}};
+              {"unknown_sine", "paper_l2_gain_a.yaml", {"controller.target_velocity=unknown", "target={motion: sine, position: [0.3, 0.3], amplitude: [0, 0.05], frequency: 0.5}"}}};
   for (const auto& r : runs) {
     const Run run = short_run(r.scenario, r.sets);
     write(corpus / "run_folder" / r.name, "--- summary.json\n" + run.summary + "--- trajectory.csv\n" + run.trajectory);
