@@ -34,7 +34,7 @@ std::size_t CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == name) return i;
   }
-  throw std::runtime_error("no column " + name);
+  throw std::invalid_argument("no column " + name);
 }
 
 std::optional<std::size_t> CsvTable::find_column(const std::string& name) const {
@@ -58,13 +58,13 @@ CsvTable read_csv(const std::filesystem::path& path) {
   std::istringstream in(slurp(path));
   CsvTable t;
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path.string() + ": empty");
+  if (!std::getline(in, line)) throw std::invalid_argument(path.string() + ": empty");
   t.header = split(line);
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     t.text.push_back(split(line));
     if (t.text.back().size() != t.header.size()) {
-      throw std::runtime_error(path.string() + ": line " + std::to_string(t.text.size() + 1) + " has " +
+      throw std::invalid_argument(path.string() + ": line " + std::to_string(t.text.size() + 1) + " has " +
                                std::to_string(t.text.back().size()) + " cells, the header " +
                                std::to_string(t.header.size()));
     }
@@ -76,7 +76,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   try {
     return nlohmann::json::parse(slurp(path));
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
+    throw std::invalid_argument(path.string() + ": " + e.what());
   }
 }
 
@@ -100,7 +100,7 @@ std::optional<EstimateColumns> estimate_columns(const CsvTable& t, const std::fi
     for (int i = 0; i < 4; ++i) {
       if (!found[i]) missing += std::string(missing.empty() ? "" : ", ") + names[i];
     }
-    throw std::runtime_error(path.string() + ": the estimate's columns are incomplete (no " + missing + ")");
+    throw std::invalid_argument(path.string() + ": the estimate's columns are incomplete (no " + missing + ")");
   }
   return EstimateColumns{*found[0], *found[1], *found[2], *found[3]};
 }
@@ -120,15 +120,20 @@ RunData load_run(const std::filesystem::path& dir) {
   r.folder = std::filesystem::absolute(dir).lexically_normal().filename().string();
   if (r.folder.empty()) r.folder = std::filesystem::absolute(dir).lexically_normal().parent_path().filename().string();
   r.summary = read_json(dir / "summary.json");
-  r.scenario = r.summary.value("scenario", r.folder);
-  r.target_velocity = r.resolved().at("controller").value("target_velocity", "known");
-  r.image = r.resolved().at("controller").value("image", "frame");
-  r.camera_source = r.resolved().value("camera", nlohmann::json::object()).value("source", "model");
-  // The plant: simulation.plant of the resolved scenario (or a top-level "plant"), else the folder's name.
   std::string plant;
-  const auto& sim = r.resolved().value("simulation", nlohmann::json::object());
-  if (sim.contains("plant") && sim["plant"].is_string()) plant = sim["plant"].get<std::string>();
-  if (r.summary.contains("plant") && r.summary["plant"].is_string()) plant = r.summary["plant"].get<std::string>();
+  // A summary.json of another shape (a value of the wrong type, a section missing) is bad input.
+  try {
+    r.scenario = r.summary.value("scenario", r.folder);
+    r.target_velocity = r.resolved().at("controller").value("target_velocity", "known");
+    r.image = r.resolved().at("controller").value("image", "frame");
+    r.camera_source = r.resolved().value("camera", nlohmann::json::object()).value("source", "model");
+    // The plant: simulation.plant of the resolved scenario (or a top-level "plant"), else the folder's name.
+    const auto& sim = r.resolved().value("simulation", nlohmann::json::object());
+    if (sim.contains("plant") && sim["plant"].is_string()) plant = sim["plant"].get<std::string>();
+    if (r.summary.contains("plant") && r.summary["plant"].is_string()) plant = r.summary["plant"].get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument((dir / "summary.json").string() + ": not as visforce run writes it: " + e.what());
+  }
   const bool mujoco_folder = r.folder.size() >= 7 && r.folder.compare(r.folder.size() - 7, 7, "_mujoco") == 0;
   r.plant = (plant.find("mujoco") != std::string::npos || mujoco_folder) ? RunPlant::mujoco : RunPlant::analytic;
   if (std::filesystem::exists(dir / "certificate.json")) r.certificate = read_json(dir / "certificate.json");
@@ -139,7 +144,7 @@ RunData load_run(const std::filesystem::path& dir) {
     std::istringstream columns(kCameraCsvHeader);
     std::string c;
     while (std::getline(columns, c, ',')) {
-      if (!r.camera->find_column(c)) throw std::runtime_error((dir / "camera.csv").string() + ": no column " + c);
+      if (!r.camera->find_column(c)) throw std::invalid_argument((dir / "camera.csv").string() + ": no column " + c);
     }
   }
   return r;

@@ -297,10 +297,12 @@ SweepData load_sweep(const std::filesystem::path& dir) {
   return s;
 }
 
-std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o,
-                                             const std::vector<SweepData>& sweeps,
-                                             const std::vector<MarginsData>& margins,
-                                             const std::vector<TuneData>& tunes) {
+namespace {
+
+std::vector<std::filesystem::path> plot_runs_unchecked(const std::vector<RunData>& runs, const PlotOptions& o,
+                                                       const std::vector<SweepData>& sweeps,
+                                                       const std::vector<MarginsData>& margins,
+                                                       const std::vector<TuneData>& tunes) {
   if (runs.empty() && sweeps.empty() && margins.empty() && tunes.empty()) {
     throw std::invalid_argument("no run, sweep, margins or tune folder given");
   }
@@ -391,6 +393,21 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
     if (f == "observer") plot_observer(rs, o, written);
   }
   return written;
+}
+
+}  // namespace
+
+// The JSON files are read where each value is needed: one of the wrong type is bad input.
+std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, const PlotOptions& o,
+                                             const std::vector<SweepData>& sweeps,
+                                             const std::vector<MarginsData>& margins,
+                                             const std::vector<TuneData>& tunes) {
+  try {
+    return plot_runs_unchecked(runs, o, sweeps, margins, tunes);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("a summary.json, certificate.json, margins.json, sweep.json or tune.json "
+                                            "given is not as visforce wrote it: ") + e.what());
+  }
 }
 
 }  // namespace visforce

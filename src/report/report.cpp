@@ -134,7 +134,9 @@ const Figure kFigures[] = {
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
+namespace {
+
+std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o) {
   std::vector<RunData> runs;
   std::vector<std::filesystem::path> dirs;
   for (const auto& e : std::filesystem::directory_iterator(o.dir)) {
@@ -403,6 +405,17 @@ std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
   write_file_atomically(o.dir / "report.html", html);
   write_file_atomically(data / "report_sources.json", src.entries().dump(2) + "\n");
   return {o.dir / "report.md", o.dir / "report.html", data / "report_sources.json"};
+}
+
+}  // namespace
+
+// The JSON files are read where each value is needed: one of the wrong type is bad input.
+std::vector<std::filesystem::path> write_report(const ReportOptions& o) {
+  try {
+    return write_report_unchecked(o);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(o.dir.string() + ": a JSON file of its folders is not as visforce wrote it: " + e.what());
+  }
 }
 
 }  // namespace visforce

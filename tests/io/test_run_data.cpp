@@ -72,11 +72,45 @@ TEST(RunData, IncompleteEstimateColumnsAreRefused) {
   try {
     load_run(dir);
     FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("trajectory.csv: the estimate's columns are incomplete (no vxo_hat, vyo_hat)"), std::string::npos)
         << what;
   }
+}
+
+// Found by fuzz/fuzz_run_folder.cpp (fuzz/regressions/run_folder/): a folder whose files are not as
+// visforce wrote them is bad input (std::invalid_argument, exit 2), named, not an internal error.
+TEST(RunData, RefusesFilesNotAsVisforceWroteThem) {
+  const struct {
+    const char* name;
+    const char* summary;
+    const char* trajectory;
+    const char* expected;  // in the message
+  } cases[] = {
+      {"summary_an_array", "[]", "t\n0\n", "summary.json: not as visforce run writes it"},
+      {"resolved_a_number", R"({"resolved_scenario": 3})", "t\n0\n", "summary.json: not as visforce run writes it"},
+      {"loop_a_number", R"({"resolved_scenario": {"controller": {"target_velocity": 5}}})", "t\n0\n",
+       "summary.json: not as visforce run writes it"},
+      {"not_json", R"({"resolved_scenario": {)", "t\n0\n", "summary.json: [json.exception.parse_error"},
+      {"row_short", R"({"resolved_scenario": {"controller": {}}})", "t,a\n0\n", "trajectory.csv: line 2 has 1 cells"},
+      {"empty_csv", R"({"resolved_scenario": {"controller": {}}})", "", "trajectory.csv: empty"},
+  };
+  for (const auto& c : cases) {
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "refused" / c.name;
+    std::filesystem::create_directories(dir);
+    write_file_atomically(dir / "summary.json", c.summary);
+    write_file_atomically(dir / "trajectory.csv", c.trajectory);
+    try {
+      load_run(dir);
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  CsvTable t;
+  t.header = {"t"};
+  EXPECT_THROW(t.column("xi1"), std::invalid_argument);
 }
 
 }  // namespace

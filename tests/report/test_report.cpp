@@ -9,6 +9,7 @@
 
 #include "reproduction_fixture.hpp"
 #include "text_files.hpp"
+#include "visforce/io/output.hpp"
 #include "visforce/io/run_data.hpp"
 #include "visforce/report/report.hpp"
 
@@ -318,6 +319,25 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   const auto [w, h] = testing::png_size(read_text(r.dir / "report_screenshot.png"));
   EXPECT_EQ(w, 1280u);
   EXPECT_EQ(h, 4000u);
+}
+
+// Found by fuzz/fuzz_run_folder.cpp (fuzz/regressions/run_folder/status_a_number): a summary.json
+// value of another type than visforce writes is bad input (std::invalid_argument, exit 2) naming
+// the folder, not a JSON library's internal error.
+TEST(Report, RefusesASummaryOfAnotherShape) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "report_of_another_shape";
+  std::filesystem::create_directories(dir / "run");
+  write_file_atomically(dir / "run" / "summary.json", R"({"resolved_scenario": {"controller": {}}, "status": 5})");
+  write_file_atomically(dir / "run" / "trajectory.csv", "t\n0\n");
+  try {
+    write_report(ReportOptions{dir, {}, {}});
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(dir.string() + ": a JSON file of its folders is not as visforce wrote it"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.md"));
 }
 
 }  // namespace

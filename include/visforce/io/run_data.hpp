@@ -16,7 +16,7 @@ namespace visforce {
 struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> text;  ///< [row][column]
-  /// The index of a column; throws std::runtime_error naming the column if there is none.
+  /// The index of a column; throws std::invalid_argument naming the column if there is none.
   std::size_t column(const std::string& name) const;
   /// The index of a column, or nullopt when there is none.
   std::optional<std::size_t> find_column(const std::string& name) const;
@@ -25,10 +25,13 @@ struct CsvTable {
   std::size_t rows() const { return text.size(); }
 };
 
-/// Reads a CSV file written by visforce (no quoting). Throws std::runtime_error naming the file.
+/// Reads a CSV file written by visforce (no quoting). Throws std::runtime_error naming the file when
+/// it cannot be read, std::invalid_argument naming the file (and the line) when it is empty or a
+/// line's cells do not match the header.
 CsvTable read_csv(const std::filesystem::path& path);
 
-/// Reads a JSON file. Throws std::runtime_error naming the file.
+/// Reads a JSON file. Throws std::runtime_error naming the file when it cannot be read,
+/// std::invalid_argument naming the file when it is not JSON.
 nlohmann::json read_json(const std::filesystem::path& path);
 
 /// The columns of the observer's estimate in trajectory.csv (runs of the estimated loop).
@@ -63,9 +66,10 @@ struct RunData {
   std::string plant_name() const;
 };
 
-/// Reads a run folder; throws std::invalid_argument naming the folder and the missing file, and
-/// std::runtime_error when trajectory.csv has some of the estimate's four columns but not all, or
-/// camera.csv lacks one of kCameraCsvHeader's columns.
+/// Reads a run folder; throws std::invalid_argument naming the folder and the missing file, or the
+/// file that is not as visforce wrote it: not CSV or JSON (read_csv, read_json), a summary.json
+/// whose values are not of the types `run` writes, a trajectory.csv with some of the estimate's
+/// four columns but not all, a camera.csv without one of kCameraCsvHeader's columns.
 RunData load_run(const std::filesystem::path& dir);
 
 }  // namespace visforce
