@@ -249,7 +249,7 @@ TEST(CameraRunData, CameraCsvWithoutAColumnIsRefused) {
   try {
     load_run(dir);
     FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("camera.csv: no column touches_border"), std::string::npos) << e.what();
   }
 }
