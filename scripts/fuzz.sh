@@ -28,9 +28,9 @@ run_one() {
 summary() {
   local build=$1 t=$2 log="$1/logs/$2.log"
   local execs rate cov
-  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" 2>/dev/null | tail -1) || true
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" 2>/dev/null | tail -1) || true
+  cov=$(grep -o 'cov: [0-9]*' "$log" 2>/dev/null | tail -1 | cut -d' ' -f2) || true
   printf '%-12s %12s execs %8s/s  cov %6s\n' "$t" "${execs:-?}" "${rate:-?}" "${cov:-?}"
 }
 
@@ -59,7 +59,8 @@ case "${1:-}" in
     if ((${#failed[@]})); then
       for t in "${failed[@]}"; do
         echo "fuzz: finding in $t ($build/logs/$t.log):"
-        grep -E '^(==[0-9]+==ERROR|SUMMARY|finding:|.*runtime error)|Test unit written|ALARM|out-of-memory' "$build/logs/$t.log" | head -8
+        grep -E '^(==[0-9]+==ERROR|SUMMARY|finding:|.*runtime error)|Test unit written|ALARM|out-of-memory' \
+          "$build/logs/$t.log" | head -8 || true
       done
       exit 1
     fi
