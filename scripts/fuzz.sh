@@ -17,7 +17,7 @@ run_one() {
   local build=$1 seconds=$2 t=$3
   mkdir -p "$build/corpus/$t" "$build/findings/$t" "$build/logs"
   # ASan without filling fresh memory and with a smaller quarantine: a third less time per execution.
-  TMPDIR="$build/tmp" ASAN_OPTIONS="${ASAN_OPTIONS:-max_malloc_fill_size=0:quarantine_size_mb=64}" \
+  TMPDIR="$FUZZ_TMP" ASAN_OPTIONS="${ASAN_OPTIONS:-max_malloc_fill_size=0:quarantine_size_mb=64}" \
     "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
     -dict=fuzz/visforce.dict -artifact_prefix="$build/findings/$t/" -print_final_stats=1 \
     "$build/corpus/$t" "fuzz/corpus/$t" $( [ -d "fuzz/regressions/$t" ] && echo "fuzz/regressions/$t" ) \
@@ -45,7 +45,8 @@ case "${1:-}" in
     ;;
   run)
     build=$2 seconds=$3 jobs=${4:-2}
-    rm -rf "$build/tmp" && mkdir -p "$build/tmp"
+    # A scratch folder of this run's own: another run in the same build folder keeps its own.
+    mkdir -p "$build" && FUZZ_TMP=$(mktemp -d "$PWD/$build/tmp.XXXXXX") && export FUZZ_TMP
     export -f run_one
     failed=()
     # JOBS targets at a time; each one's status kept.
@@ -55,7 +56,7 @@ case "${1:-}" in
       summary "$build" "$t"
       if [ ! -e "$build/logs/$t.ok" ]; then failed+=("$t"); fi
     done
-    rm -rf "$build/tmp"
+    rm -rf "$FUZZ_TMP"
     if ((${#failed[@]})); then
       for t in "${failed[@]}"; do
         echo "fuzz: finding in $t ($build/logs/$t.log):"
@@ -67,17 +68,17 @@ case "${1:-}" in
     ;;
   merge)
     build=${2:-build-fuzz}
-    mkdir -p "$build/tmp"
+    mkdir -p "$build/logs"
+    tmp=$(mktemp -d "$PWD/$build/tmp.XXXXXX")
     for t in "${targets[@]}"; do
       mkdir -p "fuzz/corpus/$t" "$build/merged/$t"
-      # ASan without filling fresh memory and with a smaller quarantine: a third less time per execution.
-  TMPDIR="$build/tmp" ASAN_OPTIONS="${ASAN_OPTIONS:-max_malloc_fill_size=0:quarantine_size_mb=64}" \
-    "$build/fuzz/fuzz_$t" -merge=1 -timeout=1 "$build/merged/$t" "fuzz/corpus/$t" "$build/corpus/$t" \
+      TMPDIR="$tmp" ASAN_OPTIONS="${ASAN_OPTIONS:-max_malloc_fill_size=0:quarantine_size_mb=64}" \
+        "$build/fuzz/fuzz_$t" -merge=1 -timeout=1 "$build/merged/$t" "fuzz/corpus/$t" "$build/corpus/$t" \
         >"$build/logs/merge_$t.log" 2>&1
       rm -rf "fuzz/corpus/$t" && mv "$build/merged/$t" "fuzz/corpus/$t"
-      echo "$t: $(ls "fuzz/corpus/$t" | wc -l) inputs, $(du -sk "fuzz/corpus/$t" | cut -f1) KB"
+      echo "$t: $(ls "fuzz/corpus/$t" | wc -l) inputs, $(du -sk --apparent-size "fuzz/corpus/$t" | cut -f1) KB"
     done
-    rm -rf "$build/tmp" "$build/merged"
+    rm -rf "$tmp" "$build/merged"
     ;;
   seeds)
     build=${2:-build-fuzz}
