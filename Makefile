@@ -14,7 +14,10 @@ CMAKE_FLAGS ?=
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
 TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
 
-.PHONY: all deps build test test-sanitize test-tsan test-slurm reproduce bench clean
+FUZZ_TIME  ?= 300
+FUZZ_BUILD ?= build-fuzz
+
+.PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce bench clean
 
 all: build
 
@@ -58,6 +61,17 @@ test-tsan: deps
 test-slurm: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
 	VISFORCE_CLI=$(BUILD)/visforce bash tests/slurm/test_slurm.sh
+
+# Coverage-guided fuzzing (docs/fuzzing.md): the fuzz targets of fuzz/ built with clang, libFuzzer,
+# ASan and UBSan in FUZZ_BUILD, each run FUZZ_TIME seconds, JOBS at a time; fails on any finding.
+fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
+	bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_TIME) $(JOBS)
+
+# CI's: each target 60 s from the committed corpus, two at a time.
+fuzz-smoke: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
+	bash scripts/fuzz.sh run $(FUZZ_BUILD) 60 2
 
 # Only the command it runs: the tests are `make test`'s.
 reproduce: deps $(BUILD)/CMakeCache.txt
@@ -154,4 +168,4 @@ bench: deps
 	  bench/python/bench_run.py bench/results.json
 
 clean:
-	rm -rf $(BUILD) build-sanitize build-tsan build-bench out
+	rm -rf $(BUILD) build-sanitize build-tsan build-bench $(FUZZ_BUILD) out

@@ -30,6 +30,7 @@ packages=(
   python3-pytest         # tests/python/
   python3-matplotlib     # examples/python/: the figures (run by tests/python/test_examples.py)
   slurm-wlm munge        # make test-slurm: examples/slurm/ on a single-node Slurm (daemons started by the test)
+  clang libfuzzer-14-dev  # make fuzz / fuzz-smoke: the fuzz targets of fuzz/ (libFuzzer needs clang)
 )
 
 missing=()
