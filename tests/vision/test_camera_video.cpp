@@ -180,7 +180,7 @@ TEST(WriteCameraVideo, FailedEncodeThrowsWithFfmpegsMessageAndWritesNothing) {
     GTEST_SKIP() << "no GL context here: " << e.what();
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("ffmpeg failed to write"), std::string::npos) << what;
+    EXPECT_NE(what.find("cannot write " + (out / "camera.mp4").string() + ": ffmpeg failed"), std::string::npos) << what;
     EXPECT_NE(what.find("exit status 1"), std::string::npos) << what;
     EXPECT_NE(what.find("Unknown encoder libx264"), std::string::npos) << what;
     EXPECT_NE(what.find("the command was: ffmpeg"), std::string::npos) << what;
