@@ -10,6 +10,8 @@
 #include <climits>
 #include <cstring>
 
+extern char** environ;
+
 namespace visforce {
 namespace {
 
@@ -75,6 +77,24 @@ InterruptsBlocked::InterruptsBlocked() noexcept {
 }
 
 InterruptsBlocked::~InterruptsBlocked() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+int spawn_registered_child(pid_t& pid, const char* program, const posix_spawn_file_actions_t* actions,
+                           char* const argv[], std::optional<ChildGuard>& guard) noexcept {
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+  int rc = 0;
+  {
+    const InterruptsBlocked blocked;
+    rc = ::posix_spawnp(&pid, program, actions, &attr, argv, environ);
+    if (rc == 0) guard.emplace(pid);
+  }
+  posix_spawnattr_destroy(&attr);
+  return rc;
+}
 
 void clean_up_for_signal() noexcept {
   // The children first: a child still running could create its output after the unlink.

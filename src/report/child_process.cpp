@@ -13,7 +13,6 @@
 
 #include "visforce/io/temp_files.hpp"
 
-extern char** environ;
 
 namespace visforce {
 
@@ -35,23 +34,10 @@ int run_child_process(const std::string& program, const std::vector<std::string>
   const std::string dir = cwd.string();
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   if (output) posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  // The child starts with no signal blocked, whatever this thread blocks.
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  int rc = 0;
   std::optional<ChildGuard> registered;  // killed by the CLI's SIGINT / SIGTERM handler
-  {
-    const InterruptsBlocked blocked;  // no handler between the start and the registration
-    rc = posix_spawnp(&pid, program.c_str(), &actions, &attr, argv.data(), environ);
-    if (rc == 0) registered.emplace(pid);
-  }
+  const int rc = spawn_registered_child(pid, program.c_str(), &actions, argv.data(), registered);
   posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
   if (output) ::close(fds[1]);
   if (rc != 0) {
     if (output) ::close(fds[0]);

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,7 +30,6 @@
 #include "visforce/vision/lens.hpp"
 #include "visforce/vision/scene_renderer.hpp"
 
-extern char** environ;
 
 namespace visforce {
 namespace {
@@ -105,22 +105,9 @@ class Ffmpeg {
     const std::string log_name = log_.string();
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 2, log_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    // The child starts with no signal blocked, whatever this thread blocks.
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    int rc = 0;
-    {
-      const InterruptsBlocked blocked;  // no handler between the start and the registration
-      rc = posix_spawnp(&pid_, "ffmpeg", &actions, &attr, argv.data(), environ);
-      // killed by the CLI's SIGINT / SIGTERM handler
-      if (rc == 0) registered_ = std::make_unique<ChildGuard>(pid_);
-    }
+    // killed by the CLI's SIGINT / SIGTERM handler
+    const int rc = spawn_registered_child(pid_, "ffmpeg", &actions, argv.data(), registered_);
     posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
     if (with_input) ::close(fds[0]);
     if (rc != 0) {
       if (with_input) ::close(fds[1]);
@@ -189,7 +176,7 @@ class Ffmpeg {
   std::string what_;
   pid_t pid_ = -1;
   int in_ = -1;
-  std::unique_ptr<ChildGuard> registered_;
+  std::optional<ChildGuard> registered_;
 };
 
 /// The temporary files of one video, removed unless committed.

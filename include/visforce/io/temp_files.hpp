@@ -3,9 +3,11 @@
 // the command line kills the children and removes the files before it exits. Fixed-size and
 // lock-free, so that the handler may read it on any thread at any moment.
 #include <signal.h>
+#include <spawn.h>
 #include <sys/types.h>
 
 #include <filesystem>
+#include <optional>
 
 namespace visforce {
 
@@ -48,6 +50,12 @@ class InterruptsBlocked {
  private:
   sigset_t old_;
 };
+
+/// posix_spawnp(`pid`, `program`, `actions`, argv, environ) with an empty signal mask for the child,
+/// whatever this thread blocks, and the child registered into `guard` under InterruptsBlocked, so
+/// that no handler runs between its start and its registration. Returns posix_spawnp's status.
+int spawn_registered_child(pid_t& pid, const char* program, const posix_spawn_file_actions_t* actions,
+                           char* const argv[], std::optional<ChildGuard>& guard) noexcept;
 
 /// Async-signal-safe: kills (SIGKILL) and reaps every registered child, then unlinks every
 /// registered temporary file.
