@@ -1,8 +1,10 @@
 // JSON trees to Python objects, override mappings to `--set` strings, and the exceptions.
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "bindings.hpp"
+#include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/vision/gl_context.hpp"
 
@@ -116,6 +118,13 @@ void bind_errors(py::module_& m) {
       PyErr_SetObject(scenario_error, error.ptr());
     } catch (const RenderingUnavailable& e) {
       PyErr_SetString(rendering_unavailable, e.what());
+    } catch (const FileError& e) {
+      // The machine failed to write (a full disk, a size limit): Python's OSError as open() raises it,
+      // errno, its text and the file meant; a failure without an errno (ffmpeg's) with the message.
+      const py::handle os_error(PyExc_OSError);
+      const py::object error = e.error() ? os_error(e.error(), std::strerror(e.error()), e.path().string())
+                                         : os_error(e.what());
+      PyErr_SetObject(PyExc_OSError, error.ptr());
     }
   });
 }

@@ -1,5 +1,6 @@
 """visforce.run and visforce.run_many: the command line's run, to the last bit."""
 
+import errno
 import filecmp
 import os
 import subprocess
@@ -43,6 +44,29 @@ def test_write_gives_the_command_lines_files(name, scenarios, tmp_path):
     assert filecmp.cmp(tmp_path / "cli" / "trajectory.csv", tmp_path / "py" / "trajectory.csv", shallow=False)
     # summary.json records the version of the program that ran: the same build here.
     assert filecmp.cmp(tmp_path / "cli" / "summary.json", tmp_path / "py" / "summary.json", shallow=False)
+
+
+def test_a_write_that_fails_is_an_oserror_naming_the_file_and_leaves_nothing(scenarios, tmp_path):
+    # A file-size limit smaller than trajectory.csv (about 2 MB here) and larger than summary.json,
+    # in a child interpreter so that the limit ends with it; SIGXFSZ ignored, so write() fails.
+    code = (
+        "import resource, signal, sys, visforce\n"
+        "signal.signal(signal.SIGXFSZ, signal.SIG_IGN)\n"
+        "run = visforce.run(sys.argv[1])\n"
+        "resource.setrlimit(resource.RLIMIT_FSIZE, (100000, 100000))\n"
+        "try:\n"
+        "    run.write(sys.argv[2])\n"
+        "except OSError as e:\n"
+        "    print(e.filename)\n"
+        "    print(e.errno)\n"
+    )
+    out = tmp_path / "out"
+    child = subprocess.run([sys.executable, "-c", code, str(scenarios / "paper_stability.yaml"), str(out)],
+                           capture_output=True, text=True, env=os.environ, check=True)
+    filename, error = child.stdout.splitlines()[:2]
+    assert filename == str(out / "trajectory.csv")
+    assert int(error) == errno.EFBIG
+    assert [p.name for p in out.iterdir()] == []
 
 
 def test_the_mujoco_plant_from_python_equals_the_command_lines(scenarios, tmp_path):

@@ -15,9 +15,12 @@ class FileError : public std::runtime_error {
   FileError(const std::string& action, const std::filesystem::path& path, const std::string& reason);
 
   const std::filesystem::path& path() const noexcept { return path_; }
+  /// The errno of the failure; 0 when it was given as a reason (a child's message).
+  int error() const noexcept { return error_; }
 
  private:
   std::filesystem::path path_;
+  int error_ = 0;
 };
 
 }  // namespace visforce
