@@ -15,16 +15,27 @@ namespace {
 using namespace visforce::cli_test;
 namespace fs = std::filesystem;
 
+// Whether the process `pid` has a handler for `signo` (its bit in SigCgt of /proc/PID/status).
+bool catches(pid_t pid, int signo) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (signo - 1)) & 1;
+  }
+  return false;
+}
+
 class SignalTest : public CliTest, public ::testing::WithParamInterface<int> {
  protected:
   int signo() const { return GetParam(); }
 
   pid_t start(const std::vector<std::string>& args) { return start_cli(kCli, work(), root(), args); }
 
-  // Sends the signal to the child `pid` once `ready` holds, and expects it to exit with 128 + it.
+  // Sends the signal to the child `pid` once it catches it and `ready` holds, and expects it to exit
+  // with 128 + it. Before the command installs its handler the signal's default action kills it,
+  // which a slow start (under the sanitizers, 0.1 s of CPU before main) would otherwise hit.
   void interrupt_when(pid_t pid, const std::function<bool()>& ready) {
     ASSERT_GT(pid, 0);
-    const bool in_time = wait_until(pid, ready);
+    const bool in_time = wait_until(pid, [&] { return catches(pid, signo()) && ready(); });
     if (in_time) ::kill(pid, signo());
     const Ended e = wait_for(pid);
     ASSERT_TRUE(in_time) << "it ended before it could be interrupted: " << read_text(root() / "stderr.txt");
