@@ -12,12 +12,13 @@ namespace fs = std::filesystem;
 using namespace visforce;
 
 void open_journal(const fs::path& path, const SweepSpec& spec, SweepShard shard, std::string_view input) {
+  const std::string header = "# visforce sweep journal " + spec.identity + " shard " + std::to_string(shard.index) +
+                             "/" + std::to_string(shard.count) + " runs " + std::to_string(spec.run_count()) + "\n";
   std::string text;
-  if (input.empty() || input[0] != '#') {
-    text = "# visforce sweep journal " + spec.identity + " shard " + std::to_string(shard.index) + "/" +
-           std::to_string(shard.count) + " runs " + std::to_string(spec.run_count()) + "\n";
-  }
+  if (input.empty() || input[0] != '#') text = header;
   text.append(input);
+  // A header cut short (a full disk when it was written) is written afresh: the file is then the header.
+  const bool header_cut_short = text.size() < header.size() && header.compare(0, text.size(), text) == 0;
   fuzz::write_file(path, text);
   fuzz::expect_bad_input_only([&] {
     std::map<std::size_t, std::string> done;
@@ -29,6 +30,10 @@ void open_journal(const fs::path& path, const SweepSpec& spec, SweepShard shard,
       }
     }
     const auto kept = fs::file_size(path);
+    if (header_cut_short) {
+      if (kept != header.size() || !done.empty()) fuzz::finding("a header cut short was not written afresh");
+      return;
+    }
     if (kept > text.size() || (kept < text.size() && text[kept - 1] != '\n') ||
         (kept < text.size() && text.find('\n', kept) != std::string::npos)) {
       fuzz::finding("the journal was not cut back to its complete lines (" + std::to_string(kept) + " bytes kept)");
