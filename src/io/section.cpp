@@ -150,6 +150,11 @@ void Section::finish() {
   for (const auto& k : keys_) expected += (expected.empty() ? "" : ", ") + k;
   std::set<std::string> seen;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      problems_.push_back((path_.empty() ? std::string("(top level)") : path_) + ": the key " + show(kv.first) +
+                          " is not a name (expected one of: " + expected + ")");
+      continue;
+    }
     const std::string k = kv.first.Scalar();
     // yaml-cpp keeps duplicate keys and lookups see only the first: the other would be ignored.
     if (!seen.insert(k).second) {

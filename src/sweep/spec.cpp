@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -50,6 +51,14 @@ std::string hex(std::uint64_t v) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
+}
+
+// A key as written, when it is a plain scalar; a key that is a list, a map or a tag without a value
+// (`? [a, b]`, `!x:`) is a problem naming where it stands, and the key is skipped.
+std::optional<std::string> key_name(const YAML::Node& key, const std::string& where, Problems& problems) {
+  if (key.IsScalar()) return key.Scalar();
+  problems.push_back(where + ": the key " + yaml_text(key) + " is not a name (keys are key paths such as controller.K_p)");
+  return std::nullopt;
 }
 
 bool whole(const YAML::Node& n, std::uint64_t& out) {
@@ -108,7 +117,9 @@ SweepSpec load_sweep_file(const std::string& path) {
   Problems problems;
   static const std::set<std::string> known = {"base", "seed", "grid", "random", "runs", "certify"};
   for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
+    const auto name = key_name(kv.first, "the sweep file", problems);
+    if (!name) continue;
+    const std::string& k = *name;
     if (!known.count(k)) problems.push_back(k + ": unknown key (known: base, seed, grid, random, runs, certify)");
   }
 
@@ -194,7 +205,9 @@ SweepSpec load_sweep_file(const std::string& path) {
       problems.push_back("grid = " + yaml_text(g) + ": must be a map from key paths to lists of values");
     } else {
       for (const auto& kv : g) {
-        const std::string key = kv.first.as<std::string>();
+        const auto name = key_name(kv.first, "grid", problems);
+        if (!name) continue;
+        const std::string& key = *name;
         if (!keys.insert(key).second) problems.push_back("grid." + key + ": given twice");
         if (!kv.second.IsSequence() || kv.second.size() == 0) {
           problems.push_back("grid." + key + " = " + yaml_text(kv.second) + ": must be a non-empty list of values");
@@ -220,7 +233,9 @@ SweepSpec load_sweep_file(const std::string& path) {
       problems.push_back("random = " + yaml_text(r) + ": must be a map from key paths to distributions");
     } else {
       for (const auto& kv : r) {
-        const std::string key = kv.first.as<std::string>();
+        const auto named = key_name(kv.first, "random", problems);
+        if (!named) continue;
+        const std::string& key = *named;
         const std::string where = "random." + key;
         if (!keys.insert(key).second) problems.push_back(where + ": varied twice (in grid and random, or twice)");
         const YAML::Node d = kv.second;
@@ -229,7 +244,9 @@ SweepSpec load_sweep_file(const std::string& path) {
                              ": must be one of {uniform: [lo, hi]}, {normal: [mean, sd]}, {log_uniform: [lo, hi]}");
           continue;
         }
-        const std::string name = d.begin()->first.as<std::string>();
+        const auto distribution = key_name(d.begin()->first, where, problems);
+        if (!distribution) continue;
+        const std::string& name = *distribution;
         const YAML::Node args = d.begin()->second;
         SweepRandomKey rk{key, SweepDistribution::uniform, 0, 0};
         if (name == "uniform") {

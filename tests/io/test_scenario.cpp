@@ -106,6 +106,7 @@ const BadCase kBadCases[] = {
     {"unknown_top_level", "name: full_test\n", "name: full_test\ncolour: red\n", {}, "colour", "unknown key"},
     {"typo_arm_mass", "  masses: [1.0, 1.0]\n", "  mass: [1.0, 1.0]\n", {}, "arm.mass", "unknown key"},
     {"typo_controller_Kp", "  K_p: [1.0, 0.1]\n", "  K_p: [1.0, 0.1]\n  Kp: [1.0, 0.1]\n", {}, "controller.Kp", "unknown key"},
+    {"key_not_a_name", "  rtol: 1.0e-9\n", "  rtol: 1.0e-9\n  ? [a, b]\n  : 1\n", {}, "simulation: the key [a, b]", "is not a name"},
     {"typo_simulation_key", "  rtol: 1.0e-9\n", "  r_tol: 1.0e-9\n", {}, "simulation.r_tol", "unknown key"},
     {"duplicate_key", "  masses: [1.0, 1.0]\n", "  masses: [1.0, 1.0]\n  masses: [2.0, 2.0]\n", {}, "arm.masses", "more than once"},
     // non-positive physical parameters

@@ -126,6 +126,11 @@ TEST_F(SweepTest, InvalidSweepFilesNameTheKey) {
       {base + "random:\n  camera.depth: {uniform: [-0.6, -0.4]}\n", "camera.depth"},
       {base + "random:\n  controller.K_p: {uniform: [1, 2]}\n", "controller.K_p"},
       {base + "grid:\n  camera.depth: [0.5]\nrandom:\n  camera.depth: {uniform: [0.4, 0.6]}\n", "varied twice"},
+      // Keys that are not names (a tag without a value, a list): fuzz/regressions/sweep_file/key-not-a-name.
+      {base + "random:\n  !controller.K_Fc[1]: {uniform: [0.1, 0.2]}\n", "random: the key"},
+      {base + "grid:\n  ? [a, b]\n  : [1]\n", "grid: the key [a, b] is not a name"},
+      {base + "? {a: 1}\n: 2\n", "the sweep file: the key {a: 1} is not a name"},
+      {base + "random:\n  camera.depth: {[uniform]: [0.4, 0.6]}\n", "random.camera.depth: the key [uniform]"},
       {base + "runs: 0\n", "runs = 0"},
       {base + "runs: 5\n", "runs = 5"},
       {base + "seed: -3\n", "seed = -3"},
