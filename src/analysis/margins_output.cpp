@@ -47,7 +47,7 @@ J observer_json(const ObserverLinearisation& o, double rate) {
   j["model"] = to_string(o.parameters.model);
   j["image"] = to_string(o.image);
   j["measurement_noise"] = *o.parameters.measurement_noise;
-  j["process_noise"] = o.parameters.process_noise;
+  j["process_noise"] = filter.process_noise();
   j["depth"] = o.parameters.depth ? J(*o.parameters.depth) : J();
   j["frame_period"] = 1.0 / rate;
   j["gain"] = vector_list(ss.gain.head(n));

@@ -35,7 +35,7 @@ SteadyStateObserver steady_state_observer(const TargetObserver& observer, double
     K = K_new;
     if (converged) return {K, P, IKH * F, n};
   }
-  throw std::invalid_argument("controller.observer.process_noise = " + format_shortest(p.process_noise) +
+  throw std::invalid_argument("controller.observer.process_noise = " + format_shortest(observer.process_noise()) +
                               " against measurement_noise = " + format_shortest(observer.measurement_std()) +
                               " m: the Kalman gain for frames every " + format_short(T) +
                               " s has not converged within 1e6 frames (the margins need its steady state)");

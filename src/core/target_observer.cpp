@@ -22,8 +22,11 @@ double default_measurement_noise(double scale, double pixel_noise, double quanti
   return std::sqrt(pixel_noise * pixel_noise + quantization * quantization / 12.0 + floor_px * floor_px) / scale;
 }
 
-TargetObserver::TargetObserver(const ObserverParameters& p, double measurement_std) : p_(p), sigma_m_(measurement_std) {
-  require_positive(p.process_noise, "process_noise");
+double default_process_noise(MotionModel model) { return model == MotionModel::ca ? 1e-2 : 1e-3; }
+
+TargetObserver::TargetObserver(const ObserverParameters& p, double measurement_std)
+    : p_(p), sigma_m_(measurement_std), q_(process_noise_of(p)) {
+  require_positive(q_, "process_noise");
   require_positive(measurement_std, "measurement_noise");
   if (p.depth) require_positive(*p.depth, "depth");
   require_positive(p.initial_velocity_std, "initial_velocity_std");
@@ -54,7 +57,7 @@ TargetObserver::Mat3 TargetObserver::transition(double T) const noexcept {
 
 TargetObserver::Mat3 TargetObserver::process_covariance(double T) const noexcept {
   // ∫₀ᵀ Φ(τ) G q Gᵀ Φ(τ)ᵀ dτ for white noise entering the highest derivative of the model.
-  const double q = p_.process_noise, T2 = T * T, T3 = T2 * T;
+  const double q = q_, T2 = T * T, T3 = T2 * T;
   Mat3 Q = Mat3::Zero();
   if (p_.model == MotionModel::cv) {
     Q(0, 0) = T3 / 3;

@@ -67,7 +67,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   if (c.target_velocity == TargetVelocity::estimated) {
     j["controller"]["image"] = to_string(c.image);
     const ObserverParameters& ob = c.observer;
-    J observer = {{"model", to_string(ob.model)}, {"process_noise", ob.process_noise}};
+    J observer = {{"model", to_string(ob.model)}, {"process_noise", process_noise_of(ob)}};
     if (ob.measurement_noise) observer["measurement_noise"] = *ob.measurement_noise;
     if (ob.depth) observer["depth"] = *ob.depth;
     observer["initial_velocity_std"] = ob.initial_velocity_std;

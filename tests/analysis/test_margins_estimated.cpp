@@ -161,7 +161,12 @@ double energy(const SimulationResult& r, const Vec2& q_star, double t, double wi
 // motion models: cv's posterior (p, ṗ), ca's (p, ṗ, p̈), whose margin is 30.33 ms.
 TEST(EstimatedMonodromy, PredictsTheSimulatedGrowthAtTheDelayMargin) {
   for (const std::string model : {"cv", "ca"}) {
-    const Scenario base = estimated("predicted", 0.65, model);
+    // q = 1, not the default: its margins at ẑ = 0.65 m (63.67 ms cv, 30.33 ms ca) are measured
+    // here to 1e-7 (cv) and 0.64 % (ca). At the default (159.3 ms, 64.33 ms) the growth 1e-4 s on
+    // either side of the margin is slower (|log ρ|/P about 0.03 1/s) than what 2 s windows 18 s
+    // apart resolve against the other modes: measured −0.062 against −0.027 1/s (cv).
+    Scenario base = estimated("predicted", 0.65, model);
+    base.controller.observer.process_noise = 1.0;
     const SampledLinearisation lin = linearise_sampled_loop(base);
     const Margin margin = camera_delay_margin(lin, *base.sensing, 0.5);
     ASSERT_TRUE(margin.value) << margin.reason;

@@ -29,7 +29,9 @@ TEST_F(CliTest, AScenarioNameIsAPlainName) {
     const CliResult r = run({"run", (root() / "named.yaml").string()});
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find("name"), std::string::npos) << r.err;
-    if (!name.empty()) EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    if (!name.empty()) {
+      EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    }
     EXPECT_NE(r.err.find("must be letters, digits, '_', '.' or '-'"), std::string::npos) << r.err;
     EXPECT_TRUE(listing().empty());
   }

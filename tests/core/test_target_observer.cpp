@@ -127,7 +127,7 @@ TEST_P(ObserverRiccati, CovarianceFollowsTheRiccatiRecursion) {
     } else {
       F(2, 2) = 0;
     }
-    const Mat3 Pp = F * P * F.transpose() + process_covariance_by_quadrature(model, p.process_noise, T);
+    const Mat3 Pp = F * P * F.transpose() + process_covariance_by_quadrature(model, *p.process_noise, T);
     const Eigen::RowVector3d H(1, 0, 0);
     const double S = H * Pp * H.transpose() + sigma * sigma;
     P = Pp - Pp * H.transpose() * H * Pp / S;  // the textbook form, not the filter's Joseph form

@@ -60,7 +60,7 @@ TEST(ScenarioObserver, EveryKeyIsRead) {
   EXPECT_EQ(o.rate, 60);
 }
 
-// The defaults README.md states: cv, q = 1, σ_m and ẑ_wo from the camera (absent), σ_v0 = 1 m/s,
+// The defaults README.md states: cv, q = 1e-3 m²/s³ (ca: 1e-2 m²/s⁵), σ_m and ẑ_wo from the camera (absent), σ_v0 = 1 m/s,
 // σ_a0 = 10 m/s², 30 Hz, image: frame. Written out here rather than taken from ObserverParameters,
 // so that a changed default fails until the documentation says so.
 TEST(ScenarioObserver, OmittedKeysTakeTheDocumentedDefaults) {
@@ -70,7 +70,8 @@ TEST(ScenarioObserver, OmittedKeysTakeTheDocumentedDefaults) {
     EXPECT_EQ(sc.controller.image, ImageSource::frame);
     const ObserverParameters& o = sc.controller.observer;
     EXPECT_EQ(o.model, MotionModel::cv);
-    EXPECT_EQ(o.process_noise, 1.0);
+    EXPECT_FALSE(o.process_noise.has_value());
+    EXPECT_EQ(process_noise_of(o), 1e-3);
     EXPECT_FALSE(o.measurement_noise.has_value());
     EXPECT_FALSE(o.depth.has_value());
     EXPECT_EQ(o.initial_velocity_std, 1.0);
@@ -80,6 +81,7 @@ TEST(ScenarioObserver, OmittedKeysTakeTheDocumentedDefaults) {
   // ca without initial_acceleration_std takes its default too.
   const Scenario ca = load_scenario_text(mutate(kFull, kKnownLine, "  target_velocity: estimated\n  observer:\n    model: ca\n"));
   EXPECT_EQ(ca.controller.observer.initial_acceleration_std, 10.0);
+  EXPECT_EQ(process_noise_of(ca.controller.observer), 1e-2);
 }
 
 TEST(ScenarioObserver, OverridesCreateAndChangeTheSection) {
@@ -109,7 +111,8 @@ void expect_round_trip(const std::string& label, const Scenario& sc) {
   EXPECT_EQ(back.controller.target_velocity, TargetVelocity::estimated) << label;
   EXPECT_EQ(back.controller.image, sc.controller.image) << label;
   EXPECT_EQ(a.model, b.model) << label;
-  EXPECT_EQ(a.process_noise, b.process_noise) << label;
+  // The dump writes q resolved: a default comes back as the number it stood for.
+  EXPECT_EQ(process_noise_of(a), process_noise_of(b)) << label;
   EXPECT_EQ(a.measurement_noise, b.measurement_noise) << label;
   EXPECT_EQ(a.depth, b.depth) << label;
   EXPECT_EQ(a.initial_velocity_std, b.initial_velocity_std) << label;

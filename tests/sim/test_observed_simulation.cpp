@@ -3,6 +3,7 @@
 // the continuous known loop, each computed independently of the observer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -137,6 +138,39 @@ TEST(ObservedSimulation, PredictedContinuousLoopBecomesTheKnownLoopOnAConstantVe
               0.0, 1e-9);
   // The estimate itself: the last sample's ṗ̂_wo is the target's velocity.
   EXPECT_NEAR((r.samples.back().dp_wo_hat - Vec2(0.0, 0.01)).norm(), 0.0, 1e-9);
+}
+
+TEST(ObservedSimulation, NothingOfTheTargetsVelocityReachesTheTorqueBeforeTheSecondFrameArrives) {
+  // The sine target of observer_sine_30hz and its mirror (amplitude negated) start at the same
+  // point at full speed in opposite directions. Frame 0 (t = 0) measures the same point for both;
+  // the velocity is first seen in frame 1, captured at 1/30 s and in use from 1/30 + 0.033 s. Until
+  // then every causal controller must give the two runs the same torques: this is why the run's
+  // ∫‖z‖² up to then is a floor no estimator can go under (docs/observer.md, "The sine's floor").
+  Scenario plus = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/observer_sine_30hz.yaml");
+  plus.simulation.duration = 0.2;
+  Scenario minus = plus;
+  minus.plant.target.amplitude = -plus.plant.target.amplitude;
+  minus.controller.target = minus.plant.target;
+  const SimulationResult a = simulate(plus, make_closed_loop(plus)), b = simulate(minus, make_closed_loop(minus));
+  ASSERT_EQ(a.status, RunStatus::ok);
+  ASSERT_EQ(b.status, RunStatus::ok);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  const double seen = 1.0 / 30 + 0.033;
+  double before = 0, after = 0;
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    const double d = (a.samples[i].tau - b.samples[i].tau).norm();
+    // A sample at t holds the torque of the tick at or before t; the ticks are 1 ms apart.
+    double& worst = a.samples[i].t < seen - 1e-9 ? before : after;
+    worst = std::max(worst, d);
+  }
+  // The same arithmetic on the same numbers: bit for bit equal before, and a torque difference of
+  // whole N m once the velocity is known (the feedforward of 0.063 m/s through K_o and K_p).
+  EXPECT_EQ(before, 0.0);
+  EXPECT_GT(after, 0.1);
+  // The arm has not moved before then: with the same torques from rest, the response to the
+  // target alone is what ∫‖z‖² holds up to there.
+  for (const LoopSample& x : a.samples)
+    if (x.t < seen - 1e-9) EXPECT_LT(x.dq.norm(), 1e-12) << x.t;
 }
 
 TEST(ObservedSimulation, ReportsTheObserversErrorsAndUpdates) {

@@ -28,7 +28,8 @@ constexpr const auto& enum_names(MotionModel) { return kMotionModelNames; }
 struct ObserverParameters {
   MotionModel model = MotionModel::cv;
   /// q, the spectral density of the white acceleration (cv) [m²/s³] or jerk (ca) [m²/s⁵], > 0.
-  double process_noise = 1.0;
+  /// Absent: default_process_noise(model).
+  std::optional<double> process_noise;
   /// σ_m, the standard deviation of each coordinate of a position measurement [m], > 0. Absent:
   /// derived from the camera (default_measurement_noise).
   std::optional<double> measurement_noise;
@@ -44,6 +45,16 @@ struct ObserverParameters {
   /// exact image at t_j = j / rate. With `sensing` the frames are the camera's.
   double rate = 30.0;
 };
+
+/// The default q of each model: 1e-3 m²/s³ (cv), 1e-2 m²/s⁵ (ca). The rule that √(qT) be the change of
+/// the highest modelled derivative over one frame T (Bar-Shalom, Li and Kirubarajan, 2001, §6.2),
+/// for a target accelerating up to 0.2 m/s² with a jerk up to 0.6 m/s³ (the scenarios' sine: A ω²,
+/// A ω³) at 30 Hz; docs/observer.md gives what it buys against a wrong depth.
+double default_process_noise(MotionModel model);
+/// q resolved: the one given, else the model's default.
+inline double process_noise_of(const ObserverParameters& p) {
+  return p.process_noise ? *p.process_noise : default_process_noise(p.model);
+}
 
 /// σ_m from the camera: the image noise σ [px] and the quantisation step Δ [px] (variance Δ²/12)
 /// through the measurement model, σ_m = (ẑ_wo/λ) √(σ² + Δ²/12 + σ_0²), where σ_0 = 0.1 px is the
@@ -69,6 +80,8 @@ class TargetObserver {
 
   const ObserverParameters& parameters() const { return p_; }
   double measurement_std() const { return sigma_m_; }
+  /// q resolved (process_noise_of).
+  double process_noise() const { return q_; }
 
   /// Back to no frame.
   void reset() noexcept;
@@ -96,6 +109,7 @@ class TargetObserver {
  private:
   ObserverParameters p_;
   double sigma_m_;
+  double q_;
   bool initialised_ = false;
   double t_ = 0;
   std::uint64_t updates_ = 0;
