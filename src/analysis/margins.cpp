@@ -8,7 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/format.hpp"
-#include "core/tsan.hpp"
+#include "core/parallel_for.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce {
@@ -110,7 +110,6 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
   const std::size_t nl = map.latencies.size();
   map.rho.assign(map.rates.size() * nl, std::nan(""));
   const auto cell = [&](std::size_t i) {
-    detail::tsan_task_begins();
     SensingOptions s = sensing;
     s.camera.rate = map.rates[i / nl];
     s.camera.latency = map.latencies[i % nl];
@@ -119,11 +118,8 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
     } catch (const std::invalid_argument&) {
       // No common period: the cell stays NaN (written empty).
     }
-    detail::tsan_task_ends();
   };
-  detail::tsan_before_tasks(&cell);
-  tbb::parallel_for(std::size_t{0}, map.rho.size(), cell);
-  detail::tsan_after_tasks();
+  detail::parallel_for_index(map.rho.size(), cell);
   return map;
 }
 

@@ -7,7 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "core/tsan.hpp"
+#include "core/parallel_for.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
 
 namespace visforce {
@@ -82,7 +82,6 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
   WorstCaseResult r;
   r.probes.resize(freqs.size() * 3);
   const auto probe = [&](std::size_t i) {
-    detail::tsan_task_begins();
     const double f = freqs[i / 3];
     const int channel = static_cast<int>(i % 3);
     const Scenario sc = probe_scenario(eq, f, channel, o);
@@ -97,11 +96,8 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     p.status = run.status;
     const double w = run.final_state[kWEnergy];
     p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[kZEnergy] / w) : 0.0;
-    detail::tsan_task_ends();
   };
-  detail::tsan_before_tasks(&probe);
-  tbb::parallel_for(std::size_t{0}, r.probes.size(), probe);
-  detail::tsan_after_tasks();
+  detail::parallel_for_index(r.probes.size(), probe);
   for (const WorstCaseProbe& p : r.probes) {
     if (p.status != RunStatus::failed && p.gain > r.lower_bound) {
       r.lower_bound = p.gain;
