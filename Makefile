@@ -108,7 +108,7 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	@$(TIMED) "run observer_30hz, observer_sine_30hz" sh -c './$(BUILD)/visforce run scenarios/observer_30hz.yaml \
 	  --out out/paper/observer_30hz >/dev/null && ./$(BUILD)/visforce run scenarios/observer_sine_30hz.yaml \
 	  --out out/paper/observer_sine_30hz >/dev/null'
-	@$(TIMED) "run the observer's table (29 runs: line, sine x 3 loops x 33, 100 ms, MuJoCo; depths; noise)" \
+	@$(TIMED) "run the observer's table (30 runs: line, sine x 3 loops x 33, 100 ms, MuJoCo; depths; noise; the sine's floor)" \
 	  bash scripts/observer-runs.sh ./$(BUILD)/visforce out/paper/observer
 	@$(TIMED) "sweep observer_depth_latency (55 runs)" ./$(BUILD)/visforce sweep sweeps/observer_depth_latency.yaml \
 	  --threads $(JOBS) --out out/paper/observer_depth_latency

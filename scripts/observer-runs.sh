@@ -3,7 +3,8 @@
 # and the sine target with the 1 kHz controller and the 30 Hz camera, for the loop that uses the frame
 # with ṗ_wo = 0 (unknown), the estimated loop with the frame, and the estimated loop with the predicted
 # image; at 33 ms and 100 ms of latency; the predicted loop with the observer's depth wrong by ±10 % and
-# ±30 %; 0.5 px of camera noise; and the 33 ms runs again on MuJoCo.
+# ±30 %; 0.5 px of camera noise; the 33 ms runs again on MuJoCo; and the sine's first 67 ms, before
+# any frame tells its velocity.
 #   scripts/observer-runs.sh VISFORCE OUT_DIR [--no-mujoco]
 # writes OUT_DIR/<target>_<loop>_<case>[_mujoco]/.
 set -euo pipefail
@@ -39,6 +40,9 @@ for target in line sine; do
     run "${target}_predicted_depth${depth}" "$scenario" --set controller.observer.depth="$depth"
   done
 done
+# The sine's floor: the predicted loop up to the tick at which frame 1 (captured at 1/30 s, 33 ms late)
+# is first in use, 67 ms; until then no loop knows the target's velocity (docs/observer.md).
+run sine_predicted_blind scenarios/observer_sine_30hz.yaml --set simulation.duration=0.067
 # Camera noise: the line target rests from 2 s on, so [3, 5] s is the steady state the jitter is taken over.
 for loop in unknown frame predicted; do
   # shellcheck disable=SC2046

@@ -1,8 +1,9 @@
 // The report's section "Estimating the target": the runs of scripts/observer-runs.sh in DIR/observer/,
-// as three tables (the loops at two latencies on both plants, a wrong depth, camera noise), and the
-// figure of the estimate against the truth.
+// as three tables (the loops at two latencies on both plants, a wrong depth, camera noise), the sine's
+// floor, and the figure of the estimate against the truth.
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "report/report_doc.hpp"
 #include "visforce/io/output.hpp"
@@ -41,6 +42,41 @@ double steady_sd(const RunData& r, const char* c, double t0) {
     m2 += d * (*v - mean);
   }
   return n > 1 ? std::sqrt(m2 / n) : std::nan("");
+}
+
+// The sine's floor: ∫‖z‖² over the first 67 ms, before frame 1 is in use, against the 5 s run's ∫‖w‖².
+// No causal loop knows the target's velocity before then, so one of the sine and its mirror has at
+// least that ∫‖z‖² (docs/observer.md, "The sine's floor"). report_data/observer_floor.json keeps it.
+void floor_paragraph(const std::filesystem::path& dir, const std::map<std::string, RunData>& runs,
+                     std::vector<Block>& doc, Sources& src) {
+  const auto blind = runs.find("sine_predicted_blind"), whole = runs.find("sine_predicted_33ms");
+  if (blind == runs.end() || whole == runs.end()) return;
+  // Each a number where visforce writes it, or no paragraph: a run folder of another shape is not this one.
+  const auto number_at = [](const Json& j, const char* pointer) -> std::optional<double> {
+    const Json::json_pointer p(pointer);
+    if (!j.is_object() || !j.contains(p) || !j.at(p).is_number()) return std::nullopt;
+    return j.at(p).get<double>();
+  };
+  const auto z = number_at(blind->second.summary, "/z_energy");
+  const auto until = number_at(blind->second.summary, "/resolved_scenario/simulation/duration");
+  const auto w = number_at(whole->second.summary, "/w_energy");
+  if (!z || !until || !w || !(*w > 0) || !std::isfinite(*z) || !std::isfinite(*w)) return;
+  nlohmann::ordered_json floor = {{"z_energy_before_frame_1", *z}, {"until", *until}, {"w_energy_5s", *w},
+                                  {"gain_floor", std::sqrt(*z / *w)}};
+  const std::filesystem::path data = dir / kReportDataFolder;
+  std::filesystem::create_directories(data);
+  write_file_atomically(data / "observer_floor.json", floor.dump(2) + "\n");
+  const std::string file = std::string(kReportDataFolder) + "/observer_floor.json";
+  doc.push_back({Block::paragraph, 0,
+                 "The sine's floor. The sine target starts at full speed; its velocity is first in frame 1, in use from "
+                 "the tick at " + src.number(floor, file, "/until", 3, 1000) +
+                     " ms. Until then no causal loop knows which way the target moves (the predicted loop's torques "
+                     "are those of the mirrored sine, bit for bit), and the target alone puts ∫‖z‖² = " +
+                     src.number(floor, file, "/z_energy_before_frame_1") + " into the run (`" + std::string(kObserverFolder) +
+                     "/sine_predicted_blind`). Against the 5 s run's ∫‖w‖² = " + src.number(floor, file, "/w_energy_5s") +
+                     ", one of the two sines has an empirical L2 gain of at least " +
+                     src.number(floor, file, "/gain_floor") + " under any causal observer or controller (to first order in the target's motion).",
+                 {}, "", ""});
 }
 
 }  // namespace
@@ -115,6 +151,7 @@ void observer_section(const std::filesystem::path& dir, std::vector<Block>& doc,
     }
     doc.push_back({Block::table, 0, "", j, "", ""});
   }
+  floor_paragraph(dir, runs, doc, src);
   if (std::filesystem::exists(dir / "observer.png")) {
     const std::string svg = std::filesystem::exists(dir / "observer.svg") ? "observer.svg" : "";
     doc.push_back({Block::figure, 0,

@@ -107,5 +107,33 @@ TEST(ReportObserver, TheSectionTabulatesTheObserverRuns) {
   fs::remove_all(dir);
 }
 
+// The sine's floor: ∫‖z‖² of the run cut at the tick where frame 1 is first in use, over the 5 s
+// run's ∫‖w‖², under the square root; computed here from the two summaries. The 5 s run's own gain
+// can only be above it, its ∫‖z‖² holding the blind window's and more.
+TEST(ReportObserver, TheSinesFloorIsTheBlindWindowAgainstTheWholeRun) {
+  const fs::path dir = fresh_test_folder("visforce_report_observer_floor");
+  const std::string sine = kScenarios + "observer_sine_30hz.yaml";
+  // The report needs a run folder of its own beside observer/.
+  ASSERT_EQ(testing::cli({"run", kScenarios + "paper_stability.yaml", "--out", "paper_stability", "--set",
+                          "simulation.duration=0.2"},
+                         dir),
+            0);
+  ASSERT_EQ(testing::cli({"run", sine, "--out", "observer/sine_predicted_blind", "--set", "simulation.duration=0.067"}, dir), 0);
+  ASSERT_EQ(testing::cli({"run", sine, "--out", "observer/sine_predicted_33ms", "--set", "simulation.output_rate=100"}, dir), 0);
+  ReportOptions o;
+  o.dir = dir;
+  write_report(o);
+  const std::string md = read_text(dir / "report.md");
+  const RunData blind = load_run(dir / "observer" / "sine_predicted_blind");
+  const RunData whole = load_run(dir / "observer" / "sine_predicted_33ms");
+  const double floor =
+      std::sqrt(blind.summary.at("z_energy").get<double>() / whole.summary.at("w_energy").get<double>());
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", floor);
+  EXPECT_NE(md.find(std::string("empirical L2 gain of at least ") + text), std::string::npos) << md;
+  EXPECT_LE(floor, whole.summary.at("empirical_l2_gain").get<double>());
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace visforce
