@@ -8,7 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/format.hpp"
-#include "core/parallel_for.hpp"
+#include "core/tsan.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce {
@@ -119,7 +119,7 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
       // No common period: the cell stays NaN (written empty).
     }
   };
-  detail::parallel_for_index(map.rho.size(), cell);
+  detail::tsan_ordered_loop(cell, [&](const auto& task) { tbb::parallel_for(std::size_t{0}, map.rho.size(), task); });
   return map;
 }
 

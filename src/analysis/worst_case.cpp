@@ -7,7 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "core/parallel_for.hpp"
+#include "core/tsan.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
 
 namespace visforce {
@@ -97,7 +97,7 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     const double w = run.final_state[kWEnergy];
     p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[kZEnergy] / w) : 0.0;
   };
-  detail::parallel_for_index(r.probes.size(), probe);
+  detail::tsan_ordered_loop(probe, [&](const auto& task) { tbb::parallel_for(std::size_t{0}, r.probes.size(), task); });
   for (const WorstCaseProbe& p : r.probes) {
     if (p.status != RunStatus::failed && p.gain > r.lower_bound) {
       r.lower_bound = p.gain;

@@ -13,7 +13,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "core/format.hpp"
-#include "core/parallel_for.hpp"
+#include "core/tsan.hpp"
 #include "sweep/columns.hpp"
 #include "sweep/draws.hpp"
 #include "sweep/journal.hpp"
@@ -139,7 +139,9 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
   tbb::task_arena arena(threads);
-  detail::parallel_for_index(pending.size(), body, &arena);
+  detail::tsan_ordered_loop(body, [&](const auto& task) {
+    arena.execute([&] { tbb::parallel_for(std::size_t{0}, pending.size(), std::size_t{1}, task, tbb::simple_partitioner()); });
+  });
   if (failure) std::rethrow_exception(failure);
   journal.sync();
 

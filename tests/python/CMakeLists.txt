@@ -12,7 +12,3 @@ foreach(file IN LISTS python_tests)
     LABELS python TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VISFORCE_CLI=$<TARGET_FILE:visforce_cli>;VISFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
-# Two threads against one after the other: the ratio means something only on an otherwise idle machine.
-if(TEST python.gil)
-  set_tests_properties(python.gil PROPERTIES RUN_SERIAL TRUE)
-endif()
