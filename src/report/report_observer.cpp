@@ -44,6 +44,13 @@ double steady_sd(const RunData& r, const char* c, double t0) {
   return n > 1 ? std::sqrt(m2 / n) : std::nan("");
 }
 
+// `data` written to DIR/report_data/NAME, where the report cites it from; returns that citation.
+std::string write_report_data(const std::filesystem::path& dir, const std::string& name, const nlohmann::ordered_json& data) {
+  std::filesystem::create_directories(dir / kReportDataFolder);
+  write_file_atomically(dir / kReportDataFolder / name, data.dump(2) + "\n");
+  return std::string(kReportDataFolder) + "/" + name;
+}
+
 // The sine's floor: ∫‖z‖² over the first 67 ms, before frame 1 is in use, against the 5 s run's ∫‖w‖².
 // No causal loop knows the target's velocity before then, so one of the sine and its mirror has at
 // least that ∫‖z‖² (docs/observer.md, "The sine's floor"). report_data/observer_floor.json keeps it.
@@ -63,10 +70,7 @@ void floor_paragraph(const std::filesystem::path& dir, const std::map<std::strin
   if (!z || !until || !w || !(*w > 0) || !std::isfinite(*z) || !std::isfinite(*w)) return;
   nlohmann::ordered_json floor = {{"z_energy_before_frame_1", *z}, {"until", *until}, {"w_energy_5s", *w},
                                   {"gain_floor", std::sqrt(*z / *w)}};
-  const std::filesystem::path data = dir / kReportDataFolder;
-  std::filesystem::create_directories(data);
-  write_file_atomically(data / "observer_floor.json", floor.dump(2) + "\n");
-  const std::string file = std::string(kReportDataFolder) + "/observer_floor.json";
+  const std::string file = write_report_data(dir, "observer_floor.json", floor);
   doc.push_back({Block::paragraph, 0,
                  "The sine's floor. The sine target starts at full speed; its velocity is first in frame 1, in use from "
                  "the tick at " + src.number(floor, file, "/until", 3, 1000) +
@@ -136,10 +140,7 @@ void observer_section(const std::filesystem::path& dir, std::vector<Block>& doc,
     jitter[loop] = {{"F_ex_sd", steady_sd(it->second, "s1", 3.0)}, {"c_ey_sd", steady_sd(it->second, "s2", 3.0)}};
   }
   if (!jitter.empty()) {
-    const std::filesystem::path data = dir / kReportDataFolder;
-    std::filesystem::create_directories(data);
-    write_file_atomically(data / "observer_jitter.json", jitter.dump(2) + "\n");
-    const std::string file = std::string(kReportDataFolder) + "/observer_jitter.json";
+    const std::string file = write_report_data(dir, "observer_jitter.json", jitter);
     doc.push_back({Block::paragraph, 0,
                    "With 0.5 px of camera noise (line target, at rest from 2 s): the standard deviations over the "
                    "steady state t ∈ [3, 5] s, computed from each run's trajectory.csv (`" + file + "`):",
