@@ -51,19 +51,41 @@ bool failed_status(const std::string& status) {
 
 }  // namespace
 
+namespace {
+
+// A number of the resolved scenario's sensing section (or of its camera), `fallback` when absent. A
+// section that is not a map, or a value that is not a number, is a summary.json visforce did not
+// write: refused naming it, as load_run refuses one of another shape.
+double sensing_number(const RunData& run, const nlohmann::json& section, const char* where, const char* key,
+                      double fallback) {
+  const auto refuse = [&](const std::string& what) {
+    throw std::invalid_argument((run.dir / "summary.json").string() + ": resolved_scenario." + where + what);
+  };
+  if (!section.is_object()) refuse(" is not a map");
+  const auto it = section.find(key);
+  if (it == section.end()) return fallback;
+  if (!it->is_number()) refuse(std::string(".") + key + " is not a number");
+  return it->get<double>();
+}
+
+}  // namespace
+
 std::string sensing_label(const RunData& run) {
   const auto& res = run.resolved();
   if (!res.contains("sensing")) return "continuous loop";
-  const auto& cam = res["sensing"].value("camera", nlohmann::json::object());
-  const double latency = cam.value("latency", 0.0);
-  return "camera " + format_short(cam.value("rate", 0.0), 4) + " Hz, " +
+  const nlohmann::json& sensing = res["sensing"];
+  const nlohmann::json none = nlohmann::json::object();
+  const nlohmann::json& cam = sensing.is_object() && sensing.contains("camera") ? sensing["camera"] : none;
+  if (!sensing.is_object()) (void)sensing_number(run, sensing, "sensing", "camera", 0.0);  // refuses it
+  const double latency = sensing_number(run, cam, "sensing.camera", "latency", 0.0);
+  return "camera " + format_short(sensing_number(run, cam, "sensing.camera", "rate", 0.0), 4) + " Hz, " +
          (latency == 0 ? std::string("no latency") : format_short(1000 * latency, 3) + " ms late");
 }
 
 std::string control_rate_label(const RunData& run) {
   const auto& res = run.resolved();
   if (!res.contains("sensing")) return "";
-  return "controller " + format_short(res["sensing"].value("control_rate", 0.0), 4) + " Hz";
+  return "controller " + format_short(sensing_number(run, res["sensing"], "sensing", "control_rate", 0.0), 4) + " Hz";
 }
 
 void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vector<SweepData>& sweeps,

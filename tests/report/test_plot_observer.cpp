@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "report/plot_detail.hpp"
 #include "reproduction_fixture.hpp"
 #include "text_files.hpp"
 #include "visforce/io/run_data.hpp"
@@ -75,6 +76,27 @@ TEST(PlotObserver, RefusesRunsWithoutTheObserver) {
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no run of the estimated loop"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+// A summary.json whose sensing section holds an object where a rate stands is not one visforce
+// wrote: refused naming the file, as bad input (fuzz/regressions/run_folder/sensing-control-rate-not-a-number).
+TEST(PlotObserver, RefusesASensingSectionOfAnotherShape) {
+  const fs::path dir = fresh_test_folder("visforce_plot_observer_shape");
+  ASSERT_EQ(run_observer(dir, "est"), 0);
+  for (const char* pointer : {"/resolved_scenario/sensing/control_rate", "/resolved_scenario/sensing/camera/rate",
+                              "/resolved_scenario/sensing"}) {
+    RunData run = load_run(dir / "est");
+    run.summary[nlohmann::json::json_pointer(pointer)] = nlohmann::json::array({1, 2});
+    // The labels of every figure's key, as plot_runs forms them.
+    try {
+      (void)plot_detail::run_label(run, {&run});
+      (void)plot_detail::sensing_label(run);
+      ADD_FAILURE() << pointer << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("summary.json: resolved_scenario.sensing"), std::string::npos) << e.what();
+    }
   }
   fs::remove_all(dir);
 }
