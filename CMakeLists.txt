@@ -16,6 +16,12 @@ option(VISFORCE_TSAN "Build with ThreadSanitizer; the tests are those of the par
 option(VISFORCE_INSTALL "Install the libraries, headers, CLI, CMake package and visforce.pc" ${PROJECT_IS_TOP_LEVEL})
 option(VISFORCE_FUZZ "Build the fuzz targets of fuzz/ (libFuzzer; needs clang)" OFF)
 option(VISFORCE_PYTHON "Build the Python package visforce when pybind11, Python 3's headers and numpy are found" ON)
+# Unity builds (docs/ci.md): each layer's, the CLI's, the Python module's and each test executable's
+# sources compiled a batch at a time, so that the heavy headers (Eigen, nlohmann-json, GoogleTest,
+# pybind11) are parsed and their templates compiled once per batch instead of once per file. OFF
+# recompiles only the file that changed, for a developer's edit-compile loop.
+option(VISFORCE_UNITY_BUILD "Compile visforce's own targets as unity builds" ${PROJECT_IS_TOP_LEVEL})
+set(VISFORCE_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity batch")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -72,6 +78,7 @@ target_link_libraries(visforce INTERFACE ${visforce_layers})
 add_executable(visforce_cli
   app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_margins.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
+visforce_unity(visforce_cli)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The Python package (python/), its own layer on the public API of all the others.
@@ -92,7 +99,8 @@ if(VISFORCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(VISFORCE_FUZZ OR VISFORCE_BUILD_TESTS)
+# Not with VISFORCE_TSAN, whose build is the parallel parts' tests alone (tests/CMakeLists.txt).
+if(VISFORCE_FUZZ OR (VISFORCE_BUILD_TESTS AND NOT VISFORCE_TSAN))
   add_subdirectory(fuzz)
 endif()
 if(VISFORCE_BUILD_BENCH)

@@ -13,8 +13,13 @@ CMAKE_FLAGS ?=
 
 PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
 TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
+# Each stage (configure, build, tests of a build folder) prints its wall time; .ci/run tabulates them.
+STAGE := bash scripts/stage.sh
+# Ninja for a build folder configured afresh (one that exists keeps the generator it was made with).
+generator = $(if $(wildcard $(1)/CMakeCache.txt),,-G Ninja)
 
 FUZZ_TIME  ?= 300
+FUZZ_SMOKE_TIME ?= 20
 FUZZ_BUILD ?= build-fuzz
 
 .PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce bench clean
@@ -22,45 +27,51 @@ FUZZ_BUILD ?= build-fuzz
 all: build
 
 deps:
-	@bash scripts/install-deps.sh
+	@$(STAGE) deps bash scripts/install-deps.sh
 
 $(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	$(STAGE) "release: configure" cmake -S . -B $(BUILD) $(call generator,$(BUILD)) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
 build: deps $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j$(JOBS)
+	$(STAGE) "release: build" cmake --build $(BUILD) -j$(JOBS)
 
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	$(STAGE) "release: tests" ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
 # without the Python package, whose extension the (uninstrumented) interpreter cannot load.
-# -g1: line tables for the sanitizers' stack traces, without the full debug information, which
-# takes a quarter of the compile time. The test executables at -O1 (VISFORCE_TEST_CXX_FLAGS): a
-# quarter to a third less compile time each, the -O2 libraries doing the tests' heavy work.
+# Compiled with clang and linked with lld (INSTRUMENTED below): clang compiles the instrumented
+# code in 0.6-0.7 times GCC's time (docs/ci.md). -g1: line tables for the sanitizers' stack traces,
+# without the full debug information, which takes a quarter of the compile time. The test
+# executables at -O1 (VISFORCE_TEST_CXX_FLAGS): a quarter to a third less compile time each, the
+# -O2 libraries doing the tests' heavy work.
+INSTRUMENTED = CC=clang CXX=clang++ $(STAGE)
+INSTRUMENTED_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
 test-sanitize: deps
-	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF \
+	$(INSTRUMENTED) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF $(INSTRUMENTED_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
-	cmake --build build-sanitize -j$(JOBS)
+	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	  ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
+	  $(STAGE) "sanitize: tests" ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
 
 # The tests of the parallel parts (tests/CMakeLists.txt's VISFORCE_TSAN_TESTS: sweeps, the stress test,
 # the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
 # only them; without the Python package, for the same reason as above. A report fails its test.
 test-tsan: deps
-	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF \
+	$(INSTRUMENTED) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF $(INSTRUMENTED_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
-	cmake --build build-tsan -j$(JOBS)
+	$(STAGE) "tsan: build" cmake --build build-tsan -j$(JOBS)
 	TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \
-	  ctest --test-dir build-tsan -L tsan --output-on-failure -j$(JOBS)
+	  $(STAGE) "tsan: tests" ctest --test-dir build-tsan -L tsan --output-on-failure -j$(JOBS)
 
 # The README's Slurm job array and merge (examples/slurm/) on a single-node Slurm started in a
 # temporary folder; needs only the command.
 test-slurm: deps $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
-	VISFORCE_CLI=$(BUILD)/visforce bash tests/slurm/test_slurm.sh
+	$(STAGE) "slurm: build" cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
+	VISFORCE_CLI=$(BUILD)/visforce $(STAGE) "slurm: test" bash tests/slurm/test_slurm.sh
 
 # Coverage-guided fuzzing (docs/fuzzing.md): the fuzz targets of fuzz/ built with clang, libFuzzer,
 # ASan and UBSan in FUZZ_BUILD, each run FUZZ_TIME seconds, JOBS at a time; fails on any finding.
@@ -68,10 +79,11 @@ fuzz: deps
 	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
 	bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_TIME) $(JOBS)
 
-# CI's: each target 60 s from the committed corpus, two at a time.
+# CI's: each target FUZZ_SMOKE_TIME seconds from the committed corpus and the regression inputs, two at a
+# time (the campaign itself is make fuzz's).
 fuzz-smoke: deps
 	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
-	bash scripts/fuzz.sh run $(FUZZ_BUILD) 60 2
+	$(STAGE) "fuzz: run" bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_SMOKE_TIME) 2
 
 # Only the command it runs: the tests are `make test`'s.
 reproduce: deps $(BUILD)/CMakeCache.txt

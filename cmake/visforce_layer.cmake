@@ -34,6 +34,7 @@ function(visforce_layer name)
   add_library(${target} ${L_SOURCES})
   add_library(visforce::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  visforce_unity(${target})
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_include_directories(${target}
     PUBLIC
@@ -57,4 +58,12 @@ function(visforce_layer name)
   # What an installed consumer of this layer must find: visforce_install() turns it into
   # find_dependency() calls.
   set_property(GLOBAL PROPERTY VISFORCE_DEPS_${name} ${installed_deps})
+endfunction()
+
+# visforce_unity(TARGET...): the unity-build settings of the top-level CMakeLists.txt on visforce's own targets.
+function(visforce_unity)
+  foreach(target IN LISTS ARGN)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ${VISFORCE_UNITY_BUILD}
+                                               UNITY_BUILD_BATCH_SIZE ${VISFORCE_UNITY_BATCH_SIZE})
+  endforeach()
 endfunction()

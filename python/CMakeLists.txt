@@ -10,6 +10,7 @@ pybind11_add_module(visforce_python MODULE NO_EXTRAS
   src/module.cpp src/convert.cpp src/scenario.cpp src/run.cpp src/analysis.cpp src/sweep.cpp src/blocks.cpp
   src/blocks_args.cpp src/blocks_controller.cpp)
 set_target_properties(visforce_python PROPERTIES OUTPUT_NAME _visforce LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+visforce_unity(visforce_python)
 target_link_libraries(visforce_python PRIVATE visforce TBB::tbb)
 
 foreach(file IN LISTS package_files)

@@ -21,7 +21,9 @@ run_one() {
     "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
     -dict=fuzz/visforce.dict -artifact_prefix="$build/findings/$t/" -print_final_stats=1 \
     "$build/corpus/$t" "fuzz/corpus/$t" $( [ -d "fuzz/regressions/$t" ] && echo "fuzz/regressions/$t" ) \
-    >"$build/logs/$t.log" 2>&1
+    >"$build/logs/$t.log" 2>&1 || return 1
+  # INITED: every input of the corpus and the regressions has been run once, however short the run.
+  grep -q ' INITED ' "$build/logs/$t.log"
 }
 
 # One line per target from its log: executions, executions per second, edge coverage.
@@ -37,11 +39,13 @@ summary() {
 case "${1:-}" in
   build)
     build=${2:-build-fuzz}
-    CC=clang CXX=clang++ CCACHE_BASEDIR=$PWD cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    # Ninja for a folder configured afresh; one that exists keeps its generator.
+    CC=clang CXX=clang++ CCACHE_BASEDIR=$PWD bash scripts/stage.sh "fuzz: configure" cmake -S . -B "$build" \
+      $( [ -e "$build/CMakeCache.txt" ] || echo -G Ninja ) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DVISFORCE_FUZZ=ON -DVISFORCE_BUILD_TESTS=OFF \
-      -DVISFORCE_PYTHON=OFF -DVISFORCE_INSTALL=OFF \
+      -DVISFORCE_PYTHON=OFF -DVISFORCE_INSTALL=OFF -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld \
       $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-    cmake --build "$build" -j"${JOBS:-2}" --target fuzz_targets
+    bash scripts/stage.sh "fuzz: build" cmake --build "$build" -j"${JOBS:-2}" --target fuzz_targets
     ;;
   run)
     build=$2 seconds=$3 jobs=${4:-2}

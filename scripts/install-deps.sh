@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
+  ninja-build            # the generator of the build folders the Makefile configures
   libeigen3-dev          # Eigen 3.4: fixed-size linear algebra
   libboost-dev           # Boost.Odeint (header-only)
   libyaml-cpp-dev        # scenario files
@@ -30,7 +31,9 @@ packages=(
   python3-pytest         # tests/python/
   python3-matplotlib     # examples/python/: the figures (run by tests/python/test_examples.py)
   slurm-wlm munge        # make test-slurm: examples/slurm/ on a single-node Slurm (daemons started by the test)
-  clang libfuzzer-14-dev  # make fuzz / fuzz-smoke: the fuzz targets of fuzz/ (libFuzzer needs clang)
+  clang libfuzzer-14-dev  # make fuzz / fuzz-smoke: the fuzz targets of fuzz/ (libFuzzer needs clang);
+                         # clang also compiles make test-sanitize's and make test-tsan's builds
+  lld                    # ... and links them
 )
 
 missing=()

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per source file it mirrors, in tests/<layer>/ as the sources are in src/<layer>/;
+# One test source per source file it mirrors, in tests/<layer>/ as the sources are in src/<layer>/;
 # the paper's identities in paper/, the command line in cli/.
 set(VISFORCE_TESTS
   core/test_arm
@@ -72,30 +72,45 @@ set(VISFORCE_TESTS
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
-# the full worst-case search) and so run as one process each.
+# the full worst-case search) and so are executables of their own, each run as one process.
 set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify analysis/test_tune)
+# This one interposes malloc and replaces operator new for its whole process, and so has an
+# executable of its own too (its tests discovered as the others').
+set(VISFORCE_OWN_EXECUTABLE_TESTS ${VISFORCE_WHOLE_EXECUTABLE_TESTS} vision/test_vision_allocation)
 
 # The tests of the parallel parts (oneTBB's parallel_for in the sweep, the worst-case search and the
-# margins map), as path=gtest filter of the tests in it that run threads, labelled tsan. With
-# VISFORCE_TSAN (make test-tsan) they are all that is built: ThreadSanitizer slows a run 5-15 times, and
-# the sequential rest has nothing for it to find. Python's run_many is not among them: its extension
-# cannot be loaded into an uninstrumented interpreter.
-set(VISFORCE_TSAN_TESTS
-  analysis/test_margins=Margins.DeterministicWhateverTheThreadCount
-  analysis/test_worst_case=*
-  sweep/test_sweep=*
-  sweep/test_sweep_stress=*
-)
-set(tsan_paths "")
-foreach(entry IN LISTS VISFORCE_TSAN_TESTS)
-  string(REGEX REPLACE "=.*" "" tsan_path "${entry}")
-  string(REGEX REPLACE "^[^=]*=" "" tsan_filter "${entry}")
-  list(APPEND tsan_paths ${tsan_path})
-  set(tsan_filter_${tsan_path} "${tsan_filter}")
-endforeach()
+# margins map), labelled tsan: the files that hold them and, per layer, the gtest filter that picks
+# them out of that layer's executable. With VISFORCE_TSAN (make test-tsan) these files are all that
+# is built: ThreadSanitizer slows a run 5-15 times, and the sequential rest has nothing for it to
+# find. Python's run_many is not among them: its extension cannot be loaded into an uninstrumented
+# interpreter.
+set(VISFORCE_TSAN_TESTS analysis/test_margins analysis/test_worst_case sweep/test_sweep sweep/test_sweep_stress)
+set(VISFORCE_TSAN_FILTER_analysis "Margins.DeterministicWhateverTheThreadCount:*/WorstCaseThreads.*")
+set(VISFORCE_TSAN_FILTER_sweep "SweepTest.*")
 if(VISFORCE_TSAN)
-  set(VISFORCE_TESTS ${tsan_paths})
+  set(VISFORCE_TESTS ${VISFORCE_TSAN_TESTS})
 endif()
+
+# One executable per layer, test_<layer>, of the files above (those with executables of their own
+# apart): each executable links the whole library and GoogleTest once, instead of once per file.
+set(test_executables "")
+foreach(path IN LISTS VISFORCE_TESTS)
+  string(REGEX REPLACE "/.*" "" layer ${path})
+  if(path IN_LIST VISFORCE_OWN_EXECUTABLE_TESTS)
+    get_filename_component(name ${path} NAME)
+    if(path IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
+      set(whole_${name} TRUE)
+    endif()
+  else()
+    set(name test_${layer})
+  endif()
+  if(NOT name IN_LIST test_executables)
+    list(APPEND test_executables ${name})
+    set(layer_of_${name} ${layer})
+    set(sources_of_${name} "")
+  endif()
+  list(APPEND sources_of_${name} ${path}.cpp)
+endforeach()
 
 # Compile flags of the test executables alone, after the build's own (the libraries they test keep
 # theirs): `make test-sanitize` compiles the tests at -O1, their thin bodies calling into the -O2
@@ -103,38 +118,40 @@ endif()
 set(VISFORCE_TEST_CXX_FLAGS "" CACHE STRING "Compile flags added to the test executables' own")
 separate_arguments(visforce_test_cxx_flags UNIX_COMMAND "${VISFORCE_TEST_CXX_FLAGS}")
 
-foreach(path IN LISTS VISFORCE_TESTS)
-  get_filename_component(name ${path} NAME)
-  add_executable(${name} ${path}.cpp)
+foreach(name IN LISTS test_executables)
+  set(layer ${layer_of_${name}})
+  add_executable(${name} ${sources_of_${name}})
+  visforce_unity(${name})
   target_compile_options(${name} PRIVATE ${visforce_test_cxx_flags})
   target_link_libraries(${name} PRIVATE visforce::visforce GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   # Tests that call MuJoCo directly link it themselves: the library keeps it private.
-  if(path MATCHES "^mujoco/")
+  if(layer STREQUAL "mujoco")
     target_link_libraries(${name} PRIVATE mujoco::mujoco)
   endif()
   # Tests that call OpenCV directly link it themselves: the vision layer keeps it private.
-  if(path MATCHES "^vision/")
+  if(layer STREQUAL "vision")
     target_link_libraries(${name} PRIVATE visforce_deps::opencv_core visforce_deps::opencv_imgproc
                                           visforce_deps::opencv_calib3d)
   endif()
   # The dump test reads its fixture's key paths with yaml-cpp, which io keeps private.
-  if(path STREQUAL "io/test_scenario_dump")
+  if(layer STREQUAL "io")
     target_link_libraries(${name} PRIVATE yaml-cpp)
   endif()
   target_compile_definitions(${name} PRIVATE
     VISFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VISFORCE_CLI="$<TARGET_FILE:visforce_cli>")
   add_dependencies(${name} visforce_cli)
-  if(path IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
+  set(tsan_filter "${VISFORCE_TSAN_FILTER_${layer}}")
+  if(whole_${name})
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
-  elseif(path IN_LIST tsan_paths)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${tsan_filter_${path}}"
-                         PROPERTIES TIMEOUT 600 LABELS tsan)
+    # COST: the longest tests, started first, so that no core waits for one at the end.
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200 COST 1000)
+  elseif(tsan_filter)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${tsan_filter}" PROPERTIES TIMEOUT 600 LABELS tsan)
     # The rest of the executable, unlabelled, in the ordinary build only.
-    if(NOT VISFORCE_TSAN AND NOT tsan_filter_${path} STREQUAL "*")
-      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${tsan_filter_${path}}" PROPERTIES TIMEOUT 600)
+    if(NOT VISFORCE_TSAN)
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${tsan_filter}" PROPERTIES TIMEOUT 600)
     endif()
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

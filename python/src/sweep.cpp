@@ -132,7 +132,7 @@ std::vector<Column> read_table(const SweepSpec& spec, const std::filesystem::pat
   return out;
 }
 
-py::object to_array(const Column& c) {
+py::object column_array(const Column& c) {
   switch (c.kind) {
     case Column::integer: {
       py::array_t<long long> a(static_cast<py::ssize_t>(c.integers.size()));
@@ -189,7 +189,7 @@ void bind_sweep(py::module_& m) {
         }
         if (callback_error) throw std::move(*callback_error);
         py::dict columns;
-        for (const Column& c : table) columns[py::str(c.name)] = to_array(c);
+        for (const Column& c : table) columns[py::str(c.name)] = column_array(c);
         return py::make_tuple(columns, done.done, done.resumed, done.elapsed);
       },
       py::arg("file"), py::arg("out"), py::arg("threads") = 0, py::arg("shard") = py::none(),

@@ -5,24 +5,15 @@
 #include <string>
 
 #include "core/format.hpp"
+#include "core/require.hpp"
 
 namespace visforce {
-namespace {
-
-void require_positive(double value, const char* name) {
-  if (!(std::isfinite(value) && value > 0)) {
-    throw std::invalid_argument(std::string("camera.") + name + " = " + format_shortest(value) + ": must be > 0");
-  }
-}
-
-}  // namespace
-
 Camera::Camera(const CameraParameters& p) : p_(p) {
-  require_positive(p.focal_length, "focal_length");
-  require_positive(p.depth, "depth");
+  require_positive(p.focal_length, "camera.", "focal_length");
+  require_positive(p.depth, "camera.", "depth");
   if (p.image_size) {
-    require_positive((*p.image_size)[0], "image_size[0]");
-    require_positive((*p.image_size)[1], "image_size[1]");
+    require_positive((*p.image_size)[0], "camera.", "image_size[0]");
+    require_positive((*p.image_size)[1], "camera.", "image_size[1]");
   }
   scale_ = p.focal_length / p.depth;
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/format.hpp"
+#include "core/require.hpp"
 
 
 namespace visforce {
@@ -12,10 +13,7 @@ namespace {
 
 void require_positive(const Vec2& v, const char* name) {
   for (int i = 0; i < 2; ++i) {
-    if (!(std::isfinite(v[i]) && v[i] > 0)) {
-      throw std::invalid_argument(std::string("controller.") + name + "[" + std::to_string(i) +
-                                  "] = " + format_shortest(v[i]) + ": must be > 0");
-    }
+    visforce::require_positive(v[i], "controller.", std::string(name) + "[" + std::to_string(i) + "]");
   }
 }
 

@@ -5,18 +5,9 @@
 #include <string>
 
 #include "core/format.hpp"
+#include "core/require.hpp"
 
 namespace visforce {
-namespace {
-
-void require_positive(double v, const char* key) {
-  if (!(std::isfinite(v) && v > 0)) {
-    throw std::invalid_argument(std::string("controller.observer.") + key + " = " + format_shortest(v) + ": must be > 0");
-  }
-}
-
-}  // namespace
-
 double default_measurement_noise(double scale, double pixel_noise, double quantization) {
   constexpr double floor_px = 0.1;
   return std::sqrt(pixel_noise * pixel_noise + quantization * quantization / 12.0 + floor_px * floor_px) / scale;
@@ -26,12 +17,12 @@ double default_process_noise(MotionModel model) { return model == MotionModel::c
 
 TargetObserver::TargetObserver(const ObserverParameters& p, double measurement_std)
     : p_(p), sigma_m_(measurement_std), q_(process_noise_of(p)) {
-  require_positive(q_, "process_noise");
-  require_positive(measurement_std, "measurement_noise");
-  if (p.depth) require_positive(*p.depth, "depth");
-  require_positive(p.initial_velocity_std, "initial_velocity_std");
-  require_positive(p.initial_acceleration_std, "initial_acceleration_std");
-  require_positive(p.rate, "rate");
+  require_positive(q_, "controller.observer.", "process_noise");
+  require_positive(measurement_std, "controller.observer.", "measurement_noise");
+  if (p.depth) require_positive(*p.depth, "controller.observer.", "depth");
+  require_positive(p.initial_velocity_std, "controller.observer.", "initial_velocity_std");
+  require_positive(p.initial_acceleration_std, "controller.observer.", "initial_acceleration_std");
+  require_positive(p.rate, "controller.observer.", "rate");
 }
 
 void TargetObserver::reset() noexcept {

@@ -20,7 +20,7 @@
 namespace visforce {
 namespace {
 
-nlohmann::ordered_json pair(const Vec2& v) { return {v[0], v[1]}; }
+nlohmann::ordered_json final_pair(const Vec2& v) { return {v[0], v[1]}; }
 
 // The number of columns of the widest trajectory.csv: 27, 3 sampled, 4 of the observer.
 constexpr std::size_t kMaxTrajectoryColumns = 34;
@@ -208,7 +208,7 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
 
   LoopSample fin;
   loop.evaluate(r.final_time, r.final_state, fin);
-  j["final"] = {{"t", r.final_time}, {"q", pair(fin.q)}, {"s", pair(fin.s)}, {"xi", pair(fin.xi)}};
+  j["final"] = {{"t", r.final_time}, {"q", final_pair(fin.q)}, {"s", final_pair(fin.s)}, {"xi", final_pair(fin.xi)}};
 
   double max_dq = 0, max_tau = 0, min_det = INFINITY, min_Fx = INFINITY, max_rise = 0;
   for (std::size_t k = 0; k < r.samples.size(); ++k) {

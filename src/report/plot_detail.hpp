@@ -59,6 +59,10 @@ std::vector<double> cell_edges(const std::vector<double>& v, bool geometric, dou
 void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 void plot_gamma_map(const std::vector<const RunData*>& runs, const PlotOptions& o,
                     std::vector<std::filesystem::path>& written);
+/// The sweep columns of the sampling and stability maps' axes and of their loop.
+inline constexpr const char* kRate = "sensing.camera.rate";
+inline constexpr const char* kLatency = "sensing.camera.latency";
+inline constexpr const char* kMode = "controller.target_velocity";
 void plot_sampling_map(const std::vector<const RunData*>& runs, const std::vector<SweepData>& sweeps,
                        const PlotOptions& o, std::vector<std::filesystem::path>& written);
 void plot_stability_map(const std::vector<MarginsData>& margins, const std::vector<SweepData>& sweeps,

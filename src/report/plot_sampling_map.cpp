@@ -13,10 +13,6 @@
 namespace visforce::plot_detail {
 namespace {
 
-constexpr const char* kRate = "sensing.camera.rate";
-constexpr const char* kLatency = "sensing.camera.latency";
-constexpr const char* kMode = "controller.target_velocity";
-
 /// One (rate, latency) cell of a panel: the worst of the rows that fall on it.
 struct Cell {
   std::string rate_text, latency_text;  ///< as written in sweep.csv

@@ -34,10 +34,6 @@ MarginsData load_margins(const std::filesystem::path& dir) {
 namespace plot_detail {
 namespace {
 
-constexpr const char* kRate = "sensing.camera.rate";
-constexpr const char* kLatency = "sensing.camera.latency";
-constexpr const char* kMode = "controller.target_velocity";
-
 /// margins_map.csv as a grid: rates × latencies, sorted, ρ per cell (nullopt: not computed).
 struct RhoGrid {
   std::vector<double> rates, latencies;   ///< [Hz], [s]
@@ -187,7 +183,7 @@ std::optional<double> number_at(const nlohmann::json& j, const char* a, const ch
   return x.get<double>();
 }
 
-struct Panel {
+struct StabilityPanel {
   const MarginsData* m = nullptr;
   std::string mode, scenario;
   std::string cells, missing, contour, margin, beyond, operating, exact, converged, diverged, other;  ///< data files
@@ -209,10 +205,10 @@ void plot_stability_map(const std::vector<MarginsData>& margins, const std::vect
       }
     }
   }
-  std::vector<Panel> panels;
+  std::vector<StabilityPanel> panels;
   double extent = 0;  // the largest |log10 ρ| over every panel's cells
   for (const MarginsData& m : margins) {
-    Panel p;
+    StabilityPanel p;
     p.m = &m;
     p.scenario = m.margins.value("scenario", m.folder);
     const auto& res = m.margins.value("resolved_scenario", nlohmann::json::object());
@@ -316,7 +312,7 @@ void plot_stability_map(const std::vector<MarginsData>& margins, const std::vect
   g += cbtics + ")\n";
   // The legend below each panel, one entry a line (up to nine), with room for it under the x label.
   g += "set key outside bottom center vertical maxrows 9 Left reverse font \",10\" spacing 1.1\nset bmargin 13\n";
-  for (const Panel& p : panels) {
+  for (const StabilityPanel& p : panels) {
     const RhoGrid& grid = p.grid;
     if (!grid.rates.empty()) {
       g += "set xrange [" + format_exact(p.re.front()) + ":" + format_exact(p.re.back()) + "]\n";

@@ -19,7 +19,7 @@ namespace visforce {
 namespace odeint = boost::numeric::odeint;
 namespace {
 
-bool all_finite(const LoopState& x) {
+bool state_finite(const LoopState& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
@@ -186,7 +186,7 @@ class SampledRun {
   }
 
   bool record(double t, const LoopState& x) {
-    if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    if (!state_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     LoopSample s;
     if (!sampled_) {
       loop_.evaluate(t, x, *observer_, s);
@@ -216,7 +216,7 @@ class SampledRun {
 
   bool step_checks(double t, const LoopState& x) {
     ++r_.steps;
-    if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    if (!state_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     if (!events_.rates_bounded(t, Vec2(x[kDq1], x[kDq2]))) return false;
     if (r_.steps >= o_.max_steps) {
       return fail(t, EventKind::integrator_failure, "more than " + std::to_string(o_.max_steps) + " steps");

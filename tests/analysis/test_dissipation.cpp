@@ -8,22 +8,16 @@
 
 #include "visforce/analysis/dissipation.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "random_configurations.hpp"
 
 namespace visforce {
 namespace {
 
+using test::random_configurations;
+
 DissipationModel paper_gain_a(TargetVelocity loop) {
   const Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml");
   return DissipationModel::from(sc.controller, sc.weights, loop);
-}
-
-// Random configurations away from the singular q2 = 0, ±π.
-std::vector<Vec2> random_configurations(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> q1(-3.1, 3.1), q2(-2.9, -0.25);
-  std::vector<Vec2> qs;
-  for (int i = 0; i < n; ++i) qs.emplace_back(q1(rng), q2(rng));
-  return qs;
 }
 
 TEST(Dissipation, KnownLoopPEqualsEquation28) {

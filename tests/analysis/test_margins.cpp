@@ -12,26 +12,15 @@
 #include "visforce/analysis/margins.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
+#include "margin_runs.hpp"
 
 namespace {
 
 using namespace visforce;
+using visforce::test::energy;
+using visforce::test::perturbed;
 
 Scenario camera_30hz() { return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/camera_30hz.yaml"); }
-
-// The scenario with its target at rest at p_wo* and started off x* by δq1.
-Scenario perturbed(const Scenario& base, double latency, double dq1, double duration) {
-  Scenario sc = base;
-  const Equilibrium e = equilibrium(base);
-  sc.plant.target = TargetMotion{};
-  sc.plant.target.position = e.p_wo;
-  sc.controller.target = sc.plant.target;
-  sc.q0 = e.q + Vec2(dq1, 0.0);
-  sc.dq0 = Vec2::Zero();
-  sc.simulation.duration = duration;
-  sc.sensing->camera.latency = latency;
-  return sc;
-}
 
 TEST(Equilibrium, HasZeroErrorAndRestsOnTheWall) {
   const Scenario sc = camera_30hz();
@@ -88,18 +77,6 @@ TEST(SamplingPeriod, LeastCommonMultipleOfTheRates) {
   EXPECT_EQ(p.frames, 6u);
   s.camera.rate = 1000.0 / 3.0 * (1 + 1e-7);  // not commensurate within 1 s
   EXPECT_THROW(sampling_period(s), std::invalid_argument);
-}
-
-// The energy of |q − q*|² over the window (t − window, t]. Over whole periods of the sampling
-// pattern and many turns of the dominant complex pair it grows as ρ^(2t/P): the pattern's shape
-// within a period and the pair's phase average out, which a maximum over the window does not do
-// (that ripples by a few per cent between windows).
-double energy(const SimulationResult& r, const Vec2& q_star, double t, double window) {
-  double e = 0;
-  for (const LoopSample& s : r.samples) {
-    if (s.t > t - window + 1e-9 && s.t <= t + 1e-9) e += (s.q - q_star).squaredNorm();
-  }
-  return e;
 }
 
 // Simulation of the nonlinear sampled loop 1e-4 rad off x*, with a latency just inside the last

@@ -12,10 +12,13 @@
 #include "visforce/analysis/margins.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
+#include "margin_runs.hpp"
 
 namespace {
 
 using namespace visforce;
+using visforce::test::energy;
+using visforce::test::perturbed;
 
 // camera_30hz (Gain A, 1 kHz, 30 Hz, 33 ms) with the observer; `depth`: observer.depth [m]
 // (the true z_wo is 0.5 m), none for the true one.
@@ -116,20 +119,6 @@ TEST(EstimatedMonodromy, FrameWithTheTrueDepthIsTheUnknownLoop) {
   }
 }
 
-// The scenario with its target at rest at p_wo* and started off x* by δq1.
-Scenario perturbed(const Scenario& base, double latency, double dq1, double duration) {
-  Scenario sc = base;
-  const Equilibrium e = equilibrium(base);
-  sc.plant.target = TargetMotion{};
-  sc.plant.target.position = e.p_wo;
-  sc.controller.target = sc.plant.target;
-  sc.q0 = e.q + Vec2(dq1, 0.0);
-  sc.dq0 = Vec2::Zero();
-  sc.simulation.duration = duration;
-  sc.sensing->camera.latency = latency;
-  return sc;
-}
-
 SimulationResult simulate(const Scenario& sc) {
   return simulate_sampled(make_closed_loop(sc), initial_state(sc), sc.simulation, *sc.sensing);
 }
@@ -143,16 +132,6 @@ TEST(EstimatedMonodromy, EquilibriumIsAFixedPointOfTheEstimatedLoop) {
   for (const LoopSample& s : r.samples) worst = std::max({worst, (s.q - sc.q0).cwiseAbs().maxCoeff(), s.dq.cwiseAbs().maxCoeff()});
   // As for the loop without observer: s is zero to the rounding of p_wc* and of the measurement.
   EXPECT_LT(worst, 1e-12);
-}
-
-// The energy of |q − q*|² over (t − window, t] (as in test_margins.cpp: over whole periods and many
-// turns of the dominant pair it grows as ρ^(2t/P)).
-double energy(const SimulationResult& r, const Vec2& q_star, double t, double window) {
-  double e = 0;
-  for (const LoopSample& s : r.samples) {
-    if (s.t > t - window + 1e-9 && s.t <= t + 1e-9) e += (s.q - q_star).squaredNorm();
-  }
-  return e;
 }
 
 // The nonlinear estimated + predicted loop with observer.depth 30 % too large (0.65 m), 1e-4 rad

@@ -14,9 +14,12 @@
 #include "visforce/analysis/two_channel.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
+#include "random_configurations.hpp"
 
 namespace visforce {
 namespace {
+
+using test::random_configurations;
 
 const std::string kGainA = VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml";
 const std::string kGainB = VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_b.yaml";
@@ -24,15 +27,6 @@ const std::string kGainB = VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_b.yaml"
 DissipationModel model(const std::string& file) {
   const Scenario sc = load_scenario_file(file);
   return DissipationModel::from(sc.controller, sc.weights, TargetVelocity::estimated);
-}
-
-// Random configurations away from the singular q2 = 0, ±π.
-std::vector<Vec2> random_configurations(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> q1(-3.1, 3.1), q2(-2.9, -0.25);
-  std::vector<Vec2> qs;
-  for (int i = 0; i < n; ++i) qs.emplace_back(q1(rng), q2(rng));
-  return qs;
 }
 
 // The physical target channel (docs/paper-notes.md, item 6): the contact force does not see ẋ_wo.

@@ -19,7 +19,7 @@ WallParameters wall_parameters(ContactModel contact, Vec2 stiffness = Vec2(200.0
   return p;
 }
 
-void expect_invalid(const WallParameters& p, const std::string& name) {
+void expect_invalid_wall(const WallParameters& p, const std::string& name) {
   try {
     Wall wall(p);
     ADD_FAILURE() << "no exception for " << name;
@@ -77,17 +77,17 @@ TEST(WallValidation, ConstructorRejectsBadStiffnessAndRestPoint) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   for (double k : {0.0, -1.0, nan, inf}) {
-    expect_invalid(wall_parameters(ContactModel::bilateral, Vec2(k, 0.0)), "wall.stiffness[0]");
+    expect_invalid_wall(wall_parameters(ContactModel::bilateral, Vec2(k, 0.0)), "wall.stiffness[0]");
   }
   for (double k : {-1e-9, -5.0, nan, inf}) {
-    expect_invalid(wall_parameters(ContactModel::bilateral, Vec2(200.0, k)), "wall.stiffness[1]");
+    expect_invalid_wall(wall_parameters(ContactModel::bilateral, Vec2(200.0, k)), "wall.stiffness[1]");
   }
   WallParameters p = wall_parameters(ContactModel::bilateral);
   p.rest_point[0] = nan;
-  expect_invalid(p, "wall.rest_point[0]");
+  expect_invalid_wall(p, "wall.rest_point[0]");
   p = wall_parameters(ContactModel::bilateral);
   p.rest_point[1] = inf;
-  expect_invalid(p, "wall.rest_point[1]");
+  expect_invalid_wall(p, "wall.rest_point[1]");
   // k_ey = 0 (no tangential stiffness, the paper's frictionless plane) is allowed.
   EXPECT_NO_THROW(Wall(wall_parameters(ContactModel::bilateral, Vec2(200.0, 0.0))));
 }

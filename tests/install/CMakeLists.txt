@@ -24,4 +24,4 @@ add_test(NAME install.examples
     -DLAYER_TARGETS=${layer_targets}
     ${python_args}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_examples.cmake)
-set_tests_properties(install.examples PROPERTIES LABELS install TIMEOUT 600)
+set_tests_properties(install.examples PROPERTIES LABELS install TIMEOUT 600 COST 1000)

@@ -60,7 +60,7 @@ struct RenderedRun {
   nlohmann::ordered_json summary;
 };
 
-RenderedRun run(const Scenario& sc) {
+RenderedRun rendered_run(const Scenario& sc) {
   const ClosedLoop loop = make_closed_loop(sc);
   OffsetSource source{Camera(sc.plant.camera)};
   RenderedRun out{sc, simulate(sc, loop, &source), {}};
@@ -78,7 +78,7 @@ std::vector<std::string> cells(const std::string& line) {
 }
 
 TEST(CameraCsv, OneRowPerFrameWithExactNumbers) {
-  const RenderedRun x = run(rendered());
+  const RenderedRun x = rendered_run(rendered());
   ASSERT_EQ(x.r.camera_frames.size(), 10u);
   std::istringstream in(camera_csv(x.r.camera_frames));
   std::string line;
@@ -117,7 +117,7 @@ TEST(CameraCsv, OneRowPerFrameWithExactNumbers) {
 }
 
 TEST(CameraCsv, WrittenAtomically) {
-  const RenderedRun x = run(rendered());
+  const RenderedRun x = rendered_run(rendered());
   const auto dir = std::filesystem::path(::testing::TempDir()) / "camera_csv_atomic";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -133,7 +133,7 @@ TEST(CameraCsv, WrittenAtomically) {
 }
 
 TEST(CameraSummary, SensingCountsTheTargetLost) {
-  const RenderedRun x = run(rendered());
+  const RenderedRun x = rendered_run(rendered());
   const auto& s = x.summary.at("sensing");
   EXPECT_EQ(s.at("frames_target_lost").get<int>(), 2);
   // t_3 = 3 / 30 s, the first frame the source lost.
@@ -169,7 +169,7 @@ TEST(CameraSummary, ModelCameraSummaryHasNoneOfTheKeys) {
 }
 
 TEST(CameraSummary, DetectionAgainstAHandComputation) {
-  const RenderedRun x = run(rendered());
+  const RenderedRun x = rendered_run(rendered());
   const auto d = detection_summary(x.r.camera_frames);
   EXPECT_EQ(d.at("frames").get<int>(), 10);
   EXPECT_EQ(d.at("frames_found").get<int>(), 8);
@@ -186,7 +186,7 @@ TEST(CameraSummary, DetectionAgainstAHandComputation) {
 }
 
 TEST(CameraSummary, CameraObjectGoesBeforeTheEvents) {
-  RenderedRun x = run(rendered());
+  RenderedRun x = rendered_run(rendered());
   insert_before_events(x.summary, "camera", camera_summary(x.sc, x.r, "egl", "llvmpipe"));
   std::vector<std::string> keys;
   for (auto it = x.summary.begin(); it != x.summary.end(); ++it) keys.push_back(it.key());
@@ -215,7 +215,7 @@ std::filesystem::path write_folder(const std::string& name, const RenderedRun& x
 }
 
 TEST(CameraRunData, LoadRunReadsCameraCsv) {
-  const RenderedRun x = run(rendered());
+  const RenderedRun x = rendered_run(rendered());
   const RunData d = load_run(write_folder("camera_run", x, true));
   EXPECT_EQ(d.camera_source, "rendered");
   ASSERT_TRUE(d.camera.has_value());
@@ -233,14 +233,14 @@ TEST(CameraRunData, LoadRunReadsCameraCsv) {
 }
 
 TEST(CameraRunData, NoCameraCsvNoCamera) {
-  RenderedRun x = run(rendered({"camera.source=model"}));
+  RenderedRun x = rendered_run(rendered({"camera.source=model"}));
   const RunData d = load_run(write_folder("model_run", x, false));
   EXPECT_EQ(d.camera_source, "model");
   EXPECT_FALSE(d.camera.has_value());
 }
 
 TEST(CameraRunData, CameraCsvWithoutAColumnIsRefused) {
-  const RenderedRun x = run(rendered());
+  const RenderedRun x = rendered_run(rendered());
   const auto dir = write_folder("camera_run_bad", x, false);
   {
     std::ofstream out(dir / "camera.csv");

@@ -34,7 +34,7 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-std::vector<std::string> cells(const std::string& line) {
+std::vector<std::string> csv_cells(const std::string& line) {
   std::vector<std::string> out;
   std::istringstream in(line);
   for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
@@ -65,11 +65,11 @@ TEST_P(TrajectoryColumns, HeaderAndEstimateCells) {
   const auto rows = lines(csv);
   ASSERT_EQ(rows.size(), r.samples.size() + 1);
   EXPECT_EQ(rows[0], c.header);
-  const std::size_t n = cells(c.header).size();
+  const std::size_t n = csv_cells(c.header).size();
   const bool estimated = sc.controller.target_velocity == TargetVelocity::estimated;
   EXPECT_EQ(r.observer.has_value(), estimated);
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
-    const auto row = cells(rows[k + 1]);
+    const auto row = csv_cells(rows[k + 1]);
     ASSERT_EQ(row.size(), n) << "row " << k;
     if (!estimated) continue;
     const LoopSample& s = r.samples[k];

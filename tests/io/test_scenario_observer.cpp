@@ -44,7 +44,7 @@ const std::string kObserver = R"(  target_velocity: estimated
 const std::string kEstimated = mutate(kFull, kKnownLine, kObserver);
 
 // The same with a 1 kHz controller and a 30 Hz camera: observer.rate is then the camera's.
-const std::string kSensing = "sensing:\n  control_rate: 1000\n  camera:\n    rate: 30\n    latency: 0.033\n";
+const std::string kObserverSensing = "sensing:\n  control_rate: 1000\n  camera:\n    rate: 30\n    latency: 0.033\n";
 
 TEST(ScenarioObserver, EveryKeyIsRead) {
   const Scenario sc = load_scenario_text(kEstimated);
@@ -97,7 +97,7 @@ TEST(ScenarioObserver, OverridesCreateAndChangeTheSection) {
 // --- the dump ------------------------------------------------------------------------------------
 
 // dump → load → dump gives the same text, and the values read back exactly.
-void expect_round_trip(const std::string& label, const Scenario& sc) {
+void expect_observer_round_trip(const std::string& label, const Scenario& sc) {
   const std::string dump = scenario_to_yaml(sc);
   Scenario back;
   try {
@@ -125,17 +125,17 @@ void expect_round_trip(const std::string& label, const Scenario& sc) {
   }
 }
 
-// The sampled variant of kEstimated: without observer.rate, with kSensing.
-std::string sampled_text() { return mutate(mutate(kEstimated, "    rate: 60\n", ""), "  gamma: 5.54\n", "  gamma: 5.54\n" + kSensing); }
+// The sampled variant of kEstimated: without observer.rate, with kObserverSensing.
+std::string sampled_text() { return mutate(mutate(kEstimated, "    rate: 60\n", ""), "  gamma: 5.54\n", "  gamma: 5.54\n" + kObserverSensing); }
 
 TEST(ScenarioObserver, DumpRoundTrips) {
-  expect_round_trip("every key", load_scenario_text(kEstimated));
-  expect_round_trip("defaults", load_scenario_text(mutate(kFull, kKnownLine, "  target_velocity: estimated\n")));
-  expect_round_trip("sampled", load_scenario_text(sampled_text()));
-  expect_round_trip("cv", load_scenario_text(mutate(mutate(kEstimated, "    model: ca\n", "    model: cv\n"),
+  expect_observer_round_trip("every key", load_scenario_text(kEstimated));
+  expect_observer_round_trip("defaults", load_scenario_text(mutate(kFull, kKnownLine, "  target_velocity: estimated\n")));
+  expect_observer_round_trip("sampled", load_scenario_text(sampled_text()));
+  expect_observer_round_trip("cv", load_scenario_text(mutate(mutate(kEstimated, "    model: ca\n", "    model: cv\n"),
                                                     "    initial_acceleration_std: 4\n", "")));
   // Values without a short decimal form and extreme magnitudes.
-  expect_round_trip("awkward values",
+  expect_observer_round_trip("awkward values",
                     load_scenario_text(kEstimated, {"controller.observer.process_noise=0.30000000000000004",
                                                     "controller.observer.measurement_noise=1e-300",
                                                     "controller.observer.depth=0.3333333333333333",
@@ -198,7 +198,7 @@ TEST_P(ScenarioObserverBadInput, IsRejectedNamingTheKeyTheValueAndTheRule) {
       << "no message names \"" << c.key << "\" with \"" << c.rule << "\"; got:\n" << joined(problems);
 }
 
-const BadObserver kBad[] = {
+const BadObserver kBadObserver[] = {
     // names
     {"bad_model", "    model: ca\n", "    model: constant_velocity\n", "controller.observer.model = constant_velocity",
      "must be one of"},
@@ -251,7 +251,7 @@ const BadObserver kBad[] = {
      "needs controller.target_velocity = estimated"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Table, ScenarioObserverBadInput, ::testing::ValuesIn(kBad),
+INSTANTIATE_TEST_SUITE_P(Table, ScenarioObserverBadInput, ::testing::ValuesIn(kBadObserver),
                          [](const ::testing::TestParamInfo<BadObserver>& info) { return std::string(info.param.description); });
 
 // How many messages mention `text`.
@@ -297,7 +297,7 @@ TEST(ScenarioObserver, EveryProblemIsReported) {
   text = mutate(text, "    depth: 0.45\n", "    depth: .nan\n");
   text = mutate(text, "    model: ca\n", "    model: jerk\n");
   text = mutate(text, "    rate: 60\n", "    rate: 0\n    typo: 1\n");
-  text = mutate(text, "  gamma: 5.54\n", "  gamma: 5.54\n" + kSensing);
+  text = mutate(text, "  gamma: 5.54\n", "  gamma: 5.54\n" + kObserverSensing);
   const auto problems = problems_of(text);
   // rate = 0 breaks two rules: two messages.
   EXPECT_TRUE(has_problem(problems, "controller.observer.process_noise = -2", "must be > 0")) << joined(problems);

@@ -137,7 +137,7 @@ TEST_P(ScenarioSensingBadInput, IsRejectedNamingTheKeyTheValueAndTheRule) {
       << "no message names \"" << c.key << "\" with \"" << c.rule << "\"; got:\n" << joined(problems);
 }
 
-const BadSensing kBad[] = {
+const BadSensing kBadSensing[] = {
     // out of range
     {"zero_control_rate", "  control_rate: 1000\n", "  control_rate: 0\n", "sensing.control_rate = 0", "must be finite and > 0"},
     {"negative_control_rate", "  control_rate: 1000\n", "  control_rate: -10\n", "sensing.control_rate = -10", "must be finite and > 0"},
@@ -192,7 +192,7 @@ const BadSensing kBad[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, ScenarioSensingBadInput,
-                         ::testing::ValuesIn(kBad),
+                         ::testing::ValuesIn(kBadSensing),
                          [](const ::testing::TestParamInfo<BadSensing>& info) { return std::string(info.param.description); });
 
 TEST(ScenarioSensing, SectionThatIsNotAMapIsRejected) {

@@ -20,7 +20,7 @@ using visforce::scenario_to_yaml;
 using visforce::VisionOptions;
 using namespace visforce::test;
 
-const std::string kSensing = "sensing:\n  camera:\n    rate: 30\n";
+const std::string kVisionSensing = "sensing:\n  camera:\n    rate: 30\n";
 
 // kFull on the rendered camera, every key of it set, none at its default; each line unique.
 const std::string kRendered = mutate(mutate(kFull, "  image_size: [640, 480]\n",
@@ -33,7 +33,7 @@ const std::string kRendered = mutate(mutate(kFull, "  image_size: [640, 480]\n",
                                      "  appearance:\n"
                                      "    radius: 0.015\n"
                                      "    colour: [0.1, 0.9, 0.3]\n") +
-                              kSensing;
+                              kVisionSensing;
 
 TEST(ScenarioVision, DefaultsAreVisionOptions) {
   const Scenario sc = load_scenario_text(kFull);
@@ -82,7 +82,7 @@ TEST(ScenarioVision, RenderedImageSizeDefaultsTo640By480) {
 TEST(ScenarioVision, OverrideSwitchesTheSource) {
   const Scenario model = load_scenario_text(kRendered, {"camera.source=model"});
   EXPECT_EQ(model.vision.source, CameraSource::model);
-  const Scenario rendered = load_scenario_text(kFull + kSensing, {"camera.source=rendered"});
+  const Scenario rendered = load_scenario_text(kFull + kVisionSensing, {"camera.source=rendered"});
   EXPECT_EQ(rendered.vision.source, CameraSource::rendered);
 }
 
@@ -95,7 +95,7 @@ TEST(ScenarioVision, ModelCameraAcceptsTheRenderedKeys) {
 }
 
 TEST(ScenarioVision, RenderedNeedsSensing) {
-  const std::string text = kRendered.substr(0, kRendered.size() - kSensing.size());
+  const std::string text = kRendered.substr(0, kRendered.size() - kVisionSensing.size());
   const auto problems = problems_of(text);
   EXPECT_TRUE(has_problem(problems, "camera.source = rendered", "needs a `sensing` section")) << joined(problems);
   EXPECT_TRUE(has_problem(problems, "camera.source = rendered", "sensing.camera.rate")) << joined(problems);
@@ -129,7 +129,7 @@ const char* kSize = "  image_size: [320, 240]\n";
 const char* kRadius = "    radius: 0.015\n";
 const char* kColour = "    colour: [0.1, 0.9, 0.3]\n";
 
-const BadVision kBad[] = {
+const BadVision kBadVision[] = {
     {"unknown_source", kSource, "  source: photo\n", "camera.source = photo", "must be one of model | rendered"},
     {"source_not_a_string", kSource, "  source: [1]\n", "camera.source = [1]", "must be a string"},
     {"short_distortion", kDistortion, "  distortion: [0, 0, 0, 0]\n", "camera.distortion = [0, 0, 0, 0]",
@@ -160,7 +160,7 @@ const BadVision kBad[] = {
      "target.appearance = red", "must be a map"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Table, ScenarioVisionBadInput, ::testing::ValuesIn(kBad),
+INSTANTIATE_TEST_SUITE_P(Table, ScenarioVisionBadInput, ::testing::ValuesIn(kBadVision),
                          [](const ::testing::TestParamInfo<BadVision>& info) { return std::string(info.param.description); });
 
 // The image-size bounds hold for the rendered camera only: a model camera may be any size.
@@ -173,7 +173,7 @@ TEST(ScenarioVision, ModelCameraImageMayBeAnySize) {
 // --- the dump ----------------------------------------------------------------------------------
 
 TEST(ScenarioVision, ModelCameraDumpHasNoneOfTheKeys) {
-  for (const std::string& text : {kFull, kFull + kSensing, kRendered}) {
+  for (const std::string& text : {kFull, kFull + kVisionSensing, kRendered}) {
     const std::string dump = scenario_to_yaml(load_scenario_text(text, {"camera.source=model"}));
     for (const char* key : {"source:", "distortion", "appearance", "colour", "radius"}) {
       EXPECT_EQ(dump.find(key), std::string::npos) << key << " in\n" << dump;

@@ -17,14 +17,14 @@ namespace {
 
 using namespace visforce;
 
-std::string scenario_path(const std::string& name) { return VISFORCE_SOURCE_DIR "/scenarios/" + name + ".yaml"; }
+std::string sampled_scenario_path(const std::string& name) { return VISFORCE_SOURCE_DIR "/scenarios/" + name + ".yaml"; }
 
 // paper_l2_gain_a with a 1 kHz controller and a 30 Hz camera of the given latency, on MuJoCo.
 Scenario camera_30hz(const std::string& latency, std::vector<std::string> extra = {}) {
   std::vector<std::string> sets = {"simulation.plant=mujoco", "sensing.control_rate=1000", "sensing.camera.rate=30",
                                    "sensing.camera.latency=" + latency};
   sets.insert(sets.end(), extra.begin(), extra.end());
-  return load_scenario_file(scenario_path("paper_l2_gain_a"), sets);
+  return load_scenario_file(sampled_scenario_path("paper_l2_gain_a"), sets);
 }
 
 double l2_gain(const SimulationResult& r) { return std::sqrt(r.final_state[kZEnergy] / r.final_state[kWEnergy]); }
@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(Paper, SampledOnBothPlants,
 // the MuJoCo plant's frames carry the encoders at capture, so its observer sees the target as the
 // analytic plant's does, and the two runs agree.
 TEST(MujocoSampledObserver, EstimatedPredictedAgreesWithTheAnalyticPlant) {
-  const Scenario sc = load_scenario_file(scenario_path("camera_30hz"), {"simulation.plant=mujoco",
+  const Scenario sc = load_scenario_file(sampled_scenario_path("camera_30hz"), {"simulation.plant=mujoco",
                                                                         "controller.target_velocity=estimated",
                                                                         "controller.image=predicted"});
   const MujocoRun run = run_on_mujoco(sc);
@@ -139,7 +139,7 @@ TEST(MujocoSampledObserver, EstimatedPredictedAgreesWithTheAnalyticPlant) {
 
 std::string problems(const std::vector<std::string>& sets) {
   try {
-    load_scenario_file(scenario_path("paper_l2_gain_a"), sets);
+    load_scenario_file(sampled_scenario_path("paper_l2_gain_a"), sets);
   } catch (const ScenarioError& e) {
     std::string all;
     for (const auto& p : e.problems()) all += p + "\n";
@@ -168,7 +168,7 @@ TEST(MujocoSampledScenario, TimeStepMustDivideTheControlPeriod) {
   EXPECT_EQ(problems({"sensing.control_rate=1000", "simulation.mujoco_timestep=3e-4"}), "");
   EXPECT_EQ(problems({"simulation.plant=mujoco", "simulation.mujoco_timestep=3e-4"}), "");
   // The command line refuses it with exit 2.
-  const int rc = std::system((std::string(VISFORCE_CLI) + " run " + scenario_path("paper_l2_gain_a") +
+  const int rc = std::system((std::string(VISFORCE_CLI) + " run " + sampled_scenario_path("paper_l2_gain_a") +
                               " --set simulation.plant=mujoco --set sensing.control_rate=1000"
                               " --set simulation.mujoco_timestep=3e-4 --out /dev/null/none > /dev/null 2>&1")
                                  .c_str());

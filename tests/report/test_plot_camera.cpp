@@ -42,7 +42,7 @@ fs::path rendered_folder(const fs::path& dir, const std::string& name) {
   return dir / name;
 }
 
-std::vector<std::vector<double>> rows_of(const std::string& text) {
+std::vector<std::vector<double>> camera_rows(const std::string& text) {
   std::vector<std::vector<double>> out;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
@@ -68,7 +68,7 @@ TEST(PlotCamera, DetectedAgainstModelFromCameraCsv) {
 
   // Found frames: t, fx, fy, fx_model, fy_model and ‖f − f_model‖ (by hand: √(0.25 + 1), √(0.0625 +
   // 0.25), 0).
-  const auto found = rows_of(read_text(dir / "figs" / "gnuplot" / "image_plane_camera__vis.dat"));
+  const auto found = camera_rows(read_text(dir / "figs" / "gnuplot" / "image_plane_camera__vis.dat"));
   ASSERT_EQ(found.size(), 3u);
   const double expected[3][6] = {{0, 10, 20, 10.5, 19, std::sqrt(1.25)},
                                  {1 / 30.0, 11, 21, 11.25, 21.5, std::sqrt(0.3125)},
@@ -79,13 +79,13 @@ TEST(PlotCamera, DetectedAgainstModelFromCameraCsv) {
     for (int k = 0; k < 6; ++k) EXPECT_NEAR(found[i][k], expected[i][k], 1e-15) << "row " << i << " column " << k;
   }
   // The lost frame, at the model's f.
-  const auto lost = rows_of(read_text(dir / "figs" / "gnuplot" / "image_plane_camera__vis__lost.dat"));
+  const auto lost = camera_rows(read_text(dir / "figs" / "gnuplot" / "image_plane_camera__vis__lost.dat"));
   ASSERT_EQ(lost.size(), 1u);
   EXPECT_NEAR(lost[0][0], 2 / 30.0, 1e-15);
   EXPECT_EQ(lost[0][1], 12);
   EXPECT_EQ(lost[0][2], 22);
   // The detections in the virtual image plane: c = R(q1 + q2) f.
-  const auto c = rows_of(read_text(dir / "figs" / "gnuplot" / "image_plane__vis__detected.dat"));
+  const auto c = camera_rows(read_text(dir / "figs" / "gnuplot" / "image_plane__vis__detected.dat"));
   ASSERT_EQ(c.size(), 3u);
   const double f[3][3] = {{10, 20, 0.3}, {11, 21, 0.4}, {13, 23, 0.6}};  // fx, fy, θ
   for (int i = 0; i < 3; ++i) {

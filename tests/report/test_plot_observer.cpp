@@ -21,11 +21,11 @@ namespace fs = std::filesystem;
 using test::fresh_test_folder;
 using test::read_text;
 
-const std::string kScenarios = VISFORCE_SOURCE_DIR "/scenarios/";
+const std::string kObserverScenarios = VISFORCE_SOURCE_DIR "/scenarios/";
 
 // 0.5 s of observer_30hz (line target at 0.05 m/s along Y_w) at 100 samples per second.
 int run_observer(const fs::path& cwd, const std::string& out, const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args = {"run", kScenarios + "observer_30hz.yaml", "--out", out, "--set",
+  std::vector<std::string> args = {"run", kObserverScenarios + "observer_30hz.yaml", "--out", out, "--set",
                                    "simulation.duration=0.5", "--set", "simulation.output_rate=100"};
   args.insert(args.end(), extra.begin(), extra.end());
   return testing::cli(args, cwd);
@@ -103,7 +103,7 @@ TEST(PlotObserver, RefusesASensingSectionOfAnotherShape) {
 
 TEST(ReportObserver, TheSectionTabulatesTheObserverRuns) {
   const fs::path dir = fresh_test_folder("visforce_report_observer");
-  ASSERT_EQ(testing::cli({"run", kScenarios + "paper_stability.yaml", "--out", "paper_stability", "--set",
+  ASSERT_EQ(testing::cli({"run", kObserverScenarios + "paper_stability.yaml", "--out", "paper_stability", "--set",
                           "simulation.duration=0.2"},
                          dir),
             0);
@@ -134,9 +134,9 @@ TEST(ReportObserver, TheSectionTabulatesTheObserverRuns) {
 // can only be above it, its ∫‖z‖² holding the blind window's and more.
 TEST(ReportObserver, TheSinesFloorIsTheBlindWindowAgainstTheWholeRun) {
   const fs::path dir = fresh_test_folder("visforce_report_observer_floor");
-  const std::string sine = kScenarios + "observer_sine_30hz.yaml";
+  const std::string sine = kObserverScenarios + "observer_sine_30hz.yaml";
   // The report needs a run folder of its own beside observer/.
-  ASSERT_EQ(testing::cli({"run", kScenarios + "paper_stability.yaml", "--out", "paper_stability", "--set",
+  ASSERT_EQ(testing::cli({"run", kObserverScenarios + "paper_stability.yaml", "--out", "paper_stability", "--set",
                           "simulation.duration=0.2"},
                          dir),
             0);

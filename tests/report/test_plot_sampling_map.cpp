@@ -59,7 +59,7 @@ RunData continuous_run(const std::string& folder, const std::string& loop, doubl
 }
 
 /// The rows of a data file as numbers, comments left out.
-std::vector<std::vector<double>> rows_of(const std::string& text) {
+std::vector<std::vector<double>> sampling_rows(const std::string& text) {
   std::vector<std::vector<double>> rows;
   std::istringstream is(text);
   std::string line;
@@ -77,7 +77,7 @@ std::vector<std::vector<double>> rows_of(const std::string& text) {
 /// Compares cell rows with expected ones. The edges are midpoints computed in floating point
 /// (sqrt(15 · 60) = 30 exactly, 0.01 / 2 exactly, 2 · 0.01 − 0.005 to one rounding): 1e-12 is
 /// a few roundings of numbers of order 100.
-void expect_rows(const std::vector<std::vector<double>>& got, const std::vector<std::vector<double>>& want) {
+void expect_sampling_rows(const std::vector<std::vector<double>>& got, const std::vector<std::vector<double>>& want) {
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
     ASSERT_EQ(got[i].size(), want[i].size()) << "row " << i;
@@ -98,14 +98,14 @@ TEST(SamplingMap, DataFilesHoldEachCellWithItsEdgesAndTheDivergedOnesApart) {
   // Rate edges: the geometric midpoint 30 Hz, and 7.5 and 120 Hz outside (as far out on a log axis);
   // latency edges: 5 ms between, -5 and 15 ms outside.
   // Columns: rate, latency, rate_lo, rate_hi, latency_lo, latency_hi, gain.
-  expect_rows(rows_of(read_text(g / "sampling_map__sweep__known.dat")),
+  expect_sampling_rows(sampling_rows(read_text(g / "sampling_map__sweep__known.dat")),
               {{15, 0, 7.5, 30, -0.005, 0.005, 1.75}, {15, 0.01, 7.5, 30, 0.005, 0.015, 2.5},
                {60, 0, 30, 120, -0.005, 0.005, 1.25}});
-  expect_rows(rows_of(read_text(g / "sampling_map__sweep__known__diverged.dat")), {{60, 0.01, 30, 120, 0.005, 0.015}});
-  expect_rows(rows_of(read_text(g / "sampling_map__sweep__unknown.dat")),
+  expect_sampling_rows(sampling_rows(read_text(g / "sampling_map__sweep__known__diverged.dat")), {{60, 0.01, 30, 120, 0.005, 0.015}});
+  expect_sampling_rows(sampling_rows(read_text(g / "sampling_map__sweep__unknown.dat")),
               {{15, 0, 7.5, 30, -0.005, 0.005, 3}, {60, 0, 30, 120, -0.005, 0.005, 2},
                {60, 0.01, 30, 120, 0.005, 0.015, 8}});
-  expect_rows(rows_of(read_text(g / "sampling_map__sweep__unknown__diverged.dat")), {{15, 0.01, 7.5, 30, 0.005, 0.015}});
+  expect_sampling_rows(sampling_rows(read_text(g / "sampling_map__sweep__unknown__diverged.dat")), {{15, 0.01, 7.5, 30, 0.005, 0.015}});
 
   const std::string script = read_text(g / "sampling_map.gp");
   // One log colour range over both panels and the references: from the known loop's 0.333 to 8.

@@ -82,7 +82,7 @@ struct Folders {
 
 /// The rows of a data file as numbers (up to the first word), comments left out; a blank line,
 /// which separates curves, as an empty row.
-std::vector<std::vector<double>> rows_of(const std::string& text) {
+std::vector<std::vector<double>> stability_rows(const std::string& text) {
   std::vector<std::vector<double>> rows;
   std::istringstream is(text);
   std::string line;
@@ -99,7 +99,7 @@ std::vector<std::vector<double>> rows_of(const std::string& text) {
 
 /// The edges are geometric midpoints (sqrt(10 · 40) = 20 exactly) and latency midpoints, the
 /// contour a linear interpolation: 1e-12 is a few roundings of numbers of order 100.
-void expect_rows(const std::vector<std::vector<double>>& got, const std::vector<std::vector<double>>& want) {
+void expect_stability_rows(const std::vector<std::vector<double>>& got, const std::vector<std::vector<double>>& want) {
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
     ASSERT_EQ(got[i].size(), want[i].size()) << "row " << i;
@@ -115,7 +115,7 @@ TEST(StabilityMap, TheHeatMapHoldsEveryComputedCellWithItsEdgesAndLogRho) {
   const fs::path g = f.dir / "figs" / "gnuplot";
   // Rate edges 5 | 20 | 80 | 320 (geometric), latency edges -25 | 25 | 75 | 125 ms.
   // Columns: rate, latency, rate_lo, rate_hi, latency_lo, latency_hi, ρ, log10 ρ.
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a.dat")),
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a.dat")),
               {{10, 0, 5, 20, -0.025, 0.025, 0.1, -1},
                {10, 0.05, 5, 20, 0.025, 0.075, 10, 1},
                {10, 0.1, 5, 20, 0.075, 0.125, 1000, 3},
@@ -124,7 +124,7 @@ TEST(StabilityMap, TheHeatMapHoldsEveryComputedCellWithItsEdgesAndLogRho) {
                {160, 0, 80, 320, -0.025, 0.025, 0.5, std::log10(0.5)},
                {160, 0.05, 80, 320, 0.025, 0.075, 0.5, std::log10(0.5)},
                {160, 0.1, 80, 320, 0.075, 0.125, 0.5, std::log10(0.5)}});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__not_computed.dat")), {{40, 0.1, 20, 80, 0.075, 0.125}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__not_computed.dat")), {{40, 0.1, 20, 80, 0.075, 0.125}});
   const std::string script = read_text(g / "stability_map.gp");
   EXPECT_NE(script.find("not computed (1 cells)"), std::string::npos) << script;
   const auto [w, h] = testing::png_size(read_text(f.dir / "figs" / "stability_map.png"));
@@ -140,10 +140,10 @@ TEST(StabilityMap, TheContourRunsWhereLogRhoInterpolatesToZero) {
   // zero halfway, at 25 ms; its top (50 ms) from log10 0.5 at 40 Hz to +1 at 10 Hz: zero at the
   // fraction s = log10 2 / log10 20 of the way in log rate, 40 · 4^-s Hz.
   const double s = std::log10(2.0) / std::log10(20.0);
-  expect_rows(rows_of(read_text(f.dir / "figs" / "gnuplot" / "stability_map__gain_a__contour.dat")),
+  expect_stability_rows(stability_rows(read_text(f.dir / "figs" / "gnuplot" / "stability_map__gain_a__contour.dat")),
               {{40 * std::pow(4.0, -s), 0.05}, {10, 0.025}, {}});
   // gain_b: one rate, so no square and no contour.
-  expect_rows(rows_of(read_text(f.dir / "figs" / "gnuplot" / "stability_map__gain_b__contour.dat")), {});
+  expect_stability_rows(stability_rows(read_text(f.dir / "figs" / "gnuplot" / "stability_map__gain_b__contour.dat")), {});
 }
 
 TEST(StabilityMap, TheGridMarginIsTheLastLatencyOfAnUnbrokenStableRun) {
@@ -152,10 +152,10 @@ TEST(StabilityMap, TheGridMarginIsTheLastLatencyOfAnUnbrokenStableRun) {
   const fs::path g = f.dir / "figs" / "gnuplot";
   // 10 Hz: stable at 0 only; 40 Hz: up to 50 ms (100 ms not computed stops the run); 160 Hz: the
   // whole column, so the margin lies above the map.
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__grid_margin.dat")), {{10, 0}, {40, 0.05}, {160, 0.1}});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__grid_margin_beyond.dat")), {{160, 0.1}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__grid_margin.dat")), {{10, 0}, {40, 0.05}, {160, 0.1}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__grid_margin_beyond.dat")), {{160, 0.1}});
   // gain_b: unstable (ρ = 1.02) at zero latency, so no margin at all, even though 50 ms is stable.
-  expect_rows(rows_of(read_text(g / "stability_map__gain_b__grid_margin.dat")), {{}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_b__grid_margin.dat")), {{}});
   EXPECT_NE(read_text(g / "stability_map.gp").find("delay margin on the map's grid (per rate, every cell stable up to it)"), std::string::npos);
 }
 
@@ -163,9 +163,9 @@ TEST(StabilityMap, TheOperatingPointAndTheExactMarginComeFromMarginsJson) {
   Folders f;
   plot_runs({}, f.options(), {}, both(f));
   const fs::path g = f.dir / "figs" / "gnuplot";
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__operating_point.dat")), {{30, 0.033}});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__exact_margin.dat")), {{30, 0.045}});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_b__exact_margin.dat")), {});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__operating_point.dat")), {{30, 0.033}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__exact_margin.dat")), {{30, 0.045}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_b__exact_margin.dat")), {});
   const std::string script = read_text(g / "stability_map.gp");
   EXPECT_NE(script.find("exact delay margin at 30 Hz: 45 ms"), std::string::npos) << script;
   EXPECT_NE(script.find("no delay margin at 30 Hz: unstable at zero latency"), std::string::npos) << script;
@@ -177,13 +177,13 @@ TEST(StabilityMap, MarksTheSimulatedCellsOfTheSameScenarioAndModeOnly) {
   plot_runs({}, f.options(), {load_sweep(f.dir / "sweep")}, both(f));
   const fs::path g = f.dir / "figs" / "gnuplot";
   // gain_a is camera_30hz with the target velocity known: rows 0-2 of the sweep.
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__converged.dat")), {{30, 0}});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a__diverged.dat")), {{30, 0.05}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__converged.dat")), {{30, 0}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a__diverged.dat")), {{30, 0.05}});
   EXPECT_NE(read_text(g / "stability_map__gain_a__other_status.dat").find("\n60 0.01 assumption_violated\n"),
             std::string::npos);
   // gain_b is another scenario: the sweep of camera_30hz is not its loop.
-  expect_rows(rows_of(read_text(g / "stability_map__gain_b__converged.dat")), {});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_b__diverged.dat")), {});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_b__converged.dat")), {});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_b__diverged.dat")), {});
   const std::string script = read_text(g / "stability_map.gp");
   EXPECT_NE(script.find("simulated (sweep), converged: 1"), std::string::npos) << script;
   EXPECT_NE(script.find("simulated, diverged: 1"), std::string::npos);
@@ -193,8 +193,8 @@ TEST(StabilityMap, MarksTheSimulatedCellsOfTheSameScenarioAndModeOnly) {
   nlohmann::json j = margins_json("camera_30hz", "unknown", 0.045);
   write_margins(f.dir / "gain_a_unknown", j, kMapA);
   plot_runs({}, f.options(), {load_sweep(f.dir / "sweep")}, {load_margins(f.dir / "gain_a_unknown")});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a_unknown__converged.dat")), {{60, 0}});
-  expect_rows(rows_of(read_text(g / "stability_map__gain_a_unknown__diverged.dat")), {{30, 0}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a_unknown__converged.dat")), {{60, 0}});
+  expect_stability_rows(stability_rows(read_text(g / "stability_map__gain_a_unknown__diverged.dat")), {{30, 0}});
 }
 
 /// The numbers of `set cbrange [a:b]` in a script.
@@ -254,7 +254,7 @@ TEST(StabilityMap, PlotCommandTellsAMarginsFolderFromARunAndASweep) {
                          f.dir),
             0);
   EXPECT_TRUE(fs::exists(f.dir / "figs" / "stability_map.png"));
-  expect_rows(rows_of(read_text(f.dir / "figs" / "gnuplot" / "stability_map__gain_a__diverged.dat")), {{30, 0.05}});
+  expect_stability_rows(stability_rows(read_text(f.dir / "figs" / "gnuplot" / "stability_map__gain_a__diverged.dat")), {{30, 0.05}});
   // By default, every figure with data: from these two folders, sampling_map and stability_map.
   ASSERT_EQ(testing::cli({"plot", "gain_a", "sweep", "--out", "all", "--format", "png"}, f.dir), 0);
   EXPECT_TRUE(fs::exists(f.dir / "all" / "stability_map.png"));

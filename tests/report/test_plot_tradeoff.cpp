@@ -30,14 +30,14 @@ const char* kTuneJson = R"({"scenario": "camera_30hz", "gamma_bound": 5.54,
   "before": {"gamma_region": 0.9, "camera_delay_margin": 0.047},
   "after": {"gamma_region": 5.5, "camera_delay_margin": 0.29}})";
 
-struct Folder {
+struct TradeoffFolder {
   fs::path dir = fresh_test_folder("visforce_tradeoff");
-  Folder() {
+  TradeoffFolder() {
     fs::create_directories(dir / "tuned");
     write_text(dir / "tuned" / "tune.json", kTuneJson);
     write_text(dir / "tuned" / "tradeoff.csv", kTradeoff);
   }
-  ~Folder() { fs::remove_all(dir); }
+  ~TradeoffFolder() { fs::remove_all(dir); }
   PlotOptions options() const {
     PlotOptions o;
     o.out_dir = dir / "figs";
@@ -47,7 +47,7 @@ struct Folder {
   }
 };
 
-std::vector<std::vector<double>> rows_of(const std::string& text) {
+std::vector<std::vector<double>> tradeoff_rows(const std::string& text) {
   std::vector<std::vector<double>> rows;
   std::istringstream is(text);
   for (std::string line; std::getline(is, line);) {
@@ -61,7 +61,7 @@ std::vector<std::vector<double>> rows_of(const std::string& text) {
 }
 
 // Margins are written ×1000 (s to ms): 1e-12 covers that rounding of numbers of order 100.
-void expect_rows(const std::vector<std::vector<double>>& got, const std::vector<std::vector<double>>& want) {
+void expect_tradeoff_rows(const std::vector<std::vector<double>>& got, const std::vector<std::vector<double>>& want) {
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
     ASSERT_EQ(got[i].size(), want[i].size()) << "row " << i;
@@ -70,12 +70,12 @@ void expect_rows(const std::vector<std::vector<double>>& got, const std::vector<
 }
 
 TEST(Tradeoff, ThePointsTheFrontierAndTheGivenAndTunedGains) {
-  Folder f;
+  TradeoffFolder f;
   plot_runs({}, f.options(), {}, {}, {load_tune(f.dir / "tuned")});
   const fs::path g = f.dir / "figs" / "gnuplot";
-  expect_rows(rows_of(read_text(g / "tradeoff__tuned.dat")), {{47, 0.9}, {40, 2.5}, {290, 5.5}});
-  expect_rows(rows_of(read_text(g / "tradeoff__tuned__frontier.dat")), {{47, 0.9}, {290, 5.5}});
-  expect_rows(rows_of(read_text(g / "tradeoff__tuned__given_tuned.dat")), {{47, 0.9}, {290, 5.5}});
+  expect_tradeoff_rows(tradeoff_rows(read_text(g / "tradeoff__tuned.dat")), {{47, 0.9}, {40, 2.5}, {290, 5.5}});
+  expect_tradeoff_rows(tradeoff_rows(read_text(g / "tradeoff__tuned__frontier.dat")), {{47, 0.9}, {290, 5.5}});
+  expect_tradeoff_rows(tradeoff_rows(read_text(g / "tradeoff__tuned__given_tuned.dat")), {{47, 0.9}, {290, 5.5}});
   const std::string script = read_text(g / "tradeoff.gp");
   EXPECT_NE(script.find("1 without a margin left out"), std::string::npos) << script;
   EXPECT_NE(script.find("analysis.gamma = 5.54"), std::string::npos) << script;
@@ -83,7 +83,7 @@ TEST(Tradeoff, ThePointsTheFrontierAndTheGivenAndTunedGains) {
 }
 
 TEST(Tradeoff, RefusesWithoutATuneFolderAndTellsOneFromOthers) {
-  Folder f;
+  TradeoffFolder f;
   EXPECT_THROW(plot_runs({}, f.options(), {}, {}, {}), std::invalid_argument);
   write_text(f.dir / "tuned" / "tradeoff.csv", "K_xi1,gamma\n1,2\n");
   try {
@@ -98,7 +98,7 @@ TEST(Tradeoff, RefusesWithoutATuneFolderAndTellsOneFromOthers) {
 }
 
 TEST(Tradeoff, PlotCommandDrawsItFromATuneFolder) {
-  Folder f;
+  TradeoffFolder f;
   ASSERT_EQ(testing::cli({"plot", "tuned", "--out", "figs", "--format", "png"}, f.dir), 0);
   EXPECT_TRUE(fs::exists(f.dir / "figs" / "tradeoff.png"));
   EXPECT_FALSE(fs::exists(f.dir / "figs" / "fig4_xi.png"));

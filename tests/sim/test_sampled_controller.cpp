@@ -19,7 +19,7 @@ namespace {
 
 using namespace visforce;
 
-Scenario gain_a() { return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml"); }
+Scenario gain_a_scenario() { return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml"); }
 
 // A state near paper_l2_gain_a's start, in contact, where no term of (19) vanishes.
 const Vec2 kQ(1.55, -1.5), kDq(0.05, -0.1), kF(18.5, 0.0), kImage(12.0, -30.0);
@@ -87,7 +87,7 @@ const TickResult& tick_at(SampledController& c, std::uint64_t k) {
 TEST(SampledSchedule, FrameInUseAtTheFirst200TicksMatchesTheIntegerTable) {
   for (const auto& [latency, units] : {std::pair{0.033, 990u}, std::pair{0.004, 120u}}) {
     SCOPED_TRACE(latency);
-    SampledController c(PassivityController(gain_a().controller), camera_30hz(latency), 1.0);
+    SampledController c(PassivityController(gain_a_scenario().controller), camera_30hz(latency), 1.0);
     double max_age = 0;
     std::uint64_t used = 0;
     for (std::uint64_t k = 0; k < 200; ++k) {
@@ -103,7 +103,7 @@ TEST(SampledSchedule, FrameInUseAtTheFirst200TicksMatchesTheIntegerTable) {
       used = j + 1;
       // The frame's own c_y (θ = 0.1 at capture, f_x = 12 + j) enters s.
       const double c_y = std::sin(0.1) * (kImage[0] + static_cast<double>(j)) + std::cos(0.1) * kImage[1];
-      EXPECT_NEAR(r.s_used[1], c_y - gain_a().controller.desired_image, 1e-12) << "tick " << k;
+      EXPECT_NEAR(r.s_used[1], c_y - gain_a_scenario().controller.desired_image, 1e-12) << "tick " << k;
     }
     EXPECT_EQ(c.report().ticks, 200u);
     EXPECT_EQ(c.report().frames_captured, 6u);  // t_j <= 0.199 s: j = 0 … 5
@@ -127,7 +127,7 @@ TEST(SampledSchedule, LostFramesAreSkipped) {
   SensingOptions o = camera_30hz();
   o.camera.dropout = 0.5;
   o.seed = 7;
-  SampledController c(PassivityController(gain_a().controller), o, 10.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 10.0);
   int lost = 0;
   for (std::uint64_t k = 0; k < 10000; ++k) {
     const TickResult& r = tick_at(c, k);
@@ -165,7 +165,7 @@ TEST(SampledNoise, CameraAndForceStreamsAreTheStatedGenerator) {
   o.camera.dropout = 0.3;
   o.force_sensor.noise = 0.2;
   o.seed = 12345;
-  SampledController c(PassivityController(gain_a().controller), o, 1.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
   ReferenceStream camera{std::mt19937_64(2 * o.seed)}, force{std::mt19937_64(2 * o.seed + 1)};
   for (int k = 0; k < 500; ++k) {
     c.capture(kImage, 0.0);
@@ -193,7 +193,7 @@ TEST(SampledNoise, TenThousandFramesHaveTheStatedStatistics) {
   o.camera.dropout = 0.25;
   o.seed = 2026;
   const int n = 10000;
-  SampledController c(PassivityController(gain_a().controller), o, n / o.camera.rate);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, n / o.camera.rate);
   std::vector<double> fx, fy;
   double lost = 0, sxy = 0;
   for (int j = 0; j < n; ++j) {
@@ -222,7 +222,7 @@ TEST(SampledNoise, TenThousandForceReadingsHaveTheStatedStatistics) {
   o.force_sensor.noise = 0.5;
   o.seed = 99;
   const int n = 10000;
-  SampledController c(PassivityController(gain_a().controller), o, n / o.control_rate);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, n / o.control_rate);
   c.capture(kImage, 0.0);
   std::vector<double> Fx, Fy;
   for (int k = 0; k < n; ++k) {
@@ -240,7 +240,7 @@ TEST(SampledNoise, FrameZeroIsNeverLost) {
     SensingOptions o;
     o.camera.dropout = 0.999;
     o.seed = seed;
-    SampledController c(PassivityController(gain_a().controller), o, 1.0);
+    SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
     c.capture(kImage, 0.0);
     EXPECT_FALSE(c.frame(0).lost) << "seed " << seed;
   }
@@ -250,7 +250,7 @@ TEST(SampledNoise, QuantisationRoundsToMultiples) {
   // Without noise, by hand: 12.3 / 0.5 = 24.6 → 25 → 12.5; −250.26 / 0.5 = −500.52 → −501 → −250.5.
   SensingOptions o;
   o.camera.quantization = 0.5;
-  SampledController c(PassivityController(gain_a().controller), o, 1.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
   const double theta = 0.3;
   c.capture(Vec2(12.3, -250.26), theta);
   EXPECT_EQ(c.frame(0).f, Vec2(12.5, -250.5));
@@ -261,7 +261,7 @@ TEST(SampledNoise, QuantisationRoundsToMultiples) {
   o.camera.quantization = 0.25;
   o.camera.noise = 0.7;
   o.seed = 5;
-  SampledController n(PassivityController(gain_a().controller), o, 1.0);
+  SampledController n(PassivityController(gain_a_scenario().controller), o, 1.0);
   ReferenceStream camera{std::mt19937_64(2 * o.seed)};
   for (int j = 0; j < 30; ++j) {
     n.capture(kImage, 0.0);
@@ -283,7 +283,7 @@ TEST(SampledForce, FilterStepResponse) {
   SensingOptions o;
   o.control_rate = 1000;
   o.force_sensor.cutoff = 50;
-  SampledController c(PassivityController(gain_a().controller), o, 1.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
   const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * 50.0 / 1000.0);
   EXPECT_NEAR(c.force_filter_gain(), alpha, 1e-15);
   c.capture(kImage, 0.0);
@@ -303,7 +303,7 @@ TEST(SampledForce, LatencyDelaysTheReadingByWholeTicks) {
   SensingOptions o;
   o.control_rate = 1000;
   o.force_sensor.latency = 0.003;
-  SampledController c(PassivityController(gain_a().controller), o, 1.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
   EXPECT_EQ(c.force_delay_ticks(), 3u);
   c.capture(kImage, 0.0);
   const auto force = [](int k) { return Vec2(10.0 + k, 100.0 - k * k); };
@@ -320,7 +320,7 @@ TEST(SampledForce, LatencyAppliesToTheFilteredReading) {
   o.control_rate = 2000;
   o.force_sensor.latency = 0.0035;
   o.force_sensor.cutoff = 100;
-  SampledController c(PassivityController(gain_a().controller), o, 1.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
   EXPECT_EQ(c.force_delay_ticks(), 7u);
   c.capture(kImage, 0.0);
   const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * 100.0 / 2000.0);
@@ -342,7 +342,7 @@ TEST(SampledForce, LatencyAppliesToTheFilteredReading) {
 // controller sees, so its τ before clipping is PassivityController::update's, and after clipping it
 // is that τ clamped to the limits.
 TEST(SampledTorque, ClippingAgainstTheContinuousLaw) {
-  const PassivityController law(gain_a().controller);
+  const PassivityController law(gain_a_scenario().controller);
   const auto measurement = [](int k) {
     const Vec2 q = kQ + Vec2(0.01 * k, -0.02 * k);
     return Measurement{k / 1000.0, q, kDq + Vec2(0.1 * k, 0.05), kF + Vec2(0.2 * k, 0), kImage + Vec2(-2.0 * k, 3.0)};
@@ -387,7 +387,7 @@ TEST(SampledController, ResetRepeatsTheRun) {
   o.camera.dropout = 0.2;
   o.force_sensor.noise = 0.3;
   o.force_sensor.cutoff = 20;
-  SampledController c(PassivityController(gain_a().controller), o, 1.0);
+  SampledController c(PassivityController(gain_a_scenario().controller), o, 1.0);
   std::vector<Vec2> first;
   for (std::uint64_t k = 0; k < 300; ++k) first.push_back(tick_at(c, k).tau);
   c.reset();

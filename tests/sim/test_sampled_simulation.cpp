@@ -17,11 +17,11 @@ namespace {
 
 using namespace visforce;
 
-Scenario gain_a(const std::vector<std::string>& overrides = {}) {
+Scenario gain_a_with(const std::vector<std::string>& overrides = {}) {
   return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml", overrides);
 }
 
-SimulationResult run(const Scenario& sc) {
+SimulationResult run_sampled(const Scenario& sc) {
   return simulate_sampled(make_closed_loop(sc), initial_state(sc), sc.simulation, *sc.sensing);
 }
 
@@ -38,12 +38,12 @@ std::size_t count_events(const SimulationResult& r, EventKind kind) {
 // tick k, whose frame is the largest j with 1000 j + 990 <= 30 k (in units of 1/30000 s), frame 0
 // before any has arrived; its frame_age is (30 k − 1000 j) / 30000 s.
 TEST(SampledSimulationSchedule, FrameAgeColumnMatchesTheIntegerTable) {
-  Scenario sc = gain_a({"simulation.duration=0.25"});
+  Scenario sc = gain_a_with({"simulation.duration=0.25"});
   sc.sensing = SensingOptions{};
   sc.sensing->control_rate = 1000;
   sc.sensing->camera.rate = 30;
   sc.sensing->camera.latency = 0.033;
-  const SimulationResult r = run(sc);
+  const SimulationResult r = run_sampled(sc);
   ASSERT_EQ(r.status, RunStatus::ok);
   ASSERT_GE(r.samples.size(), 200u);
   for (std::uint64_t k = 0; k < 200; ++k) {
@@ -66,11 +66,11 @@ TEST(SampledSimulationSchedule, FrameAgeColumnMatchesTheIntegerTable) {
 // frames reserved for the run must count it (it once had no room, and the run never ended).
 TEST(SampledSimulationSchedule, LastCaptureWithinTheToleranceOfTheEnd) {
   const double duration = 4.0 / 15.0 - 1e-9;
-  Scenario sc = gain_a();
+  Scenario sc = gain_a_with();
   sc.simulation.duration = duration;
   sc.sensing = SensingOptions{};
   sc.sensing->camera.rate = 15;
-  const SimulationResult r = run(sc);
+  const SimulationResult r = run_sampled(sc);
   ASSERT_EQ(r.status, RunStatus::ok);
   std::uint64_t due = 0;
   while (static_cast<double>(due) / 15.0 <= duration + kScheduleTolerance) ++due;
@@ -101,7 +101,7 @@ TEST(SampledSimulationSchedule, LastCaptureWithinTheToleranceOfTheEnd) {
 // The bands: ±0.2 about 1 for q (the higher-order terms move the observed order by 0.01 here) and
 // [1.8, 2.4] for the gain (the cross term and the curvature of √ move it by up to 0.15).
 TEST(SampledSimulationConvergence, ApproachesTheContinuousLoopAsTheRateGrows) {
-  const Scenario sc = gain_a();
+  const Scenario sc = gain_a_with();
   const ClosedLoop loop = make_closed_loop(sc);
   const SimulationResult continuous = simulate(loop, initial_state(sc), sc.simulation);
   ASSERT_EQ(continuous.status, RunStatus::ok);
@@ -142,7 +142,7 @@ TEST(SampledSimulationConvergence, ApproachesTheContinuousLoopAsTheRateGrows) {
 // on each [t_k, t_{k+1}) and equals, at t_k, the continuous law at the state of t_k (the camera at
 // the control rate without latency sees exactly that state).
 TEST(SampledSimulationHold, TorqueIsPiecewiseConstantOnTheTickGrid) {
-  const Scenario sc = gain_a({"simulation.duration=0.5"});
+  const Scenario sc = gain_a_with({"simulation.duration=0.5"});
   PlantParameters heavy = sc.plant;
   heavy.arm.inertia = {1e9, 1e9};
   const ClosedLoop loop(Plant(heavy), PassivityController(sc.controller), sc.weights);
@@ -179,12 +179,12 @@ TEST(SampledSimulationHold, TorqueIsPiecewiseConstantOnTheTickGrid) {
 // sits exactly on a limit (an unclipped τ equal to ±1 to the last bit aside); none exceeds it; and
 // torque_saturated is noted once, at t = 0.
 TEST(SampledSimulationClipping, TorqueLimitClipsAndIsReported) {
-  Scenario sc = gain_a({"simulation.duration=0.3"});
+  Scenario sc = gain_a_with({"simulation.duration=0.3"});
   sc.sensing = SensingOptions{};
   sc.sensing->control_rate = 1000;
   sc.sensing->camera.rate = 1000;
   sc.sensing->torque_limit = Vec2(1.0, 1.0);
-  const SimulationResult r = run(sc);
+  const SimulationResult r = run_sampled(sc);
   ASSERT_FALSE(r.samples.empty());
   std::uint64_t on_limit = 0;
   for (const LoopSample& s : r.samples) {
@@ -207,11 +207,11 @@ TEST(SampledSimulationClipping, TorqueLimitClipsAndIsReported) {
 // where the frame in use becomes older than 3 periods + the latency (0.1 s here) after a tick where
 // it was not. One tick per sample (1 kHz), so each event's sample shows the transition.
 TEST(SampledSimulationStale, CameraStaleWhenTheFrameInUseGetsTooOld) {
-  Scenario sc = gain_a({"simulation.duration=2"});
+  Scenario sc = gain_a_with({"simulation.duration=2"});
   sc.sensing = SensingOptions{};
   sc.sensing->camera.dropout = 0.7;
   sc.sensing->seed = 3;
-  const SimulationResult r = run(sc);
+  const SimulationResult r = run_sampled(sc);
   ASSERT_NE(r.status, RunStatus::failed);  // finished; the events are reported as assumptions broken
   const double limit = 3.0 / 30.0 + kScheduleTolerance;
   std::size_t starts = 0;
@@ -233,13 +233,13 @@ TEST(SampledSimulationStale, CameraStaleWhenTheFrameInUseGetsTooOld) {
 
 TEST(SampledSimulationNoise, SameSeedSameBytesOtherSeedOtherBytes) {
   const auto csv = [](std::uint64_t seed) {
-    Scenario sc = gain_a({"simulation.duration=1"});
+    Scenario sc = gain_a_with({"simulation.duration=1"});
     sc.sensing = SensingOptions{};
     sc.sensing->camera.noise = 0.5;
     sc.sensing->camera.dropout = 0.2;
     sc.sensing->force_sensor.noise = 0.1;
     sc.sensing->seed = seed;
-    const SimulationResult r = run(sc);
+    const SimulationResult r = run_sampled(sc);
     EXPECT_EQ(r.status, RunStatus::ok);
     return trajectory_csv(r);
   };
@@ -257,7 +257,7 @@ TEST(ObservedSimulation, VelocityErrorEnergySplitsIntoItsComponents) {
   // A sine target along X_w and Y_w: ∫(ẏ_wo − ẏ̂_wo)² and the rest, ∫(ẋ_wo − ẋ̂_wo)², against the
   // trapezoidal rule over the 10 kHz output samples. The estimate jumps at each of the 60 frames, so
   // the rule is off by about h · rate ≈ 3e-3 of each integral: 1e-2.
-  Scenario sc = gain_a({"controller.target_velocity=estimated", "simulation.duration=2",
+  Scenario sc = gain_a_with({"controller.target_velocity=estimated", "simulation.duration=2",
                         "simulation.output_rate=10000"});
   sc.plant.target = TargetMotion{};
   sc.plant.target.kind = TargetMotionKind::sine;

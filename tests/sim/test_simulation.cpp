@@ -19,7 +19,7 @@ namespace {
 
 using namespace visforce;
 
-Scenario scenario(const char* name, const std::vector<std::string>& overrides = {}) {
+Scenario scenario_with(const char* name, const std::vector<std::string>& overrides = {}) {
   return load_scenario_file(std::string(VISFORCE_SOURCE_DIR "/scenarios/") + name + ".yaml", overrides);
 }
 
@@ -41,7 +41,7 @@ TEST(SimulationGrid, SamplesAtExactMultiplesOfThePeriod) {
   // 1/300 s is not a multiple of the rk4 step 1e-4 s: steps must be shortened to land on it.
   for (const char* integrator : {"dopri5", "rk4"}) {
     SCOPED_TRACE(integrator);
-    const Scenario sc = scenario("paper_stability", {"simulation.duration=1", "simulation.output_rate=300",
+    const Scenario sc = scenario_with("paper_stability", {"simulation.duration=1", "simulation.output_rate=300",
                                                      std::string("simulation.integrator=") + integrator});
     const SimulationResult r = run(sc);
     ASSERT_EQ(r.status, RunStatus::ok);
@@ -50,11 +50,11 @@ TEST(SimulationGrid, SamplesAtExactMultiplesOfThePeriod) {
     for (std::size_t k = 0; k < r.samples.size(); ++k) EXPECT_EQ(r.samples[k].t, static_cast<double>(k) / 300.0);
     EXPECT_EQ(r.final_time, 1.0);
   }
-  EXPECT_EQ(run(scenario("paper_stability", {"simulation.duration=2"})).samples.size(), 2001u);
+  EXPECT_EQ(run(scenario_with("paper_stability", {"simulation.duration=2"})).samples.size(), 2001u);
 }
 
 TEST(SimulationIntegrators, Dopri5AndRk4Agree) {
-  const Scenario sc = scenario("paper_stability");
+  const Scenario sc = scenario_with("paper_stability");
   Scenario sc4 = sc;
   sc4.simulation.integrator = Integrator::rk4;
   sc4.simulation.step = 1e-4;
@@ -77,7 +77,7 @@ TEST(SimulationIntegrators, Dopri5AndRk4Agree) {
 
 TEST(SimulationBreakpoints, SampleAtTargetStopMatchesRestartedReference) {
   // paper_l2_gain_a: the target moves during [0, 2) and stops at t = 2.
-  const Scenario sc = scenario("paper_l2_gain_a");
+  const Scenario sc = scenario_with("paper_l2_gain_a");
   const ClosedLoop loop = make_closed_loop(sc);
   const SimulationResult r = simulate(loop, initial_state(sc), sc.simulation);
   ASSERT_EQ(r.status, RunStatus::ok);
@@ -109,7 +109,7 @@ TEST(SimulationBreakpoints, Rk4SampleAtTargetStopMatchesDopri5) {
   // Regression: within a segment [a, b) the last RK stage of a step ending at b is evaluated at b⁻,
   // so it sees this segment's target velocity. Evaluated at b itself it saw the next segment's, an
   // O(h) state error at every breakpoint for rk4: 6e-4 rad/s at t = 2 with h = 1e-4.
-  const Scenario sc = scenario("paper_l2_gain_a", {"simulation.duration=2.5"});
+  const Scenario sc = scenario_with("paper_l2_gain_a", {"simulation.duration=2.5"});
   Scenario sc4 = sc;
   sc4.simulation.integrator = Integrator::rk4;
   const SimulationResult a = run(sc), b = run(sc4);
@@ -127,7 +127,7 @@ TEST(SimulationBreakpoints, Rk4SampleAtTargetStopMatchesDopri5) {
 }
 
 TEST(SimulationIntegrals, IntegratedWithTheState) {
-  const Scenario sc = scenario("paper_l2_gain_a");
+  const Scenario sc = scenario_with("paper_l2_gain_a");
   const ClosedLoop loop = make_closed_loop(sc);
   const SimulationResult r = simulate(loop, initial_state(sc), sc.simulation);
   const nlohmann::ordered_json summary = run_summary(sc, loop, r);
@@ -154,7 +154,7 @@ TEST(SimulationIntegrals, IntegratedWithTheState) {
 
 TEST(SimulationEvents, UnilateralWallLosesContact) {
   // F_dx = −5 N asks the wall to pull: a unilateral wall cannot, the arm leaves it.
-  const SimulationResult r = run(scenario(
+  const SimulationResult r = run(scenario_with(
       "paper_stability", {"wall.contact=unilateral", "controller.desired_force=-5", "simulation.duration=2"}));
   ASSERT_TRUE(has_event(r, EventKind::contact_lost));
   EXPECT_EQ(r.status, RunStatus::assumption_violated);
@@ -170,7 +170,7 @@ TEST(SimulationEvents, TargetLeavesSmallImage) {
   // f(0) = (0, −310) px fits a 2000 × 1000 image; the transient drives the target past its border
   // (|c_ey| ≈ 1000 px at t ≈ 0.1 s).
   const SimulationResult r =
-      run(scenario("paper_stability", {"camera.image_size=[2000, 1000]", "simulation.duration=1"}));
+      run(scenario_with("paper_stability", {"camera.image_size=[2000, 1000]", "simulation.duration=1"}));
   ASSERT_TRUE(has_event(r, EventKind::target_outside_image));
   EXPECT_EQ(r.status, RunStatus::assumption_violated);
   EXPECT_TRUE(r.samples.front().in_image);
@@ -180,21 +180,21 @@ TEST(SimulationEvents, TargetLeavesSmallImage) {
   const Vec2 f = r.samples[static_cast<std::size_t>(std::lround(e.t * 1000))].f;
   EXPECT_TRUE(std::abs(f[0]) > 1000.0 || std::abs(f[1]) > 500.0) << f.transpose();
   // Without an image size, nothing is reported.
-  EXPECT_EQ(run(scenario("paper_stability", {"simulation.duration=1"})).status, RunStatus::ok);
+  EXPECT_EQ(run(scenario_with("paper_stability", {"simulation.duration=1"})).status, RunStatus::ok);
 }
 
 TEST(SimulationEvents, JacobianNearSingular) {
   // paper_stability starts at |det J_p| = 0.09 m² and passes through min |det J_p| ≈ 0.047 m². A
   // threshold of 0.06 lies between: the start is valid (0.2 would be refused by the scenario's
   // check of q(0)), and the run crosses it.
-  const SimulationResult r = run(scenario("paper_stability", {"analysis.singular_det=0.06", "simulation.duration=2"}));
+  const SimulationResult r = run(scenario_with("paper_stability", {"analysis.singular_det=0.06", "simulation.duration=2"}));
   ASSERT_TRUE(has_event(r, EventKind::jacobian_near_singular));
   EXPECT_EQ(r.status, RunStatus::assumption_violated);
   const Event& e = first_event(r, EventKind::jacobian_near_singular);
   std::printf("[ measured ] jacobian_near_singular at t = %g: %s\n", e.t, e.detail.c_str());
   EXPECT_LT(std::abs(r.samples[static_cast<std::size_t>(std::lround(e.t * 1000))].det_J), 0.06);
   EXPECT_GE(std::abs(r.samples.front().det_J), 0.06);
-  EXPECT_THROW(scenario("paper_stability", {"analysis.singular_det=0.2"}), ScenarioError);  // q(0) refused
+  EXPECT_THROW(scenario_with("paper_stability", {"analysis.singular_det=0.2"}), ScenarioError);  // q(0) refused
 }
 
 bool all_finite(const LoopSample& s) {
@@ -207,7 +207,7 @@ bool all_finite(const LoopSample& s) {
 TEST(SimulationFailure, BlowUpStopsWithFiniteSamples) {
   // K_ξ = 1e12 makes ξ̇ ≈ −M⁻¹K_ξ ξ decay at ~1e13 /s: RK4 at 1 ms (the grid shortens the 10 ms
   // step) is far outside its stability region and the state overflows within a few steps.
-  const Scenario sc = scenario("paper_stability", {"controller.K_xi=[1e12, 1e12]", "simulation.integrator=rk4",
+  const Scenario sc = scenario_with("paper_stability", {"controller.K_xi=[1e12, 1e12]", "simulation.integrator=rk4",
                                                    "simulation.step=0.01", "simulation.duration=2"});
   const SimulationResult r = run(sc);
   EXPECT_EQ(r.status, RunStatus::failed);
@@ -222,7 +222,7 @@ TEST(SimulationFailure, BlowUpStopsWithFiniteSamples) {
 }
 
 TEST(SimulationDeterminism, SameScenarioSameSamples) {
-  const Scenario sc = scenario("paper_l2_gain_a", {"simulation.duration=3"});
+  const Scenario sc = scenario_with("paper_l2_gain_a", {"simulation.duration=3"});
   const SimulationResult a = run(sc), b = run(sc);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t k = 0; k < a.samples.size(); ++k) {

@@ -21,6 +21,10 @@ using visforce::test::kGainA;
 using visforce::test::small_sweep;
 using visforce::test::SweepTest;
 
+// The sweep file's own tests, a suite apart from test_sweep.cpp's SweepTest (whose runs are the
+// ThreadSanitizer set's, tests/CMakeLists.txt).
+class SweepFileTest : public SweepTest {};
+
 SweepSpec load_text(const fs::path& file) { return load_sweep_file(file.string()); }
 
 // The problems load_sweep_file reports for a sweep file, joined; empty when it is valid.
@@ -76,7 +80,7 @@ TEST(SweepRandom, DistributionsHaveTheirRangeMeanAndSpread) {
 
 // --- the sweep file --------------------------------------------------------------------------
 
-TEST_F(SweepTest, RunsAreGridPointsTimesDrawsLastGridKeyFastest) {
+TEST_F(SweepFileTest, RunsAreGridPointsTimesDrawsLastGridKeyFastest) {
   const SweepSpec spec = load_text(write_sweep(
       "base: " + kGainA + "\ngrid:\n  controller.K_p: [[80, 40], [5, 2.5]]\n  wall.stiffness: [[200, 0], [400, 0], [300, 0]]\n"
       "random:\n  camera.depth: {uniform: [0.4, 0.6]}\nruns: 2\n"));
@@ -105,7 +109,7 @@ TEST_F(SweepTest, RunsAreGridPointsTimesDrawsLastGridKeyFastest) {
   EXPECT_EQ(fs::canonical(rel.base), fs::canonical(root() / "base.yaml"));
 }
 
-TEST_F(SweepTest, InvalidSweepFilesNameTheKey) {
+TEST_F(SweepFileTest, InvalidSweepFilesNameTheKey) {
   const std::string base = "base: " + kGainA + "\n";
   struct Case {
     std::string text, expect;
@@ -145,7 +149,7 @@ TEST_F(SweepTest, InvalidSweepFilesNameTheKey) {
   EXPECT_EQ(problems(write_sweep(small_sweep(3))), "");
 }
 
-TEST_F(SweepTest, InvalidSweepExitsTwoAndRunsNothing) {
+TEST_F(SweepFileTest, InvalidSweepExitsTwoAndRunsNothing) {
   const fs::path f = write_sweep("base: " + kGainA + "\ngrid:\n  controller.K_p: [[5, 2.5], [-1, 1]]\n");
   EXPECT_EQ(run({"sweep", f.string(), "--out", (root() / "out").string()}), 2);
   EXPECT_NE(err_.find("controller.K_p"), std::string::npos) << err_;

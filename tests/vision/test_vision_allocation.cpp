@@ -137,7 +137,7 @@ class AllocationCounter {
 };
 #endif
 
-std::vector<RgbImage> frames(const synthetic::Scene& scene) {
+std::vector<RgbImage> rendered_frames(const synthetic::Scene& scene) {
   std::vector<RgbImage> out;
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -172,7 +172,7 @@ TEST(VisionAllocation, DetectAllocatesNothingAfterTheFirstFrame) {
   CameraParameters camera;
   camera.image_size = std::array<double, 2>{640, 480};
   for (const LensDistortion lens : {LensDistortion{}, LensDistortion{-0.25, 0.08, 0.002, -0.001, 0.01}}) {
-    const std::vector<RgbImage> images = frames(scene);
+    const std::vector<RgbImage> images = rendered_frames(scene);
     TargetDetector detector(camera, TargetAppearance{}, lens);
     int found = 0;
     (void)detector.detect(images[0]);  // the first frame may set up OpenCV's threads
