@@ -21,7 +21,7 @@ option(VISFORCE_PYTHON "Build the Python package visforce when pybind11, Python 
 # pybind11) are parsed and their templates compiled once per batch instead of once per file. OFF
 # recompiles only the file that changed, for a developer's edit-compile loop.
 option(VISFORCE_UNITY_BUILD "Compile visforce's own targets as unity builds" ${PROJECT_IS_TOP_LEVEL})
-set(VISFORCE_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity batch")
+set(VISFORCE_UNITY_BATCH_SIZE 16 CACHE STRING "Source files per unity batch")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

@@ -29,8 +29,11 @@ all: build
 deps:
 	@$(STAGE) deps bash scripts/install-deps.sh
 
+# The test executables at -O1 (VISFORCE_TEST_CXX_FLAGS), as in the sanitizer build: their bodies are
+# thin, the -O3 libraries do the work, and -O1 compiles them in a quarter to a third less time.
 $(BUILD)/CMakeCache.txt:
-	$(STAGE) "release: configure" cmake -S . -B $(BUILD) $(call generator,$(BUILD)) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	$(STAGE) "release: configure" cmake -S . -B $(BUILD) $(call generator,$(BUILD)) -DCMAKE_BUILD_TYPE=Release \
+	  -DVISFORCE_TEST_CXX_FLAGS=-O1 $(CMAKE_FLAGS)
 
 build: deps $(BUILD)/CMakeCache.txt
 	$(STAGE) "release: build" cmake --build $(BUILD) -j$(JOBS)
@@ -40,16 +43,16 @@ test: build
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
 # without the Python package, whose extension the (uninstrumented) interpreter cannot load.
-# Compiled with clang and linked with lld (INSTRUMENTED below): clang compiles the instrumented
-# code in 0.6-0.7 times GCC's time (docs/ci.md). -g1: line tables for the sanitizers' stack traces,
-# without the full debug information, which takes a quarter of the compile time. The test
-# executables at -O1 (VISFORCE_TEST_CXX_FLAGS): a quarter to a third less compile time each, the
-# -O2 libraries doing the tests' heavy work.
-INSTRUMENTED = CC=clang CXX=clang++ $(STAGE)
-INSTRUMENTED_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
+# GCC, linked with lld (LLD_FLAGS): clang compiles this build in 0.7 times GCC's time, but its tests
+# run under clang's ASan + UBSan in 1.3 times GCC's, and its LeakSanitizer's tracer crashed at the
+# exit of a rendering test (docs/ci.md). -g1: line tables for the sanitizers' stack traces, without
+# the full debug information, which takes a quarter of the compile time. The test executables at
+# -O1 (VISFORCE_TEST_CXX_FLAGS): a quarter to a third less compile time each, the -O2 libraries
+# doing the tests' heavy work.
+LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
 test-sanitize: deps
-	$(INSTRUMENTED) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF $(INSTRUMENTED_FLAGS) \
+	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
 	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -59,9 +62,10 @@ test-sanitize: deps
 # The tests of the parallel parts (tests/CMakeLists.txt's VISFORCE_TSAN_TESTS: sweeps, the stress test,
 # the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
 # only them; without the Python package, for the same reason as above. A report fails its test.
+# Compiled with clang, linked with lld: it builds in half GCC's time and its runs are faster too.
 test-tsan: deps
-	$(INSTRUMENTED) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF $(INSTRUMENTED_FLAGS) \
+	CC=clang CXX=clang++ $(STAGE) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 	$(STAGE) "tsan: build" cmake --build build-tsan -j$(JOBS)
 	TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \

@@ -23,7 +23,7 @@ run_one() {
     "$build/corpus/$t" "fuzz/corpus/$t" $( [ -d "fuzz/regressions/$t" ] && echo "fuzz/regressions/$t" ) \
     >"$build/logs/$t.log" 2>&1 || return 1
   # INITED: every input of the corpus and the regressions has been run once, however short the run.
-  grep -q ' INITED ' "$build/logs/$t.log"
+  grep -qE '^#[0-9]+[[:space:]]+INITED ' "$build/logs/$t.log"
 }
 
 # One line per target from its log: executions, executions per second, edge coverage.

@@ -7,7 +7,16 @@
 // ordered. Core includes no oneTBB header: the loop itself is the caller's.
 #include <cstddef>
 
+// GCC says -fsanitize=thread by __SANITIZE_THREAD__, clang by __has_feature(thread_sanitizer).
 #if defined(__SANITIZE_THREAD__)
+#define VISFORCE_TSAN_EDGES 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define VISFORCE_TSAN_EDGES 1
+#endif
+#endif
+
+#if defined(VISFORCE_TSAN_EDGES)
 #include <sanitizer/tsan_interface.h>
 #endif
 
@@ -20,21 +29,21 @@ inline char tsan_tasks = 0;
 template <class Body, class Loop>
 void tsan_ordered_loop(const Body& body, const Loop& loop) {
   const auto task = [&body](std::size_t i) {
-#if defined(__SANITIZE_THREAD__)
+#if defined(VISFORCE_TSAN_EDGES)
     __tsan_acquire(&tsan_tasks);
 #endif
     body(i);
-#if defined(__SANITIZE_THREAD__)
+#if defined(VISFORCE_TSAN_EDGES)
     __tsan_release(&tsan_tasks);
 #endif
   };
-#if defined(__SANITIZE_THREAD__)
+#if defined(VISFORCE_TSAN_EDGES)
   // The task is fully made before the edge.
   asm volatile("" : : "r"(&task) : "memory");
   __tsan_release(&tsan_tasks);
 #endif
   loop(task);
-#if defined(__SANITIZE_THREAD__)
+#if defined(VISFORCE_TSAN_EDGES)
   __tsan_acquire(&tsan_tasks);
 #endif
 }
