@@ -99,8 +99,10 @@ if(VISFORCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-# Not with VISFORCE_TSAN, whose build is the parallel parts' tests alone (tests/CMakeLists.txt).
-if(VISFORCE_FUZZ OR (VISFORCE_BUILD_TESTS AND NOT VISFORCE_TSAN))
+# Not with VISFORCE_TSAN, whose build is the parallel parts' tests alone (tests/CMakeLists.txt), nor
+# with VISFORCE_SANITIZE: the replays' inputs run under ASan and UBSan in make fuzz-smoke, whose
+# every target first runs its whole corpus and regression inputs (docs/ci.md).
+if(VISFORCE_FUZZ OR (VISFORCE_BUILD_TESTS AND NOT VISFORCE_TSAN AND NOT VISFORCE_SANITIZE))
   add_subdirectory(fuzz)
 endif()
 if(VISFORCE_BUILD_BENCH)

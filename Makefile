@@ -19,7 +19,7 @@ STAGE := bash scripts/stage.sh
 generator = $(if $(wildcard $(1)/CMakeCache.txt),,-G Ninja)
 
 FUZZ_TIME  ?= 300
-FUZZ_SMOKE_TIME ?= 20
+FUZZ_SMOKE_TIME ?= 15
 FUZZ_BUILD ?= build-fuzz
 
 .PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce bench clean

@@ -74,9 +74,11 @@ set(VISFORCE_TESTS
 # These share one costly result between their tests (the paper scenarios' certificates, with
 # the full worst-case search) and so are executables of their own, each run as one process.
 set(VISFORCE_WHOLE_EXECUTABLE_TESTS analysis/test_certify analysis/test_tune)
-# This one interposes malloc and replaces operator new for its whole process, and so has an
-# executable of its own too (its tests discovered as the others').
-set(VISFORCE_OWN_EXECUTABLE_TESTS ${VISFORCE_WHOLE_EXECUTABLE_TESTS} vision/test_vision_allocation)
+# The vision layer's tests keep an executable per file (test_vision_allocation also interposes
+# malloc for its whole process): in one executable of all of them, LeakSanitizer's tracer crashed at
+# the exit of RenderedCamera.AKnownLensIsUndoneAndAnUnknownOneShowsAsPredicted, every time under
+# ctest, on a garbage dynamic-TLS entry left after Mesa's drivers (docs/ci.md); in its own it never did.
+set(VISFORCE_PER_FILE_LAYERS vision)
 
 # The tests of the parallel parts (oneTBB's parallel_for in the sweep, the worst-case search and the
 # margins map), labelled tsan: the files that hold them and, per layer, the gtest filter that picks
@@ -92,11 +94,11 @@ if(VISFORCE_TSAN)
 endif()
 
 # One executable per layer, test_<layer>, of the files above (those with executables of their own
-# apart): each executable links the whole library and GoogleTest once, instead of once per file.
+# apart, named as their file): each links the whole library and GoogleTest once, not once per file.
 set(test_executables "")
 foreach(path IN LISTS VISFORCE_TESTS)
   string(REGEX REPLACE "/.*" "" layer ${path})
-  if(path IN_LIST VISFORCE_OWN_EXECUTABLE_TESTS)
+  if(path IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS OR layer IN_LIST VISFORCE_PER_FILE_LAYERS)
     get_filename_component(name ${path} NAME)
     if(path IN_LIST VISFORCE_WHOLE_EXECUTABLE_TESTS)
       set(whole_${name} TRUE)
