@@ -43,9 +43,8 @@ test: build
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
 # without the Python package, whose extension the (uninstrumented) interpreter cannot load.
-# GCC, linked with lld (LLD_FLAGS): clang compiles this build in 0.7 times GCC's time, but its tests
-# run under clang's ASan + UBSan in 1.3 times GCC's, and its LeakSanitizer's tracer crashed at the
-# exit of a rendering test (docs/ci.md). -g1: line tables for the sanitizers' stack traces, without
+# GCC, linked with lld (LLD_FLAGS): clang compiled this build in 0.9 times GCC's time, but the tests
+# took twice GCC's CPU time under clang's ASan + UBSan (docs/ci.md). -g1: line tables for the sanitizers' stack traces, without
 # the full debug information, which takes a quarter of the compile time. The test executables at
 # -O1 (VISFORCE_TEST_CXX_FLAGS): a quarter to a third less compile time each, the -O2 libraries
 # doing the tests' heavy work.
