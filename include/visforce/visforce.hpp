@@ -5,6 +5,7 @@
 
 // core: the paper's model and control law (Eigen alone).
 #include "visforce/core/types.hpp"               // Vec2, Mat2, R(θ) of (7)
+#include "visforce/core/enum_names.hpp"          // the enumerations' names in scenario files
 #include "visforce/core/arm.hpp"                 // TwoLinkArm: (1)-(3), (5)
 #include "visforce/core/camera.hpp"              // Camera: (4), (6), (7)
 #include "visforce/core/wall.hpp"                // Wall: (8)
@@ -12,6 +13,7 @@
 #include "visforce/core/visual_force_error.hpp"  // s of (13)-(14), ṡ of (16)/(18)
 #include "visforce/core/controller.hpp"          // PassivityController: (19) with (26)
 #include "visforce/core/storage.hpp"             // V (23), ν and uᵀν (22), (24), z
+#include "visforce/core/target_observer.hpp"     // TargetObserver: the Kalman filter on p_wo
 
 // sim: the closed loop (21), its simulation and the scenario as data.
 #include "visforce/sim/closed_loop.hpp"        // Plant, ClosedLoop, LoopSample
@@ -21,6 +23,12 @@
 #include "visforce/sim/analysis_settings.hpp"  // JointRegion, WorstCaseOptions
 #include "visforce/sim/mujoco_options.hpp"     // SimulationPlant, MujocoOptions
 #include "visforce/sim/scenario.hpp"           // Scenario, make_closed_loop()
+#include "visforce/sim/sensing.hpp"            // Sensing: the loop as it runs on hardware
+#include "visforce/sim/vision_options.hpp"     // where the camera's frames come from
+#include "visforce/sim/frame_source.hpp"       // FrameSource: a sampled camera's frames
+#include "visforce/sim/sampled_controller.hpp"  // the controller at its ticks, its sensors
+#include "visforce/sim/sampled_events.hpp"     // the sampled loop's events
+#include "visforce/sim/sampled_simulation.hpp"  // simulate_sampled(): the sampled loop
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
 #include "visforce/analysis/dissipation.hpp"  // dissipation inequality (28)-(32)
@@ -30,21 +38,36 @@
 #include "visforce/analysis/certify.hpp"      // `visforce certify`
 #include "visforce/analysis/tune.hpp"         // `visforce tune`
 #include "visforce/analysis/gamma_map.hpp"    // γ_min(q) over a region
+#include "visforce/analysis/margins.hpp"      // `visforce margins`: ρ, delay margins, maps
 
 // io: scenario files, run outputs, run folders.
 #include "visforce/io/scenario_file.hpp"  // load_scenario_file(), ScenarioError
 #include "visforce/io/output.hpp"         // trajectory.csv, summary.json
 #include "visforce/io/run_data.hpp"       // load_run(), read_csv()
+#include "visforce/io/file_error.hpp"     // FileError: a file the machine could not write
+#include "visforce/io/temp_files.hpp"     // temporary files, cleaned up on a signal
 
 // mujoco: the MuJoCo plant (MuJoCo itself stays private).
 #include "visforce/mujoco/mujoco_plant.hpp"  // MJCF export, MuJoCo closed loop
+#include "visforce/mujoco/mujoco_handlers.hpp"  // MuJoCo's handlers, scoped
+
+// vision: the rendered camera (MuJoCo's renderer, OpenCV's detector; both private).
+#include "visforce/vision/image.hpp"            // Image: an 8-bit RGB frame
+#include "visforce/vision/gl_context.hpp"       // a headless GL context (EGL, OSMesa)
+#include "visforce/vision/scene_renderer.hpp"   // SceneRenderer: what the camera sees
+#include "visforce/vision/lens.hpp"             // Brown-Conrady distortion
+#include "visforce/vision/target_detector.hpp"  // TargetDetector: the target in the pixels
+#include "visforce/vision/rendered_camera.hpp"  // camera.source: rendered
+#include "visforce/vision/camera_video.hpp"     // camera.mp4, camera.gif
 
 // run: the one entry that picks the plant.
 #include "visforce/run/run_scenario.hpp"  // run_scenario()
 #include "visforce/run/write_run.hpp"     // write_run(): the files of `visforce run`
 
 // sweep: grids and random draws of runs.
-#include "visforce/sweep/sweep.hpp"  // `visforce sweep`
+#include "visforce/sweep/sweep.hpp"        // `visforce sweep`
+#include "visforce/sweep/sweep_spec.hpp"   // sweep files
+#include "visforce/sweep/sweep_run.hpp"    // running, resuming, shards
 
 // report: figures and reports.
 #include "visforce/report/plot.hpp"     // `visforce plot`

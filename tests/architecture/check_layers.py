@@ -34,6 +34,7 @@ SHARED_PRIVATE = {"core"}
 # the umbrella (every layer, so for users of the library only).
 VERSION_HEADER = "visforce/version.hpp"
 UMBRELLA_HEADER = "visforce/visforce.hpp"
+UMBRELLA_PATH = "include/" + UMBRELLA_HEADER
 
 SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in"}
 INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
@@ -182,15 +183,33 @@ def check_tree(root, out, stats=None):
                 shown = f"<{header}>" if delim == "<" else f'"{header}"'
                 print(f"{rel}:{number}: {shown}: {broken}", file=out)
                 count += 1
+    count += check_umbrella(root, out)
     if stats is not None:
         stats.update(files=len(files), includes=includes)
+    return count
+
+
+def check_umbrella(root, out):
+    """The umbrella header includes every public header of every layer (its promise to users)."""
+    umbrella = root / "include" / UMBRELLA_HEADER
+    if not umbrella.is_file():
+        return 0
+    included = {m.group(2) for m in map(INCLUDE_RE.match, strip_comments(umbrella.read_text(encoding="utf-8")).splitlines()) if m}
+    count = 0
+    for header in sorted((root / "include" / "visforce").glob("*/*.hpp")):
+        name = header.relative_to(root / "include").as_posix()
+        if name not in included:
+            print(f"include/{UMBRELLA_HEADER}: does not include the public header \"{name}\"", file=out)
+            count += 1
     return count
 
 
 # A small tree that follows every rule; each case below adds one file to it.
 CLEAN_TREE = {
     "include/visforce/version.hpp.in": "#pragma once\n#include <string_view>\n",
-    "include/visforce/visforce.hpp": '#include "visforce/version.hpp"\n#include "visforce/report/plot.hpp"\n',
+    "include/visforce/visforce.hpp": '#include "visforce/version.hpp"\n#include "visforce/core/types.hpp"\n'
+                                     '#include "visforce/sim/closed_loop.hpp"\n#include "visforce/io/output.hpp"\n'
+                                     '#include "visforce/report/plot.hpp"\n',
     "include/visforce/core/types.hpp": "#include <Eigen/Core>\n",
     "include/visforce/sim/closed_loop.hpp": '#include "visforce/core/types.hpp"\n',
     "include/visforce/io/output.hpp": '#include <nlohmann/json.hpp>\n#include "visforce/sim/closed_loop.hpp"\n',
@@ -258,14 +277,24 @@ def self_test():
             failures += 1
         for i, (rel, text, word) in enumerate(BAD_CASES):
             tree = pathlib.Path(tmp) / f"case{i}"
-            write_tree(tree, {**CLEAN_TREE, rel: text})
+            files = {**CLEAN_TREE, rel: text}
+            if rel.startswith("include/visforce/"):  # a bad public header is still in the umbrella
+                files[UMBRELLA_PATH] += f'#include "{rel.removeprefix("include/")}"\n'
+            write_tree(tree, files)
             log = _Capture()
             count = check_tree(tree, log)
             if count != 1 or rel not in log.text or word not in log.text:
                 print(f"self-test: {rel} with {text.strip()!r}: expected one violation naming {word!r}, "
                       f"got {count}:\n{log.text}", end="")
                 failures += 1
-    print(f"self-test: clean tree and {len(BAD_CASES)} bad includes, {failures} failure(s)")
+        # A public header the umbrella leaves out.
+        tree = pathlib.Path(tmp) / "umbrella"
+        write_tree(tree, {**CLEAN_TREE, "include/visforce/core/extra.hpp": "#include <string>\n"})
+        log = _Capture()
+        if check_tree(tree, log) != 1 or "visforce/core/extra.hpp" not in log.text:
+            print(f"self-test: a public header missing from the umbrella was not reported once:\n{log.text}", end="")
+            failures += 1
+    print(f"self-test: clean tree, {len(BAD_CASES)} bad includes and an incomplete umbrella, {failures} failure(s)")
     return 1 if failures else 0
 
 

@@ -48,7 +48,7 @@ struct TuneResult {
   std::optional<double> gamma_before;  ///< the region's certified γ; none if not certifiable
   std::optional<double> gamma_after;
   int evaluations = 0;
-  Scenario tuned;                      ///< the scenario with the tuned gains, named <name>_tuned
+  Scenario tuned;                      ///< the scenario with the tuned gains, named `<name>_tuned`
 
   // With a `sensing` section only: the sampled loop at the scenario's rates and latency.
   std::optional<double> rho_before, rho_after;

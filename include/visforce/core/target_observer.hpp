@@ -74,7 +74,7 @@ class TargetObserver {
  public:
   using Mat3 = Eigen::Matrix3d;
 
-  /// Throws std::invalid_argument naming the key (`controller.observer.…`) when a parameter is
+  /// Throws std::invalid_argument naming the key (under `controller.observer`) when a parameter is
   /// not positive and finite; `measurement_std` is σ_m resolved.
   TargetObserver(const ObserverParameters& parameters, double measurement_std);
 

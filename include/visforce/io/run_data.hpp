@@ -60,7 +60,7 @@ struct RunData {
   std::optional<CsvTable> camera;
 
   const nlohmann::json& resolved() const { return summary.at("resolved_scenario"); }
-  /// DIR/gamma_map_<loop>.csv if certify wrote it.
+  /// `DIR/gamma_map_<loop>.csv` if certify wrote it.
   std::optional<std::filesystem::path> gamma_map(const std::string& loop) const;
   /// "analytic model" or "MuJoCo".
   std::string plant_name() const;

@@ -18,7 +18,7 @@ inline constexpr const char* kSampledFolder = "sampled";
 inline constexpr const char* kMarginsFolder = "margins";
 
 /// The subfolder of a report's folder whose run folders are the observer's table
-/// (scripts/observer-runs.sh: <target>_<loop>_<case>[_mujoco]): the section "Estimating the target".
+/// (scripts/observer-runs.sh: `<target>_<loop>_<case>[_mujoco]`): the section "Estimating the target".
 inline constexpr const char* kObserverFolder = "observer";
 
 /// The subfolder of a report's folder whose run folders are the rendered camera's (vision_30hz with
