@@ -6,6 +6,10 @@ project(visforce_examples LANGUAGES CXX)
 
 find_package(visforce 0.2 REQUIRED)
 
+# The README's: a scenario file with one gain changed, run (from the repository's root).
+add_executable(00_quickstart 00_quickstart.cpp)
+target_link_libraries(00_quickstart PRIVATE visforce::io visforce::run)
+
 # The controller in a hand-written loop: the core layer alone, which needs Eigen only.
 add_executable(01_controller_loop 01_controller_loop.cpp)
 target_link_libraries(01_controller_loop PRIVATE visforce::core)

@@ -177,10 +177,11 @@ add_test(NAME architecture.layers
 add_test(NAME architecture.self_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 set_tests_properties(architecture.layers architecture.self_test PROPERTIES LABELS architecture TIMEOUT 60)
-# The README's Slurm scripts are examples/slurm/'s files (make test-slurm runs those on Slurm).
-add_test(NAME slurm.readme_scripts
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_readme.py --root ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.readme_scripts PROPERTIES LABELS slurm TIMEOUT 60)
+# The code the README and the manual show is the files that are built and tested: examples/slurm/'s
+# scripts (make test-slurm runs those on Slurm) and the README's C++ (the install test builds it).
+add_test(NAME docs.code_blocks
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_code_blocks.py --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.code_blocks PROPERTIES LABELS docs TIMEOUT 60)
 
 # The Python package's tests (pytest), when the package is built.
 if(TARGET visforce_python)

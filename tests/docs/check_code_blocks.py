@@ -1,10 +1,20 @@
 #!/usr/bin/env python3
-"""README.md shows each script of examples/slurm/ in a code block: it must be the file, byte for byte
-(`make test-slurm` submits the files, so what the README shows is what was tested)."""
+"""A page that shows a file of the repository in a code block must show the file, byte for byte:
+the file is what is built and tested (make test-slurm submits examples/slurm/'s scripts, the install
+test builds examples/), so what the page shows is what was tested.
+
+    check_code_blocks.py --root ROOT
+"""
 import argparse
 import pathlib
 import re
 import sys
+
+# (page, the files it shows, each in a code block of its own)
+SHOWN = [
+    ("docs/sweeps.md", "examples/slurm/*.sh"),
+    ("README.md", "examples/00_quickstart.cpp"),
+]
 
 
 def code_blocks(text):
@@ -15,16 +25,18 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--root", type=pathlib.Path, required=True)
     root = parser.parse_args().root
-    blocks = code_blocks((root / "README.md").read_text(encoding="utf-8"))
-    scripts = sorted((root / "examples" / "slurm").glob("*.sh"))
-    if not scripts:
-        print("no scripts in examples/slurm/", file=sys.stderr)
-        return 1
-    missing = [s for s in scripts if s.read_text(encoding="utf-8") not in blocks]
-    for s in missing:
-        print(f"README.md has no code block identical to {s.relative_to(root)}: copy the file into it",
-              file=sys.stderr)
-    return 1 if missing else 0
+    failures = 0
+    for page, pattern in SHOWN:
+        blocks = code_blocks((root / page).read_text(encoding="utf-8"))
+        files = sorted(root.glob(pattern))
+        if not files:
+            print(f"no file matches {pattern}", file=sys.stderr)
+            failures += 1
+        for f in files:
+            if f.read_text(encoding="utf-8") not in blocks:
+                print(f"{page} has no code block identical to {f.relative_to(root)}: copy the file into it", file=sys.stderr)
+                failures += 1
+    return 1 if failures else 0
 
 
 if __name__ == "__main__":

@@ -164,6 +164,15 @@ foreach(example_bin IN ITEMS ${WORK_DIR}/build-examples/01_controller_loop ${cor
   endif()
 endforeach()
 
+# The README's C++ (examples/00_quickstart.cpp), run where a reader runs it, in the repository's root:
+# paper_stability with K_p = [5, 2.5] ends with status ok, pressing with the paper's F_dx = 18 N (to
+# the 6 decimals it prints; the run settles to 1e-10 N within its 10 s).
+execute_process(COMMAND ${WORK_DIR}/build-examples/00_quickstart WORKING_DIRECTORY ${SOURCE_DIR}
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT out MATCHES "^ok: F_x = 18\\.000000 N")
+  fail("the README's example (00_quickstart) did not end at F_x = 18 N with status ok (exit ${status}):\n${out}${err}")
+endif()
+
 # 5. Example 2 against `visforce run` of the installed CLI, on both plants: the same final q to the
 # last bit (%.17g on both sides: the example prints it so and CMake's JSON reader reads so), the
 # same number of samples and the same status.
