@@ -15,6 +15,8 @@ PAPER_SCENARIOS := paper_stability paper_l2_gain_a paper_l2_gain_b
 TIMED := bash scripts/timed.sh out/paper/report_data/timings.tsv
 # Each stage (configure, build, tests of a build folder) prints its wall time; .ci/run tabulates them.
 STAGE := bash scripts/stage.sh
+# Debian's interpreter, as CMake found it for the Python package (the one with its Debian modules).
+CMAKE_PYTHON = $(shell sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' $(BUILD)/CMakeCache.txt)
 # Ninja for a build folder configured afresh (one that exists keeps the generator it was made with).
 generator = $(if $(wildcard $(1)/CMakeCache.txt),,-G Ninja)
 
@@ -22,7 +24,7 @@ FUZZ_TIME  ?= 300
 FUZZ_SMOKE_TIME ?= 15
 FUZZ_BUILD ?= build-fuzz
 
-.PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce bench clean
+.PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce images docs test-docs bench clean
 
 all: build
 
@@ -166,6 +168,22 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	@$(TIMED) "plot arm animation and strobe" ./$(BUILD)/visforce plot --out out/paper --figures arm \
 	  out/paper/paper_stability out/paper/paper_l2_gain_a
 	@./$(BUILD)/visforce report out/paper --paper-notes docs/paper-notes.md
+
+# The README's pictures (docs/images/), from what make reproduce drew: the arm's animation of Gain A
+# (the target moving along the wall) and Fig. 5. Run after make reproduce; commit what changed.
+images:
+	@test -f out/paper/arm.gif -a -f out/paper/fig5_s.png || { echo "images: run make reproduce first"; exit 2; }
+	cp out/paper/arm.gif out/paper/fig5_s.png docs/images/
+
+# The manual (docs/, scripts/docs.sh): one HTML site in $(BUILD)/docs/html/, with the command-line,
+# C++ and Python references generated from the code and the tutorial notebook executed afresh;
+# any warning of Doxygen or Sphinx fails it. test-docs opens every page in headless Chromium.
+docs: deps $(BUILD)/CMakeCache.txt
+	$(STAGE) "docs: build the command and the package" cmake --build $(BUILD) -j$(JOBS) --target visforce_cli visforce_python
+	$(STAGE) "docs: build the site" bash scripts/docs.sh $(BUILD) $(BUILD)/docs
+
+test-docs: docs
+	$(STAGE) "docs: every page in Chromium" $(CMAKE_PYTHON) tests/docs/check_site.py $(BUILD)/docs/html
 
 bench: deps
 	cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVISFORCE_BUILD_BENCH=ON -DVISFORCE_BUILD_TESTS=OFF
