@@ -36,6 +36,7 @@ set(VISFORCE_TESTS
   io/test_run_data
   io/test_scenario
   io/test_scenario_dump
+  io/test_scenario_keys
   io/test_scenario_margins
   io/test_scenario_observer
   io/test_scenario_sensing

@@ -33,7 +33,12 @@ bool parses_as_number(const std::string& s) {
   return i == s.size();
 }
 
+thread_local std::vector<std::string>* recorded_keys = nullptr;
+
 }  // namespace
+
+KeyRecorder::KeyRecorder(std::vector<std::string>& out) : previous_(recorded_keys) { recorded_keys = &out; }
+KeyRecorder::~KeyRecorder() { recorded_keys = previous_; }
 
 std::string show(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "null";
@@ -48,6 +53,9 @@ std::string show(const YAML::Node& n) {
 Section::Section(const YAML::Node& node, std::string path, Problems& problems, std::initializer_list<const char*> keys,
                  bool required)
     : node_(node), path_(std::move(path)), problems_(problems), keys_(keys.begin(), keys.end()) {
+  if (recorded_keys != nullptr) {
+    for (const std::string& k : keys_) recorded_keys->push_back(key_path(k));
+  }
   if (!node_.IsDefined() || node_.IsNull()) {
     present_ = false;
     if (required) problems_.push_back(path_ + ": missing (required section)");

@@ -24,6 +24,19 @@ using Problems = std::vector<std::string>;
 /// The node as the user wrote it, in one line, for messages.
 std::string show(const YAML::Node& n);
 
+/// While alive, every Section constructed on this thread appends the path of each key it knows to
+/// `out` (scenario_keys(): the validator's own key lists, not a copy of them).
+class KeyRecorder {
+ public:
+  explicit KeyRecorder(std::vector<std::string>& out);
+  ~KeyRecorder();
+  KeyRecorder(const KeyRecorder&) = delete;
+  KeyRecorder& operator=(const KeyRecorder&) = delete;
+
+ private:
+  std::vector<std::string>* previous_;
+};
+
 class Section {
  public:
   /// `keys` are all the keys the section may hold, in the order of the file format.

@@ -29,6 +29,9 @@ Scenario load_scenario_text(const std::string& yaml, const std::vector<std::stri
 
 /// The resolved scenario as a tree, in the order of the file format.
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
+/// Every key path a scenario file may hold ("sensing.camera.latency"), sections and their keys, as
+/// the validator itself knows them; docs/scenario-format.md is checked against this list.
+std::vector<std::string> scenario_keys();
 /// The resolved scenario as YAML that load_scenario_text reads back to the same scenario.
 std::string scenario_to_yaml(const Scenario& scenario);
 
