@@ -1,16 +1,19 @@
-// Scenario files: the whole file read section by section, with the overrides applied first; and
-// the resolved scenario written back as YAML.
+// Scenario files: the whole file with its bases merged in (scenario_base.cpp) and the overrides
+// applied, read section by section; and the resolved scenario written back as YAML.
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/format.hpp"
 #include "io/overrides.hpp"
+#include "io/scenario_base.hpp"
 #include "io/scenario_sections.hpp"
 #include "visforce/io/scenario_file.hpp"
 
@@ -66,7 +69,8 @@ Scenario parse(const YAML::Node& root, Problems& problems) {
   return sc;
 }
 
-Scenario load(const std::function<YAML::Node()>& read, const std::vector<std::string>& overrides) {
+Scenario load(const std::function<YAML::Node()>& read, const scenario_io::BaseOrigin& origin,
+              const std::vector<std::string>& overrides) {
   Problems problems;
   YAML::Node root;
   try {
@@ -75,11 +79,28 @@ Scenario load(const std::function<YAML::Node()>& read, const std::vector<std::st
     throw ScenarioError({"not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")"});
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  root = scenario_io::resolve_bases(root, origin);
   for (const auto& o : overrides) scenario_io::apply_override(root, o, problems);
+  if (const YAML::Node& tree = root; tree.IsMap() && tree["base"]) {
+    problems.push_back("--set base = " + scenario_io::show(tree["base"]) +
+                       ": the base cannot be overridden (it is merged before the overrides apply); name it in the file");
+  }
   if (!problems.empty()) throw ScenarioError(problems);
   Scenario sc = parse(root, problems);
   if (!problems.empty()) throw ScenarioError(problems);
   return sc;
+}
+
+std::string read_file_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError({path + ": cannot be read (no such file, or no permission)"});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+scenario_io::BaseOrigin file_origin(const std::string& path) {
+  return {path, std::filesystem::path(path), std::filesystem::path(path).parent_path()};
 }
 
 void emit(YAML::Emitter& e, const nlohmann::ordered_json& j) {
@@ -113,16 +134,29 @@ ScenarioError::ScenarioError(std::vector<std::string> problems)
     : std::runtime_error(problems.empty() ? "invalid scenario" : problems.front()), problems_(std::move(problems)) {}
 
 Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError({path + ": cannot be read (no such file, or no permission)"});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  return load([&] { return YAML::Load(text); }, overrides);
+  const std::string text = read_file_text(path);
+  return load([&] { return YAML::Load(text); }, file_origin(path), overrides);
 }
 
 Scenario load_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides) {
-  return load([&] { return YAML::Load(yaml); }, overrides);
+  return load([&] { return YAML::Load(yaml); }, {"the scenario text", std::nullopt, std::nullopt}, overrides);
+}
+
+Scenario load_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides,
+                            const std::filesystem::path& base_directory) {
+  return load([&] { return YAML::Load(yaml); }, {"the scenario text", std::nullopt, base_directory}, overrides);
+}
+
+std::string resolve_scenario_bases(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return text;  // the loader reports it, with its line
+  }
+  // Without a base the text stays as written: its messages' lines, and a sweep's identity, are the file's.
+  if (const YAML::Node& tree = root; !tree.IsMap() || !tree["base"]) return text;
+  return scenario_io::tree_to_yaml(scenario_io::resolve_bases(root, file_origin(path)));
 }
 
 std::string scenario_to_yaml(const Scenario& sc) {

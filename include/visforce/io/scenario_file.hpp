@@ -1,5 +1,6 @@
 #pragma once
 // Scenario files: the YAML description of one closed-loop experiment, validated strictly.
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,11 +22,23 @@ class ScenarioError : public std::runtime_error {
   std::vector<std::string> problems_;
 };
 
-/// Reads, overrides and validates a scenario. `overrides` are "KEY=VALUE" strings (as given to
-/// `--set`), with KEY a path such as controller.K_p or arm.masses[1] and VALUE in YAML; they are
-/// applied to the file's tree before validation. Throws ScenarioError listing every problem.
+/// Reads, overrides and validates a scenario. A file may name a `base:` scenario file (relative to
+/// its own folder, or absolute) whose keys it inherits and overrides (docs/scenario-files.md); the
+/// chain of bases is merged first. `overrides` are "KEY=VALUE" strings (as given to `--set`), with
+/// KEY a path such as controller.K_p or arm.masses[1] and VALUE in YAML; they are applied to the
+/// merged tree before validation. Throws ScenarioError listing every problem.
 Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+/// A scenario from YAML text, which names no base: a text has no folder to resolve one against.
 Scenario load_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides = {});
+/// A scenario from YAML text whose relative `base:` is resolved against `base_directory`.
+Scenario load_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides,
+                            const std::filesystem::path& base_directory);
+
+/// The YAML of the scenario file `path`, whose text is `text`, with its chain of bases merged in:
+/// load_scenario_text of it gives the scenario load_scenario_file(path) gives, without reading a
+/// file again. `text` itself when it names no base (or is not YAML, which the loader reports).
+/// Throws ScenarioError for a bad base.
+std::string resolve_scenario_bases(const std::string& text, const std::string& path);
 
 /// The resolved scenario as a tree, in the order of the file format.
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
