@@ -138,6 +138,15 @@ SweepSpec load_sweep_file(const std::string& path) {
     } catch (const std::exception& e) {
       problems.push_back("base = " + base.Scalar() + ": " + e.what());
     }
+    // The base's own bases merged in once: every run loads the text, and the identity covers them.
+    if (base_ok) {
+      try {
+        spec.base_text = resolve_scenario_bases(spec.base_text, spec.base.string());
+      } catch (const ScenarioError& e) {
+        base_ok = false;
+        for (const auto& p : e.problems()) problems.push_back("base " + spec.base.string() + ": " + p);
+      }
+    }
     if (base_ok) {
       const std::size_t before = problems.size();
       problems_of("base " + spec.base.string() + ": ", spec.base_text, {}, problems);

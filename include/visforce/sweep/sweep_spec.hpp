@@ -30,7 +30,7 @@ struct SweepRandomKey {
 struct SweepSpec {
   std::filesystem::path file;  ///< the sweep file
   std::filesystem::path base;  ///< the base scenario, resolved against the sweep file's folder
-  std::string base_text;       ///< the base scenario's YAML, read once
+  std::string base_text;       ///< the base scenario's YAML, read once, its own bases merged in
   std::uint64_t seed = 0;
   std::vector<SweepGridKey> grid;      ///< in file order; the last one varies fastest
   std::vector<SweepRandomKey> random;  ///< in file order
