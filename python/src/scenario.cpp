@@ -1,4 +1,5 @@
 // visforce.Scenario: a validated scenario, loaded with the command line's reader and its rules.
+#include <filesystem>
 #include <sstream>
 
 #include <pybind11/stl.h>
@@ -87,10 +88,12 @@ Raises ScenarioError (a ValueError) naming every bad key and value.)doc")
       .def_static(
           "from_yaml",
           [](const std::string& text, const py::object& overrides) {
-            return load_scenario_text(text, override_strings(overrides));
+            // A relative base is relative to the current directory, as every relative path in Python.
+            return load_scenario_text(text, override_strings(overrides), std::filesystem::current_path());
           },
           py::arg("text"), py::arg("overrides") = py::none(),
-          "A scenario from YAML text, with optional overrides as for load(). Raises ScenarioError.")
+          "A scenario from YAML text, with optional overrides as for load(); a `base:` in it is relative to the "
+          "current directory (or absolute). Raises ScenarioError.")
       .def("to_yaml", &scenario_to_yaml,
            "The resolved scenario (every default filled in) as YAML that from_yaml() reads back to the same scenario.")
       .def(
