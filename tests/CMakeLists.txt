@@ -35,6 +35,7 @@ set(VISFORCE_TESTS
   io/test_overrides
   io/test_run_data
   io/test_scenario
+  io/test_scenario_base
   io/test_scenario_dump
   io/test_scenario_margins
   io/test_scenario_observer
