@@ -1,43 +1,9 @@
 # camera_30hz (paper_l2_gain_a with a 1 kHz controller and a 30 Hz camera one frame, 33 ms, late)
 # with the camera made real: every frame is rendered by MuJoCo's offscreen renderer from the
 # end-effector and the target found in its pixels (docs/vision.md). `--set camera.source=model`
-# gives its twin on the model camera, of the same image size. Every other key is copied from
-# scenarios/camera_30hz.yaml; keep the two in step.
+# gives its twin on the model camera, of the same image size. Every other key is camera_30hz's.
+base: camera_30hz.yaml    # relative to this file
 name: vision_30hz
 camera:
   source: rendered        # frames rendered and detected; model: the image f of (4)
   image_size: [640, 480]  # px (the rendered camera's default, given so that the model twin has it too)
-wall:
-  stiffness: [200.0, 0.0]
-  rest_point: [0.39, 0.0]
-target:
-  motion: line
-  position: [0.3, 0.3]
-  velocity: [0.0, 0.05]
-  interval: [0.0, 2.0]
-controller:
-  desired_force: 18.0
-  K_xi: [5.0, 5.0]
-  K_p: [80.0, 40.0]
-  K_Fc: [0.5, 0.015]
-  target_velocity: known
-initial:
-  q: [1.5707963267948966, -1.5707963267948966]
-simulation:
-  duration: 5.0
-  output_rate: 1000
-analysis:
-  eps_xi: [2.0, 2.0]
-  eps_s: [0.25, 0.01]
-  gamma: 5.54
-  # Where certify checks Theorem 2: the run's path (q1 in [1.51, 1.57], q2 in [-1.57, -1.17])
-  # with a margin of about 0.1 rad, on a 0.005 rad grid.
-  region:
-    q1: [1.4, 1.7]
-    q2: [-1.7, -1.05]
-    n: [61, 131]
-sensing:
-  control_rate: 1000   # Hz: t_k = k / 1000 s, the torque held until t_{k+1}
-  camera:
-    rate: 30           # Hz: frame j captured at j / 30 s
-    latency: 0.033     # s: one frame late, the frame in use at t_k is the newest with j / 30 + 0.033 <= t_k
