@@ -46,6 +46,18 @@ def test_yaml_round_trip_and_with_overrides(scenarios):
     assert hash(visforce.Scenario.from_yaml(sc.to_yaml())) == hash(sc)
 
 
+def test_from_yaml_resolves_a_relative_base_against_the_current_directory(scenarios, monkeypatch, tmp_path):
+    # The text names camera_30hz's base as a file would, but relative to the current directory.
+    monkeypatch.chdir(scenarios)
+    text = "base: paper_l2_gain_a.yaml\nname: camera_30hz\nsensing:\n  control_rate: 1000\n" \
+           "  camera: {rate: 30, latency: 0.033}\n"
+    assert visforce.Scenario.from_yaml(text) == visforce.Scenario.load(scenarios / "camera_30hz.yaml")
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(visforce.ScenarioError, match=r"base = paper_l2_gain_a.yaml \(in the scenario text\): "
+                                                     r".*paper_l2_gain_a.yaml cannot be read"):
+        visforce.Scenario.from_yaml(text)
+
+
 def test_item_access_by_key_path(scenarios):
     sc = visforce.Scenario.load(scenarios / "paper_stability.yaml")
     tree = sc.to_dict()

@@ -18,8 +18,10 @@ namespace {
 namespace fs = std::filesystem;
 using namespace visforce;
 using visforce::test::kGainA;
+using visforce::test::read_text;
 using visforce::test::small_sweep;
 using visforce::test::SweepTest;
+using visforce::test::write_text;
 
 // The sweep file's own tests, a suite apart from test_sweep.cpp's SweepTest (whose runs are the
 // ThreadSanitizer set's, tests/CMakeLists.txt).
@@ -147,6 +149,42 @@ TEST_F(SweepFileTest, InvalidSweepFilesNameTheKey) {
     EXPECT_NE(p.find(c.expect), std::string::npos) << "file:\n" << c.text << "problems:\n" << p;
   }
   EXPECT_EQ(problems(write_sweep(small_sweep(3))), "");
+}
+
+TEST_F(SweepFileTest, ABaseWithItsOwnBaseRunsAsItsExpansion) {
+  // scenarios/child.yaml names scenarios/gain_a.yaml (a copy of Gain A) as its base; expanded.yaml
+  // is the two written out by hand. The sweeps over either run the same rows.
+  const std::string gain_a = read_text(kGainA);
+  const auto replaced = [](std::string text, const std::string& find, const std::string& by) {
+    const auto at = text.find(find);
+    EXPECT_NE(at, std::string::npos) << find;
+    return at == std::string::npos ? text : text.replace(at, find.size(), by);
+  };
+  fs::create_directories(root() / "scenarios");
+  write_text(root() / "scenarios/gain_a.yaml", gain_a);
+  write_text(root() / "scenarios/child.yaml", "base: gain_a.yaml\nname: child\ncontroller:\n  K_p: [5.0, 2.5]\n");
+  write_text(root() / "scenarios/expanded.yaml",
+             replaced(replaced(gain_a, "name: paper_l2_gain_a", "name: child"), "K_p: [80.0, 40.0]", "K_p: [5.0, 2.5]"));
+  // K_xi is Gain A's alone: its element is set in the merged tree, with no fill from the defaults.
+  const std::string grid = "grid:\n  simulation.duration: [0.3]\n  controller.K_xi[1]: [4, 6]\n";
+  const SweepSpec child = load_text(write_sweep("base: scenarios/child.yaml\n" + grid, "child.yaml"));
+  const SweepSpec expanded = load_text(write_sweep("base: scenarios/expanded.yaml\n" + grid, "expanded.yaml"));
+  EXPECT_TRUE(child.fills.empty());
+  EXPECT_EQ(scenario_to_yaml(load_scenario_text(child.base_text)),
+            scenario_to_yaml(load_scenario_file((root() / "scenarios/child.yaml").string())));
+  ASSERT_EQ(child.run_count(), 2u);
+  for (std::size_t i = 0; i < child.run_count(); ++i) EXPECT_EQ(sweep_row(child, i), sweep_row(expanded, i));
+
+  // The identity covers the whole chain: a change in the base's base is a change of the sweep.
+  write_text(root() / "scenarios/gain_a.yaml", replaced(gain_a, "gamma: 5.54", "gamma: 5.55"));
+  EXPECT_NE(load_text(root() / "child.yaml").identity, child.identity);
+
+  // A bad base of the base is named under the sweep's base.
+  write_text(root() / "scenarios/child.yaml", "base: missing.yaml\nname: child\n");
+  const std::string p = problems(root() / "child.yaml");
+  EXPECT_NE(p.find("base " + (root() / "scenarios/child.yaml").string() + ": base = missing.yaml (in "), std::string::npos)
+      << p;
+  EXPECT_NE(p.find("missing.yaml cannot be read"), std::string::npos) << p;
 }
 
 TEST_F(SweepFileTest, InvalidSweepExitsTwoAndRunsNothing) {
