@@ -23,7 +23,7 @@ namespace {
 using scenario_io::Problems;
 using scenario_io::Section;
 
-void read_name(Section& top, Scenario& sc) {
+void read_name(Section& top, Scenario& sc, bool has_base) {
   if (const auto name = top.string("name")) {
     const auto allowed = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '.' || c == '-'; };
     if (name->empty() || !std::isalnum(static_cast<unsigned char>((*name)[0])) ||
@@ -32,18 +32,20 @@ void read_name(Section& top, Scenario& sc) {
     }
     sc.name = *name;
   } else if (!top.has("name")) {
-    top.missing("name");
+    top.missing("name", has_base ? "required: a file with a base names its own output folder, the base's name "
+                                   "is not inherited"
+                                 : "required");
   }
 }
 
-Scenario parse(const YAML::Node& root, Problems& problems) {
+Scenario parse(const YAML::Node& root, Problems& problems, bool has_base) {
   Scenario sc;
   Section top(root, "", problems,
               {"name", "arm", "camera", "wall", "target", "disturbance", "controller", "initial", "simulation",
                "analysis", "sensing"});
   if (!top.present()) return sc;
   // The order matters where a section's defaults or rules depend on another's values.
-  read_name(top, sc);
+  read_name(top, sc, has_base);
   scenario_io::read_arm(top, sc.plant.arm);
   scenario_io::read_camera(top, sc.plant.camera, sc.vision);
   scenario_io::read_wall(top, sc.plant.wall);
@@ -79,14 +81,17 @@ Scenario load(const std::function<YAML::Node()>& read, const scenario_io::BaseOr
     throw ScenarioError({"not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")"});
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  const YAML::Node& given = root;
+  const bool has_base = given.IsMap() && given["base"] && !given["base"].IsNull();
   root = scenario_io::resolve_bases(root, origin);
   for (const auto& o : overrides) scenario_io::apply_override(root, o, problems);
   if (const YAML::Node& tree = root; tree.IsMap() && tree["base"]) {
     problems.push_back("--set base = " + scenario_io::show(tree["base"]) +
-                       ": the base cannot be overridden (it is merged before the overrides apply); name it in the file");
+                       ": the base cannot be overridden (it is merged before the overrides apply); "
+                       "name it in the file");
   }
   if (!problems.empty()) throw ScenarioError(problems);
-  Scenario sc = parse(root, problems);
+  Scenario sc = parse(root, problems, has_base);
   if (!problems.empty()) throw ScenarioError(problems);
   return sc;
 }

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -71,6 +71,12 @@ const std::string kBase = kMinimal + R"(analysis:
     n: [5, 7]
 )";
 
+// kBase with each (find, replace) applied in turn: a hand-written expansion.
+std::string edited(std::string text, const std::vector<std::pair<std::string, std::string>>& edits) {
+  for (const auto& [find, replace] : edits) text = mutate(text, find, replace);
+  return text;
+}
+
 // --- chains against their expansions --------------------------------------------------------
 
 TEST_F(ScenarioBase, TwoLevelChainMergesMapsKeyByKeyAndReplacesLists) {
@@ -98,8 +104,9 @@ analysis:
 sensing:
   control_rate: 500
 )");
-  write("expanded.yaml", mutate(mutate(mutate(kBase, "name: minimal", "name: child"), "K_p: [1.0, 0.1]", "K_p: [5.0, 2.5]"),
-                                "n: [5, 7]", "n: [9, 11]") +
+  write("expanded.yaml", edited(kBase, {{"name: minimal", "name: child"},
+                                        {"K_p: [1.0, 0.1]", "K_p: [5.0, 2.5]"},
+                                        {"n: [5, 7]", "n: [9, 11]"}}) +
                              "sensing:\n  control_rate: 500\n");
   EXPECT_EQ(dump_of("child.yaml"), dump_of("expanded.yaml"));
 }
@@ -121,10 +128,10 @@ controller:
   K_xi: [0.3, 0.3]     # over the middle's, which was over the base's
   desired_force: 12.0
 )");
-  write("expanded.yaml", mutate(mutate(mutate(mutate(kBase, "name: minimal", "name: child"), "stiffness: [150.0, 0.0]",
-                                              "stiffness: [300.0, 0.0]"),
-                                       "K_xi: [0.1, 0.1]", "K_xi: [0.3, 0.3]"),
-                                "desired_force: 10.0", "desired_force: 12.0"));
+  write("expanded.yaml", edited(kBase, {{"name: minimal", "name: child"},
+                                        {"stiffness: [150.0, 0.0]", "stiffness: [300.0, 0.0]"},
+                                        {"K_xi: [0.1, 0.1]", "K_xi: [0.3, 0.3]"},
+                                        {"desired_force: 10.0", "desired_force: 12.0"}}));
   EXPECT_EQ(dump_of("top/child.yaml"), dump_of("expanded.yaml"));
   // The same chain named by an absolute path.
   write("abs.yaml", "base: " + (dir_ / "top/child.yaml").string() + "\nname: child\n");
@@ -159,7 +166,9 @@ analysis:
 TEST_F(ScenarioBase, TheNameIsNeverInherited) {
   write("base.yaml", kBase);
   write("child.yaml", "base: base.yaml\ncontroller:\n  desired_force: 12.0\n");
-  EXPECT_EQ(refusal("child.yaml"), "name: missing (required)");
+  EXPECT_EQ(refusal("child.yaml"),
+            "name: missing (required: a file with a base names its own output folder, the base's name is not "
+            "inherited)");
 }
 
 TEST_F(ScenarioBase, ANullBaseIsNoBase) {
@@ -187,8 +196,9 @@ TEST_F(ScenarioBase, OverridesApplyAfterTheBase) {
   // arm.masses is the base's alone: an element of it can be set only once the base is merged. And
   // the override wins over the child's own K_p.
   const std::string dump = dump_of("child.yaml", {"arm.masses[1]=4", "controller.K_p=[7, 3]"});
-  write("expanded.yaml", mutate(mutate(mutate(kBase, "name: minimal", "name: child"), "masses: [2.0, 3.0]", "masses: [2.0, 4.0]"),
-                                "K_p: [1.0, 0.1]", "K_p: [7.0, 3.0]"));
+  write("expanded.yaml", edited(kBase, {{"name: minimal", "name: child"},
+                                        {"masses: [2.0, 3.0]", "masses: [2.0, 4.0]"},
+                                        {"K_p: [1.0, 0.1]", "K_p: [7.0, 3.0]"}}));
   EXPECT_EQ(dump, dump_of("expanded.yaml"));
 
   const std::string p = refusal("child.yaml", {"base=other.yaml"});
@@ -225,7 +235,8 @@ TEST_F(ScenarioBase, ResolvedTextLoadsToTheFilesScenario) {
   const std::string q = write("q_child.yaml", "base: quoted.yaml\nname: q\n");
   const std::string from_file = refusal("q_child.yaml");
   EXPECT_TRUE(contains(from_file, "not a quoted string")) << from_file;
-  EXPECT_EQ(problems_of(resolve_scenario_bases("base: quoted.yaml\nname: q\n", q)), std::vector<std::string>{from_file});
+  const std::string merged = resolve_scenario_bases("base: quoted.yaml\nname: q\n", q);
+  EXPECT_EQ(problems_of(merged), std::vector<std::string>{from_file});
 }
 
 // --- refusals: each names base, its value, the files and the rule ------------------------------
@@ -292,7 +303,8 @@ TEST_F(ScenarioBase, AChainDeeperThanTheLimitIsRefused) {
   // f0.yaml -> f1.yaml -> ... -> fN.yaml: 16 bases beyond the first file load, 17 do not.
   const auto chain = [&](int bases) {
     for (int i = 0; i < bases; ++i) {
-      write("f" + std::to_string(i) + ".yaml", "base: f" + std::to_string(i + 1) + ".yaml\nname: f" + std::to_string(i) + "\n");
+      const std::string n = std::to_string(i);
+      write("f" + n + ".yaml", "base: f" + std::to_string(i + 1) + ".yaml\nname: f" + n + "\n");
     }
     write("f" + std::to_string(bases) + ".yaml", kBase);
   };

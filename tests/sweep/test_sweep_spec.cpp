@@ -163,8 +163,8 @@ TEST_F(SweepFileTest, ABaseWithItsOwnBaseRunsAsItsExpansion) {
   fs::create_directories(root() / "scenarios");
   write_text(root() / "scenarios/gain_a.yaml", gain_a);
   write_text(root() / "scenarios/child.yaml", "base: gain_a.yaml\nname: child\ncontroller:\n  K_p: [5.0, 2.5]\n");
-  write_text(root() / "scenarios/expanded.yaml",
-             replaced(replaced(gain_a, "name: paper_l2_gain_a", "name: child"), "K_p: [80.0, 40.0]", "K_p: [5.0, 2.5]"));
+  const std::string renamed = replaced(gain_a, "name: paper_l2_gain_a", "name: child");
+  write_text(root() / "scenarios/expanded.yaml", replaced(renamed, "K_p: [80.0, 40.0]", "K_p: [5.0, 2.5]"));
   // K_xi is Gain A's alone: its element is set in the merged tree, with no fill from the defaults.
   const std::string grid = "grid:\n  simulation.duration: [0.3]\n  controller.K_xi[1]: [4, 6]\n";
   const SweepSpec child = load_text(write_sweep("base: scenarios/child.yaml\n" + grid, "child.yaml"));
@@ -182,8 +182,8 @@ TEST_F(SweepFileTest, ABaseWithItsOwnBaseRunsAsItsExpansion) {
   // A bad base of the base is named under the sweep's base.
   write_text(root() / "scenarios/child.yaml", "base: missing.yaml\nname: child\n");
   const std::string p = problems(root() / "child.yaml");
-  EXPECT_NE(p.find("base " + (root() / "scenarios/child.yaml").string() + ": base = missing.yaml (in "), std::string::npos)
-      << p;
+  const std::string head = "base " + (root() / "scenarios/child.yaml").string() + ": base = missing.yaml (in ";
+  EXPECT_NE(p.find(head), std::string::npos) << p;
   EXPECT_NE(p.find("missing.yaml cannot be read"), std::string::npos) << p;
 }
 
