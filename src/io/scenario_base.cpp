@@ -77,11 +77,12 @@ YAML::Node resolve(const YAML::Node& root, const std::optional<fs::path>& direct
   if (!root.IsMap()) return root;
   std::size_t given = 0;
   for (const auto& kv : root) given += kv.first.IsScalar() && kv.first.Scalar() == "base";
+  if (given == 0) return root;
   const YAML::Node value = root["base"];
-  // Null is "not given", as for every key of the format.
-  if (!value.IsDefined() || value.IsNull()) return given == 0 ? root : without(root, "base");
   const std::string at = head(value, chain);
   if (given > 1) refuse(at + ": given more than once (each key may appear only once)");
+  // Null is "not given", as for every key of the format.
+  if (value.IsNull()) return without(root, "base");
   if (!value.IsScalar() || value.Scalar().empty()) {
     refuse(at + ": must be a string, the path of the scenario file to inherit from (relative to the folder of "
                 "the file that names it, or absolute)");

@@ -297,6 +297,8 @@ TEST_F(ScenarioBase, ABaseThatIsNotAStringIsRefused) {
   EXPECT_EQ(refusal("a.yaml"), "base =  (in " + a + ")" + rule);
   write("a.yaml", "base: x.yaml\nbase: y.yaml\nname: a\n");
   EXPECT_EQ(refusal("a.yaml"), "base = x.yaml (in " + a + "): given more than once (each key may appear only once)");
+  write("a.yaml", "base: ~\nbase: y.yaml\nname: a\n");
+  EXPECT_EQ(refusal("a.yaml"), "base = null (in " + a + "): given more than once (each key may appear only once)");
 }
 
 TEST_F(ScenarioBase, AChainDeeperThanTheLimitIsRefused) {
