@@ -1,6 +1,6 @@
 #pragma once
 // `base:` in a scenario file: the scenario file it inherits from, loaded (with its own base, to any
-// depth up to kMaxBaseDepth) and merged under the file's own keys (docs/scenario-files.md).
+// depth up to kMaxBaseDepth) and merged under the file's own keys (docs/scenario-format.md).
 #include <cstddef>
 #include <filesystem>
 #include <optional>

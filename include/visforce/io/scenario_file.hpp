@@ -23,7 +23,7 @@ class ScenarioError : public std::runtime_error {
 };
 
 /// Reads, overrides and validates a scenario. A file may name a `base:` scenario file (relative to
-/// its own folder, or absolute) whose keys it inherits and overrides (docs/scenario-files.md); the
+/// its own folder, or absolute) whose keys it inherits and overrides (docs/scenario-format.md); the
 /// chain of bases is merged first. `overrides` are "KEY=VALUE" strings (as given to `--set`), with
 /// KEY a path such as controller.K_p or arm.masses[1] and VALUE in YAML; they are applied to the
 /// merged tree before validation. Throws ScenarioError listing every problem.
