@@ -4,8 +4,8 @@
 
 The C++ figure is BM_PaperStabilityRunScenario's median from Google Benchmark's JSON output (make
 bench writes it first); the Python figure is the median of visforce.run over 150 calls. The
-difference is what the package adds: the GIL's release, the (columns x samples) numpy block filled
-from the samples, the Run object. No per-sample Python object is made. Then two Python threads each
+difference is what the package adds: the GIL's release, one pass over the samples (−0 to +0), the
+Run object and its read-only numpy views of the C++ samples (strided, nothing copied). No per-sample Python object is made. Then two Python threads each
 calling visforce.run (paper_l2_gain_a, 60 s) against the two calls one after the other, best of
 three each: about 0.5 on two idle cores when the calls compute in parallel, 1 or more when they
 are serialised (tests/python/test_gil.py checks that the GIL is released, without timing).

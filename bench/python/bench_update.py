@@ -71,9 +71,9 @@ def main():
         ("update, lists", per_call_ns(ctrl.update, lists, calls)),
         ("update, tuples", per_call_ns(ctrl.update, tuples, calls)),
         ("update, float32 arrays (converted)", per_call_ns(ctrl.update, float32, calls)),
-        ("update, keywords", per_call_ns(lambda: ctrl.update(q=q, dq=dq, F=F, f=f, t=t), (), calls)),
+        ("update, keywords", per_call_ns(lambda: ctrl.update(q=q, dq=dq, force=F, image=f, t=t), (), calls)),
         ("output (dict of 7 arrays)", per_call_ns(ctrl.output, arrays, calls)),
-        ("TwoLinkArm.M", per_call_ns(arm.M, (q,), calls)),
+        ("TwoLinkArm.mass_matrix", per_call_ns(arm.mass_matrix, (q,), calls)),
         ("C++ PassivityController::update alone", cxx),
     ]
     update_ns = rows[3][1]

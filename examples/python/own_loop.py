@@ -41,8 +41,8 @@ for k in range(round(duration / dt) + 1):
     Fx_log.append(F[0])
     cy_log.append(camera.virtual_image(q[0] + q[1], f)[1])  # c = R(θ) f (7)
     # The control law (19), then the arm's dynamics (3) with the wall's force on the end-effector.
-    tau = controller.update(q, dq, F, f, t)
-    ddq = arm.forward_dynamics(q, dq, tau + arm.J_p(q).T @ F)
+    tau = controller.update(q, dq, force=F, image=f, t=t)
+    ddq = arm.forward_dynamics(q, dq, tau + arm.jacobian(q).T @ F)
     dq = dq + dt * ddq  # semi-implicit Euler: the new velocity moves the angles
     q = q + dt * dq
 

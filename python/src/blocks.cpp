@@ -27,7 +27,8 @@ void bind_arm(py::module_& m) {
 The two-link planar arm of the paper: its dynamics (1), (3) and its Jacobian (5).
 
     arm = visforce.TwoLinkArm(lengths=(0.3, 0.3), masses=(1.0, 1.0))
-    arm.M(q), arm.C(q, dq), arm.g(q), arm.J_p(q), arm.forward_dynamics(q, dq, tau_total)
+    arm.mass_matrix(q), arm.coriolis(q, dq), arm.gravity(q), arm.jacobian(q)
+    arm.forward_dynamics(q, dq, tau_total)
 
 q1 is measured from X_w, q2 relative to link 1, θ = q1 + q2; the end-effector (where the camera sits
 and the wall is touched) is at the tip of link 2. Gravity, when not 0, acts along −Y_w.
@@ -65,22 +66,22 @@ length, mass or inertia is not positive, or a centre of mass lies outside [0, l_
           },
           "{'lengths', 'masses', 'com', 'inertia', 'gravity'}, as the scenario's arm.* keys.")
       .def(
-          "M", [](const TwoLinkArm& a, Vec2Arg<"q"> q) { return to_array(a.mass_matrix(q.v)); }, py::arg("q"),
+          "mass_matrix", [](const TwoLinkArm& a, Vec2Arg<"q"> q) { return to_array(a.mass_matrix(q.v)); }, py::arg("q"),
           "Inertia matrix M(q) of (1) [kg m²], shape (2, 2); symmetric positive definite (Property 1).")
       .def(
-          "C", [](const TwoLinkArm& a, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq) { return to_array(a.coriolis(q.v, dq.v)); },
+          "coriolis", [](const TwoLinkArm& a, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq) { return to_array(a.coriolis(q.v, dq.v)); },
           py::arg("q"), py::arg("dq"),
           "Coriolis and centrifugal matrix C(q, q̇) of (1) in the Christoffel form [kg m²/s], shape (2, 2): "
           "Ṁ − 2C is skew-symmetric (Property 2).")
       .def(
-          "g", [](const TwoLinkArm& a, Vec2Arg<"q"> q) { return to_array(a.gravity(q.v)); }, py::arg("q"),
+          "gravity", [](const TwoLinkArm& a, Vec2Arg<"q"> q) { return to_array(a.gravity(q.v)); }, py::arg("q"),
           "Gravity vector g(q) of (1) [N m], shape (2,).")
       .def(
-          "J_p", [](const TwoLinkArm& a, Vec2Arg<"q"> q) { return to_array(a.jacobian(q.v)); }, py::arg("q"),
+          "jacobian", [](const TwoLinkArm& a, Vec2Arg<"q"> q) { return to_array(a.jacobian(q.v)); }, py::arg("q"),
           "Manipulator Jacobian J_p(q) = ∂p_wc/∂q [m/rad], shape (2, 2): ṗ_wc = J_p q̇ (5), and J_pᵀ F is the "
           "joint torque of a force F on the end-effector (2).")
       .def(
-          "dJ_p",
+          "jacobian_derivative",
           [](const TwoLinkArm& a, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq) {
             return to_array(a.jacobian_derivative(q.v, dq.v));
           },

@@ -106,7 +106,7 @@ The paper's passivity-based visual force feedback controller: the control law (1
     ctrl = visforce.PassivityController(sc)                  # a scenario's controller and gains
     ctrl = visforce.PassivityController(sc, K_p=(5, 2.5))    # ... with some overridden
     ctrl = visforce.PassivityController(arm=visforce.TwoLinkArm(), k_ex=200.0, desired_force=18.0)
-    tau = ctrl.update(q, dq, F, f, t)                         # each tick: torques [N m], shape (2,)
+    tau = ctrl.update(q, dq, force=F, image=f, t=t)          # each tick: torques [N m], shape (2,)
 
 One update computes, from what Remark 1 calls measurable (q, q̇, the contact force F, the image f):
     s    = [F_x − F_dx; c_y − c_dy]                        (13), c = R(θ) f (7)
@@ -114,7 +114,8 @@ One update computes, from what Remark 1 calls measurable (q, q̇, the contact fo
     u_d  = K_p J_pᵀ K_Fc s,   u̇_d its time derivative       (26)
     ξ    = q̇ − u_d,           u_ξ = −K_ξ ξ                  (20), (26)
     τ    = u_ξ + J_pᵀ K_Fc s + M u̇_d + C u_d + g − J_pᵀ F   (19)
-with M, C, g, J_p of the controller's own arm model (`arm`), which may differ from the plant's.
+with M, C, g, J_p of the controller's own arm model (`arm`: its mass_matrix, coriolis, gravity and
+jacobian), which may differ from the plant's.
 
 The target's velocity ṗ_wo in ṡ: target_velocity 'known' takes the scenario's target motion at t
 (the loop the paper analyses), 'unknown' takes ṗ_wo = 0 (the law implementable with Remark 1's
@@ -157,27 +158,36 @@ force F_dx [N] and image c_dy [px], and the gains K_xi, K_p, K_Fc. No target mot
 target_velocity is 'unknown': ṗ_wo = 0 unless update(..., dp_wo=...) passes one.)doc")
       .def(
           "update",
-          [](const PassivityController& c, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq, Vec2Arg<"F"> F, Vec2Arg<"f"> f,
-             RealArg<"t"> t, std::optional<Vec2Arg<"dp_wo">> dp_wo) {
-            const Measurement m{t.v, q.v, dq.v, F.v, f.v};
+          [](const PassivityController& c, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq, Vec2Arg<"force"> force,
+             Vec2Arg<"image"> image, RealArg<"t"> t, std::optional<Vec2Arg<"dp_wo">> dp_wo) {
+            const Measurement m{t.v, q.v, dq.v, force.v, image.v};
             if (!dp_wo) return to_array(c.update(m));
             ControllerOutput out;
             evaluate(c, m, dp_wo, out);
             return to_array(out.tau);
           },
-          py::arg("q"), py::arg("dq"), py::arg("F"), py::arg("f"), py::arg("t"), py::arg("dp_wo") = py::none(),
-          R"doc(The joint torques τ of (19) [N m], shape (2,), from one measurement: joint angles q [rad], rates
-q̇ [rad/s], the wall's force F on the end-effector [N], the target's image f (4) [px], time t [s].
+          py::arg("q"), py::arg("dq"), py::arg("force"), py::arg("image"), py::arg("t"),
+          py::arg("dp_wo") = py::none(),
+          R"doc(update(q, dq, force, image, t, dp_wo=None) -> numpy.ndarray
 
-t matters only for target_velocity 'known' (ṗ_wo(t) of the scenario's motion). dp_wo, when given,
-is the target's velocity ṗ_wo [m/s] that ṡ (18) uses in place of the controller's own (only its y
-enters). Calls the library's PassivityController::update; output() returns every intermediate.)doc")
+The joint torques τ of (19) [N m], shape (2,), from one measurement (the fields of the C++
+Measurement, F and f there):
+
+q: joint angles [rad]; dq: joint rates q̇ [rad/s];
+force: the wall's contact force F on the end-effector (8) [N];
+image: the target's image f (4) [px];
+t: time [s], which matters only for target_velocity 'known' (ṗ_wo(t) of the scenario's motion);
+dp_wo: when given, the target's velocity ṗ_wo [m/s] that ṡ (18) uses in place of the controller's
+own (only its y enters).
+
+Calls the library's PassivityController::update; output() returns every intermediate. The old
+keywords F and f raise TypeError naming force and image.)doc")
       .def(
           "output",
-          [](const PassivityController& c, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq, Vec2Arg<"F"> F, Vec2Arg<"f"> f,
-             RealArg<"t"> t, std::optional<Vec2Arg<"dp_wo">> dp_wo) {
+          [](const PassivityController& c, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq, Vec2Arg<"force"> force,
+             Vec2Arg<"image"> image, RealArg<"t"> t, std::optional<Vec2Arg<"dp_wo">> dp_wo) {
             ControllerOutput out;
-            evaluate(c, Measurement{t.v, q.v, dq.v, F.v, f.v}, dp_wo, out);
+            evaluate(c, Measurement{t.v, q.v, dq.v, force.v, image.v}, dp_wo, out);
             py::dict d;
             d["tau"] = to_array(out.tau);
             d["s"] = to_array(out.s);
@@ -188,12 +198,18 @@ enters). Calls the library's PassivityController::update; output() returns every
             d["du_d"] = to_array(out.du_d);
             return d;
           },
-          py::arg("q"), py::arg("dq"), py::arg("F"), py::arg("f"), py::arg("t"), py::arg("dp_wo") = py::none(),
-          R"doc(The update of update() with everything it computes, as a dict of shape-(2,) arrays:
-tau (19), s (13), ds (the controller's ṡ (18)), xi (20), u_xi and u_d (26), du_d (u̇_d).)doc")
+          py::arg("q"), py::arg("dq"), py::arg("force"), py::arg("image"), py::arg("t"),
+          py::arg("dp_wo") = py::none(),
+          R"doc(output(q, dq, force, image, t, dp_wo=None) -> dict
+
+The update of update() (same arguments and units) with everything it computes: the fields of the
+C++ ControllerOutput as a dict of shape-(2,) float64 arrays: tau (19) [N m], s (13) [N, px],
+ds (the controller's ṡ (18)) [N/s, px/s], xi (20) [rad/s], u_xi (26) [N m], u_d (26) [rad/s],
+du_d (u̇_d) [rad/s²].)doc")
       .def_property_readonly(
           "arm", [](const PassivityController& c) { return c.arm(); },
-          "The controller's own model of the arm (a TwoLinkArm, a copy): M, C, g and J_p of (19) are its.")
+          "The controller's own model of the arm (a TwoLinkArm, a copy): M, C, g and J_p of (19) are its "
+          "mass_matrix, coriolis, gravity and jacobian.")
       .def_property_readonly("camera_scale", &PassivityController::camera_scale,
                              "λ / z_wo [px/m] of the controller's camera model, the gain of c_y in ṡ (18).")
       .def_property_readonly(
@@ -205,10 +221,10 @@ tau (19), s (13), ds (the controller's ṡ (18)), xi (20), u_xi and u_d (26), du
                              "'target_velocity'}; the arm model is `arm`.")
       .def(
           "_time_update",
-          [](const PassivityController& c, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq, Vec2Arg<"F"> F, Vec2Arg<"f"> f,
-             RealArg<"t"> t, std::size_t n) {
+          [](const PassivityController& c, Vec2Arg<"q"> q, Vec2Arg<"dq"> dq, Vec2Arg<"force"> force,
+             Vec2Arg<"image"> image, RealArg<"t"> t, std::size_t n) {
             // The C++ update alone, for bench/python/bench_update.py: mean ns per call over n calls.
-            Measurement meas{t.v, q.v, dq.v, F.v, f.v};
+            Measurement meas{t.v, q.v, dq.v, force.v, image.v};
             double sink = 0;
             const auto start = std::chrono::steady_clock::now();
             for (std::size_t i = 0; i < n; ++i) {
@@ -220,7 +236,7 @@ tau (19), s (13), ds (the controller's ṡ (18)), xi (20), u_xi and u_d (26), du
             (void)keep;
             return std::chrono::duration<double, std::nano>(end - start).count() / static_cast<double>(n ? n : 1);
           },
-          py::arg("q"), py::arg("dq"), py::arg("F"), py::arg("f"), py::arg("t"), py::arg("n"),
+          py::arg("q"), py::arg("dq"), py::arg("force"), py::arg("image"), py::arg("t"), py::arg("n"),
           "Mean nanoseconds of one C++ update over n calls in C++ (for the benchmark).")
       .def("__repr__", [](const PassivityController& c) {
         const ControllerParameters& p = c.parameters();
@@ -232,10 +248,14 @@ tau (19), s (13), ds (the controller's ṡ (18)), xi (20), u_xi and u_d (26), du
                " F_dx=" + py::repr(py::float_(p.desired_force)).cast<std::string>() +
                " target_velocity=" + to_string(p.target_velocity) + ">";
       });
+  // update(..., F=...) and output(..., f=...): TypeError naming force and image.
+  const py::object cls = m.attr("PassivityController");
+  refuse_renamed_keywords(cls, "update");
+  refuse_renamed_keywords(cls, "output");
 
   m.def(
       "_noop", [](py::handle, py::handle, py::handle, py::handle, py::handle) {}, py::arg("q"), py::arg("dq"),
-      py::arg("F"), py::arg("f"), py::arg("t"),
+      py::arg("force"), py::arg("image"), py::arg("t"),
       "Does nothing: the floor of a pybind11 call with update()'s five arguments (for the benchmark).");
 }
 

@@ -6,8 +6,8 @@
 #include "visforce/version.hpp"
 
 PYBIND11_MODULE(_visforce, m) {
-  m.doc() = "visforce's library from Python: scenarios, runs, certificates, margins, tuning, sweeps and the "
-            "controller's building blocks. Import the package `visforce`, not this module.";
+  m.doc() = "visforce's library from Python: scenarios, runs, certificates, margins, tuning, sweeps, MJCF "
+            "export, figures and the controller's building blocks. Import the package `visforce`, not this module.";
   m.attr("__version__") = visforce::kVersion;
   visforce::python::bind_errors(m);
   visforce::python::bind_scenario(m);
@@ -15,6 +15,7 @@ PYBIND11_MODULE(_visforce, m) {
   visforce::python::bind_analysis(m);
   visforce::python::bind_sweep(m);
   visforce::python::bind_blocks(m);
+  visforce::python::bind_export(m);
   // The public classes and exceptions under the name users import them by (visforce.Scenario, not
   // visforce._visforce.Scenario): in help(), in tracebacks and in pickles.
   for (const auto& item : m.attr("__dict__").cast<pybind11::dict>()) {

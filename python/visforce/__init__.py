@@ -2,7 +2,7 @@
 
 The package is the C++ library itself, not a reimplementation: scenarios are read and validated by
 the same code as `visforce run`, runs and certificates are the command line's to the last bit, and
-the long calls release the GIL.
+the long calls release the GIL. Classes, methods and fields have the C++ API's names.
 
     import visforce
     sc = visforce.Scenario.load("scenarios/paper_stability.yaml", overrides={"controller.K_p": [5, 2.5]})
@@ -10,9 +10,9 @@ the long calls release the GIL.
     run.t, run.Fx, run.cy          # numpy views, one per trajectory.csv column
     run.summary["empirical_l2_gain"]
 
-Scenarios: Scenario, ScenarioError. Runs: run, run_many, Run. Analysis: certify, margins
-(MarginsResult), tune (TuneResult), sweep (SweepTable). Building blocks for a loop of one's own:
-TwoLinkArm, Camera, Wall, PassivityController.
+Scenarios: Scenario, ScenarioError. Runs: run, run_many, Run. Analysis: certify (Certificate),
+margins (MarginsReport), tune (TuneResult), sweep (SweepTable). Files: export_mjcf, plot. Building
+blocks for a loop of one's own: TwoLinkArm, Camera, Wall, PassivityController.
 """
 
 from ._visforce import (  # noqa: F401
@@ -26,8 +26,36 @@ from ._visforce import (  # noqa: F401
     __version__,
 )
 from ._run import Run, run, run_many  # noqa: F401
-from ._analysis import MarginsResult, TuneResult, certify, margins, tune  # noqa: F401
+from ._analysis import certify, margins, tune  # noqa: F401
+from ._analysis_results import (  # noqa: F401
+    CameraMargin,
+    Certificate,
+    CertificateLoops,
+    ContinuousOptimum,
+    Equilibrium,
+    EstimatedBound,
+    EstimatedLoopCertificate,
+    ForceSensorMargin,
+    Inequality32,
+    LoopCertificate,
+    MarginsReport,
+    ObserverSteadyState,
+    TuneBounds,
+    TuneGains,
+    TuneResult,
+    WorstCaseProbe,
+)
+from ._export import FIGURES, export_mjcf, plot  # noqa: F401
 from ._sweep import SweepTable, sweep  # noqa: F401
+from . import _renamed
+
+_renamed.install(globals())
+
+
+def __getattr__(name: str):
+    # Only for names the package does not have: an old one is refused with its new name.
+    raise _renamed.renamed_attribute("visforce", name, _renamed.MODULE, f"module 'visforce' has no attribute {name!r}")
+
 
 __all__ = [
     "Scenario",
@@ -37,12 +65,29 @@ __all__ = [
     "run",
     "run_many",
     "certify",
+    "Certificate",
+    "CertificateLoops",
+    "LoopCertificate",
+    "Inequality32",
+    "WorstCaseProbe",
+    "EstimatedLoopCertificate",
+    "EstimatedBound",
     "margins",
-    "MarginsResult",
+    "MarginsReport",
+    "Equilibrium",
+    "CameraMargin",
+    "ForceSensorMargin",
+    "ObserverSteadyState",
     "tune",
     "TuneResult",
+    "TuneBounds",
+    "TuneGains",
+    "ContinuousOptimum",
     "sweep",
     "SweepTable",
+    "export_mjcf",
+    "plot",
+    "FIGURES",
     "TwoLinkArm",
     "Camera",
     "Wall",

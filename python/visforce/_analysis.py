@@ -1,10 +1,10 @@
 """visforce.certify, visforce.margins and visforce.tune: the files `visforce certify|margins|tune`
 write, as Python objects.
 
-Each returns a dict equal to the command line's JSON file read with json.load (same keys in the
-same order, same numbers to the last bit). What the command line writes beside it is an attribute
-of the returned dict: margins(...).map (margins_map.csv), tune(...).scenario (the tuned scenario's
-YAML) and tune(...).tradeoff (tradeoff.csv).
+Each returns a record (visforce/_analysis_results.py) whose to_dict() equals the command line's JSON
+file read with json.load (same keys in the same order, same numbers to the last bit). What the
+command line writes beside it is an attribute of the record: margins(...).map (margins_map.csv),
+tune(...).tuned (the tuned scenario's YAML) and tune(...).tradeoff (tradeoff.csv).
 """
 
 import math
@@ -14,6 +14,7 @@ from typing import Any, Dict, Mapping, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _visforce
+from ._analysis_results import Certificate, MarginsReport, TuneResult
 from ._scenario_arg import ScenarioLike, as_scenario
 
 
@@ -32,15 +33,15 @@ def _choice(value: Any, name: str, choices: Sequence[str]) -> str:
     return value
 
 
-def certify(scenario: ScenarioLike, worst_case: bool = True, gamma_w: Optional[float] = None) -> Dict[str, Any]:
+def certify(scenario: ScenarioLike, worst_case: bool = True, gamma_w: Optional[float] = None) -> Certificate:
     """Certifies Theorems 1 and 2 for the scenario's known and unknown loops and the estimated loop's
-    two-channel inequality, as `visforce certify` does; returns certificate.json's content.
+    two-channel inequality, as `visforce certify` does; returns certificate.json as a Certificate.
 
     scenario: a Scenario or a scenario file's path. worst_case=False skips the worst-case search
     (`--no-worst-case`). gamma_w: the estimated loop's gamma_w, finite and > 0 (`--gamma-w`); None
     takes 1.01 x the known loop's gamma_min over the region.
 
-    The dict equals certificate.json read with json.load. The GIL is released while it computes.
+    Its to_dict() equals certificate.json read with json.load. The GIL is released while it computes.
     Raises ValueError for a bad gamma_w or a scenario on the MuJoCo plant (the certificate is the
     analytic model's), ScenarioError for an invalid scenario file.
     """
@@ -50,42 +51,22 @@ def certify(scenario: ScenarioLike, worst_case: bool = True, gamma_w: Optional[f
         gamma_w = _real(gamma_w, "gamma_w")
         if not (math.isfinite(gamma_w) and gamma_w > 0):
             raise ValueError(f"gamma_w = {gamma_w!r}: must be finite and > 0")
-    return _visforce._certify(as_scenario(scenario), worst_case, gamma_w)
+    return Certificate.from_dict(_visforce._certify(as_scenario(scenario), worst_case, gamma_w))
 
 
-class MarginsResult(dict):
-    """margins.json's content (a dict equal to the file read with json.load), with the map of
-    margins_map.csv as `.map`: {"camera_rate", "latency", "rho"}, float64 arrays of its rows (rates
-    outer, latencies inner, so rho.reshape(len(set(camera_rate)), -1) is the grid), rho NaN where the
-    file's field is empty (no common period)."""
-
-    map: Dict[str, np.ndarray]
-
-
-def margins(scenario: ScenarioLike) -> MarginsResult:
+def margins(scenario: ScenarioLike) -> MarginsReport:
     """Local stability of the sampled loop at its equilibrium, as `visforce margins` reports it: the
     monodromy's spectral radius, the camera and force sensor delay margins, the control rate margin
     and rho over camera rates x latencies (docs/margins.md).
 
-    Returns a MarginsResult: a dict equal to margins.json, with margins_map.csv's columns as `.map`.
+    scenario: a Scenario or a scenario file's path, with a `sensing` section.
+
+    Returns a MarginsReport, whose to_dict() equals margins.json, with margins_map.csv's columns as `.map`.
     The GIL is released while it computes. Raises ValueError for a scenario without a `sensing`
     section, on the MuJoCo plant, or whose equilibrium or sampling period cannot be formed.
     """
     tree, rho_map = _visforce._margins(as_scenario(scenario))
-    result = MarginsResult(tree)
-    result.map = rho_map
-    return result
-
-
-class TuneResult(dict):
-    """tune.json's content (a dict equal to the file read with json.load), with what `visforce tune`
-    writes beside it: `.scenario`, the tuned Scenario (named <name>_tuned, the YAML file's), and
-    `.tradeoff`, tradeoff.csv's columns as numpy arrays (K_xi1, K_xi2, K_p1, K_p2, K_Fc1, K_Fc2, gamma,
-    rho, delay_margin as float64, NaN where the margin has no value; frontier as bool), or None for
-    a scenario without `sensing` (the command line writes no tradeoff.csv then)."""
-
-    scenario: "_visforce.Scenario"
-    tradeoff: Optional[Dict[str, np.ndarray]]
+    return MarginsReport.from_dict(tree, map=rho_map)
 
 
 _BOUND_KEYS = ("K_xi", "K_p", "K_Fc")
@@ -128,12 +109,12 @@ def tune(
     certified gamma over analysis.region (objective="gamma"), or maximising the sampled loop's camera
     delay margin with that gamma <= analysis.gamma (objective="delay_margin", needs `sensing`).
 
-    loop: "unknown" (the implementable loop, default) or "known". bounds: {gain: (lo, hi)} for any of
+    scenario: a Scenario or a scenario file's path. loop: "unknown" (the implementable loop, default) or "known". bounds: {gain: (lo, hi)} for any of
     "K_xi", "K_p", "K_Fc" with 0 < lo <= hi (default (0.1, 100) for K_xi and K_p, (0.001, 10) for
     K_Fc); every element of the gain lies in it. target_latency [s]: delay_margin's first target, in
     (0, analysis.margins.max_latency].
 
-    Returns a TuneResult: a dict equal to tune.json, with the tuned Scenario as `.scenario` and
+    Returns a TuneResult, whose to_dict() equals tune.json, with the tuned Scenario as `.tuned` and
     tradeoff.csv's columns as `.tradeoff`. The GIL is released while it searches. Raises ValueError
     naming the argument for a bad option, TypeError for a wrong type.
     """
@@ -155,7 +136,4 @@ def tune(
         tune_K_Fc,
         target_latency,
     )
-    result = TuneResult(tree)
-    result.scenario = tuned
-    result.tradeoff = tradeoff
-    return result
+    return TuneResult.from_dict(tree, tuned=tuned, tradeoff=tradeoff)

@@ -2,6 +2,7 @@
 
 import json
 import math
+import pickle
 import threading
 import time
 
@@ -18,6 +19,37 @@ def same_tree(got, expected):
     return got == expected and json.dumps(got) == json.dumps(expected)
 
 
+def is_the_file(record, path):
+    """`record` (a Certificate, MarginsReport or TuneResult) against the JSON file the command line
+    wrote: to_dict() is the file's tree, each of its keys is an attribute, and the record survives
+    a pickle round trip unchanged."""
+    tree = read_json(path)
+    assert same_tree(record.to_dict(), tree)
+    assert_attributes(record, tree)
+    back = pickle.loads(pickle.dumps(record))
+    assert type(back) is type(record) and back == record
+    assert same_tree(back.to_dict(), tree)
+    # The repr is one readable line naming the scenario, not the whole tree.
+    assert "\n" not in repr(record) and repr(tree["scenario"]) in repr(record) and len(repr(record)) < 300
+    return back
+
+
+def assert_attributes(record, tree, where="record"):
+    """Every key of `tree` is an attribute of `record` with its value: nested objects as records,
+    lists of [re, im] as complex numbers, the rest as json.load gives them."""
+    for key, value in tree.items():
+        got = getattr(record, key)
+        if isinstance(value, dict) and key != "resolved_scenario":
+            assert_attributes(got, value, f"{where}.{key}")
+        elif key.endswith("eigenvalues"):
+            assert got == [complex(re, im) for re, im in value], f"{where}.{key}"
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            for i, (g, v) in enumerate(zip(got, value)):
+                assert_attributes(g, v, f"{where}.{key}[{i}]")
+        else:
+            assert got == value and type(got) is type(value), f"{where}.{key}"
+
+
 def same_column(got, expected):
     """A numpy column equal to a read_csv_exact column, NaN where the file's field is empty."""
     want = np.array([math.nan if v is None else v for v in expected])
@@ -31,17 +63,36 @@ def test_certify_equals_certificate_json(tmp_path, scenarios):
     path = scenarios / "paper_l2_gain_a.yaml"
     run_cli("certify", path, "--no-worst-case", "--out", tmp_path)
     got = visforce.certify(path, worst_case=False)
-    assert same_tree(got, read_json(tmp_path / "certificate.json"))
+    assert isinstance(got, visforce.Certificate)
+    is_the_file(got, tmp_path / "certificate.json")
+    assert isinstance(got.loops.known, visforce.LoopCertificate) and got.loops.known.worst_case_probes == []
+    assert got.loops.known.holds_region and not got.loops.unknown.holds_region
+    assert isinstance(got.estimated.bound, visforce.EstimatedBound)
     # A Scenario is taken as well as a path, with the same result.
     assert visforce.certify(visforce.Scenario.load(path), worst_case=False) == got
+
+
+# A worst-case search of three frequencies, one cycle each, on a coarse region: the probes' records.
+QUICK_SEARCH = ["analysis.region.n=[13,27]", "analysis.worst_case.frequencies=3", "analysis.worst_case.cycles=1",
+                "analysis.worst_case.min_duration=0.5"]
+
+
+def test_certify_with_the_worst_case_search_equals_certificate_json(tmp_path, scenarios):
+    path = scenarios / "paper_l2_gain_a.yaml"
+    run_cli("certify", path, *[a for o in QUICK_SEARCH for a in ("--set", o)], "--out", tmp_path)
+    got = visforce.certify(visforce.Scenario.load(path, overrides=QUICK_SEARCH))
+    is_the_file(got, tmp_path / "certificate.json")
+    probes = got.loops.known.worst_case_probes
+    assert probes and all(isinstance(p, visforce.WorstCaseProbe) for p in probes)
+    assert got.loops.known.worst_case_lower_bound == max(p.gain for p in probes)
 
 
 def test_certify_gamma_w_equals_the_command_line(tmp_path, scenarios):
     path = scenarios / "paper_l2_gain_a.yaml"
     run_cli("certify", path, "--no-worst-case", "--gamma-w", "7.5", "--out", tmp_path)
     got = visforce.certify(path, worst_case=False, gamma_w=7.5)
-    assert got["estimated"]["gamma_w"] == 7.5
-    assert same_tree(got, read_json(tmp_path / "certificate.json"))
+    assert got.estimated.gamma_w == 7.5 and got.estimated.gamma_w_source == "given"
+    is_the_file(got, tmp_path / "certificate.json")
 
 
 @pytest.mark.parametrize("bad", [0.0, -1.0, math.nan, math.inf])
@@ -95,17 +146,23 @@ def test_certify_releases_the_gil(scenarios):
 # --- margins -------------------------------------------------------------------------------------
 
 
-def test_margins_equal_margins_json_and_the_map(tmp_path, scenarios):
-    path = scenarios / "camera_30hz.yaml"
+@pytest.mark.parametrize("name", ["camera_30hz", "observer_30hz"])
+def test_margins_equal_margins_json_and_the_map(tmp_path, scenarios, name):
+    path = scenarios / f"{name}.yaml"
     run_cli("margins", path, "--out", tmp_path)
     got = visforce.margins(path)
-    assert isinstance(got, dict)
-    assert same_tree(dict(got), read_json(tmp_path / "margins.json"))
+    assert isinstance(got, visforce.MarginsReport)
+    back = is_the_file(got, tmp_path / "margins.json")
+    assert isinstance(got.camera, visforce.CameraMargin) and got.stable == (got.rho < 1)
+    assert (got.observer is not None) == (name == "observer_30hz")
     expected = read_csv_exact(tmp_path / "margins_map.csv")
     assert list(got.map) == list(expected)
-    for name, column in expected.items():
-        assert got.map[name].dtype == np.float64
-        assert same_column(got.map[name], column), name
+    for column_name, column in expected.items():
+        assert got.map[column_name].dtype == np.float64
+        assert same_column(got.map[column_name], column), column_name
+        # The map is beside the file, not in to_dict(), and pickles with the record.
+        assert np.array_equal(back.map[column_name], got.map[column_name], equal_nan=True)
+    assert "map" not in got.to_dict()
 
 
 def test_margins_needs_a_sensing_section(scenarios):
@@ -126,12 +183,13 @@ def test_tune_equals_tune_json(tmp_path, scenarios):
     run_cli("tune", path, "--set", COARSE, "--loop", "known", "--bounds", "K_xi=[1,10]", "K_p=[10,100]", "--out", tmp_path)
     sc = visforce.Scenario.load(path, overrides=[COARSE])
     got = visforce.tune(sc, loop="known", bounds={"K_xi": (1, 10), "K_p": [10, 100]})
-    assert same_tree(dict(got), read_json(tmp_path / "tune.json"))
-    assert got["after"]["K_p"] != got["before"]["K_p"]
+    assert isinstance(got, visforce.TuneResult)
+    back = is_the_file(got, tmp_path / "tune.json")
+    assert got.after.K_p != got.before.K_p and got.bounds.K_xi == [1.0, 10.0]
     # The tuned scenario is the YAML file the command line writes beside tune.json.
-    assert got.scenario.name == "paper_l2_gain_a_tuned"
-    assert got.scenario == visforce.Scenario.load(tmp_path / "paper_l2_gain_a_tuned.yaml")
-    assert got.scenario["controller.K_p"] == got["after"]["K_p"]
+    assert got.tuned.name == "paper_l2_gain_a_tuned" and got.scenario == "paper_l2_gain_a"
+    assert got.tuned == visforce.Scenario.load(tmp_path / "paper_l2_gain_a_tuned.yaml") == back.tuned
+    assert got.tuned["controller.K_p"] == got.after.K_p
     assert got.tradeoff is None  # no sensing: the command line writes no tradeoff.csv
 
 
@@ -141,9 +199,10 @@ def test_tune_delay_margin_equals_tune_json_and_tradeoff_csv(tmp_path, scenarios
             "--target-latency", "0.05", "--out", tmp_path)
     sc = visforce.Scenario.load(path, overrides=[COARSE])
     got = visforce.tune(sc, objective="delay_margin", tune_K_Fc=True, bounds={"K_Fc": (0.01, 5)}, target_latency=0.05)
-    assert same_tree(dict(got), read_json(tmp_path / "tune.json"))
-    assert got["feasible"] and got["after"]["camera_delay_margin"] > got["before"]["camera_delay_margin"]
-    assert got.scenario == visforce.Scenario.load(tmp_path / "camera_30hz_tuned.yaml")
+    back = is_the_file(got, tmp_path / "tune.json")
+    assert got.feasible and got.after.camera_delay_margin > got.before.camera_delay_margin
+    assert got.tuned == visforce.Scenario.load(tmp_path / "camera_30hz_tuned.yaml")
+    assert all(np.array_equal(back.tradeoff[k], v, equal_nan=True) for k, v in got.tradeoff.items())
     expected = read_csv_exact(tmp_path / "tradeoff.csv")
     assert list(got.tradeoff) == list(expected)
     for name, column in expected.items():

@@ -47,7 +47,7 @@ def test_arm_defaults_and_parameters(scenarios):
 def test_mass_matrix_symmetric_positive_definite():
     # Property 1.
     for q, _ in states(50):
-        M = ARM.M(q)
+        M = ARM.mass_matrix(q)
         assert M.shape == (2, 2) and M.dtype == np.float64
         assert M[0, 1] == M[1, 0]
         assert np.all(np.linalg.eigvalsh(M) > 0)
@@ -56,28 +56,28 @@ def test_mass_matrix_symmetric_positive_definite():
 def test_skew_symmetry_and_coriolis_from_lagrange():
     for q, dq in states(50):
         # Ṁ along q̇ by central differences of M.
-        dM = central(ARM.M, q, dq)
-        N = dM - 2 * ARM.C(q, dq)
+        dM = central(ARM.mass_matrix, q, dq)
+        N = dM - 2 * ARM.coriolis(q, dq)
         # Property 2: Ṁ − 2C skew-symmetric.
         np.testing.assert_allclose(N + N.T, 0, atol=FD_TOL)
         # C q̇ from Lagrange's equations, Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q: fixes C q̇, not only its skew part.
-        grad_T = np.array([central(lambda x: dq @ ARM.M(x) @ dq, q, e) for e in np.eye(2)])
-        np.testing.assert_allclose(ARM.C(q, dq) @ dq, dM @ dq - 0.5 * grad_T, atol=FD_TOL)
+        grad_T = np.array([central(lambda x: dq @ ARM.mass_matrix(x) @ dq, q, e) for e in np.eye(2)])
+        np.testing.assert_allclose(ARM.coriolis(q, dq) @ dq, dM @ dq - 0.5 * grad_T, atol=FD_TOL)
 
 
 def test_gravity_is_the_gradient_of_the_potential():
     for q, _ in states(20):
         grad = np.array([central(ARM.potential_energy, q, e) for e in np.eye(2)])
-        np.testing.assert_allclose(ARM.g(q), grad, atol=FD_TOL)
-    assert np.all(visforce.TwoLinkArm().g([0.3, 0.4]) == 0)
+        np.testing.assert_allclose(ARM.gravity(q), grad, atol=FD_TOL)
+    assert np.all(visforce.TwoLinkArm().gravity([0.3, 0.4]) == 0)
 
 
 def test_jacobian_and_its_derivative_by_finite_differences():
     for q, dq in states(50):
-        J = ARM.J_p(q)
+        J = ARM.jacobian(q)
         for i, e in enumerate(np.eye(2)):
             np.testing.assert_allclose(J[:, i], central(ARM.end_effector, q, e), atol=FD_TOL)
-        np.testing.assert_allclose(ARM.dJ_p(q, dq), central(ARM.J_p, q, dq), atol=FD_TOL)
+        np.testing.assert_allclose(ARM.jacobian_derivative(q, dq), central(ARM.jacobian, q, dq), atol=FD_TOL)
         # det J_p = l1 l2 sin q2 (Assumption 1's singularities at sin q2 = 0).
         assert ARM.jacobian_determinant(q) == pytest.approx(np.linalg.det(J), rel=1e-12)
         assert ARM.jacobian_determinant(q) == pytest.approx(0.35 * 0.25 * math.sin(q[1]), rel=1e-12)
@@ -92,12 +92,12 @@ def test_end_effector_is_the_forward_kinematics():
 def test_energies_and_forward_dynamics():
     rng = np.random.default_rng(RNG_SEED)
     for q, dq in states(50):
-        assert ARM.kinetic_energy(q, dq) == pytest.approx(0.5 * dq @ ARM.M(q) @ dq, rel=1e-13)
+        assert ARM.kinetic_energy(q, dq) == pytest.approx(0.5 * dq @ ARM.mass_matrix(q) @ dq, rel=1e-13)
         tau = rng.uniform(-3, 3, 2)
         ddq = ARM.forward_dynamics(q, dq, tau)
         # (1)/(3): M q̈ + C q̇ + g = τ_total; relative to the largest term, at rounding level.
-        lhs = ARM.M(q) @ ddq + ARM.C(q, dq) @ dq + ARM.g(q)
-        scale = np.abs(ARM.M(q) @ ddq).max() + np.abs(ARM.g(q)).max() + np.abs(tau).max()
+        lhs = ARM.mass_matrix(q) @ ddq + ARM.coriolis(q, dq) @ dq + ARM.gravity(q)
+        scale = np.abs(ARM.mass_matrix(q) @ ddq).max() + np.abs(ARM.gravity(q)).max() + np.abs(tau).max()
         np.testing.assert_allclose(lhs, tau, atol=1e-13 * scale)
 
 
@@ -186,14 +186,15 @@ def reference_output(sc, q, dq, F, f, dp_wo):
     theta = q[0] + q[1]
     c_y = math.sin(theta) * f[0] + math.cos(theta) * f[1]  # (7)
     s = np.array([F[0] - sc["controller.desired_force"], c_y - sc["controller.desired_image"]])  # (13)
-    J, dJ = arm.J_p(q), arm.dJ_p(q, dq)
+    J, dJ = arm.jacobian(q), arm.jacobian_derivative(q, dq)
     dp_wc = J @ dq
     ds = np.array([-k_ex * dp_wc[0], scale * (dp_wo[1] - dp_wc[1])])  # (18)
     u_d = K_p * (J.T @ (K_Fc * s))  # (26)
     du_d = K_p * (dJ.T @ (K_Fc * s) + J.T @ (K_Fc * ds))
     xi = dq - u_d  # (20)
     u_xi = -K_xi * xi  # (26)
-    tau = u_xi + J.T @ (K_Fc * s) + arm.M(q) @ du_d + arm.C(q, dq) @ u_d + arm.g(q) - J.T @ F  # (19)
+    M, C, g = arm.mass_matrix(q), arm.coriolis(q, dq), arm.gravity(q)
+    tau = u_xi + J.T @ (K_Fc * s) + M @ du_d + C @ u_d + g - J.T @ F  # (19)
     return {"tau": tau, "s": s, "ds": ds, "xi": xi, "u_xi": u_xi, "u_d": u_d, "du_d": du_d}
 
 
@@ -294,14 +295,14 @@ def test_overrides_and_defaults(scenarios):
 
 def test_every_real_form_of_a_vector_is_the_same():
     q = np.array([1.25, -0.5])
-    expected = ARM.M(q)
+    expected = ARM.mass_matrix(q)
     big_endian = q.astype(">f8")
     strided = np.array([1.25, 99.0, -0.5])[::2]
     for form in ([1.25, -0.5], (1.25, -0.5), q.astype(np.float32), np.array([5, -2]) / 4, big_endian, strided,
                  [np.float64(1.25), np.float32(-0.5)], np.array([1.25, -0.5], dtype=np.longdouble)):
-        np.testing.assert_array_equal(ARM.M(form), expected)
-    np.testing.assert_array_equal(ARM.M(np.array([1, -2], dtype=np.int16)), ARM.M([1.0, -2.0]))
-    np.testing.assert_array_equal(ARM.M([1, -2]), ARM.M([1.0, -2.0]))
+        np.testing.assert_array_equal(ARM.mass_matrix(form), expected)
+    np.testing.assert_array_equal(ARM.mass_matrix(np.array([1, -2], dtype=np.int16)), ARM.mass_matrix([1.0, -2.0]))
+    np.testing.assert_array_equal(ARM.mass_matrix([1, -2]), ARM.mass_matrix([1.0, -2.0]))
 
 
 @pytest.mark.parametrize("bad, error, words", [
@@ -325,14 +326,14 @@ def test_every_real_form_of_a_vector_is_the_same():
 ])
 def test_bad_vectors_raise_naming_the_argument(bad, error, words):
     with pytest.raises(error, match=words) as raised:
-        ARM.M(bad)
+        ARM.mass_matrix(bad)
     assert str(raised.value).startswith("q")
 
 
 def test_each_argument_is_named():
     ctrl = visforce.PassivityController()
-    good = dict(q=[1.5, -1.5], dq=[0.0, 0.0], F=[0.0, 0.0], f=[0.0, 0.0], t=0.0)
-    for name in ("q", "dq", "F", "f"):
+    good = dict(q=[1.5, -1.5], dq=[0.0, 0.0], force=[0.0, 0.0], image=[0.0, 0.0], t=0.0)
+    for name in ("q", "dq", "force", "image"):
         with pytest.raises(ValueError, match=f"^{name}: shape"):
             ctrl.update(**{**good, name: np.zeros(4)})
         with pytest.raises(TypeError, match=f"^{name}: an array of dtype bool"):
@@ -394,10 +395,10 @@ def test_bad_constructions(scenarios):
 
 def test_results_are_new_float64_arrays():
     q = np.array([1.0, -1.0])
-    a, b = ARM.M(q), ARM.M(q)
+    a, b = ARM.mass_matrix(q), ARM.mass_matrix(q)
     assert a is not b and a.flags.writeable and a.flags.c_contiguous and a.dtype == np.float64
     a[0, 0] = 0.0
-    assert ARM.M(q)[0, 0] != 0.0
+    assert ARM.mass_matrix(q)[0, 0] != 0.0
     tau = visforce.PassivityController().update(q, q, q, q, 0.0)
     assert tau.shape == (2,) and tau.dtype == np.float64
 
@@ -429,7 +430,7 @@ def test_junk_in_any_argument_raises_never_crashes():
     # vector (range(2)); never a crash of the interpreter, which would end this test with no report.
     ctrl, cam, wall = visforce.PassivityController(), visforce.Camera(image_size=(64, 48)), visforce.Wall()
     v = [1.5, -1.5]
-    calls = [(ARM.M, [v]), (ARM.C, [v, v]), (ARM.forward_dynamics, [v, v, v]), (ARM.kinetic_energy, [v, v]),
+    calls = [(ARM.mass_matrix, [v]), (ARM.coriolis, [v, v]), (ARM.forward_dynamics, [v, v, v]), (ARM.kinetic_energy, [v, v]),
              (cam.image, [0.1, v, v]), (cam.image_rate, [0.1, 0.2, v, v, v]), (cam.pixel, [v]),
              (wall.force, [v]), (ctrl.update, [v, v, v, v, 0.0]), (ctrl.output, [v, v, v, v, 0.0, v])]
     for call, args in calls:

@@ -27,8 +27,8 @@ def own_loop(sc, dt, duration, record_at=()):
             samples[record[k]] = (q.copy(), F[0], cam.virtual_image(q[0] + q[1], f)[1])
         if k == steps:
             return q, dq, F, f, samples
-        tau = ctrl.update(q, dq, F, f, t)
-        dq = dq + dt * arm.forward_dynamics(q, dq, tau + arm.J_p(q).T @ F)  # (3), no disturbance
+        tau = ctrl.update(q, dq, force=F, image=f, t=t)
+        dq = dq + dt * arm.forward_dynamics(q, dq, tau + arm.jacobian(q).T @ F)  # (3), no disturbance
         q = q + dt * dq
 
 

@@ -1,9 +1,11 @@
 """The package as a user meets it: every public name documented and typed, help() useful."""
 
 import ast
+import dataclasses
 import inspect
 import pathlib
 import pydoc
+import re
 
 import visforce
 
@@ -37,7 +39,11 @@ def test_every_public_name_has_a_docstring():
         obj = getattr(visforce, name)
         assert (obj.__doc__ or "").strip(), f"visforce.{name} has no docstring"
         if inspect.isclass(obj) and not issubclass(obj, BaseException):
-            for member in public_members(obj):
+            # A record's fields are described in its class docstring, where autodoc shows them.
+            fields = {f.name for f in dataclasses.fields(obj)} if dataclasses.is_dataclass(obj) else set()
+            for field in fields:
+                assert re.search(rf"\b{field}\b", obj.__doc__), f"visforce.{name}.{field} is not in its class docstring"
+            for member in set(public_members(obj)) - fields:
                 doc = getattr(obj, member).__doc__ or ""
                 assert doc.strip(), f"visforce.{name}.{member} has no docstring"
 

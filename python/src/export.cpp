@@ -1,0 +1,79 @@
+// visforce.export_mjcf and visforce.plot: the mujoco layer's MJCF export and the report layer's
+// figures, with the GIL released; visforce/_export.py checks the arguments and names them.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "bindings.hpp"
+#include "visforce/io/output.hpp"
+#include "visforce/io/run_data.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/report/plot.hpp"
+
+namespace visforce::python {
+
+void bind_export(py::module_& m) {
+  m.def(
+      "_export_mjcf",
+      [](const Scenario& sc, const std::optional<std::filesystem::path>& path) {
+        py::gil_scoped_release free;
+        // Compiled by MuJoCo before it is returned or written, as `visforce export-mjcf` does.
+        std::string xml = export_mjcf(sc);
+        if (path) write_file_atomically(*path, xml);
+        return xml;
+      },
+      py::arg("scenario"), py::arg("path") = py::none(),
+      "The MJCF text of `visforce export-mjcf`, written atomically to `path` when given; use visforce.export_mjcf.");
+
+  m.def(
+      "_plot",
+      [](const std::vector<std::filesystem::path>& folders, const std::filesystem::path& out,
+         const std::vector<std::string>& formats, const std::vector<std::string>& figures) {
+        PlotOptions p;
+        p.out_dir = out;
+        p.formats.clear();
+        for (const std::string& f : formats) {
+          const FigureFormat ff = parse_figure_format(f);
+          if (ff == FigureFormat::gif) throw py::value_error("formats: 'gif': only arm is animated (it always is)");
+          p.formats.push_back(ff);
+        }
+        p.figures = figures;
+        std::vector<std::filesystem::path> written;
+        {
+          py::gil_scoped_release free;
+          // Each folder as `visforce plot` reads it: a tune, margins or sweep folder, else a run folder.
+          std::vector<RunData> runs;
+          std::vector<SweepData> sweeps;
+          std::vector<MarginsData> margins;
+          std::vector<TuneData> tunes;
+          for (const auto& d : folders) {
+            if (is_tune_folder(d)) {
+              tunes.push_back(load_tune(d));
+            } else if (is_margins_folder(d)) {
+              margins.push_back(load_margins(d));
+            } else if (is_sweep_folder(d)) {
+              sweeps.push_back(load_sweep(d));
+            } else {
+              runs.push_back(load_run(d));
+            }
+          }
+          written = plot_runs(runs, p, sweeps, margins, tunes);
+        }
+        std::vector<std::filesystem::path> out_files;
+        for (const auto& f : written) {
+          const std::string ext = f.extension().string();
+          if (ext == ".png" || ext == ".svg" || ext == ".gif") out_files.push_back(f);
+        }
+        return out_files;
+      },
+      py::arg("folders"), py::arg("out"), py::arg("formats"), py::arg("figures"),
+      "The figure files of `visforce plot`, drawn by the report layer's plot_runs; use visforce.plot.");
+
+  m.def("_figure_names", &figure_names, "The figures plot_runs can draw, by name; visforce.FIGURES.");
+}
+
+}  // namespace visforce::python

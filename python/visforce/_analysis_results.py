@@ -1,0 +1,409 @@
+"""What certify, margins and tune return: records of certificate.json, margins.json and tune.json.
+
+Each class is named as the C++ struct the file is written from (visforce/analysis/certify.hpp,
+margins.hpp, tune.hpp), and each field as the file's key, so the file format's description is the
+reference of both. to_dict() gives the file's tree back, equal to the file read with json.load.
+What the command line writes beside the JSON file is an attribute outside to_dict(): MarginsReport.map
+(margins_map.csv), TuneResult.tuned (the tuned scenario's YAML) and TuneResult.tradeoff (tradeoff.csv).
+Every record is frozen and pickles.
+"""
+
+import dataclasses
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+from ._record import Record, beside, complex_list, nested, short
+
+Pair = List[float]
+
+# --- certificate.json ----------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Inequality32(Record):
+    """(32) for one run: ∫‖z‖² ≤ γ² ∫‖w‖² + 2 V(x(0)), at the scenario's γ or else the region's
+    certified γ. gamma: that γ; lhs: ∫‖z‖² dt; rhs: its right side; holds: lhs <= rhs."""
+
+    gamma: Optional[float] = None
+    lhs: Optional[float] = None
+    rhs: Optional[float] = None
+    holds: Optional[bool] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class WorstCaseProbe(Record):
+    """One run of the worst-case search: a sine of `frequency` [Hz] on `channel` ("target" or
+    "force"), the L2 `gain` it reached and the run's `status`."""
+
+    frequency: Optional[float] = None
+    channel: Optional[str] = None
+    gain: Optional[float] = None
+    status: Optional[str] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class LoopCertificate(Record):
+    """Theorems 1 and 2 for one loop (known or unknown ṗ_wo): along the scenario's run (the fields
+    ending in _trajectory) and over analysis.region (_region).
+
+    Attributes:
+        run_status: the run's status ("ok", "assumption_violated", "failed").
+        K_positive_definite: whether the gain matrix K of Theorem 1 is positive definite.
+        gamma_min_trajectory, gamma_min_region: the least γ for which P(γ) (31) is positive
+            semidefinite at every point (None when some point has none).
+        gamma_min_certifiable_trajectory, gamma_min_certifiable_region: the same over the points
+            that have one.
+        P_min_eig_trajectory, P_min_eig_region: the least eigenvalue of P at the scenario's γ
+            (None without analysis.gamma), at P_min_q_trajectory, P_min_q_region [rad].
+        holds_trajectory, holds_region: whether P(γ) ⪰ 0 throughout (None without analysis.gamma).
+        min_abs_det_J_trajectory, min_abs_det_J_region: the least |det J_p| [m²].
+        gamma_worst_q_trajectory: where γ is worst along the run [rad].
+        worst_q_region: where γ is worst in the region, or where no γ is [rad].
+        region_points_used, region_points_excluded, region_points_not_certifiable: the region grid's
+            points used, excluded as near-singular, and without a γ.
+        trajectory_points_not_certifiable: the run's samples without a γ.
+        empirical_l2_gain: sqrt(∫‖z‖² / ∫‖w‖²) of the run.
+        z_energy, w_energy: ∫‖z‖² dt and ∫‖w‖² dt of the run.
+        V_initial: V(x(0)) of (23) [J].
+        inequality_32: (32) for the run, an Inequality32.
+        worst_case_lower_bound: the worst-case search's lower bound on the L2 gain (None when skipped),
+            found at worst_case_frequency [Hz] on worst_case_channel.
+        band: [worst_case_lower_bound, gamma_min_region].
+        worst_case_probes: every run of the search, WorstCaseProbe records (empty when skipped).
+    """
+
+    run_status: Optional[str] = None
+    K_positive_definite: Optional[bool] = None
+    gamma_min_trajectory: Optional[float] = None
+    gamma_min_certifiable_trajectory: Optional[float] = None
+    P_min_eig_trajectory: Optional[float] = None
+    P_min_q_trajectory: Optional[Pair] = None
+    holds_trajectory: Optional[bool] = None
+    min_abs_det_J_trajectory: Optional[float] = None
+    gamma_worst_q_trajectory: Optional[Pair] = None
+    gamma_min_region: Optional[float] = None
+    gamma_min_certifiable_region: Optional[float] = None
+    P_min_eig_region: Optional[float] = None
+    P_min_q_region: Optional[Pair] = None
+    holds_region: Optional[bool] = None
+    min_abs_det_J_region: Optional[float] = None
+    worst_q_region: Optional[Pair] = None
+    region_points_used: Optional[int] = None
+    region_points_excluded: Optional[int] = None
+    region_points_not_certifiable: Optional[int] = None
+    trajectory_points_not_certifiable: Optional[int] = None
+    empirical_l2_gain: Optional[float] = None
+    z_energy: Optional[float] = None
+    w_energy: Optional[float] = None
+    V_initial: Optional[float] = None
+    inequality_32: Optional[Inequality32] = nested(Inequality32)
+    worst_case_lower_bound: Optional[float] = None
+    worst_case_frequency: Optional[float] = None
+    worst_case_channel: Optional[str] = None
+    band: Optional[List[Optional[float]]] = None
+    worst_case_probes: Optional[List[WorstCaseProbe]] = nested(WorstCaseProbe, many=True)
+
+
+@dataclasses.dataclass(frozen=True)
+class CertificateLoops(Record):
+    """The two loops of certificate.json's "loops": `known` (the paper's (21)) and `unknown` (ṗ_wo = 0)."""
+
+    known: Optional[LoopCertificate] = nested(LoopCertificate)
+    unknown: Optional[LoopCertificate] = nested(LoopCertificate)
+
+
+@dataclasses.dataclass(frozen=True)
+class EstimatedBound(Record):
+    """The estimated loop's bound for its run: lhs = ∫‖z‖² ≤ rhs = 2(V(0) − V(T)) + γ_w² ∫‖w‖² +
+    γ_e² ∫e_v,y².
+
+    Attributes:
+        gamma_w, gamma_e: the gains on w and on e_v,y.
+        lhs, rhs: the two sides; storage_term, w_term, e_term: rhs's three terms.
+        rhs_without_V_final: rhs with V(T) dropped.
+        holds: lhs <= rhs.
+        covers_run: whether P(γ_w, γ_e) ⪰ 0 along the run too.
+    """
+
+    gamma_w: Optional[float] = None
+    gamma_e: Optional[float] = None
+    lhs: Optional[float] = None
+    storage_term: Optional[float] = None
+    w_term: Optional[float] = None
+    e_term: Optional[float] = None
+    rhs: Optional[float] = None
+    rhs_without_V_final: Optional[float] = None
+    holds: Optional[bool] = None
+    covers_run: Optional[bool] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class EstimatedLoopCertificate(Record):
+    """The estimated loop's two-channel inequality (docs/observer.md), with the observer's velocity
+    error e_v,y as a second input.
+
+    Attributes:
+        certificate: what the inequality certifies, in words.
+        not_covered: what it does not cover, one line each.
+        gamma_w: the gain on w; gamma_w_source: "given" or how it was chosen.
+        gamma_e_region, gamma_e_trajectory: the least γ_e over the region and along the run (None
+            where some point has none); gamma_e_certifiable_region: over the points that have one.
+        worst_q_region: where γ_e is worst, or where none is [rad].
+        region_points_used, region_points_excluded, region_points_not_certifiable,
+            trajectory_points_not_certifiable: as in LoopCertificate.
+        run_status, empirical_l2_gain, z_energy, w_energy, V_initial: as in LoopCertificate, for the
+            estimated loop's run.
+        e_energy: ∫e_v,y² dt; velocity_error_energy: ∫‖e_v‖² dt.
+        V_final: V(x(T)) [J].
+        bound: the inequality for the run, an EstimatedBound (None without a γ_e).
+    """
+
+    certificate: Optional[str] = None
+    not_covered: Optional[List[str]] = None
+    gamma_w: Optional[float] = None
+    gamma_w_source: Optional[str] = None
+    gamma_e_region: Optional[float] = None
+    gamma_e_certifiable_region: Optional[float] = None
+    worst_q_region: Optional[Pair] = None
+    region_points_used: Optional[int] = None
+    region_points_excluded: Optional[int] = None
+    region_points_not_certifiable: Optional[int] = None
+    gamma_e_trajectory: Optional[float] = None
+    trajectory_points_not_certifiable: Optional[int] = None
+    run_status: Optional[str] = None
+    empirical_l2_gain: Optional[float] = None
+    z_energy: Optional[float] = None
+    w_energy: Optional[float] = None
+    e_energy: Optional[float] = None
+    velocity_error_energy: Optional[float] = None
+    V_initial: Optional[float] = None
+    V_final: Optional[float] = None
+    bound: Optional[EstimatedBound] = nested(EstimatedBound)
+
+
+@dataclasses.dataclass(frozen=True)
+class Certificate(Record):
+    """certificate.json of `visforce certify`, as returned by visforce.certify.
+
+    scenario: the scenario's name; gamma: its analysis.gamma (None when not given);
+    loops: the known and unknown loops (CertificateLoops of LoopCertificate);
+    estimated: the estimated loop's EstimatedLoopCertificate.
+    """
+
+    scenario: Optional[str] = None
+    gamma: Optional[float] = None
+    loops: Optional[CertificateLoops] = nested(CertificateLoops)
+    estimated: Optional[EstimatedLoopCertificate] = nested(EstimatedLoopCertificate)
+
+    def __repr__(self) -> str:
+        parts = [f"gamma={short(self.gamma)}"]
+        for name in ("known", "unknown"):
+            loop = getattr(self.loops, name, None) if self.loops else None
+            if loop is not None:
+                parts.append(
+                    f"{name}: gamma_min_region={short(loop.gamma_min_region)} holds_region={short(loop.holds_region)}"
+                )
+        if self.estimated is not None:
+            parts.append(f"estimated: gamma_e_region={short(self.estimated.gamma_e_region)}")
+        return f"<visforce.Certificate {self.scenario!r}: " + ", ".join(parts) + ">"
+
+
+# --- margins.json --------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Equilibrium(Record):
+    """The sampled loop's equilibrium: q [rad], p_wc and p_wo [m], tau [N m], each a pair."""
+
+    q: Optional[Pair] = None
+    p_wc: Optional[Pair] = None
+    p_wo: Optional[Pair] = None
+    tau: Optional[Pair] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class CameraMargin(Record):
+    """The camera's side of the margins.
+
+    Attributes:
+        rate: frames per second [Hz]; latency: [s].
+        delay_margin: the largest latency that keeps ρ < 1 [s], and delay_margin_frames the same in
+            frames (None when there is none, with the `reason`).
+        reason: why there is no margin (absent, None, when there is one).
+    """
+
+    rate: Optional[float] = None
+    latency: Optional[float] = None
+    delay_margin: Optional[float] = None
+    delay_margin_frames: Optional[float] = None
+    reason: Optional[str] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ForceSensorMargin(Record):
+    """The force sensor's side of the margins.
+
+    Attributes:
+        latency: [s].
+        delay_margin: the largest latency that keeps ρ < 1 [s] (None when there is none).
+        reason: why there is no margin (absent, None, when there is one).
+    """
+
+    latency: Optional[float] = None
+    delay_margin: Optional[float] = None
+    reason: Optional[str] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ObserverSteadyState(Record):
+    """The estimated loop's target observer at its steady state, as the monodromy uses it.
+
+    Attributes:
+        model: its motion model ("cv", "ca", ...); image: "frame" or "predicted".
+        measurement_noise [m], process_noise: its noises; depth: ẑ_wo [m] (None: the camera's).
+        frame_period: [s]; gain: its steady-state gain, reached after gain_frames frames.
+        posterior_std: the posterior's standard deviations.
+        posterior_map_eigenvalues: the eigenvalues of its posterior map (complex).
+        p_hat, C_m, G_p, G_v: its linearisation.
+    """
+
+    model: Optional[str] = None
+    image: Optional[str] = None
+    measurement_noise: Optional[float] = None
+    process_noise: Optional[float] = None
+    depth: Optional[float] = None
+    frame_period: Optional[float] = None
+    gain: Optional[List[float]] = None
+    gain_frames: Optional[int] = None
+    posterior_std: Optional[List[float]] = None
+    posterior_map_eigenvalues: Optional[List[complex]] = complex_list()
+    p_hat: Optional[Any] = None
+    C_m: Optional[List[float]] = None
+    G_p: Optional[List[float]] = None
+    G_v: Optional[List[float]] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class MarginsReport(Record):
+    """margins.json of `visforce margins`, as returned by visforce.margins (docs/margins.md).
+
+    scenario: its name; visforce_version; equilibrium: the sampled loop's Equilibrium; period [s],
+    period_ticks, period_frames: the loop's common period in controller ticks and camera frames;
+    state_dimension: the monodromy's size; rho: its spectral radius, stable: rho < 1; decay_rate
+    [1/s]; eigenvalues: the monodromy's (complex, by decreasing modulus); continuous_eigenvalues: the
+    continuous loop's linearisation's [1/s]; camera: CameraMargin; force_sensor: ForceSensorMargin;
+    control_rate [Hz] and control_rate_margin [Hz] (None with control_rate_reason); observer: the
+    ObserverSteadyState of an estimated loop; resolved_scenario: the scenario as a dict.
+
+    Beside the file: map, margins_map.csv's columns {"camera_rate" [Hz], "latency" [s], "rho"} as
+    float64 arrays of its rows (rates outer, latencies inner, so rho.reshape(len(set(camera_rate)),
+    -1) is the grid), rho NaN where the file's field is empty (no common period).
+    """
+
+    scenario: Optional[str] = None
+    visforce_version: Optional[str] = None
+    equilibrium: Optional[Equilibrium] = nested(Equilibrium)
+    period: Optional[float] = None
+    period_ticks: Optional[int] = None
+    period_frames: Optional[int] = None
+    state_dimension: Optional[int] = None
+    rho: Optional[float] = None
+    stable: Optional[bool] = None
+    decay_rate: Optional[float] = None
+    eigenvalues: Optional[List[complex]] = complex_list()
+    continuous_eigenvalues: Optional[List[complex]] = complex_list()
+    camera: Optional[CameraMargin] = nested(CameraMargin)
+    force_sensor: Optional[ForceSensorMargin] = nested(ForceSensorMargin)
+    control_rate: Optional[float] = None
+    control_rate_margin: Optional[float] = None
+    control_rate_reason: Optional[str] = None
+    observer: Optional[ObserverSteadyState] = nested(ObserverSteadyState)
+    resolved_scenario: Optional[Dict[str, Any]] = None
+    map: Dict[str, np.ndarray] = beside(dict)
+
+    def __repr__(self) -> str:
+        cam = self.camera
+        margin = short(cam.delay_margin) + " s" if cam and cam.delay_margin is not None else "none"
+        return (
+            f"<visforce.MarginsReport {self.scenario!r}: rho={short(self.rho)} "
+            f"({'stable' if self.stable else 'unstable'}), camera delay margin {margin}>"
+        )
+
+
+# --- tune.json -----------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class TuneBounds(Record):
+    """The search's bounds (lo, hi) on every element of K_xi and K_p, and on K_Fc ("fixed" when
+    K_Fc was not tuned; absent, None, for a continuous scenario's gamma objective)."""
+
+    K_xi: Optional[Pair] = None
+    K_p: Optional[Pair] = None
+    K_Fc: Optional[Any] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class TuneGains(Record):
+    """One set of gains, before or after the search: K_xi, K_p (diagonals), gamma_region (Theorem 2's
+    γ over the region, None when not certifiable); with `sensing` or objective delay_margin also
+    K_Fc, rho (the sampled loop's at its rates and latency) and camera_delay_margin [s] (None with
+    camera_delay_margin_reason)."""
+
+    K_xi: Optional[Pair] = None
+    K_p: Optional[Pair] = None
+    gamma_region: Optional[float] = None
+    K_Fc: Optional[Pair] = None
+    rho: Optional[float] = None
+    camera_delay_margin: Optional[float] = None
+    camera_delay_margin_reason: Optional[str] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ContinuousOptimum(Record):
+    """The continuous loop's optimum when it was cut: its K_xi, K_p and the sampled loop's rho (>= 1) there."""
+
+    K_xi: Optional[Pair] = None
+    K_p: Optional[Pair] = None
+    rho: Optional[float] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class TuneResult(Record):
+    """tune.json of `visforce tune`, as returned by visforce.tune.
+
+    scenario: the scenario's name; loop: "known" or "unknown"; bounds: TuneBounds; before, after:
+    TuneGains; evaluations: certificates computed. With `sensing` or objective delay_margin also:
+    objective, certificate (what gamma certifies), gamma_bound (analysis.gamma), target_latency [s]
+    and feasible (delay_margin only), continuous_optimum_cut and continuous_optimum.
+
+    Beside the file: tuned, the tuned Scenario (named <name>_tuned, the YAML file's), and tradeoff,
+    tradeoff.csv's columns as numpy arrays (K_xi1, K_xi2, K_p1, K_p2, K_Fc1, K_Fc2, gamma, rho,
+    delay_margin [s] as float64, NaN where the margin has no value; frontier as bool), or None for a
+    scenario without `sensing` (the command line writes no tradeoff.csv then).
+    """
+
+    scenario: Optional[str] = None
+    loop: Optional[str] = None
+    bounds: Optional[TuneBounds] = nested(TuneBounds)
+    before: Optional[TuneGains] = nested(TuneGains)
+    after: Optional[TuneGains] = nested(TuneGains)
+    evaluations: Optional[int] = None
+    objective: Optional[str] = None
+    certificate: Optional[str] = None
+    gamma_bound: Optional[float] = None
+    target_latency: Optional[float] = None
+    feasible: Optional[bool] = None
+    continuous_optimum_cut: Optional[bool] = None
+    continuous_optimum: Optional[ContinuousOptimum] = nested(ContinuousOptimum)
+    tuned: Any = beside()
+    tradeoff: Optional[Dict[str, np.ndarray]] = beside()
+
+    def __repr__(self) -> str:
+        b, a = self.before, self.after
+        return (
+            f"<visforce.TuneResult {self.scenario!r} ({self.loop} loop): gamma_region "
+            f"{short(b.gamma_region if b else None)} -> {short(a.gamma_region if a else None)}, "
+            f"K_xi={a.K_xi if a else None} K_p={a.K_p if a else None}>"
+        )
