@@ -1,7 +1,7 @@
 """The C++ API's names in Python, and the old names refused with the new one (visforce/_renamed.py)."""
 
-import re
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -42,9 +42,9 @@ def test_old_arm_methods_are_refused_naming_the_new(old, new):
     assert callable(getattr(arm, new))
 
 
-def test_the_new_arm_names_are_the_old_results():
-    # The same C++ functions under their C++ names: M, C, g, J_p and J̇_p written out for the
-    # paper's arm (l = 0.3, m = 1, lc = 0.15, I = 0.0075) as an independent check.
+def test_the_arms_dynamics_under_their_cxx_names():
+    # M, C and g of (1) written out for the paper's arm (l = 0.3, m = 1, lc = 0.15, I = 0.0075),
+    # with gravity, as an independent check of the renamed methods.
     arm = visforce.TwoLinkArm(gravity=9.81)
     l1, lc1, lc2, m, inertia, g0 = 0.3, 0.15, 0.15, 1.0, 0.0075, 9.81
     q1, q2 = Q
