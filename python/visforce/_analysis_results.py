@@ -407,3 +407,10 @@ class TuneResult(Record):
             f"{short(b.gamma_region if b else None)} -> {short(a.gamma_region if a else None)}, "
             f"K_xi={a.K_xi if a else None} K_p={a.K_p if a else None}>"
         )
+
+
+# Named as users import them (visforce.Certificate), in help() and in pickles, like the compiled classes.
+for _cls in list(globals().values()):
+    if isinstance(_cls, type) and issubclass(_cls, Record) and _cls is not Record:
+        _cls.__module__ = "visforce"
+del _cls

@@ -26,7 +26,9 @@ def is_the_file(record, path):
     tree = read_json(path)
     assert same_tree(record.to_dict(), tree)
     assert_attributes(record, tree)
-    back = pickle.loads(pickle.dumps(record))
+    pickled = pickle.dumps(record)
+    assert b"visforce._analysis_results" not in pickled  # by the public name: visforce.Certificate
+    back = pickle.loads(pickled)
     assert type(back) is type(record) and back == record
     assert same_tree(back.to_dict(), tree)
     # The repr is one readable line naming the scenario, not the whole tree.
