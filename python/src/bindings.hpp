@@ -18,11 +18,6 @@ py::object to_python(const nlohmann::ordered_json& value);
 /// Raises TypeError for anything else.
 std::vector<std::string> override_strings(const py::handle& overrides);
 
-/// Adds to the bound method `cls.method` a last overload, tried only when no other takes the call:
-/// visforce._renamed.refuse_call raises TypeError, naming the new keyword when an old one was given.
-/// The method's docstring must begin with its signature (pybind11's generated one is turned off).
-void refuse_renamed_keywords(py::handle cls, const char* method);
-
 void bind_errors(py::module_& m);    // ScenarioError, RenderingUnavailable
 void bind_scenario(py::module_& m);  // Scenario
 void bind_run(py::module_& m);       // run, run_many, RunResult
@@ -30,5 +25,6 @@ void bind_analysis(py::module_& m);  // certify, margins, tune
 void bind_sweep(py::module_& m);     // sweep
 void bind_blocks(py::module_& m);    // TwoLinkArm, Camera, Wall, PassivityController
 void bind_export(py::module_& m);    // export_mjcf, plot
+void bind_renamed(py::module_& m);   // _refuse_keywords, for visforce/_renamed.py
 
 }  // namespace visforce::python

@@ -168,9 +168,7 @@ target_velocity is 'unknown': ṗ_wo = 0 unless update(..., dp_wo=...) passes on
           },
           py::arg("q"), py::arg("dq"), py::arg("force"), py::arg("image"), py::arg("t"),
           py::arg("dp_wo") = py::none(),
-          R"doc(update(q, dq, force, image, t, dp_wo=None) -> numpy.ndarray
-
-The joint torques τ of (19) [N m], shape (2,), from one measurement (the fields of the C++
+          R"doc(The joint torques τ of (19) [N m], shape (2,), from one measurement (the fields of the C++
 Measurement, F and f there):
 
 q: joint angles [rad]; dq: joint rates q̇ [rad/s];
@@ -200,9 +198,7 @@ keywords F and f raise TypeError naming force and image.)doc")
           },
           py::arg("q"), py::arg("dq"), py::arg("force"), py::arg("image"), py::arg("t"),
           py::arg("dp_wo") = py::none(),
-          R"doc(output(q, dq, force, image, t, dp_wo=None) -> dict
-
-The update of update() (same arguments and units) with everything it computes: the fields of the
+          R"doc(The update of update() (same arguments and units) with everything it computes: the fields of the
 C++ ControllerOutput as a dict of shape-(2,) float64 arrays: tau (19) [N m], s (13) [N, px],
 ds (the controller's ṡ (18)) [N/s, px/s], xi (20) [rad/s], u_xi (26) [N m], u_d (26) [rad/s],
 du_d (u̇_d) [rad/s²].)doc")
@@ -248,10 +244,6 @@ du_d (u̇_d) [rad/s²].)doc")
                " F_dx=" + py::repr(py::float_(p.desired_force)).cast<std::string>() +
                " target_velocity=" + to_string(p.target_velocity) + ">";
       });
-  // update(..., F=...) and output(..., f=...): TypeError naming force and image.
-  const py::object cls = m.attr("PassivityController");
-  refuse_renamed_keywords(cls, "update");
-  refuse_renamed_keywords(cls, "output");
 
   m.def(
       "_noop", [](py::handle, py::handle, py::handle, py::handle, py::handle) {}, py::arg("q"), py::arg("dq"),

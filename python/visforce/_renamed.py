@@ -5,7 +5,7 @@ an alias. ATTRIBUTES is {class: {old attribute: new}}, KEYWORDS {"Class.method":
 MODULE {old name in visforce: new}.
 """
 
-from typing import Any, Dict, Mapping, Tuple
+from typing import Any, Dict, Mapping
 
 ATTRIBUTES: Dict[str, Dict[str, str]] = {
     "TwoLinkArm": {
@@ -44,23 +44,15 @@ def _getattr_of(owner: str):
 
 
 def install(namespace: Mapping[str, Any]) -> None:
-    """Gives each class of ATTRIBUTES found in `namespace` the __getattr__ that refuses its old names."""
+    """Gives each class of ATTRIBUTES found in `namespace` the __getattr__ that refuses its old names,
+    and wraps each method of KEYWORDS so that its old keywords raise TypeError naming the new ones
+    (python/src/renamed.cpp: the keywords' names are looked at only when a call has keywords)."""
+    from . import _visforce
+
     for owner in ATTRIBUTES:
         cls = namespace.get(owner)
         if cls is not None:
             cls.__getattr__ = _getattr_of(owner)
-
-
-def refuse_call(qualname: str, args: Tuple[Any, ...], kwargs: Dict[str, Any]) -> None:
-    """Raises the TypeError of a call to a compiled method that no overload takes (python/src/renamed.cpp)."""
-    table = KEYWORDS.get(qualname, {})
-    old = [k for k in kwargs if k in table]
-    if old:
-        raise TypeError(f"visforce: {qualname}'s keyword {old[0]} was renamed {table[old[0]]}")
-    cls_name, method = qualname.split(".")
-    import visforce  # the call comes from the extension, after the package has been imported
-
-    doc = getattr(getattr(visforce, cls_name), method).__doc__ or ""
-    signature = doc.splitlines()[0] if doc else method + "(...)"
-    given = ", ".join([f"{len(args)} positional"] + [f"{k}=" for k in kwargs])
-    raise TypeError(f"{qualname}(): the arguments ({given}) do not match {signature}")
+    for qualname, table in KEYWORDS.items():
+        owner, method = qualname.split(".")
+        _visforce._refuse_keywords(namespace[owner], method, dict(table))

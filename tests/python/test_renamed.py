@@ -86,19 +86,25 @@ def test_old_keywords_are_refused_naming_the_new(method):
     np.testing.assert_array_equal(tau(by_name), tau(by_position))
 
 
-def test_other_bad_calls_name_the_signature():
+def test_other_bad_calls_keep_pybind11s_message():
     ctrl = visforce.PassivityController()
-    with pytest.raises(TypeError, match=r"do not match update\(q, dq, force, image, t, dp_wo=None\)"):
+    with pytest.raises(TypeError, match=r"update\(\): incompatible function arguments"):
         ctrl.update(Q, DQ)
-    with pytest.raises(TypeError, match=r"do not match output\(q, dq, force, image, t, dp_wo=None\)"):
+    with pytest.raises(TypeError, match=r"output\(\): incompatible function arguments"):
         ctrl.output(Q, DQ, [0, 0], [0, 0], 0.0, force=[0, 0])
 
 
-def test_help_shows_one_signature():
-    # The refusal is a hidden overload: help() shows update's own signature once, not two.
-    doc = visforce.PassivityController.update.__doc__
-    assert doc.startswith("update(q, dq, force, image, t, dp_wo=None) -> numpy.ndarray\n")
-    assert "Overloaded" not in doc and "*args" not in doc
+def test_the_wrapped_methods_look_like_methods():
+    cls = visforce.PassivityController
+    # help() shows pybind11's one signature, with the new names, and the method's own text.
+    assert cls.update.__doc__.startswith("update(self: visforce._visforce.PassivityController, q: Vector2, dq: Vector2, force:")
+    assert "(19)" in cls.update.__doc__ and cls.update.__name__ == "update"
+    # Bound, unbound and stored: the same call.
+    ctrl = cls()
+    bound = ctrl.output
+    args = (Q, DQ, [18.0, 0.0], [0.0, 0.0], 0.0)
+    np.testing.assert_array_equal(bound(*args)["tau"], cls.output(ctrl, *args)["tau"])
+    np.testing.assert_array_equal(ctrl.update(*args), cls.update(ctrl, *args))
 
 
 def test_results_are_records_not_dicts(scenarios):
