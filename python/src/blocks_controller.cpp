@@ -109,11 +109,13 @@ The paper's passivity-based visual force feedback controller: the control law (1
     tau = ctrl.update(q, dq, force=F, image=f, t=t)          # each tick: torques [N m], shape (2,)
 
 One update computes, from what Remark 1 calls measurable (q, q̇, the contact force F, the image f):
+
     s    = [F_x − F_dx; c_y − c_dy]                        (13), c = R(θ) f (7)
     ṡ    = [−k_ex ẋ_wc; (λ/z_wo)(ẏ_wo − ẏ_wc)]              (18), ṗ_wc = J_p q̇
     u_d  = K_p J_pᵀ K_Fc s,   u̇_d its time derivative       (26)
     ξ    = q̇ − u_d,           u_ξ = −K_ξ ξ                  (20), (26)
     τ    = u_ξ + J_pᵀ K_Fc s + M u̇_d + C u_d + g − J_pᵀ F   (19)
+
 with M, C, g, J_p of the controller's own arm model (`arm`: its mass_matrix, coriolis, gravity and
 jacobian), which may differ from the plant's.
 

@@ -45,32 +45,50 @@ class WorstCaseProbe(Record):
 @dataclasses.dataclass(frozen=True)
 class LoopCertificate(Record):
     """Theorems 1 and 2 for one loop (known or unknown ṗ_wo): along the scenario's run (the fields
-    ending in _trajectory) and over analysis.region (_region).
+    ending in _trajectory) and over analysis.region (the fields ending in _region).
 
     Attributes:
-        run_status: the run's status ("ok", "assumption_violated", "failed").
-        K_positive_definite: whether the gain matrix K of Theorem 1 is positive definite.
-        gamma_min_trajectory, gamma_min_region: the least γ for which P(γ) (31) is positive
-            semidefinite at every point (None when some point has none).
-        gamma_min_certifiable_trajectory, gamma_min_certifiable_region: the same over the points
-            that have one.
-        P_min_eig_trajectory, P_min_eig_region: the least eigenvalue of P at the scenario's γ
-            (None without analysis.gamma), at P_min_q_trajectory, P_min_q_region [rad].
-        holds_trajectory, holds_region: whether P(γ) ⪰ 0 throughout (None without analysis.gamma).
-        min_abs_det_J_trajectory, min_abs_det_J_region: the least |det J_p| [m²].
-        gamma_worst_q_trajectory: where γ is worst along the run [rad].
-        worst_q_region: where γ is worst in the region, or where no γ is [rad].
-        region_points_used, region_points_excluded, region_points_not_certifiable: the region grid's
-            points used, excluded as near-singular, and without a γ.
-        trajectory_points_not_certifiable: the run's samples without a γ.
-        empirical_l2_gain: sqrt(∫‖z‖² / ∫‖w‖²) of the run.
-        z_energy, w_energy: ∫‖z‖² dt and ∫‖w‖² dt of the run.
-        V_initial: V(x(0)) of (23) [J].
-        inequality_32: (32) for the run, an Inequality32.
-        worst_case_lower_bound: the worst-case search's lower bound on the L2 gain (None when skipped),
-            found at worst_case_frequency [Hz] on worst_case_channel.
-        band: [worst_case_lower_bound, gamma_min_region].
-        worst_case_probes: every run of the search, WorstCaseProbe records (empty when skipped).
+
+    run_status
+        The run's status: "ok", "assumption_violated" or "failed".
+    K_positive_definite
+        Whether the gain matrix K of Theorem 1 is positive definite.
+    gamma_min_trajectory, gamma_min_region
+        The least γ for which P(γ) (31) is positive semidefinite at every point (None when some
+        point has none).
+    gamma_min_certifiable_trajectory, gamma_min_certifiable_region
+        The same over the points that have one.
+    P_min_eig_trajectory, P_min_eig_region
+        The least eigenvalue of P at the scenario's γ (None without analysis.gamma).
+    P_min_q_trajectory, P_min_q_region
+        Where that eigenvalue is least [rad].
+    holds_trajectory, holds_region
+        Whether P(γ) ⪰ 0 throughout (None without analysis.gamma).
+    min_abs_det_J_trajectory, min_abs_det_J_region
+        The least absolute determinant of J_p [m²].
+    gamma_worst_q_trajectory
+        Where γ is worst along the run [rad].
+    worst_q_region
+        Where γ is worst in the region, or where no γ is [rad].
+    region_points_used, region_points_excluded, region_points_not_certifiable
+        The region grid's points used, excluded as near-singular, and without a γ.
+    trajectory_points_not_certifiable
+        The run's samples without a γ.
+    empirical_l2_gain
+        sqrt(∫‖z‖² / ∫‖w‖²) of the run.
+    z_energy, w_energy
+        ∫‖z‖² dt and ∫‖w‖² dt of the run.
+    V_initial
+        V(x(0)) of (23) [J].
+    inequality_32
+        (32) for the run, an Inequality32.
+    worst_case_lower_bound, worst_case_frequency, worst_case_channel
+        The worst-case search's lower bound on the L2 gain, and the frequency [Hz] and channel of
+        the sine that reached it (None when the search was skipped).
+    band
+        [worst_case_lower_bound, gamma_min_region].
+    worst_case_probes
+        Every run of the search, WorstCaseProbe records (empty when it was skipped).
     """
 
     run_status: Optional[str] = None
@@ -119,11 +137,19 @@ class EstimatedBound(Record):
     γ_e² ∫e_v,y².
 
     Attributes:
-        gamma_w, gamma_e: the gains on w and on e_v,y.
-        lhs, rhs: the two sides; storage_term, w_term, e_term: rhs's three terms.
-        rhs_without_V_final: rhs with V(T) dropped.
-        holds: lhs <= rhs.
-        covers_run: whether P(γ_w, γ_e) ⪰ 0 along the run too.
+
+    gamma_w, gamma_e
+        The gains on w and on e_v,y.
+    lhs, rhs
+        The two sides.
+    storage_term, w_term, e_term
+        The three terms of rhs.
+    rhs_without_V_final
+        rhs with V(T) dropped.
+    holds
+        lhs <= rhs.
+    covers_run
+        Whether P(γ_w, γ_e) ⪰ 0 along the run too.
     """
 
     gamma_w: Optional[float] = None
@@ -144,19 +170,31 @@ class EstimatedLoopCertificate(Record):
     error e_v,y as a second input.
 
     Attributes:
-        certificate: what the inequality certifies, in words.
-        not_covered: what it does not cover, one line each.
-        gamma_w: the gain on w; gamma_w_source: "given" or how it was chosen.
-        gamma_e_region, gamma_e_trajectory: the least γ_e over the region and along the run (None
-            where some point has none); gamma_e_certifiable_region: over the points that have one.
-        worst_q_region: where γ_e is worst, or where none is [rad].
-        region_points_used, region_points_excluded, region_points_not_certifiable,
-            trajectory_points_not_certifiable: as in LoopCertificate.
-        run_status, empirical_l2_gain, z_energy, w_energy, V_initial: as in LoopCertificate, for the
-            estimated loop's run.
-        e_energy: ∫e_v,y² dt; velocity_error_energy: ∫‖e_v‖² dt.
-        V_final: V(x(T)) [J].
-        bound: the inequality for the run, an EstimatedBound (None without a γ_e).
+
+    certificate
+        What the inequality certifies, in words.
+    not_covered
+        What it does not cover, one line each.
+    gamma_w, gamma_w_source
+        The gain on w, and "given" or how it was chosen.
+    gamma_e_region, gamma_e_trajectory
+        The least γ_e over the region and along the run (None where some point has none).
+    gamma_e_certifiable_region
+        The same over the region's points that have one.
+    worst_q_region
+        Where γ_e is worst, or where none is [rad].
+    region_points_used, region_points_excluded, region_points_not_certifiable
+        As in LoopCertificate.
+    trajectory_points_not_certifiable
+        As in LoopCertificate.
+    run_status, empirical_l2_gain, z_energy, w_energy, V_initial
+        As in LoopCertificate, for the estimated loop's run.
+    e_energy, velocity_error_energy
+        ∫e_v,y² dt and ∫‖e_v‖² dt.
+    V_final
+        V(x(T)) [J].
+    bound
+        The inequality for the run, an EstimatedBound (None without a γ_e).
     """
 
     certificate: Optional[str] = None
@@ -227,10 +265,13 @@ class CameraMargin(Record):
     """The camera's side of the margins.
 
     Attributes:
-        rate: frames per second [Hz]; latency: [s].
-        delay_margin: the largest latency that keeps ρ < 1 [s], and delay_margin_frames the same in
-            frames (None when there is none, with the `reason`).
-        reason: why there is no margin (absent, None, when there is one).
+
+    rate, latency
+        Frames per second [Hz] and the latency [s].
+    delay_margin, delay_margin_frames
+        The largest latency that keeps ρ < 1, in seconds and in frames (None when there is none).
+    reason
+        Why there is no margin (absent, None, when there is one).
     """
 
     rate: Optional[float] = None
@@ -245,9 +286,13 @@ class ForceSensorMargin(Record):
     """The force sensor's side of the margins.
 
     Attributes:
-        latency: [s].
-        delay_margin: the largest latency that keeps ρ < 1 [s] (None when there is none).
-        reason: why there is no margin (absent, None, when there is one).
+
+    latency
+        The latency [s].
+    delay_margin
+        The largest latency that keeps ρ < 1 [s] (None when there is none).
+    reason
+        Why there is no margin (absent, None, when there is one).
     """
 
     latency: Optional[float] = None
@@ -260,12 +305,23 @@ class ObserverSteadyState(Record):
     """The estimated loop's target observer at its steady state, as the monodromy uses it.
 
     Attributes:
-        model: its motion model ("cv", "ca", ...); image: "frame" or "predicted".
-        measurement_noise [m], process_noise: its noises; depth: ẑ_wo [m] (None: the camera's).
-        frame_period: [s]; gain: its steady-state gain, reached after gain_frames frames.
-        posterior_std: the posterior's standard deviations.
-        posterior_map_eigenvalues: the eigenvalues of its posterior map (complex).
-        p_hat, C_m, G_p, G_v: its linearisation.
+
+    model, image
+        Its motion model ("cv", "ca", ...) and image source ("frame" or "predicted").
+    measurement_noise, process_noise
+        Its noises (measurement [m]).
+    depth
+        ẑ_wo [m] (None: the camera's).
+    frame_period
+        The camera's period [s].
+    gain, gain_frames
+        Its steady-state gain, and the frames it takes to reach it.
+    posterior_std
+        The posterior's standard deviations.
+    posterior_map_eigenvalues
+        The eigenvalues of its posterior map (complex).
+    p_hat, C_m, G_p, G_v
+        Its linearisation.
     """
 
     model: Optional[str] = None

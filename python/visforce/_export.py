@@ -47,14 +47,18 @@ def plot(
 ) -> List[pathlib.Path]:
     """Draws the figures of `visforce plot` with gnuplot, through the report layer's plot_runs.
 
-    folders: one folder or a list of them, as `visforce run`, `certify`, `sweep`, `margins` and `tune`
-      wrote them: a folder with tradeoff.csv is a tune folder, one with margins.json a margins
-      folder, one with sweep.csv and no summary.json a sweep folder, anything else a run folder.
-    figures: names from FIGURES (e.g. ["xi", "s"]); None draws every figure the folders have the data
-      for, and a figure asked for without its data raises ValueError.
-    out: the folder of the figures (NAME.png, NAME.svg; arm.gif); the gnuplot scripts and their data
-      go to out/gnuplot.
-    formats: "png", "svg" or both (arm is always arm.gif and arm_strobe.png).
+    folders
+        One folder or a list of them, as `visforce run`, `certify`, `sweep`, `margins` and `tune`
+        wrote them: a folder with tradeoff.csv is a tune folder, one with margins.json a margins
+        folder, one with sweep.csv and no summary.json a sweep folder, anything else a run folder.
+    figures
+        Names from FIGURES (e.g. ["xi", "s"]); None draws every figure the folders have the data
+        for, and a figure asked for without its data raises ValueError.
+    out
+        The folder of the figures (NAME.png, NAME.svg; arm.gif); the gnuplot scripts and their data
+        go to out/gnuplot.
+    formats
+        "png", "svg" or both (arm is always arm.gif and arm_strobe.png).
 
     Returns the figure files written, in the order the command line prints them. The GIL is
     released while gnuplot draws. Raises ValueError naming the argument for an unknown figure or
