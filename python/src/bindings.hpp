@@ -24,5 +24,7 @@ void bind_run(py::module_& m);       // run, run_many, RunResult
 void bind_analysis(py::module_& m);  // certify, margins, tune
 void bind_sweep(py::module_& m);     // sweep
 void bind_blocks(py::module_& m);    // TwoLinkArm, Camera, Wall, PassivityController
+void bind_export(py::module_& m);    // export_mjcf, plot
+void bind_renamed(py::module_& m);   // _refuse_keywords, for visforce/_renamed.py
 
 }  // namespace visforce::python
