@@ -30,6 +30,9 @@ packages=(
   pybind11-dev python3-dev python3-numpy  # the Python package (python/): the extension and its arrays
   python3-pytest         # tests/python/
   python3-matplotlib     # examples/python/: the figures (run by tests/python/test_examples.py)
+  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib-inline  # the tutorial notebook, executed by tests/python and make docs
+  doxygen python3-sphinx python3-myst-parser python3-breathe python3-sphinx-rtd-theme jupyter-nbconvert  # make docs: the manual
+  python3-selenium chromium-driver  # make test-docs: every page of the manual opened in headless Chromium
   slurm-wlm munge        # make test-slurm: examples/slurm/ on a single-node Slurm (daemons started by the test)
   clang libfuzzer-14-dev  # make fuzz / fuzz-smoke: the fuzz targets of fuzz/ (libFuzzer needs clang);
                          # clang also compiles make test-sanitize's and make test-tsan's builds

@@ -2,7 +2,7 @@
 
 The package is the C++ library itself, not a reimplementation: scenarios are read and validated by
 the same code as `visforce run`, runs and certificates are the command line's to the last bit, and
-the long calls release the GIL. Classes, methods and fields have the C++ API's names.
+the long calls release the GIL. Classes, methods and fields have the C++ API's names::
 
     import visforce
     sc = visforce.Scenario.load("scenarios/paper_stability.yaml", overrides={"controller.K_p": [5, 2.5]})

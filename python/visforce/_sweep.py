@@ -90,18 +90,22 @@ def sweep(
     """Runs a sweep as `visforce sweep` does and returns its sweep.csv as a SweepTable ({column: array}).
 
     sweep: a sweep file's path, or its content as a dict (numpy arrays and scalars allowed), e.g.
-        {"base": "scenarios/paper_l2_gain_a.yaml", "grid": {"controller.K_p": [[80, 40], [5, 2.5]]}}
-      with the keys of a sweep file (base, seed, grid, random, runs, certify). In a dict, a relative
-      `base` is relative to the current folder, and `base` may be a Scenario; the dict is written as
-      out/sweep.yaml (a Scenario as out/base.yaml) and run from there.
+    {"base": "scenarios/paper_l2_gain_a.yaml", "grid": {"controller.K_p": [[80, 40], [5, 2.5]]}}
+    with the keys of a sweep file (base, seed, grid, random, runs, certify). In a dict, a relative
+    `base` is relative to the current folder, and `base` may be a Scenario; the dict is written as
+    out/sweep.yaml (a Scenario as out/base.yaml) and run from there.
+
     threads: worker threads, >= 1; None for every core. The table does not depend on it.
+
     out: the output folder (sweep.csv, sweep.json, sweep.journal). A second call with the same
-      sweep and `out` runs only what the first left unfinished. None: a temporary folder, removed
-      once the table is read.
+    sweep and `out` runs only what the first left unfinished. None: a temporary folder, removed
+    once the table is read.
+
     shard: "I/N" or (I, N): only the runs with index % N == I - 1, as `--shard I/N`.
+
     progress: called as progress(done, total, resumed, elapsed) after every finished run, one call
-      at a time, from whichever thread finished it; an exception it raises is raised once the sweep
-      has finished and written its files.
+    at a time, from whichever thread finished it; an exception it raises is raised once the sweep
+    has finished and written its files.
 
     The GIL is released while the runs go (Ctrl-C is seen once they are done; a sweep killed with
     its process resumes from its journal when called again with the same `out`). Raises ScenarioError listing every problem of the sweep
