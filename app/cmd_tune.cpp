@@ -114,13 +114,32 @@ Command add_tune(CLI::App& app) {
                         << " -> " << (r.rho_after ? short_number(*r.rho_after) : "-")
                         << "\n  camera delay margin (exact): " << ms(r.margin_before) << " -> " << ms(r.margin_after) << "\n";
               if (!r.feasible) {
-                std::cout << "  no gains within the bounds reached gamma <= analysis.gamma with rho < 1: the gains above "
-                             "are the least infeasible found, not an answer\n";
+                std::cout << "  no gains within the bounds reached "
+                          << (t.objective == TuneObjective::delay_margin ? "gamma <= analysis.gamma with " : "")
+                          << "rho <= analysis.rho_max = " << short_number(r.rho_max)
+                          << ": the gains above are the least infeasible found, not an answer\n";
+              }
+              if (sampled) {
+                const bool gamma_objective = t.objective == TuneObjective::gamma;
+                auto value = [&](const std::optional<double>& v) {
+                  if (!v) return std::string("none");
+                  return gamma_objective ? short_number(*v) : short_number(*v * 1e3) + " ms";
+                };
+                std::cout << "  candidates keep rho <= analysis.rho_max = " << short_number(r.rho_max) << "; "
+                          << (gamma_objective ? "gamma" : "delay margin") << " without that margin "
+                          << value(r.objective_unconstrained) << ", with it " << value(r.objective_after);
+                if (r.objective_unconstrained && r.objective_after && *r.objective_unconstrained > 0) {
+                  std::cout << " (x" << short_number(*r.objective_after / *r.objective_unconstrained) << ")";
+                }
+                std::cout << "\n";
               }
               if (r.continuous_optimum_cut) {
-                std::cout << "  the continuous optimum (K_xi = [" << r.K_xi_continuous[0] << ", " << r.K_xi_continuous[1]
+                std::cout << "  the "
+                          << (t.objective == TuneObjective::gamma ? "continuous optimum" : "optimum with rho < 1")
+                          << " (K_xi = [" << r.K_xi_continuous[0] << ", " << r.K_xi_continuous[1]
                           << "], K_p = [" << r.K_p_continuous[0] << ", " << r.K_p_continuous[1]
-                          << "]) was cut: its sampled loop has rho = " << r.rho_continuous << " >= 1\n";
+                          << "]) was cut: its sampled loop has rho = " << r.rho_continuous << " > "
+                          << short_number(r.rho_max) << "\n";
               }
               std::cout << "  " << seconds << " s\n";
               if (sampled) std::cout << "-> " << (dir / "tradeoff.csv").string() << "\n";

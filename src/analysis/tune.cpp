@@ -1,5 +1,6 @@
 #include "visforce/analysis/tune.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -25,7 +26,10 @@ struct Objective {
   const TuneOptions* o;
   TwoLinkArm arm;
   double max_latency = 0.5;  ///< analysis.margins.max_latency
-  bool require_stable = false;  ///< with sensing: ρ < 1 at the scenario's rates and latency
+  /// With sensing, the bound on ρ at the scenario's rates and latency: none (infinity) in the gamma
+  /// objective's first pass, ρ < 1 in the delay_margin objective's, analysis.rho_max in a second pass.
+  double rho_limit = INFINITY;
+  bool strict = false;          ///< ρ < rho_limit (stability itself) rather than ρ <= rho_limit
   double target_latency = 0;    ///< delay_margin's surrogate
   int evaluations = 0;
   // Certified points seen, for the trade-off: the gains, γ, ρ and the score the search saw.
@@ -62,6 +66,8 @@ struct Objective {
     return camera_delay_margin(linearise_sampled_loop(with(g)), *sc->sensing, max_latency);
   }
 
+  bool within(double rho) const { return strict ? rho < rho_limit : rho <= rho_limit; }
+
   void record(const Gains& g, double gamma, double rho, double score) {
     TunePoint p;
     p.K_xi = g.K_xi;
@@ -75,7 +81,7 @@ struct Objective {
 
   // Minimised. Infeasible points get penalties above every feasible value, ordered so that the
   // search is led back: not certifiable (1e6..2e6, by the share of such configurations) above
-  // unstable at the operating point (1e5..1e6, by ln ρ) above γ over analysis.gamma (1e4..).
+  // ρ over its bound at the operating point (1e5..1e6, by ln ρ) above γ over analysis.gamma (1e4..).
   double operator()(const std::vector<double>& x) {
     ++evaluations;
     const Gains g = gains(x);
@@ -87,10 +93,10 @@ struct Objective {
     }
     if (o->objective == TuneObjective::gamma) {
       if (!sc->sensing) return *gamma;
-      // Recorded for the trade-off in both passes; only the second requires ρ < 1.
+      // Recorded for the trade-off in both passes; only the second bounds ρ.
       const double r = rho(g);
       record(g, *gamma, r, r);
-      if (require_stable && r >= 1.0) return 1e5 * (1.0 + std::min(std::log(r), 9.0));
+      if (!within(r)) return 1e5 * (1.0 + std::clamp(std::log(r / rho_limit), 0.0, 9.0));
       return *gamma;
     }
     if (*gamma > *sc->gamma) return 1e4 * (1.0 + (*gamma - *sc->gamma) / *sc->gamma);
@@ -98,8 +104,8 @@ struct Objective {
     const double r = monodromy(lin, *sc->sensing).rho;
     const double w = tune_detail::worst_log_rho(lin, *sc->sensing, target_latency);
     record(g, *gamma, r, w);
-    // Unstable where the scenario runs: never an answer, whatever its margin elsewhere.
-    return r >= 1.0 ? w + 100.0 : w;
+    // Over the bound where the scenario runs: never an answer, whatever its margin elsewhere.
+    return within(r) ? w : w + 100.0;
   }
 };
 
@@ -115,6 +121,10 @@ void check_bounds(const std::array<double, 2>& b, const char* name) {
 }
 
 void check_inputs(const Scenario& sc, const TuneOptions& o) {
+  // The scenario reader refuses it too; a Scenario built in code comes here unchecked.
+  if (sc.rho_max && !(*sc.rho_max > 0 && *sc.rho_max < 1)) {
+    throw std::invalid_argument("analysis.rho_max = " + std::to_string(*sc.rho_max) + ": must be in (0, 1)");
+  }
   if (o.loop == TargetVelocity::estimated) {
     // Its certificate has two weights (two_channel.hpp); one γ to minimise would be B_w's, the known loop's.
     throw std::invalid_argument("--loop = estimated: tune minimises one gamma, the estimated loop's certificate has "
@@ -148,6 +158,7 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
   const bool sampled = sc.sensing.has_value();
   TuneResult r;
   r.objective = o.objective;
+  r.rho_max = sc.rho_max.value_or(kDefaultRhoMax);
   const Gains before{sc.controller.K_xi, sc.controller.K_p, sc.controller.K_Fc};
   r.K_xi_before = before.K_xi;
   r.K_p_before = before.K_p;
@@ -191,25 +202,14 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
     run(nlopt::GN_DIRECT_L, o.global_evaluations);
     run(nlopt::LN_SBPLX, o.local_evaluations);
   };
-  search();
-  Gains g = f.gains(x);
-  if (o.objective == TuneObjective::gamma && sampled) {
-    // The continuous optimum first; only when its sampled loop is unstable, again with ρ < 1 required.
-    const double rho = f.rho(g);
-    if (rho >= 1.0) {
-      r.continuous_optimum_cut = true;
-      r.K_xi_continuous = g.K_xi;
-      r.K_p_continuous = g.K_p;
-      r.K_Fc_continuous = g.K_Fc;
-      r.rho_continuous = rho;
-      f.require_stable = true;
-      search();
-      g = f.gains(x);
-    }
-  }
-  if (o.objective == TuneObjective::delay_margin) {
-    // The surrogate sees latencies up to the target only: while the optimum's exact margin reaches
-    // it, raise the target and polish from there; keep the longest exact margin found.
+  // The search, then for delay_margin the rounds that raise the surrogate's target: the surrogate
+  // sees latencies up to the target only, so while the optimum's exact margin reaches it, the target
+  // is raised and the search polishes from there, keeping the longest exact margin found.
+  auto optimise = [&] {
+    f.target_latency = o.target_latency;
+    search();
+    Gains g = f.gains(x);
+    if (o.objective != TuneObjective::delay_margin) return g;
     double best = margin_length(f.margin(g), f.max_latency);
     for (int round = 0; round < 4 && best >= f.target_latency - 1e-9 && f.target_latency < f.max_latency; ++round) {
       f.target_latency = std::min(f.max_latency, 1.5 * f.target_latency);
@@ -217,12 +217,39 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
       const Gains h = f.gains(x);
       const auto gamma = f.scan(h).gamma_min();
       const double m = margin_length(f.margin(h), f.max_latency);
-      if (!gamma || *gamma > *sc.gamma || f.rho(h) >= 1.0 || m <= best) break;
+      if (!gamma || *gamma > *sc.gamma || !f.within(f.rho(h)) || m <= best) break;
       g = h;
       best = m;
     }
-    r.target_latency = f.target_latency;
+    return g;
+  };
+  // What the search maximises or minimises, as tune reports it: γ, or the exact margin [s].
+  auto objective_value = [&](const Gains& h) -> std::optional<double> {
+    if (o.objective == TuneObjective::gamma) return f.scan(h).gamma_min();
+    return margin_length(f.margin(h), f.max_latency);
+  };
+  // The first pass without the margin: the gamma objective's continuous optimum (no bound on ρ),
+  // delay_margin's under ρ < 1. Only when its ρ exceeds rho_max, a second pass with ρ <= rho_max.
+  if (sampled && o.objective == TuneObjective::delay_margin) {
+    f.rho_limit = 1.0;
+    f.strict = true;
   }
+  Gains g = optimise();
+  if (sampled) {
+    const double rho = f.rho(g);
+    r.objective_unconstrained = objective_value(g);
+    if (rho > r.rho_max) {
+      r.continuous_optimum_cut = true;
+      r.K_xi_continuous = g.K_xi;
+      r.K_p_continuous = g.K_p;
+      r.K_Fc_continuous = g.K_Fc;
+      r.rho_continuous = rho;
+      f.rho_limit = r.rho_max;
+      f.strict = false;
+      g = optimise();
+    }
+  }
+  r.target_latency = f.target_latency;
   r.evaluations = f.evaluations;
   r.K_xi = g.K_xi;
   r.K_p = g.K_p;
@@ -242,9 +269,11 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
     r.rho_after = r.rho_before;
     r.margin_after = r.margin_before;
   };
-  const bool before_stable = !sampled || *r.rho_before < 1.0;
-  const bool after_stable = !sampled || *r.rho_after < 1.0;
+  // Candidates keep the margin: ρ <= rho_max at the scenario's rates and latency.
+  const bool before_stable = !sampled || *r.rho_before <= r.rho_max;
+  const bool after_stable = !sampled || *r.rho_after <= r.rho_max;
   if (o.objective == TuneObjective::gamma) {
+    r.feasible = (r.gamma_after && after_stable) || (r.gamma_before && before_stable);
     if (r.gamma_before && before_stable && (!r.gamma_after || !after_stable || *r.gamma_after > *r.gamma_before)) {
       keep_before();
     }
@@ -257,6 +286,8 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
       keep_before();
     }
   }
+
+  if (sampled) r.objective_after = objective_value(Gains{r.K_xi, r.K_p, r.K_Fc});
 
   if (sampled) {
     // The trade-off: the points best in (γ, the score the search saw), then the given and the

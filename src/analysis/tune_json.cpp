@@ -44,14 +44,24 @@ J tune_json(const Scenario& sc, const TuneOptions& t, const TuneResult& r) {
     if (sc.gamma) j["gamma_bound"] = *sc.gamma;
     add_sampled(j["before"], r.K_Fc_before, r.rho_before, r.margin_before);
     add_sampled(j["after"], r.K_Fc, r.rho_after, r.margin_after);
-    if (t.objective == TuneObjective::delay_margin) {
-      j["target_latency"] = r.target_latency;
-      j["feasible"] = r.feasible;
+    if (t.objective == TuneObjective::delay_margin) j["target_latency"] = r.target_latency;
+    j["feasible"] = r.feasible;
+    if (sampled) {
+      j["rho_max"] = r.rho_max;
+      // What the margin ρ <= rho_max cost: the objective without it and with it; the ratio is
+      // with / without (gamma: >= 1, the factor γ rose by; delay_margin: <= 1, the share kept).
+      const auto value = [](const std::optional<double>& v) { return v ? J(*v) : J(); };
+      const bool ratio = r.objective_unconstrained && r.objective_after && *r.objective_unconstrained > 0;
+      j["margin_cost"] = {{"objective", t.objective == TuneObjective::gamma ? "gamma_region" : "camera_delay_margin"},
+                          {"without_rho_max", value(r.objective_unconstrained)},
+                          {"with_rho_max", value(r.objective_after)},
+                          {"ratio", ratio ? J(*r.objective_after / *r.objective_unconstrained) : J()}};
     }
     j["continuous_optimum_cut"] = r.continuous_optimum_cut;
     if (r.continuous_optimum_cut) {
       j["continuous_optimum"] = {{"K_xi", {r.K_xi_continuous[0], r.K_xi_continuous[1]}},
                                  {"K_p", {r.K_p_continuous[0], r.K_p_continuous[1]}},
+                                 {"K_Fc", {r.K_Fc_continuous[0], r.K_Fc_continuous[1]}},
                                  {"rho", r.rho_continuous}};
     }
   }

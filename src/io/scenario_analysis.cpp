@@ -102,12 +102,17 @@ void read_margins(Section& analysis, Scenario& sc) {
 
 bool read_analysis(Section& top, Scenario& sc) {
   Section s(top.get("analysis"), "analysis", top.problems(),
-            {"eps_xi", "eps_s", "gamma", "singular_det", "region", "worst_case", "margins"}, false);
+            {"eps_xi", "eps_s", "gamma", "rho_max", "singular_det", "region", "worst_case", "margins"}, false);
   if (auto v = s.pair("eps_xi")) { require_each(s, "eps_xi", *v, positive, "must be > 0"); sc.weights.eps_xi = vec(*v); }
   if (auto v = s.pair("eps_s")) { require_each(s, "eps_s", *v, positive, "must be > 0"); sc.weights.eps_s = vec(*v); }
   if (auto v = s.number("gamma")) {
     require(s, "gamma", *v, *v > 0, "must be > 0");
     sc.gamma = *v;
+  }
+  // Kept only when given, like analysis.margins, so that a scenario without it dumps as before.
+  if (auto v = s.number("rho_max")) {
+    require(s, "rho_max", *v, *v > 0 && *v < 1, "must be in (0, 1): the sampled loop's spectral radius bound of tune");
+    sc.rho_max = *v;
   }
   sc.simulation.singular_det = s.number("singular_det", sc.simulation.singular_det);
   report_option_problems(s, sc.simulation, {"singular_det"});

@@ -89,6 +89,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                      {"mujoco_integrator", to_string(sc.mujoco.integrator)}};
   J analysis = {{"eps_xi", pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
+  if (sc.rho_max) analysis["rho_max"] = *sc.rho_max;
   analysis["singular_det"] = o.singular_det;
   analysis["region"] = {{"q1", pair(sc.region.q1)},
                         {"q2", pair(sc.region.q2)},

@@ -1,5 +1,5 @@
-// `visforce tune` on the sampled loop: the delay margin objective, the filter ρ < 1 on the γ
-// objective, and tradeoff.csv. Evaluation counts are small: these check what the search guarantees
+// `visforce tune` on the sampled loop: the delay margin objective, the bound ρ <= analysis.rho_max
+// on both objectives, and tradeoff.csv. Evaluation counts are small: these check what the search guarantees
 // (constraints, never worse than the start), not how far it gets.
 #include <gtest/gtest.h>
 
@@ -65,8 +65,8 @@ TEST(TuneDelayMargin, TheExactMarginIsNoShorterThanTheStartAndTheGammaBoundHolds
   EXPECT_LE(*gamma, *start.gamma);
   ASSERT_TRUE(r.tuned.gamma.has_value());
   EXPECT_LE(*r.tuned.gamma, *start.gamma);
-  // Stable where the scenario runs.
-  EXPECT_LT(monodromy(r.tuned).rho, 1.0);
+  // Within the margin where the scenario runs, by the margins layer's own monodromy.
+  EXPECT_LE(monodromy(r.tuned).rho, kDefaultRhoMax);
 }
 
 TEST(TuneDelayMargin, TradeoffCsvIsWellFormedAndItsFrontierTradesGammaForMargin) {
@@ -97,7 +97,7 @@ TEST(TuneDelayMargin, TradeoffCsvIsWellFormedAndItsFrontierTradesGammaForMargin)
   for (std::size_t i = 1; i < frontier.size(); ++i) EXPECT_GT(frontier[i].second, frontier[i - 1].second);
 }
 
-TEST(TuneGamma, TheFilterRhoBelowOneCutsTheContinuousOptimumThatDivergesAt1kHz) {
+TEST(TuneGamma, TheBoundRhoMaxCutsTheContinuousOptimumThatDivergesAt1kHz) {
   // paper_l2_gain_a's implementable loop through a 1 kHz controller and a 30 Hz camera without
   // latency. The reference check: the continuous optimum K_ξ = [100, 100],
   // K_p = [4.63, 24.2] diverges within 12 ms at 1 kHz (K_ξ T / M₂₂ ≈ 3.3 > 2).
@@ -117,8 +117,75 @@ TEST(TuneGamma, TheFilterRhoBelowOneCutsTheContinuousOptimumThatDivergesAt1kHz) 
   continuous.controller.K_xi = r.K_xi_continuous;
   continuous.controller.K_p = r.K_p_continuous;
   EXPECT_GE(monodromy(continuous).rho, 1.0);
-  EXPECT_LT(monodromy(r.tuned).rho, 1.0);
+  EXPECT_LE(monodromy(r.tuned).rho, kDefaultRhoMax);
   ASSERT_TRUE(region_gamma(r.tuned).has_value());
+}
+
+// camera_30hz's implementable loop (γ objective) at two bounds; shared by the tests below.
+const TuneResult& gamma_tuned(double rho_max) {
+  auto make = [](double bound) {
+    return tune(scenario("camera_30hz", {"analysis.rho_max=" + std::to_string(bound)}),
+                small(TuneObjective::gamma, TargetVelocity::unknown));
+  };
+  static const TuneResult loose = make(0.9), tight = make(0.5);
+  return rho_max == 0.9 ? loose : tight;
+}
+
+TEST(TuneRhoMax, TheReturnedLoopHasRhoAtMostRhoMaxByTheMarginsMonodromy) {
+  for (const double bound : {0.9, 0.5}) {
+    SCOPED_TRACE(bound);
+    const TuneResult& r = gamma_tuned(bound);
+    ASSERT_TRUE(r.feasible);
+    EXPECT_EQ(r.rho_max, bound);
+    // Recomputed from the tuned scenario as written, not the search's own ρ.
+    EXPECT_LE(monodromy(r.tuned).rho, bound);
+    // The continuous optimum of this loop diverges at 1 kHz (above): the bound cut it, and what that
+    // cost is γ's rise from the continuous optimum, each recomputed from the certificate alone.
+    ASSERT_TRUE(r.continuous_optimum_cut);
+    Scenario continuous = scenario("camera_30hz");
+    continuous.controller.K_xi = r.K_xi_continuous;
+    continuous.controller.K_p = r.K_p_continuous;
+    continuous.controller.target_velocity = TargetVelocity::unknown;
+    EXPECT_GT(monodromy(continuous).rho, bound);
+    ASSERT_TRUE(r.objective_unconstrained && r.objective_after);
+    // The same scan of the same gains: equal to rounding of the gains' exponentials (1e-12).
+    EXPECT_NEAR(*r.objective_unconstrained, *region_gamma(continuous), 1e-12 * *r.objective_unconstrained);
+    EXPECT_NEAR(*r.objective_after, *region_gamma(r.tuned), 1e-12 * *r.objective_after);
+    EXPECT_GE(*r.objective_after, *r.objective_unconstrained);
+  }
+}
+
+TEST(TuneRhoMax, ATighterBoundNeverGivesALowerGamma) {
+  // The feasible set of ρ <= 0.5 lies inside that of ρ <= 0.9. The search is deterministic but not
+  // exact, so the bounds are far apart: the optimum sits on ρ = rho_max, where γ rises steeply.
+  const TuneResult& loose = gamma_tuned(0.9);
+  const TuneResult& tight = gamma_tuned(0.5);
+  ASSERT_TRUE(loose.gamma_after && tight.gamma_after);
+  EXPECT_GE(*tight.gamma_after, *loose.gamma_after);
+  const nlohmann::ordered_json j = tune_json(scenario("camera_30hz"), small(TuneObjective::gamma, TargetVelocity::unknown), tight);
+  EXPECT_EQ(j.at("rho_max"), 0.5);
+  EXPECT_EQ(j.at("margin_cost").at("with_rho_max"), *tight.objective_after);
+  EXPECT_GE(j.at("margin_cost").at("ratio").get<double>(), 1.0);
+}
+
+TEST(TuneRhoMax, ABoundOutsideZeroOneIsRefusedNamingTheKeyTheValueAndTheRule) {
+  for (const char* value : {"0", "1", "-0.5", "1.5"}) {
+    try {
+      scenario("camera_30hz", {std::string("analysis.rho_max=") + value});
+      ADD_FAILURE() << value << ": accepted";
+    } catch (const ScenarioError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("analysis.rho_max = ") + value), std::string::npos) << what;
+      EXPECT_NE(what.find("must be in (0, 1)"), std::string::npos) << what;
+    }
+  }
+  // A Scenario built in code is checked by tune itself.
+  Scenario sc = scenario("camera_30hz");
+  sc.rho_max = 1.0;
+  EXPECT_THROW(tune(sc, small(TuneObjective::gamma, TargetVelocity::unknown)), std::invalid_argument);
+  // Only what the file sets is dumped: a scenario without the key dumps as before.
+  EXPECT_EQ(scenario_to_yaml(scenario("camera_30hz")).find("rho_max"), std::string::npos);
+  EXPECT_NE(scenario_to_yaml(scenario("camera_30hz", {"analysis.rho_max=0.8"})).find("rho_max: 0.8"), std::string::npos);
 }
 
 TEST(TuneDelayMargin, RefusesAScenarioWithoutSensingOrGammaNamingTheKey) {
@@ -145,7 +212,8 @@ TEST(TuneCli, DelayMarginWithoutSensingExitsTwoNamingTheKey) {
   for (const auto& [args, key] : std::vector<std::pair<std::string, std::string>>{
            {"paper_l2_gain_a.yaml --objective delay_margin", "sensing"},
            {"camera_30hz.yaml --objective margin", "--objective"},
-           {"camera_30hz.yaml --objective delay_margin --target-latency 0", "--target-latency"}}) {
+           {"camera_30hz.yaml --objective delay_margin --target-latency 0", "--target-latency"},
+           {"camera_30hz.yaml --set analysis.rho_max=1", "analysis.rho_max = 1"}}) {
     const std::string cmd = std::string(VISFORCE_CLI) + " tune " VISFORCE_SOURCE_DIR "/scenarios/" + args +
                             " --out " + out.string() + " > /dev/null 2> " + err.string();
     const int raw = std::system(cmd.c_str());

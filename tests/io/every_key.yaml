@@ -57,6 +57,7 @@ analysis:
   eps_xi: [1.5, 2]
   eps_s: [0.5, 0.02]
   gamma: 4.25
+  rho_max: 0.85
   singular_det: 0.002
   region:
     q1: [-1, 2]

@@ -53,12 +53,19 @@ struct TuneResult {
   // With a `sensing` section only: the sampled loop at the scenario's rates and latency.
   std::optional<double> rho_before, rho_after;
   std::optional<Margin> margin_before, margin_after;  ///< exact camera delay margins
-  /// The optimum without the constraint ρ < 1 had ρ >= 1 and was dropped (its gains and ρ).
+  /// The bound on ρ every candidate kept: analysis.rho_max (default kDefaultRhoMax).
+  double rho_max = kDefaultRhoMax;
+  /// The optimum of the first pass (gamma: the continuous optimum, no bound on ρ; delay_margin:
+  /// ρ < 1) had ρ > rho_max and was dropped for a second pass with ρ <= rho_max (its gains and ρ).
   bool continuous_optimum_cut = false;
   Vec2 K_xi_continuous, K_p_continuous, K_Fc_continuous;
   double rho_continuous = 0;
-  /// delay_margin: the result has γ <= analysis.gamma and ρ < 1; false when no evaluated gains did
-  /// (the result is then the least infeasible point the search found, not an answer).
+  /// With sensing, what the margin cost: the objective (gamma: the region's certified γ;
+  /// delay_margin: the exact camera delay margin [s], 0 when unstable at zero latency) at the first
+  /// pass's optimum and at the result. Equal when nothing was cut and the search kept its optimum.
+  std::optional<double> objective_unconstrained, objective_after;
+  /// The result has ρ <= rho_max (and for delay_margin γ <= analysis.gamma); false when no evaluated
+  /// gains did (the result is then the least infeasible point the search found, not an answer).
   bool feasible = true;
   double target_latency = 0;           ///< delay_margin: the surrogate's last target [s]
   std::vector<TunePoint> tradeoff;     ///< evaluated points with exact margins, by increasing γ
@@ -66,13 +73,15 @@ struct TuneResult {
 
 /// Works on the controller's model alone and never simulates, so the gains it finds hold whichever
 /// plant the scenario names. Throws std::invalid_argument naming the key when a bound has lo <= 0
-/// or lo > hi, or when delay_margin lacks `sensing` or analysis.gamma. The sampled loop is that of
-/// the analytic model linearised at its equilibrium (visforce margins).
+/// or lo > hi, when analysis.rho_max lies outside (0, 1), or when delay_margin lacks `sensing` or
+/// analysis.gamma. The sampled loop is that of the analytic model linearised at its equilibrium
+/// (visforce margins).
 TuneResult tune(const Scenario& scenario, const TuneOptions& options);
 
 /// tune.json: the scenario, the loop, the bounds, the gains and γ before and after, the evaluations;
 /// for a sampled scenario or the delay_margin objective also the objective, K_Fc, ρ, the camera
-/// delay margins, feasibility and the continuous optimum when it was cut.
+/// delay margins, feasibility, rho_max, the margin's cost (margin_cost) and the continuous optimum
+/// when it was cut.
 nlohmann::ordered_json tune_json(const Scenario& scenario, const TuneOptions& options, const TuneResult& result);
 
 /// tradeoff.csv: K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier; delay_margin is

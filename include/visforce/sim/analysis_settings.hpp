@@ -42,6 +42,10 @@ struct WorstCaseOptions {
   double min_duration = 2.0;        ///< [s]
 };
 
+/// `analysis.rho_max`'s default: `tune` keeps only gains whose sampled loop has ρ <= this at the
+/// scenario's rates and latency, a margin inside the stability boundary ρ = 1 (docs/margins.md).
+inline constexpr double kDefaultRhoMax = 0.9;
+
 /// `analysis.margins`: the map of `visforce margins` and the ranges of its margins.
 struct MarginsOptions {
   std::array<double, 2> rates{10.0, 240.0};     ///< camera rates [Hz], log-spaced, rounded to whole Hz

@@ -32,6 +32,7 @@ struct Scenario {
   std::optional<SensingOptions> sensing;  ///< absent: the paper's continuous loop
   VisionOptions vision;  ///< camera.source and the rendered camera's settings (sampled loops only)
   std::optional<MarginsOptions> margins;  ///< analysis.margins, when the file gives it (else defaults)
+  std::optional<double> rho_max;  ///< analysis.rho_max, when the file gives it (else kDefaultRhoMax)
 };
 
 /// The simulation a scenario describes, ready to run.
