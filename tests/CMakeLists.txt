@@ -62,6 +62,7 @@ set(VISFORCE_TESTS
   report/test_plot_observer
   report/test_plot_camera
   report/test_report
+  report/test_report_verdicts
   cli/test_cli
   cli/test_cli_bad_input
   cli/test_cli_margins

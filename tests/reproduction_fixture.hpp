@@ -101,6 +101,9 @@ struct Reproduction {
     run({"margins", sc + "camera_30hz.yaml", "--out", "margins/paper_l2_gain_a", "--set", "analysis.margins.n_rates=4",
          "--set", "analysis.margins.n_latencies=3"});
     run({"plot", "--out", ".", "--figures", "stability_map", "margins/paper_l2_gain_a", "camera_sweep"});
+    // tune on camera_30hz (a coarse region keeps each evaluation cheap) and its trade-off figure.
+    run({"tune", sc + "camera_30hz.yaml", "--out", "tune/camera_30hz_gamma", "--set", "analysis.region.n=[7,9]"});
+    run({"plot", "--out", ".", "--figures", "tradeoff", "tune/camera_30hz_gamma"});
     run({"plot", "--out", ".", "--figures", "xi,s,passivity,torques,image_plane", "paper_stability"});
     run({"plot", "--out", ".", "--figures", "z,gamma_map", "paper_l2_gain_a", "paper_l2_gain_a_unknown"});
     run({"plot", "--out", ".", "--figures", "arm", "paper_stability", "paper_l2_gain_a"});

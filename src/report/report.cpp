@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/format.hpp"
+#include "report/plot_detail.hpp"
 #include "report/report_doc.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/run_data.hpp"
@@ -64,13 +65,13 @@ bool from_paper(const std::string& key, bool l2_experiment) {
 
 /// The resolved scenario as rows "key | value | given by", every number through `src`.
 void parameter_rows(const nlohmann::ordered_json& doc, const std::string& file, const nlohmann::ordered_json& node,
-                    const std::string& key, const std::string& pointer, bool l2, Sources& src,
+                    const std::string& key, const std::string& pointer, bool l2, bool paper, Sources& src,
                     std::vector<std::vector<std::string>>& rows) {
   if (node.is_object()) {
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (it.key() == "name") continue;
       parameter_rows(doc, file, it.value(), key.empty() ? it.key() : key + "." + it.key(), pointer + "/" + it.key(), l2,
-                     src, rows);
+                     paper, src, rows);
     }
     return;
   }
@@ -90,7 +91,10 @@ void parameter_rows(const nlohmann::ordered_json& doc, const std::string& file, 
   } else {
     value = "`" + node.dump() + "`";
   }
-  rows.push_back({"`" + key + "`", value, from_paper(key, l2) ? "the paper" : "visforce default or choice"});
+  rows.push_back({"`" + key + "`", value,
+                  !paper                ? "the scenario or a visforce default"
+                  : from_paper(key, l2) ? "the paper"
+                                        : "visforce default or choice"});
 }
 
 /// "(a, b)" of a pair; the numbers are recorded in reading order (the operands of + are not
@@ -103,34 +107,99 @@ std::string pair(Sources& src, const Json& doc, const std::string& file, const s
 
 struct Figure {
   const char* file;
-  const char* caption;
+  const char* paper_caption;  ///< when every run it draws is one of the paper's
+  const char* caption;        ///< otherwise; {runs} stands for the scenarios it draws
 };
 
 const Figure kFigures[] = {
     {"fig4_xi", "Fig. 4 of the paper: ξ(t) = q̇ − u_d (20) for paper_stability. ξ(0) is not 0 (loose end 3): "
-                "u_d = K_p J_pᵀ K_Fc s (26) is large while s(0) ≠ 0."},
+                "u_d = K_p J_pᵀ K_Fc s (26) is large while s(0) ≠ 0.",
+     "ξ(t) = q̇ − u_d (20) for {runs}."},
     {"fig5_s", "Fig. 5 of the paper: the visual force error s = (F_ex, c_ey) (13)–(14) for paper_stability, "
-               "which converges to 0 (Theorem 1)."},
+               "which converges to 0 (Theorem 1).",
+     "The visual force error s = (F_ex, c_ey) (13)–(14) for {runs}; Theorem 1 says it converges to 0."},
     {"fig6_z", "Fig. 6 of the paper: ‖z(t)‖ for Gain A (top) and Gain B (bottom), each with the target velocity "
                "known to the controller (the loop the paper analyses) and unknown (the implementable law), on a log "
                "scale. Sampled runs (a 1 kHz controller and a camera), when drawn, are the thinner curves, labelled "
-               "with their rates and latency."},
+               "with their rates and latency.",
+     "‖z(t)‖, the output of Theorem 2, for {runs}, one panel per scenario and a curve per loop and plant, on a log "
+     "scale."},
     {"passivity", "Lemma 1 and Theorem 1 for paper_stability: V(t) − V(0) and ∫uᵀν lie on each other (the integral "
                   "here is the trapezoidal rule on the output samples; summary.json has the one integrated with the "
-                  "state), and V(t) decreases to the integrator's tolerance."},
+                  "state), and V(t) decreases to the integrator's tolerance.",
+     "Lemma 1 and Theorem 1 for {runs}: V(t) − V(0) against ∫uᵀν (the trapezoidal rule on the output samples; "
+     "summary.json has the one integrated with the state), and V(t)."},
     {"torques", "The joint torques τ(t) of (19) for paper_stability: the paper's stability gains command a large "
-                "transient (loose end 10)."},
+                "transient (loose end 10).",
+     "The joint torques τ(t) of (19) for {runs}."},
     {"image_plane", "The target's path in the virtual image plane c = R(θ) f (7); the image border is drawn when the "
-                    "scenario sets camera.image_size."},
+                    "scenario sets camera.image_size.",
+     "The target's path in the virtual image plane c = R(θ) f (7) for {runs}; the image border is drawn when the "
+     "scenario sets camera.image_size."},
     {"gamma_map", "γ_min(q), the smallest γ with P(q) ⪰ 0 (28), over each certified region, for each gain set and "
                   "loop, with the run's path and the region's worst point. Points without a γ would be grey, points "
-                  "left out for |det J_p| < min_det dark grey; the legend counts them."},
+                  "left out for |det J_p| < min_det dark grey; the legend counts them.",
+     "γ_min(q), the smallest γ with P(q) ⪰ 0 (28), over each certified region of {runs}, for each loop, with the "
+     "run's path and the region's worst point. Points without a γ would be grey, points left out for |det J_p| < "
+     "min_det dark grey; the legend counts them."},
     {"arm_strobe", "The arm, the wall (x < x0) and the end-effector's path: poses equally spaced along the path, "
-                   "for paper_stability and paper_l2_gain_a."},
+                   "for paper_stability and paper_l2_gain_a.",
+     "The arm, the wall (x < x0) and the end-effector's path: poses equally spaced along the path, for {runs}."},
     {"arm", "Animation (real time, 25 frames per second): the arm, the wall, the camera's footprint (of a nominal "
             "640 × 480 px image when the scenario sets none) and the target, over paper_stability, then "
-            "paper_l2_gain_a."},
+            "paper_l2_gain_a.",
+     "Animation (real time, 25 frames per second): the arm, the wall, the camera's footprint (of a nominal 640 × 480 "
+     "px image when the scenario sets none) and the target, over {runs}."},
 };
+
+/// "`a`", "`a` and `b`", "`a`, `b` and `c`".
+std::string names_text(const std::vector<std::string>& names) {
+  std::string t;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) t += i + 1 == names.size() ? " and " : ", ";
+    t += "`" + names[i] + "`";
+  }
+  return t.empty() ? "the runs of this folder" : t;
+}
+
+/// The scenarios a figure draws, in the order of `runs`: those whose folder names one of its data
+/// files (gnuplot/NAME__<folder>.dat or NAME__<folder>__*.dat), else those its script names.
+std::vector<std::string> figure_scenarios(const std::filesystem::path& dir, const std::string& name,
+                                          const std::vector<const RunData*>& runs) {
+  const std::filesystem::path gp = dir / "gnuplot";
+  std::vector<std::string> found;
+  auto add = [&](const std::string& scenario) {
+    if (std::find(found.begin(), found.end(), scenario) == found.end()) found.push_back(scenario);
+  };
+  std::set<std::string> data;
+  if (std::filesystem::is_directory(gp)) {
+    for (const auto& e : std::filesystem::directory_iterator(gp)) data.insert(e.path().filename().string());
+  }
+  for (const RunData* r : runs) {
+    const std::string stem = name + "__" + plot_detail::safe_file_name(r->folder);
+    const auto next = data.lower_bound(stem + "__");
+    if (data.count(stem + ".dat") || (next != data.end() && next->rfind(stem + "__", 0) == 0)) add(r->scenario);
+  }
+  if (!found.empty()) return found;
+  const std::string script = slurp(gp / (name + ".gp"));
+  for (const RunData* r : runs) {
+    // As the script quotes a title: gnuplot's enhanced text escapes '_' as "\\_" in the file.
+    std::string escaped;
+    for (const char ch : r->folder) escaped += ch == '_' ? std::string("\\\\_") : std::string(1, ch);
+    if (script.find("\"" + escaped + "\"") != std::string::npos || script.find("\"" + escaped + ":") != std::string::npos) {
+      add(r->scenario);
+    }
+  }
+  return found;
+}
+
+std::string caption_of(const Figure& f, const std::vector<std::string>& scenarios) {
+  const bool paper = !scenarios.empty() && std::all_of(scenarios.begin(), scenarios.end(), report_detail::paper_scenario);
+  if (paper) return f.paper_caption;
+  std::string c = f.caption;
+  const auto at = c.find("{runs}");
+  return c.replace(at, 6, names_text(scenarios));
+}
 
 }  // namespace
 
@@ -152,22 +221,39 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
   auto para = [&](const std::string& t) { doc.push_back({Block::paragraph, 0, t, {}, "", ""}); };
   auto table = [&](std::vector<std::vector<std::string>> rows) { doc.push_back({Block::table, 0, "", std::move(rows), "", ""}); };
 
-  heading(1, "visforce: reproduction of the paper's experiments");
+  // The report is about its runs: the title names their scenarios, the paper's labels only its own.
+  std::vector<std::string> scenario_names, paper_names;
+  for (const RunData& r : runs) {
+    if (std::find(scenario_names.begin(), scenario_names.end(), r.scenario) != scenario_names.end()) continue;
+    scenario_names.push_back(r.scenario);
+    if (report_detail::paper_scenario(r.scenario)) paper_names.push_back(r.scenario);
+  }
+  const bool any_paper = !paper_names.empty();
+  std::string title = "visforce report: ";
+  for (std::size_t i = 0; i < scenario_names.size(); ++i) title += (i ? ", " : "") + scenario_names[i];
+  heading(1, title);
+  report_detail::verdicts_section(o.dir, runs, doc, src);
+  heading(2, "The runs");
   para("Passivity-based visual force feedback control of a two-link planar arm with an eye-in-hand camera pushing on "
        "a compliant wall. Every number below is read from the `summary.json` and `certificate.json` files in this "
        "folder (`report_data/report_sources.json` lists where each one comes from); the figures are drawn by "
-       "`visforce plot` from the same files, and each one's gnuplot script and data are in `gnuplot/`.");
-  table({{"run folder", "scenario", "plant", "target velocity", "visforce version", "status"}});
+       "`visforce plot` from the same files, and each one's gnuplot script and data are in `gnuplot/`." +
+       (any_paper ? " " + names_text(paper_names) + (paper_names.size() > 1 ? " are" : " is") +
+                        " the paper's (Sec. IV); the paper's labels (Fig. 4, Gain A, ...) are theirs alone."
+                  : std::string()));
+  table({{"run folder", "scenario", "plant", "loop", "target velocity", "visforce version", "status"}});
   for (const RunData& r : runs) {
     const std::string file = r.folder + "/summary.json";
-    doc.back().rows.push_back({"`" + r.folder + "`", "`" + r.scenario + "`", r.plant_name(), r.target_velocity,
+    const std::string loop = report_detail::loop_text(r, file, src);
+    doc.back().rows.push_back({"`" + r.folder + "`", "`" + r.scenario + "`", r.plant_name(), loop, r.target_velocity,
                                "`" + r.summary.value("visforce_version", std::string(kVersion)) + "`",
                                r.summary.value("status", "?")});
   }
 
-  // The paper states / visforce measures.
-  heading(2, "The paper states, visforce measures");
-  std::vector<std::vector<std::string>> rows = {{"quantity", "run folder", "the paper states", "visforce measures", "from"}};
+  // What the paper (for a user's scenario: the theorems) states, and what the runs measure.
+  heading(2, any_paper ? "The paper states, visforce measures" : "The theorems state, the runs measure");
+  std::vector<std::vector<std::string>> rows = {
+      {"quantity", "run folder", any_paper ? "the paper states" : "the theorems state", "visforce measures", "from"}};
   for (const RunData& r : runs) {
     const std::string f = r.folder + "/summary.json";
     const Json& s = r.summary;
@@ -210,21 +296,26 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
     }
   }
   table(rows);
-  para("A “—” is a value the file does not hold (e.g. no worst-case search was run, or no γ works over the region). "
-       "The stated γ of the paper could not be recovered from (28) for visforce's arm (loose end 9): the table "
-       "puts what (28) gives for this arm next to it.");
+  para(std::string("A “—” is a value the file does not hold (e.g. no worst-case search was run, or no γ works over the "
+                   "region).") +
+       (any_paper ? " The stated γ of the paper could not be recovered from (28) for visforce's arm (loose end 9): the "
+                    "table puts what (28) gives for this arm next to it."
+                  : " The stated γ is the scenario's analysis.gamma."));
 
   heading(2, "Figures");
+  const std::vector<RunData> sampled = sampled_runs(o.dir);
+  std::vector<const RunData*> drawn;
+  for (const RunData& r : runs) drawn.push_back(&r);
+  for (const RunData& r : sampled) drawn.push_back(&r);
   for (const Figure& f : kFigures) {
     const std::string file = f.file;
     const std::string image = file == "arm" ? "arm.gif" : file + ".png";
     if (!std::filesystem::exists(o.dir / image)) continue;
     const std::string svg = std::filesystem::exists(o.dir / (file + ".svg")) ? file + ".svg" : "";
-    doc.push_back({Block::figure, 0, f.caption, {}, image, svg});
+    doc.push_back({Block::figure, 0, caption_of(f, figure_scenarios(o.dir, file, drawn)), {}, image, svg});
   }
 
   // On a real camera: the sampled runs of DIR/sampled/ next to the continuous runs of their scenario.
-  const std::vector<RunData> sampled = sampled_runs(o.dir);
   const bool map = std::filesystem::exists(o.dir / "sampling_map.png");
   const std::vector<std::filesystem::path> margins = margins_folders(o.dir);
   const bool stability_map = std::filesystem::exists(o.dir / "stability_map.png");
@@ -346,9 +437,13 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
   report_detail::observer_section(o.dir, doc, src);
   report_detail::vision_section(o.dir, doc, src);
 
-  heading(2, "Where the paper is loose, and what visforce does");
-  const std::string ends = loose_ends(o.paper_notes);
-  if (ends.empty()) {
+  report_detail::tune_section(o.dir, doc, src);
+
+  // The paper's loose ends are about its experiments: only with one of its scenarios.
+  const std::string ends = any_paper ? loose_ends(o.paper_notes) : "";
+  if (any_paper) heading(2, "Where the paper is loose, and what visforce does");
+  if (!any_paper) {
+  } else if (ends.empty()) {
     para("(docs/paper-notes.md was not found; its list of loose ends is not repeated here.)");
   } else {
     para("Quoted from `docs/paper-notes.md`:");
@@ -356,8 +451,10 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
   }
 
   heading(2, "Parameters of each scenario, defaults included");
-  para("The resolved scenario of each run (`summary.json` resolved_scenario): every key, with the defaults visforce "
-       "fills in where the paper is silent.");
+  para(any_paper ? "The resolved scenario of each run (`summary.json` resolved_scenario): every key, with the defaults "
+                  "visforce fills in where the paper is silent."
+                : "The resolved scenario of each run (`summary.json` resolved_scenario): every key, the defaults "
+                  "included.");
   for (const RunData& r : runs) {
     heading(3, "`" + r.folder + "`");
     std::vector<std::vector<std::string>> p = {{"key", "value", "given by"}};
@@ -365,7 +462,8 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
     const auto summary = nlohmann::ordered_json::parse(slurp(r.dir / "summary.json"));
     const auto& resolved = summary.at("resolved_scenario");
     const bool l2 = resolved.contains("analysis") && resolved["analysis"].contains("gamma");
-    parameter_rows(summary, r.folder + "/summary.json", resolved, "", "/resolved_scenario", l2, src, p);
+    parameter_rows(summary, r.folder + "/summary.json", resolved, "", "/resolved_scenario", l2,
+                   report_detail::paper_scenario(r.scenario), src, p);
     table(p);
   }
 
@@ -400,7 +498,7 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
   }
 
   const std::string md = report_detail::render_markdown(doc);
-  const std::string html = report_detail::render_html(doc, "visforce: reproduction report");
+  const std::string html = report_detail::render_html(doc, title);
   write_file_atomically(o.dir / "report.md", md);
   write_file_atomically(o.dir / "report.html", html);
   write_file_atomically(data / "report_sources.json", src.entries().dump(2) + "\n");

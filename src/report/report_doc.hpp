@@ -13,9 +13,9 @@
 namespace visforce::report_detail {
 
 struct Block {
-  enum Kind { heading, paragraph, table, figure, markdown } kind = paragraph;
+  enum Kind { heading, paragraph, table, figure, markdown, list } kind = paragraph;
   int level = 2;                              ///< heading
-  std::string text;                           ///< heading, paragraph, markdown; figure: the caption
+  std::string text;                           ///< heading, paragraph, markdown; figure: the caption; list: one item a line
   std::vector<std::vector<std::string>> rows; ///< table: the header first
   std::string image, alternative;             ///< figure: the file shown and one linked (e.g. the SVG)
 };
@@ -38,13 +38,31 @@ class Sources {
     const std::string format = "%." + std::to_string(digits) + "g";
     entries_.push_back({{"text", text}, {"file", file}, {"pointer", pointer}, {"format", format}});
     if (scale != 1) entries_.back()["scale"] = scale;
+    if (!section_.empty()) entries_.back()["section"] = section_;
     return text;
   }
+  /// Entries recorded from now on are marked with `section` (e.g. "verdicts": numbers outside the
+  /// tables); "" for the tables'.
+  void section(std::string name) { section_ = std::move(name); }
   const Json& entries() const { return entries_; }
 
  private:
   Json entries_ = Json::array();
+  std::string section_;
 };
+
+/// Whether a scenario is one of the paper's (paper_stability, paper_l2_gain_a, paper_l2_gain_b; their
+/// variants keep the name): only these get the paper's labels (Fig. 4, Gain A, ...).
+bool paper_scenario(const std::string& name);
+
+/// The loop a run closed, for a table: "continuous", or "sampled: controller N Hz, camera N Hz,
+/// latency L ms", with ", target estimated" for the observer's loop; numbers through `src`.
+std::string loop_text(const RunData& run, const std::string& file, Sources& src);
+
+/// The verdicts the report opens with (src/report/report_verdicts.cpp): one line per claim and run,
+/// held or failed, with the two numbers it compares. `runs` are DIR's run folders.
+void verdicts_section(const std::filesystem::path& dir, const std::vector<RunData>& runs, std::vector<Block>& doc,
+                      Sources& src);
 
 /// The subfolders of `parent` that hold `file`, in name order (none when `parent` is not a folder).
 std::vector<std::filesystem::path> folders_with(const std::filesystem::path& parent, const char* file);
@@ -65,6 +83,10 @@ void observer_section(const std::filesystem::path& dir, std::vector<Block>& doc,
 
 /// The section "The rendered camera" (src/report/report_vision.cpp), when DIR/vision/ holds runs.
 void vision_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
+
+/// The section "Tuning the gains" (src/report/report_tune.cpp), when DIR/tune/ holds what `visforce
+/// tune` wrote: each folder's gains, γ, ρ and margins before and after, and the figure tradeoff.
+void tune_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
 
 std::string render_markdown(const std::vector<Block>& blocks);
 std::string render_html(const std::vector<Block>& blocks, const std::string& title);

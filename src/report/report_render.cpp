@@ -51,6 +51,12 @@ std::string render_markdown(const std::vector<Block>& blocks) {
       case Block::heading: os << std::string(static_cast<std::size_t>(b.level), '#') << ' ' << b.text << "\n\n"; break;
       case Block::paragraph: os << b.text << "\n\n"; break;
       case Block::markdown: os << b.text << "\n\n"; break;
+      case Block::list: {
+        std::istringstream is(b.text);
+        for (std::string line; std::getline(is, line);) os << "- " << line << '\n';
+        os << '\n';
+        break;
+      }
       case Block::figure:
         os << "![" << b.text << "](" << b.image << ")\n\n*" << b.text << "*";
         if (!b.alternative.empty()) os << " ([" << b.alternative << "](" << b.alternative << "))";
@@ -113,6 +119,13 @@ std::string render_html(const std::vector<Block>& blocks, const std::string& tit
         }
         flush();
         os << "</div>\n";
+        break;
+      }
+      case Block::list: {
+        std::istringstream is(b.text);
+        os << "<ul>\n";
+        for (std::string line; std::getline(is, line);) os << "<li>" << inline_html(line) << "</li>\n";
+        os << "</ul>\n";
         break;
       }
       case Block::figure:

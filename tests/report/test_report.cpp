@@ -62,7 +62,11 @@ TEST(Report, EveryRecordedNumberEqualsItsSource) {
 
 TEST(Report, EveryNumberInItsTablesIsARecordedOne) {
   const auto& r = Reproduction::get();
-  const nlohmann::json sources = read_json(r.dir / "report_data" / "report_sources.json");
+  // The verdicts' numbers are outside the tables (tests/report/test_report_verdicts.cpp checks them).
+  nlohmann::json sources = nlohmann::json::array();
+  for (const auto& s : read_json(r.dir / "report_data" / "report_sources.json")) {
+    if (!s.contains("section")) sources.push_back(s);
+  }
   std::istringstream md(read_text(r.dir / "report.md"));
   // What the paper states, quoted as words: these are the paper's, not a file's.
   const std::vector<std::string> statements = {"s → 0", "ξ → 0", "0, eq. (25)"};
@@ -118,7 +122,7 @@ TEST(Report, ListsEveryFigureWithACaption) {
   const auto& r = Reproduction::get();
   const std::string md = read_text(r.dir / "report.md");
   for (const char* f : {"fig4_xi.png", "fig5_s.png", "fig6_z.png", "passivity.png", "torques.png", "image_plane.png",
-                        "gamma_map.png", "sampling_map.png", "arm_strobe.png", "arm.gif"}) {
+                        "gamma_map.png", "sampling_map.png", "arm_strobe.png", "arm.gif", "tradeoff.png"}) {
     EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << f;
   }
   EXPECT_NE(md.find("| `run paper_stability` | 0.25 |"), std::string::npos) << "the timings table";
@@ -240,11 +244,11 @@ TEST(Report, OnARealCameraTabulatesEachMarginsFolderWithTheStabilityMap) {
 TEST(Report, EveryMarginsNumberIsRecordedWithItsSourceAndScale) {
   const auto dir = margins_report_folder();
   const nlohmann::json sources = read_json(dir / "report_data" / "report_sources.json");
-  std::size_t margins = 0;
+  std::size_t margins = 0, verdicts = 0;
   for (const auto& s : sources) {
     const std::string file = s.at("file");
     if (file.rfind("margins/", 0) != 0) continue;
-    ++margins;
+    ++(s.contains("section") ? verdicts : margins);
     SCOPED_TRACE(file + " " + s.at("pointer").get<std::string>());
     const nlohmann::json doc = read_json(dir / file);
     char buf[64];
@@ -256,6 +260,9 @@ TEST(Report, EveryMarginsNumberIsRecordedWithItsSourceAndScale) {
   // Gain A: controller and camera rates, latency, ρ, decay rate, two for the camera's margin, the
   // force sensor's and the control rate's: 9; Gain B: the five before the margins.
   EXPECT_EQ(margins, 14u);
+  // The verdicts (ρ against 1, the latency against the margin): Gain A ρ, latency, margin; Gain B,
+  // without a margin, ρ and latency.
+  EXPECT_EQ(verdicts, 5u);
   std::filesystem::remove_all(dir);
 }
 
@@ -282,7 +289,7 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   const std::string html = read_text(r.dir / "report.html");
   std::size_t images = 0;
   for (auto at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) ++images;
-  ASSERT_EQ(images, 11u);  // nine figures of the runs, the sweep's sampling map, the stability map
+  ASSERT_EQ(images, 12u);  // nine figures of the runs, the sweep's sampling map, the stability map, the trade-off
   // A copy of the page with a script that, once everything has loaded, writes what it found into
   // the document: the number of images that decoded and the names of those that did not.
   std::string page = html;
@@ -305,7 +312,7 @@ TEST(Report, HtmlOpensInChromiumWithEveryImageLoaded) {
   sh.insert(sh.end(), flags.begin(), flags.end());
   ASSERT_EQ(run_child_process("/bin/sh", sh, r.dir), 0) << read_text(r.dir / "chromium.log");
   const std::string dom = read_text(dom_file);
-  EXPECT_NE(dom.find("data-images=\"loaded 11 broken []\""), std::string::npos)
+  EXPECT_NE(dom.find("data-images=\"loaded 12 broken []\""), std::string::npos)
       << dom.substr(0, std::min<std::size_t>(dom.size(), 400));
 
   // A screenshot of the page as a reader sees it: a PNG of the window's size.

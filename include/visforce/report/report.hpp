@@ -26,6 +26,10 @@ inline constexpr const char* kObserverFolder = "observer";
 /// "The rendered camera".
 inline constexpr const char* kVisionFolder = "vision";
 
+/// The subfolder of a report's folder whose folders hold what `visforce tune` wrote with `sensing`
+/// (tune.json, tradeoff.csv): the section "Tuning the gains", beside the figure tradeoff.
+inline constexpr const char* kTuneFolder = "tune";
+
 struct ReportOptions {
   std::filesystem::path dir;          ///< the folder with the run folders and the figures
   std::filesystem::path paper_notes;  ///< docs/paper-notes.md, whose loose ends the report lists
