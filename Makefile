@@ -2,7 +2,8 @@
 #   make reproduce   install missing dependencies, build the visforce command (Release), run the paper's
 #                    scenarios into out/paper/, and the same loop on a real camera (a 1 kHz controller,
 #                    cameras of 30-240 Hz with latency): camera_30hz, the report's table, the sweep,
-#                    the stability margins of both gain sets at 30 Hz and their map, and vision_30hz on
+#                    the stability margins of both gain sets at 30 Hz and their map, tune on camera_30hz for
+#                    both objectives and their trade-off figure, and vision_30hz on
 #                    the rendered camera (MuJoCo's offscreen renderer, OpenCV's detector) with its video
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 #   make test-slurm  the README's Slurm job array on a single-node Slurm started for the test (tests/slurm/)
@@ -156,6 +157,18 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  --set controller.observer.depth=0.65 --out out/paper/margins/observer_30hz_depth0.65
 	@$(TIMED) "plot stability map" ./$(BUILD)/visforce plot --out out/paper --figures stability_map \
 	  out/paper/margins/paper_l2_gain_a out/paper/margins/paper_l2_gain_b out/paper/camera_rate_latency
+	@# Tuning camera_30hz for each objective (ρ <= analysis.rho_max, 0.9 by default), into tune/, and the
+	@# trade-off between the certified γ and the camera delay margin over both searches' points. Each
+	@# search is sequential (about 13 s of CPU at the default budget): the two run side by side.
+	@rm -rf out/paper/tune
+	@$(TIMED) "tune camera_30hz, objectives gamma (loop unknown) and delay_margin (loop known), side by side" \
+	  sh -c './$(BUILD)/visforce tune scenarios/camera_30hz.yaml --objective gamma --loop unknown \
+	    --out out/paper/tune/camera_30hz_gamma > out/paper/tune_gamma.log & gamma=$$!; \
+	  ./$(BUILD)/visforce tune scenarios/camera_30hz.yaml --objective delay_margin --loop known \
+	    --out out/paper/tune/camera_30hz_delay_margin || exit $$?; wait $$gamma || exit $$?; cat out/paper/tune_gamma.log; \
+	  rm -f out/paper/tune_gamma.log'
+	@$(TIMED) "plot tradeoff" ./$(BUILD)/visforce plot --out out/paper --figures tradeoff \
+	  out/paper/tune/camera_30hz_gamma out/paper/tune/camera_30hz_delay_margin
 	@# Figures (MuJoCo runs, when there are any, are drawn next to the analytic ones) and the report.
 	@$(TIMED) "plot Figs. 4, 5, passivity, torques, image plane" ./$(BUILD)/visforce plot --out out/paper \
 	  --figures xi,s,passivity,torques,image_plane out/paper/paper_stability $$(ls -d out/paper/paper_stability_mujoco 2>/dev/null)
