@@ -6,6 +6,8 @@
 #                    the rendered camera (MuJoCo's offscreen renderer, OpenCV's detector) with its video
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 #   make test-slurm  the README's Slurm job array on a single-node Slurm started for the test (tests/slurm/)
+# Each target installs the dependency groups it needs (scripts/install-deps.sh, docs/building.md);
+# make deps installs them all.
 # They use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
 BUILD ?= build
@@ -29,16 +31,20 @@ all: build
 deps:
 	@$(STAGE) deps bash scripts/install-deps.sh
 
+# deps-GROUP+GROUP...: those groups of scripts/install-deps.sh, e.g. deps-build+test.
+deps-%:
+	@$(STAGE) "deps: $(subst +, ,$*)" bash scripts/install-deps.sh $(subst +, ,$*)
+
 # The test executables at -O1 (VISFORCE_TEST_CXX_FLAGS), as in the sanitizer build: their bodies are
 # thin, the -O3 libraries do the work, and -O1 compiles them in a quarter to a third less time.
 $(BUILD)/CMakeCache.txt:
 	$(STAGE) "release: configure" cmake -S . -B $(BUILD) $(call generator,$(BUILD)) -DCMAKE_BUILD_TYPE=Release \
 	  -DVISFORCE_TEST_CXX_FLAGS=-O1 $(CMAKE_FLAGS)
 
-build: deps $(BUILD)/CMakeCache.txt
+build: deps-build+reproduce $(BUILD)/CMakeCache.txt
 	$(STAGE) "release: build" cmake --build $(BUILD) -j$(JOBS)
 
-test: build
+test: deps-build+test build
 	$(STAGE) "release: tests" ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
@@ -49,7 +55,7 @@ test: build
 # -O1 (VISFORCE_TEST_CXX_FLAGS): a quarter to a third less compile time each, the -O2 libraries
 # doing the tests' heavy work.
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
-test-sanitize: deps
+test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
@@ -62,7 +68,7 @@ test-sanitize: deps
 # the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
 # only them; without the Python package, for the same reason as above. A report fails its test.
 # Compiled with clang, linked with lld: it builds in half GCC's time and its runs are faster too.
-test-tsan: deps
+test-tsan: deps-build+test+sanitize
 	CC=clang CXX=clang++ $(STAGE) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
@@ -72,24 +78,24 @@ test-tsan: deps
 
 # The README's Slurm job array and merge (examples/slurm/) on a single-node Slurm started in a
 # temporary folder; needs only the command.
-test-slurm: deps $(BUILD)/CMakeCache.txt
+test-slurm: deps-build+slurm $(BUILD)/CMakeCache.txt
 	$(STAGE) "slurm: build" cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
 	VISFORCE_CLI=$(BUILD)/visforce $(STAGE) "slurm: test" bash tests/slurm/test_slurm.sh
 
 # Coverage-guided fuzzing (docs/fuzzing.md): the fuzz targets of fuzz/ built with clang, libFuzzer,
 # ASan and UBSan in FUZZ_BUILD, each run FUZZ_TIME seconds, JOBS at a time; fails on any finding.
-fuzz: deps
+fuzz: deps-build+fuzz
 	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
 	bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_TIME) $(JOBS)
 
 # CI's: each target FUZZ_SMOKE_TIME seconds from the committed corpus and the regression inputs, two at a
 # time (the campaign itself is make fuzz's).
-fuzz-smoke: deps
+fuzz-smoke: deps-build+fuzz
 	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
 	$(STAGE) "fuzz: run" bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_SMOKE_TIME) 2
 
 # Only the command it runs: the tests are `make test`'s.
-reproduce: deps $(BUILD)/CMakeCache.txt
+reproduce: deps-build+reproduce $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
 	@mkdir -p out/paper/report_data
 	@rm -f out/paper/report_data/timings.tsv
@@ -167,7 +173,7 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  out/paper/paper_stability out/paper/paper_l2_gain_a
 	@./$(BUILD)/visforce report out/paper --paper-notes docs/paper-notes.md
 
-bench: deps
+bench: deps-build+bench
 	cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVISFORCE_BUILD_BENCH=ON -DVISFORCE_BUILD_TESTS=OFF
 	cmake --build build-bench -j$(JOBS)
 	./build-bench/bench/visforce_bench --benchmark_out=bench/results.json --benchmark_out_format=json \

@@ -177,6 +177,9 @@ add_test(NAME architecture.layers
 add_test(NAME architecture.self_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
 set_tests_properties(architecture.layers architecture.self_test PROPERTIES LABELS architecture TIMEOUT 60)
+# scripts/install-deps.sh's groups: each package in exactly one, all their union (installs nothing).
+add_test(NAME scripts.install_deps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_install_deps.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.install_deps PROPERTIES LABELS scripts TIMEOUT 60)
 # The README's Slurm scripts are examples/slurm/'s files (make test-slurm runs those on Slurm).
 add_test(NAME slurm.readme_scripts
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_readme.py --root ${PROJECT_SOURCE_DIR})
