@@ -15,7 +15,28 @@ option(VISFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(VISFORCE_TSAN "Build with ThreadSanitizer; the tests are those of the parallel parts only" OFF)
 option(VISFORCE_INSTALL "Install the libraries, headers, CLI, CMake package and visforce.pc" ${PROJECT_IS_TOP_LEVEL})
 option(VISFORCE_FUZZ "Build the fuzz targets of fuzz/ (libFuzzer; needs clang)" OFF)
-option(VISFORCE_PYTHON "Build the Python package visforce when pybind11, Python 3's headers and numpy are found" ON)
+# The optional layers and the Python package (docs/building.md). An OFF one is not built, its
+# dependencies are not looked for, and visforce/config.hpp says so to the code that would use it.
+# The smallest build, all three OFF, is core, sim, analysis, io, run, sweep, report and the CLI.
+option(VISFORCE_WITH_MUJOCO "Build the mujoco layer: the MuJoCo plant and MJCF export (needs libmujoco-dev)" ON)
+# The rendered camera renders with MuJoCo, so its default follows VISFORCE_WITH_MUJOCO.
+option(VISFORCE_WITH_VISION
+  "Build the vision layer: the rendered camera (needs VISFORCE_WITH_MUJOCO, OpenCV, EGL and OSMesa)" ${VISFORCE_WITH_MUJOCO})
+# VISFORCE_PYTHON, the old name, is read once into VISFORCE_WITH_PYTHON and dropped from the cache,
+# so that a later -DVISFORCE_WITH_PYTHON is not overridden by a stale old one.
+if(DEFINED VISFORCE_PYTHON)
+  message(DEPRECATION "visforce: VISFORCE_PYTHON is deprecated, use VISFORCE_WITH_PYTHON "
+                      "(VISFORCE_WITH_PYTHON=${VISFORCE_PYTHON} taken from it)")
+  set(VISFORCE_WITH_PYTHON ${VISFORCE_PYTHON} CACHE BOOL
+      "Build the Python package visforce when pybind11, Python 3's headers and numpy are found" FORCE)
+  unset(VISFORCE_PYTHON CACHE)
+  unset(VISFORCE_PYTHON)
+endif()
+option(VISFORCE_WITH_PYTHON "Build the Python package visforce when pybind11, Python 3's headers and numpy are found" ON)
+if(VISFORCE_WITH_VISION AND NOT VISFORCE_WITH_MUJOCO)
+  message(FATAL_ERROR "visforce: VISFORCE_WITH_VISION=ON needs VISFORCE_WITH_MUJOCO=ON (the rendered camera renders "
+                      "with MuJoCo's offscreen renderer); configure with -DVISFORCE_WITH_VISION=OFF too, or with MuJoCo")
+endif()
 # Unity builds (docs/ci.md): each layer's, the CLI's, the Python module's and each test executable's
 # sources compiled a batch at a time, so that the heavy headers (Eigen, nlohmann-json, GoogleTest,
 # pybind11) are parsed and their templates compiled once per batch instead of once per file. OFF
@@ -32,9 +53,13 @@ find_package(TBB REQUIRED)
 # Debian ships NLopt's C and C++ configurations side by side; take the C++ one.
 find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
 # MuJoCo 2.2.2 (libmujoco-dev); its CMake config needs libqhull-dev to be installed.
-find_package(mujoco REQUIRED CONFIG)
+if(VISFORCE_WITH_MUJOCO)
+  find_package(mujoco REQUIRED CONFIG)
+endif()
 # OpenCV (core, imgproc, calib3d), EGL and OSMesa for the rendered camera (the vision layer).
-include(cmake/visforce_vision_deps.cmake)
+if(VISFORCE_WITH_VISION)
+  include(cmake/visforce_vision_deps.cmake)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VISFORCE_SANITIZE)
@@ -66,6 +91,17 @@ include(cmake/visforce_layer.cmake)
 include(cmake/visforce_package.cmake)
 
 configure_file(include/visforce/version.hpp.in ${PROJECT_BINARY_DIR}/generated/visforce/version.hpp @ONLY)
+# 1 or 0 for each optional layer: VISFORCE_HAS_MUJOCO, VISFORCE_HAS_VISION.
+foreach(layer IN ITEMS MUJOCO VISION)
+  if(VISFORCE_WITH_${layer})
+    set(VISFORCE_HAS_${layer} 1)
+  else()
+    set(VISFORCE_HAS_${layer} 0)
+  endif()
+endforeach()
+configure_file(include/visforce/config.hpp.in ${PROJECT_BINARY_DIR}/generated/visforce/config.hpp @ONLY)
+message(STATUS "visforce: VISFORCE_WITH_MUJOCO=${VISFORCE_WITH_MUJOCO} VISFORCE_WITH_VISION=${VISFORCE_WITH_VISION} "
+               "VISFORCE_WITH_PYTHON=${VISFORCE_WITH_PYTHON}")
 
 add_subdirectory(src)
 
@@ -82,7 +118,7 @@ visforce_unity(visforce_cli)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The Python package (python/), its own layer on the public API of all the others.
-if(VISFORCE_PYTHON)
+if(VISFORCE_WITH_PYTHON)
   include(cmake/visforce_python.cmake)
   if(VISFORCE_PYTHON_FOUND)
     add_subdirectory(python)

@@ -57,7 +57,7 @@ test: deps-build+test build
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
 test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
 	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -70,7 +70,7 @@ test-sanitize: deps-build+test+sanitize
 # Compiled with clang, linked with lld: it builds in half GCC's time and its runs are faster too.
 test-tsan: deps-build+test+sanitize
 	CC=clang CXX=clang++ $(STAGE) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 	$(STAGE) "tsan: build" cmake --build build-tsan -j$(JOBS)
 	TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \

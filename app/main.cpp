@@ -9,8 +9,11 @@
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/io/temp_files.hpp"
+#include "visforce/config.hpp"
 #include "visforce/version.hpp"
+#if VISFORCE_HAS_VISION
 #include "visforce/vision/gl_context.hpp"
+#endif
 
 namespace visforce::cli {
 
@@ -70,10 +73,12 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
+#if VISFORCE_HAS_VISION
   } catch (const visforce::RenderingUnavailable& e) {
     // No GL context for the rendered camera: the machine lacks what the scenario asks for.
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
+#endif
   } catch (const visforce::ScenarioError& e) {
     for (const auto& p : e.problems()) std::cerr << "error: " << p << "\n";
     return kBadInput;

@@ -71,9 +71,17 @@ function(visforce_install)
   install(TARGETS visforce EXPORT visforce-visforce)
   install(EXPORT visforce-visforce NAMESPACE visforce:: FILE visforce-visforce-targets.cmake
     DESTINATION ${VISFORCE_CMAKE_DIR})
+  # The public headers of the layers built: an optional layer left out (VISFORCE_WITH_MUJOCO,
+  # VISFORCE_WITH_VISION) installs no header, library or component.
+  set(unbuilt_headers "")
+  foreach(optional IN ITEMS mujoco vision)
+    if(NOT optional IN_LIST layers)
+      list(APPEND unbuilt_headers PATTERN ${optional} EXCLUDE)
+    endif()
+  endforeach()
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/visforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-    FILES_MATCHING PATTERN "*.hpp")
-  install(FILES ${PROJECT_BINARY_DIR}/generated/visforce/version.hpp
+    FILES_MATCHING PATTERN "*.hpp" ${unbuilt_headers})
+  install(FILES ${PROJECT_BINARY_DIR}/generated/visforce/version.hpp ${PROJECT_BINARY_DIR}/generated/visforce/config.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visforce)
   install(TARGETS visforce_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -85,7 +93,10 @@ function(visforce_install)
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/visforceConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/visforceConfig.cmake ${PROJECT_BINARY_DIR}/visforceConfigVersion.cmake
-    ${PROJECT_SOURCE_DIR}/cmake/visforce_vision_deps.cmake DESTINATION ${VISFORCE_CMAKE_DIR})
+    DESTINATION ${VISFORCE_CMAKE_DIR})
+  if("vision" IN_LIST layers)
+    install(FILES ${PROJECT_SOURCE_DIR}/cmake/visforce_vision_deps.cmake DESTINATION ${VISFORCE_CMAKE_DIR})
+  endif()
 
   # pkg-config: one package for the whole library. The layers are static, so a program links their
   # dependencies too: those are in Requires (and Libs, for MuJoCo, which has no .pc file), not in

@@ -43,7 +43,7 @@ case "${1:-}" in
     CC=clang CXX=clang++ CCACHE_BASEDIR=$PWD bash scripts/stage.sh "fuzz: configure" cmake -S . -B "$build" \
       $( [ -e "$build/CMakeCache.txt" ] || echo -G Ninja ) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DVISFORCE_FUZZ=ON -DVISFORCE_BUILD_TESTS=OFF \
-      -DVISFORCE_PYTHON=OFF -DVISFORCE_INSTALL=OFF -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld \
+      -DVISFORCE_WITH_PYTHON=OFF -DVISFORCE_INSTALL=OFF -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld \
       $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
     bash scripts/stage.sh "fuzz: build" cmake --build "$build" -j"${JOBS:-2}" --target fuzz_targets
     ;;

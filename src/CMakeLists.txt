@@ -1,10 +1,15 @@
 # The library, one target per layer, in the order they depend on each other (docs/architecture.md).
+# mujoco and vision are optional (VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION; docs/building.md).
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(io)
-add_subdirectory(mujoco)
-add_subdirectory(vision)
+if(VISFORCE_WITH_MUJOCO)
+  add_subdirectory(mujoco)
+endif()
+if(VISFORCE_WITH_VISION)
+  add_subdirectory(vision)
+endif()
 add_subdirectory(run)
 add_subdirectory(sweep)
 add_subdirectory(report)

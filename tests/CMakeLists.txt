@@ -51,6 +51,7 @@ set(VISFORCE_TESTS
   vision/test_target_detector
   vision/test_vision_allocation
   run/test_run_scenario
+  run/test_availability
   sweep/test_sweep_spec
   sweep/test_sweep
   sweep/test_sweep_journal
@@ -91,6 +92,14 @@ set(VISFORCE_TSAN_FILTER_analysis "Margins.DeterministicWhateverTheThreadCount:*
 set(VISFORCE_TSAN_FILTER_sweep "SweepTest.*")
 if(VISFORCE_TSAN)
   set(VISFORCE_TESTS ${VISFORCE_TSAN_TESTS})
+endif()
+# The optional layers' own tests only with the layers (docs/building.md); the tests of the other
+# layers that run the MuJoCo plant or the rendered camera skip those runs by visforce/config.hpp.
+if(NOT VISFORCE_WITH_MUJOCO)
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^mujoco/")
+endif()
+if(NOT VISFORCE_WITH_VISION)
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^vision/|^cli/test_cli_vision$")
 endif()
 
 # One executable per layer, test_<layer>, of the files above (those with executables of their own

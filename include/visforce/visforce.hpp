@@ -2,6 +2,7 @@
 // Every public header of visforce, layer by layer. Link visforce::visforce (or the layers used).
 
 #include "visforce/version.hpp"  // kVersion
+#include "visforce/config.hpp"   // VISFORCE_HAS_MUJOCO, VISFORCE_HAS_VISION: the optional layers built
 
 // core: the paper's model and control law (Eigen alone).
 #include "visforce/core/types.hpp"               // Vec2, Mat2, R(θ) of (7)
@@ -36,10 +37,13 @@
 #include "visforce/io/output.hpp"         // trajectory.csv, summary.json
 #include "visforce/io/run_data.hpp"       // load_run(), read_csv()
 
-// mujoco: the MuJoCo plant (MuJoCo itself stays private).
+// mujoco: the MuJoCo plant (MuJoCo itself stays private); built with VISFORCE_WITH_MUJOCO.
+#if VISFORCE_HAS_MUJOCO
 #include "visforce/mujoco/mujoco_plant.hpp"  // MJCF export, MuJoCo closed loop
+#endif
 
 // run: the one entry that picks the plant.
+#include "visforce/run/availability.hpp"  // require_built_layers()
 #include "visforce/run/run_scenario.hpp"  // run_scenario()
 #include "visforce/run/write_run.hpp"     // write_run(): the files of `visforce run`
 

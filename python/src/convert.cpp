@@ -4,11 +4,24 @@
 #include <stdexcept>
 
 #include "bindings.hpp"
+#include "visforce/config.hpp"
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
+#if VISFORCE_HAS_VISION
 #include "visforce/vision/gl_context.hpp"
+#endif
 
 namespace visforce::python {
+
+#if !VISFORCE_HAS_VISION
+// The package has visforce.RenderingUnavailable in every build; without the vision layer nothing
+// raises it (run_scenario refuses camera.source = rendered first), and this stands in for its type.
+class RenderingUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+#endif
+
 namespace {
 
 // A Python value as YAML flow text, for an override's VALUE: numbers as Python's repr (the shortest

@@ -4,10 +4,16 @@
 #include <stdexcept>
 #include <utility>
 
+#include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
-#include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/run/availability.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
+#if VISFORCE_HAS_MUJOCO
+#include "visforce/mujoco/mujoco_plant.hpp"
+#endif
+#if VISFORCE_HAS_VISION
 #include "visforce/vision/rendered_camera.hpp"
+#endif
 
 namespace visforce {
 
@@ -18,22 +24,30 @@ RunResult run_scenario(const Scenario& sc) {
     throw std::invalid_argument("camera.source = rendered: needs a `sensing` section (frames are rendered at "
                                 "sensing.camera.rate)");
   }
+  require_built_layers(sc);
   // The rendered camera's frames: one camera per run, so the MuJoCo run and its analytic twin each
   // render from their own state. Both are made before either run, so a missing GL context fails
-  // before any simulation.
+  // before any simulation. Without the layers, require_built_layers has refused what needs them.
+  FrameSource* source = nullptr;
+  [[maybe_unused]] FrameSource* twin_source = nullptr;
+#if VISFORCE_HAS_VISION
   std::optional<RenderedCamera> camera, twin;
   if (rendered) {
     const GlBackend backend = gl_backend_from_environment();
     camera.emplace(sc, backend);
     if (sc.plant_kind == SimulationPlant::mujoco) twin.emplace(sc, backend);
   }
-  FrameSource* source = camera ? &*camera : nullptr;
+  if (camera) source = &*camera;
+  if (twin) twin_source = &*twin;
+#endif
   switch (sc.plant_kind) {
     case SimulationPlant::mujoco: {
-      MujocoRun run = run_on_mujoco(sc, source, twin ? &*twin : nullptr);
+#if VISFORCE_HAS_MUJOCO
+      MujocoRun run = run_on_mujoco(sc, source, twin_source);
       out.simulation = std::move(run.result);
       out.summary = std::move(run.summary);
       out.analytic = std::move(run.analytic);
+#endif
       break;
     }
     case SimulationPlant::analytic: {
@@ -43,12 +57,14 @@ RunResult run_scenario(const Scenario& sc) {
       break;
     }
   }
+#if VISFORCE_HAS_VISION
   if (camera) {
     const GlContext& gl = camera->renderer().context();
     nlohmann::ordered_json cam = camera_summary(sc, out.simulation, to_string(gl.backend()), gl.renderer());
     if (out.analytic) cam["analytic_detection"] = detection_summary(out.analytic->camera_frames);
     insert_before_events(out.summary, "camera", std::move(cam));
   }
+#endif
   return out;
 }
 

@@ -2,8 +2,11 @@
 
 #include <system_error>
 
+#include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
+#if VISFORCE_HAS_VISION
 #include "visforce/vision/camera_video.hpp"
+#endif
 
 namespace visforce {
 
@@ -13,7 +16,11 @@ void write_run(const Scenario& sc, const RunResult& run, const std::filesystem::
   std::filesystem::create_directories(dir);
   if (sc.vision.source == CameraSource::rendered) {
     try {
+#if VISFORCE_HAS_VISION
       if (!r.camera_frames.empty()) write_camera_video(sc, r.camera_frames, dir, save_frames);
+#else
+      (void)save_frames;  // no rendered run without the vision layer: run_scenario refuses it
+#endif
     } catch (...) {
       std::error_code ec;
       if (new_dir) std::filesystem::remove_all(dir, ec);

@@ -30,10 +30,17 @@ DEPS = {
 }
 # Private headers another layer may include: the one number printer.
 SHARED_PRIVATE = {"core"}
-# Public headers outside the layers: the generated version (no dependencies, usable by all) and
-# the umbrella (every layer, so for users of the library only).
+# Public headers outside the layers: the generated version and configuration (no dependencies,
+# usable by all) and the umbrella (every layer, so for users of the library only).
 VERSION_HEADER = "visforce/version.hpp"
+CONFIG_HEADER = "visforce/config.hpp"
+GENERATED_HEADERS = (VERSION_HEADER, CONFIG_HEADER)
 UMBRELLA_HEADER = "visforce/visforce.hpp"
+# The optional layers (CMake's VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION): outside its own layer,
+# a header of one is included only under `#if VISFORCE_HAS_<LAYER>`, so that a build without it
+# compiles. vision, built only with mujoco (a configure error otherwise), includes mujoco freely.
+OPTIONAL_LAYERS = {"mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION"}
+CONDITIONAL_RE = re.compile(r"^\s*#\s*(if|ifdef|ifndef|elif|else|endif)\b\s*(.*?)\s*$")
 
 SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in"}
 INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
@@ -85,7 +92,7 @@ def classify(root, path):
         return "python", None
     if parts[0] == "include":
         inner = "/".join(parts[1:])
-        if inner in (VERSION_HEADER, VERSION_HEADER + ".in"):
+        if inner in GENERATED_HEADERS or inner in (h + ".in" for h in GENERATED_HEADERS):
             return "version", None
         if inner == UMBRELLA_HEADER:
             return "umbrella", None
@@ -114,7 +121,7 @@ def check_include(root, path, kind, layer, delim, header):
     own = [layer] if layer else []
     allowed_layers = own + DEPS.get(layer, []) if kind in ("public", "source") else []
 
-    if header == VERSION_HEADER:
+    if header in GENERATED_HEADERS:
         return None
     if header == UMBRELLA_HEADER:
         return None if kind == "app" else "the umbrella header only outside the library (app/, users)"
@@ -171,13 +178,29 @@ def check_tree(root, out, stats=None):
             count += 1
             continue
         text = strip_comments(path.read_text(encoding="utf-8"))
+        guards = []  # the open #if conditions, an #else or #elif branch as None
         for number, line in enumerate(text.splitlines(), start=1):
+            conditional = CONDITIONAL_RE.match(line)
+            if conditional:
+                directive, condition = conditional.groups()
+                if directive in ("if", "ifdef", "ifndef"):
+                    guards.append(condition if directive == "if" else None)
+                elif directive in ("elif", "else") and guards:
+                    guards[-1] = None
+                elif directive == "endif" and guards:
+                    guards.pop()
+                continue
             match = INCLUDE_RE.match(line)
             if not match:
                 continue
             delim, header = match.groups()
             includes += 1
             broken = check_include(root, path, kind, layer, delim, header)
+            target = header.split("/")
+            if (not broken and len(target) >= 3 and target[0] == "visforce" and target[1] in OPTIONAL_LAYERS
+                    and layer not in OPTIONAL_LAYERS and OPTIONAL_LAYERS[target[1]] not in guards):
+                broken = (f"the {target[1]} layer is optional: include it under "
+                          f"#if {OPTIONAL_LAYERS[target[1]]} (visforce/config.hpp)")
             if broken:
                 shown = f"<{header}>" if delim == "<" else f'"{header}"'
                 print(f"{rel}:{number}: {shown}: {broken}", file=out)
@@ -209,6 +232,10 @@ CLEAN_TREE = {
     "python/src/bindings.hpp": "#include <pybind11/pybind11.h>\n#include <nlohmann/json.hpp>\n",
     "python/src/run.cpp": '#include "bindings.hpp"\n#include <oneapi/tbb/parallel_for.h>\n'
                           '#include "visforce/run/run_scenario.hpp"\n',
+    "include/visforce/config.hpp.in": "#pragma once\n",
+    "include/visforce/mujoco/plant.hpp": '#include "visforce/io/output.hpp"\n',
+    "src/run/run.cpp": '#include "visforce/config.hpp"\n#if VISFORCE_HAS_MUJOCO\n#include "visforce/mujoco/plant.hpp"\n'
+                       '#endif\n',
 }
 
 # One bad file each: (path, text, a word the rule printed must contain).
@@ -236,6 +263,10 @@ BAD_CASES = [
     ("src/widgets/bad.cpp", "#include <string>\n", "outside src/<layer>/"),
     ("src/io/bad.cpp", '  #  include   "visforce/report/plot.hpp"  // spaced\n', "not report"),
     ("src/io/bad.cpp", 'const char* g = "runs/*.csv";\n#include "visforce/report/plot.hpp"\n', "not report"),
+    ("src/run/bad.cpp", '#include "visforce/mujoco/plant.hpp"\n', "#if VISFORCE_HAS_MUJOCO"),
+    ("app/bad.cpp", '#if VISFORCE_HAS_MUJOCO\n#else\n#include "visforce/mujoco/plant.hpp"\n#endif\n',
+     "#if VISFORCE_HAS_MUJOCO"),
+    ("include/visforce/config.hpp.in", '#include "visforce/core/types.hpp"\n', "includes nothing"),
 ]
 
 

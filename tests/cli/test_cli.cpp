@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
+#include "visforce/config.hpp"
 
 namespace {
 
@@ -20,6 +21,15 @@ TEST_P(CliScenario, RunsAndWritesCompleteOutput) {
   const std::string name = GetParam();
   const std::string file = scenario_path(name);
   const CliResult r = run({"run", file, "--out", "res"});
+  if (!VISFORCE_HAS_VISION && visforce::load_scenario_file(file).vision.source == visforce::CameraSource::rendered) {
+    // A build without the vision layer refuses a rendered camera and writes nothing.
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("camera.source = rendered: needs visforce built with VISFORCE_WITH_VISION=ON"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(work() / "res"));
+    return;
+  }
   ASSERT_EQ(r.status, 0) << r.err;
   const fs::path dir = work() / "res";
   ASSERT_TRUE(fs::exists(dir / "trajectory.csv"));

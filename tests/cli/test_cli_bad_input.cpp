@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
+#include "visforce/config.hpp"
 
 namespace {
 
@@ -75,6 +76,17 @@ const BadInvocation kBadInvocations[] = {
      "camera.source = rendered: needs a `sensing` section"},
     {"rendered_image_too_small", {"run", "@S/vision_30hz.yaml", "--out", "res", "--set", "camera.image_size=[8,8]"},
      "camera.image_size[0] = 8: must be in [16, 4096] px"},
+#if !VISFORCE_HAS_MUJOCO
+    // A build without the mujoco layer refuses what needs it, naming the key, the value and the option.
+    {"mujoco_not_built", {"run", "@S/paper_stability.yaml", "--out", "res", "--set", "simulation.plant=mujoco"},
+     "simulation.plant = mujoco: needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)"},
+    {"export_mjcf_not_built", {"export-mjcf", "@S/paper_stability.yaml", "-o", "res"},
+     "export-mjcf: needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)"},
+#endif
+#if !VISFORCE_HAS_VISION
+    {"rendered_not_built", {"run", "@S/vision_30hz.yaml", "--out", "res"},
+     "camera.source = rendered: needs visforce built with VISFORCE_WITH_VISION=ON (this build has it OFF)"},
+#endif
     {"validate_missing_file", {"validate", "nofile.yaml"}, "nofile.yaml"},
     {"validate_malformed", {"validate", "malformed.yaml"}, "not valid YAML"},
     // The certificates are of the analytic model: on the MuJoCo plant they are refused, never silently analytic.

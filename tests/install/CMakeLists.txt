@@ -6,6 +6,14 @@ if(VISFORCE_SANITIZE)
 endif()
 get_property(layer_targets GLOBAL PROPERTY VISFORCE_LAYERS)
 list(JOIN layer_targets "," layer_targets)  # one argument of the command
+set(unbuilt_layers "")
+foreach(layer IN ITEMS mujoco vision)
+  string(TOUPPER ${layer} option)
+  if(NOT VISFORCE_WITH_${option})
+    list(APPEND unbuilt_layers ${layer})
+  endif()
+endforeach()
+list(JOIN unbuilt_layers "," unbuilt_layers)
 set(python_args "")
 if(TARGET visforce_python AND NOT IS_ABSOLUTE "${VISFORCE_PYTHON_INSTALL_DIR}")
   set(python_args -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${VISFORCE_PYTHON_INSTALL_DIR})
@@ -22,6 +30,7 @@ add_test(NAME install.examples
     -DCXX_FLAGS=${install_test_flags}
     -DVERSION=${PROJECT_VERSION}
     -DLAYER_TARGETS=${layer_targets}
+    -DUNBUILT_LAYERS=${unbuilt_layers}
     ${python_args}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_examples.cmake)
 set_tests_properties(install.examples PROPERTIES LABELS install TIMEOUT 600 COST 1000)

@@ -1,5 +1,6 @@
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DLIBDIR=... -DINCLUDEDIR=... -DBINDIR=...
-#       -DCXX=... -DCXX_FLAGS=... -DVERSION=... -DLAYER_TARGETS=a,b,... [-DPYTHON=... -DPYTHON_DIR=...]
+#       -DCXX=... -DCXX_FLAGS=... -DVERSION=... -DLAYER_TARGETS=a,b,... [-DUNBUILT_LAYERS=mujoco,vision]
+#       [-DPYTHON=... -DPYTHON_DIR=...]
 #       -P install_examples.cmake
 # Installs the build into WORK_DIR/prefix, checks what is there, builds examples/ against that
 # prefix alone (with CMake, once with find_package(visforce COMPONENTS core) and nothing but Eigen,
@@ -138,8 +139,37 @@ find_package(visforce ${VERSION} REQUIRED)
 add_executable(umbrella umbrella.cpp)
 target_link_libraries(umbrella PRIVATE visforce::visforce)
 ")
-checked_build(${umbrella} ${umbrella}/build)
+# Without the optional layers (UNBUILT_LAYERS), the packages only they need are made unfindable: the
+# umbrella must not ask for them.
+string(REPLACE "," ";" unbuilt_layers "${UNBUILT_LAYERS}")
+set(unbuilt_packages "")
+if("mujoco" IN_LIST unbuilt_layers)
+  list(APPEND unbuilt_packages -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON)
+endif()
+checked_build(${umbrella} ${umbrella}/build ${unbuilt_packages})
 run(COMMAND ${umbrella}/build/umbrella)
+
+# An optional layer the build left out is no component: find_package(visforce COMPONENTS <layer>)
+# fails, naming it, and none of its headers or its library is installed.
+foreach(layer IN LISTS unbuilt_layers)
+  if(EXISTS ${prefix}/${INCLUDEDIR}/visforce/${layer} OR EXISTS ${prefix}/${LIBDIR}/libvisforce_${layer}.a)
+    fail("the ${layer} layer was not built, yet `cmake --install` installed its headers or library")
+  endif()
+  set(wants ${WORK_DIR}/wants-${layer})
+  file(MAKE_DIRECTORY ${wants})
+  file(WRITE ${wants}/CMakeLists.txt "cmake_minimum_required(VERSION 3.25)
+project(wants_${layer} LANGUAGES CXX)
+find_package(visforce ${VERSION} REQUIRED COMPONENTS ${layer})
+")
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${wants} -B ${wants}/build ${cmake_options}
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(status EQUAL 0)
+    fail("find_package(visforce COMPONENTS ${layer}) succeeded on a build without the ${layer} layer")
+  endif()
+  if(NOT err MATCHES "no component ${layer}: ")
+    fail("find_package(visforce COMPONENTS ${layer}) failed without naming the component:\n${err}")
+  endif()
+endforeach()
 
 # 4. Example 1: the force converges to the desired force, the image error to zero. The rest point of
 # the sampled loop is exactly F_x = F_dx, c_y = c_dy (at rest the held τ gives
@@ -168,7 +198,11 @@ endforeach()
 # last bit (%.17g on both sides: the example prints it so and CMake's JSON reader reads so), the
 # same number of samples and the same status.
 set(scenario ${SOURCE_DIR}/scenarios/paper_stability.yaml)
-foreach(plant IN ITEMS analytic mujoco)
+set(plants analytic)
+if(NOT "mujoco" IN_LIST unbuilt_layers)
+  list(APPEND plants mujoco)
+endif()
+foreach(plant IN LISTS plants)
   set(override simulation.plant=${plant})
   run(COMMAND ${prefix}/${BINDIR}/visforce run ${scenario} --set ${override} --out ${WORK_DIR}/run_${plant})
   file(READ ${WORK_DIR}/run_${plant}/summary.json summary)

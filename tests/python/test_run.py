@@ -12,6 +12,12 @@ import pytest
 import visforce
 from conftest import read_csv_exact, read_json, run_cli
 
+# The optional layers of the build under test (tests/python/CMakeLists.txt sets these).
+needs_mujoco = pytest.mark.skipif(os.environ.get("VISFORCE_WITH_MUJOCO", "ON") != "ON",
+                                  reason="built without the mujoco layer (VISFORCE_WITH_MUJOCO=OFF)")
+needs_vision = pytest.mark.skipif(os.environ.get("VISFORCE_WITH_VISION", "ON") != "ON",
+                                  reason="built without the vision layer (VISFORCE_WITH_VISION=OFF)")
+
 # The paper's three scenarios and a sampled-data one (1 kHz controller, 30 Hz camera with latency).
 PARITY = ["paper_stability", "paper_l2_gain_a", "paper_l2_gain_b", "camera_30hz"]
 
@@ -69,6 +75,7 @@ def test_a_write_that_fails_is_an_oserror_naming_the_file_and_leaves_nothing(sce
     assert [p.name for p in out.iterdir()] == []
 
 
+@needs_mujoco
 def test_the_mujoco_plant_from_python_equals_the_command_lines(scenarios, tmp_path):
     path = scenarios / "paper_stability.yaml"
     overrides = {"simulation.plant": "mujoco", "simulation.duration": 2.0}
@@ -124,6 +131,7 @@ def test_a_failing_assumption_is_a_status_not_an_exception(scenarios):
     assert run.events == run.summary["events"]
 
 
+@needs_vision
 def test_no_gl_context_raises_rendering_unavailable_from_run_and_run_many(scenarios):
     # In a process of its own: the GL backend is chosen once per process. run_many raises the
     # failure of its second scenario after the others have run.

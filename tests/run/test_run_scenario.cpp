@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "visforce/config.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
 
@@ -32,6 +33,7 @@ TEST(RunScenario, TheAnalyticPlantIsTheClosedLoopIntegrated) {
 }
 
 TEST(RunScenario, TheMujocoPlantIsMujoco) {
+  if (!VISFORCE_HAS_MUJOCO) GTEST_SKIP() << "built without the mujoco layer (test_availability checks the refusal)";
   const Scenario sc = gain_a("mujoco");
   const RunResult r = run_scenario(sc);
   // MuJoCo takes one step per time step: 0.2 s / 1e-4 s, the output grid and the target's
@@ -53,6 +55,7 @@ TEST(RunScenario, TheMujocoPlantIsMujoco) {
 }
 
 TEST(RunScenario, AWallTheMujocoPlantCannotBuildIsRefused) {
+  if (!VISFORCE_HAS_MUJOCO) GTEST_SKIP() << "built without the mujoco layer (test_availability checks the refusal)";
   Scenario sc = gain_a("mujoco");
   sc.plant.wall.stiffness[1] = 100.0;  // a tangential stiffness: no frictionless contact gives it
   try {

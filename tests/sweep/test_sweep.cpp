@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep_fixture.hpp"
+#include "visforce/config.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/sweep/sweep.hpp"
 
@@ -168,6 +169,18 @@ TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
   const fs::path f = write_sweep("base: " + kGainA +
                                  "\ngrid:\n  simulation.duration: [0.5]\n  simulation.plant: [analytic, mujoco]\n");
   ASSERT_EQ(run({"sweep", f.string(), "--out", "p", "--threads", "2"}), 0) << err_;
+  if (!VISFORCE_HAS_MUJOCO) {
+    // Without the mujoco layer the MuJoCo row is refused by name and option; the analytic row runs.
+    const auto rows = lines(read_text(root() / "p/sweep.csv"));
+    ASSERT_EQ(rows.size(), 3u);
+    const CsvRow analytic(rows[0], rows[1]), mujoco(rows[0], rows[2]);
+    EXPECT_EQ(analytic["status"], "ok") << rows[1];
+    EXPECT_EQ(mujoco["status"], "invalid") << rows[2];
+    EXPECT_NE(mujoco["message"].find("simulation.plant = mujoco: needs visforce built with VISFORCE_WITH_MUJOCO=ON"),
+              std::string::npos)
+        << rows[2];
+    return;
+  }
   const auto rows = lines(read_text(root() / "p/sweep.csv"));
   ASSERT_EQ(rows.size(), 3u);
   const CsvRow analytic(rows[0], rows[1]), mujoco(rows[0], rows[2]);
@@ -199,6 +212,7 @@ TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
 }
 
 TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
+  if (!VISFORCE_HAS_MUJOCO) GTEST_SKIP() << "built without the mujoco layer";
   const std::string grid = "base: " + kGainA + "\ncertify: true\ngrid:\n  simulation.duration: [0.3]\n  simulation.plant: ";
   const fs::path both = write_sweep(grid + "[analytic, mujoco]\n", "both.yaml");
   const fs::path alone = write_sweep(grid + "[analytic]\n", "alone.yaml");
@@ -227,6 +241,7 @@ TEST_F(SweepTest, CertifyOnAMujocoRowNeitherCrashesNorTouchesTheAnalyticRows) {
 // Rendered cameras on the sweep's worker threads: each run makes, uses and frees its own GL context
 // and MuJoCo renderer while another run renders (make test-tsan runs this under ThreadSanitizer).
 TEST_F(SweepTest, ARenderedSweepIsTheSameOnOneAndTwoThreads) {
+  if (!VISFORCE_HAS_VISION) GTEST_SKIP() << "built without the vision layer";
   // vision_30hz cut to 0.2 s (7 frames) at 160 x 120, 4 runs: most of the time is each run's set-up.
   const fs::path f = write_sweep("base: " + std::string(VISFORCE_SOURCE_DIR) + "/scenarios/vision_30hz.yaml\n" +
                                  "seed: 5\ngrid:\n  simulation.duration: [0.2]\n  simulation.output_rate: [100]\n"
