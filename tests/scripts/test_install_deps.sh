@@ -28,8 +28,11 @@ cmp -s "$work/all" "$work/none" || fail "no argument is not all"
 [ "$(sort -u "$work/all" | wc -l)" -eq "$(wc -l < "$work/all")" ] || fail "--list all lists a package twice"
 grep -qx libmujoco-dev "$work/all" || fail "all lacks libmujoco-dev"
 # A group brings the groups it needs: fuzz brings clang (sanitize's), test brings chromium (browser's).
-bash "$script" --list fuzz | grep -qx clang || fail "fuzz does not bring clang"
-bash "$script" --list test | grep -qx chromium || fail "test does not bring chromium"
+# (Lists read whole first: grep -q stopping early would break the pipe under pipefail.)
+bash "$script" --list fuzz > "$work/fuzz"
+bash "$script" --list test > "$work/test"
+grep -qx clang "$work/fuzz" || fail "fuzz does not bring clang"
+grep -qx chromium "$work/test" || fail "test does not bring chromium"
 
 # An unknown group: exit 2, the groups named, nothing installed.
 status=0
