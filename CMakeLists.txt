@@ -137,8 +137,9 @@ if(VISFORCE_BUILD_TESTS)
 endif()
 # Not with VISFORCE_TSAN, whose build is the parallel parts' tests alone (tests/CMakeLists.txt), nor
 # with VISFORCE_SANITIZE: the replays' inputs run under ASan and UBSan in make fuzz-smoke, whose
-# every target first runs its whole corpus and regression inputs (docs/ci.md).
-if(VISFORCE_FUZZ OR (VISFORCE_BUILD_TESTS AND NOT VISFORCE_TSAN AND NOT VISFORCE_SANITIZE))
+# every target first runs its whole corpus and regression inputs (docs/ci.md). Nor with a selection
+# of the tests (VISFORCE_TEST_LAYERS, tests/CMakeLists.txt), which leaves them to the whole suite.
+if(VISFORCE_FUZZ OR (VISFORCE_BUILD_TESTS AND NOT VISFORCE_TSAN AND NOT VISFORCE_SANITIZE AND NOT VISFORCE_TEST_LAYERS))
   add_subdirectory(fuzz)
 endif()
 if(VISFORCE_BUILD_BENCH)

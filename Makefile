@@ -6,6 +6,8 @@
 #                    the rendered camera (MuJoCo's offscreen renderer, OpenCV's detector) with its video
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 #   make test-slurm  the README's Slurm job array on a single-node Slurm started for the test (tests/slurm/)
+#   make test-minimal the smallest configuration (no MuJoCo, no rendered camera, no Python package) in
+#                    build-minimal/, its tests through ctest (docs/building.md)
 # Each target installs the dependency groups it needs (scripts/install-deps.sh, docs/building.md);
 # make deps installs them all.
 # They use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
@@ -24,7 +26,7 @@ FUZZ_TIME  ?= 300
 FUZZ_SMOKE_TIME ?= 15
 FUZZ_BUILD ?= build-fuzz
 
-.PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce bench clean
+.PHONY: all deps build test test-sanitize test-tsan test-slurm test-minimal fuzz fuzz-smoke reproduce bench clean
 
 all: build
 
@@ -81,6 +83,20 @@ test-tsan: deps-build+test+sanitize
 test-slurm: deps-build+slurm $(BUILD)/CMakeCache.txt
 	$(STAGE) "slurm: build" cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
 	VISFORCE_CLI=$(BUILD)/visforce $(STAGE) "slurm: test" bash tests/slurm/test_slurm.sh
+
+# The smallest configuration (docs/building.md): core, sim, analysis, io, run, sweep, report and the
+# command, without the mujoco and vision layers or the Python package, in build-minimal/. MuJoCo and
+# pybind11 are made unfindable, so that the configure fails if anything still asks for them. Its tests
+# are those whose code differs there (run, cli, sweep: the refusals, the plants and cameras left out)
+# and the installed package's; the other layers compile to the same code as in make test's build,
+# whose tests they keep (the whole minimal suite built 3.7 times as long, docs/ci.md).
+MINIMAL_FLAGS = -DVISFORCE_WITH_MUJOCO=OFF -DVISFORCE_WITH_VISION=OFF -DVISFORCE_WITH_PYTHON=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON -DVISFORCE_TEST_LAYERS=run,cli,sweep
+test-minimal: deps-build+test
+	$(STAGE) "minimal: configure" cmake -S . -B build-minimal $(call generator,build-minimal) -DCMAKE_BUILD_TYPE=Release \
+	  -DVISFORCE_TEST_CXX_FLAGS=-O1 $(MINIMAL_FLAGS) $(CMAKE_FLAGS)
+	$(STAGE) "minimal: build" cmake --build build-minimal -j$(JOBS)
+	$(STAGE) "minimal: tests" ctest --test-dir build-minimal --output-on-failure -j$(JOBS)
 
 # Coverage-guided fuzzing (docs/fuzzing.md): the fuzz targets of fuzz/ built with clang, libFuzzer,
 # ASan and UBSan in FUZZ_BUILD, each run FUZZ_TIME seconds, JOBS at a time; fails on any finding.
@@ -189,4 +205,4 @@ bench: deps-build+bench
 	  bench/python/bench_run.py bench/results.json
 
 clean:
-	rm -rf $(BUILD) build-sanitize build-tsan build-bench $(FUZZ_BUILD) out
+	rm -rf $(BUILD) build-sanitize build-tsan build-minimal build-bench $(FUZZ_BUILD) out

@@ -101,6 +101,20 @@ endif()
 if(NOT VISFORCE_WITH_VISION)
   list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^vision/|^cli/test_cli_vision$")
 endif()
+# Only the test folders named (make test-minimal's: the tests whose code differs without the optional
+# layers; docs/building.md). Empty: all of them.
+set(VISFORCE_TEST_LAYERS "" CACHE STRING "The folders of tests/ to build, e.g. run,cli,sweep (empty: all)")
+if(VISFORCE_TEST_LAYERS)
+  string(REPLACE "," ";" test_layers "${VISFORCE_TEST_LAYERS}")
+  set(selected "")
+  foreach(path IN LISTS VISFORCE_TESTS)
+    string(REGEX REPLACE "/.*" "" layer ${path})
+    if(layer IN_LIST test_layers)
+      list(APPEND selected ${path})
+    endif()
+  endforeach()
+  set(VISFORCE_TESTS ${selected})
+endif()
 
 # One executable per layer, test_<layer>, of the files above (those with executables of their own
 # apart, named as their file): each links the whole library and GoogleTest once, not once per file.
