@@ -7,6 +7,10 @@
 #                    the rendered camera (MuJoCo's offscreen renderer, OpenCV's detector) with its video
 #   make test        install missing dependencies, build everything (tests too), run the suite through ctest
 #   make test-slurm  the README's Slurm job array on a single-node Slurm started for the test (tests/slurm/)
+#   make test-minimal the smallest configuration (no MuJoCo, no rendered camera, no Python package) in
+#                    build-minimal/, its tests through ctest (docs/building.md)
+# Each target installs the dependency groups it needs (scripts/install-deps.sh, docs/building.md);
+# make deps installs them all.
 # They use the build folder (BUILD, default build/): `make test` after `make reproduce` adds the tests.
 JOBS  ?= 2
 BUILD ?= build
@@ -25,12 +29,16 @@ FUZZ_TIME  ?= 300
 FUZZ_SMOKE_TIME ?= 15
 FUZZ_BUILD ?= build-fuzz
 
-.PHONY: all deps build test test-sanitize test-tsan test-slurm fuzz fuzz-smoke reproduce images docs test-docs bench clean
+.PHONY: all deps build test test-sanitize test-tsan test-slurm test-minimal fuzz fuzz-smoke reproduce images docs test-docs bench clean
 
 all: build
 
 deps:
 	@$(STAGE) deps bash scripts/install-deps.sh
+
+# deps-GROUP+GROUP...: those groups of scripts/install-deps.sh, e.g. deps-build+test.
+deps-%:
+	@$(STAGE) "deps: $(subst +, ,$*)" bash scripts/install-deps.sh $(subst +, ,$*)
 
 # The test executables at -O1 (VISFORCE_TEST_CXX_FLAGS), as in the sanitizer build: their bodies are
 # thin, the -O3 libraries do the work, and -O1 compiles them in a quarter to a third less time.
@@ -38,10 +46,10 @@ $(BUILD)/CMakeCache.txt:
 	$(STAGE) "release: configure" cmake -S . -B $(BUILD) $(call generator,$(BUILD)) -DCMAKE_BUILD_TYPE=Release \
 	  -DVISFORCE_TEST_CXX_FLAGS=-O1 $(CMAKE_FLAGS)
 
-build: deps $(BUILD)/CMakeCache.txt
+build: deps-build+reproduce $(BUILD)/CMakeCache.txt
 	$(STAGE) "release: build" cmake --build $(BUILD) -j$(JOBS)
 
-test: build
+test: deps-build+test build
 	$(STAGE) "release: tests" ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
@@ -52,9 +60,9 @@ test: build
 # -O1 (VISFORCE_TEST_CXX_FLAGS): a quarter to a third less compile time each, the -O2 libraries
 # doing the tests' heavy work.
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
-test-sanitize: deps
+test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1
 	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -65,9 +73,9 @@ test-sanitize: deps
 # the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
 # only them; without the Python package, for the same reason as above. A report fails its test.
 # Compiled with clang, linked with lld: it builds in half GCC's time and its runs are faster too.
-test-tsan: deps
+test-tsan: deps-build+test+sanitize
 	CC=clang CXX=clang++ $(STAGE) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_PYTHON=OFF $(LLD_FLAGS) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 	$(STAGE) "tsan: build" cmake --build build-tsan -j$(JOBS)
 	TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \
@@ -75,24 +83,38 @@ test-tsan: deps
 
 # The README's Slurm job array and merge (examples/slurm/) on a single-node Slurm started in a
 # temporary folder; needs only the command.
-test-slurm: deps $(BUILD)/CMakeCache.txt
+test-slurm: deps-build+slurm $(BUILD)/CMakeCache.txt
 	$(STAGE) "slurm: build" cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
 	VISFORCE_CLI=$(BUILD)/visforce $(STAGE) "slurm: test" bash tests/slurm/test_slurm.sh
 
+# The smallest configuration (docs/building.md): core, sim, analysis, io, run, sweep, report and the
+# command, without the mujoco and vision layers or the Python package, in build-minimal/. MuJoCo and
+# pybind11 are made unfindable, so that the configure fails if anything still asks for them. Its tests
+# are those whose code differs there (run, cli, sweep: the refusals, the plants and cameras left out)
+# and the installed package's; the other layers compile to the same code as in make test's build,
+# whose tests they keep (the whole minimal suite built 3.7 times as long, docs/ci.md).
+MINIMAL_FLAGS = -DVISFORCE_WITH_MUJOCO=OFF -DVISFORCE_WITH_VISION=OFF -DVISFORCE_WITH_PYTHON=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON -DVISFORCE_TEST_LAYERS=run,cli,sweep
+test-minimal: deps-build+test
+	$(STAGE) "minimal: configure" cmake -S . -B build-minimal $(call generator,build-minimal) -DCMAKE_BUILD_TYPE=Release \
+	  -DVISFORCE_TEST_CXX_FLAGS=-O1 $(MINIMAL_FLAGS) $(CMAKE_FLAGS)
+	$(STAGE) "minimal: build" cmake --build build-minimal -j$(JOBS)
+	$(STAGE) "minimal: tests" ctest --test-dir build-minimal --output-on-failure -j$(JOBS)
+
 # Coverage-guided fuzzing (docs/fuzzing.md): the fuzz targets of fuzz/ built with clang, libFuzzer,
 # ASan and UBSan in FUZZ_BUILD, each run FUZZ_TIME seconds, JOBS at a time; fails on any finding.
-fuzz: deps
+fuzz: deps-build+fuzz
 	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
 	bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_TIME) $(JOBS)
 
 # CI's: each target FUZZ_SMOKE_TIME seconds from the committed corpus and the regression inputs, two at a
 # time (the campaign itself is make fuzz's).
-fuzz-smoke: deps
+fuzz-smoke: deps-build+fuzz
 	JOBS=$(JOBS) bash scripts/fuzz.sh build $(FUZZ_BUILD)
 	$(STAGE) "fuzz: run" bash scripts/fuzz.sh run $(FUZZ_BUILD) $(FUZZ_SMOKE_TIME) 2
 
 # Only the command it runs: the tests are `make test`'s.
-reproduce: deps $(BUILD)/CMakeCache.txt
+reproduce: deps-build+reproduce $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS) --target visforce_cli
 	@mkdir -p out/paper/report_data
 	@rm -f out/paper/report_data/timings.tsv
@@ -191,14 +213,14 @@ images:
 # The manual (docs/, scripts/docs.sh): one HTML site in $(BUILD)/docs/html/, with the command-line,
 # C++ and Python references generated from the code and the tutorial notebook executed afresh;
 # any warning of Doxygen or Sphinx fails it. test-docs opens every page in headless Chromium.
-docs: deps $(BUILD)/CMakeCache.txt
+docs: deps-build+test+docs $(BUILD)/CMakeCache.txt
 	$(STAGE) "docs: build the command and the package" cmake --build $(BUILD) -j$(JOBS) --target visforce_cli visforce_python
 	$(STAGE) "docs: build the site" bash scripts/docs.sh $(BUILD) $(BUILD)/docs
 
 test-docs: docs
 	$(STAGE) "docs: every page in Chromium" $(CMAKE_PYTHON) tests/docs/check_site.py $(BUILD)/docs/html
 
-bench: deps
+bench: deps-build+bench
 	cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVISFORCE_BUILD_BENCH=ON -DVISFORCE_BUILD_TESTS=OFF
 	cmake --build build-bench -j$(JOBS)
 	./build-bench/bench/visforce_bench --benchmark_out=bench/results.json --benchmark_out_format=json \
@@ -214,4 +236,4 @@ bench: deps
 	  bench/python/bench_run.py bench/results.json
 
 clean:
-	rm -rf $(BUILD) build-sanitize build-tsan build-bench $(FUZZ_BUILD) out
+	rm -rf $(BUILD) build-sanitize build-tsan build-minimal build-bench $(FUZZ_BUILD) out

@@ -53,6 +53,7 @@ set(VISFORCE_TESTS
   vision/test_target_detector
   vision/test_vision_allocation
   run/test_run_scenario
+  run/test_availability
   sweep/test_sweep_spec
   sweep/test_sweep
   sweep/test_sweep_journal
@@ -94,6 +95,28 @@ set(VISFORCE_TSAN_FILTER_analysis "Margins.DeterministicWhateverTheThreadCount:*
 set(VISFORCE_TSAN_FILTER_sweep "SweepTest.*")
 if(VISFORCE_TSAN)
   set(VISFORCE_TESTS ${VISFORCE_TSAN_TESTS})
+endif()
+# The optional layers' own tests only with the layers (docs/building.md); the tests of the other
+# layers that run the MuJoCo plant or the rendered camera skip those runs by visforce/config.hpp.
+if(NOT VISFORCE_WITH_MUJOCO)
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^mujoco/")
+endif()
+if(NOT VISFORCE_WITH_VISION)
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^vision/|^cli/test_cli_vision$")
+endif()
+# Only the test folders named (make test-minimal's: the tests whose code differs without the optional
+# layers; docs/building.md). Empty: all of them.
+set(VISFORCE_TEST_LAYERS "" CACHE STRING "The folders of tests/ to build, e.g. run,cli,sweep (empty: all)")
+if(VISFORCE_TEST_LAYERS)
+  string(REPLACE "," ";" test_layers "${VISFORCE_TEST_LAYERS}")
+  set(selected "")
+  foreach(path IN LISTS VISFORCE_TESTS)
+    string(REGEX REPLACE "/.*" "" layer ${path})
+    if(layer IN_LIST test_layers)
+      list(APPEND selected ${path})
+    endif()
+  endforeach()
+  set(VISFORCE_TESTS ${selected})
 endif()
 
 # One executable per layer, test_<layer>, of the files above (those with executables of their own
@@ -185,6 +208,9 @@ set_tests_properties(architecture.layers architecture.self_test PROPERTIES LABEL
 add_test(NAME docs.code_blocks
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_code_blocks.py --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.code_blocks PROPERTIES LABELS docs TIMEOUT 60)
+# scripts/install-deps.sh's groups: each package in exactly one, all their union (installs nothing).
+add_test(NAME scripts.install_deps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_install_deps.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.install_deps PROPERTIES LABELS scripts TIMEOUT 60)
 
 # The Python package's tests (pytest), when the package is built.
 if(TARGET visforce_python)

@@ -2,6 +2,7 @@
 // Every public header of visforce, layer by layer. Link visforce::visforce (or the layers used).
 
 #include "visforce/version.hpp"  // kVersion
+#include "visforce/config.hpp"   // VISFORCE_HAS_MUJOCO, VISFORCE_HAS_VISION: the optional layers built
 
 // core: the paper's model and control law (Eigen alone).
 #include "visforce/core/types.hpp"               // Vec2, Mat2, R(θ) of (7)
@@ -47,11 +48,15 @@
 #include "visforce/io/file_error.hpp"     // FileError: a file the machine could not write
 #include "visforce/io/temp_files.hpp"     // temporary files, cleaned up on a signal
 
-// mujoco: the MuJoCo plant (MuJoCo itself stays private).
+// mujoco: the MuJoCo plant (MuJoCo itself stays private); built with VISFORCE_WITH_MUJOCO.
+#if VISFORCE_HAS_MUJOCO
 #include "visforce/mujoco/mujoco_plant.hpp"  // MJCF export, MuJoCo closed loop
 #include "visforce/mujoco/mujoco_handlers.hpp"  // MuJoCo's handlers, scoped
+#endif
 
-// vision: the rendered camera (MuJoCo's renderer, OpenCV's detector; both private).
+// vision: the rendered camera (MuJoCo's renderer, OpenCV's detector; both private); built with
+// VISFORCE_WITH_VISION.
+#if VISFORCE_HAS_VISION
 #include "visforce/vision/image.hpp"            // Image: an 8-bit RGB frame
 #include "visforce/vision/gl_context.hpp"       // a headless GL context (EGL, OSMesa)
 #include "visforce/vision/scene_renderer.hpp"   // SceneRenderer: what the camera sees
@@ -59,8 +64,10 @@
 #include "visforce/vision/target_detector.hpp"  // TargetDetector: the target in the pixels
 #include "visforce/vision/rendered_camera.hpp"  // camera.source: rendered
 #include "visforce/vision/camera_video.hpp"     // camera.mp4, camera.gif
+#endif
 
 // run: the one entry that picks the plant.
+#include "visforce/run/availability.hpp"  // require_built_layers()
 #include "visforce/run/run_scenario.hpp"  // run_scenario()
 #include "visforce/run/write_run.hpp"     // write_run(): the files of `visforce run`
 

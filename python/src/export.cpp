@@ -10,8 +10,11 @@
 
 #include "bindings.hpp"
 #include "visforce/io/output.hpp"
+#include "visforce/config.hpp"
 #include "visforce/io/run_data.hpp"
+#if VISFORCE_HAS_MUJOCO
 #include "visforce/mujoco/mujoco_plant.hpp"
+#endif
 #include "visforce/report/plot.hpp"
 
 namespace visforce::python {
@@ -20,11 +23,18 @@ void bind_export(py::module_& m) {
   m.def(
       "_export_mjcf",
       [](const Scenario& sc, const std::optional<std::filesystem::path>& path) {
+#if !VISFORCE_HAS_MUJOCO
+        // The wall's contact stiffness comes from MuJoCo's compiled model (docs/building.md).
+        (void)sc;
+        (void)path;
+        throw py::value_error("export_mjcf needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)");
+#else
         py::gil_scoped_release free;
         // Compiled by MuJoCo before it is returned or written, as `visforce export-mjcf` does.
         std::string xml = export_mjcf(sc);
         if (path) write_file_atomically(*path, xml);
         return xml;
+#endif
       },
       py::arg("scenario"), py::arg("path") = py::none(),
       "The MJCF text of `visforce export-mjcf`, written atomically to `path` when given; use visforce.export_mjcf.");
