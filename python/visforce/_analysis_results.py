@@ -418,11 +418,25 @@ class TuneGains(Record):
 
 @dataclasses.dataclass(frozen=True)
 class ContinuousOptimum(Record):
-    """The continuous loop's optimum when it was cut: its K_xi, K_p and the sampled loop's rho (>= 1) there."""
+    """The continuous loop's optimum when it was cut: its K_xi, K_p, K_Fc and the sampled loop's rho there
+    (above analysis.rho_max)."""
 
     K_xi: Optional[Pair] = None
     K_p: Optional[Pair] = None
+    K_Fc: Optional[Pair] = None
     rho: Optional[float] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class MarginCost(Record):
+    """What the stability margin rho <= rho_max cost. objective: "gamma_region" or
+    "camera_delay_margin"; without_rho_max, with_rho_max: its value without the bound and with it;
+    ratio: with_rho_max / without_rho_max (>= 1 for gamma, <= 1 for the delay margin)."""
+
+    objective: Optional[str] = None
+    without_rho_max: Optional[float] = None
+    with_rho_max: Optional[float] = None
+    ratio: Optional[float] = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -432,7 +446,8 @@ class TuneResult(Record):
     scenario: the scenario's name; loop: "known" or "unknown"; bounds: TuneBounds; before, after:
     TuneGains; evaluations: certificates computed. With `sensing` or objective delay_margin also:
     objective, certificate (what gamma certifies), gamma_bound (analysis.gamma), target_latency [s]
-    and feasible (delay_margin only), continuous_optimum_cut and continuous_optimum.
+    and feasible; rho_max, the stability margin kept (analysis.rho_max), and margin_cost, what it
+    cost (MarginCost); continuous_optimum_cut and continuous_optimum.
 
     Beside the file: tuned, the tuned Scenario (named <name>_tuned, the YAML file's), and tradeoff,
     tradeoff.csv's columns as numpy arrays (K_xi1, K_xi2, K_p1, K_p2, K_Fc1, K_Fc2, gamma, rho,
@@ -451,6 +466,8 @@ class TuneResult(Record):
     gamma_bound: Optional[float] = None
     target_latency: Optional[float] = None
     feasible: Optional[bool] = None
+    rho_max: Optional[float] = None
+    margin_cost: Optional[MarginCost] = nested(MarginCost)
     continuous_optimum_cut: Optional[bool] = None
     continuous_optimum: Optional[ContinuousOptimum] = nested(ContinuousOptimum)
     tuned: Any = beside()

@@ -195,7 +195,7 @@ foreach(example_bin IN ITEMS ${WORK_DIR}/build-examples/01_controller_loop ${cor
 endforeach()
 
 # The README's C++ (examples/00_quickstart.cpp), run where a reader runs it, in the repository's root:
-# paper_stability with K_p = [5, 2.5] ends with status ok, pressing with the paper's F_dx = 18 N (to
+# paper_stability with K_ξ = [0.5, 0.5] ends with status ok, pressing with the paper's F_dx = 18 N (to
 # the 6 decimals it prints; the run settles to 1e-10 N within its 10 s).
 execute_process(COMMAND ${WORK_DIR}/build-examples/00_quickstart WORKING_DIRECTORY ${SOURCE_DIR}
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
