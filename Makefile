@@ -102,19 +102,25 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	    --out out/paper/$${s}_mujoco || exit $$?; \
 	done
 	@# Figs. 6 and gamma_map need the implementable loop (target velocity unknown) and the certificates.
+	@# Gain B's certificate does not hold over the region at its gamma (certify exits 4, certificate.json
+	@# written): the report shows it; Gain A's must hold.
 	@for s in paper_l2_gain_a paper_l2_gain_b; do \
 	  $(TIMED) "run $$s, target velocity unknown" ./$(BUILD)/visforce run scenarios/$$s.yaml \
 	    --set controller.target_velocity=unknown --out out/paper/$${s}_unknown || exit $$?; \
 	  $(TIMED) "run $$s, target velocity estimated" ./$(BUILD)/visforce run scenarios/$$s.yaml \
 	    --set controller.target_velocity=estimated --out out/paper/$${s}_estimated || exit $$?; \
-	  $(TIMED) "certify $$s" ./$(BUILD)/visforce certify scenarios/$$s.yaml --out out/paper/$$s || exit $$?; \
+	  accept=0; [ $$s = paper_l2_gain_b ] && accept=4; \
+	  $(TIMED) "certify $$s" --accept $$accept ./$(BUILD)/visforce certify scenarios/$$s.yaml --out out/paper/$$s \
+	    || exit $$?; \
 	done
 	@# On a real camera: the 30 Hz scenario, the sampled runs of the report's table, the rate x latency sweep.
 	@$(TIMED) "run camera_30hz" ./$(BUILD)/visforce run scenarios/camera_30hz.yaml --out out/paper/camera_30hz
 	@rm -rf out/paper/sampled out/paper/camera_rate_latency
 	@$(TIMED) "run the report's sampled runs (24: Gains A, B x 2 loops x 120, 60, 30 Hz x 0, 1 frame)" \
 	  bash scripts/sampled-runs.sh ./$(BUILD)/visforce out/paper/sampled paper_l2_gain_a paper_l2_gain_b
-	@$(TIMED) "sweep camera_rate_latency (264 runs)" ./$(BUILD)/visforce sweep sweeps/camera_rate_latency.yaml \
+	@# Both sweeps map where the sampled loop diverges: their diverged rows (status failed) are the data,
+	@# so their sweep's 4 ("N of M rows failed", every row written) is accepted.
+	@$(TIMED) "sweep camera_rate_latency (264 runs)" --accept 4 ./$(BUILD)/visforce sweep sweeps/camera_rate_latency.yaml \
 	  --threads $(JOBS) --out out/paper/camera_rate_latency
 	@$(TIMED) "plot sampling map" ./$(BUILD)/visforce plot --out out/paper --figures sampling_map \
 	  out/paper/camera_rate_latency out/paper/paper_l2_gain_a out/paper/paper_l2_gain_a_unknown
@@ -125,7 +131,7 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	  --out out/paper/observer_sine_30hz >/dev/null'
 	@$(TIMED) "run the observer's table (30 runs: line, sine x 3 loops x 33, 100 ms, MuJoCo; depths; noise; the sine's floor)" \
 	  bash scripts/observer-runs.sh ./$(BUILD)/visforce out/paper/observer
-	@$(TIMED) "sweep observer_depth_latency (55 runs)" ./$(BUILD)/visforce sweep sweeps/observer_depth_latency.yaml \
+	@$(TIMED) "sweep observer_depth_latency (55 runs)" --accept 4 ./$(BUILD)/visforce sweep sweeps/observer_depth_latency.yaml \
 	  --threads $(JOBS) --out out/paper/observer_depth_latency
 	@$(TIMED) "plot the observer's estimate" ./$(BUILD)/visforce plot --out out/paper --figures observer \
 	  out/paper/observer_30hz out/paper/observer_sine_30hz
@@ -147,7 +153,8 @@ reproduce: deps $(BUILD)/CMakeCache.txt
 	@rm -rf out/paper/margins
 	@$(TIMED) "margins paper_l2_gain_a (camera_30hz)" ./$(BUILD)/visforce margins scenarios/camera_30hz.yaml \
 	  --out out/paper/margins/paper_l2_gain_a
-	@$(TIMED) "margins paper_l2_gain_b (30 Hz camera)" ./$(BUILD)/visforce margins scenarios/paper_l2_gain_b.yaml \
+	@# Gain B with the 30 Hz camera one frame late is unstable (rho > 1, the report's point): margins exits 4.
+	@$(TIMED) "margins paper_l2_gain_b (30 Hz camera)" --accept 4 ./$(BUILD)/visforce margins scenarios/paper_l2_gain_b.yaml \
 	  --set sensing.control_rate=1000 --set sensing.camera.rate=30 --set sensing.camera.latency=0.033 \
 	  --out out/paper/margins/paper_l2_gain_b
 	@$(TIMED) "margins observer_30hz (the estimated loop, predicted image)" ./$(BUILD)/visforce margins \

@@ -43,8 +43,12 @@ Command add_certify(CLI::App& app) {
             // γ_min(q) over the region, for each loop
             write_file_atomically(dir / "gamma_map_known.csv", gamma_map_csv(sc, TargetVelocity::known));
             write_file_atomically(dir / "gamma_map_unknown.csv", gamma_map_csv(sc, TargetVelocity::unknown));
-            std::cout << certificate_table(c) << "-> " << (dir / "certificate.json").string() << "\n";
-            return kOk;
+            const bool holds = certificate_holds(c);
+            std::cout << certificate_table(c)
+                      << (holds ? "certificate holds" : "certificate does NOT hold")
+                      << " (known loop (21): K > 0, P(gamma) >= 0 along the run and over the region)\n"
+                      << "-> " << (dir / "certificate.json").string() << "\n";
+            return holds ? kOk : kDoesNotHold;
           }};
 }
 

@@ -60,7 +60,7 @@ Command add_margins(CLI::App& app) {
               std::cout << line;
             }
             std::cout << "-> " << (dir / "margins.json").string() << "\n";
-            return kOk;
+            return m.rho < 1 ? kOk : kDoesNotHold;
           }};
 }
 

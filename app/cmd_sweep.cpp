@@ -91,6 +91,11 @@ Command add_sweep(CLI::App& app) {
             const SweepProgress p = run_sweep(spec, so);
             std::cout << p.done << " runs in sweep.csv (" << p.resumed << " resumed from the journal, "
                       << p.done - p.resumed << " run in " << p.elapsed << " s)" << std::endl;
+            if (p.failed > 0) {
+              std::cerr << p.failed << " of " << p.done << " rows failed (status invalid, error or failed in "
+                        << (so.out / "sweep.csv").string() << ")\n";
+              return kDoesNotHold;
+            }
             return kOk;
           }};
 }

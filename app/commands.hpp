@@ -10,12 +10,15 @@
 
 namespace visforce::cli {
 
-// Exit statuses of every command.
-inline constexpr int kOk = 0;
-inline constexpr int kInternal = 1;
-inline constexpr int kFileError = 1;  ///< a file could not be written or read (a full disk, ...)
-inline constexpr int kBadInput = 2;
-inline constexpr int kAssumptionBroken = 3;
+// Exit statuses of every command: the table of docs/command-line.md.
+inline constexpr int kOk = 0;                ///< success; for a verdict command, the claim holds
+inline constexpr int kFileError = 1;         ///< a file could not be written or read (a full disk, ...)
+inline constexpr int kInternal = 1;          ///< an internal error
+inline constexpr int kBadInput = 2;          ///< bad input, nothing written
+inline constexpr int kAssumptionBroken = 3;  ///< run: finished, but an assumption of the analysis broke
+inline constexpr int kDoesNotHold = 4;       ///< certify, margins, sweep: the verdict does not hold, results written
+inline constexpr int kMachineLacks = 5;      ///< the machine lacks what the scenario needs (a GL context, ffmpeg)
+inline constexpr int kInterrupted = 128;     ///< + the signal: 130 SIGINT, 143 SIGTERM
 
 /// Bad input found by a command itself (not by the scenario loader): exit 2 with this message.
 struct BadInput : std::runtime_error {

@@ -10,6 +10,7 @@
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/io/temp_files.hpp"
 #include "visforce/version.hpp"
+#include "visforce/vision/camera_video.hpp"
 #include "visforce/vision/gl_context.hpp"
 
 namespace visforce::cli {
@@ -30,7 +31,7 @@ namespace {
 // 143). Async-signal-safe, on whichever thread (a oneTBB worker too) the signal lands.
 extern "C" void on_interrupt(int signo) {
   visforce::clean_up_for_signal();
-  ::_exit(128 + signo);
+  ::_exit(kInterrupted + signo);
 }
 
 void install_interrupt_handlers() {
@@ -73,7 +74,10 @@ int main(int argc, char** argv) {
   } catch (const visforce::RenderingUnavailable& e) {
     // No GL context for the rendered camera: the machine lacks what the scenario asks for.
     std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;
+    return kMachineLacks;
+  } catch (const visforce::FfmpegUnavailable& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kMachineLacks;
   } catch (const visforce::ScenarioError& e) {
     for (const auto& p : e.problems()) std::cerr << "error: " << p << "\n";
     return kBadInput;

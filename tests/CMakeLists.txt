@@ -69,6 +69,7 @@ set(VISFORCE_TESTS
   cli/test_cli_full_disk
   cli/test_cli_signals
   cli/test_cli_paths
+  cli/test_cli_exit_status
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

@@ -95,7 +95,10 @@ struct Reproduction {
     std::ofstream(r.dir / "camera.yaml") << "base: " << sc << "camera_30hz.yaml\n"
                                          << "grid:\n  simulation.duration: [2.5]\n"
                                          << "  sensing.camera.rate: [30, 60]\n  sensing.camera.latency: [0, 0.05]\n";
-    run({"sweep", "camera.yaml", "--threads", "1", "--out", "camera_sweep"});
+    // The diverged cell is a failed row: the sweep exits 4 with every row written.
+    if (const int s = cli({"sweep", "camera.yaml", "--threads", "1", "--out", "camera_sweep"}, r.dir); s != 4) {
+      throw std::runtime_error("visforce sweep exited with " + std::to_string(s) + ", not 4 (its diverged cell)");
+    }
     run({"plot", "--out", ".", "--figures", "sampling_map", "camera_sweep", "paper_l2_gain_a"});
     // The margins of Gain A at 30 Hz on a small map, and the stability map with the sweep on it.
     run({"margins", sc + "camera_30hz.yaml", "--out", "margins/paper_l2_gain_a", "--set", "analysis.margins.n_rates=4",

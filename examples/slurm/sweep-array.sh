@@ -11,6 +11,11 @@ set -euo pipefail
 sweep=${1:-sweeps/gain_a_robustness.yaml}
 parts=${2:-16}
 out=${3:-out/robust}
+status=0
 srun "${VISFORCE_CLI:-./build/visforce}" sweep "$sweep" \
   --shard "${SLURM_ARRAY_TASK_ID}/${parts}" --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --out "${out}/part-${SLURM_ARRAY_TASK_ID}"
+  --out "${out}/part-${SLURM_ARRAY_TASK_ID}" || status=$?
+# 4: some rows failed, all written ("N of M rows failed" in the task's log): the part is complete,
+# so the task succeeds and merge.sh (afterok) follows.
+[ "$status" -eq 4 ] && status=0
+exit "$status"

@@ -233,6 +233,13 @@ Certificate certify(const Scenario& sc, bool worst_case) {
   return certify(sc, o);
 }
 
+bool certificate_holds(const Certificate& c) {
+  const LoopCertificate& k = c.known;
+  if (!(k.K_min_eig > 0)) return false;
+  if (c.gamma) return k.trajectory.holds() && k.region.holds();
+  return k.trajectory.gamma_min().has_value() && k.region.gamma_min().has_value();
+}
+
 nlohmann::ordered_json certificate_json(const Certificate& c) {
   J j;
   j["scenario"] = c.scenario;

@@ -1,4 +1,5 @@
 // Running a sweep: one row per run, in parallel, into the journal, then sweep.csv and sweep.json.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -44,6 +45,12 @@ nlohmann::ordered_json sweep_meta(const SweepSpec& spec, const SweepShard& shard
           {"shard", {shard.index, shard.count}},
           {"rows", rows},
           {"columns", sweep_columns(spec)}};
+}
+
+// A row whose run did not reach its end: SweepProgress::failed counts it.
+bool row_failed(std::string_view row, std::size_t status_column) {
+  const std::string_view status = csv_field(row, status_column);
+  return status == "invalid" || status == "error" || status == to_string(RunStatus::failed);
 }
 
 }  // namespace
@@ -114,6 +121,10 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     if (!done.count(i)) pending.push_back(i);
   }
   SweepProgress progress{done.size(), total, done.size(), 0.0};
+  const std::vector<std::string> columns = sweep_columns(spec);
+  const std::size_t status_column =
+      static_cast<std::size_t>(std::find(columns.begin(), columns.end(), "status") - columns.begin());
+  for (const auto& [index, row] : done) progress.failed += row_failed(row, status_column) ? 1 : 0;
   std::vector<std::string> rows(pending.size());
   std::mutex mutex;
   std::exception_ptr failure;
@@ -127,6 +138,7 @@ SweepProgress run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     try {
       journal.append(rows[k]);
       ++progress.done;
+      progress.failed += row_failed(rows[k], status_column) ? 1 : 0;
       progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (o.progress) o.progress(progress);
     } catch (...) {

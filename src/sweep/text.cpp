@@ -35,6 +35,22 @@ void append_field(std::string& out, std::string_view v) {
   out += '"';
 }
 
+std::string_view csv_field(std::string_view line, std::size_t k) {
+  std::size_t field = 0, start = 0;
+  bool quoted = false;
+  for (std::size_t i = 0; i <= line.size(); ++i) {
+    const bool end = i == line.size() || line[i] == '\n';
+    if (!end && line[i] == '"') quoted = !quoted;  // a doubled quote toggles twice
+    if (end || (!quoted && line[i] == ',')) {
+      if (field == k) return line.substr(start, i - start);
+      if (end) break;
+      ++field;
+      start = i + 1;
+    }
+  }
+  return {};
+}
+
 std::size_t csv_field_count(std::string_view line) {
   std::size_t fields = 1;
   bool quoted = false, field_start = true, closed = false;

@@ -18,6 +18,10 @@ void append_field(std::string& out, std::string_view v);
 /// quoted field is not closed or a quote stands inside an unquoted field.
 std::size_t csv_field_count(std::string_view line);
 
+/// Field `k` (from 0) of one CSV line as append_field writes it, quotes and all; empty when the
+/// line has fewer fields.
+std::string_view csv_field(std::string_view line, std::size_t k);
+
 /// The run index at the start of a row of sweep.csv or the journal; false when the line is not a row.
 bool row_index(std::string_view line, std::size_t& index);
 

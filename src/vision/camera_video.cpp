@@ -111,8 +111,10 @@ class Ffmpeg {
     if (with_input) ::close(fds[0]);
     if (rc != 0) {
       if (with_input) ::close(fds[1]);
-      throw std::runtime_error("cannot start ffmpeg, which writes " + what_ + ": " + std::strerror(rc) +
-                               " (install it: the Debian package ffmpeg)");
+      const std::string message = "cannot start ffmpeg, which writes " + what_ + ": " + std::strerror(rc) +
+                                  " (install it: the Debian package ffmpeg)";
+      if (rc == ENOENT) throw FfmpegUnavailable(message);
+      throw std::runtime_error(message);
     }
     in_ = with_input ? fds[1] : -1;
   }

@@ -1,8 +1,9 @@
 // `visforce run` with a rendered camera (camera.source: rendered), through the real binary: a short
 // vision_30hz writes camera.csv (a row per frame), camera.mp4, camera.gif and with --save-frames
 // camera/frame_NNNN.png, each whole (its format's signature) and no temporary left; summary.json's
-// `camera`. Without a usable GL backend (VISFORCE_GL names none) the run exits 2 naming
-// VISFORCE_GL and writes nothing; without ffmpeg it exits 1 naming it, and no file appears.
+// `camera`. Without a usable GL backend (VISFORCE_GL names none) the run exits 5 (the machine lacks
+// what the scenario needs) naming VISFORCE_GL and writes nothing; without ffmpeg it exits 5 naming
+// it, and no file appears.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -79,10 +80,10 @@ TEST_F(CliTest, RenderedRunWithoutSaveFramesHasNoFrameFolder) {
   EXPECT_FALSE(fs::exists(work() / "res" / "camera"));
 }
 
-TEST_F(CliTest, UnusableGlBackendExitsTwoNamingItAndWritesNothing) {
+TEST_F(CliTest, UnusableGlBackendExitsFiveNamingItAndWritesNothing) {
   const Env gl("VISFORCE_GL", "nonsense");
   const CliResult r = run({"run", scenario_path("vision_30hz"), "--out", "res"});
-  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.status, 5) << r.err;
   EXPECT_NE(r.err.find("VISFORCE_GL"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nonsense"), std::string::npos) << r.err;
   EXPECT_TRUE(listing().empty());
@@ -110,13 +111,13 @@ TEST_F(CliTest, OsmesaAndEglGiveTheSameRun) {
 }
 
 // A machine without a usable GL: glvnd finds no EGL vendor (no display at all), or Mesa's EGL
-// finds no driver (eglInitialize fails). Either way the run stops before it starts, with 2 and a
+// finds no driver (eglInitialize fails). Either way the run stops before it starts, with 5 and a
 // message that names EGL, the step that failed and the way out.
-TEST_F(CliTest, NoGlContextExitsTwoNamingWhatIsMissing) {
+TEST_F(CliTest, NoGlContextExitsFiveNamingWhatIsMissing) {
   {
     const Env vendors("__EGL_VENDOR_LIBRARY_FILENAMES", (root() / "no-vendor.json").string());
     const CliResult r = run({"run", scenario_path("vision_30hz"), "--out", "res"});
-    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.status, 5) << r.err;
     EXPECT_NE(r.err.find("EGL"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("VISFORCE_GL=osmesa"), std::string::npos) << r.err;
@@ -124,18 +125,18 @@ TEST_F(CliTest, NoGlContextExitsTwoNamingWhatIsMissing) {
   {
     const Env drivers("LIBGL_DRIVERS_PATH", (root() / "no-drivers").string());
     const CliResult r = run({"run", scenario_path("vision_30hz"), "--out", "res"});
-    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.status, 5) << r.err;
     EXPECT_NE(r.err.find("eglInitialize failed"), std::string::npos) << r.err;
   }
   EXPECT_TRUE(listing().empty());
 }
 
-TEST_F(CliTest, MissingFfmpegExitsOneNamingItAndWritesNoFile) {
+TEST_F(CliTest, MissingFfmpegExitsFiveNamingItAndWritesNoFile) {
   const Env path("PATH", (root() / "empty").string());
   std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "res"};
   args.insert(args.end(), kShort.begin(), kShort.end());
   const CliResult r = run(args);
-  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.status, 5) << r.err;
   EXPECT_NE(r.err.find("cannot start ffmpeg"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("camera.mp4"), std::string::npos) << r.err;
   EXPECT_TRUE(listing().empty()) << "the run folder is removed with what it held";

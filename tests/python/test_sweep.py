@@ -51,7 +51,8 @@ def sweep_file(tmp_path_factory, base):
 def cli_table(tmp_path_factory, sweep_file):
     """`visforce sweep`'s sweep.csv read with Python's csv module (RFC 4180 quoting), numbers with float()."""
     out = tmp_path_factory.mktemp("cli")
-    run_cli("sweep", sweep_file, "--out", out, "--threads", "2")
+    # Run 9 is invalid: the sweep exits 4 (a row failed) with every row written.
+    assert run_cli("sweep", sweep_file, "--out", out, "--threads", "2", check=False).returncode == 4
     with open(out / "sweep.csv", newline="") as f:
         rows = list(csv.reader(f))
     return {name: [row[i] for row in rows[1:]] for i, name in enumerate(rows[0])}

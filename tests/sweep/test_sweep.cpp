@@ -120,11 +120,11 @@ TEST_F(SweepTest, RowsInRunOrderAndIdenticalWhateverTheThreadCount) {
 
 TEST_F(SweepTest, FailedRunsKeepTheirRows) {
   // A mass drawn around 0.05 kg with sd 0.1 is often negative: those runs are invalid, but keep
-  // their rows, with the rule broken in the message.
+  // their rows, with the rule broken in the message; the sweep exits 4 (rows failed).
   const fs::path f = write_sweep("base: " + kGainA +
                                  "\nseed: 3\ngrid:\n  simulation.duration: [0.1]\nrandom:\n"
                                  "  arm.masses[0]: {normal: [0.05, 0.1]}\nruns: 20\n");
-  ASSERT_EQ(run({"sweep", f.string(), "--out", "o", "--threads", "2"}), 0) << err_;
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "o", "--threads", "2"}), 4) << err_;
   const auto rows = lines(read_text(root() / "o/sweep.csv"));
   ASSERT_EQ(rows.size(), 21u);
   int invalid = 0, fine = 0;

@@ -68,6 +68,12 @@ Certificate certify(const Scenario& scenario, const CertifyOptions& options);
 /// The same with the default γ_w.
 Certificate certify(const Scenario& scenario, bool worst_case = true);
 
+/// The claim `visforce certify` gates on: the paper's certificate for the loop it analyses (known
+/// target velocity, (21)): Theorem 1's K ≻ 0, and Theorem 2's P(γ) ⪰ 0 at every used configuration
+/// along the run and over analysis.region, at the scenario's γ, or (without one) at some γ (γ_min
+/// exists on both). The unknown and estimated loops are reported beside it, not gated on.
+bool certificate_holds(const Certificate& certificate);
+
 nlohmann::ordered_json certificate_json(const Certificate& certificate);
 /// A short table a person reads at a glance.
 std::string certificate_table(const Certificate& certificate);

@@ -35,6 +35,9 @@ struct SweepProgress {
   std::size_t total = 0;    ///< runs of this shard
   std::size_t resumed = 0;  ///< finished before this start (read back from the journal)
   double elapsed = 0;       ///< seconds since this start
+  /// finished runs whose status is invalid, error or failed: the run never started, threw, or was
+  /// stopped early (diverged, a non-finite value, the integrator gave up)
+  std::size_t failed = 0;
 };
 
 struct SweepOptions {

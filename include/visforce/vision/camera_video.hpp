@@ -5,6 +5,7 @@
 // and with save_frames every frame as camera/frame_NNNN.png. Every file is written under a
 // temporary name and renamed.
 #include <filesystem>
+#include <stdexcept>
 #include <vector>
 
 #include "visforce/sim/frame_source.hpp"
@@ -18,8 +19,16 @@ namespace visforce {
 /// "t = … s" with "target lost" when it is.
 void annotate_frame(RgbImage& image, const Scenario& scenario, const CameraFrameRecord& frame);
 
+/// The ffmpeg command is not on PATH: the machine lacks what a rendered run needs (the command line
+/// exits with 5).
+class FfmpegUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Writes camera.mp4 and camera.gif into `dir` (and camera/ with save_frames). Throws
-/// std::runtime_error naming the file or the command when the ffmpeg command fails or is missing.
+/// FfmpegUnavailable when the ffmpeg command is missing, std::runtime_error naming the file or the
+/// command when it fails.
 void write_camera_video(const Scenario& scenario, const std::vector<CameraFrameRecord>& frames,
                         const std::filesystem::path& dir, bool save_frames);
 

@@ -15,7 +15,7 @@ GlBackend gl_backend_from_environment();
 const char* to_string(GlBackend backend);
 
 /// No OpenGL context could be made: the message names what is missing (the library, the EGL
-/// platform, the call that failed) and what to install or set. The command line exits with 2.
+/// platform, the call that failed) and what to install or set. The command line exits with 5.
 class RenderingUnavailable : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
