@@ -19,7 +19,7 @@ Command add_export_mjcf(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("export-mjcf", "write the scenario's plant as an MJCF model (MuJoCo XML)");
   cmd->add_option("scenario", o->file, "scenario file (YAML)")->required();
   cmd->add_option("-o,--output", o->out, "output file (default: standard output)");
-  cmd->add_option("--set", o->sets, "override a key, e.g. --set arm.masses[1]=2")->take_all();
+  add_set_option(cmd, o->sets, "arm.masses[1]=2");
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             // Compiled by MuJoCo before it is written: what is written loads.

@@ -30,6 +30,10 @@ struct Command {
   std::function<int()> run;
 };
 
+/// `--set KEY=VALUE`, one override per occurrence (repeatable), so that it may stand before or after
+/// the scenario's path.
+void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example);
+
 /// The options most commands share: the scenario file, `--set` overrides and `--out`.
 struct ScenarioOptions {
   std::string file;

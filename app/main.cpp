@@ -18,7 +18,15 @@ namespace visforce::cli {
 void ScenarioOptions::add_to(CLI::App* app, bool with_out) {
   app->add_option("scenario", file, "scenario file (YAML)")->required();
   if (with_out) app->add_option("--out", out_dir, "output folder (default out/<name>)");
-  app->add_option("--set", sets, "override a key, e.g. --set controller.K_p=[5,2.5]")->take_all();
+  add_set_option(app, sets, "controller.K_p=[5,2.5]");
+}
+
+void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example) {
+  app->add_option("--set", sets, "override a key, KEY=VALUE, once per key (repeat --set), e.g. --set " + example)
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 std::filesystem::path ScenarioOptions::output_dir(const std::string& name) const {
