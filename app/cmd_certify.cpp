@@ -33,6 +33,7 @@ Command add_certify(CLI::App& app) {
               throw BadInput("--gamma-w = " + v.str() + ": must be finite and > 0");
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;

@@ -10,25 +10,32 @@
 namespace visforce::cli {
 
 Command add_export_mjcf(CLI::App& app) {
-  struct Options {
-    std::string file;
-    std::vector<std::string> sets;
-    std::string out;
+  struct Options : ScenarioOptions {
+    std::string old_output;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export-mjcf", "write the scenario's plant as an MJCF model (MuJoCo XML)");
-  cmd->add_option("scenario", o->file, "scenario file (YAML)")->required();
-  cmd->add_option("-o,--output", o->out, "output file (default: standard output)");
-  add_set_option(cmd, o->sets, "arm.masses[1]=2");
+  o->add_to(cmd, false);
+  cmd->add_option("--out", o->out_dir, "output folder: writes <folder>/<scenario name>.xml (default out/<scenario name>); - for standard output");
+  // The spelling before --out: refused with the way out, not as an unknown option.
+  cmd->add_option("-o,--output", o->old_output)->group("");
   return {cmd, [o] {
+            if (!o->old_output.empty()) {
+              throw BadInput("-o/--output = " + o->old_output +
+                             ": renamed; use --out FOLDER (writes FOLDER/<scenario name>.xml) or --out - (standard output)");
+            }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             // Compiled by MuJoCo before it is written: what is written loads.
             const std::string xml = export_mjcf(sc);
-            if (o->out.empty()) {
+            if (o->out_dir == "-") {
               std::cout << xml;
             } else {
-              write_file_atomically(o->out, xml);
-              std::cerr << sc.name << ": MJCF model -> " << o->out << "\n";
+              const std::filesystem::path dir = o->output_dir(sc.name);
+              const std::filesystem::path file = dir / (sc.name + ".xml");
+              std::filesystem::create_directories(dir);
+              write_file_atomically(file, xml);
+              std::cerr << sc.name << ": MJCF model -> " << file.string() << "\n";
             }
             return kOk;
           }};

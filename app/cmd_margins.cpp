@@ -32,6 +32,7 @@ Command add_margins(CLI::App& app) {
   o->add_to(cmd);
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             MarginsReport r;
             try {

@@ -24,7 +24,7 @@ std::vector<std::string> split_list(const std::string& s) {
 Command add_plot(CLI::App& app) {
   struct Options {
     std::vector<std::string> dirs;
-    std::string out = ".";
+    std::string out = "out/plot";
     std::string formats = "png,svg";
     std::string figures;
   };
@@ -32,7 +32,7 @@ Command add_plot(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plot", "draw figures (gnuplot) from the folders written by run, certify, sweep and margins");
   cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json), sweep folders (with sweep.csv) and "
                  "margins folders (with margins.json)")->required();
-  cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default .)");
+  cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default out/plot)");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,
                   "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map,tradeoff,"

@@ -11,7 +11,6 @@ namespace visforce::cli {
 
 Command add_run(CLI::App& app) {
   struct Options : ScenarioOptions {
-    bool dump = false;
     bool save_frames = false;
   };
   auto o = std::make_shared<Options>();
@@ -19,15 +18,11 @@ Command add_run(CLI::App& app) {
       "run", "simulate a scenario, write trajectory.csv and summary.json (a rendered camera: camera.csv, camera.mp4, "
              "camera.gif)");
   o->add_to(cmd);
-  cmd->add_flag("--dump-scenario", o->dump, "print the resolved scenario as YAML and exit");
   cmd->add_flag("--save-frames", o->save_frames,
                 "camera.source: rendered: also write every annotated frame as camera/frame_NNNN.png");
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
-            if (o->dump) {
-              std::cout << scenario_to_yaml(sc);
-              return kOk;
-            }
+            if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             const RunResult run = run_scenario(sc);
             const SimulationResult& r = run.simulation;
@@ -47,6 +42,7 @@ Command add_validate(CLI::App& app) {
   o->add_to(cmd, false);
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             std::cout << o->file << ": valid (" << sc.name << ")\n";
             return kOk;
           }};

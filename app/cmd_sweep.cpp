@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "visforce/sweep/sweep.hpp"
@@ -59,6 +62,18 @@ class ProgressReport {
   std::chrono::steady_clock::time_point last_print_{};
 };
 
+// The sweep file's name (its stem) that a shard's sweep.json records; "sweep-merge" when the shard
+// has none to read (merge_sweeps then says what is wrong with it).
+std::string sweep_name(const std::filesystem::path& shard) {
+  std::ifstream in(shard / "sweep.json");
+  const nlohmann::json meta = nlohmann::json::parse(in, nullptr, false);
+  if (meta.is_object() && meta.contains("sweep") && meta["sweep"].is_string()) {
+    const std::string stem = std::filesystem::path(meta["sweep"].get<std::string>()).stem().string();
+    if (!stem.empty()) return stem;
+  }
+  return "sweep-merge";
+}
+
 }  // namespace
 
 Command add_sweep(CLI::App& app) {
@@ -69,7 +84,7 @@ Command add_sweep(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep", "run a base scenario over a grid and/or random draws of its keys");
   cmd->add_option("sweep", o->file, "sweep file (YAML)")->required();
-  cmd->add_option("--out", o->out, "output folder (default out/<sweep file name>)");
+  cmd->add_option("--out", o->out, "output folder (default out/<sweep name>, the sweep file's name without .yaml)");
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--shard", o->shard, "run only the I-th of N disjoint parts, e.g. --shard 2/3");
   return {cmd, [o] {
@@ -103,17 +118,20 @@ Command add_sweep(CLI::App& app) {
 Command add_sweep_merge(CLI::App& app) {
   struct Options {
     std::vector<std::string> dirs;
-    std::string out = ".";
+    std::string out;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep-merge", "join the shards of a sweep into one sweep.csv");
   cmd->add_option("dirs", o->dirs, "the shards' output folders")->required();
-  cmd->add_option("--out", o->out, "where to write sweep.csv and sweep.json (default: the current folder)");
+  cmd->add_option("--out", o->out,
+                  "where to write sweep.csv and sweep.json (default out/<sweep name>, as visforce sweep; the name is "
+                  "the sweep file's, from the first shard's sweep.json)");
   return {cmd, [o] {
             std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
-            merge_sweeps(dirs, o->out);
-            std::cout << "merged " << dirs.size() << " shards -> " << (std::filesystem::path(o->out) / "sweep.csv").string()
-                      << std::endl;
+            const std::filesystem::path out = o->out.empty() ? std::filesystem::path("out") / sweep_name(dirs.front())
+                                                             : std::filesystem::path(o->out);
+            merge_sweeps(dirs, out);
+            std::cout << "merged " << dirs.size() << " shards -> " << (out / "sweep.csv").string() << std::endl;
             return kOk;
           }};
 }

@@ -86,6 +86,7 @@ Command add_tune(CLI::App& app) {
               (key == "K_xi" ? t.K_xi_bounds : key == "K_p" ? t.K_p_bounds : t.K_Fc_bounds) = range;
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             const auto start = std::chrono::steady_clock::now();
             const TuneResult r = tune(sc, t);
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

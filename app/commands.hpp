@@ -8,6 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "visforce/sim/scenario.hpp"
+
 namespace visforce::cli {
 
 // Exit statuses of every command: the table of docs/command-line.md.
@@ -34,14 +36,19 @@ struct Command {
 /// the scenario's path.
 void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example);
 
-/// The options most commands share: the scenario file, `--set` overrides and `--out`.
+/// The options the commands on one scenario share: the scenario file, `--set` overrides,
+/// `--dump-scenario` and `--out`.
 struct ScenarioOptions {
   std::string file;
   std::vector<std::string> sets;
   std::string out_dir;
+  bool dump = false;
   void add_to(CLI::App* app, bool with_out = true);
   /// `--out`, or out/<name>.
   std::filesystem::path output_dir(const std::string& name) const;
+  /// With --dump-scenario: prints the resolved scenario as YAML and returns true (the command then
+  /// exits 0, having written nothing).
+  bool dumped(const Scenario& scenario) const;
 };
 
 Command add_run(CLI::App& app);

@@ -17,8 +17,14 @@ namespace visforce::cli {
 
 void ScenarioOptions::add_to(CLI::App* app, bool with_out) {
   app->add_option("scenario", file, "scenario file (YAML)")->required();
-  if (with_out) app->add_option("--out", out_dir, "output folder (default out/<name>)");
+  if (with_out) app->add_option("--out", out_dir, "output folder (default out/<scenario name>)");
   add_set_option(app, sets, "controller.K_p=[5,2.5]");
+  app->add_flag("--dump-scenario", dump, "print the resolved scenario (the file, its --set overrides and the defaults) as YAML and exit, writing nothing");
+}
+
+bool ScenarioOptions::dumped(const Scenario& scenario) const {
+  if (dump) std::cout << scenario_to_yaml(scenario);
+  return dump;
 }
 
 void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example) {

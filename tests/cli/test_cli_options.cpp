@@ -1,5 +1,6 @@
 // The options every command shares, through the real binary: `--set` before and after the
-// scenario's path, one KEY=VALUE per occurrence.
+// scenario's path, one KEY=VALUE per occurrence; `--out` and its defaults, out/<scenario name> or
+// out/<command>; `--dump-scenario`.
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
@@ -49,6 +50,71 @@ TEST_F(CliTest, SetTakesOneOverridePerOccurrence) {
   const CliResult bad = run({"validate", "--set", "simulation.duration=-1", scenario_path("paper_stability")});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("simulation.duration"), std::string::npos) << bad.err;
+}
+
+TEST_F(CliTest, MarginsWriteToOutScenarioNameByDefault) {
+  const CliResult r = run({"margins", scenario_path("camera_30hz"), "--set", "analysis.margins.n_rates=2", "--set",
+                           "analysis.margins.n_latencies=2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(work() / "out" / "camera_30hz" / "margins.json"));
+}
+
+TEST_F(CliTest, ExportMjcfWritesOutNameXmlByDefaultAndStandardOutputWithADash) {
+  const CliResult r = run({"export-mjcf", scenario_path("paper_stability")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string xml = read_text(work() / "out" / "paper_stability" / "paper_stability.xml");
+  EXPECT_NE(xml.find("<mujoco"), std::string::npos);
+  const CliResult dash = run({"export-mjcf", scenario_path("paper_stability"), "--out", "-"});
+  ASSERT_EQ(dash.status, 0) << dash.err;
+  EXPECT_EQ(dash.out, xml);
+  const CliResult folder = run({"export-mjcf", scenario_path("paper_stability"), "--out", "m"});
+  ASSERT_EQ(folder.status, 0) << folder.err;
+  EXPECT_EQ(read_text(work() / "m" / "paper_stability.xml"), xml);
+}
+
+// The spelling before --out is refused with exit 2, a message that names --out, and nothing written.
+TEST_F(CliTest, ExportMjcfOldOutputSpellingsPointToOut) {
+  for (const char* old : {"-o", "--output"}) {
+    const CliResult r = run({"export-mjcf", scenario_path("paper_stability"), old, "plant.xml"});
+    EXPECT_EQ(r.status, 2) << old;
+    EXPECT_NE(r.err.find("use --out"), std::string::npos) << r.err;
+    EXPECT_TRUE(listing().empty()) << old;
+  }
+}
+
+TEST_F(CliTest, PlotWritesToOutPlotByDefault) {
+  ASSERT_EQ(run({"run", scenario_path("paper_stability"), "--out", "r", "--set", "simulation.duration=0.2"}).status, 0);
+  const CliResult r = run({"plot", "r", "--figures", "xi", "--format", "svg"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto files = split(r.out, '\n');
+  ASSERT_GE(files.size(), 1u);
+  for (const std::string& f : files) {
+    if (f.empty()) continue;
+    EXPECT_EQ(f.rfind("out/plot/", 0), 0u) << f;
+    EXPECT_TRUE(fs::exists(work() / f)) << f;
+  }
+}
+
+// sweep-merge without --out writes where `visforce sweep` of the same file would: out/<sweep name>.
+TEST_F(CliTest, SweepMergeWritesToOutSweepNameByDefault) {
+  write_text(work() / "tiny.yaml", "base: " + scenario_path("paper_l2_gain_a") +
+                                       "\ngrid:\n  simulation.duration: [0.1, 0.2]\n");
+  ASSERT_EQ(run({"sweep", "tiny.yaml", "--out", "one"}).status, 0);
+  ASSERT_EQ(run({"sweep", "tiny.yaml", "--shard", "1/2", "--out", "p1"}).status, 0);
+  ASSERT_EQ(run({"sweep", "tiny.yaml", "--shard", "2/2", "--out", "p2"}).status, 0);
+  const CliResult r = run({"sweep-merge", "p2", "p1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_text(work() / "out" / "tiny" / "sweep.csv"), read_text(work() / "one" / "sweep.csv"));
+}
+
+TEST_F(CliTest, DumpScenarioWritesNothingOnEveryScenarioCommand) {
+  const std::string expected = visforce::scenario_to_yaml(visforce::load_scenario_file(scenario_path("camera_30hz")));
+  for (const char* command : {"run", "validate", "certify", "margins", "tune", "export-mjcf"}) {
+    const CliResult r = run({command, scenario_path("camera_30hz"), "--dump-scenario"});
+    EXPECT_EQ(r.status, 0) << command << ": " << r.err;
+    EXPECT_EQ(r.out, expected) << command;
+    EXPECT_TRUE(listing().empty()) << command;
+  }
 }
 
 }  // namespace

@@ -345,19 +345,20 @@ TEST_F(InTemporaryFolder, RunWritesTheSameFilesForBothPlants) {
 
 TEST_F(InTemporaryFolder, ExportMjcfWritesALoadableModel) {
   ASSERT_EQ(std::system((std::string(VISFORCE_CLI) + " export-mjcf " + scenario_path("paper_stability") +
-                         " -o plant.xml 2>/dev/null").c_str()),
+                         " --out model 2>/dev/null").c_str()),
             0);
   char error[1000] = "";
-  mjModel* m = mj_loadXML("plant.xml", nullptr, error, sizeof error);
+  mjModel* m = mj_loadXML("model/paper_stability.xml", nullptr, error, sizeof error);
   ASSERT_NE(m, nullptr) << error;
   EXPECT_EQ(m->nq, 2);
   EXPECT_EQ(m->nu, 2);
   mj_deleteModel(m);
-  // To standard output without -o; a bad scenario exits 2 and names the key.
+  // To standard output with --out -, the same text; a bad scenario exits 2 and names the key.
   EXPECT_EQ(std::system((std::string(VISFORCE_CLI) + " export-mjcf " + scenario_path("paper_stability") +
-                         " > out.xml 2>/dev/null").c_str()),
+                         " --out - > out.xml 2>/dev/null").c_str()),
             0);
   EXPECT_GT(fs::file_size("out.xml"), 500u);
+  EXPECT_EQ(fs::file_size("out.xml"), fs::file_size("model/paper_stability.xml"));
   const int bad = std::system((std::string(VISFORCE_CLI) + " export-mjcf " + scenario_path("paper_stability") +
                                " --set wall.stiffness=[200,5] --set simulation.plant=mujoco > /dev/null 2> err.txt").c_str());
   EXPECT_EQ(WEXITSTATUS(bad), 2);
