@@ -1,10 +1,10 @@
 // `visforce margins`.
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/analysis/margins.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -14,12 +14,8 @@ namespace {
 
 std::string ms(const Margin& m, double rate) {
   if (!m.value) return "none (" + m.reason + ")";
-  char text[96];
-  if (rate > 0) {
-    std::snprintf(text, sizeof text, "%.4g ms (%.3g frames)", *m.value * 1e3, *m.value * rate);
-  } else {
-    std::snprintf(text, sizeof text, "%.4g ms", *m.value * 1e3);
-  }
+  std::string text = format_short(*m.value * 1e3, 4) + " ms";
+  if (rate > 0) text += " (" + format_short(*m.value * rate, 3) + " frames)";
   return text;
 }
 
@@ -44,21 +40,21 @@ Command add_margins(CLI::App& app) {
             write_file_atomically(dir / "margins_map.csv", margins_map_csv(r.map));
             write_file_atomically(dir / "margins.json", margins_json(sc, r, scenario_to_json(sc)).dump(2) + "\n");
             const Monodromy& m = r.at_operating_point;
-            char line[160];
-            std::snprintf(line, sizeof line, "rho = %.6g (%s), decay rate %.4g 1/s, period %.4g s\n", m.rho,
-                          m.rho < 1 ? "locally stable" : "unstable", m.decay_rate, m.period.period);
-            std::cout << sc.name << ": " << line << "camera delay margin: " << ms(r.camera, sc.sensing->camera.rate)
+            std::cout << sc.name << ": rho = " << format_short(m.rho) << " ("
+                      << (m.rho < 1 ? "locally stable" : "unstable") << "), decay rate " << format_short(m.decay_rate, 4)
+                      << " 1/s, period " << format_short(m.period.period, 4) << " s\n"
+                      << "camera delay margin: " << ms(r.camera, sc.sensing->camera.rate)
                       << "\nforce sensor delay margin: " << ms(r.force_sensor, 0)
                       << "\ncontrol rate margin: "
-                      << (r.control_rate.value ? std::to_string(static_cast<long long>(*r.control_rate.value)) + " Hz"
+                      << (r.control_rate.value ? format_short(*r.control_rate.value) + " Hz"
                                                : "none (" + r.control_rate.reason + ")")
                       << "\n";
             if (const auto& ob = r.linearisation.observer) {
               const TargetObserver filter(ob->parameters, *ob->parameters.measurement_noise);
               const SteadyStateObserver ss = steady_state_observer(filter, 1.0 / sc.sensing->camera.rate);
-              std::snprintf(line, sizeof line, "observer (%s, image %s): steady-state gain (%.4g, %.4g 1/s, %.4g 1/s^2)\n",
-                            to_string(ob->parameters.model), to_string(ob->image), ss.gain[0], ss.gain[1], ss.gain[2]);
-              std::cout << line;
+              std::cout << "observer (" << to_string(ob->parameters.model) << ", image " << to_string(ob->image)
+                        << "): steady-state gain (" << format_short(ss.gain[0], 4) << ", " << format_short(ss.gain[1], 4)
+                        << " 1/s, " << format_short(ss.gain[2], 4) << " 1/s^2)\n";
             }
             std::cout << "-> " << (dir / "margins.json").string() << "\n";
             return m.rho < 1 ? kOk : kDoesNotHold;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
 #include "visforce/run/write_run.hpp"
@@ -28,7 +29,7 @@ Command add_run(CLI::App& app) {
             const SimulationResult& r = run.simulation;
             write_run(sc, run, dir, o->save_frames);
             for (const auto& e : r.events) {
-              std::cerr << "event at t = " << e.t << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
+              std::cerr << "event at t = " << format_short(e.t) << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
             }
             std::cerr << sc.name << ": " << to_string(r.status) << ", " << r.samples.size() << " samples, "
                       << r.steps << " steps -> " << dir.string() << "\n";

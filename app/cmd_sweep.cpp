@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/sweep/sweep.hpp"
 
 namespace visforce::cli {
@@ -105,7 +106,7 @@ Command add_sweep(CLI::App& app) {
             so.progress = [&report](const SweepProgress& p) { report(p); };
             const SweepProgress p = run_sweep(spec, so);
             std::cout << p.done << " runs in sweep.csv (" << p.resumed << " resumed from the journal, "
-                      << p.done - p.resumed << " run in " << p.elapsed << " s)" << std::endl;
+                      << p.done - p.resumed << " run in " << format_short(p.elapsed, 3) << " s)" << std::endl;
             if (p.failed > 0) {
               std::cerr << p.failed << " of " << p.done << " rows failed (status invalid, error or failed in "
                         << (so.out / "sweep.csv").string() << ")\n";

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/analysis/tune.hpp"
@@ -30,16 +31,9 @@ bool parse_bounds(const std::string& text, std::array<double, 2>& out) {
   return true;
 }
 
-std::string short_number(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
 std::string ms(const std::optional<Margin>& m) {
   if (!m) return "-";
-  if (m->value) return std::to_string(*m->value * 1e3) + " ms";
+  if (m->value) return format_short(*m->value * 1e3) + " ms";
   return "none (" + m->reason + ")";
 }
 
@@ -99,7 +93,7 @@ Command add_tune(CLI::App& app) {
             write_file_atomically(yaml, scenario_to_yaml(r.tuned));
             if (sampled) write_file_atomically(dir / "tradeoff.csv", tradeoff_csv(r));
             auto g = [](const std::optional<double>& v) {
-              return v ? std::to_string(*v) : std::string("none (not certifiable)");
+              return v ? format_short(*v) : std::string("none (not certifiable)");
             };
             std::cout << sc.name << ", " << o->loop << " loop, gamma over the region: " << g(r.gamma_before)
                       << " -> " << g(r.gamma_after) << "\n  K_xi = [" << r.K_xi[0] << ", " << r.K_xi[1]
@@ -109,10 +103,10 @@ Command add_tune(CLI::App& app) {
               std::cout << "  K_Fc = [" << r.K_Fc[0] << ", " << r.K_Fc[1] << "]"
                         << (t.tune_K_Fc ? "" : " (fixed)") << "\n  gamma is Theorem 2's certificate of the continuous loop"
                         << (sc.gamma && t.objective == TuneObjective::delay_margin
-                                ? ", kept <= analysis.gamma = " + std::to_string(*sc.gamma)
+                                ? ", kept <= analysis.gamma = " + format_short(*sc.gamma)
                                 : std::string())
-                        << "\n  sampled loop at its rates and latency: rho " << (r.rho_before ? short_number(*r.rho_before) : "-")
-                        << " -> " << (r.rho_after ? short_number(*r.rho_after) : "-")
+                        << "\n  sampled loop at its rates and latency: rho " << (r.rho_before ? format_short(*r.rho_before) : "-")
+                        << " -> " << (r.rho_after ? format_short(*r.rho_after) : "-")
                         << "\n  camera delay margin (exact): " << ms(r.margin_before) << " -> " << ms(r.margin_after) << "\n";
               if (!r.feasible) {
                 std::cout << "  no gains within the bounds reached gamma <= analysis.gamma with rho < 1: the gains above "

@@ -3,6 +3,8 @@
 // person edits, and one short printer for messages and tables. Private to the library.
 #include <string>
 
+#include "visforce/core/number_text.hpp"  // format_short, public for the command line
+
 namespace visforce {
 
 /// Appends v with 17 significant digits, printf's %.17g, so that every double reads back exactly;
@@ -12,8 +14,5 @@ std::string format_exact(double v);
 
 /// The shortest text that reads back to v (std::to_chars without a precision).
 std::string format_shortest(double v);
-
-/// v for a person to read: `digits` significant digits, printf's %.<digits>g.
-std::string format_short(double v, int digits = 6);
 
 }  // namespace visforce
