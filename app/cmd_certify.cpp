@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/analysis/certify.hpp"
 #include "visforce/analysis/gamma_map.hpp"
 #include "visforce/io/output.hpp"
@@ -38,7 +39,10 @@ Command add_certify(CLI::App& app) {
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;
             co.gamma_w = o->gamma_w;
+            ProgressLine line("certify: worst-case search", "probes");
+            if (line.shown()) co.progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
             const Certificate c = certify(sc, co);
+            line.finish();
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "certificate.json", certificate_json(c).dump(2) + "\n");
             // γ_min(q) over the region, for each loop

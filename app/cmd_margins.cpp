@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/core/number_text.hpp"
 #include "visforce/analysis/margins.hpp"
 #include "visforce/io/output.hpp"
@@ -31,11 +32,15 @@ Command add_margins(CLI::App& app) {
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             MarginsReport r;
+            ProgressLine line("margins: map", "cells");
+            ProgressCallback progress;
+            if (line.shown()) progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
             try {
-              r = margins(sc);
+              r = margins(sc, progress);
             } catch (const std::invalid_argument& e) {
               throw BadInput(e.what());
             }
+            line.finish();
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "margins_map.csv", margins_map_csv(r.map));
             write_file_atomically(dir / "margins.json", margins_json(sc, r, scenario_to_json(sc)).dump(2) + "\n");

@@ -1,7 +1,4 @@
 // `visforce sweep` and `visforce sweep-merge`.
-#include <unistd.h>
-
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/core/number_text.hpp"
 #include "visforce/sweep/sweep.hpp"
 
@@ -25,43 +23,13 @@ std::string duration_text(double seconds) {
   return buf;
 }
 
-// Runs done, rate and time left: a bar redrawn in place on a terminal, a plain line every few
-// seconds otherwise (a log file, a batch system).
-class ProgressReport {
- public:
-  ProgressReport() : terminal_(::isatty(STDERR_FILENO) == 1) {}
-
-  void operator()(const SweepProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    const bool last = p.done == p.total;
-    const auto every = terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5000);
-    if (!last && printed_ && now - last_print_ < every) return;
-    last_print_ = now;
-    printed_ = true;
-    const double ran = static_cast<double>(p.done - p.resumed);
-    const double rate = p.elapsed > 0 ? ran / p.elapsed : 0.0;
-    const double left = rate > 0 ? static_cast<double>(p.total - p.done) / rate : NAN;
-    char line[160];
-    if (terminal_) {
-      constexpr int kWidth = 30;
-      const int filled = p.total ? static_cast<int>(kWidth * p.done / p.total) : kWidth;
-      std::string bar(filled, '#');
-      bar.resize(kWidth, '.');
-      std::snprintf(line, sizeof line, "\r[%s] %zu/%zu runs  %.1f runs/s  %s left ", bar.c_str(), p.done, p.total,
-                    rate, duration_text(left).c_str());
-      std::cerr << line << (last ? "\n" : "") << std::flush;
-    } else {
-      std::snprintf(line, sizeof line, "sweep: %zu/%zu runs, %.1f runs/s, %s left\n", p.done, p.total, rate,
-                    duration_text(left).c_str());
-      std::cerr << line << std::flush;
-    }
-  }
-
- private:
-  bool terminal_;
-  bool printed_ = false;
-  std::chrono::steady_clock::time_point last_print_{};
-};
+// Runs done, rate and time left, on the progress line.
+std::string rate_and_time_left(const SweepProgress& p) {
+  const double ran = static_cast<double>(p.done - p.resumed);
+  const double rate = p.elapsed > 0 ? ran / p.elapsed : 0.0;
+  const double left = rate > 0 ? static_cast<double>(p.total - p.done) / rate : NAN;
+  return ", " + format_short(rate, 3) + " runs/s, " + duration_text(left) + " left";
+}
 
 // The sweep file's name (its stem) that a shard's sweep.json records; "sweep-merge" when the shard
 // has none to read (merge_sweeps then says what is wrong with it).
@@ -102,9 +70,10 @@ Command add_sweep(CLI::App& app) {
                       << spec.runs_per_point << " per point)";
             if (shard.count > 1) std::cout << "; shard " << shard.index << "/" << shard.count << ": " << mine << " runs";
             std::cout << " -> " << so.out.string() << std::endl;
-            ProgressReport report;
-            so.progress = [&report](const SweepProgress& p) { report(p); };
+            ProgressLine line("sweep", "runs");
+            if (line.shown()) so.progress = [&line](const SweepProgress& p) { line.update(p.done, p.total, rate_and_time_left(p)); };
             const SweepProgress p = run_sweep(spec, so);
+            line.finish();
             std::cout << p.done << " runs in sweep.csv (" << p.resumed << " resumed from the journal, "
                       << p.done - p.resumed << " run in " << format_short(p.elapsed, 3) << " s)" << std::endl;
             if (p.failed > 0) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/core/number_text.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -82,7 +83,10 @@ Command add_tune(CLI::App& app) {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const auto start = std::chrono::steady_clock::now();
+            ProgressLine line("tune", "evaluations");
+            if (line.shown()) t.progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
             const TuneResult r = tune(sc, t);
+            line.finish();
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const bool sampled = sc.sensing.has_value();
             const std::filesystem::path dir = o->output_dir(r.tuned.name);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/io/temp_files.hpp"
@@ -72,6 +73,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(visforce::kVersion));
   const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app)};
+  for (const Command& c : commands) {
+    c.app->add_flag("--quiet", quiet, "no progress line (one is drawn on stderr only when it is a terminal)");
+  }
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "progress.hpp"
 #include "visforce/analysis/certify.hpp"
 #include "visforce/analysis/margins.hpp"
 #include "visforce/analysis/tune.hpp"
@@ -74,39 +75,47 @@ py::dict tradeoff_columns(const std::vector<TunePoint>& points) {
 void bind_analysis(py::module_& m) {
   m.def(
       "_certify",
-      [](const Scenario& sc, bool worst_case, std::optional<double> gamma_w) {
+      [](const Scenario& sc, bool worst_case, std::optional<double> gamma_w, const py::object& progress) {
         nlohmann::ordered_json j;
+        PythonProgress told(progress);
         {
           py::gil_scoped_release free;
           CertifyOptions o;
           o.worst_case = worst_case;
           o.gamma_w = gamma_w;
+          if (told.given()) o.progress = [&told](const WorkProgress& p) { told(p.done, p.total); };
           j = certificate_json(certify(sc, o));
         }
+        told.raise_if_failed();
         return to_python(j);
       },
       py::arg("scenario"), py::arg("worst_case") = true, py::arg("gamma_w") = py::none(),
+      py::arg("progress") = py::none(),
       "certificate.json's tree of `visforce certify`; use visforce.certify.");
 
   m.def(
       "_margins",
-      [](const Scenario& sc) {
+      [](const Scenario& sc, const py::object& progress) {
         std::optional<MarginsReport> r;
         nlohmann::ordered_json j;
+        PythonProgress told(progress);
         {
           py::gil_scoped_release free;
-          r.emplace(margins(sc));
+          ProgressCallback each;
+          if (told.given()) each = [&told](const WorkProgress& p) { told(p.done, p.total); };
+          r.emplace(margins(sc, each));
           j = margins_json(sc, *r, scenario_to_json(sc));
         }
+        told.raise_if_failed();
         return py::make_tuple(to_python(j), map_columns(r->map));
       },
-      py::arg("scenario"), "(margins.json's tree, margins_map.csv's columns); use visforce.margins.");
+      py::arg("scenario"), py::arg("progress") = py::none(), "(margins.json's tree, margins_map.csv's columns); use visforce.margins.");
 
   m.def(
       "_tune",
       [](const Scenario& sc, const std::string& loop, const std::string& objective, std::optional<std::array<double, 2>> K_xi_bounds,
          std::optional<std::array<double, 2>> K_p_bounds, std::optional<std::array<double, 2>> K_Fc_bounds, bool tune_K_Fc,
-         double target_latency) {
+         double target_latency, const py::object& progress) {
         TuneOptions t;
         t.loop = loop == "known" ? TargetVelocity::known : TargetVelocity::unknown;
         t.objective = objective == "gamma" ? TuneObjective::gamma : TuneObjective::delay_margin;
@@ -127,17 +136,20 @@ void bind_analysis(py::module_& m) {
         }
         std::optional<TuneResult> r;
         nlohmann::ordered_json j;
+        PythonProgress told(progress);
+        if (told.given()) t.progress = [&told](const WorkProgress& p) { told(p.done, p.total); };
         {
           py::gil_scoped_release free;
           r.emplace(tune(sc, t));
           j = tune_json(sc, t, *r);
         }
+        told.raise_if_failed();
         // tradeoff.csv is written for a scenario with `sensing` only.
         py::object tradeoff = sc.sensing ? py::object(tradeoff_columns(r->tradeoff)) : py::object(py::none());
         return py::make_tuple(to_python(j), r->tuned, tradeoff);
       },
       py::arg("scenario"), py::arg("loop"), py::arg("objective"), py::arg("K_xi_bounds"), py::arg("K_p_bounds"),
-      py::arg("K_Fc_bounds"), py::arg("tune_K_Fc"), py::arg("target_latency"),
+      py::arg("K_Fc_bounds"), py::arg("tune_K_Fc"), py::arg("target_latency"), py::arg("progress") = py::none(),
       "(tune.json's tree, the tuned Scenario, tradeoff.csv's columns or None); use visforce.tune.");
 }
 

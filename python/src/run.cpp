@@ -1,6 +1,7 @@
 // visforce.run and visforce.run_many: run_scenario with the GIL released, the samples seen through numpy views.
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include <oneapi/tbb/parallel_for.h>
@@ -10,6 +11,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
+#include "progress.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/run/run_scenario.hpp"
 #include "visforce/run/write_run.hpp"
@@ -125,9 +127,12 @@ void bind_run(py::module_& m) {
 
   m.def(
       "_run_many",
-      [](const std::vector<Scenario>& scenarios, unsigned threads) {
+      [](const std::vector<Scenario>& scenarios, unsigned threads, const py::object& progress) {
         std::vector<std::optional<RunResult>> results(scenarios.size());
         std::vector<std::exception_ptr> errors(scenarios.size());
+        PythonProgress told(progress);
+        std::mutex told_mutex;  // one call at a time, with the count in order
+        std::size_t finished = 0;
         {
           py::gil_scoped_release free;
           // Each run is independent and deterministic, so the results do not depend on the thread count.
@@ -139,9 +144,14 @@ void bind_run(py::module_& m) {
               } catch (...) {
                 errors[i] = std::current_exception();
               }
+              if (told.given()) {
+                const std::lock_guard lock(told_mutex);
+                told(++finished, scenarios.size());
+              }
             });
           });
         }
+        told.raise_if_failed();
         // The first failure in input order, after every run has finished.
         for (const auto& e : errors) {
           if (e) std::rethrow_exception(e);
@@ -150,7 +160,7 @@ void bind_run(py::module_& m) {
         for (std::size_t i = 0; i < scenarios.size(); ++i) out.append(make_handle(scenarios[i], std::move(*results[i])));
         return out;
       },
-      py::arg("scenarios"), py::arg("threads") = 0,
+      py::arg("scenarios"), py::arg("threads") = 0, py::arg("progress") = py::none(),
       "run_scenario of each, in parallel on `threads` threads (0: every core); visforce.run_many wraps it.");
 }
 

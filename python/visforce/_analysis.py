@@ -9,7 +9,7 @@ YAML) and tune(...).tradeoff (tradeoff.csv).
 
 import math
 import numbers
-from typing import Any, Dict, Mapping, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -32,13 +32,26 @@ def _choice(value: Any, name: str, choices: Sequence[str]) -> str:
     return value
 
 
-def certify(scenario: ScenarioLike, worst_case: bool = True, gamma_w: Optional[float] = None) -> Dict[str, Any]:
+def _progress(progress: Optional[Callable[[int, int], Any]]) -> Optional[Callable[[int, int], Any]]:
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress = {progress!r}: must be callable or None")
+    return progress
+
+
+def certify(
+    scenario: ScenarioLike,
+    worst_case: bool = True,
+    gamma_w: Optional[float] = None,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> Dict[str, Any]:
     """Certifies Theorems 1 and 2 for the scenario's known and unknown loops and the estimated loop's
     two-channel inequality, as `visforce certify` does; returns certificate.json's content.
 
     scenario: a Scenario or a scenario file's path. worst_case=False skips the worst-case search
     (`--no-worst-case`). gamma_w: the estimated loop's gamma_w, finite and > 0 (`--gamma-w`); None
-    takes 1.01 x the known loop's gamma_min over the region.
+    takes 1.01 x the known loop's gamma_min over the region. progress: called as progress(done, total)
+    after each probe of the worst-case search (both loops'), one call at a time; an exception it
+    raises is raised once certify has finished.
 
     The dict equals certificate.json read with json.load. The GIL is released while it computes.
     Raises ValueError for a bad gamma_w or a scenario on the MuJoCo plant (the certificate is the
@@ -50,7 +63,7 @@ def certify(scenario: ScenarioLike, worst_case: bool = True, gamma_w: Optional[f
         gamma_w = _real(gamma_w, "gamma_w")
         if not (math.isfinite(gamma_w) and gamma_w > 0):
             raise ValueError(f"gamma_w = {gamma_w!r}: must be finite and > 0")
-    return _visforce._certify(as_scenario(scenario), worst_case, gamma_w)
+    return _visforce._certify(as_scenario(scenario), worst_case, gamma_w, _progress(progress))
 
 
 class MarginsResult(dict):
@@ -62,16 +75,17 @@ class MarginsResult(dict):
     map: Dict[str, np.ndarray]
 
 
-def margins(scenario: ScenarioLike) -> MarginsResult:
+def margins(scenario: ScenarioLike, progress: Optional[Callable[[int, int], Any]] = None) -> MarginsResult:
     """Local stability of the sampled loop at its equilibrium, as `visforce margins` reports it: the
     monodromy's spectral radius, the camera and force sensor delay margins, the control rate margin
     and rho over camera rates x latencies (docs/margins.md).
 
     Returns a MarginsResult: a dict equal to margins.json, with margins_map.csv's columns as `.map`.
+    progress: called as progress(done, total) after each cell of the map, one call at a time.
     The GIL is released while it computes. Raises ValueError for a scenario without a `sensing`
     section, on the MuJoCo plant, or whose equilibrium or sampling period cannot be formed.
     """
-    tree, rho_map = _visforce._margins(as_scenario(scenario))
+    tree, rho_map = _visforce._margins(as_scenario(scenario), _progress(progress))
     result = MarginsResult(tree)
     result.map = rho_map
     return result
@@ -123,6 +137,7 @@ def tune(
     objective: str = "gamma",
     tune_K_Fc: bool = False,
     target_latency: float = 0.1,
+    progress: Optional[Callable[[int, int], Any]] = None,
 ) -> TuneResult:
     """Chooses K_xi and K_p (and K_Fc with tune_K_Fc=True) as `visforce tune` does: minimising the
     certified gamma over analysis.region (objective="gamma"), or maximising the sampled loop's camera
@@ -131,7 +146,8 @@ def tune(
     loop: "unknown" (the implementable loop, default) or "known". bounds: {gain: (lo, hi)} for any of
     "K_xi", "K_p", "K_Fc" with 0 < lo <= hi (default (0.1, 100) for K_xi and K_p, (0.001, 10) for
     K_Fc); every element of the gain lies in it. target_latency [s]: delay_margin's first target, in
-    (0, analysis.margins.max_latency].
+    (0, analysis.margins.max_latency]. progress: called as progress(done, total) after each evaluation
+    of the objective; total is the evaluations planned so far and equals done at the last call.
 
     Returns a TuneResult: a dict equal to tune.json, with the tuned Scenario as `.scenario` and
     tradeoff.csv's columns as `.tradeoff`. The GIL is released while it searches. Raises ValueError
@@ -154,6 +170,7 @@ def tune(
         b.get("K_Fc"),
         tune_K_Fc,
         target_latency,
+        _progress(progress),
     )
     result = TuneResult(tree)
     result.scenario = tuned

@@ -1,7 +1,7 @@
 """visforce.run, visforce.run_many and the Run they return."""
 
 import os
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Union
 
 import numpy as np
 
@@ -119,11 +119,19 @@ def run(scenario: ScenarioLike) -> Run:
     return Run(_visforce._run(as_scenario(scenario)))
 
 
-def run_many(scenarios: Sequence[ScenarioLike], threads: Optional[int] = None) -> List[Run]:
+def run_many(
+    scenarios: Sequence[ScenarioLike],
+    threads: Optional[int] = None,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> List[Run]:
     """Runs every scenario, in parallel in C++ on `threads` threads (None: every core), and returns
     the runs in input order; each is what run() returns, whatever the thread count. When a run raises,
-    the first such error in input order is raised after all have finished."""
+    the first such error in input order is raised after all have finished. progress: called as
+    progress(done, total) after each finished run, one call at a time; an exception it raises is
+    raised once every run has finished."""
     if threads is not None and (not isinstance(threads, int) or threads < 1):
         raise ValueError(f"threads = {threads!r}: must be an int >= 1, or None for every core")
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress = {progress!r}: must be callable or None")
     resolved = [as_scenario(s) for s in scenarios]
-    return [Run(r) for r in _visforce._run_many(resolved, threads or 0)]
+    return [Run(r) for r in _visforce._run_many(resolved, threads or 0, progress)]

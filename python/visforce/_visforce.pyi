@@ -1,7 +1,7 @@
 """Type stubs of visforce._visforce, the compiled half of the package visforce."""
 
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -56,7 +56,9 @@ class _RunResult:
     def write(self, folder: Union[str, os.PathLike[str]], save_frames: bool = False) -> None: ...
 
 def _run(scenario: Scenario) -> _RunResult: ...
-def _run_many(scenarios: Sequence[Scenario], threads: int = 0) -> List[_RunResult]: ...
+def _run_many(
+    scenarios: Sequence[Scenario], threads: int = 0, progress: Optional[Callable[[int, int], Any]] = None
+) -> List[_RunResult]: ...
 
 # --- building blocks ----------------------------------------------------------------------------
 
@@ -175,8 +177,15 @@ def _noop(q: Any, dq: Any, F: Any, f: Any, t: Any) -> None: ...
 
 # --- analysis -----------------------------------------------------------------------------------
 
-def _certify(scenario: Scenario, worst_case: bool = True, gamma_w: Optional[float] = None) -> Dict[str, Any]: ...
-def _margins(scenario: Scenario) -> Tuple[Dict[str, Any], Dict[str, npt.NDArray[np.float64]]]: ...
+def _certify(
+    scenario: Scenario,
+    worst_case: bool = True,
+    gamma_w: Optional[float] = None,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> Dict[str, Any]: ...
+def _margins(
+    scenario: Scenario, progress: Optional[Callable[[int, int], Any]] = None
+) -> Tuple[Dict[str, Any], Dict[str, npt.NDArray[np.float64]]]: ...
 def _tune(
     scenario: Scenario,
     loop: str,
@@ -186,6 +195,7 @@ def _tune(
     K_Fc_bounds: Optional[Tuple[float, float]],
     tune_K_Fc: bool,
     target_latency: float,
+    progress: Optional[Callable[[int, int], Any]] = None,
 ) -> Tuple[Dict[str, Any], Scenario, Optional[Dict[str, npt.NDArray[Any]]]]: ...
 
 # --- sweeps -------------------------------------------------------------------------------------

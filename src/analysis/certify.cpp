@@ -16,7 +16,7 @@ namespace {
 
 using J = nlohmann::ordered_json;
 
-LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool worst_case) {
+LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool worst_case, const ProgressCallback& progress) {
   Scenario sc = base;
   sc.controller.target_velocity = loop;
   sc.controller.image = ImageSource::frame;  // predicted needs the estimated loop's observer
@@ -38,7 +38,7 @@ LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool wor
   for (const LoopSample& s : run.samples) qs.push_back(s.q);
   c.trajectory = scan_configurations(m, arm, qs, sc.region.min_det, sc.gamma);
   c.region = scan_region(m, arm, sc.region, sc.gamma);
-  if (worst_case) c.worst_case = worst_case_search(sc, loop, sc.worst_case);
+  if (worst_case) c.worst_case = worst_case_search(sc, loop, sc.worst_case, progress);
   return c;
 }
 
@@ -221,8 +221,14 @@ Certificate certify(const Scenario& sc, const CertifyOptions& o) {
   Certificate c;
   c.scenario = sc.name;
   c.gamma = sc.gamma;
-  c.known = certify_loop(sc, TargetVelocity::known, o.worst_case);
-  c.unknown = certify_loop(sc, TargetVelocity::unknown, o.worst_case);
+  // One count over both searches: the unknown loop's probes follow the known loop's.
+  const std::size_t probes = 3 * worst_case_frequencies(sc.worst_case).size();
+  const auto part = [&](std::size_t before) -> ProgressCallback {
+    if (!o.progress) return {};
+    return [&o, before, probes](const WorkProgress& p) { o.progress(WorkProgress{before + p.done, 2 * probes}); };
+  };
+  c.known = certify_loop(sc, TargetVelocity::known, o.worst_case, part(0));
+  c.unknown = certify_loop(sc, TargetVelocity::unknown, o.worst_case, part(probes));
   if (o.estimated) c.estimated = certify_estimated(sc, c.known, o);
   return c;
 }

@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "analysis/progress_counter.hpp"
 #include "core/format.hpp"
 #include "core/tsan.hpp"
 #include "visforce/analysis/margins.hpp"
@@ -97,7 +98,8 @@ Margin control_rate_margin(const SampledLinearisation& lin, const SensingOptions
   return {std::nullopt, reason};
 }
 
-MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& o) {
+MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& o,
+                       const ProgressCallback& progress) {
   MarginsMap map;
   // Log-spaced rates rounded to whole Hz, so that each has a period with a 1 kHz-like controller.
   std::set<double> rates;
@@ -109,6 +111,7 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
   for (int i = 0; i < o.n_latencies; ++i) map.latencies.push_back(JointRegion::lerp(o.latencies, i, o.n_latencies));
   const std::size_t nl = map.latencies.size();
   map.rho.assign(map.rates.size() * nl, std::nan(""));
+  analysis_detail::ProgressCounter counter(progress, map.rho.size());
   const auto cell = [&](std::size_t i) {
     SensingOptions s = sensing;
     s.camera.rate = map.rates[i / nl];
@@ -118,6 +121,7 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
     } catch (const std::invalid_argument&) {
       // No common period: the cell stays NaN (written empty).
     }
+    counter.tick();
   };
   detail::tsan_ordered_loop(cell, [&](const auto& task) { tbb::parallel_for(std::size_t{0}, map.rho.size(), task); });
   return map;
@@ -127,7 +131,7 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
 
 namespace visforce {
 
-MarginsReport margins(const Scenario& sc) {
+MarginsReport margins(const Scenario& sc, const ProgressCallback& progress) {
   if (!sc.sensing) {
     throw std::invalid_argument("sensing: missing: the margins are those of the sampled loop (add a sensing section)");
   }
@@ -143,7 +147,7 @@ MarginsReport margins(const Scenario& sc) {
   r.camera = camera_delay_margin(r.linearisation, *sc.sensing, o.max_latency);
   r.force_sensor = force_delay_margin(r.linearisation, *sc.sensing, o.max_latency);
   r.control_rate = control_rate_margin(r.linearisation, *sc.sensing, o.control_rates);
-  r.map = margins_map(r.linearisation, *sc.sensing, o);
+  r.map = margins_map(r.linearisation, *sc.sensing, o, progress);
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "visforce/analysis/tune.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -28,6 +29,7 @@ struct Objective {
   bool require_stable = false;  ///< with sensing: ρ < 1 at the scenario's rates and latency
   double target_latency = 0;    ///< delay_margin's surrogate
   int evaluations = 0;
+  std::size_t planned = 0;  ///< for the progress: the evaluations of the searches begun so far, at most
   // Certified points seen, for the trade-off: the gains, γ, ρ and the score the search saw.
   std::vector<TunePoint> seen;
   std::vector<double> seen_score;
@@ -78,6 +80,7 @@ struct Objective {
   // unstable at the operating point (1e5..1e6, by ln ρ) above γ over analysis.gamma (1e4..).
   double operator()(const std::vector<double>& x) {
     ++evaluations;
+    if (o->progress) o->progress(WorkProgress{static_cast<std::size_t>(evaluations), std::max(planned, static_cast<std::size_t>(evaluations))});
     const Gains g = gains(x);
     const ConfigurationScan s = scan(g);
     const auto gamma = s.gamma_min();
@@ -170,6 +173,7 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
   }
   std::vector<double> x(n);
   auto run = [&](nlopt::algorithm algorithm, int evaluations) {
+    f.planned = std::max(f.planned, static_cast<std::size_t>(f.evaluations + evaluations));
     nlopt::opt opt(algorithm, n);
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
@@ -224,6 +228,7 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
     r.target_latency = f.target_latency;
   }
   r.evaluations = f.evaluations;
+  if (o.progress) o.progress(WorkProgress{static_cast<std::size_t>(f.evaluations), static_cast<std::size_t>(f.evaluations)});
   r.K_xi = g.K_xi;
   r.K_p = g.K_p;
   r.K_Fc = g.K_Fc;

@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "analysis/progress_counter.hpp"
 #include "core/tsan.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
 
@@ -74,13 +75,15 @@ std::vector<double> worst_case_frequencies(const WorstCaseOptions& o) {
   return f;
 }
 
-WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& o) {
+WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& o,
+                                  const ProgressCallback& progress) {
   require_analytic_plant(scenario, "the worst-case search");
   Scenario eq = at_equilibrium(scenario);
   eq.controller.target_velocity = loop;
   const std::vector<double> freqs = worst_case_frequencies(o);
   WorstCaseResult r;
   r.probes.resize(freqs.size() * 3);
+  analysis_detail::ProgressCounter counter(progress, r.probes.size());
   const auto probe = [&](std::size_t i) {
     const double f = freqs[i / 3];
     const int channel = static_cast<int>(i % 3);
@@ -96,6 +99,7 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     p.status = run.status;
     const double w = run.final_state[kWEnergy];
     p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[kZEnergy] / w) : 0.0;
+    counter.tick();
   };
   detail::tsan_ordered_loop(probe, [&](const auto& task) { tbb::parallel_for(std::size_t{0}, r.probes.size(), task); });
   for (const WorstCaseProbe& p : r.probes) {

@@ -14,7 +14,7 @@ using Json = nlohmann::ordered_json;
 
 // Gain A, short, on a coarse region, no worst-case search: the verdict is the scans', which these
 // settings keep (Theorem 2 holds over the whole region of Gain A at γ = 5.54).
-std::vector<std::string> certify_args(const std::vector<std::string>& sets) {
+std::vector<std::string> certify_gain_a(const std::vector<std::string>& sets) {
   std::vector<std::string> a{"certify", scenario_path("paper_l2_gain_a"), "--out", "cert", "--no-worst-case",
                              "--set", "simulation.duration=1", "--set", "analysis.region.n=[7,9]"};
   for (const std::string& s : sets) {
@@ -25,7 +25,7 @@ std::vector<std::string> certify_args(const std::vector<std::string>& sets) {
 }
 
 TEST_F(CliTest, CertifyExitsZeroWhenTheCertificateHolds) {
-  const CliResult r = run(certify_args({}));
+  const CliResult r = run(certify_gain_a({}));
   ASSERT_EQ(r.status, 0) << r.err;
   const Json j = Json::parse(read_text(work() / "cert" / "certificate.json"));
   const Json& k = j["loops"]["known"];
@@ -38,7 +38,7 @@ TEST_F(CliTest, CertifyExitsZeroWhenTheCertificateHolds) {
 // γ = 0.5 is below the known loop's γ_min over the region (about 0.9 for Gain A): P(γ) is not
 // positive semidefinite there, so the certificate fails, and certificate.json is still written.
 TEST_F(CliTest, CertifyExitsFourWhenTheCertificateDoesNotHoldAndWritesIt) {
-  const CliResult r = run(certify_args({"analysis.gamma=0.5"}));
+  const CliResult r = run(certify_gain_a({"analysis.gamma=0.5"}));
   ASSERT_EQ(r.status, 4) << r.err;
   const Json j = Json::parse(read_text(work() / "cert" / "certificate.json"));
   const Json& k = j["loops"]["known"];
@@ -49,7 +49,7 @@ TEST_F(CliTest, CertifyExitsFourWhenTheCertificateDoesNotHoldAndWritesIt) {
   expect_no_temporary_files(work());
 }
 
-std::vector<std::string> margins_args(const std::string& latency) {
+std::vector<std::string> margins_at_latency(const std::string& latency) {
   return {"margins", scenario_path("camera_30hz"), "--out", "m", "--set", "analysis.margins.n_rates=3",
           "--set", "analysis.margins.n_latencies=3", "--set", "sensing.camera.latency=" + latency};
 }
@@ -57,11 +57,11 @@ std::vector<std::string> margins_args(const std::string& latency) {
 // camera_30hz at its own latency is stable; 100 ms is beyond its camera delay margin (47.7 ms,
 // docs/margins.md), so ρ ≥ 1 there.
 TEST_F(CliTest, MarginsExitZeroWhenStableAndFourWhenNot) {
-  const CliResult stable = run(margins_args("0"));
+  const CliResult stable = run(margins_at_latency("0"));
   ASSERT_EQ(stable.status, 0) << stable.err;
   EXPECT_LT(Json::parse(read_text(work() / "m" / "margins.json")).value("rho", 2.0), 1.0);
 
-  const CliResult unstable = run(margins_args("0.1"));
+  const CliResult unstable = run(margins_at_latency("0.1"));
   ASSERT_EQ(unstable.status, 4) << unstable.err;
   const Json j = Json::parse(read_text(work() / "m" / "margins.json"));
   EXPECT_GE(j.value("rho", 0.0), 1.0) << "the written file says unstable too";
@@ -71,7 +71,7 @@ TEST_F(CliTest, MarginsExitZeroWhenStableAndFourWhenNot) {
 
 // Short runs of Gain A; in the failing sweep the first link's mass is drawn around 0.05 kg with sd
 // 0.1 (seeded), so some draws are negative: invalid rows.
-void write_sweep(const fs::path& file, bool with_invalid_rows) {
+void write_status_sweep(const fs::path& file, bool with_invalid_rows) {
   write_text(file, "base: " + scenario_path("paper_l2_gain_a") + "\nseed: 3\ngrid:\n  simulation.duration: [0.2]\n" +
                        (with_invalid_rows ? "random:\n  arm.masses[0]: {normal: [0.05, 0.1]}\nruns: 8\n"
                                           : "  controller.target_velocity: [known, unknown]\n"));
@@ -94,7 +94,7 @@ std::size_t failed_rows(const fs::path& csv, std::size_t& rows) {
 }
 
 TEST_F(CliTest, SweepExitsZeroWhenEveryRowRan) {
-  write_sweep(work() / "s.yaml", false);
+  write_status_sweep(work() / "s.yaml", false);
   const CliResult r = run({"sweep", "s.yaml", "--out", "sw", "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.err;
   std::size_t rows = 0;
@@ -104,7 +104,7 @@ TEST_F(CliTest, SweepExitsZeroWhenEveryRowRan) {
 }
 
 TEST_F(CliTest, SweepExitsFourWhenARowFailedAndStillWritesEveryRow) {
-  write_sweep(work() / "s.yaml", true);
+  write_status_sweep(work() / "s.yaml", true);
   const CliResult r = run({"sweep", "s.yaml", "--out", "sw", "--threads", "2"});
   ASSERT_EQ(r.status, 4) << r.err;
   std::size_t rows = 0;

@@ -11,7 +11,7 @@ using namespace visforce::cli_test;
 namespace fs = std::filesystem;
 
 // Data rows of a CSV file (its lines without the header and the empty string after the last newline).
-std::size_t data_rows(const fs::path& csv) {
+std::size_t csv_data_rows(const fs::path& csv) {
   const auto lines = split(read_text(csv), '\n');
   return lines.size() < 2 ? 0 : lines.size() - 2;
 }
@@ -24,7 +24,7 @@ TEST_F(CliTest, SetWorksBeforeAndAfterTheScenarioForRun) {
            {"run", "--set", "simulation.duration=0.1", scenario_path("paper_stability"), "--set", "simulation.output_rate=50", "--out", "both"}}) {
     const CliResult r = run(args);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(data_rows(work() / args.back() / "trajectory.csv"), 6u) << args.back();
+    EXPECT_EQ(csv_data_rows(work() / args.back() / "trajectory.csv"), 6u) << args.back();
   }
 }
 
@@ -33,7 +33,7 @@ TEST_F(CliTest, SetWorksBeforeAndAfterTheScenarioForMargins) {
   const CliResult before = run({"margins", "--set", "analysis.margins.n_rates=2", "--set", "analysis.margins.n_latencies=3",
                                 scenario_path("camera_30hz"), "--out", "before"});
   ASSERT_EQ(before.status, 0) << before.err;
-  EXPECT_EQ(data_rows(work() / "before" / "margins_map.csv"), 6u);
+  EXPECT_EQ(csv_data_rows(work() / "before" / "margins_map.csv"), 6u);
   const CliResult after = run({"margins", scenario_path("camera_30hz"), "--out", "after", "--set",
                                "analysis.margins.n_rates=2", "--set", "analysis.margins.n_latencies=3"});
   ASSERT_EQ(after.status, 0) << after.err;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "visforce/analysis/certificate.hpp"
+#include "visforce/analysis/progress.hpp"
 #include "visforce/analysis/two_channel.hpp"
 #include "visforce/sim/scenario.hpp"
 #include "visforce/analysis/worst_case.hpp"
@@ -60,6 +61,8 @@ struct CertifyOptions {
   bool estimated = true;   ///< false skips the estimated loop's run and certificate
   /// γ_w of the estimated loop's certificate, > 0; none: 1.01 × the known loop's γ_min over the region.
   std::optional<double> gamma_w;
+  /// Told of each finished probe of the worst-case search, the known loop's then the unknown's.
+  ProgressCallback progress;
 };
 
 /// Simulates the scenario with each loop and certifies them. Throws std::invalid_argument for a

@@ -15,6 +15,7 @@
 #include "visforce/core/controller.hpp"
 #include "visforce/core/target_observer.hpp"
 #include "visforce/sim/scenario.hpp"
+#include "visforce/analysis/progress.hpp"
 
 namespace visforce {
 
@@ -132,7 +133,9 @@ struct MarginsMap {
   std::vector<double> rates, latencies;
   std::vector<double> rho;  ///< rates.size() × latencies.size()
 };
-MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& options);
+/// `progress` is told of each finished cell.
+MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& options,
+                       const ProgressCallback& progress = {});
 
 /// Everything `visforce margins` reports for a scenario with `sensing` (analysis.margins or its
 /// defaults for the ranges).
@@ -144,8 +147,8 @@ struct MarginsReport {
   MarginsMap map;
 };
 /// Throws std::invalid_argument (bad input: exit 2) without `sensing`, on the MuJoCo plant, or when
-/// the equilibrium or the period cannot be formed.
-MarginsReport margins(const Scenario& scenario);
+/// the equilibrium or the period cannot be formed. `progress` is told of each finished cell of the map.
+MarginsReport margins(const Scenario& scenario, const ProgressCallback& progress = {});
 
 /// margins.json: the keys of docs/margins.md, the resolved scenario last.
 /// `resolved`: the scenario as io dumps it (scenario_to_json), which this layer cannot write.

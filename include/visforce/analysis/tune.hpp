@@ -11,6 +11,7 @@
 
 #include "visforce/analysis/margins.hpp"
 #include "visforce/sim/scenario.hpp"
+#include "visforce/analysis/progress.hpp"
 
 namespace visforce {
 
@@ -31,6 +32,9 @@ struct TuneOptions {
   double target_latency = 0.1;
   int global_evaluations = 400;                   ///< NLopt GN_DIRECT_L
   int local_evaluations = 300;                    ///< NLopt LN_SBPLX, from the global optimum
+  /// Told of each evaluation of the objective; total is the evaluations planned so far (it grows
+  /// when a search is run again) and equals done at the last call.
+  ProgressCallback progress;
 };
 
 /// One set of gains the search evaluated, for the trade-off between γ and the delay margin.

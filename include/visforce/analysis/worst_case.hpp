@@ -7,6 +7,7 @@
 
 #include "visforce/sim/scenario.hpp"
 #include "visforce/sim/analysis_settings.hpp"
+#include "visforce/analysis/progress.hpp"
 
 namespace visforce {
 
@@ -39,6 +40,8 @@ std::vector<double> worst_case_frequencies(const WorstCaseOptions& options);
 /// Runs the family on the equilibrium of `scenario` (analytic plant only) with the controller's target_velocity set to
 /// `loop` (the continuous loop; the estimated one with its observer on the exact image, as
 /// simulate_observed). Probes run in parallel; the result does not depend on the thread count.
-WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& options);
+/// `progress` is told of each finished probe (3 per frequency).
+WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& options,
+                                  const ProgressCallback& progress = {});
 
 }  // namespace visforce
