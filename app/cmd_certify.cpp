@@ -24,6 +24,7 @@ Command add_certify(CLI::App& app) {
       "certify", "certify Theorems 1 and 2 for the known and unknown loops and the estimated loop's two-channel "
                  "inequality, write certificate.json");
   o->add_to(cmd);
+  cmd->footer("Example: visforce certify scenarios/paper_l2_gain_a.yaml --out out/cert\nExit status: 0 the certificate holds; 4 it does not (certificate.json written); 2 bad input; 1 a file (docs/command-line.md)");
   cmd->add_flag("--no-worst-case", o->no_worst_case, "skip the worst-case search");
   cmd->add_option("--gamma-w", o->gamma_w,
                   "the estimated loop's gamma_w, > 0 (default 1.01 x the known loop's gamma_min over the region)");

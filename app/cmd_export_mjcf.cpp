@@ -16,6 +16,7 @@ Command add_export_mjcf(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export-mjcf", "write the scenario's plant as an MJCF model (MuJoCo XML)");
   o->add_to(cmd, false);
+  cmd->footer("Example: visforce export-mjcf scenarios/paper_l2_gain_a.yaml --out out/model\nExit status: 0 written; 2 bad input; 1 a file (docs/command-line.md)");
   cmd->add_option("--out", o->out_dir, "output folder: writes <folder>/<scenario name>.xml (default out/<scenario name>); - for standard output");
   // The spelling before --out: refused with the way out, not as an unknown option.
   cmd->add_option("-o,--output", o->old_output)->group("");

@@ -27,6 +27,7 @@ Command add_margins(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "margins", "local stability of the sampled loop at its equilibrium: monodromy, delay and rate margins, map");
   o->add_to(cmd);
+  cmd->footer("Example: visforce margins scenarios/camera_30hz.yaml --out out/margins\nExit status: 0 locally stable (rho < 1); 4 not (margins.json written); 2 bad input; 1 a file (docs/command-line.md)");
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;

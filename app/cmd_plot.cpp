@@ -32,6 +32,8 @@ Command add_plot(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plot", "draw figures (gnuplot) from the folders written by run, certify, sweep and margins");
   cmd->add_option("run_dirs", o->dirs, "run folders (each with trajectory.csv and summary.json), sweep folders (with sweep.csv) and "
                  "margins folders (with margins.json)")->required();
+  cmd->footer("Example: visforce plot out/paper_stability --figures xi,s --format svg --out out/plot\n"
+              "Exit status: 0 drawn; 2 bad input; 1 a file or gnuplot failed (docs/command-line.md)");
   cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default out/plot)");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,

@@ -14,6 +14,8 @@ Command add_report(CLI::App& app) {
   auto timings = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("report", "write report.md and report.html for a folder of runs and figures");
   cmd->add_option("dir", *dir, "the folder with the run folders and the figures (e.g. out/paper)")->required();
+  cmd->footer("Example: visforce report out/paper --paper-notes docs/paper-notes.md\n"
+              "Exit status: 0 written; 2 bad input; 1 a file (docs/command-line.md)");
   cmd->add_option("--paper-notes", *notes, "docs/paper-notes.md, whose loose ends the report lists");
   cmd->add_option("--timings", *timings, "a file of \"step<TAB>seconds\" lines (default DIR/report_data/timings.tsv if present)");
   return {cmd, [o, dir, notes, timings] {

@@ -19,6 +19,7 @@ Command add_run(CLI::App& app) {
       "run", "simulate a scenario, write trajectory.csv and summary.json (a rendered camera: camera.csv, camera.mp4, "
              "camera.gif)");
   o->add_to(cmd);
+  cmd->footer("Example: visforce run scenarios/paper_stability.yaml --set simulation.duration=5 --out out/stability\nExit status: 0 ok; 3 an assumption of the analysis broke (results written); 2 bad input; 1 a file; 5 no GL context or ffmpeg (docs/command-line.md)");
   cmd->add_flag("--save-frames", o->save_frames,
                 "camera.source: rendered: also write every annotated frame as camera/frame_NNNN.png");
   return {cmd, [o] {
@@ -41,6 +42,7 @@ Command add_validate(CLI::App& app) {
   auto o = std::make_shared<ScenarioOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "check a scenario file, write nothing");
   o->add_to(cmd, false);
+  cmd->footer("Example: visforce validate scenarios/paper_l2_gain_a.yaml --set controller.K_p=[5,2.5]\nExit status: 0 valid; 2 not (every problem named) (docs/command-line.md)");
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;

@@ -56,6 +56,9 @@ Command add_sweep(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder (default out/<sweep name>, the sweep file's name without .yaml)");
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--shard", o->shard, "run only the I-th of N disjoint parts, e.g. --shard 2/3");
+  cmd->footer("Example: visforce sweep sweeps/camera_rate_latency.yaml --threads 4 --out out/camera_rate_latency\n"
+              "Exit status: 0 every row ran; 4 some rows failed (every row written); 2 bad input; 1 a file "
+              "(docs/command-line.md)");
   return {cmd, [o] {
             const SweepShard shard = o->shard.empty() ? SweepShard{} : parse_shard(o->shard);
             const SweepSpec spec = load_sweep_file(o->file);
@@ -93,6 +96,8 @@ Command add_sweep_merge(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep-merge", "join the shards of a sweep into one sweep.csv");
   cmd->add_option("dirs", o->dirs, "the shards' output folders")->required();
+  cmd->footer("Example: visforce sweep-merge out/robust/part-* --out out/robust\n"
+              "Exit status: 0 merged; 2 not the complete set of one sweep's shards; 1 a file (docs/command-line.md)");
   cmd->add_option("--out", o->out,
                   "where to write sweep.csv and sweep.json (default out/<sweep name>, as visforce sweep; the name is "
                   "the sweep file's, from the first shard's sweep.json)");

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   using namespace visforce::cli;
   CLI::App app{"visforce: passivity-based visual force feedback control of a two-link planar arm"};
   app.require_subcommand(1);
+  app.footer("Example: visforce run scenarios/paper_stability.yaml --out out/paper_stability\n"
+             "Each command's --help has its own example; exit statuses and shared options: docs/command-line.md");
   app.set_version_flag("--version", std::string(visforce::kVersion));
   const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app)};
   for (const Command& c : commands) {

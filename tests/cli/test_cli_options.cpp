@@ -117,4 +117,30 @@ TEST_F(CliTest, DumpScenarioWritesNothingOnEveryScenarioCommand) {
   }
 }
 
+// Every command's --help (and the root's) exits 0 and shows an example, a line "Example: visforce
+// <command> ...", and the exit statuses.
+TEST_F(CliTest, EveryHelpHasAnExample) {
+  const CliResult root = run({"--help"});
+  ASSERT_EQ(root.status, 0) << root.err;
+  EXPECT_NE(root.out.find("\nExample: visforce run "), std::string::npos) << root.out;
+  // The commands, from the root's own list: a command added later is checked too.
+  const std::size_t list = root.out.find("Subcommands:");
+  ASSERT_NE(list, std::string::npos) << root.out;
+  std::vector<std::string> commands;
+  for (const std::string& line : split(root.out.substr(list), '\n')) {
+    if (line.size() > 2 && line[0] == ' ' && line[1] == ' ' && line[2] != ' ') {
+      commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+    }
+  }
+  EXPECT_EQ(commands.size(), 10u) << root.out;
+  for (const std::string& c : commands) {
+    const CliResult r = run({c, "--help"});
+    EXPECT_EQ(r.status, 0) << c << ": " << r.err;
+    EXPECT_NE(r.out.find("\nExample: visforce " + c + " "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nExit status: 0 "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--quiet"), std::string::npos) << c << " takes --quiet";
+  }
+  EXPECT_TRUE(listing().empty());
+}
+
 }  // namespace
