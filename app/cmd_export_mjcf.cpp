@@ -17,7 +17,8 @@ Command add_export_mjcf(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("export-mjcf", "write the scenario's plant as an MJCF model (MuJoCo XML)");
   o->add_to(cmd, false);
   cmd->footer("Example: visforce export-mjcf scenarios/paper_l2_gain_a.yaml --out out/model\nExit status: 0 written; 2 bad input; 1 a file (docs/command-line.md)");
-  cmd->add_option("--out", o->out_dir, "output folder: writes <folder>/<scenario name>.xml (default out/<scenario name>); - for standard output");
+  cmd->add_option("--out", o->out_dir, "output folder: writes <folder>/<scenario name>.xml (default out/<scenario name>); - for standard output")
+      ->type_name("DIR");
   // The spelling before --out: refused with the way out, not as an unknown option.
   cmd->add_option("-o,--output", o->old_output)->group("");
   return {cmd, [o] {

@@ -34,7 +34,7 @@ Command add_plot(CLI::App& app) {
                  "margins folders (with margins.json)")->required();
   cmd->footer("Example: visforce plot out/paper_stability --figures xi,s --format svg --out out/plot\n"
               "Exit status: 0 drawn; 2 bad input; 1 a file or gnuplot failed (docs/command-line.md)");
-  cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default out/plot)");
+  cmd->add_option("--out", o->out, "folder for the figures, their scripts and data (default out/plot)")->type_name("DIR");
   cmd->add_option("--format", o->formats, "comma-separated: png, svg (default png,svg; arm is always gif + png)");
   cmd->add_option("--figures", o->figures,
                   "comma-separated: xi,s,z,passivity,torques,image_plane,arm,gamma_map,sampling_map,stability_map,tradeoff,"

@@ -53,7 +53,8 @@ Command add_sweep(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep", "run a base scenario over a grid and/or random draws of its keys");
   cmd->add_option("sweep", o->file, "sweep file (YAML)")->required();
-  cmd->add_option("--out", o->out, "output folder (default out/<sweep name>, the sweep file's name without .yaml)");
+  cmd->add_option("--out", o->out, "output folder (default out/<sweep name>, the sweep file's name without .yaml)")
+      ->type_name("DIR");
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--shard", o->shard, "run only the I-th of N disjoint parts, e.g. --shard 2/3");
   cmd->footer("Example: visforce sweep sweeps/camera_rate_latency.yaml --threads 4 --out out/camera_rate_latency\n"
@@ -100,7 +101,8 @@ Command add_sweep_merge(CLI::App& app) {
               "Exit status: 0 merged; 2 not the complete set of one sweep's shards; 1 a file (docs/command-line.md)");
   cmd->add_option("--out", o->out,
                   "where to write sweep.csv and sweep.json (default out/<sweep name>, as visforce sweep; the name is "
-                  "the sweep file's, from the first shard's sweep.json)");
+                  "the sweep file's, from the first shard's sweep.json)")
+      ->type_name("DIR");
   return {cmd, [o] {
             std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
             const std::filesystem::path out = o->out.empty() ? std::filesystem::path("out") / sweep_name(dirs.front())

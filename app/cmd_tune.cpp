@@ -52,6 +52,7 @@ Command add_tune(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "tune", "choose K_xi and K_p that minimise the certified gamma over the region, or maximise the camera delay margin");
   o->add_to(cmd);
+  cmd->get_option("--out")->description("output folder (default out/<scenario name>_tuned)");
   cmd->footer("Example: visforce tune scenarios/camera_30hz.yaml --bounds K_p=[0.1,10] --out out/tune\nExit status: 0 done; 2 bad input; 1 a file (docs/command-line.md)");
   cmd->add_option("--loop", o->loop, "known | unknown (default unknown, the implementable loop)");
   cmd->add_option("--bounds", o->bounds, "bounds on each gain, e.g. --bounds K_xi=[0.1,100] K_p=[0.1,100]")

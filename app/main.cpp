@@ -18,7 +18,7 @@ namespace visforce::cli {
 
 void ScenarioOptions::add_to(CLI::App* app, bool with_out) {
   app->add_option("scenario", file, "scenario file (YAML)")->required();
-  if (with_out) app->add_option("--out", out_dir, "output folder (default out/<scenario name>)");
+  if (with_out) app->add_option("--out", out_dir, "output folder (default out/<scenario name>)")->type_name("DIR");
   add_set_option(app, sets, "controller.K_p=[5,2.5]");
   app->add_flag("--dump-scenario", dump, "print the resolved scenario (the file, its --set overrides and the defaults) as YAML and exit, writing nothing");
 }
@@ -29,7 +29,8 @@ bool ScenarioOptions::dumped(const Scenario& scenario) const {
 }
 
 void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example) {
-  app->add_option("--set", sets, "override a key, KEY=VALUE, once per key (repeat --set), e.g. --set " + example)
+  app->add_option("--set", sets, "override one key of the scenario, VALUE in YAML; repeat --set for more, before or after the "
+                  "scenario, e.g. --set " + example)
       ->type_name("KEY=VALUE")
       ->expected(1)
       ->allow_extra_args(false)
