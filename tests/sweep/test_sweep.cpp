@@ -183,7 +183,7 @@ TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
   EXPECT_NE(analytic["final.q[0]"], mujoco["final.q[0]"]);
 
   // The same final values as `visforce run` of that scenario on MuJoCo.
-  ASSERT_EQ(run({"run", kGainA, "--out", "direct", "--set", "simulation.duration=0.5", "simulation.plant=mujoco"}), 0)
+  ASSERT_EQ(run({"run", kGainA, "--out", "direct", "--set", "simulation.duration=0.5", "--set", "simulation.plant=mujoco"}), 0)
       << err_;
   const auto summary = nlohmann::json::parse(read_text(root() / "direct/summary.json"));
   const auto& fin = summary["final"];
