@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
              "Each command's --help has its own example; exit statuses and shared options: docs/command-line.md");
   app.set_version_flag("--version", std::string(visforce::kVersion));
   const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app)};
+  // Before the command (visforce --quiet sweep ...) or after it (visforce sweep ... --quiet).
+  app.add_flag("--quiet", quiet, "no progress line (one is drawn on stderr only when it is a terminal)");
   for (const Command& c : commands) {
     c.app->add_flag("--quiet", quiet, "no progress line (one is drawn on stderr only when it is a terminal)");
   }

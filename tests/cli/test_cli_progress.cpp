@@ -37,6 +37,12 @@ TEST_F(CliTest, NoProgressLineWithQuietOnATerminal) {
   ASSERT_EQ(t.status, 0) << t.text;
   EXPECT_EQ(t.text.find("cells"), std::string::npos) << t.text;
   EXPECT_EQ(t.text.find('\r' + std::string("m")), std::string::npos) << t.text;
+  // Before the command too.
+  std::vector<std::string> before = progress_margins_args("tty2");
+  before.insert(before.begin(), "--quiet");
+  const TerminalResult b = run_on_terminal(kCli, work(), before);
+  ASSERT_EQ(b.status, 0) << b.text;
+  EXPECT_EQ(b.text.find("cells"), std::string::npos) << b.text;
 }
 
 // stderr to a file: no progress line, byte for byte what --quiet writes, for each command that has one.
