@@ -68,4 +68,17 @@ TEST_F(CliTest, NoProgressLineWhenStderrIsAFile) {
   EXPECT_NE(t.text.find("certify: worst-case search: 12/12 probes\r\n"), std::string::npos) << t.text;
 }
 
+// tune counts its evaluations; the last line is the count tune.json reports, of itself.
+TEST_F(CliTest, TuneProgressEndsAtItsEvaluations) {
+  const std::vector<std::string> args{"tune", scenario_path("paper_l2_gain_a"), "--out", "t", "--set", "analysis.region.n=[5,5]"};
+  const TerminalResult t = run_on_terminal(kCli, work(), args);
+  ASSERT_EQ(t.status, 0) << t.text;
+  const auto j = nlohmann::json::parse(read_text(work() / "t" / "tune.json"));
+  const std::string n = std::to_string(j.at("evaluations").get<long long>());
+  EXPECT_NE(t.text.find("\rtune: " + n + "/" + n + " evaluations"), std::string::npos) << t.text;
+  const CliResult file = run(args);
+  ASSERT_EQ(file.status, 0) << file.err;
+  EXPECT_EQ(file.err.find("evaluations"), std::string::npos) << file.err;
+}
+
 }  // namespace
