@@ -32,6 +32,9 @@ bool parse_bounds(const std::string& text, std::array<double, 2>& out) {
   return true;
 }
 
+// The report lines' numbers: the library's printer, 6 significant digits.
+std::string short_number(double v) { return format_short(v); }
+
 std::string ms(const std::optional<Margin>& m) {
   if (!m) return "-";
   if (m->value) return format_short(*m->value * 1e3) + " ms";
@@ -111,8 +114,8 @@ Command add_tune(CLI::App& app) {
                         << (sc.gamma && t.objective == TuneObjective::delay_margin
                                 ? ", kept <= analysis.gamma = " + format_short(*sc.gamma)
                                 : std::string())
-                        << "\n  sampled loop at its rates and latency: rho " << (r.rho_before ? format_short(*r.rho_before) : "-")
-                        << " -> " << (r.rho_after ? format_short(*r.rho_after) : "-")
+                        << "\n  sampled loop at its rates and latency: rho " << (r.rho_before ? short_number(*r.rho_before) : "-")
+                        << " -> " << (r.rho_after ? short_number(*r.rho_after) : "-")
                         << "\n  camera delay margin (exact): " << ms(r.margin_before) << " -> " << ms(r.margin_after) << "\n";
               if (!r.feasible) {
                 std::cout << "  no gains within the bounds reached gamma <= analysis.gamma with rho < 1: the gains above "
