@@ -8,11 +8,10 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "visforce/io/file_error.hpp"
+#include "visforce/io/machine_lacks.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/io/temp_files.hpp"
 #include "visforce/version.hpp"
-#include "visforce/vision/camera_video.hpp"
-#include "visforce/vision/gl_context.hpp"
 
 namespace visforce::cli {
 
@@ -94,11 +93,8 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
-  } catch (const visforce::RenderingUnavailable& e) {
-    // No GL context for the rendered camera: the machine lacks what the scenario asks for.
-    std::cerr << "error: " << e.what() << "\n";
-    return kMachineLacks;
-  } catch (const visforce::FfmpegUnavailable& e) {
+  } catch (const visforce::MachineLacks& e) {
+    // No GL context for the rendered camera (RenderingUnavailable), no ffmpeg (FfmpegUnavailable).
     std::cerr << "error: " << e.what() << "\n";
     return kMachineLacks;
   } catch (const visforce::ScenarioError& e) {

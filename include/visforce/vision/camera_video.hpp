@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "visforce/io/machine_lacks.hpp"
 #include "visforce/sim/frame_source.hpp"
 #include "visforce/sim/scenario.hpp"
 #include "visforce/vision/image.hpp"
@@ -21,9 +22,9 @@ void annotate_frame(RgbImage& image, const Scenario& scenario, const CameraFrame
 
 /// The ffmpeg command is not on PATH: the machine lacks what a rendered run needs (the command line
 /// exits with 5).
-class FfmpegUnavailable : public std::runtime_error {
+class FfmpegUnavailable : public MachineLacks {
  public:
-  using std::runtime_error::runtime_error;
+  using MachineLacks::MachineLacks;
 };
 
 /// Writes camera.mp4 and camera.gif into `dir` (and camera/ with save_frames). Throws

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "visforce/io/machine_lacks.hpp"
+
 namespace visforce {
 
 enum class GlBackend { egl, osmesa };
@@ -16,9 +18,9 @@ const char* to_string(GlBackend backend);
 
 /// No OpenGL context could be made: the message names what is missing (the library, the EGL
 /// platform, the call that failed) and what to install or set. The command line exits with 5.
-class RenderingUnavailable : public std::runtime_error {
+class RenderingUnavailable : public MachineLacks {
  public:
-  using std::runtime_error::runtime_error;
+  using MachineLacks::MachineLacks;
 };
 
 /// One context, current on the thread that made it or last called make_current(). A process renders
