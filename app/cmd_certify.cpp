@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/analysis/certify.hpp"
 #include "visforce/analysis/gamma_map.hpp"
 #include "visforce/io/output.hpp"
@@ -23,6 +24,7 @@ Command add_certify(CLI::App& app) {
       "certify", "certify Theorems 1 and 2 for the known and unknown loops and the estimated loop's two-channel "
                  "inequality, write certificate.json");
   o->add_to(cmd);
+  cmd->footer("Example: visforce certify scenarios/paper_l2_gain_a.yaml --out out/cert\nExit status: 0 the certificate holds; 4 it does not (certificate.json written); 2 bad input; 1 a file (docs/command-line.md)");
   cmd->add_flag("--no-worst-case", o->no_worst_case, "skip the worst-case search");
   cmd->add_option("--gamma-w", o->gamma_w,
                   "the estimated loop's gamma_w, > 0 (default 1.01 x the known loop's gamma_min over the region)");
@@ -33,18 +35,26 @@ Command add_certify(CLI::App& app) {
               throw BadInput("--gamma-w = " + v.str() + ": must be finite and > 0");
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;
             co.gamma_w = o->gamma_w;
+            ProgressLine line("certify: worst-case search", "probes");
+            if (line.shown()) co.progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
             const Certificate c = certify(sc, co);
+            line.finish();
             std::filesystem::create_directories(dir);
             write_file_atomically(dir / "certificate.json", certificate_json(c).dump(2) + "\n");
             // γ_min(q) over the region, for each loop
             write_file_atomically(dir / "gamma_map_known.csv", gamma_map_csv(sc, TargetVelocity::known));
             write_file_atomically(dir / "gamma_map_unknown.csv", gamma_map_csv(sc, TargetVelocity::unknown));
-            std::cout << certificate_table(c) << "-> " << (dir / "certificate.json").string() << "\n";
-            return kOk;
+            const bool holds = certificate_holds(c);
+            std::cout << certificate_table(c)
+                      << (holds ? "certificate holds" : "certificate does NOT hold")
+                      << " (known loop (21): K > 0, P(gamma) >= 0 along the run and over the region)\n"
+                      << "-> " << (dir / "certificate.json").string() << "\n";
+            return holds ? kOk : kDoesNotHold;
           }};
 }
 

@@ -14,18 +14,24 @@
 namespace visforce::cli {
 
 Command add_export_mjcf(CLI::App& app) {
-  struct Options {
-    std::string file;
-    std::vector<std::string> sets;
-    std::string out;
+  struct Options : ScenarioOptions {
+    std::string old_output;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export-mjcf", "write the scenario's plant as an MJCF model (MuJoCo XML)");
-  cmd->add_option("scenario", o->file, "scenario file (YAML)")->required();
-  cmd->add_option("-o,--output", o->out, "output file (default: standard output)");
-  cmd->add_option("--set", o->sets, "override a key, e.g. --set arm.masses[1]=2")->take_all();
+  o->add_to(cmd, false);
+  cmd->footer("Example: visforce export-mjcf scenarios/paper_l2_gain_a.yaml --out out/model\nExit status: 0 written; 2 bad input; 1 a file (docs/command-line.md)");
+  cmd->add_option("--out", o->out_dir, "output folder: writes <folder>/<scenario name>.xml (default out/<scenario name>); - for standard output")
+      ->type_name("DIR");
+  // The spelling before --out: refused with the way out, not as an unknown option.
+  cmd->add_option("-o,--output", o->old_output)->group("");
   return {cmd, [o] {
+            if (!o->old_output.empty()) {
+              throw BadInput("-o/--output = " + o->old_output +
+                             ": renamed; use --out FOLDER (writes FOLDER/<scenario name>.xml) or --out - (standard output)");
+            }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             // The contact's stiffness S comes from MuJoCo's compiled model (Â = body_invweight0), so
             // the command needs the mujoco layer; without it the scenario is still checked first.
             require_mujoco_layer("export-mjcf",
@@ -36,11 +42,14 @@ Command add_export_mjcf(CLI::App& app) {
 #else
             const std::string xml;  // not reached: require_mujoco_layer threw
 #endif
-            if (o->out.empty()) {
+            if (o->out_dir == "-") {
               std::cout << xml;
             } else {
-              write_file_atomically(o->out, xml);
-              std::cerr << sc.name << ": MJCF model -> " << o->out << "\n";
+              const std::filesystem::path dir = o->output_dir(sc.name);
+              const std::filesystem::path file = dir / (sc.name + ".xml");
+              std::filesystem::create_directories(dir);
+              write_file_atomically(file, xml);
+              std::cerr << sc.name << ": MJCF model -> " << file.string() << "\n";
             }
             return kOk;
           }};

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
 #include "visforce/run/write_run.hpp"
@@ -11,7 +12,6 @@ namespace visforce::cli {
 
 Command add_run(CLI::App& app) {
   struct Options : ScenarioOptions {
-    bool dump = false;
     bool save_frames = false;
   };
   auto o = std::make_shared<Options>();
@@ -19,21 +19,18 @@ Command add_run(CLI::App& app) {
       "run", "simulate a scenario, write trajectory.csv and summary.json (a rendered camera: camera.csv, camera.mp4, "
              "camera.gif)");
   o->add_to(cmd);
-  cmd->add_flag("--dump-scenario", o->dump, "print the resolved scenario as YAML and exit");
+  cmd->footer("Example: visforce run scenarios/paper_stability.yaml --set simulation.duration=5 --out out/stability\nExit status: 0 ok; 3 an assumption of the analysis broke (results written); 2 bad input; 1 a file; 5 no GL context or ffmpeg (docs/command-line.md)");
   cmd->add_flag("--save-frames", o->save_frames,
                 "camera.source: rendered: also write every annotated frame as camera/frame_NNNN.png");
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
-            if (o->dump) {
-              std::cout << scenario_to_yaml(sc);
-              return kOk;
-            }
+            if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             const RunResult run = run_scenario(sc);
             const SimulationResult& r = run.simulation;
             write_run(sc, run, dir, o->save_frames);
             for (const auto& e : r.events) {
-              std::cerr << "event at t = " << e.t << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
+              std::cerr << "event at t = " << format_short(e.t) << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
             }
             std::cerr << sc.name << ": " << to_string(r.status) << ", " << r.samples.size() << " samples, "
                       << r.steps << " steps -> " << dir.string() << "\n";
@@ -45,8 +42,10 @@ Command add_validate(CLI::App& app) {
   auto o = std::make_shared<ScenarioOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "check a scenario file, write nothing");
   o->add_to(cmd, false);
+  cmd->footer("Example: visforce validate scenarios/paper_l2_gain_a.yaml --set controller.K_p=[5,2.5]\nExit status: 0 valid; 2 not (every problem named) (docs/command-line.md)");
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             std::cout << o->file << ": valid (" << sc.name << ")\n";
             return kOk;
           }};

@@ -1,13 +1,15 @@
 // `visforce sweep` and `visforce sweep-merge`.
-#include <unistd.h>
-
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "progress.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/sweep/sweep.hpp"
 
 namespace visforce::cli {
@@ -21,43 +23,25 @@ std::string duration_text(double seconds) {
   return buf;
 }
 
-// Runs done, rate and time left: a bar redrawn in place on a terminal, a plain line every few
-// seconds otherwise (a log file, a batch system).
-class ProgressReport {
- public:
-  ProgressReport() : terminal_(::isatty(STDERR_FILENO) == 1) {}
+// Runs done, rate and time left, on the progress line.
+std::string rate_and_time_left(const SweepProgress& p) {
+  const double ran = static_cast<double>(p.done - p.resumed);
+  const double rate = p.elapsed > 0 ? ran / p.elapsed : 0.0;
+  const double left = rate > 0 ? static_cast<double>(p.total - p.done) / rate : NAN;
+  return ", " + format_short(rate, 3) + " runs/s, " + duration_text(left) + " left";
+}
 
-  void operator()(const SweepProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    const bool last = p.done == p.total;
-    const auto every = terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5000);
-    if (!last && printed_ && now - last_print_ < every) return;
-    last_print_ = now;
-    printed_ = true;
-    const double ran = static_cast<double>(p.done - p.resumed);
-    const double rate = p.elapsed > 0 ? ran / p.elapsed : 0.0;
-    const double left = rate > 0 ? static_cast<double>(p.total - p.done) / rate : NAN;
-    char line[160];
-    if (terminal_) {
-      constexpr int kWidth = 30;
-      const int filled = p.total ? static_cast<int>(kWidth * p.done / p.total) : kWidth;
-      std::string bar(filled, '#');
-      bar.resize(kWidth, '.');
-      std::snprintf(line, sizeof line, "\r[%s] %zu/%zu runs  %.1f runs/s  %s left ", bar.c_str(), p.done, p.total,
-                    rate, duration_text(left).c_str());
-      std::cerr << line << (last ? "\n" : "") << std::flush;
-    } else {
-      std::snprintf(line, sizeof line, "sweep: %zu/%zu runs, %.1f runs/s, %s left\n", p.done, p.total, rate,
-                    duration_text(left).c_str());
-      std::cerr << line << std::flush;
-    }
+// The sweep file's name (its stem) that a shard's sweep.json records; "sweep-merge" when the shard
+// has none to read (merge_sweeps then says what is wrong with it).
+std::string sweep_name(const std::filesystem::path& shard) {
+  std::ifstream in(shard / "sweep.json");
+  const nlohmann::json meta = nlohmann::json::parse(in, nullptr, false);
+  if (meta.is_object() && meta.contains("sweep") && meta["sweep"].is_string()) {
+    const std::string stem = std::filesystem::path(meta["sweep"].get<std::string>()).stem().string();
+    if (!stem.empty()) return stem;
   }
-
- private:
-  bool terminal_;
-  bool printed_ = false;
-  std::chrono::steady_clock::time_point last_print_{};
-};
+  return "sweep-merge";
+}
 
 }  // namespace
 
@@ -69,9 +53,13 @@ Command add_sweep(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep", "run a base scenario over a grid and/or random draws of its keys");
   cmd->add_option("sweep", o->file, "sweep file (YAML)")->required();
-  cmd->add_option("--out", o->out, "output folder (default out/<sweep file name>)");
+  cmd->add_option("--out", o->out, "output folder (default out/<sweep name>, the sweep file's name without .yaml)")
+      ->type_name("DIR");
   cmd->add_option("--threads", o->threads, "worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--shard", o->shard, "run only the I-th of N disjoint parts, e.g. --shard 2/3");
+  cmd->footer("Example: visforce sweep sweeps/camera_rate_latency.yaml --threads 4 --out out/camera_rate_latency\n"
+              "Exit status: 0 every row ran; 4 some rows failed (every row written); 2 bad input; 1 a file "
+              "(docs/command-line.md)");
   return {cmd, [o] {
             const SweepShard shard = o->shard.empty() ? SweepShard{} : parse_shard(o->shard);
             const SweepSpec spec = load_sweep_file(o->file);
@@ -86,11 +74,17 @@ Command add_sweep(CLI::App& app) {
                       << spec.runs_per_point << " per point)";
             if (shard.count > 1) std::cout << "; shard " << shard.index << "/" << shard.count << ": " << mine << " runs";
             std::cout << " -> " << so.out.string() << std::endl;
-            ProgressReport report;
-            so.progress = [&report](const SweepProgress& p) { report(p); };
+            ProgressLine line("sweep", "runs");
+            if (line.shown()) so.progress = [&line](const SweepProgress& p) { line.update(p.done, p.total, rate_and_time_left(p)); };
             const SweepProgress p = run_sweep(spec, so);
+            line.finish();
             std::cout << p.done << " runs in sweep.csv (" << p.resumed << " resumed from the journal, "
-                      << p.done - p.resumed << " run in " << p.elapsed << " s)" << std::endl;
+                      << p.done - p.resumed << " run in " << format_short(p.elapsed, 3) << " s)" << std::endl;
+            if (p.failed > 0) {
+              std::cerr << p.failed << " of " << p.done << " rows failed (status invalid, error or failed in "
+                        << (so.out / "sweep.csv").string() << ")\n";
+              return kDoesNotHold;
+            }
             return kOk;
           }};
 }
@@ -98,17 +92,23 @@ Command add_sweep(CLI::App& app) {
 Command add_sweep_merge(CLI::App& app) {
   struct Options {
     std::vector<std::string> dirs;
-    std::string out = ".";
+    std::string out;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep-merge", "join the shards of a sweep into one sweep.csv");
   cmd->add_option("dirs", o->dirs, "the shards' output folders")->required();
-  cmd->add_option("--out", o->out, "where to write sweep.csv and sweep.json (default: the current folder)");
+  cmd->footer("Example: visforce sweep-merge out/robust/part-* --out out/robust\n"
+              "Exit status: 0 merged; 2 not the complete set of one sweep's shards; 1 a file (docs/command-line.md)");
+  cmd->add_option("--out", o->out,
+                  "where to write sweep.csv and sweep.json (default out/<sweep name>, as visforce sweep; the name is "
+                  "the sweep file's, from the first shard's sweep.json)")
+      ->type_name("DIR");
   return {cmd, [o] {
             std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
-            merge_sweeps(dirs, o->out);
-            std::cout << "merged " << dirs.size() << " shards -> " << (std::filesystem::path(o->out) / "sweep.csv").string()
-                      << std::endl;
+            const std::filesystem::path out = o->out.empty() ? std::filesystem::path("out") / sweep_name(dirs.front())
+                                                             : std::filesystem::path(o->out);
+            merge_sweeps(dirs, out);
+            std::cout << "merged " << dirs.size() << " shards -> " << (out / "sweep.csv").string() << std::endl;
             return kOk;
           }};
 }

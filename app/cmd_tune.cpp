@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "progress.hpp"
+#include "visforce/core/number_text.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/analysis/tune.hpp"
@@ -30,16 +32,12 @@ bool parse_bounds(const std::string& text, std::array<double, 2>& out) {
   return true;
 }
 
-std::string short_number(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
+// The report lines' numbers: the library's printer, 6 significant digits.
+std::string short_number(double v) { return format_short(v); }
 
 std::string ms(const std::optional<Margin>& m) {
   if (!m) return "-";
-  if (m->value) return std::to_string(*m->value * 1e3) + " ms";
+  if (m->value) return format_short(*m->value * 1e3) + " ms";
   return "none (" + m->reason + ")";
 }
 
@@ -57,6 +55,8 @@ Command add_tune(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "tune", "choose K_xi and K_p that minimise the certified gamma over the region, or maximise the camera delay margin");
   o->add_to(cmd);
+  cmd->get_option("--out")->description("output folder (default out/<scenario name>_tuned)");
+  cmd->footer("Example: visforce tune scenarios/camera_30hz.yaml --bounds K_p=[0.1,10] --out out/tune\nExit status: 0 done; 2 bad input; 1 a file (docs/command-line.md)");
   cmd->add_option("--loop", o->loop, "known | unknown (default unknown, the implementable loop)");
   cmd->add_option("--bounds", o->bounds, "bounds on each gain, e.g. --bounds K_xi=[0.1,100] K_p=[0.1,100]")
       ->take_all();
@@ -86,8 +86,12 @@ Command add_tune(CLI::App& app) {
               (key == "K_xi" ? t.K_xi_bounds : key == "K_p" ? t.K_p_bounds : t.K_Fc_bounds) = range;
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
+            if (o->dumped(sc)) return kOk;
             const auto start = std::chrono::steady_clock::now();
+            ProgressLine line("tune", "evaluations");
+            if (line.shown()) t.progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
             const TuneResult r = tune(sc, t);
+            line.finish();
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const bool sampled = sc.sensing.has_value();
             const std::filesystem::path dir = o->output_dir(r.tuned.name);
@@ -98,7 +102,7 @@ Command add_tune(CLI::App& app) {
             write_file_atomically(yaml, scenario_to_yaml(r.tuned));
             if (sampled) write_file_atomically(dir / "tradeoff.csv", tradeoff_csv(r));
             auto g = [](const std::optional<double>& v) {
-              return v ? std::to_string(*v) : std::string("none (not certifiable)");
+              return v ? format_short(*v) : std::string("none (not certifiable)");
             };
             std::cout << sc.name << ", " << o->loop << " loop, gamma over the region: " << g(r.gamma_before)
                       << " -> " << g(r.gamma_after) << "\n  K_xi = [" << r.K_xi[0] << ", " << r.K_xi[1]
@@ -108,7 +112,7 @@ Command add_tune(CLI::App& app) {
               std::cout << "  K_Fc = [" << r.K_Fc[0] << ", " << r.K_Fc[1] << "]"
                         << (t.tune_K_Fc ? "" : " (fixed)") << "\n  gamma is Theorem 2's certificate of the continuous loop"
                         << (sc.gamma && t.objective == TuneObjective::delay_margin
-                                ? ", kept <= analysis.gamma = " + std::to_string(*sc.gamma)
+                                ? ", kept <= analysis.gamma = " + format_short(*sc.gamma)
                                 : std::string())
                         << "\n  sampled loop at its rates and latency: rho " << (r.rho_before ? short_number(*r.rho_before) : "-")
                         << " -> " << (r.rho_after ? short_number(*r.rho_after) : "-")

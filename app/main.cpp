@@ -6,21 +6,35 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "visforce/io/file_error.hpp"
+#include "visforce/io/machine_lacks.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/io/temp_files.hpp"
 #include "visforce/config.hpp"
 #include "visforce/version.hpp"
-#if VISFORCE_HAS_VISION
-#include "visforce/vision/gl_context.hpp"
-#endif
 
 namespace visforce::cli {
 
 void ScenarioOptions::add_to(CLI::App* app, bool with_out) {
   app->add_option("scenario", file, "scenario file (YAML)")->required();
-  if (with_out) app->add_option("--out", out_dir, "output folder (default out/<name>)");
-  app->add_option("--set", sets, "override a key, e.g. --set controller.K_p=[5,2.5]")->take_all();
+  if (with_out) app->add_option("--out", out_dir, "output folder (default out/<scenario name>)")->type_name("DIR");
+  add_set_option(app, sets, "controller.K_p=[5,2.5]");
+  app->add_flag("--dump-scenario", dump, "print the resolved scenario (the file, its --set overrides and the defaults) as YAML and exit, writing nothing");
+}
+
+bool ScenarioOptions::dumped(const Scenario& scenario) const {
+  if (dump) std::cout << scenario_to_yaml(scenario);
+  return dump;
+}
+
+void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example) {
+  app->add_option("--set", sets, "override one key of the scenario, VALUE in YAML; repeat --set for more, before or after the "
+                  "scenario, e.g. --set " + example)
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 std::filesystem::path ScenarioOptions::output_dir(const std::string& name) const {
@@ -33,7 +47,7 @@ namespace {
 // 143). Async-signal-safe, on whichever thread (a oneTBB worker too) the signal lands.
 extern "C" void on_interrupt(int signo) {
   visforce::clean_up_for_signal();
-  ::_exit(128 + signo);
+  ::_exit(kInterrupted + signo);
 }
 
 void install_interrupt_handlers() {
@@ -58,8 +72,15 @@ int main(int argc, char** argv) {
   using namespace visforce::cli;
   CLI::App app{"visforce: passivity-based visual force feedback control of a two-link planar arm"};
   app.require_subcommand(1);
+  app.footer("Example: visforce run scenarios/paper_stability.yaml --out out/paper_stability\n"
+             "Each command's --help has its own example; exit statuses and shared options: docs/command-line.md");
   app.set_version_flag("--version", std::string(visforce::kVersion));
   const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app)};
+  // Before the command (visforce --quiet sweep ...) or after it (visforce sweep ... --quiet).
+  app.add_flag("--quiet", quiet, "no progress line (one is drawn on stderr only when it is a terminal)");
+  for (const Command& c : commands) {
+    c.app->add_flag("--quiet", quiet, "no progress line (one is drawn on stderr only when it is a terminal)");
+  }
 
   try {
     app.parse(argc, argv);
@@ -73,12 +94,10 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
-#if VISFORCE_HAS_VISION
-  } catch (const visforce::RenderingUnavailable& e) {
-    // No GL context for the rendered camera: the machine lacks what the scenario asks for.
+  } catch (const visforce::MachineLacks& e) {
+    // No GL context for the rendered camera (RenderingUnavailable), no ffmpeg (FfmpegUnavailable).
     std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;
-#endif
+    return kMachineLacks;
   } catch (const visforce::ScenarioError& e) {
     for (const auto& p : e.problems()) std::cerr << "error: " << p << "\n";
     return kBadInput;

@@ -80,7 +80,7 @@ const BadInvocation kBadInvocations[] = {
     // A build without the mujoco layer refuses what needs it, naming the key, the value and the option.
     {"mujoco_not_built", {"run", "@S/paper_stability.yaml", "--out", "res", "--set", "simulation.plant=mujoco"},
      "simulation.plant = mujoco: needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)"},
-    {"export_mjcf_not_built", {"export-mjcf", "@S/paper_stability.yaml", "-o", "res"},
+    {"export_mjcf_not_built", {"export-mjcf", "@S/paper_stability.yaml", "--out", "res"},
      "export-mjcf: needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)"},
 #endif
 #if !VISFORCE_HAS_VISION

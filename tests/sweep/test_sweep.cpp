@@ -121,11 +121,11 @@ TEST_F(SweepTest, RowsInRunOrderAndIdenticalWhateverTheThreadCount) {
 
 TEST_F(SweepTest, FailedRunsKeepTheirRows) {
   // A mass drawn around 0.05 kg with sd 0.1 is often negative: those runs are invalid, but keep
-  // their rows, with the rule broken in the message.
+  // their rows, with the rule broken in the message; the sweep exits 4 (rows failed).
   const fs::path f = write_sweep("base: " + kGainA +
                                  "\nseed: 3\ngrid:\n  simulation.duration: [0.1]\nrandom:\n"
                                  "  arm.masses[0]: {normal: [0.05, 0.1]}\nruns: 20\n");
-  ASSERT_EQ(run({"sweep", f.string(), "--out", "o", "--threads", "2"}), 0) << err_;
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "o", "--threads", "2"}), 4) << err_;
   const auto rows = lines(read_text(root() / "o/sweep.csv"));
   ASSERT_EQ(rows.size(), 21u);
   int invalid = 0, fine = 0;
@@ -196,7 +196,7 @@ TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
   EXPECT_NE(analytic["final.q[0]"], mujoco["final.q[0]"]);
 
   // The same final values as `visforce run` of that scenario on MuJoCo.
-  ASSERT_EQ(run({"run", kGainA, "--out", "direct", "--set", "simulation.duration=0.5", "simulation.plant=mujoco"}), 0)
+  ASSERT_EQ(run({"run", kGainA, "--out", "direct", "--set", "simulation.duration=0.5", "--set", "simulation.plant=mujoco"}), 0)
       << err_;
   const auto summary = nlohmann::json::parse(read_text(root() / "direct/summary.json"));
   const auto& fin = summary["final"];

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "visforce/analysis/certificate.hpp"
+#include "visforce/analysis/progress.hpp"
 #include "visforce/analysis/two_channel.hpp"
 #include "visforce/sim/scenario.hpp"
 #include "visforce/analysis/worst_case.hpp"
@@ -60,6 +61,8 @@ struct CertifyOptions {
   bool estimated = true;   ///< false skips the estimated loop's run and certificate
   /// γ_w of the estimated loop's certificate, > 0; none: 1.01 × the known loop's γ_min over the region.
   std::optional<double> gamma_w;
+  /// Told of each finished probe of the worst-case search, the known loop's then the unknown's.
+  ProgressCallback progress;
 };
 
 /// Simulates the scenario with each loop and certifies them. Throws std::invalid_argument for a
@@ -67,6 +70,12 @@ struct CertifyOptions {
 Certificate certify(const Scenario& scenario, const CertifyOptions& options);
 /// The same with the default γ_w.
 Certificate certify(const Scenario& scenario, bool worst_case = true);
+
+/// The claim `visforce certify` gates on: the paper's certificate for the loop it analyses (known
+/// target velocity, (21)): Theorem 1's K ≻ 0, and Theorem 2's P(γ) ⪰ 0 at every used configuration
+/// along the run and over analysis.region, at the scenario's γ, or (without one) at some γ (γ_min
+/// exists on both). The unknown and estimated loops are reported beside it, not gated on.
+bool certificate_holds(const Certificate& certificate);
 
 nlohmann::ordered_json certificate_json(const Certificate& certificate);
 /// A short table a person reads at a glance.
