@@ -51,22 +51,7 @@ Command add_plot(CLI::App& app) {
             }
             if (p.formats.empty()) throw BadInput("--format: give png, svg or both");
             p.figures = split_list(o->figures);
-            std::vector<RunData> runs;
-            std::vector<SweepData> sweeps;
-            std::vector<MarginsData> margins;
-            std::vector<TuneData> tunes;
-            for (const std::string& d : o->dirs) {
-              if (is_tune_folder(d)) {
-                tunes.push_back(load_tune(d));
-              } else if (is_margins_folder(d)) {
-                margins.push_back(load_margins(d));
-              } else if (is_sweep_folder(d)) {
-                sweeps.push_back(load_sweep(d));
-              } else {
-                runs.push_back(load_run(d));
-              }
-            }
-            const auto files = plot_runs(runs, p, sweeps, margins, tunes);
+            const auto files = plot_folders({o->dirs.begin(), o->dirs.end()}, p);
             std::size_t figures = 0;
             for (const auto& f : files) {
               const std::string ext = f.extension().string();

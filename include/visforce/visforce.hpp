@@ -7,6 +7,7 @@
 // core: the paper's model and control law (Eigen alone).
 #include "visforce/core/types.hpp"               // Vec2, Mat2, R(θ) of (7)
 #include "visforce/core/enum_names.hpp"          // the enumerations' names in scenario files
+#include "visforce/core/number_text.hpp"         // format_short(): numbers as the command line prints them
 #include "visforce/core/arm.hpp"                 // TwoLinkArm: (1)-(3), (5)
 #include "visforce/core/camera.hpp"              // Camera: (4), (6), (7)
 #include "visforce/core/wall.hpp"                // Wall: (8)
@@ -32,6 +33,7 @@
 #include "visforce/sim/sampled_simulation.hpp"  // simulate_sampled(): the sampled loop
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
+#include "visforce/analysis/progress.hpp"     // WorkProgress: the long analyses' callback
 #include "visforce/analysis/dissipation.hpp"  // dissipation inequality (28)-(32)
 #include "visforce/analysis/two_channel.hpp"  // the estimated loop's two-channel supply rate
 #include "visforce/analysis/certificate.hpp"  // Theorem 1's preconditions, Theorem 2's certificate
@@ -46,6 +48,7 @@
 #include "visforce/io/output.hpp"         // trajectory.csv, summary.json
 #include "visforce/io/run_data.hpp"       // load_run(), read_csv()
 #include "visforce/io/file_error.hpp"     // FileError: a file the machine could not write
+#include "visforce/io/machine_lacks.hpp"  // MachineLacks: what the scenario needs is not on the machine
 #include "visforce/io/temp_files.hpp"     // temporary files, cleaned up on a signal
 
 // mujoco: the MuJoCo plant (MuJoCo itself stays private); built with VISFORCE_WITH_MUJOCO.

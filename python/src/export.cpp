@@ -56,22 +56,7 @@ void bind_export(py::module_& m) {
         {
           py::gil_scoped_release free;
           // Each folder as `visforce plot` reads it: a tune, margins or sweep folder, else a run folder.
-          std::vector<RunData> runs;
-          std::vector<SweepData> sweeps;
-          std::vector<MarginsData> margins;
-          std::vector<TuneData> tunes;
-          for (const auto& d : folders) {
-            if (is_tune_folder(d)) {
-              tunes.push_back(load_tune(d));
-            } else if (is_margins_folder(d)) {
-              margins.push_back(load_margins(d));
-            } else if (is_sweep_folder(d)) {
-              sweeps.push_back(load_sweep(d));
-            } else {
-              runs.push_back(load_run(d));
-            }
-          }
-          written = plot_runs(runs, p, sweeps, margins, tunes);
+          written = plot_folders(folders, p);
         }
         std::vector<std::filesystem::path> out_files;
         for (const auto& f : written) {

@@ -410,4 +410,24 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
   }
 }
 
+std::vector<std::filesystem::path> plot_folders(const std::vector<std::filesystem::path>& folders,
+                                                const PlotOptions& options) {
+  std::vector<RunData> runs;
+  std::vector<SweepData> sweeps;
+  std::vector<MarginsData> margins;
+  std::vector<TuneData> tunes;
+  for (const auto& d : folders) {
+    if (is_tune_folder(d)) {
+      tunes.push_back(load_tune(d));
+    } else if (is_margins_folder(d)) {
+      margins.push_back(load_margins(d));
+    } else if (is_sweep_folder(d)) {
+      sweeps.push_back(load_sweep(d));
+    } else {
+      runs.push_back(load_run(d));
+    }
+  }
+  return plot_runs(runs, options, sweeps, margins, tunes);
+}
+
 }  // namespace visforce

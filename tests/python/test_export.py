@@ -22,10 +22,10 @@ def files_under(folder: pathlib.Path):
 @pytest.mark.parametrize("name", ["paper_stability", "vision_30hz"])
 def test_export_mjcf_is_the_command_lines(tmp_path, scenarios, name):
     path = scenarios / f"{name}.yaml"
-    run_cli("export-mjcf", path, "-o", tmp_path / "cli.xml")
+    run_cli("export-mjcf", path, "--out", tmp_path / "cli")
     text = visforce.export_mjcf(path)
     assert text.startswith("<mujoco") or text.lstrip().startswith("<")
-    assert text.encode() == (tmp_path / "cli.xml").read_bytes()
+    assert text.encode() == (tmp_path / "cli" / f"{name}.xml").read_bytes()
     # A Scenario is taken as well as a path.
     assert visforce.export_mjcf(visforce.Scenario.load(path)) == text
 

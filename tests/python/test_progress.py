@@ -51,9 +51,9 @@ def test_tune_reports_every_evaluation(scenarios):
     got = visforce.tune(sc, progress=progress)
     # The last call may repeat the last evaluation's done, with total brought down to it (NLopt
     # stopped before the evaluations planned).
-    assert_counts_up_to_total(calls, total=got["evaluations"], by_one=False)
+    assert_counts_up_to_total(calls, total=got.evaluations, by_one=False)
     assert calls[-1][0] == calls[-2][0] or calls[-1][0] == calls[-2][0] + 1
-    assert dict(got) == dict(visforce.tune(sc))
+    assert got.to_dict() == visforce.tune(sc).to_dict()
 
 
 def test_run_many_reports_every_run(scenarios):

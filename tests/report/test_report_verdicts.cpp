@@ -51,8 +51,8 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-void run_cli(const std::vector<std::string>& args, const fs::path& cwd) {
-  ASSERT_EQ(cli(args, cwd), 0) << args.front();
+void run_cli(const std::vector<std::string>& args, const fs::path& cwd, int status = 0) {
+  ASSERT_EQ(cli(args, cwd), status) << args.front();
 }
 
 TEST(ReportVerdicts, ThePapersRunsOpenWithOneVerdictLineEachBeforeAnyTable) {
@@ -153,7 +153,7 @@ TEST(ReportVerdicts, AClaimThatFailsShowsFailed) {
   run_cli({"margins", std::string(VISFORCE_SOURCE_DIR) + "/scenarios/paper_l2_gain_b.yaml", "--out", "margins/gain_b_30hz",
            "--set", "sensing.control_rate=1000", "--set", "sensing.camera.rate=30", "--set", "sensing.camera.latency=0.033",
            "--set", "analysis.margins.n_rates=2", "--set", "analysis.margins.n_latencies=2"},
-          d);
+          d, 4);  // 4: the operating point is not stable (docs/command-line.md), the files written
   const nlohmann::json m = read_json(d / "margins" / "gain_b_30hz" / "margins.json");
   ASSERT_GE(m.at("rho").get<double>(), 1.0) << "the precondition: unstable at its camera";
   ASSERT_GT(m.at("camera").at("latency").get<double>(), m.at("camera").at("delay_margin").get<double>());

@@ -5,7 +5,7 @@
 
 namespace visforce {
 
-/// v for a person to read: `digits` significant digits, printf's %.<digits>g.
+/// v for a person to read: `digits` significant digits, printf's `%.<digits>g`.
 std::string format_short(double v, int digits = 6);
 
 }  // namespace visforce

@@ -97,5 +97,9 @@ std::vector<std::filesystem::path> plot_runs(const std::vector<RunData>& runs, c
                                              const std::vector<SweepData>& sweeps = {},
                                              const std::vector<MarginsData>& margins = {},
                                              const std::vector<TuneData>& tunes = {});
+/// plot_runs of folders as `visforce plot` reads them: a tune folder (tradeoff.csv), a margins folder
+/// (margins.json), a sweep folder (sweep.csv, no summary.json), else a run folder.
+std::vector<std::filesystem::path> plot_folders(const std::vector<std::filesystem::path>& folders,
+                                                const PlotOptions& options);
 
 }  // namespace visforce
