@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
+#include "visforce/config.hpp"
 
 namespace {
 
@@ -60,6 +61,7 @@ TEST_F(CliTest, MarginsWriteToOutScenarioNameByDefault) {
 }
 
 TEST_F(CliTest, ExportMjcfWritesOutNameXmlByDefaultAndStandardOutputWithADash) {
+  if (!VISFORCE_HAS_MUJOCO) GTEST_SKIP() << "built without the mujoco layer (export-mjcf refuses, tests/cli/test_cli_bad_input.cpp)";
   const CliResult r = run({"export-mjcf", scenario_path("paper_stability")});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string xml = read_text(work() / "out" / "paper_stability" / "paper_stability.xml");

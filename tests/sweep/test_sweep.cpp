@@ -168,7 +168,8 @@ TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
   // Gain A cut to 0.5 s, once on each plant.
   const fs::path f = write_sweep("base: " + kGainA +
                                  "\ngrid:\n  simulation.duration: [0.5]\n  simulation.plant: [analytic, mujoco]\n");
-  ASSERT_EQ(run({"sweep", f.string(), "--out", "p", "--threads", "2"}), 0) << err_;
+  // Without the mujoco layer its row is invalid, which is a failed row: the sweep exits 4, all written.
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "p", "--threads", "2"}), VISFORCE_HAS_MUJOCO ? 0 : 4) << err_;
   if (!VISFORCE_HAS_MUJOCO) {
     // Without the mujoco layer the MuJoCo row is refused by name and option; the analytic row runs.
     const auto rows = lines(read_text(root() / "p/sweep.csv"));
