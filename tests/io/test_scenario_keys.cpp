@@ -3,8 +3,8 @@
 // neither can lose or invent a key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -60,10 +60,15 @@ TEST(ScenarioKeys, TheEveryKeyFixtureHoldsKnownKeysOnly) {
 // the validator knows: a key added to a reader and not documented, or documented and not read, fails.
 TEST(ScenarioKeys, TheFormatsReferenceNamesEveryKeyAndNoOther) {
   const std::string doc = text_of(std::string(VISFORCE_SOURCE_DIR) + "/docs/scenario-format.md");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(doc, m, std::regex("```yaml\n([\\s\\S]*?)```"))) << "no ```yaml block";
+  // Found with find, not std::regex: libstdc++'s regex recurses per character and overflows the
+  // stack on a page this long under AddressSanitizer.
+  const auto open = doc.find("```yaml\n");
+  ASSERT_NE(open, std::string::npos) << "no ```yaml block";
+  const auto begin = open + 8;
+  const auto close = doc.find("\n```", begin);
+  ASSERT_NE(close, std::string::npos) << "the ```yaml block is not closed";
   std::set<std::string> documented;
-  paths_of(YAML::Load(m[1].str()), "", documented);
+  paths_of(YAML::Load(doc.substr(begin, close + 1 - begin)), "", documented);
   const std::set<std::string> keys = known();
   for (const std::string& k : keys) EXPECT_TRUE(documented.count(k)) << k << ": read, not documented";
   for (const std::string& k : documented) EXPECT_TRUE(keys.count(k)) << k << ": documented, not read";
