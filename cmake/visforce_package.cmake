@@ -78,7 +78,7 @@ function(visforce_install)
   # The public headers of the layers built: an optional layer left out (VISFORCE_WITH_URDF,
   # VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION) installs no header, library or component.
   set(unbuilt_headers "")
-  foreach(optional IN ITEMS robot mujoco vision)
+  foreach(optional IN ITEMS robot chain mujoco vision)
     if(NOT optional IN_LIST layers)
       list(APPEND unbuilt_headers PATTERN ${optional} EXCLUDE)
     endif()

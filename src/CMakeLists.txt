@@ -1,11 +1,14 @@
 # The library, one target per layer, in the order they depend on each other (docs/architecture.md).
-# robot, mujoco and vision are optional (VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION;
+# robot (and chain, on it), mujoco and vision are optional (VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION;
 # docs/building.md).
 add_subdirectory(core)
 if(VISFORCE_WITH_URDF)
   add_subdirectory(robot)
 endif()
 add_subdirectory(sim)
+if(VISFORCE_WITH_URDF)
+  add_subdirectory(chain)
+endif()
 add_subdirectory(analysis)
 add_subdirectory(io)
 if(VISFORCE_WITH_MUJOCO)

@@ -15,6 +15,8 @@ set(VISFORCE_TESTS
   core/test_wall
   robot/test_robot_model
   robot/test_urdf_chain
+  chain/test_planar_chain
+  chain/test_chain_loop
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation
@@ -117,7 +119,7 @@ endif()
 # The optional layers' own tests only with the layers (docs/building.md); the tests of the other
 # layers that run the MuJoCo plant or the rendered camera skip those runs by visforce/config.hpp.
 if(NOT VISFORCE_WITH_URDF)
-  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^robot/|^mujoco/test_panda_model$|^mujoco/test_robot_against_mujoco$")
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^robot/|^chain/|^mujoco/test_panda_model$|^mujoco/test_robot_against_mujoco$")
 endif()
 if(NOT VISFORCE_WITH_MUJOCO)
   list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^mujoco/")

@@ -37,6 +37,15 @@
 #include "visforce/sim/sampled_events.hpp"     // the sampled loop's events
 #include "visforce/sim/sampled_simulation.hpp"  // simulate_sampled(): the sampled loop
 
+// chain: the paper's loop on a planar arm of any number of joints from URDF; with VISFORCE_WITH_URDF.
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/planar_chain.hpp"      // PlanarChain: the planar task's J_y, poses, (3) for n joints
+#include "visforce/chain/chain_controller.hpp"  // ChainController: (19) with (26) for n joints
+#include "visforce/chain/chain_loop.hpp"        // ChainClosedLoop, ChainSample
+#include "visforce/chain/chain_simulation.hpp"  // simulate() of a ChainClosedLoop
+#include "visforce/chain/chain_scenario.hpp"    // make_chain_loop(): a scenario's loop on a URDF arm
+#endif
+
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
 #include "visforce/analysis/progress.hpp"     // WorkProgress: the long analyses' callback
 #include "visforce/analysis/dissipation.hpp"  // dissipation inequality (28)-(32)

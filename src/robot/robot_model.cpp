@@ -29,6 +29,20 @@ KDL::Vector to_kdl(const Eigen::Vector3d& v) { return KDL::Vector(v.x(), v.y(), 
 
 }  // namespace
 
+namespace {
+
+// A frame's Jacobian (or its derivative) on its own chain, whose joints are the first of q, as the
+// whole chain's: the joints after the frame's link do not move it.
+const Eigen::Matrix<double, 6, Eigen::Dynamic>& widen(const KDL::Jacobian& frame,
+                                                      Eigen::Matrix<double, 6, Eigen::Dynamic>& out) {
+  const auto nf = static_cast<Eigen::Index>(frame.columns());
+  out.leftCols(nf) = frame.data;
+  out.rightCols(out.cols() - nf).setZero();
+  return out;
+}
+
+}  // namespace
+
 struct RobotModel::Impl {
   RobotDescription description;
   UrdfChain chain;                  // base → tip: the dynamics
@@ -41,7 +55,14 @@ struct RobotData::Solvers {
   // One named frame's solvers, on the chain base → its link, whose joints are the first nf of q.
   struct Frame {
     explicit Frame(const KDL::Chain& chain)
-        : nf(static_cast<int>(chain.getNrOfJoints())), fk(chain), jac(chain), jac_dot(chain), q(nf), qv(nf), J(nf) {
+        : nf(static_cast<int>(chain.getNrOfJoints())),
+          fk(chain),
+          jac(chain),
+          jac_dot(chain),
+          q(nf),
+          qv(nf),
+          J(nf),
+          dJ(nf) {
       jac_dot.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);
     }
     int nf;
@@ -50,7 +71,7 @@ struct RobotData::Solvers {
     KDL::ChainJntToJacDotSolver jac_dot;
     KDL::JntArray q;
     KDL::JntArrayVel qv;
-    KDL::Jacobian J;
+    KDL::Jacobian J, dJ;
     KDL::Frame pose;
     KDL::Twist twist;
   };
@@ -92,6 +113,7 @@ RobotData::RobotData(std::unique_ptr<Solvers> solvers, int n)
       g(Eigen::VectorXd::Zero(n)),
       J(Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n)),
       dJdq(Eigen::Matrix<double, 6, 1>::Zero()),
+      dJ(Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n)),
       solvers_(std::move(solvers)) {}
 RobotData::RobotData(RobotData&&) noexcept = default;
 RobotData& RobotData::operator=(RobotData&&) noexcept = default;
@@ -225,9 +247,7 @@ const Eigen::Matrix<double, 6, Eigen::Dynamic>& RobotModel::jacobian(RobotFrame 
   f.q.data = q.head(f.nf);
   [[maybe_unused]] const int status = f.jac.JntToJac(f.q, f.J);
   assert(status == 0);
-  d.J.leftCols(f.nf) = f.J.data;
-  d.J.rightCols(dof() - f.nf).setZero();
-  return d.J;
+  return widen(f.J, d.J);
 }
 
 const Eigen::Matrix<double, 6, 1>& RobotModel::jacobian_derivative_times_velocity(
@@ -244,6 +264,19 @@ const Eigen::Matrix<double, 6, 1>& RobotModel::jacobian_derivative_times_velocit
     d.dJdq[3 + i] = f.twist.rot[i];
   }
   return d.dJdq;
+}
+
+const Eigen::Matrix<double, 6, Eigen::Dynamic>& RobotModel::jacobian_derivative(RobotFrame frame,
+                                                                                const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                                                const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                                                                RobotData& d) const {
+  auto& f = d.solvers_->frame(frame);
+  assert(q.size() == dof() && dq.size() == dof());
+  f.qv.q.data = q.head(f.nf);
+  f.qv.qdot.data = dq.head(f.nf);
+  [[maybe_unused]] const int status = f.jac_dot.JntToJacDot(f.qv, f.dJ);
+  assert(status == 0);
+  return widen(f.dJ, d.dJ);
 }
 
 }  // namespace visforce

@@ -15,27 +15,32 @@ bool sample_finite(const LoopSample& s) {
 }
 
 void AssumptionMonitor::watch(const LoopSample& s) {
-  flag(std::abs(s.det_J) < singular_det_, singular_, s.t, EventKind::jacobian_near_singular, [&] {
-    return "|det J_p| = " + format_short(std::abs(s.det_J)) + " m^2 < " + format_short(singular_det_) +
+  watch(s.t, std::abs(s.det_J), "|det J_p|", s.in_contact, s.p_wc[0], s.in_image, s.f);
+}
+
+void AssumptionMonitor::watch(double t, double singular, const char* measure, bool in_contact, double x, bool in_image,
+                              const Vec2& f) {
+  flag(singular < singular_det_, singular_, t, EventKind::jacobian_near_singular, [&] {
+    return std::string(measure) + " = " + format_short(singular) + " m^2 < " + format_short(singular_det_) +
            " (Assumption 1)";
   });
-  flag(!s.in_contact, lost_contact_, s.t, EventKind::contact_lost, [&] {
-    return "penetration x0 - x = " + format_short(x0_ - s.p_wc[0]) + " m < 0: " + contact_ +
+  flag(!in_contact, lost_contact_, t, EventKind::contact_lost, [&] {
+    return "penetration x0 - x = " + format_short(x0_ - x) + " m < 0: " + contact_ +
            " no longer touches the end-effector";
   });
-  flag(!s.in_image, outside_, s.t, EventKind::target_outside_image, [&] {
-    return "f = (" + format_short(s.f[0]) + ", " + format_short(s.f[1]) + ") px lies outside the image";
+  flag(!in_image, outside_, t, EventKind::target_outside_image, [&] {
+    return "f = (" + format_short(f[0]) + ", " + format_short(f[1]) + ") px lies outside the image";
   });
 }
 
 void AssumptionMonitor::note(double t, EventKind kind, std::string detail) {
-  r_.events.push_back({t, kind, std::move(detail)});
-  if (r_.status == RunStatus::ok) r_.status = RunStatus::assumption_violated;
+  events_.push_back({t, kind, std::move(detail)});
+  if (status_ == RunStatus::ok) status_ = RunStatus::assumption_violated;
 }
 
 void AssumptionMonitor::fail(double t, EventKind kind, std::string detail) {
-  r_.events.push_back({t, kind, std::move(detail)});
-  r_.status = RunStatus::failed;
+  events_.push_back({t, kind, std::move(detail)});
+  status_ = RunStatus::failed;
 }
 
 std::vector<double> segment_ends(const PlantParameters& plant, double duration) {

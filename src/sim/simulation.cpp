@@ -6,17 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include <boost/numeric/odeint.hpp>
-
+#include "sim/integrate.hpp"
 #include "visforce/sim/monitor.hpp"
 
 namespace visforce {
-namespace odeint = boost::numeric::odeint;
 namespace {
 
-bool all_finite(const LoopState& x) {
-  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
-}
+using integrate::all_finite;
 
 // Records the samples, watches the assumptions of the analysis, and owns the result.
 class Recorder {
@@ -60,90 +56,6 @@ class Recorder {
   LoopState last_{};
 };
 
-// The loop on one segment [a, b) between breakpoints: the last stages of a step that ends at b are
-// evaluated at b⁻, so that they see this segment's target motion and disturbance, not the next one's.
-struct Segment {
-  const ClosedLoop& loop;
-  double last;  // the largest double below b
-
-  void operator()(const LoopState& x, LoopState& dxdt, double t) const noexcept { loop(x, dxdt, std::min(t, last)); }
-};
-
-// Tolerance for "this time is that time", relative to the time scale of the run.
-double time_tolerance(const SimulationOptions& o) { return 1e-12 * std::max(1.0, o.duration); }
-
-// Controlled dopri5 with dense output; each segment ends exactly at its breakpoint.
-void run_dopri5(const ClosedLoop& loop, LoopState x, const SimulationOptions& o, const std::vector<double>& ends,
-                Recorder& rec, SimulationResult& r) {
-  using Stepper = odeint::runge_kutta_dopri5<LoopState>;
-  auto dense = odeint::make_dense_output(o.atol, o.rtol, Stepper());
-  const double eps = time_tolerance(o);
-  double t = 0.0;
-  LoopState xs;
-  for (const double b : ends) {
-    const Segment segment{loop, std::nextafter(b, t)};
-    dense.initialize(x, t, std::min(1e-4, b - t));
-    while (t < b - eps) {
-      if (dense.current_time() + dense.current_time_step() > b) {
-        dense.initialize(dense.current_state(), dense.current_time(), b - dense.current_time());
-      }
-      const auto [t_old, t_new] = dense.do_step(std::cref(segment));
-      ++r.steps;
-      t = t_new;
-      if (!all_finite(dense.current_state())) {
-        rec.fail(t, EventKind::non_finite, "the state became non-finite");
-        return;
-      }
-      while (!rec.done() && rec.next_time() <= std::min(t_new, b) + eps) {
-        dense.calc_state(std::min(rec.next_time(), t_new), xs);
-        if (!rec.record(xs)) return;
-      }
-      if (r.steps >= o.max_steps) {
-        rec.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
-        return;
-      }
-      (void)t_old;
-    }
-    x = dense.current_state();
-    t = b;
-  }
-  r.final_state = x;
-  r.final_time = t;
-}
-
-// Fixed-step classical RK4; steps are shortened to land on every sample time and breakpoint.
-void run_rk4(const ClosedLoop& loop, LoopState x, const SimulationOptions& o, const std::vector<double>& ends,
-             Recorder& rec, SimulationResult& r) {
-  odeint::runge_kutta4<LoopState> stepper;
-  const double h = o.step;
-  double t = 0.0;
-  for (const double b : ends) {
-    const Segment segment{loop, std::nextafter(b, t)};
-    while (t < b - time_tolerance(o)) {
-      const double stop = rec.done() ? b : std::min(b, rec.next_time());
-      double next = t + h;
-      if (next >= stop - 1e-6 * h) next = stop;  // no sliver steps from rounding
-      stepper.do_step(std::cref(segment), x, t, next - t);
-      ++r.steps;
-      t = next;
-      if (!all_finite(x)) {
-        rec.fail(t, EventKind::non_finite, "the state became non-finite");
-        return;
-      }
-      if (!rec.done() && t >= rec.next_time() - time_tolerance(o)) {
-        if (!rec.record(x)) return;
-      }
-      if (r.steps >= o.max_steps) {
-        rec.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
-        return;
-      }
-    }
-    t = b;
-  }
-  r.final_state = x;
-  r.final_time = t;
-}
-
 }  // namespace
 
 std::size_t output_sample_count(const SimulationOptions& o) {
@@ -157,23 +69,7 @@ SimulationResult simulate(const ClosedLoop& loop, const LoopState& x0, const Sim
   SimulationResult r;
   Recorder rec(loop, o, r);
   const std::uint64_t evaluations_before = loop.rhs_evaluations();
-  r.final_state = x0;
-  if (rec.record(x0)) {
-    const std::vector<double> ends = segment_ends(loop.plant().parameters(), o.duration);
-    try {
-      if (o.integrator == Integrator::dopri5) {
-        run_dopri5(loop, x0, o, ends, rec, r);
-      } else {
-        run_rk4(loop, x0, o, ends, rec, r);
-      }
-    } catch (const std::exception& e) {
-      rec.fail(r.samples.empty() ? 0.0 : r.samples.back().t, EventKind::integrator_failure, e.what());
-    }
-  }
-  if (r.status == RunStatus::failed && !r.samples.empty()) {
-    r.final_time = r.samples.back().t;
-    r.final_state = rec.last_recorded_state();
-  }
+  integrate::run(loop, x0, o, segment_ends(loop.plant().parameters(), o.duration), rec, r);
   r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
   return r;
 }

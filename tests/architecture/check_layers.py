@@ -21,6 +21,7 @@ DEPS = {
     "core": [],
     "robot": ["core"],
     "sim": ["core"],
+    "chain": ["core", "robot", "sim"],
     "analysis": ["core", "sim"],
     "io": ["core", "sim"],
     "mujoco": ["core", "sim", "io"],
@@ -29,8 +30,11 @@ DEPS = {
     "sweep": ["core", "sim", "analysis", "io", "run"],
     "report": ["core", "sim", "io"],
 }
-# Private headers another layer may include: the one number printer.
+# Private headers another layer may include: the one number printer (any of core's), and the
+# integrators that the planar chain's simulation shares with sim's (a template on Boost.Odeint, kept
+# out of the public headers).
 SHARED_PRIVATE = {"core"}
+SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain",)}
 # Public headers outside the layers: the generated version and configuration (no dependencies,
 # usable by all) and the umbrella (every layer, so for users of the library only).
 VERSION_HEADER = "visforce/version.hpp"
@@ -41,7 +45,7 @@ UMBRELLA_PATH = "include/" + UMBRELLA_HEADER
 # The optional layers (CMake's VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION): outside
 # its own layer, a header of one is included only under `#if VISFORCE_HAS_<...>`, so that a build
 # without it compiles. vision, built only with mujoco (a configure error otherwise), includes mujoco freely.
-OPTIONAL_LAYERS = {"robot": "VISFORCE_HAS_URDF", "mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION"}
+OPTIONAL_LAYERS = {"robot": "VISFORCE_HAS_URDF", "chain": "VISFORCE_HAS_URDF", "mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION"}
 CONDITIONAL_RE = re.compile(r"^\s*#\s*(if|ifdef|ifndef|elif|else|endif)\b\s*(.*?)\s*$")
 
 SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in"}
@@ -52,8 +56,9 @@ INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 THIRD_PARTY = [
     ("Eigen", ("Eigen/", "unsupported/Eigen/"), lambda k, l, p: None),
     ("Boost", ("boost/",),
-     lambda k, l, p: None if (k == "source" and l == "sim" and p.suffix == ".cpp")
-     else "<boost/...> only in src/sim/*.cpp"),
+     lambda k, l, p: None if (k == "source" and ((l == "sim" and (p.suffix == ".cpp" or p.name == "integrate.hpp"))
+                                                 or (l == "chain" and p.suffix == ".cpp")))
+     else "<boost/...> only in src/sim/*.cpp, src/sim/integrate.hpp and src/chain/*.cpp"),
     ("yaml-cpp", ("yaml-cpp/",),
      lambda k, l, p: None if (k == "source" and l in ("io", "sweep"))
      else "<yaml-cpp/...> only in src/io and src/sweep"),
@@ -148,7 +153,8 @@ def check_include(root, path, kind, layer, delim, header):
 
     first = header.split("/")[0]
     if first in DEPS and (root / "src" / header).is_file():
-        if kind == "source" and (first == layer or first in SHARED_PRIVATE):
+        if kind == "source" and (first == layer or first in SHARED_PRIVATE or
+                                 layer in SHARED_PRIVATE_HEADERS.get(header, ())):
             return None
         if kind == "source":
             return f"private header of {first}: only src/{first} may include it (or any layer, for core)"
@@ -250,6 +256,8 @@ CLEAN_TREE = {
     "src/core/format.hpp": "#include <string>\n",
     "src/core/arm.cpp": '#include "visforce/core/types.hpp"\n#include "core/format.hpp"\n',
     "src/sim/simulation.cpp": '#include <boost/numeric/odeint.hpp>\n#include "core/format.hpp"\n',
+    "src/sim/integrate.hpp": "#include <boost/numeric/odeint.hpp>\n",
+    "src/chain/chain_simulation.cpp": '#include "sim/integrate.hpp"\n#include <boost/numeric/odeint.hpp>\n',
     "src/io/section.hpp": "#include <yaml-cpp/yaml.h>\n",
     "src/io/scenario.cpp": '#include "io/section.hpp"\n#include "visforce/io/output.hpp"\n'
                            '/*\n#include "visforce/report/plot.hpp"\n*/\n',
@@ -284,6 +292,8 @@ BAD_CASES = [
     ("include/visforce/robot/bad.hpp", "#include <kdl/chain.hpp>\n", "KDL"),
     ("src/sim/bad.cpp", "#include <urdf_parser/urdf_parser.h>\n", "urdfdom"),
     ("src/sim/bad.cpp", '#include "visforce/robot/robot_model.hpp"\n', "layer sim"),
+    ("src/io/bad.cpp", '#include "sim/integrate.hpp"\n', "private header of sim"),
+    ("src/chain/bad.hpp", "#include <boost/numeric/odeint.hpp>\n", "Boost"),
     ("include/visforce/mujoco/bad.hpp", "#include <mujoco/mujoco.h>\n", "MuJoCo"),
     ("src/sim/bad.cpp", "#include <nlohmann/json.hpp>\n", "nlohmann"),
     ("src/io/bad.cpp", "#include <CLI/CLI.hpp>\n", "CLI11"),

@@ -65,7 +65,7 @@ TEST(RobotModelTwoLink, AgreesWithTheClosedFormAtSeededStates) {
   ASSERT_EQ(model.dof(), 2);
   RobotData data = model.make_data();
   std::mt19937_64 rng(26);
-  double dM = 0, dCv = 0, dg = 0, dJ = 0, dJdq = 0;
+  double dM = 0, dCv = 0, dg = 0, dJ = 0, dJdq = 0, dJdot = 0;
   for (int k = 0; k < kStates; ++k) {
     const State s = random_state(model, rng);
     const Vec2 q = s.q, dq = s.dq, v = s.v;
@@ -80,16 +80,19 @@ TEST(RobotModelTwoLink, AgreesWithTheClosedFormAtSeededStates) {
     EXPECT_LT(std::abs(J(5, 0) - 1.0) + std::abs(J(5, 1) - 1.0), kAgreement);
     const auto& a = model.jacobian_derivative_times_velocity(RobotFrame::tool, s.q, s.dq, data);
     dJdq = std::max(dJdq, max_abs(a.head(2) - arm.jacobian_derivative(q, dq) * dq));
+    dJdot = std::max(dJdot, max_abs(model.jacobian_derivative(RobotFrame::tool, s.q, s.dq, data).topRows(2) -
+                                    arm.jacobian_derivative(q, dq)));
   }
   // The figures docs/robot-model.md quotes.
   std::printf("two_link.urdf vs TwoLinkArm over %d states: max|dM| %.3g, max|dCv| %.3g, max|dg| %.3g, "
-              "max|dJ_p| %.3g, max|dJdot_p qdot| %.3g\n",
-              kStates, dM, dCv, dg, dJ, dJdq);
+              "max|dJ_p| %.3g, max|dJdot_p qdot| %.3g, max|dJdot_p| %.3g\n",
+              kStates, dM, dCv, dg, dJ, dJdq, dJdot);
   EXPECT_LT(dM, kAgreement);
   EXPECT_LT(dCv, kAgreement);
   EXPECT_LT(dg, kAgreement);
   EXPECT_LT(dJ, kAgreement);
   EXPECT_LT(dJdq, kAgreement);
+  EXPECT_LT(dJdot, kAgreement);
 }
 
 TEST(RobotModelTwoLink, ToolAndCameraFramesAreThePapers) {
@@ -224,6 +227,11 @@ void check_frame_derivatives(const RobotModel& model, RobotFrame frame, std::uin
     const Eigen::Matrix<double, 6, 1> fd_dJdq = fd::derivative(
         [&](double t) { return Eigen::Matrix<double, 6, 1>(model.jacobian(frame, s.q + t * s.dq, data) * s.dq); }, 0.0);
     EXPECT_LT((dJdq - fd_dJdq).cwiseAbs().maxCoeff(), 1e-7);
+    // J̇ = d/dt J(q + t q̇), the same scale as J̇q̇; and J̇ q̇ must be the solver's J̇q̇ to rounding.
+    const Matrix6X dJ = model.jacobian_derivative(frame, s.q, s.dq, data);
+    const Matrix6X fd_dJ = fd::derivative([&](double t) { return Matrix6X(model.jacobian(frame, s.q + t * s.dq, data)); }, 0.0);
+    EXPECT_LT((dJ - fd_dJ).cwiseAbs().maxCoeff(), 1e-7);
+    EXPECT_LT((dJ * s.dq - dJdq).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
 
@@ -265,6 +273,7 @@ TEST(RobotModelAllocation, ComputeAllocatesNothing) {
       sink += model.frame_pose(f, q, data).p[0];
       sink += model.jacobian(f, q, data)(0, 0);
       sink += model.jacobian_derivative_times_velocity(f, q, dq, data)[1];
+      sink += model.jacobian_derivative(f, q, dq, data)(1, 0);
     }
   }
   EXPECT_EQ(counter.count(), 0);

@@ -6,9 +6,11 @@
 
 namespace visforce {
 
-/// V = ½ ξᵀ M ξ + ½ sᵀ K_Fc K_xy⁻¹ s of (23), with K_Fc = diag(K_Fc) and K_xy = diag(k_ex, λ/z_wo).
-inline double storage_function(const Mat2& M, const Vec2& xi, const Vec2& s, const Vec2& K_Fc,
-                               double k_ex, double camera_scale) {
+/// V = ½ ξᵀ M ξ + ½ sᵀ K_Fc K_xy⁻¹ s of (23), with K_Fc = diag(K_Fc) and K_xy = diag(k_ex, λ/z_wo);
+/// M and ξ of any number of joints.
+template <class MatM, class VecXi>
+double storage_function(const MatM& M, const VecXi& xi, const Vec2& s, const Vec2& K_Fc, double k_ex,
+                        double camera_scale) {
   return 0.5 * xi.dot(M * xi) + 0.5 * (K_Fc[0] * s[0] * s[0] / k_ex + K_Fc[1] * s[1] * s[1] / camera_scale);
 }
 
@@ -27,10 +29,17 @@ inline Vec4 passivity_output(const Mat2& J_p, const Vec2& K_Fc, const Vec2& xi, 
   return nu;
 }
 
+/// Supply rate uᵀν = u_ξᵀ ξ − u_dᵀ (J_pᵀ K_Fc s) of (22), (24), from J_pᵀ K_Fc s formed beforehand:
+/// for any number of joints (a planar chain's J_y in place of J_p, chain/chain_loop.hpp).
+template <class Vec>
+double supply_rate_from(const Vec& JtKs, const Vec& xi, const Vec& u_xi, const Vec& u_d) {
+  return u_xi.dot(xi) - u_d.dot(JtKs);
+}
+
 /// Supply rate uᵀν = u_ξᵀ ξ − u_dᵀ J_pᵀ K_Fc s of (22), (24).
 inline double supply_rate(const Mat2& J_p, const Vec2& K_Fc, const Vec2& xi, const Vec2& s, const Vec2& u_xi,
                           const Vec2& u_d) {
-  return u_xi.dot(xi) - u_d.dot(J_p.transpose() * K_Fc.cwiseProduct(s));
+  return supply_rate_from<Vec2>(J_p.transpose() * K_Fc.cwiseProduct(s), xi, u_xi, u_d);
 }
 
 /// K = blockdiag(K_ξ, K_p) of (26).
@@ -45,6 +54,12 @@ inline Vec4 controlled_output(const Vec2& eps_xi, const Vec2& eps_s, const Vec2&
   Vec4 z;
   z << eps_xi.cwiseProduct(xi), eps_s.cwiseProduct(s);
   return z;
+}
+
+/// ‖z‖² of Theorem 2 for ξ and ε_ξ of any number of joints: ‖ε_ξ ξ‖² + ‖ε_s s‖².
+template <class VecXi>
+double controlled_output_squared_norm(const VecXi& eps_xi, const Vec2& eps_s, const VecXi& xi, const Vec2& s) {
+  return eps_xi.cwiseProduct(xi).squaredNorm() + eps_s.cwiseProduct(s).squaredNorm();
 }
 
 /// Disturbance w = [d; ṗ_wo] of (21).

@@ -63,6 +63,7 @@ class RobotData {
   FramePose pose;      ///< the last frame's pose
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;  ///< geometric Jacobian, 6 × n: rows v (3) [m/s], ω (3) [rad/s]
   Eigen::Matrix<double, 6, 1> dJdq;            ///< J̇(q, q̇) q̇: rows v̇ (3) [m/s^2], ω̇ (3) [rad/s^2]
+  Eigen::Matrix<double, 6, Eigen::Dynamic> dJ; ///< J̇(q, q̇), 6 × n: rows as J's, per second
 
  private:
   friend class RobotModel;
@@ -137,6 +138,12 @@ class RobotModel {
                                                                         const Eigen::Ref<const Eigen::VectorXd>& q,
                                                                         const Eigen::Ref<const Eigen::VectorXd>& dq,
                                                                         RobotData& data) const;
+  /// J̇(q, q̇) itself (6 × n, the time derivative of jacobian() along q̇), into data.dJ: the law's
+  /// u̇_d needs J̇ᵀ applied to a task vector, not only J̇q̇.
+  const Eigen::Matrix<double, 6, Eigen::Dynamic>& jacobian_derivative(RobotFrame frame,
+                                                                      const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                                      const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                                                      RobotData& data) const;
 
  private:
   struct Impl;

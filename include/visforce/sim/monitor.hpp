@@ -20,10 +20,17 @@ class AssumptionMonitor {
  public:
   /// `wall_surface`: x0 of the wall [m]; `contact`: how contact_lost's detail names the contact.
   AssumptionMonitor(double singular_det, double wall_surface, const char* contact, SimulationResult& result)
-      : singular_det_(singular_det), x0_(wall_surface), contact_(contact), r_(result) {}
+      : AssumptionMonitor(singular_det, wall_surface, contact, result.events, result.status) {}
+  /// The same for any result that keeps its events and status.
+  AssumptionMonitor(double singular_det, double wall_surface, const char* contact, std::vector<Event>& events,
+                    RunStatus& status)
+      : singular_det_(singular_det), x0_(wall_surface), contact_(contact), events_(events), status_(status) {}
 
   /// Assumption 1 (|det J_p| >= singular_det), contact with the wall, the target in the image.
   void watch(const LoopSample& s);
+  /// The same from the values: `singular` is |det J_p| or, on a chain, √det(J_y J_yᵀ), named by
+  /// `measure`; `x` the contact point's X_w.
+  void watch(double t, double singular, const char* measure, bool in_contact, double x, bool in_image, const Vec2& f);
   /// An event that breaks an assumption; the run goes on.
   void note(double t, EventKind kind, std::string detail);
   /// An event that stops the run.
@@ -38,7 +45,8 @@ class AssumptionMonitor {
 
   double singular_det_, x0_;
   const char* contact_;
-  SimulationResult& r_;
+  std::vector<Event>& events_;
+  RunStatus& status_;
   bool singular_ = false, lost_contact_ = false, outside_ = false;
 };
 

@@ -1,0 +1,97 @@
+#pragma once
+// The closed loop of Sec. III on a planar chain of n joints: the plant (the chain (3), the wall (8)
+// at the tool, the camera (4), the target and the disturbance at the tool) under ChainController, as
+// an ODE in (q, q̇) augmented with the integrals of the supply rate uᵀν, of ‖z‖² and of ‖w‖², as
+// ClosedLoop is for the closed-form arm.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "visforce/chain/chain_controller.hpp"
+#include "visforce/chain/planar_chain.hpp"
+#include "visforce/core/camera.hpp"
+#include "visforce/core/target.hpp"
+#include "visforce/core/wall.hpp"
+
+namespace visforce {
+
+/// The physical system around the arm.
+struct ChainPlantParameters {
+  CameraParameters camera;
+  WallParameters wall;
+  TargetMotion target;
+  Disturbance disturbance;  ///< a force on the tool [N]
+};
+
+/// Weights of the controlled output z = [ε_ξ ξ; ε_s s] (Theorem 2); eps_xi has n entries.
+struct ChainOutputWeights {
+  Eigen::VectorXd eps_xi;
+  Vec2 eps_s{1.0, 1.0};
+};
+
+/// Every quantity of the loop at one instant.
+struct ChainSample {
+  double t = 0;
+  Eigen::VectorXd q, dq, ddq, xi, u_xi, u_d, tau;
+  Vec2 p_tool, p_cam;  ///< [m]
+  double theta = 0;    ///< the image's rotation θ of (7) [rad]
+  Vec2 p_wo, dp_wo, d, F, f, c, s;
+  double V = 0;        ///< storage function (23)
+  double uv = 0;       ///< supply rate uᵀν (24)
+  double z_norm = 0, w_norm2 = 0;
+  double manipulability = 0;  ///< √det(J_y J_yᵀ) of the plant: |det J_p| on a two-joint arm [m^2]
+  bool in_contact = true, in_image = true;
+};
+
+/// The state of the augmented ODE: q (n), q̇ (n), ∫uᵀν dt, ∫‖z‖² dt, ∫‖w‖² dt.
+using ChainState = std::vector<double>;
+
+/// The buffers one evaluation needs, for one thread: made by ChainClosedLoop::make_workspace().
+struct ChainLoopWorkspace {
+  PlanarChainData plant;             ///< the plant's arm at (q, q̇)
+  ChainControllerOutput controller;  ///< the controller's update
+  Eigen::VectorXd q, dq, tau_total;
+  Eigen::VectorXd JtKs;              ///< J_yᵀ K_Fc s with the plant's J_y: the supply rate's
+  Vec2 p_wo, dp_wo, d, F, f;         ///< target, disturbance, contact force (8) and image (4) at t
+};
+
+/// The closed loop as an immutable model; evaluate() and rhs() are const, allocation-free and never
+/// throw, and write into a workspace.
+class ChainClosedLoop {
+ public:
+  /// The plant's arm and the controller's may be different models of the same chain (same n).
+  ChainClosedLoop(PlanarChain plant_arm, const ChainPlantParameters& plant, ChainController controller,
+                  ChainOutputWeights weights);
+
+  const PlanarChain& plant_arm() const { return arm_; }
+  const ChainPlantParameters& plant() const { return p_; }
+  const ChainController& controller() const { return controller_; }
+  const Wall& wall() const { return wall_; }
+  const Camera& camera() const { return camera_; }
+  int dof() const { return arm_.dof(); }
+
+  ChainLoopWorkspace make_workspace() const;
+  /// The augmented state at (q(0), q̇(0)): the integrals start at 0.
+  ChainState initial_state(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq0) const;
+
+  /// All quantities at (t, x). Allocates (the sample's vectors, V's M ξ): output samples only.
+  void evaluate(double t, const ChainState& x, ChainLoopWorkspace& w, ChainSample& out) const noexcept;
+  /// The right-hand side of the augmented ODE.
+  void rhs(const ChainState& x, ChainState& dxdt, double t, ChainLoopWorkspace& w) const noexcept;
+
+  std::uint64_t rhs_evaluations() const { return evaluations_; }
+
+ private:
+  void core(double t, const ChainState& x, ChainLoopWorkspace& w) const noexcept;
+
+  PlanarChain arm_;
+  ChainPlantParameters p_;
+  ChainController controller_;
+  ChainOutputWeights weights_;
+  Wall wall_;
+  Camera camera_;
+  mutable std::uint64_t evaluations_ = 0;
+};
+
+}  // namespace visforce

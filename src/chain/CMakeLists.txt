@@ -1,0 +1,6 @@
+# The paper's loop on a planar serial arm of any number of joints, loaded from URDF: the task
+# quantities, the controller (19), (26), the closed loop and its simulation (docs/planar-chain.md).
+visforce_layer(chain
+  SOURCES planar_chain.cpp chain_controller.cpp chain_loop.cpp chain_simulation.cpp chain_scenario.cpp
+  PUBLIC visforce::robot visforce::sim
+  PRIVATE Boost::boost)
