@@ -41,6 +41,14 @@ class Sources {
     if (!section_.empty()) entries_.back()["section"] = section_;
     return text;
   }
+  /// "(a, b)" of the pair `doc`[`pointer`], each number in its own statement (recorded in reading
+  /// order: the operands of + are not evaluated in a fixed order).
+  template <class Doc>
+  std::string pair(const Doc& doc, const std::string& file, const std::string& pointer, int digits) {
+    const std::string a = number(doc, file, pointer + "/0", digits);
+    const std::string b = number(doc, file, pointer + "/1", digits);
+    return "(" + a + ", " + b + ")";
+  }
   /// Entries recorded from now on are marked with `section` (e.g. "verdicts": numbers outside the
   /// tables); "" for the tables'.
   void section(std::string name) { section_ = std::move(name); }
@@ -51,6 +59,20 @@ class Sources {
   std::string section_;
 };
 
+/// Appends a heading, a paragraph or a table to `doc`.
+inline void add_heading(std::vector<Block>& doc, int level, std::string text) {
+  doc.push_back({Block::heading, level, std::move(text), {}, "", ""});
+}
+inline void add_paragraph(std::vector<Block>& doc, std::string text) {
+  doc.push_back({Block::paragraph, 0, std::move(text), {}, "", ""});
+}
+inline void add_table(std::vector<Block>& doc, std::vector<std::vector<std::string>> rows) {
+  doc.push_back({Block::table, 0, "", std::move(rows), "", ""});
+}
+
+/// The bytes of a file, or "" when it cannot be read.
+std::string slurp(const std::filesystem::path& path);
+
 /// Whether a scenario is one of the paper's (paper_stability, paper_l2_gain_a, paper_l2_gain_b; their
 /// variants keep the name): only these get the paper's labels (Fig. 4, Gain A, ...).
 bool paper_scenario(const std::string& name);
@@ -59,10 +81,27 @@ bool paper_scenario(const std::string& name);
 /// latency L ms", with ", target estimated" for the observer's loop; numbers through `src`.
 std::string loop_text(const RunData& run, const std::string& file, Sources& src);
 
+/// "`a`", "`a` and `b`", "`a`, `b` and `c`"; "the runs of this folder" for none.
+std::string names_text(const std::vector<std::string>& names);
+
 /// The verdicts the report opens with (src/report/report_verdicts.cpp): one line per claim and run,
 /// held or failed, with the two numbers it compares. `runs` are DIR's run folders.
 void verdicts_section(const std::filesystem::path& dir, const std::vector<RunData>& runs, std::vector<Block>& doc,
                       Sources& src);
+
+/// The section "The runs" (src/report/report_runs.cpp): what the report is about and a row per run;
+/// `paper_names` are the paper's scenarios among them.
+void runs_section(const std::vector<RunData>& runs, const std::vector<std::string>& paper_names,
+                  std::vector<Block>& doc, Sources& src);
+
+/// The section "The paper states, visforce measures" (src/report/report_claims.cpp), "The theorems
+/// state, the runs measure" without one of the paper's scenarios: each run's claims and measurements.
+void claims_section(const std::vector<RunData>& runs, bool any_paper, std::vector<Block>& doc, Sources& src);
+
+/// The section "Figures" (src/report/report_figures.cpp): each figure of DIR with its caption, which
+/// names the runs and `sampled` runs it draws.
+void figures_section(const std::filesystem::path& dir, const std::vector<RunData>& runs,
+                     const std::vector<RunData>& sampled, std::vector<Block>& doc);
 
 /// The subfolders of `parent` that hold `file`, in name order (none when `parent` is not a folder).
 std::vector<std::filesystem::path> folders_with(const std::filesystem::path& parent, const char* file);
@@ -77,6 +116,10 @@ std::vector<std::vector<std::string>> margins_rows(const Json& margins, const st
 /// The camera a sampled run had: (rate [Hz], latency [s]); and its name in a table row.
 std::pair<double, double> camera_of(const RunData& run);
 std::string camera_text(double rate, double latency);
+/// The section itself, when DIR has sampled runs, margins folders or either map: the `sampled` runs
+/// beside the continuous `runs` of their scenario, the sampling map, the stability map and margins.
+void camera_section(const std::filesystem::path& dir, const std::vector<RunData>& runs,
+                    const std::vector<RunData>& sampled, std::vector<Block>& doc, Sources& src);
 
 /// The section "Estimating the target" (src/report/report_observer.cpp), when DIR/observer/ holds runs.
 void observer_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
@@ -87,6 +130,19 @@ void vision_section(const std::filesystem::path& dir, std::vector<Block>& doc, S
 /// The section "Tuning the gains" (src/report/report_tune.cpp), when DIR/tune/ holds what `visforce
 /// tune` wrote: each folder's gains, γ, ρ and margins before and after, and the figure tradeoff.
 void tune_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sources& src);
+
+/// The section "Where the paper is loose, and what visforce does" (src/report/report_loose_ends.cpp):
+/// the loose ends of docs/paper-notes.md (`notes`), quoted.
+void loose_ends_section(const std::filesystem::path& notes, std::vector<Block>& doc);
+
+/// The section "Parameters of each scenario, defaults included" (src/report/report_parameters.cpp):
+/// each run's resolved scenario, key by key, with who gives each value.
+void parameters_section(const std::vector<RunData>& runs, bool any_paper, std::vector<Block>& doc, Sources& src);
+
+/// The section "Time each step took" (src/report/report_timings.cpp): the "step<TAB>seconds" lines of
+/// `tsv`, also written to `data`/timings.json when there are any.
+void timings_section(const std::filesystem::path& tsv, const std::filesystem::path& data, std::vector<Block>& doc,
+                     Sources& src);
 
 std::string render_markdown(const std::vector<Block>& blocks);
 std::string render_html(const std::vector<Block>& blocks, const std::string& title);

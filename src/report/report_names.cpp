@@ -1,6 +1,8 @@
-// What the report calls a run: whether its scenario is the paper's, and the loop it closed.
+// What the report calls a run: whether its scenario is the paper's, the loop it closed, and a list
+// of scenarios in a sentence.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "report/report_doc.hpp"
 
@@ -22,6 +24,15 @@ std::string loop_text(const RunData& r, const std::string& file, Sources& src) {
   const std::string rate = src.number(r.summary, file, "/resolved_scenario/sensing/camera/rate", 4);
   const std::string latency = src.number(r.summary, file, "/resolved_scenario/sensing/camera/latency", 3, 1000);
   return "sampled: controller " + control + " Hz, camera " + rate + " Hz, latency " + latency + " ms" + estimated;
+}
+
+std::string names_text(const std::vector<std::string>& names) {
+  std::string t;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) t += i + 1 == names.size() ? " and " : ", ";
+    t += "`" + names[i] + "`";
+  }
+  return t.empty() ? "the runs of this folder" : t;
 }
 
 }  // namespace visforce::report_detail

@@ -9,13 +9,6 @@
 namespace visforce::report_detail {
 namespace {
 
-/// "(a, b)" of a pair in tune.json, each number in its own statement (recorded in reading order).
-std::string pair_text(const Json& t, const std::string& file, const std::string& pointer, Sources& src) {
-  const std::string a = src.number(t, file, pointer + "/0", 4);
-  const std::string b = src.number(t, file, pointer + "/1", 4);
-  return "(" + a + ", " + b + ")";
-}
-
 std::string text(const Json& t, const char* key) {
   return t.contains(key) && t[key].is_string() ? t[key].get<std::string>() : std::string("?");
 }
@@ -54,13 +47,13 @@ void tune_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sou
       rows.push_back({name, before, after, "before." + key + ", after." + key});
     };
     {
-      const std::string before = pair_text(t, f, "/before/K_xi", src);
-      const std::string after = pair_text(t, f, "/after/K_xi", src);
+      const std::string before = src.pair(t, f, "/before/K_xi", 4);
+      const std::string after = src.pair(t, f, "/after/K_xi", 4);
       rows.push_back({"K_ξ", before, after, "before.K_xi, after.K_xi"});
     }
     {
-      const std::string before = pair_text(t, f, "/before/K_p", src);
-      const std::string after = pair_text(t, f, "/after/K_p", src);
+      const std::string before = src.pair(t, f, "/before/K_p", 4);
+      const std::string after = src.pair(t, f, "/after/K_p", 4);
       rows.push_back({"K_p", before, after, "before.K_p, after.K_p"});
     }
     row("certified γ over the region (Theorem 2, the continuous loop)", "gamma_region", 4, 1);
