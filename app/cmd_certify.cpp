@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "visforce/sim/scenario.hpp"
 #include "progress.hpp"
 #include "visforce/analysis/certify.hpp"
 #include "visforce/analysis/gamma_map.hpp"
@@ -36,6 +37,7 @@ Command add_certify(CLI::App& app) {
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
+            require_closed_form_arm(sc, "visforce certify");
             const std::filesystem::path dir = o->output_dir(sc.name);
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "visforce/sim/scenario.hpp"
 #include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -32,6 +33,7 @@ Command add_export_mjcf(CLI::App& app) {
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
+            require_closed_form_arm(sc, "visforce export-mjcf");
             // The contact's stiffness S comes from MuJoCo's compiled model (Â = body_invweight0), so
             // the command needs the mujoco layer; without it the scenario is still checked first.
             require_mujoco_layer("export-mjcf",

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "visforce/sim/scenario.hpp"
 #include "progress.hpp"
 #include "visforce/core/number_text.hpp"
 #include "visforce/analysis/margins.hpp"
@@ -31,6 +32,7 @@ Command add_margins(CLI::App& app) {
   return {cmd, [o] {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
+            require_closed_form_arm(sc, "visforce margins");
             const std::filesystem::path dir = o->output_dir(sc.name);
             MarginsReport r;
             ProgressLine line("margins: map", "cells");

@@ -27,14 +27,13 @@ Command add_run(CLI::App& app) {
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
             const RunResult run = run_scenario(sc);
-            const SimulationResult& r = run.simulation;
             write_run(sc, run, dir, o->save_frames);
-            for (const auto& e : r.events) {
+            for (const auto& e : run.events()) {
               std::cerr << "event at t = " << format_short(e.t) << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
             }
-            std::cerr << sc.name << ": " << to_string(r.status) << ", " << r.samples.size() << " samples, "
-                      << r.steps << " steps -> " << dir.string() << "\n";
-            return r.status == RunStatus::ok ? kOk : kAssumptionBroken;
+            std::cerr << sc.name << ": " << to_string(run.status()) << ", " << run.sample_count() << " samples, "
+                      << run.steps() << " steps -> " << dir.string() << "\n";
+            return run.status() == RunStatus::ok ? kOk : kAssumptionBroken;
           }};
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "visforce/sim/scenario.hpp"
 #include "progress.hpp"
 #include "visforce/core/number_text.hpp"
 #include "visforce/io/output.hpp"
@@ -87,6 +88,7 @@ Command add_tune(CLI::App& app) {
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
+            require_closed_form_arm(sc, "visforce tune");
             const auto start = std::chrono::steady_clock::now();
             ProgressLine line("tune", "evaluations");
             if (line.shown()) t.progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };

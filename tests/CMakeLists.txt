@@ -42,6 +42,7 @@ set(VISFORCE_TESTS
   io/test_scenario_base
   io/test_scenario_dump
   io/test_scenario_schema
+  io/test_scenario_urdf_arm
   io/test_scenario_margins
   io/test_scenario_observer
   io/test_scenario_sensing
@@ -83,6 +84,7 @@ set(VISFORCE_TESTS
   cli/test_cli_options
   cli/test_cli_progress
   cli/test_cli_schema
+  cli/test_cli_urdf_arm
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

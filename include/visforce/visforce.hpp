@@ -16,6 +16,7 @@
 #include "visforce/core/controller.hpp"          // PassivityController: (19) with (26)
 #include "visforce/core/storage.hpp"             // V (23), ν and uᵀν (22), (24), z
 #include "visforce/core/target_observer.hpp"     // TargetObserver: the Kalman filter on p_wo
+#include "visforce/core/robot_description.hpp"   // RobotDescription: which URDF arm to load
 
 // robot: serial arms from URDF (KDL and urdfdom stay private); built with VISFORCE_WITH_URDF.
 #if VISFORCE_HAS_URDF
@@ -61,6 +62,7 @@
 #include "visforce/io/scenario_file.hpp"  // load_scenario_file(), ScenarioError
 #include "visforce/io/scenario_schema.hpp"  // scenario_schema(): every key, as the validator knows it
 #include "visforce/io/output.hpp"         // trajectory.csv, summary.json
+#include "visforce/io/chain_output.hpp"   // a URDF arm's trajectory.csv and summary.json (VISFORCE_HAS_URDF)
 #include "visforce/io/run_data.hpp"       // load_run(), read_csv()
 #include "visforce/io/file_error.hpp"     // FileError: a file the machine could not write
 #include "visforce/io/machine_lacks.hpp"  // MachineLacks: what the scenario needs is not on the machine

@@ -29,6 +29,8 @@ struct RunHandle {
 
 // Runs `sc` (the GIL is released by the caller) and gives the samples +0 for −0, as the text has it.
 RunResult run_for_python(const Scenario& sc) {
+  // The views below are the two-link arm's columns; a URDF arm's run goes through `visforce run`.
+  require_closed_form_arm(sc, "visforce.run");
   RunResult r = run_scenario(sc);
   clear_negative_zeros(r.simulation);
   return r;

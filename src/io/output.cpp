@@ -12,6 +12,7 @@
 #include <cerrno>
 
 #include "core/format.hpp"
+#include "io/run_figures.hpp"
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/io/temp_files.hpp"
@@ -219,23 +220,10 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
     min_Fx = std::min(min_Fx, s.F[0]);
     if (k) max_rise = std::max(max_rise, s.V - r.samples[k - 1].V);
   }
-  const double V0 = r.samples.empty() ? fin.V : r.samples.front().V;
-  const double supply = r.final_state[kSupplyIntegral], z_energy = r.final_state[kZEnergy], w_energy = r.final_state[kWEnergy];
-  j["max_abs_dq"] = max_dq;
-  j["max_abs_tau"] = max_tau;
-  j["min_abs_det_J"] = r.samples.empty() ? J() : J(min_det);
-  j["min_Fx"] = r.samples.empty() ? J() : J(min_Fx);
-  j["V_initial"] = V0;
-  j["V_final"] = fin.V;
-  j["V_max_increase"] = max_rise;
-  j["supply_integral"] = supply;
-  j["passivity_residual"] = fin.V - V0 - supply;
-  j["z_energy"] = z_energy;
-  j["w_energy"] = w_energy;
-  j["empirical_l2_gain"] = w_energy > 0 ? J(std::sqrt(z_energy / w_energy)) : J();
-  j["samples"] = r.samples.size();
-  j["steps"] = r.steps;
-  j["rhs_evaluations"] = r.rhs_evaluations;
+  io_detail::put_run_figures(
+      j, {r.samples.empty(), max_dq, max_tau, "min_abs_det_J", min_det, min_Fx,
+          r.samples.empty() ? fin.V : r.samples.front().V, fin.V, max_rise, r.final_state[kSupplyIntegral],
+          r.final_state[kZEnergy], r.final_state[kWEnergy], r.samples.size(), r.steps, r.rhs_evaluations});
   if (r.sensing) {
     const SensingReport& sr = *r.sensing;
     J sensing = {{"ticks", sr.ticks},

@@ -138,7 +138,13 @@ bool read_analysis(Section& top, Scenario& sc) {
              {"worst_case", kNoUnit, "the family of disturbances of certify's worst-case search"},
              {"margins", kNoUnit, "the map and the ranges of visforce margins (absent: their defaults, not dumped)"}},
             false);
-  if (auto v = s.pair("eps_xi", sc.weights.eps_xi, {kPositive})) sc.weights.eps_xi = vec(*v);
+  if (sc.urdf_arm) {
+    // One weight per joint of the URDF arm; unless given, ones, as the two-link default.
+    sc.urdf_arm->eps_xi = Eigen::VectorXd::Ones(sc.urdf_arm->dof);
+    if (auto v = joint_list(s, "eps_xi", *sc.urdf_arm, false, {kPositive})) sc.urdf_arm->eps_xi = *v;
+  } else if (auto v = s.pair("eps_xi", sc.weights.eps_xi, {kPositive})) {
+    sc.weights.eps_xi = vec(*v);
+  }
   if (auto v = s.pair("eps_s", sc.weights.eps_s, {kPositive})) sc.weights.eps_s = vec(*v);
   if (auto v = s.number("gamma", Default::text("none: certify finds whether some gamma exists"), {kPositive})) {
     sc.gamma = *v;

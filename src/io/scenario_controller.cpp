@@ -72,7 +72,7 @@ void read_observer(Section& controller, ControllerParameters& c, bool target_vel
 
 }  // namespace
 
-void read_controller(Section& top, ControllerParameters& c) {
+void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf) {
   const std::size_t before = top.problems().size();
   Section s(top.get("controller"), "controller", top.problems(),
             {{"desired_force", "N", "F_dx: the desired normal force on the wall"},
@@ -90,7 +90,12 @@ void read_controller(Section& top, ControllerParameters& c) {
   const char* gains[] = {"K_xi", "K_p", "K_Fc"};
   Vec2* targets[] = {&c.K_xi, &c.K_p, &c.K_Fc};
   for (int i = 0; i < 3; ++i) {
-    if (auto v = s.required_pair(gains[i], {kPositive})) *targets[i] = vec(*v);
+    // A URDF arm's joint gains have one entry per joint; K_Fc is the task's, two.
+    if (urdf && i < 2) {
+      if (auto v = joint_list(s, gains[i], *urdf, true, {kPositive})) (i == 0 ? urdf->K_xi : urdf->K_p) = *v;
+    } else if (auto v = s.required_pair(gains[i], {kPositive})) {
+      *targets[i] = vec(*v);
+    }
   }
   const auto target_velocity = s.choice("target_velocity", c.target_velocity);
   if (target_velocity) c.target_velocity = *target_velocity;
@@ -102,6 +107,9 @@ void read_controller(Section& top, ControllerParameters& c) {
   // only when the readers above found nothing, so it never repeats their messages (image:
   // predicted without estimated is one of both).
   library_check(s, before, [&] { PassivityController{c}; });
+  if (urdf && c.target_velocity == TargetVelocity::estimated) {
+    s.problem("target_velocity", "estimated", "not with arm.urdf yet: the target observer runs on the two-link arm only");
+  }
 }
 
 void read_initial(Section& top, Scenario& sc) {
@@ -110,17 +118,21 @@ void read_initial(Section& top, Scenario& sc) {
   // The message gives |det J_p| and the bound it broke before this text.
   const std::string nonsingular =
       s.rule("q", "Assumption 1 needs q2 away from 0 and pi, the arm must not start stretched or folded");
-  if (auto v = s.required_pair("q")) {
-    sc.q0 = vec(*v);
-    const ArmParameters& a = sc.plant.arm;
-    const double det = a.lengths[0] * a.lengths[1] * std::sin(sc.q0[1]);
-    if (std::abs(det) < sc.simulation.singular_det) {
-      s.problem("q", show_pair(*v),
-                "J_p is singular there (|det J_p| = l1 l2 |sin q2| = " + format_shortest(std::abs(det)) + " m^2 < " +
-                    format_shortest(sc.simulation.singular_det) + "): " + nonsingular);
+  if (sc.urdf_arm) {
+    read_urdf_initial(s, sc);
+  } else {
+    if (auto v = s.required_pair("q")) {
+      sc.q0 = vec(*v);
+      const ArmParameters& a = sc.plant.arm;
+      const double det = a.lengths[0] * a.lengths[1] * std::sin(sc.q0[1]);
+      if (std::abs(det) < sc.simulation.singular_det) {
+        s.problem("q", show_pair(*v),
+                  "J_p is singular there (|det J_p| = l1 l2 |sin q2| = " + format_shortest(std::abs(det)) + " m^2 < " +
+                      format_shortest(sc.simulation.singular_det) + "): " + nonsingular);
+      }
     }
+    if (auto v = s.pair("dq", sc.dq0)) sc.dq0 = vec(*v);
   }
-  if (auto v = s.pair("dq", sc.dq0)) sc.dq0 = vec(*v);
   s.finish();
 }
 

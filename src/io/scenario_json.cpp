@@ -14,6 +14,14 @@ nlohmann::ordered_json list(const std::array<double, N>& v) {
   return out;
 }
 
+// A vector of any size (a URDF arm's per-joint entries, gravity in Σ_w).
+template <class V>
+nlohmann::ordered_json vector(const V& v) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
+  return out;
+}
+
 }  // namespace
 
 nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
@@ -21,11 +29,18 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   const PlantParameters& p = sc.plant;
   J j;
   j["name"] = sc.name;
-  j["arm"] = {{"lengths", pair(p.arm.lengths)},
-              {"masses", pair(p.arm.masses)},
-              {"com", pair(p.arm.com)},
-              {"inertia", pair(p.arm.inertia)},
-              {"gravity", p.arm.gravity}};
+  const UrdfArm* urdf = sc.urdf_arm ? &*sc.urdf_arm : nullptr;
+  if (urdf) {
+    const RobotDescription& r = urdf->robot;
+    j["arm"] = {{"urdf", r.urdf.string()}, {"base", r.base},      {"tip", r.tip},
+                {"tool", r.tool},          {"camera", r.camera}, {"gravity", vector(r.gravity)}};
+  } else {
+    j["arm"] = {{"lengths", pair(p.arm.lengths)},
+                {"masses", pair(p.arm.masses)},
+                {"com", pair(p.arm.com)},
+                {"inertia", pair(p.arm.inertia)},
+                {"gravity", p.arm.gravity}};
+  }
   J camera = {{"focal_length", p.camera.focal_length}, {"depth", p.camera.depth}};
   if (p.camera.image_size) camera["image_size"] = pair(*p.camera.image_size);
   // The rendered camera's keys only where they act: a model camera's dump stays as it was.
@@ -59,8 +74,8 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   const ControllerParameters& c = sc.controller;
   j["controller"] = {{"desired_force", c.desired_force},
                      {"desired_image", c.desired_image},
-                     {"K_xi", pair(c.K_xi)},
-                     {"K_p", pair(c.K_p)},
+                     {"K_xi", urdf ? vector(urdf->K_xi) : pair(c.K_xi)},
+                     {"K_p", urdf ? vector(urdf->K_p) : pair(c.K_p)},
                      {"K_Fc", pair(c.K_Fc)},
                      {"target_velocity", to_string(c.target_velocity)}};
   // Only the estimated loop has these: the other loops' dumps stay as they were.
@@ -76,7 +91,8 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
     if (!sc.sensing) observer["rate"] = ob.rate;
     j["controller"]["observer"] = observer;
   }
-  j["initial"] = {{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};
+  j["initial"] = urdf ? J{{"q", vector(urdf->q0)}, {"dq", vector(urdf->dq0)}}
+                      : J{{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};
   const SimulationOptions& o = sc.simulation;
   j["simulation"] = {{"duration", o.duration},
                      {"output_rate", o.output_rate},
@@ -87,7 +103,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                      {"plant", to_string(sc.plant_kind)},
                      {"mujoco_timestep", sc.mujoco.timestep},
                      {"mujoco_integrator", to_string(sc.mujoco.integrator)}};
-  J analysis = {{"eps_xi", pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
+  J analysis = {{"eps_xi", urdf ? vector(urdf->eps_xi) : pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
   if (sc.rho_max) analysis["rho_max"] = *sc.rho_max;
   analysis["singular_det"] = o.singular_det;

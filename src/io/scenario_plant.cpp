@@ -1,6 +1,8 @@
 // The plant's model: arm, camera and wall.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "io/scenario_sections.hpp"
@@ -10,15 +12,33 @@
 
 namespace visforce::scenario_io {
 
-void read_arm(Section& top, ArmParameters& a) {
+void read_arm(Section& top, Scenario& sc, const std::optional<std::filesystem::path>& directory) {
+  ArmParameters& a = sc.plant.arm;
   const std::size_t before = top.problems().size();
   Section s(top.get("arm"), "arm", top.problems(),
             {{"lengths", "m", "l_1, l_2: the links' lengths"},
              {"masses", "kg", "m_1, m_2: the links' masses"},
              {"com", "m", "each link's centre of mass, from its joint along the link"},
              {"inertia", "kg m^2", "each link's moment of inertia about its centre of mass"},
-             {"gravity", "m/s^2", "g along -Y_w (0: a horizontal arm)"}},
+             {"gravity", "m/s^2", "g along -Y_w (0: a horizontal arm); with urdf also [g_x, g_y, g_z] in the base frame"},
+             {"urdf", kNoUnit,
+              "a planar arm from this URDF file in place of the two links (relative: to the scenario file's folder); "
+              "controller.K_xi, K_p, initial.q, dq and analysis.eps_xi then have one entry per joint"},
+             {"base", kNoUnit, "with urdf: the chain's first link, whose frame is the world frame"},
+             {"tip", kNoUnit, "with urdf: the chain's last link"},
+             {"tool", kNoUnit, "with urdf: the link of the tool frame, where the wall pushes"},
+             {"camera", kNoUnit, "with urdf: the link of the camera's optical frame (z along the optical axis)"}},
             false);
+  if (const auto urdf = s.string("urdf", Default::text("none: the closed-form two-link arm"))) {
+    read_urdf_arm(s, sc, *urdf, directory);
+    s.finish();
+    return;
+  }
+  for (const char* key : {"base", "tip", "tool", "camera"}) {
+    if (s.string(key, Default::text("required with urdf")) && s.has(key)) {
+      s.problem(key, show(s.get(key)), "needs arm.urdf: it names a link of the URDF arm");
+    }
+  }
   if (auto v = s.pair("lengths", a.lengths, {kPositive})) a.lengths = *v;
   if (auto v = s.pair("masses", a.masses, {kPositive})) a.masses = *v;
   // Unless given, the links are uniform rods (conventions.md): these follow the lengths and masses.

@@ -158,7 +158,12 @@ std::string schema_to_markdown(const std::vector<SchemaEntry>& schema) {
       std::string rules;
       for (const std::string& r : e.rules) rules += (rules.empty() ? "" : "; ") + r;
       const std::string name = section.empty() ? e.path : e.path.substr(section.size() + 1);
-      const std::string shown_default = e.default_value.is_null() ? cell(e.default_text) : "`" + cell(e.default_text) + "`";
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "`" + std::string.
+      std::string shown_default = cell(e.default_text);
+      if (!e.default_value.is_null()) {
+        shown_default.insert(0, 1, '`');
+        shown_default += '`';
+      }
       out += "| `" + name + "` | " + cell(e.type) + " | " + cell(e.unit) + " | " + shown_default + " | " +
              cell(rules) + " | " + cell(e.description) + " |\n";
     }

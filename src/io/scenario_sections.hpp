@@ -1,12 +1,27 @@
 #pragma once
 // One reader per section of a scenario file. Each reads into a default-constructed Scenario: a key
 // that is absent keeps the default of the option struct it belongs to, never one of the reader's.
+#include <filesystem>
+#include <optional>
+
 #include "io/section.hpp"
 #include "visforce/sim/scenario.hpp"
 
 namespace visforce::scenario_io {
 
-void read_arm(Section& top, ArmParameters& a);        // arm
+/// arm: the closed form's keys, or urdf and its links (read_urdf_arm); `directory` is the scenario
+/// file's folder, for a relative urdf (none: the current folder's).
+void read_arm(Section& top, Scenario& sc, const std::optional<std::filesystem::path>& directory);
+/// arm.urdf given as `urdf`: the chain loaded and checked (planar, its links), into sc.urdf_arm.
+void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
+                   const std::optional<std::filesystem::path>& directory);
+/// initial.q and dq of a URDF arm: q(0) where √det(J_y J_yᵀ) >= analysis.singular_det.
+void read_urdf_initial(Section& s, Scenario& sc);
+/// What a URDF arm does not run on yet: the MuJoCo plant and `sensing` (after both are read).
+void check_urdf_arm_loop(Section& top, const Scenario& sc);
+/// A key with one entry per joint of the URDF arm (its dof).
+std::optional<Eigen::VectorXd> joint_list(Section& s, const std::string& key, const UrdfArm& arm, bool required,
+                                          std::initializer_list<Rule> rules = {});
 /// camera, with the rendered camera's keys (source, distortion, assumed_distortion).
 void read_camera(Section& top, CameraParameters& c, VisionOptions& v);
 void read_wall(Section& top, WallParameters& w);      // wall
@@ -15,9 +30,9 @@ void read_simulation(Section& top, Scenario& sc);
 /// target and disturbance; after simulation: their default intervals span the duration.
 void read_target(Section& top, Scenario& sc);
 void read_disturbance(Section& top, Scenario& sc);
-/// controller, with its observer; before sensing, so it asks the tree whether `sensing` is there
+/// controller, with its observer (`urdf`: the URDF arm's joint gains go there); before sensing, so it asks the tree whether `sensing` is there
 /// (observer.rate is refused with it).
-void read_controller(Section& top, ControllerParameters& c);
+void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf);
 /// analysis. Returns whether analysis.region.q2 was given: its default needs q(0), read later.
 bool read_analysis(Section& top, Scenario& sc);
 /// sensing; after simulation, whose duration bounds the number of frames and ticks.

@@ -40,12 +40,13 @@ void read_name(Section& top, Scenario& sc, bool has_base) {
   }
 }
 
-Scenario parse(const YAML::Node& root, Problems& problems, bool has_base) {
+Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
+               const std::optional<std::filesystem::path>& directory) {
   Scenario sc;
   using scenario_io::kNoUnit;
   Section top(root, "", problems,
               {{"name", kNoUnit, "the scenario's name: the default output folder is out/<name>"},
-               {"arm", kNoUnit, "the two-link arm (1)-(3)"},
+               {"arm", kNoUnit, "the two-link arm (1)-(3), or a planar arm from URDF"},
                {"camera", kNoUnit, "the eye-in-hand camera (4)"},
                {"wall", kNoUnit, "the compliant, frictionless wall (8)"},
                {"target", kNoUnit, "the target the camera keeps centred"},
@@ -58,17 +59,18 @@ Scenario parse(const YAML::Node& root, Problems& problems, bool has_base) {
   if (!top.present()) return sc;
   // The order matters where a section's defaults or rules depend on another's values.
   read_name(top, sc, has_base);
-  scenario_io::read_arm(top, sc.plant.arm);
+  scenario_io::read_arm(top, sc, directory);
   scenario_io::read_camera(top, sc.plant.camera, sc.vision);
   scenario_io::read_wall(top, sc.plant.wall);
   scenario_io::read_simulation(top, sc);
   scenario_io::read_target(top, sc);
   scenario_io::read_disturbance(top, sc);
-  scenario_io::read_controller(top, sc.controller);
+  scenario_io::read_controller(top, sc.controller, sc.urdf_arm ? &*sc.urdf_arm : nullptr);
   const bool region_q2_given = scenario_io::read_analysis(top, sc);
   scenario_io::read_initial(top, sc);
   scenario_io::read_sensing(top, sc);
   scenario_io::read_rendered_camera(top, sc);
+  scenario_io::check_urdf_arm_loop(top, sc);
   top.finish();
   // analysis.region.q2 defaults to the elbow branch of q(0): q2 in [0, pi] or [-pi, 0].
   if (!region_q2_given) {
@@ -103,7 +105,7 @@ Scenario load(const std::function<YAML::Node()>& read, const scenario_io::BaseOr
                        "name it in the file");
   }
   if (!problems.empty()) throw ScenarioError(problems);
-  Scenario sc = parse(root, problems, has_base);
+  Scenario sc = parse(root, problems, has_base, origin.directory);
   if (!problems.empty()) throw ScenarioError(problems);
   return sc;
 }

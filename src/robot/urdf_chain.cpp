@@ -148,10 +148,19 @@ JointLimits limits_of(const urdf::Joint& joint) {
 
 }  // namespace
 
+// A URDF of primitive shapes and meshes by reference is a few hundred kB at most.
+constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{64} << 20;
+
 UrdfFile read_urdf(const std::filesystem::path& path) {
   UrdfFile file{path.string(), nullptr};
   std::ifstream in(path, std::ios::binary);
   if (!in || std::filesystem::is_directory(path)) fail(file, "cannot read the URDF file (missing or unreadable)");
+  // Read whole below: a device or a pipe (/dev/zero) would never end, a huge file would fill memory.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(file, "is not a regular file");
+  if (std::filesystem::file_size(path, ec) > kMaxUrdfBytes) {
+    fail(file, "is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB, more than any arm's URDF");
+  }
   std::ostringstream text;
   text << in.rdbuf();
   if (!in.good() && !in.eof()) fail(file, "cannot read the URDF file");

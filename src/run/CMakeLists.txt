@@ -1,6 +1,9 @@
 # run_scenario: the one entry that picks the plant and the integrator of a scenario; write_run: its files.
 # It links the optional layers that are built; availability.cpp refuses a scenario that needs one that is not.
 set(run_private visforce::io)
+if(VISFORCE_WITH_URDF)
+  list(APPEND run_private visforce::chain)
+endif()
 if(VISFORCE_WITH_MUJOCO)
   list(APPEND run_private visforce::mujoco)
 endif()

@@ -14,10 +14,50 @@
 #if VISFORCE_HAS_VISION
 #include "visforce/vision/rendered_camera.hpp"
 #endif
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_scenario.hpp"
+#include "visforce/io/chain_output.hpp"
+#endif
 
 namespace visforce {
 
+namespace {
+
+#if VISFORCE_HAS_URDF
+// A URDF arm: the paper's continuous loop on the chain, the analytic plant (the reader refuses the rest).
+RunResult run_urdf_arm(const Scenario& sc) {
+  const UrdfArm& u = *sc.urdf_arm;
+  const PlanarChain arm(RobotModel::from_urdf(u.robot));
+  const ControllerParameters& c = sc.controller;
+  const ChainControllerParameters cp{c.k_ex, c.camera, c.desired_force, c.desired_image, u.K_xi, u.K_p,
+                                     c.K_Fc, c.target_velocity, c.target};
+  const ChainPlantParameters pp{sc.plant.camera, sc.plant.wall, sc.plant.target, sc.plant.disturbance};
+  const ChainClosedLoop loop(arm, pp, ChainController(arm, cp), ChainOutputWeights{u.eps_xi, sc.weights.eps_s});
+  RunResult out;
+  out.chain = simulate(loop, loop.initial_state(u.q0, u.dq0), sc.simulation);
+  out.summary = chain_run_summary(sc, loop, *out.chain);
+  return out;
+}
+#endif
+
+}  // namespace
+
+#if VISFORCE_HAS_URDF
+const std::vector<Event>& RunResult::events() const { return chain ? chain->events : simulation.events; }
+RunStatus RunResult::status() const { return chain ? chain->status : simulation.status; }
+std::size_t RunResult::sample_count() const { return chain ? chain->samples.size() : simulation.samples.size(); }
+std::uint64_t RunResult::steps() const { return chain ? chain->steps : simulation.steps; }
+#else
+const std::vector<Event>& RunResult::events() const { return simulation.events; }
+RunStatus RunResult::status() const { return simulation.status; }
+std::size_t RunResult::sample_count() const { return simulation.samples.size(); }
+std::uint64_t RunResult::steps() const { return simulation.steps; }
+#endif
+
 RunResult run_scenario(const Scenario& sc) {
+#if VISFORCE_HAS_URDF
+  if (sc.urdf_arm) return run_urdf_arm(sc);
+#endif
   RunResult out;
   const bool rendered = sc.vision.source == CameraSource::rendered;
   if (rendered && !sc.sensing) {

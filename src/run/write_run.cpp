@@ -7,11 +7,22 @@
 #if VISFORCE_HAS_VISION
 #include "visforce/vision/camera_video.hpp"
 #endif
+#if VISFORCE_HAS_URDF
+#include "visforce/io/chain_output.hpp"
+#endif
 
 namespace visforce {
 
 void write_run(const Scenario& sc, const RunResult& run, const std::filesystem::path& dir, bool save_frames) {
   const SimulationResult& r = run.simulation;
+#if VISFORCE_HAS_URDF
+  if (run.chain) {
+    std::filesystem::create_directories(dir);
+    write_file_atomically(dir / "trajectory.csv", chain_trajectory_csv(*run.chain, sc.urdf_arm->dof));
+    write_file_atomically(dir / "summary.json", run.summary.dump(2) + "\n");
+    return;
+  }
+#endif
   const bool new_dir = !std::filesystem::exists(dir);
   std::filesystem::create_directories(dir);
   if (sc.vision.source == CameraSource::rendered) {

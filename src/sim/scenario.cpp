@@ -1,8 +1,19 @@
 #include "visforce/sim/scenario.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace visforce {
 
+void require_closed_form_arm(const Scenario& sc, const std::string& what) {
+  if (!sc.urdf_arm) return;
+  throw std::invalid_argument("arm.urdf = " + sc.urdf_arm->robot.urdf.string() + ": " + what +
+                              " runs on the two-link arm of arm.lengths and arm.masses only, not yet on a URDF arm "
+                              "(visforce run and validate take one; docs/planar-chain.md)");
+}
+
 ClosedLoop make_closed_loop(const Scenario& sc) {
+  require_closed_form_arm(sc, "the closed-form loop");
   return ClosedLoop(Plant(sc.plant), PassivityController(sc.controller), sc.weights);
 }
 

@@ -81,7 +81,9 @@ bool number(const YAML::Node& n, double& out) {
 void problems_of(const std::string& prefix, const std::string& base_text, const std::vector<std::string>& overrides,
                  Problems& problems) {
   try {
-    (void)load_scenario_text(base_text, overrides);
+    const Scenario sc = load_scenario_text(base_text, overrides);
+    // A sweep's columns are the two-link run's (sweep/sweep.hpp).
+    if (sc.urdf_arm) problems.push_back(prefix + "arm.urdf: visforce sweep runs the two-link arm only, not yet a URDF arm");
   } catch (const ScenarioError& e) {
     for (const auto& p : e.problems()) problems.push_back(prefix + p);
   } catch (const std::exception& e) {

@@ -23,10 +23,10 @@ DEPS = {
     "sim": ["core"],
     "chain": ["core", "robot", "sim"],
     "analysis": ["core", "sim"],
-    "io": ["core", "sim"],
+    "io": ["core", "sim", "robot", "chain"],
     "mujoco": ["core", "sim", "io"],
     "vision": ["core", "sim", "io", "mujoco"],
-    "run": ["core", "sim", "io", "mujoco", "vision"],
+    "run": ["core", "sim", "io", "robot", "chain", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run"],
     "report": ["core", "sim", "io"],
 }

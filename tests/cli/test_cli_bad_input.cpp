@@ -129,7 +129,14 @@ TEST_F(CliTest, EveryProblemIsPrintedOnItsOwnLine) {
 // --- validate --------------------------------------------------------------------------------
 
 TEST_F(CliTest, ValidateAcceptsEveryShippedScenarioAndWritesNothing) {
-  for (const auto& name : shipped_scenarios()) {
+  std::vector<std::string> names = shipped_scenarios();
+  // A URDF arm's scenarios need the robot layer (VISFORCE_WITH_URDF).
+  if (VISFORCE_HAS_URDF) {
+    const auto urdf = shipped_scenarios(true);
+    EXPECT_FALSE(urdf.empty());
+    names.insert(names.end(), urdf.begin(), urdf.end());
+  }
+  for (const auto& name : names) {
     const CliResult r = run({"validate", scenario_path(name)});
     EXPECT_EQ(r.status, 0) << name << ": " << r.err;
     EXPECT_NE(r.out.find("valid"), std::string::npos) << r.out;

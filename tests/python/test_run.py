@@ -18,6 +18,9 @@ needs_mujoco = pytest.mark.skipif(os.environ.get("VISFORCE_WITH_MUJOCO", "ON") !
 needs_vision = pytest.mark.skipif(os.environ.get("VISFORCE_WITH_VISION", "ON") != "ON",
                                   reason="built without the vision layer (VISFORCE_WITH_VISION=OFF)")
 
+needs_urdf = pytest.mark.skipif(os.environ.get("VISFORCE_WITH_URDF", "ON") != "ON",
+                                reason="built without the robot layer (VISFORCE_WITH_URDF=OFF)")
+
 # The paper's three scenarios and a sampled-data one (1 kHz controller, 30 Hz camera with latency).
 PARITY = ["paper_stability", "paper_l2_gain_a", "paper_l2_gain_b", "camera_30hz"]
 
@@ -39,6 +42,14 @@ def test_every_column_and_the_summary_equal_the_command_lines(name, scenarios, t
         np.testing.assert_array_equal(bits(getattr(run, column)), bits(csv[column]), err_msg=column)
     assert run.summary == read_json(tmp_path / "cli" / "summary.json")
     assert run.events == run.summary["events"]
+
+
+@needs_urdf
+def test_a_urdf_arm_is_refused_with_its_reason(scenarios):
+    # visforce.run's views are the two-link arm's columns; `visforce run` takes a URDF arm.
+    scenario = visforce.Scenario.load(scenarios / "three_link_planar.yaml")
+    with pytest.raises(ValueError, match="visforce.run runs on the two-link arm .* not yet on a URDF arm"):
+        visforce.run(scenario)
 
 
 @pytest.mark.parametrize("name", ["paper_stability", "camera_30hz"])

@@ -160,6 +160,12 @@ TEST(UrdfChain, AMissingFileIsNamed) {
   EXPECT_NE(m.find("cannot read"), std::string::npos) << m;
 }
 
+TEST(UrdfChain, ADeviceIsNotReadForever) {
+  // /dev/zero opens and never ends: it must be refused before it is read.
+  const std::string m = refusal([] { load("/dev/zero"); });
+  EXPECT_NE(m.find("/dev/zero: is not a regular file"), std::string::npos) << m;
+}
+
 TEST(UrdfChain, AFileThatDoesNotParseIsNamedWithUrdfdomsReason) {
   const auto broken = test::write_urdf("broken", "<robot name=\"x\"><link name=\"a\"></robot>");
   std::string m = refusal([&] { load(broken); });

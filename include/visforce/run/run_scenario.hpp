@@ -5,8 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "visforce/config.hpp"
 #include "visforce/sim/scenario.hpp"
 #include "visforce/sim/simulation.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_simulation.hpp"
+#endif
 
 namespace visforce {
 
@@ -15,9 +19,19 @@ struct RunResult {
   nlohmann::ordered_json summary;  ///< summary.json
   /// On the MuJoCo plant: the analytic plant's run of the same scenario, which the summary compares.
   std::optional<SimulationResult> analytic;
+#if VISFORCE_HAS_URDF
+  /// A URDF arm's run (arm.urdf): its samples, events and status; `simulation` is then empty.
+  std::optional<ChainSimulationResult> chain;
+#endif
+
+  /// The run's events, status, output samples and integrator steps, whichever loop ran.
+  const std::vector<Event>& events() const;
+  RunStatus status() const;
+  std::size_t sample_count() const;
+  std::uint64_t steps() const;
 };
 
-/// Runs `scenario` on the plant it names: the analytic model with its integrator, or MuJoCo (which
+/// Runs `scenario` on the plant it names (a URDF arm, arm.urdf, on the chain layer's loop): the analytic model with its integrator, or MuJoCo (which
 /// also runs the analytic plant, for summary.json's comparison). Never throws for a failing
 /// integration: that is an event and RunStatus::failed. Throws std::invalid_argument when the
 /// scenario cannot be built on its plant (a MuJoCo wall with a tangential stiffness). With

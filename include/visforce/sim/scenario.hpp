@@ -7,12 +7,25 @@
 #include "visforce/sim/analysis_settings.hpp"
 #include "visforce/sim/closed_loop.hpp"
 #include "visforce/core/controller.hpp"
+#include "visforce/core/robot_description.hpp"
 #include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
 #include "visforce/sim/vision_options.hpp"
 
 namespace visforce {
+
+/// `arm: {urdf: ...}`: the arm loaded from URDF in place of the closed-form TwoLinkArm, a planar
+/// chain of n joints (chain/, docs/planar-chain.md). What has one entry per joint has n here; the
+/// scenario's two-entry fields of the same keys (controller.K_xi, K_p, initial.q, dq,
+/// analysis.eps_xi) keep their defaults and are not used.
+struct UrdfArm {
+  RobotDescription robot;     ///< urdf as an absolute path; gravity in Σ_w
+  int dof = 0;                ///< n, the chain's joints
+  Eigen::VectorXd K_xi, K_p;  ///< controller.K_xi, controller.K_p
+  Eigen::VectorXd q0, dq0;    ///< initial.q, initial.dq
+  Eigen::VectorXd eps_xi;     ///< analysis.eps_xi
+};
 
 /// A fully resolved scenario: every default filled in.
 struct Scenario {
@@ -33,9 +46,15 @@ struct Scenario {
   VisionOptions vision;  ///< camera.source and the rendered camera's settings (sampled loops only)
   std::optional<MarginsOptions> margins;  ///< analysis.margins, when the file gives it (else defaults)
   std::optional<double> rho_max;  ///< analysis.rho_max, when the file gives it (else kDefaultRhoMax)
+  std::optional<UrdfArm> urdf_arm;  ///< arm.urdf: a URDF arm (plant.arm and controller.arm unused)
 };
 
-/// The simulation a scenario describes, ready to run.
+/// Throws std::invalid_argument naming `what` when the scenario's arm is a URDF arm (arm.urdf): what
+/// runs on the closed-form TwoLinkArm only, so far (docs/planar-chain.md says what does run on one).
+void require_closed_form_arm(const Scenario& scenario, const std::string& what);
+
+/// The simulation a scenario describes, ready to run. Throws for a URDF arm's scenario
+/// (require_closed_form_arm): its loop is the chain layer's (chain/chain_scenario.hpp).
 ClosedLoop make_closed_loop(const Scenario& scenario);
 LoopState initial_state(const Scenario& scenario);
 

@@ -1,0 +1,34 @@
+#pragma once
+// What a run of a URDF arm (arm.urdf, the chain layer) writes: trajectory.csv with one column per
+// joint where the two-link arm has two, and summary.json. Built with VISFORCE_WITH_URDF.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "visforce/config.hpp"
+#include "visforce/sim/scenario.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_loop.hpp"
+#include "visforce/chain/chain_simulation.hpp"
+
+namespace visforce {
+
+/// The columns of a chain's trajectory.csv for n joints, in order: t, q1..qn, dq1..dqn, x, y (the
+/// tool), theta, xo, yo, Fx, Fy, fx, fy, cx, cy, s1, s2, xi1..xin, ud1..udn, tau1..taun, V, uv, z, then
+/// xc, yc (the camera). For n = 2 the first 27 are the two-link trajectory.csv's (kTrajectoryHeader),
+/// with x, y the tool's.
+std::vector<std::string> chain_trajectory_columns(int n);
+/// trajectory.csv of a chain run: the header, then one row per sample, numbers with 17 significant
+/// digits (−0 as 0).
+std::string chain_trajectory_csv(const ChainSimulationResult& result, int n);
+/// summary.json of a chain run: the two-link summary's figures (status, final state, extrema, V,
+/// the supply and Lemma 1's residual, the L2 energies, counts, events, the resolved scenario), with
+/// per-joint lists, `min_manipulability` (√det(J_y J_yᵀ)) for min_abs_det_J, and `arm` (urdf, dof,
+/// joints).
+nlohmann::ordered_json chain_run_summary(const Scenario& scenario, const ChainClosedLoop& loop,
+                                         const ChainSimulationResult& result);
+
+}  // namespace visforce
+#endif

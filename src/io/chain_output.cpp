@@ -1,0 +1,106 @@
+#include "visforce/io/chain_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/format.hpp"
+#include "io/run_figures.hpp"
+#include "visforce/io/scenario_file.hpp"
+#include "visforce/version.hpp"
+
+namespace visforce {
+namespace {
+
+void joint_columns(std::vector<std::string>& out, const char* name, int n) {
+  for (int i = 1; i <= n; ++i) out.push_back(name + std::to_string(i));
+}
+
+nlohmann::ordered_json list(const Eigen::VectorXd& v) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
+  return out;
+}
+
+nlohmann::ordered_json list(const Vec2& v) { return {v[0], v[1]}; }
+
+}  // namespace
+
+std::vector<std::string> chain_trajectory_columns(int n) {
+  std::vector<std::string> c{"t"};
+  joint_columns(c, "q", n);
+  joint_columns(c, "dq", n);
+  for (const char* name : {"x", "y", "theta", "xo", "yo", "Fx", "Fy", "fx", "fy", "cx", "cy", "s1", "s2"}) c.push_back(name);
+  joint_columns(c, "xi", n);
+  joint_columns(c, "ud", n);
+  joint_columns(c, "tau", n);
+  for (const char* name : {"V", "uv", "z", "xc", "yc"}) c.push_back(name);
+  return c;
+}
+
+std::string chain_trajectory_csv(const ChainSimulationResult& r, int n) {
+  std::string out;
+  const std::vector<std::string> columns = chain_trajectory_columns(n);
+  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
+  out += '\n';
+  std::vector<double> row;
+  row.reserve(columns.size());
+  for (const ChainSample& s : r.samples) {
+    row.clear();
+    const auto joints = [&](const Eigen::VectorXd& v) { row.insert(row.end(), v.data(), v.data() + v.size()); };
+    row.push_back(s.t);
+    joints(s.q);
+    joints(s.dq);
+    for (double v : {s.p_tool[0], s.p_tool[1], s.theta, s.p_wo[0], s.p_wo[1], s.F[0], s.F[1], s.f[0], s.f[1], s.c[0],
+                     s.c[1], s.s[0], s.s[1]}) {
+      row.push_back(v);
+    }
+    joints(s.xi);
+    joints(s.u_d);
+    joints(s.tau);
+    for (double v : {s.V, s.uv, s.z_norm, s.p_cam[0], s.p_cam[1]}) row.push_back(v);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i) out += ',';
+      append_exact(out, row[i] + 0.0);  // −0 as 0, as the two-link trajectory.csv prints it
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+nlohmann::ordered_json chain_run_summary(const Scenario& sc, const ChainClosedLoop& loop, const ChainSimulationResult& r) {
+  using J = nlohmann::ordered_json;
+  const int n = loop.dof();
+  J j;
+  j["scenario"] = sc.name;
+  j["status"] = to_string(r.status);
+  j["visforce_version"] = kVersion;
+  const RobotModel& model = loop.plant_arm().model();
+  j["arm"] = {{"urdf", model.description().urdf.string()}, {"dof", n}, {"joints", model.joint_names()}};
+
+  ChainLoopWorkspace w = loop.make_workspace();
+  ChainSample fin;
+  loop.evaluate(r.final_time, r.final_state, w, fin);
+  j["final"] = {{"t", r.final_time}, {"q", list(fin.q)}, {"s", list(fin.s)}, {"xi", list(fin.xi)}};
+
+  double max_dq = 0, max_tau = 0, min_m = INFINITY, min_Fx = INFINITY, max_rise = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const ChainSample& s = r.samples[k];
+    max_dq = std::max(max_dq, s.dq.cwiseAbs().maxCoeff());
+    max_tau = std::max(max_tau, s.tau.cwiseAbs().maxCoeff());
+    min_m = std::min(min_m, s.manipulability);
+    min_Fx = std::min(min_Fx, s.F[0]);
+    if (k) max_rise = std::max(max_rise, s.V - r.samples[k - 1].V);
+  }
+  const auto integral = [&](int k) { return r.final_state[static_cast<std::size_t>(2 * n + k)]; };
+  io_detail::put_run_figures(j, {r.samples.empty(), max_dq, max_tau, "min_manipulability", min_m, min_Fx,
+                                 r.samples.empty() ? fin.V : r.samples.front().V, fin.V, max_rise, integral(0),
+                                 integral(1), integral(2), r.samples.size(), r.steps, r.rhs_evaluations});
+  J events = J::array();
+  for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
+  j["events"] = events;
+  j["resolved_scenario"] = scenario_to_json(sc);
+  return j;
+}
+
+}  // namespace visforce

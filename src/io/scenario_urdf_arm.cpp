@@ -1,0 +1,119 @@
+// arm: {urdf: ...}: a planar arm from URDF (the chain layer), and the keys that then have one entry
+// per joint (controller.K_xi, K_p, initial.q, dq, analysis.eps_xi).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "core/format.hpp"
+#include "io/scenario_sections.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/planar_chain.hpp"
+#include "visforce/robot/robot_model.hpp"
+#endif
+
+namespace visforce::scenario_io {
+namespace {
+
+// The key of arm a RobotModel message is about: "<file>: tip link 'x' is not in the URDF ..." names tip.
+std::string key_of(const std::string& message) {
+  for (const char* key : {"base", "tip", "tool", "camera"}) {
+    if (message.find(": " + std::string(key) + " link '") != std::string::npos) return key;
+  }
+  if (message.find(": camera frame ") != std::string::npos) return "camera";
+  return "urdf";
+}
+
+}  // namespace
+
+void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
+                   const std::optional<std::filesystem::path>& directory) {
+  const std::size_t before = s.problems().size();
+  for (const char* key : {"lengths", "masses", "com", "inertia"}) {
+    if (s.has(key)) s.problem(key, show(s.get(key)), "not with arm.urdf: the URDF gives the arm's links and inertia");
+  }
+  UrdfArm u;
+  // A relative path is the scenario file's folder's (the current folder's for a scenario text).
+  std::filesystem::path path = urdf;
+  if (path.is_relative()) path = directory.value_or(std::filesystem::current_path()) / path;
+  u.robot.urdf = std::filesystem::absolute(path).lexically_normal();
+  const auto link = [&](const char* key, bool required) {
+    const auto v = s.string(key, Default::text(required ? "required with urdf" : "the tip"));
+    if (!v && required && !s.has(key)) s.missing(key, "required with arm.urdf");
+    return v.value_or("");
+  };
+  u.robot.base = link("base", true);
+  u.robot.tip = link("tip", true);
+  u.robot.tool = link("tool", false);
+  u.robot.camera = link("camera", false);
+  // gravity: its magnitude along −Y_w (the paper's vertical plane), or the vector in Σ_w.
+  if (s.has("gravity") && s.get("gravity").IsSequence()) {
+    if (auto g = s.list("gravity", 3, Default::text("0"))) u.robot.gravity = Eigen::Vector3d((*g)[0], (*g)[1], (*g)[2]);
+  } else {
+    // 0.0 - g: +0 for no gravity, never -0.
+    u.robot.gravity = Eigen::Vector3d(0, 0.0 - s.number("gravity", 0.0, {{kNonNegative.ok, "must be >= 0 (it acts along -Y_w)"}}), 0);
+  }
+  if (s.problems().size() != before) return;
+#if VISFORCE_HAS_URDF
+  try {
+    const PlanarChain chain(RobotModel::from_urdf(u.robot));
+    u.dof = chain.dof();
+    // The names the model resolved (an unnamed frame is the tip's).
+    u.robot = chain.model().description();
+  } catch (const std::invalid_argument& e) {
+    // The model's message starts with the file, which the key's value shows already.
+    std::string what = e.what();
+    const std::string file = u.robot.urdf.string() + ": ";
+    if (what.rfind(file, 0) == 0) what = what.substr(file.size());
+    const std::string key = key_of(e.what());
+    s.problem(key, key == "urdf" || !s.has(key) ? u.robot.urdf.string() : s.get(key).as<std::string>(), what);
+    return;
+  }
+#else
+  s.problem("urdf", u.robot.urdf.string(),
+            "this visforce was built without the robot layer (CMake's VISFORCE_WITH_URDF=ON builds it)");
+  return;
+#endif
+  sc.urdf_arm = std::move(u);
+}
+
+std::optional<Eigen::VectorXd> joint_list(Section& s, const std::string& key, const UrdfArm& arm, bool required,
+                                          std::initializer_list<Rule> rules) {
+  const auto v = s.list(key, static_cast<std::size_t>(arm.dof), Default::text("one per joint of arm.urdf"), rules);
+  if (!v && required && !s.has(key)) s.missing(key, "required: one entry per joint of arm.urdf");
+  if (!v) return std::nullopt;
+  return Eigen::Map<const Eigen::VectorXd>(v->data(), static_cast<Eigen::Index>(v->size()));
+}
+
+void read_urdf_initial(Section& s, Scenario& sc) {
+  UrdfArm& u = *sc.urdf_arm;
+  u.dq0 = Eigen::VectorXd::Zero(u.dof);
+  if (auto v = joint_list(s, "dq", u, false)) u.dq0 = *v;
+  const auto q = joint_list(s, "q", u, true);
+  if (!q) return;
+  u.q0 = *q;
+#if VISFORCE_HAS_URDF
+  // Assumption 1 on a chain: J_y of full row rank, measured by √det(J_y J_yᵀ) (|det J_p| on two joints).
+  const PlanarChain chain(RobotModel::from_urdf(u.robot));
+  PlanarChainData d = chain.make_data();
+  chain.kinematics(u.q0, d);
+  const double m = std::sqrt(std::max(0.0, (d.J_y * d.J_y.transpose()).determinant()));
+  if (m < sc.simulation.singular_det) {
+    s.problem("q", show(s.get("q")),
+              "the task Jacobian J_y is singular there (sqrt det(J_y J_y^T) = " + format_shortest(m) + " m^2 < " +
+                  format_shortest(sc.simulation.singular_det) + "): Assumption 1 needs J_y of full rank");
+  }
+#endif
+}
+
+void check_urdf_arm_loop(Section& top, const Scenario& sc) {
+  if (!sc.urdf_arm) return;
+  const std::string why = ": not with arm.urdf yet (a URDF arm runs the paper's continuous loop on the analytic plant)";
+  if (sc.plant_kind != SimulationPlant::analytic) {
+    top.problems().push_back(std::string("simulation.plant = ") + to_string(sc.plant_kind) + why);
+  }
+  if (top.has("sensing")) top.problems().push_back("sensing" + why);
+}
+
+}  // namespace visforce::scenario_io

@@ -1,0 +1,112 @@
+// A URDF arm through the real binary (arm.urdf, docs/planar-chain.md): the shipped three-link
+// scenario runs with its files complete; the paper's scenario on models/two_link.urdf writes the
+// closed form's trajectory; what does not take a URDF arm yet says so with exit status 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "cli_fixture.hpp"
+#include "visforce/config.hpp"
+
+namespace {
+
+using namespace visforce::cli_test;
+
+// trajectory.csv as a header and rows of numbers.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+};
+
+Table read_table(const fs::path& path) {
+  Table t;
+  const std::string csv = read_text(path);
+  const auto lines = split(csv.substr(0, csv.size() - 1), '\n');
+  t.header = split(lines.at(0), ',');
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<double> row;
+    for (const auto& c : split(lines[k], ',')) row.push_back(std::stod(c));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+class CliUrdfArm : public CliTest {
+ protected:
+  void SetUp() override {
+    if (!VISFORCE_HAS_URDF) GTEST_SKIP() << "a URDF arm needs the robot layer (VISFORCE_WITH_URDF)";
+    CliTest::SetUp();
+  }
+};
+
+TEST_F(CliUrdfArm, TheThreeLinkScenarioRunsAndWritesItsFiles) {
+  ASSERT_EQ(shipped_scenarios(true), std::vector<std::string>{"three_link_planar"});
+  const CliResult r = run({"run", scenario_path("three_link_planar"), "--out", "three"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = read_table(work() / "three" / "trajectory.csv");
+  EXPECT_EQ(t.header.size(), 34u) << "t, 3 q, 3 dq, 13 of the task, 3 xi, 3 ud, 3 tau, V, uv, z, xc, yc";
+  EXPECT_EQ(t.header[3], "q3");
+  EXPECT_EQ(t.header[28], "tau3");
+  ASSERT_EQ(t.rows.size(), 10001u);
+  for (const auto& row : t.rows) ASSERT_EQ(row.size(), t.header.size());
+  const Json s = Json::parse(read_text(work() / "three" / "summary.json"));
+  EXPECT_EQ(s.value("status", ""), "ok");
+  EXPECT_EQ(s["arm"].value("dof", 0), 3);
+  EXPECT_EQ(s["final"]["q"].size(), 3u);
+  // Lemma 1 along the run, as summary.json measures it: dopri5 at rtol 1e-9 keeps the residual
+  // within ~1e-9 of V(0) (it measures 6e-11); a law without one of (19)'s terms is off by O(1).
+  const double V0 = s["V_initial"].get<double>();
+  EXPECT_LT(std::abs(s["passivity_residual"].get<double>()), 1e-9 * V0);
+  // Theorem 1: V only falls, and the errors vanish (s1 in N, s2 in px).
+  EXPECT_LE(s["V_max_increase"].get<double>(), 1e-12 * V0);
+  EXPECT_LT(std::abs(s["final"]["s"][0].get<double>()), 1e-6);
+  EXPECT_LT(std::abs(s["final"]["s"][1].get<double>()), 1e-6);
+}
+
+TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajectory) {
+  // paper_stability with its arm named by the URDF of the same arm (its lengths and masses are the file's).
+  std::string text = read_text(scenario_path("paper_stability"));
+  const std::string arm = "arm:\n  lengths: [0.3, 0.3]\n  masses: [1.0, 1.0]\n";
+  ASSERT_NE(text.find(arm), std::string::npos);
+  text.replace(text.find(arm), arm.size(),
+               "arm:\n  urdf: " + std::string(VISFORCE_SOURCE_DIR) + "/models/two_link.urdf\n  base: base_link\n  tip: link2\n"
+               "  tool: tool\n  camera: camera_optical\n");
+  std::ofstream(work() / "urdf.yaml") << text;
+  ASSERT_EQ(run({"run", scenario_path("paper_stability"), "--out", "closed"}).status, 0);
+  const CliResult r = run({"run", "urdf.yaml", "--out", "urdf"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table a = read_table(work() / "closed" / "trajectory.csv"), b = read_table(work() / "urdf" / "trajectory.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  // The closed form's 27 columns come first, then the camera's xc, yc (the tool's x, y here).
+  ASSERT_EQ(std::vector<std::string>(b.header.begin(), b.header.begin() + 27), a.header);
+  for (std::size_t j = 0; j < a.header.size(); ++j) {
+    double worst = 0, scale = 0;
+    for (std::size_t k = 0; k < a.rows.size(); ++k) {
+      worst = std::max(worst, std::abs(a.rows[k][j] - b.rows[k][j]));
+      scale = std::max(scale, std::abs(a.rows[k][j]));
+    }
+    // The two loops' trajectories agree to rounding propagated along the run (tests/chain measures
+    // 8e-12 N m); 1e-9 of each column's largest value, the bound.
+    EXPECT_LE(worst, 1e-9 * std::max(1.0, scale)) << a.header[j];
+  }
+  for (std::size_t k = 0; k < b.rows.size(); ++k) EXPECT_EQ(b.rows[k][27], b.rows[k][5]) << "xc = x at row " << k;
+}
+
+TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
+  const std::string three = scenario_path("three_link_planar");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"certify", three}, {"margins", three}, {"tune", three}, {"export-mjcf", three, "--out", "x.xml"}}) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("visforce " + args[0] + " runs on the two-link arm"), std::string::npos) << r.err;
+  }
+  ASSERT_EQ(run({"run", three, "--out", "three", "--set", "simulation.duration=0.1"}).status, 0);
+  const CliResult plot = run({"plot", "three"});
+  EXPECT_EQ(plot.status, 2);
+  EXPECT_NE(plot.err.find("draw the two-link arm's runs only"), std::string::npos) << plot.err;
+  EXPECT_FALSE(fs::exists(work() / "x.xml"));
+}
+
+}  // namespace
