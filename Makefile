@@ -219,6 +219,9 @@ reproduce: deps-build+reproduce $(BUILD)/CMakeCache.txt
 images:
 	@test -f out/paper/arm.gif -a -f out/paper/fig5_s.png || { echo "images: run make reproduce first"; exit 2; }
 	cp out/paper/arm.gif out/paper/fig5_s.png docs/images/
+	./$(BUILD)/visforce run scenarios/three_link_planar.yaml --out out/three_link_planar
+	./$(BUILD)/visforce plot out/three_link_planar --out out/three_link_planar/figures
+	cp out/three_link_planar/figures/arm_strobe.png docs/images/three_link_strobe.png
 
 # The manual (docs/, scripts/docs.sh): one HTML site in $(BUILD)/docs/html/, with the command-line,
 # C++ and Python references generated from the code and the tutorial notebook executed afresh;

@@ -2,8 +2,10 @@
 # in the paper's vertical plane, pushing 18 N on the wall while it centres a static target. Its three
 # joints see a two-dimensional task (force along X_w, image along Y_w), so one self-motion is left,
 # which xi -> 0 stops wherever the start sends it.
-# q(0) = (0.2, 1.0, -1.1) puts the tool at (0.534, 0.308) m: the wall's surface 6 mm behind it and the
-# target 2 cm above the camera give F_ex(0) = -18 N and c_ey(0) = 40 px.
+# q(0) = (0.2, 1.0, -1.1) puts the tool at (0.534, 0.308) m, 6 mm into the wall (whose surface is at
+# x0 = 0.54 m; 1.2 N), and the target 2 cm above the camera: F_ex(0) = -16.8 N and c_ey(0) = 40.8 px. The gains are the paper's
+# stability gains for the task (K_Fc) with one K_p per joint; their first 0.2 s are as violent as on the
+# two-link arm (docs/paper-notes.md, item 10).
 name: three_link_planar
 arm:
   urdf: ../models/three_link_planar.urdf

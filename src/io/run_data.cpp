@@ -122,17 +122,11 @@ RunData load_run(const std::filesystem::path& dir) {
   r.folder = std::filesystem::absolute(dir).lexically_normal().filename().string();
   if (r.folder.empty()) r.folder = std::filesystem::absolute(dir).lexically_normal().parent_path().filename().string();
   r.summary = read_json(dir / "summary.json");
-  // A URDF arm's run (chain_output.hpp): its columns are per joint, its figures not drawn yet.
-  if (r.summary.is_object() && r.summary.contains("arm") && r.summary["arm"].is_object() &&
-      r.summary["arm"].contains("urdf")) {
-    throw std::invalid_argument(dir.string() + ": a run of the URDF arm " + r.summary["arm"].value("urdf", "") +
-                                ": visforce plot and report draw the two-link arm's runs only, not yet a URDF arm's "
-                                "(its trajectory.csv and summary.json are complete: docs/planar-chain.md)");
-  }
   std::string plant;
   // A summary.json of another shape (a value of the wrong type, a section missing) is bad input.
   try {
     r.scenario = r.summary.value("scenario", r.folder);
+    r.urdf_arm = r.resolved().value("arm", nlohmann::json::object()).contains("urdf");
     r.target_velocity = r.resolved().at("controller").value("target_velocity", "known");
     r.image = r.resolved().at("controller").value("image", "frame");
     r.camera_source = r.resolved().value("camera", nlohmann::json::object()).value("source", "model");

@@ -84,10 +84,26 @@ std::vector<const RunData*> all(const std::vector<RunData>& runs) {
   return v;
 }
 
+/// One panel per joint of `column` i (xi1, xi2, ...: as many as the arm with the most joints has), each
+/// with the runs that have that joint.
+std::vector<Panel> joint_panels(const std::vector<RunData>& runs, const std::string& symbol, const std::string& unit,
+                                const std::string& column) {
+  std::vector<Panel> panels;
+  for (std::size_t i = 1;; ++i) {
+    const std::string c = column + std::to_string(i);
+    std::vector<const RunData*> rs;
+    for (const RunData& r : runs) {
+      if (r.trajectory.find_column(c)) rs.push_back(&r);
+    }
+    if (rs.empty() && i > 2) break;
+    const std::string s = symbol + "_" + std::to_string(i);
+    panels.push_back({s + "(t)", s + " [" + unit + "]", c, rs.empty() ? all(runs) : rs});
+  }
+  return panels;
+}
+
 void plot_xi(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
-  const auto rs = all(runs);
-  time_figure("fig4_xi", "ξ(t) = q̇ − u_d, eq. (20): the paper's Fig. 4",
-              {{"ξ_1(t)", "ξ_1 [rad/s]", "xi1", rs}, {"ξ_2(t)", "ξ_2 [rad/s]", "xi2", rs}}, o, w);
+  time_figure("fig4_xi", "ξ(t) = q̇ − u_d, eq. (20): the paper's Fig. 4", joint_panels(runs, "ξ", "rad/s", "xi"), o, w);
 }
 
 void plot_s(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
@@ -99,9 +115,7 @@ void plot_s(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<
 }
 
 void plot_torques(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
-  const auto rs = all(runs);
-  time_figure("torques", "Joint torques τ of the control law (19)",
-              {{"τ_1(t)", "τ_1 [N m]", "tau1", rs}, {"τ_2(t)", "τ_2 [N m]", "tau2", rs}}, o, w);
+  time_figure("torques", "Joint torques τ of the control law (19)", joint_panels(runs, "τ", "N m", "tau"), o, w);
 }
 
 void plot_z(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {

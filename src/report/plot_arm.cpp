@@ -1,9 +1,20 @@
 // arm.gif and arm_strobe.png: the arm, the wall, the camera's footprint and the target.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "report/plot_detail.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/robot/robot_model.hpp"
+#endif
 
 namespace visforce::plot_detail {
 namespace {
@@ -15,7 +26,8 @@ constexpr double kWallDepth = 0.15;        // [m] of wall drawn: deeper than the
 /// One pose of the arm and what the camera sees, in the world frame [m].
 struct Pose {
   double t = 0;
-  double elbow[2]{}, ee[2]{}, target[2]{};
+  std::vector<std::array<double, 2>> arm;  ///< base, the joints in between, the end-effector (the tool)
+  double ee[2]{}, target[2]{};
   double footprint[5][2]{};
 };
 
@@ -24,12 +36,39 @@ struct Geometry {
   double x0 = 0.3;            ///< the wall's rest surface
   double half_w = 0, half_h = 0;  ///< half the footprint [m]
   bool nominal_image = true;  ///< the scenario sets no image size: a 640 x 480 px footprint is drawn
+#if VISFORCE_HAS_URDF
+  std::optional<RobotModel> urdf;  ///< a URDF arm's run (arm.urdf): its links' origins from the model
+#endif
+  std::size_t joints = 2;          ///< q1..qn
 };
+
+#if VISFORCE_HAS_URDF
+// The URDF arm the run names in its resolved scenario (the file must still be where it was).
+RobotModel urdf_arm(const nlohmann::ordered_json& arm) {
+  RobotDescription d;
+  d.urdf = arm.at("urdf").get<std::string>();
+  d.base = arm.at("base").get<std::string>();
+  d.tip = arm.at("tip").get<std::string>();
+  d.tool = arm.at("tool").get<std::string>();
+  d.camera = arm.at("camera").get<std::string>();
+  return RobotModel::from_urdf(d);
+}
+#endif
 
 Geometry geometry(const RunData& r) {
   const auto& s = r.resolved();
   Geometry g;
-  g.l1 = s.at("arm").at("lengths")[0].get<double>();
+  if (r.urdf_arm) {
+#if VISFORCE_HAS_URDF
+    g.urdf.emplace(urdf_arm(s.at("arm")));
+    g.joints = static_cast<std::size_t>(g.urdf->dof());
+#else
+    throw std::invalid_argument(r.dir.string() + ": a run of a URDF arm: this visforce was built without the robot "
+                                "layer (VISFORCE_WITH_URDF) that draws it");
+#endif
+  } else {
+    g.l1 = s.at("arm").at("lengths")[0].get<double>();
+  }
   g.x0 = s.at("wall").at("rest_point")[0].get<double>();
   const auto& cam = s.at("camera");
   double w = 640, h = 480;
@@ -46,20 +85,35 @@ Geometry geometry(const RunData& r) {
 
 std::optional<Pose> pose(const RunData& r, const Geometry& g, std::size_t k) {
   const CsvTable& t = r.trajectory;
-  const auto tt = t.number(k, t.column("t")), q1 = t.number(k, t.column("q1")), x = t.number(k, t.column("x")),
-             y = t.number(k, t.column("y")), th = t.number(k, t.column("theta")), xo = t.number(k, t.column("xo")),
-             yo = t.number(k, t.column("yo"));
-  if (!tt || !q1 || !x || !y || !th || !xo || !yo) return std::nullopt;
+  const auto tt = t.number(k, t.column("t")), x = t.number(k, t.column("x")), y = t.number(k, t.column("y")),
+             th = t.number(k, t.column("theta")), xo = t.number(k, t.column("xo")), yo = t.number(k, t.column("yo"));
+  if (!tt || !x || !y || !th || !xo || !yo) return std::nullopt;
+  Eigen::VectorXd q(static_cast<Eigen::Index>(g.joints));
+  for (std::size_t i = 0; i < g.joints; ++i) {
+    const auto qi = t.number(k, t.column("q" + std::to_string(i + 1)));
+    if (!qi) return std::nullopt;
+    q[static_cast<Eigen::Index>(i)] = *qi;
+  }
   Pose p;
   p.t = *tt;
-  p.elbow[0] = g.l1 * std::cos(*q1);
-  p.elbow[1] = g.l1 * std::sin(*q1);
   p.ee[0] = *x;
   p.ee[1] = *y;
   p.target[0] = *xo;
   p.target[1] = *yo;
+  // The camera is the end-effector on the two-link arm; a URDF arm's is at (xc, yc).
+  double cam[2] = {*x, *y};
+#if VISFORCE_HAS_URDF
+  if (g.urdf) {
+    for (const Eigen::Vector3d& o : g.urdf->link_origins(q)) p.arm.push_back({o[0], o[1]});
+    const auto xc = t.number(k, t.column("xc")), yc = t.number(k, t.column("yc"));
+    if (!xc || !yc) return std::nullopt;
+    cam[0] = *xc;
+    cam[1] = *yc;
+  }
+#endif
+  if (p.arm.empty()) p.arm = {{0.0, 0.0}, {g.l1 * std::cos(q[0]), g.l1 * std::sin(q[0])}, {*x, *y}};
   // p_wo = p_wc + (z_wo/λ) R(θ) f, eq. (4): the image's corners on the target plane.
-  const auto corners = turned_rectangle(*x, *y, *th, g.half_w, g.half_h);
+  const auto corners = turned_rectangle(cam[0], cam[1], *th, g.half_w, g.half_h);
   for (std::size_t i = 0; i < corners.size(); ++i) {
     p.footprint[i][0] = corners[i][0];
     p.footprint[i][1] = corners[i][1];
@@ -104,15 +158,23 @@ std::vector<Pose> strobe(const RunData& r, const Geometry& g) {
 }
 
 std::string pt(const double p[2]) { return format_exact(p[0]) + " " + format_exact(p[1]); }
+std::string pt(const std::array<double, 2>& p) { return pt(p.data()); }
+
+/// The arm's polyline, a point a line: the base written "0 0", as it always is at the origin.
+std::string arm_points(const Pose& p, const std::string& after) {
+  std::string s;
+  for (std::size_t i = 0; i < p.arm.size(); ++i) {
+    s += i == 0 && p.arm[0][0] == 0 && p.arm[0][1] == 0 ? std::string("0 0") : pt(p.arm[i]);
+    s += after;
+    s += '\n';
+  }
+  return s;
+}
 
 /// One gnuplot data block per part of a pose: 0 the arm, 1 the footprint, 2 the target, 3 the end-effector.
 std::string pose_blocks(const Pose& p) {
-  std::string s;
-  s += "0 0\n";
-  s += pt(p.elbow);
+  std::string s = arm_points(p, "");
   s += "\n";
-  s += pt(p.ee);
-  s += "\n\n";
   for (const auto& c : p.footprint) {
     s += pt(c);
     s += "\n";
@@ -132,7 +194,8 @@ struct Box {
     hi[0] = std::max(hi[0], x), hi[1] = std::max(hi[1], y);
   }
   void add(const Pose& p) {
-    add(0, 0), add(p.elbow[0], p.elbow[1]), add(p.ee[0], p.ee[1]), add(p.target[0], p.target[1]);
+    add(0, 0), add(p.ee[0], p.ee[1]), add(p.target[0], p.target[1]);
+    for (const auto& a : p.arm) add(a[0], a[1]);
     for (const auto& c : p.footprint) add(c[0], c[1]);
   }
   std::string ranges(double margin) const {
@@ -171,9 +234,13 @@ void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std
     box.add(geo.back().x0 - kWallDepth, 0);
   }
   // Data: the frames (one gnuplot index per frame) and each run's path (one index per run).
-  std::string frames_data = "# one index per frame; blocks: arm (base, elbow, end-effector), footprint, target, end-effector [m]\n";
+  // A URDF arm has a joint for each link between the base and the end-effector, not one elbow.
+  bool chains = false;
+  for (const RunData* r : runs) chains = chains || r->urdf_arm;
+  const std::string points = chains ? "base, each joint, end-effector" : "base, elbow, end-effector";
+  std::string frames_data = "# one index per frame; blocks: arm (" + points + "), footprint, target, end-effector [m]\n";
   std::string path_data = "# x y [m]: the end-effector's path, one index per run\n";
-  std::string strobe_data = "# x y pose t: arm poses (base, elbow, end-effector) [m, m, -, s], one index per run, one block per pose\n";
+  std::string strobe_data = "# x y pose t: arm poses (" + points + ") [m, m, -, s], one index per run, one block per pose\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     for (const Pose& p : fr[i]) {
       frames_data += pose_blocks(p);
@@ -182,13 +249,12 @@ void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std
     path_data += trajectory_columns(*runs[i], {"x", "y"}) + "\n\n";
     for (std::size_t k = 0; k < st[i].size(); ++k) {
       const Pose& p = st[i][k];
-      const std::string t = std::to_string(k + 1) + " " + format_exact(p.t);
-      for (const std::string& xy : {std::string("0 0"), pt(p.elbow), pt(p.ee)}) {
-        strobe_data += xy;
-        strobe_data += ' ';
-        strobe_data += t;
-        strobe_data += '\n';
-      }
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string.
+      std::string after(1, ' ');
+      after += std::to_string(k + 1);
+      after += ' ';
+      after += format_exact(p.t);
+      strobe_data += arm_points(p, after);
       strobe_data += '\n';
     }
     strobe_data += "\n";

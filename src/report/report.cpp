@@ -34,7 +34,14 @@ std::vector<RunData> load_runs(const std::filesystem::path& dir) {
   }
   std::sort(dirs.begin(), dirs.end());
   std::vector<RunData> runs;
-  for (const auto& d : dirs) runs.push_back(load_run(d));
+  for (const auto& d : dirs) {
+    runs.push_back(load_run(d));
+    // The report's tables are the two-link summary's (min_abs_det_J, the paper's claims).
+    if (runs.back().urdf_arm) {
+      throw std::invalid_argument(d.string() + ": a run of a URDF arm: visforce report takes the two-link arm's "
+                                  "runs only, not yet a URDF arm's (visforce plot draws it; docs/planar-chain.md)");
+    }
+  }
   if (runs.empty()) throw std::invalid_argument(dir.string() + ": no run folder (with summary.json) in it");
   return runs;
 }

@@ -150,6 +150,32 @@ const RobotDescription& RobotModel::description() const { return impl_->descript
 const std::vector<std::string>& RobotModel::joint_names() const { return impl_->chain.joint_names; }
 const std::vector<JointLimits>& RobotModel::limits() const { return impl_->chain.limits; }
 
+std::vector<Eigen::Vector3d> RobotModel::link_origins(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  assert(q.size() == dof());
+  const KDL::Chain& chain = impl_->chain.chain;
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::JntArray qq(chain.getNrOfJoints());
+  qq.data = q;
+  std::vector<Eigen::Vector3d> out{Eigen::Vector3d::Zero()};
+  const auto add = [&](const KDL::Frame& f) {
+    const Eigen::Vector3d p(f.p.x(), f.p.y(), f.p.z());
+    // 1e-12 m: far below any link's length, far above the rounding of a zero offset (exactly 0).
+    if ((p - out.back()).norm() > 1e-12) out.push_back(p);
+  };
+  KDL::Frame f;
+  for (unsigned k = 1; k <= chain.getNrOfSegments(); ++k) {
+    fk.JntToCart(qq, f, static_cast<int>(k));
+    add(f);
+  }
+  const KDL::Chain& tool = impl_->frames[0].chain;
+  KDL::ChainFkSolverPos_recursive tool_fk(tool);
+  KDL::JntArray qt(tool.getNrOfJoints());
+  qt.data = q.head(tool.getNrOfJoints());
+  tool_fk.JntToCart(qt, f);
+  add(f);
+  return out;
+}
+
 RobotData RobotModel::make_data() const {
   auto solvers = std::make_unique<RobotData::Solvers>(
       impl_, impl_->chain.chain, std::array<const KDL::Chain*, 2>{&impl_->frames[0].chain, &impl_->frames[1].chain},

@@ -28,7 +28,7 @@ DEPS = {
     "vision": ["core", "sim", "io", "mujoco"],
     "run": ["core", "sim", "io", "robot", "chain", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run"],
-    "report": ["core", "sim", "io"],
+    "report": ["core", "sim", "io", "robot"],
 }
 # Private headers another layer may include: the one number printer (any of core's), and the
 # integrators that the planar chain's simulation shares with sim's (a template on Boost.Odeint, kept

@@ -3,6 +3,7 @@
 // closed form's trajectory; what does not take a URDF arm yet says so with exit status 2.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -102,11 +103,37 @@ TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
     EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
     EXPECT_NE(r.err.find("visforce " + args[0] + " runs on the two-link arm"), std::string::npos) << r.err;
   }
-  ASSERT_EQ(run({"run", three, "--out", "three", "--set", "simulation.duration=0.1"}).status, 0);
-  const CliResult plot = run({"plot", "three"});
-  EXPECT_EQ(plot.status, 2);
-  EXPECT_NE(plot.err.find("draw the two-link arm's runs only"), std::string::npos) << plot.err;
   EXPECT_FALSE(fs::exists(work() / "x.xml"));
+  ASSERT_EQ(run({"run", three, "--out", "runs/three", "--set", "simulation.duration=0.1"}).status, 0);
+  const CliResult report = run({"report", "runs"});
+  EXPECT_EQ(report.status, 2);
+  EXPECT_NE(report.err.find("visforce report takes the two-link arm's runs only"), std::string::npos) << report.err;
+}
+
+TEST_F(CliUrdfArm, PlotDrawsEveryLinkAndEveryJoint) {
+  ASSERT_EQ(run({"run", scenario_path("three_link_planar"), "--out", "three", "--set", "simulation.duration=0.1"}).status, 0);
+  const CliResult r = run({"plot", "three", "--out", "fig"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"arm.gif", "arm_strobe.png", "fig4_xi.png", "torques.png", "fig5_s.png", "passivity.png"}) {
+    EXPECT_TRUE(fs::exists(work() / "fig" / f)) << f;
+  }
+  // Each strobe pose is the base, the two inner joints and the tool: 4 points, each link its length.
+  const auto blocks = read_text(work() / "fig" / "gnuplot" / "arm_strobe__poses.dat");
+  const auto lines = split(blocks, '\n');
+  std::vector<std::array<double, 2>> pose;
+  for (std::size_t k = 1; k < lines.size() && pose.size() < 4; ++k) {
+    if (lines[k].empty()) break;
+    const auto cells = split(lines[k], ' ');
+    pose.push_back({std::stod(cells[0]), std::stod(cells[1])});
+  }
+  ASSERT_EQ(pose.size(), 4u) << blocks.substr(0, 400);
+  const double lengths[] = {0.3, 0.25, 0.15};  // models/three_link_planar.urdf
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::hypot(pose[i + 1][0] - pose[i][0], pose[i + 1][1] - pose[i][1]), lengths[i], 1e-12) << i;
+  }
+  // A panel per joint: ξ_3 and τ_3.
+  EXPECT_NE(read_text(work() / "fig" / "gnuplot" / "torques.gp").find("τ_3"), std::string::npos);
+  EXPECT_NE(read_text(work() / "fig" / "gnuplot" / "fig4_xi.gp").find("ξ_3"), std::string::npos);
 }
 
 }  // namespace

@@ -95,6 +95,25 @@ TEST(RobotModelTwoLink, AgreesWithTheClosedFormAtSeededStates) {
   EXPECT_LT(dJdot, kAgreement);
 }
 
+// The drawing's polyline: base, elbow and end-effector of the closed form; on the three-link arm, base,
+// its two inner joints and the tool, each link's length from the one before.
+TEST(RobotModelLinks, LinkOriginsAreTheJointsAndTheTool) {
+  const TwoLinkArm arm{ArmParameters{}};
+  const Vec2 q(0.4, 1.3);
+  const auto two = test::two_link_urdf().link_origins(q);
+  ASSERT_EQ(two.size(), 3u);
+  EXPECT_EQ(two[0], Eigen::Vector3d::Zero());
+  EXPECT_LT((two[1].head(2) - 0.3 * Vec2(std::cos(q[0]), std::sin(q[0]))).norm(), 1e-15);
+  EXPECT_LT((two[2].head(2) - arm.end_effector(q)).norm(), 1e-15);
+  const RobotModel three = test::three_link_urdf();
+  const auto p = three.link_origins(Eigen::Vector3d(0.2, 1.0, -1.1));
+  ASSERT_EQ(p.size(), 4u);
+  const double lengths[] = {0.3, 0.25, 0.15};
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR((p[i + 1] - p[i]).norm(), lengths[i], 1e-15) << "link " << i + 1;
+  RobotData d = three.make_data();
+  EXPECT_LT((p[3] - three.frame_pose(RobotFrame::tool, Eigen::Vector3d(0.2, 1.0, -1.1), d).p).norm(), 1e-15);
+}
+
 TEST(RobotModelTwoLink, ToolAndCameraFramesAreThePapers) {
   const TwoLinkArm arm{ArmParameters{}};
   const Camera camera{CameraParameters{}};

@@ -93,6 +93,11 @@ class RobotModel {
   const std::vector<std::string>& joint_names() const;
   const std::vector<JointLimits>& limits() const;
 
+  /// The origins of the chain's links in the base frame at q: the base's, each segment's link's (a
+  /// URDF link's frame is its joint's) and the tool frame's, a point equal to the one before it left
+  /// out: the polyline a drawing of the arm follows. Allocates: for figures, not the hot path.
+  std::vector<Eigen::Vector3d> link_origins(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
   /// A workspace for this model (allocates; make it once, outside the hot path).
   RobotData make_data() const;
 
