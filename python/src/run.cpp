@@ -13,31 +13,57 @@
 #include "bindings.hpp"
 #include "progress.hpp"
 #include "visforce/io/output.hpp"
+#include "visforce/config.hpp"
+#include "visforce/io/chain_output.hpp"
 #include "visforce/run/run_scenario.hpp"
 #include "visforce/run/write_run.hpp"
 
 namespace visforce::python {
 namespace {
 
-// One finished run: the scenario and the C++ result, whose samples the trajectory's arrays view.
+// One finished run: the scenario and the C++ result, whose samples the trajectory's arrays view. A
+// URDF arm's samples hold their joints' vectors apart, so its columns are copied into `table` once.
 struct RunHandle {
   Scenario scenario;
   std::shared_ptr<const RunResult> result;
   std::vector<std::string> columns;
-  std::vector<std::ptrdiff_t> offsets;  // of each column's value within a LoopSample [bytes]
+  std::vector<std::ptrdiff_t> offsets;  // of each column's value within a LoopSample, or in `table` [bytes]
+  std::shared_ptr<const std::vector<double>> table;  // a URDF arm's columns, column after column
 };
 
 // Runs `sc` (the GIL is released by the caller) and gives the samples +0 for −0, as the text has it.
 RunResult run_for_python(const Scenario& sc) {
-  // The views below are the two-link arm's columns; a URDF arm's run goes through `visforce run`.
-  require_closed_form_arm(sc, "visforce.run");
   RunResult r = run_scenario(sc);
   clear_negative_zeros(r.simulation);
   return r;
 }
 
+#if VISFORCE_HAS_URDF
+// The chain's trajectory.csv as one column-major table: the values the text prints, −0 as +0.
+void fill_chain_table(RunHandle& h) {
+  const ChainSimulationResult& c = *h.result->chain;
+  h.columns = chain_trajectory_columns(h.scenario.urdf_arm->dof);
+  const std::size_t n = c.samples.size(), m = h.columns.size();
+  auto table = std::make_shared<std::vector<double>>(n * m);
+  std::vector<double> row;
+  for (std::size_t k = 0; k < n; ++k) {
+    chain_trajectory_row(c.samples[k], row);
+    for (std::size_t j = 0; j < m; ++j) (*table)[j * n + k] = row[j];
+  }
+  h.offsets.resize(m);
+  for (std::size_t j = 0; j < m; ++j) h.offsets[j] = static_cast<std::ptrdiff_t>(j * n * sizeof(double));
+  h.table = std::move(table);
+}
+#endif
+
 RunHandle make_handle(const Scenario& sc, RunResult&& r) {
-  RunHandle h{sc, std::make_shared<const RunResult>(std::move(r)), {}, {}};
+  RunHandle h{sc, std::make_shared<const RunResult>(std::move(r)), {}, {}, nullptr};
+#if VISFORCE_HAS_URDF
+  if (h.result->chain) {
+    fill_chain_table(h);
+    return h;
+  }
+#endif
   const SimulationResult& sim = h.result->simulation;
   h.columns = trajectory_columns(sim);
   h.offsets.resize(h.columns.size());
@@ -45,16 +71,20 @@ RunHandle make_handle(const Scenario& sc, RunResult&& r) {
   return h;
 }
 
-// A view of `shape` doubles from the samples' `offset`, kept alive by `owner` (the Python run).
+// A view of `shape` doubles from the samples' `offset`, kept alive by `owner` (the Python run). A
+// pair of a URDF arm's table is two columns, one after the other.
 py::array samples_view(const RunHandle& h, const py::object& owner, std::ptrdiff_t offset, bool pair) {
   const auto& samples = h.result->simulation.samples;
-  const auto n = static_cast<py::ssize_t>(samples.size());
-  const auto stride = static_cast<py::ssize_t>(sizeof(LoopSample));
-  const char* first = samples.empty() ? nullptr : reinterpret_cast<const char*>(samples.data()) + offset;
+  const std::size_t count = h.table ? h.result->sample_count() : samples.size();
+  const auto n = static_cast<py::ssize_t>(count);
+  const auto stride = static_cast<py::ssize_t>(h.table ? sizeof(double) : sizeof(LoopSample));
+  const char* base = h.table ? reinterpret_cast<const char*>(h.table->data())
+                             : reinterpret_cast<const char*>(samples.data());
+  const char* first = count == 0 ? nullptr : base + offset;
   std::vector<py::ssize_t> shape{n}, strides{stride};
   if (pair) {
     shape.push_back(2);
-    strides.push_back(static_cast<py::ssize_t>(sizeof(double)));
+    strides.push_back(static_cast<py::ssize_t>(h.table ? count * sizeof(double) : sizeof(double)));
   }
   py::array view(py::dtype::of<double>(), shape, strides, reinterpret_cast<const double*>(first), owner);
   // The samples are the run's record: no view may change them.
@@ -62,9 +92,9 @@ py::array samples_view(const RunHandle& h, const py::object& owner, std::ptrdiff
   return view;
 }
 
-py::list events_of(const SimulationResult& r) {
+py::list events_of(const std::vector<Event>& events) {
   py::list out;
-  for (const Event& e : r.events) {
+  for (const Event& e : events) {
     py::dict d;
     d["t"] = e.t;
     d["kind"] = to_string(e.kind);
@@ -92,7 +122,11 @@ void bind_run(py::module_& m) {
           "pair",
           [](const py::object& self, std::size_t i) {
             const auto& h = self.cast<const RunHandle&>();
-            if (i + 1 >= h.columns.size() || h.offsets[i + 1] != h.offsets[i] + static_cast<std::ptrdiff_t>(sizeof(double))) {
+            // Two elements of one vector: adjacent in a LoopSample; in a URDF arm's table any two
+            // neighbouring columns (visforce.Run asks for the vectors' own).
+            const bool adjacent = i + 1 < h.columns.size() &&
+                                  (h.table || h.offsets[i + 1] == h.offsets[i] + static_cast<std::ptrdiff_t>(sizeof(double)));
+            if (!adjacent) {
               throw py::value_error("columns " + std::to_string(i) + " and " + std::to_string(i + 1) +
                                     " are not the two elements of one vector");
             }
@@ -100,13 +134,13 @@ void bind_run(py::module_& m) {
           },
           py::arg("i"), "Columns i and i + 1, the elements of one vector, as a read-only (samples, 2) view.")
       .def_property_readonly(
-          "status", [](const RunHandle& h) { return to_string(h.result->simulation.status); }, "The run's status.")
+          "status", [](const RunHandle& h) { return to_string(h.result->status()); }, "The run's status.")
       .def_property_readonly(
           "summary", [](const RunHandle& h) { return to_python(h.result->summary); }, "summary.json's content.")
       .def_property_readonly(
-          "events", [](const RunHandle& h) { return events_of(h.result->simulation); }, "The run's events.")
+          "events", [](const RunHandle& h) { return events_of(h.result->events()); }, "The run's events.")
       .def_property_readonly(
-          "steps", [](const RunHandle& h) { return h.result->simulation.steps; }, "Accepted integrator steps.")
+          "steps", [](const RunHandle& h) { return h.result->steps(); }, "Accepted integrator steps.")
       .def(
           "write",
           [](const RunHandle& h, const std::filesystem::path& dir, bool save_frames) {

@@ -9,6 +9,9 @@ from . import _visforce
 from ._scenario_arg import ScenarioLike, as_scenario
 
 # Columns that belong together, as (n, 2) views: name -> the two trajectory.csv columns.
+# The vectors with one entry per joint: (samples, n) on a URDF arm of n > 2 joints (arm.urdf).
+_JOINT_VECTORS = {"q": "q", "dq": "dq", "xi": "xi", "u_d": "ud", "tau": "tau"}
+
 _PAIRS = {
     "q": ("q1", "q2"),
     "dq": ("dq1", "dq2"),
@@ -82,6 +85,15 @@ class Run:
         index = self.__dict__.get("_index", {})
         if name in index:
             return self._views[index[name]]
+        prefix = _JOINT_VECTORS.get(name)
+        if prefix and f"{prefix}3" in index:
+            # A URDF arm of n > 2 joints: its joint vectors are (samples, n), a read-only copy.
+            if name not in self._pairs:
+                joints = [self._views[index[f"{prefix}{i}"]] for i in range(1, len(index)) if f"{prefix}{i}" in index]
+                stacked = np.stack(joints, axis=1)
+                stacked.flags.writeable = False
+                self._pairs[name] = stacked
+            return self._pairs[name]
         pair = _PAIRS.get(name)
         if pair and pair[0] in index:
             if name not in self._pairs:

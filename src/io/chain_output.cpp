@@ -46,26 +46,31 @@ std::string chain_trajectory_csv(const ChainSimulationResult& r, int n) {
   std::vector<double> row;
   row.reserve(columns.size());
   for (const ChainSample& s : r.samples) {
-    row.clear();
-    const auto joints = [&](const Eigen::VectorXd& v) { row.insert(row.end(), v.data(), v.data() + v.size()); };
-    row.push_back(s.t);
-    joints(s.q);
-    joints(s.dq);
-    for (double v : {s.p_tool[0], s.p_tool[1], s.theta, s.p_wo[0], s.p_wo[1], s.F[0], s.F[1], s.f[0], s.f[1], s.c[0],
-                     s.c[1], s.s[0], s.s[1]}) {
-      row.push_back(v);
-    }
-    joints(s.xi);
-    joints(s.u_d);
-    joints(s.tau);
-    for (double v : {s.V, s.uv, s.z_norm, s.p_cam[0], s.p_cam[1]}) row.push_back(v);
+    chain_trajectory_row(s, row);
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) out += ',';
-      append_exact(out, row[i] + 0.0);  // −0 as 0, as the two-link trajectory.csv prints it
+      append_exact(out, row[i]);
     }
     out += '\n';
   }
   return out;
+}
+
+void chain_trajectory_row(const ChainSample& s, std::vector<double>& row) {
+  row.clear();
+  const auto joints = [&](const Eigen::VectorXd& v) { row.insert(row.end(), v.data(), v.data() + v.size()); };
+  row.push_back(s.t);
+  joints(s.q);
+  joints(s.dq);
+  for (double v : {s.p_tool[0], s.p_tool[1], s.theta, s.p_wo[0], s.p_wo[1], s.F[0], s.F[1], s.f[0], s.f[1], s.c[0],
+                   s.c[1], s.s[0], s.s[1]}) {
+    row.push_back(v);
+  }
+  joints(s.xi);
+  joints(s.u_d);
+  joints(s.tau);
+  for (double v : {s.V, s.uv, s.z_norm, s.p_cam[0], s.p_cam[1]}) row.push_back(v);
+  for (double& v : row) v += 0.0;  // −0 as 0, as the two-link trajectory.csv prints it
 }
 
 nlohmann::ordered_json chain_run_summary(const Scenario& sc, const ChainClosedLoop& loop, const ChainSimulationResult& r) {

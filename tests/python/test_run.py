@@ -45,11 +45,27 @@ def test_every_column_and_the_summary_equal_the_command_lines(name, scenarios, t
 
 
 @needs_urdf
-def test_a_urdf_arm_is_refused_with_its_reason(scenarios):
-    # visforce.run's views are the two-link arm's columns; `visforce run` takes a URDF arm.
-    scenario = visforce.Scenario.load(scenarios / "three_link_planar.yaml")
-    with pytest.raises(ValueError, match="visforce.run runs on the two-link arm .* not yet on a URDF arm"):
-        visforce.run(scenario)
+def test_a_urdf_arms_run_is_the_command_lines_to_the_last_bit(scenarios, tmp_path):
+    path = scenarios / "three_link_planar.yaml"
+    run_cli("run", path, "--out", tmp_path / "cli", "--set", "simulation.duration=1")
+    csv = read_csv_exact(tmp_path / "cli" / "trajectory.csv")
+    run = visforce.run(visforce.Scenario.load(path, overrides={"simulation.duration": 1}))
+    assert run.columns == list(csv)
+    assert "q3" in run.columns and "xc" in run.columns
+    assert len(run) == 1001
+    for column in run.columns:
+        np.testing.assert_array_equal(bits(getattr(run, column)), bits(csv[column]), err_msg=column)
+    # The joint vectors have one entry per joint; the task's vectors stay pairs.
+    assert run.q.shape == (1001, 3) and run.tau.shape == (1001, 3)
+    np.testing.assert_array_equal(bits(run.q[:, 2]), bits(csv["q3"]))
+    assert run.s.shape == (1001, 2) and run.p_wc.shape == (1001, 2)
+    np.testing.assert_array_equal(bits(run.p_wc[:, 1]), bits(csv["y"]))
+    with pytest.raises(ValueError, match="read-only"):
+        run.q[0, 0] = 1.0
+    assert run.summary == read_json(tmp_path / "cli" / "summary.json")
+    assert run.status == "ok" and run.events == []
+    run.write(tmp_path / "py")
+    assert filecmp.cmp(tmp_path / "cli" / "trajectory.csv", tmp_path / "py" / "trajectory.csv", shallow=False)
 
 
 @pytest.mark.parametrize("name", ["paper_stability", "camera_30hz"])

@@ -20,6 +20,9 @@ namespace visforce {
 /// xc, yc (the camera). For n = 2 the first 27 are the two-link trajectory.csv's (kTrajectoryHeader),
 /// with x, y the tool's.
 std::vector<std::string> chain_trajectory_columns(int n);
+/// One sample's row of that table as numbers, into `row` (resized to its columns): the values the
+/// text prints, −0 as +0. The one table of the columns, which the text and Python's arrays both read.
+void chain_trajectory_row(const ChainSample& sample, std::vector<double>& row);
 /// trajectory.csv of a chain run: the header, then one row per sample, numbers with 17 significant
 /// digits (−0 as 0).
 std::string chain_trajectory_csv(const ChainSimulationResult& result, int n);
