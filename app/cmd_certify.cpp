@@ -12,8 +12,36 @@
 #include "visforce/analysis/gamma_map.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_certify.hpp"
+#include "visforce/io/chain_output.hpp"
+#endif
 
 namespace visforce::cli {
+namespace {
+
+// A URDF arm's certificate (chain/chain_certify.hpp): the known and unknown loops along their runs and
+// over a seeded sample of the joints' limits; no worst-case search or estimated loop yet.
+int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir) {
+#if VISFORCE_HAS_URDF
+  const ChainCertificate c = certify_chain(sc);
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "certificate.json", chain_certificate_json(c).dump(2) + "\n");
+  const bool holds = chain_certificate_holds(c);
+  std::cout << chain_certificate_table(c) << (holds ? "certificate holds" : "certificate does NOT hold")
+            << " (known loop on the URDF arm: K > 0, P(gamma) >= 0 along the run and over " << c.region_samples
+            << " sampled configurations of analysis.region.joints)\n"
+            << "-> " << (dir / "certificate.json").string() << "\n";
+  return holds ? kOk : kDoesNotHold;
+#else
+  (void)dir;
+  require_closed_form_arm(sc, "visforce certify");
+  return kBadInput;
+#endif
+}
+
+}  // namespace
 
 Command add_certify(CLI::App& app) {
   struct Options : ScenarioOptions {
@@ -37,8 +65,8 @@ Command add_certify(CLI::App& app) {
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
-            require_closed_form_arm(sc, "visforce certify");
             const std::filesystem::path dir = o->output_dir(sc.name);
+            if (sc.urdf_arm) return certify_urdf_arm(sc, dir);
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;
             co.gamma_w = o->gamma_w;

@@ -17,6 +17,7 @@ set(VISFORCE_TESTS
   robot/test_urdf_chain
   chain/test_planar_chain
   chain/test_chain_loop
+  chain/test_chain_certificate
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation

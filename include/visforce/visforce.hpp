@@ -45,6 +45,9 @@
 #include "visforce/chain/chain_loop.hpp"        // ChainClosedLoop, ChainSample
 #include "visforce/chain/chain_simulation.hpp"  // simulate() of a ChainClosedLoop
 #include "visforce/chain/chain_scenario.hpp"    // make_chain_loop(): a scenario's loop on a URDF arm
+#include "visforce/chain/chain_dissipation.hpp" // Theorem 2's Q, B, P, gamma_min for n joints
+#include "visforce/chain/chain_certificate.hpp" // ChainScan over configurations, box_samples()
+#include "visforce/chain/chain_certify.hpp"     // certify_chain(): visforce certify on a URDF arm
 #endif
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.

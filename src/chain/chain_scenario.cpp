@@ -5,21 +5,35 @@
 
 namespace visforce {
 
-ChainClosedLoop make_chain_loop(const Scenario& sc, const PlanarChain& arm) {
-  if (arm.dof() != 2) {
-    throw std::invalid_argument("arm: the scenario's gains and initial state are for 2 joints, the URDF chain has " +
-                                std::to_string(arm.dof()));
+ChainClosedLoop make_chain_loop(const Scenario& sc, const PlanarChain& arm, std::optional<TargetVelocity> target_velocity) {
+  const UrdfArm* u = sc.urdf_arm ? &*sc.urdf_arm : nullptr;
+  const int n = u ? u->dof : 2;
+  if (arm.dof() != n) {
+    throw std::invalid_argument("arm: the scenario's gains and initial state are for " + std::to_string(n) +
+                                " joints, the URDF chain has " + std::to_string(arm.dof()));
   }
   const ControllerParameters& c = sc.controller;
-  const ChainControllerParameters cp{c.k_ex,     c.camera,         c.desired_force,
-                                     c.desired_image, Eigen::VectorXd(c.K_xi), Eigen::VectorXd(c.K_p),
-                                     c.K_Fc,     c.target_velocity, c.target};
+  const ChainControllerParameters cp{c.k_ex,
+                                     c.camera,
+                                     c.desired_force,
+                                     c.desired_image,
+                                     u ? u->K_xi : Eigen::VectorXd(c.K_xi),
+                                     u ? u->K_p : Eigen::VectorXd(c.K_p),
+                                     c.K_Fc,
+                                     target_velocity.value_or(c.target_velocity),
+                                     c.target};
   const ChainPlantParameters pp{sc.plant.camera, sc.plant.wall, sc.plant.target, sc.plant.disturbance};
   return ChainClosedLoop(arm, pp, ChainController(arm, cp),
-                         ChainOutputWeights{Eigen::VectorXd(sc.weights.eps_xi), sc.weights.eps_s});
+                         ChainOutputWeights{u ? u->eps_xi : Eigen::VectorXd(sc.weights.eps_xi), sc.weights.eps_s});
+}
+
+ChainClosedLoop make_chain_loop(const Scenario& sc, std::optional<TargetVelocity> target_velocity) {
+  if (!sc.urdf_arm) throw std::invalid_argument("arm: the scenario's arm is the closed-form two-link arm, not arm.urdf");
+  return make_chain_loop(sc, PlanarChain(RobotModel::from_urdf(sc.urdf_arm->robot)), target_velocity);
 }
 
 ChainState chain_initial_state(const Scenario& sc, const ChainClosedLoop& loop) {
+  if (sc.urdf_arm) return loop.initial_state(sc.urdf_arm->q0, sc.urdf_arm->dq0);
   return loop.initial_state(Eigen::VectorXd(sc.q0), Eigen::VectorXd(sc.dq0));
 }
 

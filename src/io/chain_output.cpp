@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "core/format.hpp"
 #include "io/run_figures.hpp"
@@ -106,6 +108,80 @@ nlohmann::ordered_json chain_run_summary(const Scenario& sc, const ChainClosedLo
   j["events"] = events;
   j["resolved_scenario"] = scenario_to_json(sc);
   return j;
+}
+
+namespace {
+
+nlohmann::ordered_json opt(const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); }
+
+void scan_json(const ChainScan& s, const std::optional<double>& gamma, const std::string& suffix,
+               nlohmann::ordered_json& j) {
+  using J = nlohmann::ordered_json;
+  j["gamma_min_" + suffix] = opt(s.gamma_min());
+  j["gamma_min_certifiable_" + suffix] = opt(s.gamma_min_certifiable);
+  j["gamma_worst_q_" + suffix] = s.gamma_min_certifiable ? list(s.gamma_worst_q) : J();
+  j["P_min_eig_" + suffix] = opt(s.P_min_eig);
+  j["P_min_q_" + suffix] = s.P_min_eig ? list(s.P_min_q) : J();
+  j["holds_" + suffix] = gamma ? J(s.holds()) : J();
+  j["min_manipulability_" + suffix] = s.min_manipulability;
+  j[suffix + "_points_used"] = s.used;
+  j[suffix + "_points_excluded"] = s.excluded;
+  j[suffix + "_points_not_certifiable"] = s.not_certifiable;
+}
+
+nlohmann::ordered_json loop_json(const ChainLoopCertificate& c, const std::optional<double>& gamma) {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["run_status"] = to_string(c.run_status);
+  j["K_positive_definite"] = c.K_min_eig > 0;
+  scan_json(c.trajectory, gamma, "trajectory", j);
+  scan_json(c.region, gamma, "region", j);
+  j["empirical_l2_gain"] = opt(c.empirical_l2_gain);
+  j["z_energy"] = c.z_energy;
+  j["w_energy"] = c.w_energy;
+  j["V_initial"] = c.V_initial;
+  // (32): ∫‖z‖² ≤ γ² ∫‖w‖² + 2 V(x(0)), at the scenario's γ or else the sample's certified γ.
+  if (const std::optional<double> g = gamma ? gamma : c.region.gamma_min()) {
+    const double rhs = (*g) * (*g) * c.w_energy + 2.0 * c.V_initial;
+    j["inequality_32"] = {{"gamma", *g}, {"lhs", c.z_energy}, {"rhs", rhs}, {"holds", c.z_energy <= rhs}};
+  } else {
+    j["inequality_32"] = J();
+  }
+  return j;
+}
+
+std::string short_number(const std::optional<double>& v) { return v ? format_short(*v, 4) : "none"; }
+
+}  // namespace
+
+nlohmann::ordered_json chain_certificate_json(const ChainCertificate& c) {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["scenario"] = c.scenario;
+  j["gamma"] = opt(c.gamma);
+  J box = J::array();
+  for (Eigen::Index i = 0; i < c.region_lower.size(); ++i) box.push_back({c.region_lower[i], c.region_upper[i]});
+  j["region"] = {{"kind", "seeded uniform sample of the box analysis.region.joints"},
+                 {"joints", box},
+                 {"samples", c.region_samples},
+                 {"seed", c.region_seed},
+                 {"min_manipulability", c.min_manipulability}};
+  j["loops"] = {{"known", loop_json(c.known, c.gamma)}, {"unknown", loop_json(c.unknown, c.gamma)}};
+  j["not_covered"] = {"the worst-case search (analysis.worst_case)", "the estimated loop's two-channel certificate",
+                      "a proof over the box: its configurations are sampled, not gridded or bounded"};
+  return j;
+}
+
+std::string chain_certificate_table(const ChainCertificate& c) {
+  std::string out = "loop      gamma_min (run)  gamma_min (sample of " + std::to_string(c.region_samples) +
+                    ")  measured L2 gain\n";
+  for (const ChainLoopCertificate* l : {&c.known, &c.unknown}) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%-9s %-16s %-22s %s\n", to_string(l->loop), short_number(l->trajectory.gamma_min()).c_str(),
+                  short_number(l->region.gamma_min()).c_str(), short_number(l->empirical_l2_gain).c_str());
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace visforce

@@ -32,9 +32,21 @@ bool read_region(Section& analysis, Scenario& sc) {
             {{"q1", "rad", "the range of q1"},
              {"q2", "rad", "the range of q2"},
              {"n", kNoUnit, "the grid's points along q1 and q2, ends included"},
-             {"min_det", "m^2", "points with |det J_p| below it are left out"}},
+             {"min_det", "m^2", "points with |det J_p| below it are left out"},
+             {"joints", "rad", "with arm.urdf: one [lo, hi] range per joint (lo <= hi), the box certify samples"},
+             {"samples", kNoUnit,
+              "with arm.urdf: how many configurations certify draws from that box (seeded; a whole number in [1, 1e7])"}},
             false);
   JointRegion& r = sc.region;
+  // A URDF arm's region is a seeded sample of its joints' limits (chain/chain_certify.hpp).
+  if (sc.urdf_arm) {
+    for (const char* key : {"q1", "q2", "n"}) {
+      if (s.has(key)) {
+        s.problem(key, show(s.get(key)),
+                  "not with arm.urdf: its region is analysis.region.joints, sampled (docs/planar-chain.md)");
+      }
+    }
+  }
   read_range(s, "q1", r.q1, false);
   const bool q2_given = s.has("q2");
   read_range(s, "q2", r.q2, false, Default::text("the elbow branch of initial.q: [0, pi] or [-pi, 0]"));
@@ -53,6 +65,7 @@ bool read_region(Section& analysis, Scenario& sc) {
     }
     if (static_cast<double>(r.n[0]) * r.n[1] > 1e8) s.problem("n", show(s.get("n")), too_many);
   }
+  read_urdf_region(s, sc);
   const auto min_det = s.number("min_det", Default::text("analysis.singular_det"), {kNonNegative});
   r.min_det = min_det.value_or(sc.simulation.singular_det);
   // Its default, analysis.singular_det, is judged too: a bad one is reported here as well.

@@ -107,10 +107,16 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
   if (sc.rho_max) analysis["rho_max"] = *sc.rho_max;
   analysis["singular_det"] = o.singular_det;
-  analysis["region"] = {{"q1", pair(sc.region.q1)},
-                        {"q2", pair(sc.region.q2)},
-                        {"n", {sc.region.n[0], sc.region.n[1]}},
-                        {"min_det", sc.region.min_det}};
+  if (urdf) {
+    J joints = J::array();
+    for (int i = 0; i < urdf->dof; ++i) joints.push_back({urdf->region_lower[i], urdf->region_upper[i]});
+    analysis["region"] = {{"joints", joints}, {"samples", urdf->region_samples}, {"min_det", sc.region.min_det}};
+  } else {
+    analysis["region"] = {{"q1", pair(sc.region.q1)},
+                          {"q2", pair(sc.region.q2)},
+                          {"n", {sc.region.n[0], sc.region.n[1]}},
+                          {"min_det", sc.region.min_det}};
+  }
   const WorstCaseOptions& w = sc.worst_case;
   analysis["worst_case"] = {{"frequency_range", pair(w.frequency_range)},
                             {"frequencies", w.frequencies},

@@ -19,6 +19,9 @@ void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
 void read_urdf_initial(Section& s, Scenario& sc);
 /// What a URDF arm does not run on yet: the MuJoCo plant and `sensing` (after both are read).
 void check_urdf_arm_loop(Section& top, const Scenario& sc);
+/// analysis.region's joints and samples: a URDF arm's box of configurations certify samples (its
+/// q1, q2 and n are refused); refused without arm.urdf.
+void read_urdf_region(Section& s, Scenario& sc);
 /// A key with one entry per joint of the URDF arm (its dof).
 std::optional<Eigen::VectorXd> joint_list(Section& s, const std::string& key, const UrdfArm& arm, bool required,
                                           std::initializer_list<Rule> rules = {});

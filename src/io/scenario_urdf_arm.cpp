@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/format.hpp"
 #include "io/scenario_sections.hpp"
 #include "visforce/config.hpp"
@@ -59,6 +61,13 @@ void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
   try {
     const PlanarChain chain(RobotModel::from_urdf(u.robot));
     u.dof = chain.dof();
+    u.region_lower.resize(u.dof);
+    u.region_upper.resize(u.dof);
+    for (int i = 0; i < u.dof; ++i) {
+      const JointLimits& l = chain.model().limits()[static_cast<std::size_t>(i)];
+      u.region_lower[i] = std::isfinite(l.lower) ? l.lower : -M_PI;
+      u.region_upper[i] = std::isfinite(l.upper) ? l.upper : M_PI;
+    }
     // The names the model resolved (an unnamed frame is the tip's).
     u.robot = chain.model().description();
   } catch (const std::invalid_argument& e) {
@@ -114,6 +123,52 @@ void check_urdf_arm_loop(Section& top, const Scenario& sc) {
     top.problems().push_back(std::string("simulation.plant = ") + to_string(sc.plant_kind) + why);
   }
   if (top.has("sensing")) top.problems().push_back("sensing" + why);
+}
+
+void read_urdf_region(Section& s, Scenario& sc) {
+  // Their rules are checked only with arm.urdf, which the schema's own reading has not: they are said
+  // in the keys' descriptions, not recorded as the schema's rules.
+  const std::string ranges = "must be a list of one [lo, hi] range per joint of arm.urdf, lo <= hi";
+  const std::string whole = "must be a whole number in [1, 10000000]";
+  s.note("joints", "list of [lo, hi] ranges", Default::text("the URDF's joint limits (continuous: [-pi, pi])"));
+  s.note("samples", "whole number", Default::text("4096"));
+  if (!sc.urdf_arm) {
+    for (const char* key : {"joints", "samples"}) {
+      if (s.has(key)) s.problem(key, show(s.get(key)), "needs arm.urdf: the two-link arm's region is q1, q2 and n");
+    }
+    return;
+  }
+  UrdfArm& u = *sc.urdf_arm;
+  if (s.has("joints")) {
+    const YAML::Node node = s.get("joints");
+    bool ok = node.IsSequence() && node.size() == static_cast<std::size_t>(u.dof);
+    Eigen::VectorXd lo(u.dof), hi(u.dof);
+    for (std::size_t i = 0; ok && i < node.size(); ++i) {
+      ok = node[i].IsSequence() && node[i].size() == 2;
+      for (std::size_t k = 0; ok && k < 2; ++k) {
+        try {
+          (k ? hi : lo)[static_cast<Eigen::Index>(i)] = node[i][k].as<double>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      ok = ok && std::isfinite(lo[static_cast<Eigen::Index>(i)]) && std::isfinite(hi[static_cast<Eigen::Index>(i)]) &&
+           lo[static_cast<Eigen::Index>(i)] <= hi[static_cast<Eigen::Index>(i)];
+    }
+    if (ok) {
+      u.region_lower = lo;
+      u.region_upper = hi;
+    } else {
+      s.problem("joints", show(node), ranges);
+    }
+  }
+  if (auto n = s.number("samples", Default::text("4096"))) {
+    if (*n != std::floor(*n) || *n < 1 || *n > 1e7) {
+      s.problem("samples", format_shortest(*n), whole);
+    } else {
+      u.region_samples = static_cast<std::size_t>(*n);
+    }
+  }
 }
 
 }  // namespace visforce::scenario_io

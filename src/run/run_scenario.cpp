@@ -26,15 +26,9 @@ namespace {
 #if VISFORCE_HAS_URDF
 // A URDF arm: the paper's continuous loop on the chain, the analytic plant (the reader refuses the rest).
 RunResult run_urdf_arm(const Scenario& sc) {
-  const UrdfArm& u = *sc.urdf_arm;
-  const PlanarChain arm(RobotModel::from_urdf(u.robot));
-  const ControllerParameters& c = sc.controller;
-  const ChainControllerParameters cp{c.k_ex, c.camera, c.desired_force, c.desired_image, u.K_xi, u.K_p,
-                                     c.K_Fc, c.target_velocity, c.target};
-  const ChainPlantParameters pp{sc.plant.camera, sc.plant.wall, sc.plant.target, sc.plant.disturbance};
-  const ChainClosedLoop loop(arm, pp, ChainController(arm, cp), ChainOutputWeights{u.eps_xi, sc.weights.eps_s});
+  const ChainClosedLoop loop = make_chain_loop(sc);
   RunResult out;
-  out.chain = simulate(loop, loop.initial_state(u.q0, u.dq0), sc.simulation);
+  out.chain = simulate(loop, chain_initial_state(sc, loop), sc.simulation);
   out.summary = chain_run_summary(sc, loop, *out.chain);
   return out;
 }

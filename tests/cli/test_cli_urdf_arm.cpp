@@ -43,7 +43,7 @@ class CliUrdfArm : public CliTest {
 };
 
 TEST_F(CliUrdfArm, TheThreeLinkScenarioRunsAndWritesItsFiles) {
-  ASSERT_EQ(shipped_scenarios(true), std::vector<std::string>{"three_link_planar"});
+  ASSERT_EQ(shipped_scenarios(true), (std::vector<std::string>{"three_link_l2_gain", "three_link_planar"}));
   const CliResult r = run({"run", scenario_path("three_link_planar"), "--out", "three"});
   ASSERT_EQ(r.status, 0) << r.err;
   const Table t = read_table(work() / "three" / "trajectory.csv");
@@ -98,7 +98,7 @@ TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajecto
 TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
   const std::string three = scenario_path("three_link_planar");
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"certify", three}, {"margins", three}, {"tune", three}, {"export-mjcf", three, "--out", "x.xml"}}) {
+       {std::vector<std::string>{"margins", three}, {"tune", three}, {"export-mjcf", three, "--out", "x.xml"}}) {
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
     EXPECT_NE(r.err.find("visforce " + args[0] + " runs on the two-link arm"), std::string::npos) << r.err;
@@ -108,6 +108,24 @@ TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
   const CliResult report = run({"report", "runs"});
   EXPECT_EQ(report.status, 2);
   EXPECT_NE(report.err.find("visforce report takes the two-link arm's runs only"), std::string::npos) << report.err;
+}
+
+TEST_F(CliUrdfArm, CertifyGatesOnTheKnownLoopsCertificate) {
+  // The L2 scenario's holds (exit 0); the stability scenario's weights leave Q − ½εᵀε indefinite
+  // (K_xi = 0.1 < ½ eps_xi² = 0.5), as on the two-link arm: no γ, exit 4, the file written all the same.
+  const CliResult ok = run({"certify", scenario_path("three_link_l2_gain"), "--out", "l2"});
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("certificate holds"), std::string::npos) << ok.out;
+  const Json c = Json::parse(read_text(work() / "l2" / "certificate.json"));
+  const Json& known = c["loops"]["known"];
+  EXPECT_EQ(known.value("holds_region", false), true);
+  EXPECT_EQ(known["gamma_worst_q_region"].size(), 3u);
+  EXPECT_EQ(c["region"].value("samples", 0), 4096);
+  EXPECT_LE(known["empirical_l2_gain"].get<double>(), c["gamma"].get<double>());
+  EXPECT_TRUE(known["inequality_32"].value("holds", false));
+  const CliResult no = run({"certify", scenario_path("three_link_planar"), "--out", "planar"});
+  EXPECT_EQ(no.status, 4) << no.err;
+  EXPECT_TRUE(fs::exists(work() / "planar" / "certificate.json"));
 }
 
 TEST_F(CliUrdfArm, PlotDrawsEveryLinkAndEveryJoint) {

@@ -89,6 +89,14 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
       {"  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\n", "simulation.plant = mujoco",
        "not with arm.urdf yet"},
       {"simulation:", "sensing: {control_rate: 1000}\nsimulation:", "sensing", "not with arm.urdf yet"},
+      {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {q1: [0, 1]}\n", "analysis.region.q1",
+       "not with arm.urdf: its region is analysis.region.joints"},
+      {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {joints: [[0, 1], [1, 0], [0, 1]]}\n",
+       "analysis.region.joints", "one [lo, hi] range per joint of arm.urdf, lo <= hi"},
+      {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {joints: [[0, 1], [0, 1]]}\n",
+       "analysis.region.joints", "one [lo, hi] range per joint"},
+      {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {samples: 2.5}\n",
+       "analysis.region.samples = 2.5", "must be a whole number"},
   };
   for (const auto& c : cases) {
     const auto problems = problems_of(mutate(t, c.find, c.replace));
@@ -103,11 +111,27 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
       << joined(problems_of(panda));
 }
 
+
+TEST(ScenarioUrdfArm, TheRegionIsTheJointLimitsUnlessGiven) {
+  const Scenario sc = load_scenario_file(kThreeLink);
+  // The three joints' limits in models/three_link_planar.urdf: ±170°, ±150° and ±150°.
+  EXPECT_NEAR(sc.urdf_arm->region_lower[0], -2.9671, 1e-4);
+  EXPECT_NEAR(sc.urdf_arm->region_upper[1], 2.6180, 1e-4);
+  EXPECT_EQ(sc.urdf_arm->region_samples, 4096u);
+  const Scenario l2 = load_scenario_file(source_dir() + "/scenarios/three_link_l2_gain.yaml");
+  EXPECT_EQ(l2.urdf_arm->region_lower, Eigen::Vector3d(1.43, -1.68, -0.1));
+  EXPECT_EQ(l2.urdf_arm->region_upper, Eigen::Vector3d(1.68, -1.19, 0.16));
+  EXPECT_EQ(scenario_to_yaml(load_scenario_text(scenario_to_yaml(l2))), scenario_to_yaml(l2));
+}
+
 #endif
 
 TEST(ScenarioUrdfArm, LinksNeedAUrdf) {
   const std::string text = mutate(test::kMinimal, "arm:\n", "arm:\n  tip: link3\n");
   EXPECT_TRUE(has_problem(problems_of(text), "arm.tip = link3", "needs arm.urdf")) << joined(problems_of(text));
+  const std::string region = test::kMinimal + "analysis:\n  region: {samples: 100}\n";
+  EXPECT_TRUE(has_problem(problems_of(region), "analysis.region.samples = 100", "needs arm.urdf"))
+      << joined(problems_of(region));
 }
 
 }  // namespace

@@ -1,16 +1,22 @@
 #pragma once
 // A scenario's loop on a planar chain: the wall, camera, target, disturbance, controller gains and
 // output weights of a Scenario, with a URDF arm in place of its closed-form TwoLinkArm.
+#include <optional>
+
 #include "visforce/chain/chain_loop.hpp"
 #include "visforce/chain/planar_chain.hpp"
 #include "visforce/sim/scenario.hpp"
 
 namespace visforce {
 
-/// The scenario's loop with `arm` as the plant's and the controller's arm (the scenario's `arm`
-/// section is not used). Its joint-space gains and weights have two entries: throws
-/// std::invalid_argument when `arm` has another number of joints.
-ChainClosedLoop make_chain_loop(const Scenario& scenario, const PlanarChain& arm);
+/// The scenario's loop with `arm` as the plant's and the controller's arm, its controller told
+/// `target_velocity` (the scenario's own: none). The joint gains, weights and initial state are
+/// arm.urdf's (Scenario::urdf_arm, n entries) or, for a scenario of the closed-form arm, its two:
+/// throws std::invalid_argument when `arm` has not as many joints.
+ChainClosedLoop make_chain_loop(const Scenario& scenario, const PlanarChain& arm,
+                                std::optional<TargetVelocity> target_velocity = std::nullopt);
+/// The loop of a scenario whose arm is a URDF arm (arm.urdf), loaded from it.
+ChainClosedLoop make_chain_loop(const Scenario& scenario, std::optional<TargetVelocity> target_velocity = std::nullopt);
 /// Its initial state, (q(0), q̇(0)) of the scenario.
 ChainState chain_initial_state(const Scenario& scenario, const ChainClosedLoop& loop);
 

@@ -10,6 +10,7 @@
 #include "visforce/config.hpp"
 #include "visforce/sim/scenario.hpp"
 #if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_certify.hpp"
 #include "visforce/chain/chain_loop.hpp"
 #include "visforce/chain/chain_simulation.hpp"
 
@@ -32,6 +33,13 @@ std::string chain_trajectory_csv(const ChainSimulationResult& result, int n);
 /// joints).
 nlohmann::ordered_json chain_run_summary(const Scenario& scenario, const ChainClosedLoop& loop,
                                          const ChainSimulationResult& result);
+
+/// certificate.json of a URDF arm's `visforce certify`: the two-link certificate's fields for each
+/// loop (min_manipulability_* for min_abs_det_J_*, configurations as lists of n), the joint-limit
+/// sample it scanned, and `not_covered`: what the two-link certificate has that this does not yet.
+nlohmann::ordered_json chain_certificate_json(const ChainCertificate& certificate);
+/// A short table a person reads at a glance, with the verdict's line.
+std::string chain_certificate_table(const ChainCertificate& certificate);
 
 }  // namespace visforce
 #endif

@@ -25,6 +25,10 @@ struct UrdfArm {
   Eigen::VectorXd K_xi, K_p;  ///< controller.K_xi, controller.K_p
   Eigen::VectorXd q0, dq0;    ///< initial.q, initial.dq
   Eigen::VectorXd eps_xi;     ///< analysis.eps_xi
+  /// analysis.region.joints: the box certify samples, one [lo, hi] per joint (default: the URDF's
+  /// limits, a continuous joint's [−π, π]); analysis.region.samples: how many configurations.
+  Eigen::VectorXd region_lower, region_upper;
+  std::size_t region_samples = 4096;
 };
 
 /// A fully resolved scenario: every default filled in.

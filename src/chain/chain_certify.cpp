@@ -1,0 +1,67 @@
+#include "visforce/chain/chain_certify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "visforce/chain/chain_scenario.hpp"
+#include "visforce/chain/chain_simulation.hpp"
+
+namespace visforce {
+namespace {
+
+ChainLoopCertificate certify_loop(const Scenario& sc, const PlanarChain& arm, TargetVelocity loop,
+                                  const std::vector<Eigen::VectorXd>& region) {
+  const UrdfArm& u = *sc.urdf_arm;
+  ChainLoopCertificate c;
+  c.loop = loop;
+  c.K_min_eig = std::min(u.K_xi.minCoeff(), u.K_p.minCoeff());
+  const ChainClosedLoop closed = make_chain_loop(sc, arm, loop);
+  const ChainSimulationResult r = simulate(closed, chain_initial_state(sc, closed), sc.simulation);
+  const int n = arm.dof();
+  c.run_status = r.status;
+  c.z_energy = r.final_state[static_cast<std::size_t>(2 * n + 1)];
+  c.w_energy = r.final_state[static_cast<std::size_t>(2 * n + 2)];
+  c.V_initial = r.samples.empty() ? 0.0 : r.samples.front().V;
+  if (c.w_energy > 0) c.empirical_l2_gain = std::sqrt(c.z_energy / c.w_energy);
+  // The controller's model of the arm is the plant's (the scenario's one URDF).
+  const ControllerParameters& p = sc.controller;
+  const ChainDissipationModel m{u.K_xi,  u.K_p,      p.K_Fc, u.eps_xi, sc.weights.eps_s, p.k_ex,
+                                Camera(p.camera).scale(), loop};
+  std::vector<Eigen::VectorXd> along;
+  along.reserve(r.samples.size());
+  for (const ChainSample& s : r.samples) along.push_back(s.q);
+  // As for the two-link arm: analysis.region.min_det excludes both sets' near-singular configurations.
+  c.trajectory = scan_chain_configurations(m, arm, along, sc.region.min_det, sc.gamma);
+  c.region = scan_chain_configurations(m, arm, region, sc.region.min_det, sc.gamma);
+  return c;
+}
+
+}  // namespace
+
+ChainCertificate certify_chain(const Scenario& sc, std::uint64_t seed) {
+  if (!sc.urdf_arm) throw std::invalid_argument("certify_chain: the scenario's arm is not arm.urdf");
+  const PlanarChain arm(RobotModel::from_urdf(sc.urdf_arm->robot));
+  ChainCertificate c;
+  c.scenario = sc.name;
+  c.gamma = sc.gamma;
+  const UrdfArm& u = *sc.urdf_arm;
+  c.region_lower = u.region_lower;
+  c.region_upper = u.region_upper;
+  c.region_samples = u.region_samples;
+  c.region_seed = seed;
+  c.min_manipulability = sc.region.min_det;
+  const std::vector<Eigen::VectorXd> region = box_samples(u.region_lower, u.region_upper, u.region_samples, seed);
+  c.known = certify_loop(sc, arm, TargetVelocity::known, region);
+  c.unknown = certify_loop(sc, arm, TargetVelocity::unknown, region);
+  return c;
+}
+
+bool chain_certificate_holds(const ChainCertificate& c) {
+  const ChainLoopCertificate& k = c.known;
+  if (!(k.K_min_eig > 0)) return false;
+  if (c.gamma) return k.trajectory.holds() && k.region.holds();
+  return k.trajectory.gamma_min().has_value() && k.region.gamma_min().has_value();
+}
+
+}  // namespace visforce

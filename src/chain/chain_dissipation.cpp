@@ -1,0 +1,71 @@
+#include "visforce/chain/chain_dissipation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+namespace visforce {
+
+Eigen::MatrixXd chain_dissipation_Q(const ChainDissipationModel& m, const TaskJacobian& J_y) {
+  const Eigen::Index n = J_y.cols();
+  const Mat2 KFc = m.K_Fc.asDiagonal();
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n + 2, n + 2);
+  Q.topLeftCorner(n, n) = m.K_xi.asDiagonal();
+  Q.bottomRightCorner(2, 2) = KFc * J_y * m.K_p.asDiagonal() * J_y.transpose() * KFc;
+  return Q;
+}
+
+Eigen::MatrixXd chain_dissipation_B(const ChainDissipationModel& m, const TaskJacobian& J_y, const TaskJacobian& J_tool,
+                                    const Eigen::MatrixXd& M) {
+  const Eigen::Index n = J_y.cols();
+  const Mat2 KFc = m.K_Fc.asDiagonal();
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n + 2, 4);
+  // The disturbance is a force on the tool: ξᵀ J_toolᵀ d.
+  B.topLeftCorner(n, 2) = J_tool.transpose();
+  B.bottomRightCorner(2, 2) = KFc;
+  if (m.loop == TargetVelocity::unknown) {
+    // The torque the implementable controller leaves out, −M K_p J_yᵀ K_Fc K_xy ṗ_wo, enters V̇ as ξᵀ(·).
+    const Mat2 Kxy = Vec2(m.k_ex, m.camera_scale).asDiagonal();
+    B.topRightCorner(n, 2) = -M * m.K_p.asDiagonal() * J_y.transpose() * KFc * Kxy;
+  }
+  return B;
+}
+
+namespace {
+
+Eigen::MatrixXd half_output_weight(const ChainDissipationModel& m) {
+  Eigen::VectorXd e(m.eps_xi.size() + 2);
+  e << m.eps_xi, m.eps_s;
+  return (0.5 * e.cwiseAbs2()).asDiagonal();
+}
+
+}  // namespace
+
+Eigen::MatrixXd chain_theorem2_P(const ChainDissipationModel& m, const TaskJacobian& J_y, const TaskJacobian& J_tool,
+                                 const Eigen::MatrixXd& M, double gamma) {
+  const Eigen::MatrixXd B = chain_dissipation_B(m, J_y, J_tool, M);
+  return chain_dissipation_Q(m, J_y) - half_output_weight(m) - (B * B.transpose()) / (2.0 * gamma * gamma);
+}
+
+double smallest_eigenvalue(const Eigen::MatrixXd& P) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P, Eigen::EigenvaluesOnly);
+  return es.eigenvalues()[0];
+}
+
+std::optional<double> chain_gamma_min(const ChainDissipationModel& m, const TaskJacobian& J_y,
+                                      const TaskJacobian& J_tool, const Eigen::MatrixXd& M) {
+  const Eigen::MatrixXd A = chain_dissipation_Q(m, J_y) - half_output_weight(m);
+  Eigen::LLT<Eigen::MatrixXd> llt(A);
+  if (llt.info() != Eigen::Success || smallest_eigenvalue(A) <= 0.0) return std::nullopt;
+  const Eigen::MatrixXd B = chain_dissipation_B(m, J_y, J_tool, M);
+  // λ_max(G, A) = λ_max(L⁻¹ G L⁻ᵀ) with A = L Lᵀ, G = B Bᵀ: L⁻¹B's largest singular value squared.
+  const Eigen::MatrixXd LB = llt.matrixL().solve(B);
+  const Eigen::MatrixXd S = LB * LB.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (S + S.transpose()), Eigen::EigenvaluesOnly);
+  const double lambda_max = std::max(0.0, es.eigenvalues()[S.rows() - 1]);
+  return std::sqrt(0.5 * lambda_max);
+}
+
+}  // namespace visforce
