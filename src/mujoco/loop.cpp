@@ -14,8 +14,6 @@
 namespace visforce {
 namespace {
 
-using mujoco_detail::measure;
-
 // The estimated loop's observer in the continuous loop: frames of the exact image and the encoders
 // at t_j = j / observer.rate, each a step end (the steps are shortened to land there).
 class ContinuousObserver {
@@ -45,6 +43,50 @@ class ContinuousObserver {
   std::uint64_t frames_ = 0;
 };
 
+// The continuous loop's hooks on the two-link arm (run_continuous): the sample of MuJoCo's state,
+// the observer's frames and estimate when target_velocity is estimated.
+class TwoLinkContinuous {
+ public:
+  TwoLinkContinuous(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
+                    std::optional<ContinuousObserver>& observer, AssumptionMonitor& watcher, SimulationResult& r)
+      : sc_(sc), P_(P), controller_(controller), camera_(sc.plant.camera), observer_(observer), watcher_(watcher), r_(r) {}
+
+  bool measure(double t) {
+    mujoco_detail::measure(sc_, P_, camera_, controller_, t, s_);
+    if (observer_) observer_->act(s_);
+    return sample_finite(s_);
+  }
+  void accumulate() { integrals_.add(s_); }
+  void actuate() { mujoco_detail::actuate(P_, s_, s_.tau); }
+  double limit_stop(double stop) const { return observer_ ? std::min(stop, observer_->next_frame_time()) : stop; }
+  void before_step(double t, double next) {
+    if (observer_) r_.observer->add_velocity_error(sc_.plant.target, observer_->observer(), t, next);
+  }
+  void record() {
+    const mjData* d = P_.data();
+    s_.ddq = Vec2(d->qacc[0], d->qacc[1]);
+    watcher_.watch(s_);
+    r_.samples.push_back(s_);
+    if (observer_) {
+      r_.observer->max_position_error = std::max(r_.observer->max_position_error, (s_.p_wo - s_.p_wo_hat).norm());
+    }
+  }
+
+  const LoopSample& last() const { return s_; }
+  const LoopState& integrals() const { return integrals_.state(); }
+
+ private:
+  const Scenario& sc_;
+  MujocoModel& P_;
+  const PassivityController& controller_;
+  const Camera camera_;
+  std::optional<ContinuousObserver>& observer_;
+  AssumptionMonitor& watcher_;
+  SimulationResult& r_;
+  LoopSample s_;
+  mujoco_detail::StepIntegrals<LoopSample, LoopState> integrals_{LoopState{}, kSupplyIntegral};  // only the integrals are used
+};
+
 // The continuous loop: one controller update per MuJoCo step; with target_velocity estimated the
 // controller uses the observer's estimate (docs/mujoco-plant.md).
 SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
@@ -57,94 +99,10 @@ SimulationResult simulate_continuous(const Scenario& sc, MujocoModel& P, const P
   }
   const SimulationOptions& o = sc.simulation;
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r);
-  const Camera camera(sc.plant.camera);
-  mjModel* m = P.model();
-  mjData* d = P.data();
-  const std::size_t n = output_sample_count(o);
-  r.samples.reserve(n);
-  for (const std::string& w : P.warnings()) watcher.note(0.0, EventKind::mujoco_warning, w);
-
-  mj_resetData(m, d);
-  P.set_state(sc.q0, sc.dq0);
-  d->time = 0.0;
-  mj_forward(m, d);
-
-  const double h = sc.mujoco.timestep;
-  const double eps = 1e-12 * std::max(1.0, o.duration);
-  const std::vector<double> ends = segment_ends(sc.plant, o.duration);
-  std::size_t k = 0;  // next output sample
-  auto sample_time = [&](std::size_t i) { return static_cast<double>(i) / o.output_rate; };
-  double t = 0.0;
-  LoopSample s, prev;
-  LoopState integrals{};  // only the integrals are used
-  bool have_prev = false, failed = false;
-  mujoco_detail::Stepper stepper(P, watcher, info, r);
-  const auto record = [&](const LoopSample& sample) {
-    watcher.watch(sample);
-    r.samples.push_back(sample);
-    if (observer) {
-      r.observer->max_position_error =
-          std::max(r.observer->max_position_error, (sample.p_wo - sample.p_wo_hat).norm());
-    }
-  };
-
-  for (const double b : ends) {
-    while (!failed) {
-      measure(sc, P, camera, controller, t, s);
-      if (observer) observer->act(s);
-      if (!sample_finite(s)) {
-        watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
-        failed = true;
-        break;
-      }
-      if (have_prev) mujoco_detail::accumulate(integrals, prev, s);
-      prev = s;
-      have_prev = true;
-      const bool on_sample = k < n && t >= sample_time(k) - eps;
-      if (t >= b - eps) {
-        // The end of this segment: its sample (if any) is recorded at the start of the next one,
-        // where the target and the disturbance take their new values; at the end of the run, here.
-        if (b == ends.back() && on_sample) {
-          s.ddq = Vec2(d->qacc[0], d->qacc[1]);
-          record(s);
-          ++k;
-        }
-        break;
-      }
-
-      mujoco_detail::actuate(P, s, s.tau);
-      // The step: to the next sample, breakpoint or observer frame when nearer than h, without
-      // slivers.
-      double stop = std::min(b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b);
-      if (observer) stop = std::min(stop, observer->next_frame_time());
-      double next = t + h;
-      if (next >= stop - 1e-6 * h) next = stop;
-      if (observer) {
-        r.observer->add_velocity_error(sc.plant.target, observer->observer(), t, next);
-      }
-      stepper.step(next - t);
-
-      if (on_sample) {
-        s.ddq = Vec2(d->qacc[0], d->qacc[1]);  // the acceleration of this step, at t
-        record(s);
-        ++k;
-      }
-      if (!stepper.take(next)) {
-        failed = true;
-        break;
-      }
-      t = next;
-      mj_forward(m, d);  // contact and kinematics at the new state, for its measurement
-      if (r.steps >= o.max_steps) {
-        watcher.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
-        failed = true;
-        break;
-      }
-    }
-    if (failed) break;
-  }
-  m->opt.timestep = h;
-  mujoco_detail::finish(r, info, s, failed, integrals);
+  r.samples.reserve(output_sample_count(o));
+  TwoLinkContinuous loop(sc, P, controller, observer, watcher, r);
+  const bool ok = mujoco_detail::run_continuous(loop, P, sc, watcher, info, r.steps, [&] { P.set_state(sc.q0, sc.dq0); });
+  mujoco_detail::finish(r, info, loop.last(), !ok, loop.integrals());
   if (observer) r.observer->updates = observer->observer().updates();
   return r;
 }

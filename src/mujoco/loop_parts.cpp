@@ -33,11 +33,7 @@ void measure(const Scenario& sc, const MujocoModel& P, const Camera& camera, con
 
   ControllerOutput co;
   controller.update(Measurement{t, o.q, o.dq, o.F, o.f}, co);
-  o.s = co.s;
-  o.xi = co.xi;
-  o.u_xi = co.u_xi;
-  o.u_d = co.u_d;
-  o.tau = co.tau;
+  take_controller_output(o, co);
 
   const Vec2& K_Fc = controller.parameters().K_Fc;
   o.V = storage_function(P.mass_matrix(), o.xi, o.s, K_Fc, pp.wall.stiffness[0], camera.scale());
@@ -56,39 +52,35 @@ void apply_estimate(const PassivityController& controller, const TargetObserver&
   o.dp_wo_hat = e.velocity;
 }
 
-void accumulate(LoopState& integrals, const LoopSample& prev, const LoopSample& s) noexcept {
-  const double dt = s.t - prev.t;
-  integrals[kSupplyIntegral] += 0.5 * dt * (prev.uv + s.uv);
-  integrals[kZEnergy] += 0.5 * dt * (prev.z_norm * prev.z_norm + s.z_norm * s.z_norm);
-  integrals[kWEnergy] += 0.5 * dt * (prev.w_norm2 + s.w_norm2);
+void apply_disturbance_and_target(MujocoScene& P, const Vec2& disturbance, const Vec2& p_wo) noexcept {
+  mjModel* m = P.model();
+  mjData* d = P.data();
+  mju_zero(d->qfrc_applied, m->nv);
+  if (disturbance[0] != 0.0 || disturbance[1] != 0.0) {
+    const mjtNum force[3] = {disturbance[0], disturbance[1], 0.0}, torque[3] = {0.0, 0.0, 0.0};
+    mj_applyFT(m, d, force, torque, d->site_xpos + 3 * P.end_effector_site(), P.tip_body(), d->qfrc_applied);
+  }
+  d->mocap_pos[3 * P.target_mocap() + 0] = p_wo[0];
+  d->mocap_pos[3 * P.target_mocap() + 1] = p_wo[1];
 }
 
 void actuate(MujocoModel& P, const LoopSample& s, const Vec2& tau) noexcept {
-  mjModel* m = P.model();
   mjData* d = P.data();
   d->ctrl[0] = tau[0];
   d->ctrl[1] = tau[1];
-  mju_zero(d->qfrc_applied, m->nv);
-  if (s.d[0] != 0.0 || s.d[1] != 0.0) {
-    const mjtNum force[3] = {s.d[0], s.d[1], 0.0}, torque[3] = {0.0, 0.0, 0.0};
-    mj_applyFT(m, d, force, torque, d->site_xpos + 3 * P.end_effector_site(), P.tip_body(), d->qfrc_applied);
-  }
-  d->mocap_pos[3 * P.target_mocap() + 0] = s.p_wo[0];
-  d->mocap_pos[3 * P.target_mocap() + 1] = s.p_wo[1];
+  apply_disturbance_and_target(P, s.d, s.p_wo);
 }
 
 void Stepper::step(double dt) {
-  mjModel* m = P_.model();
-  mjData* d = P_.data();
-  m->opt.timestep = dt;
-  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;
-  time_before_ = d->time;
-  mj_step(m, d);
-  ++r_.steps;
+  m_->opt.timestep = dt;
+  for (int i = 0; i < mjNWARNING; ++i) d_->warning[i].number = 0;
+  time_before_ = d_->time;
+  mj_step(m_, d_);
+  ++steps_;
 }
 
 bool Stepper::take(double t_end) {
-  const mjData* d = P_.data();
+  const mjData* d = d_;
   const std::vector<std::string> messages = take_mujoco_warnings();
   bool reset = d->time < time_before_;
   for (int i = 0; i < mjNWARNING; ++i) {

@@ -1,7 +1,11 @@
 #pragma once
 // What the continuous and the sampled MuJoCo loops share: the measurement at MuJoCo's state, the
 // actuation of a step, the step itself with MuJoCo's warnings, the integrals and the final result.
+#include <algorithm>
 #include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -22,31 +26,158 @@ void measure(const Scenario& sc, const MujocoModel& P, const Camera& camera, con
 /// that torque. s, ξ, u (hence V, uᵀν, z) stay those of the true image, as in ClosedLoop.
 void apply_estimate(const PassivityController& controller, const TargetObserver& observer, LoopSample& o) noexcept;
 
-/// ∫uᵀν, ∫‖z‖², ∫‖w‖² over [prev.t, s.t] by the trapezoidal rule.
-void accumulate(LoopState& integrals, const LoopSample& prev, const LoopSample& s) noexcept;
+/// ∫uᵀν, ∫‖z‖², ∫‖w‖² over [prev.t, s.t] by the trapezoidal rule, into x[first], x[first + 1],
+/// x[first + 2]: any sample with t, uv, z_norm and w_norm2 (LoopSample, ChainSample).
+template <class State, class Sample>
+void accumulate(State& x, std::size_t first, const Sample& prev, const Sample& s) noexcept {
+  const double dt = s.t - prev.t;
+  x[first] += 0.5 * dt * (prev.uv + s.uv);
+  x[first + 1] += 0.5 * dt * (prev.z_norm * prev.z_norm + s.z_norm * s.z_norm);
+  x[first + 2] += 0.5 * dt * (prev.w_norm2 + s.w_norm2);
+}
+
+/// The integrals of accumulate() over a run's step ends, in x[first..first + 2] of a state `x` (the
+/// rest of x untouched): add() each step end's sample in turn.
+template <class Sample, class State>
+class StepIntegrals {
+ public:
+  StepIntegrals(State x, std::size_t first) : x_(std::move(x)), first_(first) {}
+  void add(const Sample& s) {
+    if (have_prev_) accumulate(x_, first_, prev_, s);
+    prev_ = s;
+    have_prev_ = true;
+  }
+  const State& state() const { return x_; }
+
+ private:
+  State x_;
+  std::size_t first_;
+  Sample prev_;
+  bool have_prev_ = false;
+};
+
+/// The controller's results in a sample: s, ξ, u_ξ, u_d and τ (a ControllerOutput into a LoopSample,
+/// a ChainControllerOutput into a ChainSample).
+template <class Sample, class Output>
+void take_controller_output(Sample& o, const Output& co) {
+  o.s = co.s;
+  o.xi = co.xi;
+  o.u_xi = co.u_xi;
+  o.u_d = co.u_d;
+  o.tau = co.tau;
+}
+
+/// The disturbance force at the end-effector site (on the tip's body) and the target marker at p_wo,
+/// for the step to come: the inputs of every plant besides its torques.
+void apply_disturbance_and_target(MujocoScene& P, const Vec2& disturbance, const Vec2& p_wo) noexcept;
 
 /// The inputs of the step from s.t: motor torques `tau`, the disturbance s.d at the end-effector
 /// point, the target marker at s.p_wo.
 void actuate(MujocoModel& P, const LoopSample& s, const Vec2& tau) noexcept;
 
-/// One mj_step of length `dt` and what it raised. take() after the step's sample is recorded.
+/// One mj_step of length `dt` and what it raised; counts the steps in `steps`. take() after the
+/// step's sample is recorded.
 class Stepper {
  public:
-  Stepper(MujocoModel& P, AssumptionMonitor& watcher, MujocoRunInfo& info, SimulationResult& r)
-      : P_(P), watcher_(watcher), info_(info), r_(r) {}
+  Stepper(mjModel* m, mjData* d, AssumptionMonitor& watcher, MujocoWarningReport& info, std::uint64_t& steps)
+      : m_(m), d_(d), watcher_(watcher), info_(info), steps_(steps) {}
   void step(double dt);
   /// MuJoCo's warnings of the last step as events at `t_end` (each kind once) and counts in info;
   /// false, with a mujoco_state_reset failure, when the step reset the state.
   bool take(double t_end);
 
  private:
-  MujocoModel& P_;
+  mjModel* m_;
+  mjData* d_;
   AssumptionMonitor& watcher_;
-  MujocoRunInfo& info_;
-  SimulationResult& r_;
+  MujocoWarningReport& info_;
+  std::uint64_t& steps_;
   std::array<int, mjNWARNING> seen_{};
   double time_before_ = 0;
 };
+
+/// run_continuous() from MuJoCo's current state at t = 0 (the loop itself).
+template <class Loop>
+bool continue_continuous(Loop& loop, const SimulationOptions& o, const std::vector<double>& ends, double h,
+                         const mjModel* m, mjData* d, Stepper& stepper, AssumptionMonitor& watcher,
+                         const std::uint64_t& steps) {
+  const double eps = 1e-12 * std::max(1.0, o.duration);
+  const std::size_t n = output_sample_count(o);
+  std::size_t k = 0;  // next output sample
+  auto sample_time = [&](std::size_t i) { return static_cast<double>(i) / o.output_rate; };
+  double t = 0.0;
+  for (const double b : ends) {
+    while (true) {
+      if (!loop.measure(t)) {
+        watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
+        return false;
+      }
+      loop.accumulate();
+      const bool on_sample = k < n && t >= sample_time(k) - eps;
+      if (t >= b - eps) {
+        // The end of this segment: its sample (if any) is recorded at the start of the next one,
+        // where the target and the disturbance take their new values; at the end of the run, here.
+        if (b == ends.back() && on_sample) {
+          loop.record();
+          ++k;
+        }
+        break;
+      }
+
+      loop.actuate();
+      // The step: to the next sample, breakpoint or observer frame when nearer than h, without
+      // slivers.
+      double stop = std::min(b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b);
+      stop = loop.limit_stop(stop);
+      double next = t + h;
+      if (next >= stop - 1e-6 * h) next = stop;
+      loop.before_step(t, next);
+      stepper.step(next - t);
+
+      if (on_sample) {
+        loop.record();  // with the acceleration of this step, at t
+        ++k;
+      }
+      if (!stepper.take(next)) return false;
+      t = next;
+      mj_forward(m, d);  // contact and kinematics at the new state, for its measurement
+      if (steps >= o.max_steps) {
+        watcher.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// The continuous loop's schedule, whatever the arm: at each step end t, `loop.measure(t)` (the
+/// sample at MuJoCo's state and its torque; false when not finite: a non_finite failure) and
+/// `loop.accumulate()` (the integrals from the previous step end); then `loop.actuate()` (ctrl, the
+/// disturbance, the target) and one mj_step of at most `h`, shortened to land on the next output
+/// sample, the next segment end and `loop.limit_stop(stop)` (the observer's frames), with
+/// `loop.before_step(t, next)` just before it; `loop.record()` records the sample at t once the step
+/// has given its acceleration (d->qacc). Returns false when the run failed (the event is noted).
+///
+/// The run starts from MuJoCo's reset data with `set_initial_state()` (qpos, qvel) at t = 0; the
+/// model's compile warnings are noted first, MuJoCo's warnings of every step counted in `info`, the
+/// steps in `steps`; the model's time step is restored at the end.
+template <class Loop, class SetInitialState>
+bool run_continuous(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher, MujocoWarningReport& info,
+                    std::uint64_t& steps, const SetInitialState& set_initial_state) {
+  for (const std::string& w : P.warnings()) watcher.note(0.0, EventKind::mujoco_warning, w);
+  mjModel* m = P.model();
+  mjData* d = P.data();
+  mj_resetData(m, d);
+  set_initial_state();
+  d->time = 0.0;
+  mj_forward(m, d);
+  const double h = sc.mujoco.timestep;
+  Stepper stepper(m, d, watcher, info, steps);
+  const bool ok = continue_continuous(loop, sc.simulation, segment_ends(sc.plant, sc.simulation.duration), h, m, d,
+                                      stepper, watcher, steps);
+  m->opt.timestep = h;
+  return ok;
+}
 
 /// Sets the result's final time and state (q, q̇ from MuJoCo, the integrals) and info.final_sample:
 /// the last recorded sample after a failure, else `last`.

@@ -6,31 +6,20 @@
 #include <string>
 
 #include "core/format.hpp"
+#include "mujoco/mjcf_parts.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
 
 namespace visforce {
-namespace {
 
-std::string vec3(double x, double y, double z) { return format_exact(x) + " " + format_exact(y) + " " + format_exact(z); }
-
-}  // namespace
+using mujoco_detail::mjcf_vec3;
 
 std::string mjcf_text(const Scenario& sc, double S) {
   const ArmParameters& a = sc.plant.arm;
   const WallParameters& w = sc.plant.wall;
-  const double r = kMujocoTipRadius, d = kMujocoImpedance;
   const double x0 = w.rest_point[0];
-  // Contact parameters on both geoms of the pair, so that MuJoCo's mixing returns them unchanged.
-  const std::string contact = "condim=\"1\" solref=\"" + format_exact(-S) + " 0\" solimp=\"" + format_exact(d) + " " + format_exact(d) +
-                              " 0.001 0.5 2\" margin=\"0\" gap=\"0\"";
-  const Vec2 p_wo = sc.plant.target.position_at(0.0);
-  const char* integrator = sc.mujoco.integrator == MujocoIntegrator::rk4 ? "RK4" : "Euler";
   const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
   // MuJoCo's fovy is the vertical field of view: tan(fovy / 2) = (H / 2) / λ for square pixels.
   const double fovy = 2.0 * std::atan(0.5 * image[1] / sc.plant.camera.focal_length) * 180.0 / std::numbers::pi;
-  const TargetAppearance& look = sc.vision.appearance;
-  const std::string target_rgba = format_exact(look.colour[0]) + " " + format_exact(look.colour[1]) + " " +
-                                  format_exact(look.colour[2]) + " 1";
   const std::string arm_group = " group=\"" + std::to_string(kArmGeomGroup) + "\"";
 
   std::string x;
@@ -42,8 +31,7 @@ std::string mjcf_text(const Scenario& sc, double S) {
   x += "     makes the steady contact force k_ex (x0 - x). Torques: motors tau1, tau2 (gear 1). -->\n";
   x += "<mujoco model=\"visforce_" + sc.name + "\">\n";
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
-  x += "  <option timestep=\"" + format_exact(sc.mujoco.timestep) + "\" integrator=\"" + integrator + "\" gravity=\"" +
-       vec3(0.0, -a.gravity, 0.0) + "\" solver=\"Newton\" iterations=\"100\" tolerance=\"1e-12\"/>\n";
+  x += mujoco_detail::mjcf_option(sc, 0.0, -a.gravity, 0.0);
   x += "  <visual>\n";
   x += "    <global offwidth=\"" + format_exact(image[0]) + "\" offheight=\"" + format_exact(image[1]) + "\"/>\n";
   x += "    <quality offsamples=\"8\"/>\n";
@@ -51,42 +39,35 @@ std::string mjcf_text(const Scenario& sc, double S) {
   x += "  </visual>\n";
   x += "  <worldbody>\n";
   x += "    <!-- straight down, ambient + diffuse = 1: a face normal to Z_w shows its own colour -->\n";
-  x += "    <light name=\"light\" directional=\"true\" pos=\"" + vec3(0.3, 0.3, 2.0) +
+  x += "    <light name=\"light\" directional=\"true\" pos=\"" + mjcf_vec3(0.3, 0.3, 2.0) +
        "\" dir=\"0 0 -1\" ambient=\"0.3 0.3 0.3\" diffuse=\"0.7 0.7 0.7\" specular=\"0 0 0\" castshadow=\"false\"/>\n";
   x += "    <!-- the plain background, 1 mm behind the target plane -->\n";
-  x += "    <geom name=\"background\" type=\"box\" pos=\"" + vec3(0.0, 0.0, -sc.plant.camera.depth - 0.001 - 0.005) +
+  x += "    <geom name=\"background\" type=\"box\" pos=\"" + mjcf_vec3(0.0, 0.0, -sc.plant.camera.depth - 0.001 - 0.005) +
        "\" size=\"5 5 0.005\" rgba=\"0.55 0.6 0.65 1\" contype=\"0\" conaffinity=\"0\"/>\n";
   x += "    <!-- the wall: solid for x < x0, normal +X_w -->\n";
-  x += "    <geom name=\"wall\" type=\"plane\" pos=\"" + vec3(x0 - r, 0.0, 0.0) +
-       "\" zaxis=\"1 0 0\" size=\"0.6 0.6 0.01\" rgba=\"0.6 0.6 0.7 0.5\" contype=\"0\" conaffinity=\"1\" " +
-       contact + "/>\n";
+  x += mujoco_detail::mjcf_wall(x0, S);
   x += "    <body name=\"link1\" pos=\"0 0 0\">\n";
   x += "      <joint name=\"q1\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" armature=\"0\"/>\n";
-  x += "      <inertial pos=\"" + vec3(a.com[0], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[0]) + "\" diaginertia=\"" +
-       vec3(a.inertia[0], a.inertia[0], a.inertia[0]) + "\"/>\n";
-  x += "      <geom name=\"link1\" type=\"capsule\" fromto=\"0 0 0 " + vec3(a.lengths[0], 0.0, 0.0) +
+  x += "      <inertial pos=\"" + mjcf_vec3(a.com[0], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[0]) + "\" diaginertia=\"" +
+       mjcf_vec3(a.inertia[0], a.inertia[0], a.inertia[0]) + "\"/>\n";
+  x += "      <geom name=\"link1\" type=\"capsule\" fromto=\"0 0 0 " + mjcf_vec3(a.lengths[0], 0.0, 0.0) +
        "\" size=\"0.008\" rgba=\"0.3 0.5 0.8 1\" contype=\"0\" conaffinity=\"0\"" + arm_group + "/>\n";
-  x += "      <body name=\"link2\" pos=\"" + vec3(a.lengths[0], 0.0, 0.0) + "\">\n";
+  x += "      <body name=\"link2\" pos=\"" + mjcf_vec3(a.lengths[0], 0.0, 0.0) + "\">\n";
   x += "        <joint name=\"q2\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" armature=\"0\"/>\n";
-  x += "        <inertial pos=\"" + vec3(a.com[1], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[1]) + "\" diaginertia=\"" +
-       vec3(a.inertia[1], a.inertia[1], a.inertia[1]) + "\"/>\n";
-  x += "        <geom name=\"link2\" type=\"capsule\" fromto=\"0 0 0 " + vec3(a.lengths[1], 0.0, 0.0) +
+  x += "        <inertial pos=\"" + mjcf_vec3(a.com[1], 0.0, 0.0) + "\" mass=\"" + format_exact(a.masses[1]) + "\" diaginertia=\"" +
+       mjcf_vec3(a.inertia[1], a.inertia[1], a.inertia[1]) + "\"/>\n";
+  x += "        <geom name=\"link2\" type=\"capsule\" fromto=\"0 0 0 " + mjcf_vec3(a.lengths[1], 0.0, 0.0) +
        "\" size=\"0.008\" rgba=\"0.3 0.8 0.5 1\" contype=\"0\" conaffinity=\"0\"" + arm_group + "/>\n";
   x += "        <!-- the end-effector: camera, force sensor and contact point -->\n";
-  x += "        <site name=\"end_effector\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"0.004\"/>\n";
-  x += "        <geom name=\"tip\" type=\"sphere\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"" + format_exact(r) +
-       "\" rgba=\"0.9 0.6 0.2 1\" contype=\"1\" conaffinity=\"0\" " + contact + arm_group + "/>\n";
+  x += "        <site name=\"end_effector\" pos=\"" + mjcf_vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"0.004\"/>\n";
+  x += mujoco_detail::mjcf_tip("        ", mjcf_vec3(a.lengths[1], 0.0, 0.0), S, arm_group);
   x += "        <!-- looking along -Z_w, x and y of the image along the link's: f of (4) -->\n";
-  x += "        <camera name=\"eye_in_hand\" pos=\"" + vec3(a.lengths[1], 0.0, 0.0) + "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" +
+  x += "        <camera name=\"eye_in_hand\" pos=\"" + mjcf_vec3(a.lengths[1], 0.0, 0.0) + "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" +
        format_exact(fovy) + "\"/>\n";
   x += "      </body>\n";
   x += "    </body>\n";
   x += "    <!-- the target: a disc whose face lies on the target plane, z_wo below the camera; moved each step -->\n";
-  x += "    <body name=\"target\" mocap=\"true\" pos=\"" +
-       vec3(p_wo[0], p_wo[1], -sc.plant.camera.depth - kTargetDiscHalfHeight) + "\">\n";
-  x += "      <geom name=\"target\" type=\"cylinder\" size=\"" + format_exact(look.radius) + " " +
-       format_exact(kTargetDiscHalfHeight) + "\" rgba=\"" + target_rgba + "\" contype=\"0\" conaffinity=\"0\"/>\n";
-  x += "    </body>\n";
+  x += mujoco_detail::mjcf_target(sc);
   x += "  </worldbody>\n";
   x += "  <actuator>\n";
   x += "    <motor name=\"tau1\" joint=\"q1\" gear=\"1\" ctrllimited=\"false\"/>\n";

@@ -1,22 +1,21 @@
 // The scenario's plant as a compiled MuJoCo model.
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
 #include <mujoco/mujoco.h>
 
 #include "core/format.hpp"
+#include "mujoco/model_parts.hpp"
 #include "visforce/mujoco/mujoco_handlers.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
 
 namespace visforce {
 namespace {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using ModelPtr = mujoco_detail::MjModelPtr;
 
 // Compiles MJCF text through MuJoCo's virtual file system: nothing is written to disk.
 ModelPtr compile(const std::string& xml) {
@@ -46,39 +45,39 @@ ModelPtr compile(const std::string& xml) {
 
 mjModel* compile_mjcf(const std::string& xml) { return compile(xml).release(); }
 
-namespace {
-
-int id_of(const mjModel* m, int type, const char* name) {
+int mujoco_detail::id_of(const mjModel* m, int type, const char* name) {
   const int id = mj_name2id(m, type, name);
   if (id < 0) throw std::runtime_error(std::string("MuJoCo model: no element named ") + name);
   return id;
 }
 
-}  // namespace
+using mujoco_detail::id_of;
 
-void MujocoModel::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
-void MujocoModel::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+void MujocoScene::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void MujocoScene::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
-MujocoModel::MujocoModel(const Scenario& sc) : x0_(sc.plant.wall.rest_point[0]) {
-  if (sc.plant.wall.stiffness[1] != 0.0) {
-    throw std::invalid_argument("wall.stiffness[1] = " + format_short(sc.plant.wall.stiffness[1]) +
+MujocoScene::MujocoScene(const WallParameters& wall) : x0_(wall.rest_point[0]) {
+  if (wall.stiffness[1] != 0.0) {
+    throw std::invalid_argument("wall.stiffness[1] = " + format_short(wall.stiffness[1]) +
                                 ": must be 0 for the MuJoCo model (its frictionless contact has no tangential "
                                 "stiffness k_ey)");
   }
+}
+
+void MujocoScene::build(const std::function<std::string(double)>& mjcf, double k_ex, const std::string& tip_body) {
   const mujoco_detail::HandlerScope handlers;
   take_mujoco_warnings();
   // Â depends only on the arm (and qpos0), not on S: compile once to read it, then with S.
-  const double k_ex = sc.plant.wall.stiffness[0];
   {
-    ModelPtr probe = compile(mjcf_text(sc, k_ex));
-    A_ = probe->body_invweight0[2 * id_of(probe.get(), mjOBJ_BODY, "link2")];
+    ModelPtr probe = compile(mjcf(k_ex));
+    A_ = probe->body_invweight0[2 * id_of(probe.get(), mjOBJ_BODY, tip_body.c_str())];
   }
   S_ = k_ex * (1.0 - kMujocoImpedance) * A_;
-  xml_ = mjcf_text(sc, S_);
+  xml_ = mjcf(S_);
   m_.reset(compile(xml_).release());
   d_.reset(mj_makeData(m_.get()));
   if (!d_) throw std::runtime_error("MuJoCo: cannot allocate the plant's data");
-  tip_body_ = id_of(m_.get(), mjOBJ_BODY, "link2");
+  tip_body_ = id_of(m_.get(), mjOBJ_BODY, tip_body.c_str());
   tip_geom_ = id_of(m_.get(), mjOBJ_GEOM, "tip");
   wall_geom_ = id_of(m_.get(), mjOBJ_GEOM, "wall");
   site_ = id_of(m_.get(), mjOBJ_SITE, "end_effector");
@@ -86,28 +85,33 @@ MujocoModel::MujocoModel(const Scenario& sc) : x0_(sc.plant.wall.rest_point[0]) 
   load_warnings_ = take_mujoco_warnings();
 }
 
-void MujocoModel::set_state(const Vec2& q, const Vec2& dq) {
-  d_->qpos[0] = q[0];
-  d_->qpos[1] = q[1];
-  d_->qvel[0] = dq[0];
-  d_->qvel[1] = dq[1];
+MujocoModel::MujocoModel(const Scenario& sc) : MujocoScene(sc.plant.wall) {
+  build([&sc](double S) { return mjcf_text(sc, S); }, sc.plant.wall.stiffness[0], "link2");
 }
 
-Vec2 MujocoModel::q() const { return Vec2(d_->qpos[0], d_->qpos[1]); }
-Vec2 MujocoModel::dq() const { return Vec2(d_->qvel[0], d_->qvel[1]); }
+void MujocoModel::set_state(const Vec2& q, const Vec2& dq) {
+  mjData* d = data();
+  d->qpos[0] = q[0];
+  d->qpos[1] = q[1];
+  d->qvel[0] = dq[0];
+  d->qvel[1] = dq[1];
+}
+
+Vec2 MujocoModel::q() const { return Vec2(data()->qpos[0], data()->qpos[1]); }
+Vec2 MujocoModel::dq() const { return Vec2(data()->qvel[0], data()->qvel[1]); }
 
 Vec2 MujocoModel::end_effector() const {
-  const mjtNum* p = d_->site_xpos + 3 * site_;
+  const mjtNum* p = data()->site_xpos + 3 * end_effector_site();
   return Vec2(p[0], p[1]);
 }
 
 double MujocoModel::end_effector_angle() const {
   // site_xmat is the row-major rotation of the site frame: R(θ) in its top-left block.
-  const mjtNum* R = d_->site_xmat + 9 * site_;
+  const mjtNum* R = data()->site_xmat + 9 * end_effector_site();
   return std::atan2(R[3], R[0]);
 }
 
-Vec2 MujocoModel::contact_force() const {
+Vec2 MujocoScene::contact_force() const {
   Vec2 F = Vec2::Zero();
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];
@@ -127,7 +131,7 @@ Vec2 MujocoModel::contact_force() const {
   return F;
 }
 
-bool MujocoModel::has_contact() const {
+bool MujocoScene::has_contact() const {
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];
     if ((c.geom1 == tip_geom_ && c.geom2 == wall_geom_) || (c.geom2 == tip_geom_ && c.geom1 == wall_geom_)) return true;
@@ -137,7 +141,7 @@ bool MujocoModel::has_contact() const {
 
 Mat2 MujocoModel::mass_matrix() const {
   mjtNum M[4];
-  mj_fullM(m_.get(), M, d_->qM);
+  mj_fullM(model(), M, data()->qM);
   Mat2 out;
   out << M[0], M[1], M[2], M[3];
   return out;
@@ -145,7 +149,7 @@ Mat2 MujocoModel::mass_matrix() const {
 
 Mat2 MujocoModel::jacobian() const {
   mjtNum jacp[6];
-  mj_jacSite(m_.get(), d_.get(), jacp, nullptr, site_);
+  mj_jacSite(model(), data(), jacp, nullptr, end_effector_site());
   Mat2 J;
   J << jacp[0], jacp[1], jacp[2], jacp[3];
   return J;

@@ -124,7 +124,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   LoopSample s, prev;
   LoopState integrals{};
   bool have_prev = false, failed = false;
-  Stepper stepper(P, watcher, info, r);
+  Stepper stepper(P.model(), P.data(), watcher, info, r.steps);
   if (ticker.sampled().observer()) r.observer.emplace();
   const auto record = [&](const LoopSample& sample) {
     watcher.watch(sample);
@@ -148,7 +148,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
         failed = true;
         break;
       }
-      if (have_prev) accumulate(integrals, prev, s);
+      if (have_prev) accumulate(integrals, kSupplyIntegral, prev, s);
       prev = s;
       have_prev = true;
       const bool on_sample = k < n && t >= sample_time(k) - eps;

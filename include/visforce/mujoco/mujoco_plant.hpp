@@ -3,6 +3,7 @@
 // model, and the closed loop with the same PassivityController (19), (26) as the analytic plant.
 // MuJoCo's own types stay out of this header: they are opaque pointers here.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,16 +45,12 @@ std::string mjcf_text(const Scenario& scenario, double solref_stiffness);
 /// owns the model (mj_deleteModel). Throws std::runtime_error with MuJoCo's message when it fails.
 mjModel_* compile_mjcf(const std::string& xml);
 
-/// The scenario's plant as a compiled MuJoCo model and its data. The contact's S is set from the
-/// compiled model, S = k_ex (1 − d) Â with Â = body_invweight0 of the tip's body, so that the steady
-/// contact force is k_ex · penetration. Warnings MuJoCo raises while loading are kept (warnings()).
-class MujocoModel {
+/// What every plant's compiled model holds, whatever the arm: MuJoCo's model and data, the MJCF text,
+/// the contact's S = k_ex (1 − d) Â with Â = body_invweight0 of the tip's body (so that the steady
+/// contact force is k_ex · penetration), the tip, the wall, the end-effector site and the target's
+/// mocap body, and the warnings MuJoCo raised while compiling.
+class MujocoScene {
  public:
-  /// Throws std::invalid_argument when the wall has a tangential stiffness (k_ey ≠ 0), which a
-  /// frictionless contact cannot give, and std::runtime_error with MuJoCo's message when the model
-  /// does not compile.
-  explicit MujocoModel(const Scenario& scenario);
-
   mjModel_* model() { return m_.get(); }
   const mjModel_* model() const { return m_.get(); }
   mjData_* data() { return d_.get(); }
@@ -71,23 +68,23 @@ class MujocoModel {
   int end_effector_site() const { return site_; }
   int target_mocap() const { return mocap_; }
 
-  /// Sets qpos = q, qvel = q̇ (does not run MuJoCo's pipeline).
-  void set_state(const Vec2& q, const Vec2& dq);
-  Vec2 q() const;
-  Vec2 dq() const;
-  /// End-effector site position (x, y) in Σ_w [m] and θ from its orientation, after mj_forward.
-  Vec2 end_effector() const;
-  double end_effector_angle() const;
   /// The force the wall exerts on the tip in Σ_w [N], from mj_contactForce; zero without contact.
   Vec2 contact_force() const;
   /// Whether MuJoCo reports a tip–wall contact.
   bool has_contact() const;
-  /// M(q) from mj_fullM and J_p from mj_jacSite at the state of the last mj_forward.
-  Mat2 mass_matrix() const;
-  Mat2 jacobian() const;
 
   /// Warnings MuJoCo raised while compiling the model.
   const std::vector<std::string>& warnings() const { return load_warnings_; }
+
+ protected:
+  /// Compiles `mjcf(S)` twice, with MuJoCo's handlers: once with S = k_ex to read Â from the body
+  /// `tip_body` (Â depends on the arm and qpos0 alone), then with the S that gives the spring k_ex.
+  /// The model needs the geoms tip and wall, the site end_effector and the mocap body target.
+  void build(const std::function<std::string(double)>& mjcf, double k_ex, const std::string& tip_body);
+
+  /// Throws std::invalid_argument when the wall has a tangential stiffness (k_ey ≠ 0), which a
+  /// frictionless contact cannot give.
+  explicit MujocoScene(const WallParameters& wall);
 
  private:
   struct ModelDeleter {
@@ -104,6 +101,26 @@ class MujocoModel {
   std::vector<std::string> load_warnings_;
 };
 
+/// The scenario's plant as a compiled MuJoCo model and its data.
+class MujocoModel : public MujocoScene {
+ public:
+  /// Throws std::invalid_argument when the wall has a tangential stiffness (k_ey ≠ 0), which a
+  /// frictionless contact cannot give, and std::runtime_error with MuJoCo's message when the model
+  /// does not compile.
+  explicit MujocoModel(const Scenario& scenario);
+
+  /// Sets qpos = q, qvel = q̇ (does not run MuJoCo's pipeline).
+  void set_state(const Vec2& q, const Vec2& dq);
+  Vec2 q() const;
+  Vec2 dq() const;
+  /// End-effector site position (x, y) in Σ_w [m] and θ from its orientation, after mj_forward.
+  Vec2 end_effector() const;
+  double end_effector_angle() const;
+  /// M(q) from mj_fullM and J_p from mj_jacSite at the state of the last mj_forward.
+  Mat2 mass_matrix() const;
+  Mat2 jacobian() const;
+};
+
 /// The MJCF of the scenario's plant with the contact stiffness set from the compiled model.
 std::string export_mjcf(const Scenario& scenario);
 
@@ -113,11 +130,15 @@ std::string export_mjcf(const Scenario& scenario);
 /// error becomes a std::runtime_error; the host program's handlers are restored afterwards.
 std::vector<std::string> take_mujoco_warnings();
 
-/// What a MuJoCo run adds to a SimulationResult.
-struct MujocoRunInfo {
+/// What MuJoCo raised during a run, on any arm.
+struct MujocoWarningReport {
   std::map<std::string, std::uint64_t> warnings;  ///< MuJoCo warning → how many steps raised it
   bool state_reset = false;  ///< mj_step reset the state after a bad position, velocity or acceleration
-  LoopSample final_sample;   ///< every quantity at final_time, from MuJoCo
+};
+
+/// What a MuJoCo run adds to a SimulationResult.
+struct MujocoRunInfo : MujocoWarningReport {
+  LoopSample final_sample;  ///< every quantity at final_time, from MuJoCo
 };
 
 /// Simulates the scenario on the MuJoCo plant: one controller update per MuJoCo step (the torque
