@@ -11,6 +11,16 @@
      against gravity at 9.81 m/s^2 takes (about 7.9, 2.6 and 0.37 N m). Loaded as base base_link, tip link3, tool
      tool, camera camera_optical. -->
 <robot name="three_link_planar">
+  <!-- MuJoCo (2.2.2) compiles this file too; the <mujoco> element is its URDF extension (urdfdom
+       ignores it), as in models/panda.urdf (docs/models.md): fusestatic="false" keeps the fixed links
+       (tool, camera_optical) as bodies of their own, so that their frames can be read;
+       inertiafromgeom="false" takes the inertials below; balanceinertia="false" refuses a tensor that
+       breaks A + B >= C rather than change it. The MuJoCo plant of a URDF arm sets the same itself
+       (docs/mujoco-plant.md, "URDF arms"). -->
+  <mujoco>
+    <compiler fusestatic="false" inertiafromgeom="false" balanceinertia="false"/>
+  </mujoco>
+
   <link name="base_link"/>
 
   <joint name="q1" type="revolute">

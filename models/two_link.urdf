@@ -8,6 +8,16 @@
      RobotDescription::gravity in Σ_w, (0, -9.81, 0) for the paper's vertical plane.
      Loaded as base base_link, tip link2, tool tool, camera camera_optical. -->
 <robot name="two_link">
+  <!-- MuJoCo (2.2.2) compiles this file too; the <mujoco> element is its URDF extension (urdfdom
+       ignores it), as in models/panda.urdf (docs/models.md): fusestatic="false" keeps the fixed links
+       (tool, camera_optical) as bodies of their own, so that their frames can be read;
+       inertiafromgeom="false" takes the inertials below; balanceinertia="false" refuses a tensor that
+       breaks A + B >= C rather than change it. The MuJoCo plant of a URDF arm sets the same itself
+       (docs/mujoco-plant.md, "URDF arms"). -->
+  <mujoco>
+    <compiler fusestatic="false" inertiafromgeom="false" balanceinertia="false"/>
+  </mujoco>
+
   <link name="base_link"/>
 
   <!-- q1: about Z_w at the origin (TwoLinkArm: p_wc = l1 (c1, s1) + l2 (c12, s12)). Continuous: the

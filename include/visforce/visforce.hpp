@@ -72,6 +72,7 @@
 #if VISFORCE_HAS_MUJOCO
 #include "visforce/mujoco/mujoco_plant.hpp"  // MJCF export, MuJoCo closed loop
 #include "visforce/mujoco/mujoco_handlers.hpp"  // MuJoCo's handlers, scoped
+#include "visforce/mujoco/mujoco_chain_plant.hpp"  // the MuJoCo plant of a URDF arm (VISFORCE_HAS_URDF)
 #endif
 
 // vision: the rendered camera (MuJoCo's renderer, OpenCV's detector; both private); built with

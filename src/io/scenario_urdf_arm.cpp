@@ -109,11 +109,10 @@ void read_urdf_initial(Section& s, Scenario& sc) {
 
 void check_urdf_arm_loop(Section& top, const Scenario& sc) {
   if (!sc.urdf_arm) return;
-  const std::string why = ": not with arm.urdf yet (a URDF arm runs the paper's continuous loop on the analytic plant)";
-  if (sc.plant_kind != SimulationPlant::analytic) {
-    top.problems().push_back(std::string("simulation.plant = ") + to_string(sc.plant_kind) + why);
+  // Either plant runs a URDF arm (the MuJoCo one compiles the same URDF); the sampled loop does not yet.
+  if (top.has("sensing")) {
+    top.problems().push_back("sensing: not with arm.urdf yet (a URDF arm runs the paper's continuous loop)");
   }
-  if (top.has("sensing")) top.problems().push_back("sensing" + why);
 }
 
 }  // namespace visforce::scenario_io

@@ -18,13 +18,17 @@
 #include "visforce/chain/chain_scenario.hpp"
 #include "visforce/io/chain_output.hpp"
 #endif
+#if VISFORCE_HAS_MUJOCO
+#include "visforce/mujoco/mujoco_chain_plant.hpp"  // its content needs VISFORCE_HAS_URDF too
+#endif
 
 namespace visforce {
 
 namespace {
 
 #if VISFORCE_HAS_URDF
-// A URDF arm: the paper's continuous loop on the chain, the analytic plant (the reader refuses the rest).
+// A URDF arm: the paper's continuous loop on the chain, on the analytic plant or MuJoCo's (which also
+// runs the analytic one, for summary.json's comparison); the reader refuses `sensing`.
 RunResult run_urdf_arm(const Scenario& sc) {
   const UrdfArm& u = *sc.urdf_arm;
   const PlanarChain arm(RobotModel::from_urdf(u.robot));
@@ -34,6 +38,15 @@ RunResult run_urdf_arm(const Scenario& sc) {
   const ChainPlantParameters pp{sc.plant.camera, sc.plant.wall, sc.plant.target, sc.plant.disturbance};
   const ChainClosedLoop loop(arm, pp, ChainController(arm, cp), ChainOutputWeights{u.eps_xi, sc.weights.eps_s});
   RunResult out;
+#if VISFORCE_HAS_MUJOCO
+  if (sc.plant_kind == SimulationPlant::mujoco) {
+    MujocoChainRun run = run_on_mujoco(sc, loop);
+    out.chain = std::move(run.result);
+    out.analytic_chain = std::move(run.analytic);
+    out.summary = std::move(run.summary);
+    return out;
+  }
+#endif
   out.chain = simulate(loop, loop.initial_state(u.q0, u.dq0), sc.simulation);
   out.summary = chain_run_summary(sc, loop, *out.chain);
   return out;
@@ -56,7 +69,10 @@ std::uint64_t RunResult::steps() const { return simulation.steps; }
 
 RunResult run_scenario(const Scenario& sc) {
 #if VISFORCE_HAS_URDF
-  if (sc.urdf_arm) return run_urdf_arm(sc);
+  if (sc.urdf_arm) {
+    require_built_layers(sc);
+    return run_urdf_arm(sc);
+  }
 #endif
   RunResult out;
   const bool rendered = sc.vision.source == CameraSource::rendered;

@@ -24,7 +24,7 @@ DEPS = {
     "chain": ["core", "robot", "sim"],
     "analysis": ["core", "sim"],
     "io": ["core", "sim", "robot", "chain"],
-    "mujoco": ["core", "sim", "io"],
+    "mujoco": ["core", "sim", "io", "robot", "chain"],
     "vision": ["core", "sim", "io", "mujoco"],
     "run": ["core", "sim", "io", "robot", "chain", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run"],

@@ -66,6 +66,28 @@ TEST_F(CliUrdfArm, TheThreeLinkScenarioRunsAndWritesItsFiles) {
   EXPECT_LT(std::abs(s["final"]["s"][1].get<double>()), 1e-6);
 }
 
+TEST_F(CliUrdfArm, TheThreeLinkScenarioRunsOnMujocoAndWritesItsFiles) {
+  if (!VISFORCE_HAS_MUJOCO) GTEST_SKIP() << "the MuJoCo plant needs the mujoco layer (VISFORCE_WITH_MUJOCO)";
+  const CliResult r = run({"run", scenario_path("three_link_planar"), "--set", "simulation.plant=mujoco", "--out", "mj"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = read_table(work() / "mj" / "trajectory.csv");
+  EXPECT_EQ(t.header.size(), 34u);
+  ASSERT_EQ(t.rows.size(), 10001u);
+  for (const auto& row : t.rows) ASSERT_EQ(row.size(), t.header.size());
+  const Json s = Json::parse(read_text(work() / "mj" / "summary.json"));
+  EXPECT_EQ(s.value("status", ""), "ok");
+  EXPECT_EQ(s.value("plant", ""), "mujoco");
+  EXPECT_EQ(s["resolved_scenario"]["simulation"].value("plant", ""), "mujoco");
+  EXPECT_EQ(s["arm"].value("dof", 0), 3);
+  EXPECT_EQ(s["final"]["q"].size(), 3u);
+  EXPECT_EQ(s["mujoco"].value("state_reset", true), false);
+  EXPECT_EQ(s["comparison_with_analytic"].value("analytic_status", ""), "ok");
+  EXPECT_EQ(s["comparison_with_analytic"].value("samples_compared", 0), 10001);
+  // The run ends at the equilibrium: s = 0 (s1 in N, s2 in px; 1e-10 measured).
+  EXPECT_LT(std::abs(s["final"]["s"][0].get<double>()), 1e-6);
+  EXPECT_LT(std::abs(s["final"]["s"][1].get<double>()), 1e-6);
+}
+
 TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajectory) {
   // paper_stability with its arm named by the URDF of the same arm (its lengths and masses are the file's).
   std::string text = read_text(scenario_path("paper_stability"));

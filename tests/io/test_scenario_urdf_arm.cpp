@@ -86,14 +86,15 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
        "not with arm.urdf"},
       {"  desired_force: 18.0\n", "  desired_force: 18.0\n  target_velocity: estimated\n", "controller.target_velocity",
        "not with arm.urdf yet"},
-      {"  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\n", "simulation.plant = mujoco",
-       "not with arm.urdf yet"},
       {"simulation:", "sensing: {control_rate: 1000}\nsimulation:", "sensing", "not with arm.urdf yet"},
   };
   for (const auto& c : cases) {
     const auto problems = problems_of(mutate(t, c.find, c.replace));
     EXPECT_TRUE(has_problem(problems, c.key, c.rule)) << c.key << " / " << c.rule << ":\n" << joined(problems);
   }
+  // Either plant runs a URDF arm: MuJoCo's compiles the same URDF (docs/mujoco-plant.md).
+  EXPECT_EQ(load_scenario_text(mutate(t, "  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\n")).plant_kind,
+            SimulationPlant::mujoco);
   // A non-planar arm: the Panda's second joint turns about Y_w.
   std::string panda = mutate(t, "three_link_planar.urdf\n  base", "panda.urdf\n  base");
   panda = mutate(mutate(panda, "base: base_link", "base: panda_link0"), "tip: link3", "tip: panda_link8");

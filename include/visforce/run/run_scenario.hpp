@@ -22,6 +22,8 @@ struct RunResult {
 #if VISFORCE_HAS_URDF
   /// A URDF arm's run (arm.urdf): its samples, events and status; `simulation` is then empty.
   std::optional<ChainSimulationResult> chain;
+  /// A URDF arm's MuJoCo run: the analytic plant's run of the same scenario, which the summary compares.
+  std::optional<ChainSimulationResult> analytic_chain;
 #endif
 
   /// The run's events, status, output samples and integrator steps, whichever loop ran.

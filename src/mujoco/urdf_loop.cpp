@@ -1,0 +1,155 @@
+// The closed loop on the MuJoCo model of a URDF arm, with the chain's ChainController: the two-link
+// MuJoCo loop's schedule (mujoco/loop_parts.hpp) around the chain's measurement.
+#include <algorithm>
+#include <cmath>
+
+#include <mujoco/mujoco.h>
+
+#include "mujoco/loop_parts.hpp"
+#include "visforce/core/camera.hpp"
+#include "visforce/core/storage.hpp"
+#include "visforce/mujoco/mujoco_chain_plant.hpp"
+#include "visforce/mujoco/mujoco_handlers.hpp"
+#include "visforce/sim/monitor.hpp"
+
+namespace visforce {
+namespace {
+
+using RowJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The continuous loop's hooks on a URDF arm (run_continuous). Every quantity of the sample is
+// MuJoCo's: q, q̇, the tool's and the camera frame's poses and Jacobians, M(q), the contact force;
+// the image (4) from the camera frame's pose in MuJoCo, as ChainClosedLoop forms it from the chain's.
+class ChainContinuous {
+ public:
+  ChainContinuous(const Scenario& sc, MujocoChainModel& P, const ChainController& controller, AssumptionMonitor& watcher,
+                  ChainSimulationResult& r)
+      : sc_(sc),
+        P_(P),
+        controller_(controller),
+        camera_(sc.plant.camera),
+        watcher_(watcher),
+        r_(r),
+        n_(P.dof()),
+        out_(controller.make_output()),
+        jac_tool_(3, n_),
+        jac_cam_(3, n_),
+        J_y_(2, n_),
+        M_(n_, n_),
+        JtKs_(n_),
+        integrals_(ChainState(static_cast<std::size_t>(2 * n_ + 3), 0.0), static_cast<std::size_t>(2 * n_)) {}
+
+  bool measure(double t) {
+    const mjModel* m = P_.model();
+    const mjData* d = P_.data();
+    ChainSample& o = s_;
+    o.t = t;
+    o.q = Eigen::Map<const Eigen::VectorXd>(d->qpos, n_);
+    o.dq = Eigen::Map<const Eigen::VectorXd>(d->qvel, n_);
+    o.ddq.setZero(n_);  // MuJoCo's acceleration of the step from t, set once the step is taken
+    const mjtNum* p_tool = d->site_xpos + 3 * P_.end_effector_site();
+    const mjtNum* p_cam = d->xpos + 3 * P_.camera_body();
+    // xmat is row-major: the camera frame's x axis in Σ_w is its first column, (R00, R10).
+    const mjtNum* R = d->xmat + 9 * P_.camera_body();
+    const double cos_theta = R[0], sin_theta = R[3];
+    o.p_tool = Vec2(p_tool[0], p_tool[1]);
+    o.p_cam = Vec2(p_cam[0], p_cam[1]);
+    o.theta = std::atan2(sin_theta, cos_theta);
+    mj_jacSite(m, d, jac_tool_.data(), nullptr, P_.end_effector_site());
+    mj_jacBody(m, d, jac_cam_.data(), nullptr, P_.camera_body());
+    // J_y = [e_xᵀ J_tool; e_yᵀ J_cam] (chain/planar_chain.hpp).
+    J_y_.row(0) = jac_tool_.row(0);
+    J_y_.row(1) = jac_cam_.row(1);
+    o.p_wo = sc_.plant.target.position_at(t);
+    o.dp_wo = sc_.plant.target.velocity_at(t);
+    o.d = sc_.plant.disturbance.at(t);
+    o.F = P_.contact_force();
+    // As on the two-link plant: MuJoCo's contact, or the tool on or behind the surface.
+    o.in_contact = P_.has_contact() || P_.wall_surface() - o.p_tool[0] >= -1e-12;
+    const Vec2 r = o.p_wo - o.p_cam;
+    const double k = camera_.scale();
+    o.f << k * (cos_theta * r[0] + sin_theta * r[1]), k * (-sin_theta * r[0] + cos_theta * r[1]);
+    o.c << cos_theta * o.f[0] - sin_theta * o.f[1], sin_theta * o.f[0] + cos_theta * o.f[1];
+    o.in_image = camera_.in_image(o.f);
+
+    controller_.update(ChainMeasurement{t, o.q, o.dq, o.F, o.f}, out_);
+    mujoco_detail::take_controller_output(o, out_);
+
+    // Storage, supply and the L2 quantities with MuJoCo's M and J_y and the controller's gains, as the
+    // two-link MuJoCo loop forms them.
+    const Vec2& K_Fc = controller_.parameters().K_Fc;
+    mj_fullM(m, M_.data(), d->qM);
+    o.V = storage_function(M_, o.xi, o.s, K_Fc, sc_.plant.wall.stiffness[0], camera_.scale());
+    JtKs_.noalias() = J_y_.transpose() * K_Fc.cwiseProduct(o.s);
+    o.uv = supply_rate_from<Eigen::VectorXd>(JtKs_, o.xi, o.u_xi, o.u_d);
+    o.z_norm = std::sqrt(controlled_output_squared_norm(sc_.urdf_arm->eps_xi, sc_.weights.eps_s, o.xi, o.s));
+    o.w_norm2 = disturbance_vector(o.d, o.dp_wo).squaredNorm();
+    o.manipulability = std::sqrt(std::max(0.0, (J_y_ * J_y_.transpose()).determinant()));
+    return o.q.allFinite() && o.dq.allFinite() && o.tau.allFinite() && o.s.allFinite() && o.xi.allFinite() &&
+           std::isfinite(o.V) && std::isfinite(o.uv) && std::isfinite(o.z_norm);
+  }
+  void accumulate() { integrals_.add(s_); }
+  void actuate() {
+    mjData* d = P_.data();
+    for (int i = 0; i < n_; ++i) d->ctrl[i] = s_.tau[i];
+    mujoco_detail::apply_disturbance_and_target(P_, s_.d, s_.p_wo);
+  }
+  static double limit_stop(double stop) { return stop; }
+  static void before_step(double, double) {}
+  void record() {
+    s_.ddq = Eigen::Map<const Eigen::VectorXd>(P_.data()->qacc, n_);
+    watcher_.watch(s_.t, s_.manipulability, "sqrt det(J_y J_y^T)", s_.in_contact, s_.p_tool[0], s_.in_image, s_.f);
+    r_.samples.push_back(s_);
+  }
+
+  const ChainSample& last() const { return s_; }
+  const ChainState& integrals() const { return integrals_.state(); }
+
+ private:
+  const Scenario& sc_;
+  MujocoChainModel& P_;
+  const ChainController& controller_;
+  const Camera camera_;
+  AssumptionMonitor& watcher_;
+  ChainSimulationResult& r_;
+  const int n_;
+  ChainControllerOutput out_;
+  RowJacobian jac_tool_, jac_cam_;
+  Eigen::Matrix<double, 2, Eigen::Dynamic> J_y_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_;
+  Eigen::VectorXd JtKs_;
+  ChainSample s_;
+  mujoco_detail::StepIntegrals<ChainSample, ChainState> integrals_;
+};
+
+}  // namespace
+
+ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, const ChainController& controller,
+                                      MujocoChainRunInfo* info_out) {
+  const mujoco_detail::HandlerScope handlers;
+  take_mujoco_warnings();
+  check(sc.simulation);
+  const UrdfArm& u = *sc.urdf_arm;
+  ChainSimulationResult r;
+  MujocoChainRunInfo info;
+  const SimulationOptions& o = sc.simulation;
+  AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r.events, r.status);
+  r.samples.reserve(output_sample_count(o));
+  ChainContinuous loop(sc, P, controller, watcher, r);
+  const bool ok = mujoco_detail::run_continuous(loop, P, sc, watcher, info, r.steps, [&] { P.set_state(u.q0, u.dq0); });
+  // The final state: q, q̇ from MuJoCo and the integrals, at the last recorded sample after a failure.
+  info.final_sample = !ok && !r.samples.empty() ? r.samples.back() : loop.last();
+  const ChainSample& f = info.final_sample;
+  r.final_time = f.t;
+  r.final_state = loop.integrals();
+  const int n = P.dof();
+  for (int i = 0; i < n; ++i) {
+    r.final_state[static_cast<std::size_t>(i)] = f.q[i];
+    r.final_state[static_cast<std::size_t>(n + i)] = f.dq[i];
+  }
+  r.rhs_evaluations = r.steps;  // one controller update and one MuJoCo step each
+  if (info_out) *info_out = std::move(info);
+  return r;
+}
+
+}  // namespace visforce

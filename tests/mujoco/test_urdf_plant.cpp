@@ -1,0 +1,207 @@
+// The MuJoCo plant of a URDF arm (mujoco/mujoco_chain_plant.hpp): on models/two_link.urdf it is the
+// two-link MuJoCo plant; on the three-link scenario it agrees with the analytic chain as the two-link
+// plant agrees with the analytic arm; what the model holds and what it refuses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <unistd.h>
+
+#include <mujoco/mujoco.h>
+
+#include "visforce/config.hpp"
+#include "visforce/io/scenario_file.hpp"
+#include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/run/run_scenario.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/mujoco/mujoco_chain_plant.hpp"
+#endif
+
+#if VISFORCE_HAS_URDF
+namespace {
+
+using namespace visforce;
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+const std::string kSource = VISFORCE_SOURCE_DIR;
+
+// paper_stability on models/two_link.urdf: the same arm (the URDF's numbers are ArmParameters'
+// defaults, and the scenario's gravity is their 0), as a URDF arm.
+std::string stability_on_urdf(const std::string& urdf) {
+  return replaced(read_text(kSource + "/scenarios/paper_stability.yaml"), "arm:\n  lengths: [0.3, 0.3]\n  masses: [1.0, 1.0]\n",
+                  "arm:\n  urdf: " + urdf +
+                      "\n  base: base_link\n  tip: link2\n  tool: tool\n  camera: camera_optical\n  gravity: 0\n");
+}
+
+TEST(UrdfMujocoModel, IsTheTwoLinkPlantsModelOnTheTwoLinkUrdf) {
+  const Scenario two = load_scenario_file(kSource + "/scenarios/paper_stability.yaml", {"simulation.plant=mujoco"});
+  const Scenario urdf = load_scenario_text(stability_on_urdf(kSource + "/models/two_link.urdf"), {"simulation.plant=mujoco"});
+  const MujocoModel a(two);
+  const MujocoChainModel b(urdf);
+  EXPECT_TRUE(b.warnings().empty());
+  ASSERT_EQ(b.dof(), 2);
+  // The tip is on link2 (the body the tool is fixed to) at (l2, 0, 0): the same Â, hence the same S.
+  EXPECT_EQ(mj_id2name(b.model(), mjOBJ_BODY, b.tip_body()), std::string("link2"));
+  EXPECT_EQ(b.inverse_weight(), a.inverse_weight());
+  EXPECT_EQ(b.solref_stiffness(), a.solref_stiffness());
+  const mjModel* m = b.model();
+  EXPECT_EQ(m->site_pos[3 * b.end_effector_site()], 0.3);
+  for (int j = 0; j < m->njnt; ++j) {
+    EXPECT_EQ(m->jnt_limited[j], 0) << "joint limits are not part of the chain's model";
+    EXPECT_EQ(m->dof_damping[j], 0);
+    EXPECT_EQ(m->dof_armature[j], 0);
+    EXPECT_EQ(m->dof_frictionloss[j], 0);
+  }
+  // Only the tip and the wall collide.
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (g == b.tip_geom() || g == b.wall_geom()) continue;
+    EXPECT_EQ(m->geom_contype[g] | m->geom_conaffinity[g], 0) << mj_id2name(m, mjOBJ_GEOM, g);
+  }
+  EXPECT_EQ(m->opt.timestep, urdf.mujoco.timestep);
+  EXPECT_EQ(m->opt.gravity[1], 0.0);
+}
+
+TEST(UrdfMujocoModel, TakesGravityFromTheDescriptionAndTheToolFromTheUrdf) {
+  const Scenario sc = load_scenario_file(kSource + "/scenarios/three_link_planar.yaml", {"simulation.plant=mujoco"});
+  const MujocoChainModel P(sc);
+  const mjModel* m = P.model();
+  EXPECT_EQ(m->opt.gravity[0], 0.0);
+  EXPECT_EQ(m->opt.gravity[1], -9.81);
+  EXPECT_EQ(m->opt.gravity[2], 0.0);
+  EXPECT_EQ(mj_id2name(m, mjOBJ_BODY, P.tip_body()), std::string("link3"));
+  EXPECT_EQ(m->site_pos[3 * P.end_effector_site()], 0.15);
+  // link2's inertia, 0.8 · 0.25² / 12, to the last digit (MuJoCo's own saved MJCF keeps 6).
+  const int link2 = mj_name2id(m, mjOBJ_BODY, "link2");
+  EXPECT_EQ(m->body_inertia[3 * link2 + 2], 0.004166666666666667);
+  ASSERT_EQ(m->nu, 3);
+}
+
+TEST(UrdfMujocoModel, RefusesDampingAndFrictionInTheUrdf) {
+  const fs::path dir = fs::temp_directory_path() / ("visforce_urdf_plant_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string urdf = read_text(kSource + "/models/three_link_planar.urdf");
+  const std::string yaml = read_text(kSource + "/scenarios/three_link_planar.yaml");
+  for (const auto& [dynamics, word] : {std::pair{"<dynamics damping=\"0.3\"/>", "damping"},
+                                       std::pair{"<dynamics friction=\"0.2\"/>", "friction"}}) {
+    SCOPED_TRACE(word);
+    std::ofstream(dir / "arm.urdf") << replaced(urdf, "<limit lower=\"-2.6180\" upper=\"2.6180\" velocity=\"3.0\" effort=\"15.0\"/>",
+                                                std::string("<limit lower=\"-2.6180\" upper=\"2.6180\" velocity=\"3.0\" effort=\"15.0\"/>") +
+                                                    dynamics);
+    const Scenario sc = load_scenario_text(replaced(yaml, "../models/three_link_planar.urdf", (dir / "arm.urdf").string()),
+                                           {"simulation.plant=mujoco"});
+    try {
+      MujocoChainModel P(sc);
+      ADD_FAILURE() << "accepted " << dynamics;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("joint 'q2' has " + std::string(word)), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// The same model, the same schedule, the same law: the URDF plant's run of paper_stability is the
+// two-link MuJoCo plant's. What differs is how the controller computes the law (ChainController on
+// KDL against PassivityController's closed form) and how the two loops form V and uᵀν, all at
+// rounding level, ~1e-15 per step; the closed loop is stable, so those do not grow beyond ~1e-12
+// over the 1e5 steps (measured: docs/mujoco-plant.md). The bounds are 1e-9: a thousand times the
+// rounding and far below any modelling difference (the contact's softness alone moves q by 0.07 rad).
+TEST(UrdfMujocoPlant, TwoLinkUrdfRunsTheTwoLinkPlantsRun) {
+  const Scenario two = load_scenario_file(kSource + "/scenarios/paper_stability.yaml", {"simulation.plant=mujoco"});
+  const Scenario urdf = load_scenario_text(stability_on_urdf(kSource + "/models/two_link.urdf"), {"simulation.plant=mujoco"});
+  const SimulationResult a = simulate_mujoco(two);
+  const RunResult b = run_scenario(urdf);
+  ASSERT_TRUE(b.chain);
+  const ChainSimulationResult& r = *b.chain;
+  ASSERT_EQ(r.status, RunStatus::ok);
+  ASSERT_EQ(a.samples.size(), r.samples.size());
+  EXPECT_EQ(a.steps, r.steps);
+  EXPECT_EQ(r.events.size(), a.events.size());
+  double dq = 0, ddq = 0, dF = 0, ds1 = 0, ds2 = 0, dtau = 0, dV = 0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const LoopSample& x = a.samples[k];
+    const ChainSample& y = r.samples[k];
+    dq = std::max(dq, (x.q - Vec2(y.q[0], y.q[1])).cwiseAbs().maxCoeff());
+    ddq = std::max(ddq, (x.dq - Vec2(y.dq[0], y.dq[1])).cwiseAbs().maxCoeff());
+    dF = std::max(dF, (x.F - y.F).cwiseAbs().maxCoeff());
+    ds1 = std::max(ds1, std::abs(x.s[0] - y.s[0]));
+    ds2 = std::max(ds2, std::abs(x.s[1] - y.s[1]));
+    dtau = std::max(dtau, (x.tau - Vec2(y.tau[0], y.tau[1])).cwiseAbs().maxCoeff());
+    dV = std::max(dV, std::abs(x.V - y.V));
+  }
+  RecordProperty("max_abs_dq", std::to_string(dq));
+  std::printf("two-link URDF vs two-link MuJoCo: |dq| %.3g |ddq| %.3g |dF| %.3g |ds| (%.3g, %.3g) |dtau| %.3g |dV| %.3g\n",
+              dq, ddq, dF, ds1, ds2, dtau, dV);
+  EXPECT_LT(dq, 1e-9);
+  EXPECT_LT(ddq, 1e-9);
+  EXPECT_LT(dF, 1e-9);
+  EXPECT_LT(ds1, 1e-9);
+  EXPECT_LT(ds2, 1e-9);
+  EXPECT_LT(std::abs(a.final_state[kSupplyIntegral] - r.final_state[4]), 1e-9);
+  EXPECT_LT(std::abs(a.final_state[kZEnergy] - r.final_state[5]), 1e-9 * a.final_state[kZEnergy]);
+}
+
+// The three-link scenario on both plants. MuJoCo's contact is a soft constraint (its force is the
+// spring k_ex · pen only at rest) and the controller is held over each 1e-4 s step, the two causes
+// docs/mujoco-plant.md measures for the two-link plant (max |Δq| 0.069 rad, |Δs| (1.6 N, 33 px) on
+// paper_stability). This scenario's transient is as violent (|q̇| up to 83 rad/s), and this version
+// measures max |Δq| = 0.050 rad, |Δs| = (0.77 N, 22 px), ‖Δp_tool‖ = 0.011 m; the bounds are about
+// twice that. Both converge: s → 0 (to 1e-10 measured, bound 1e-6) and F_x → F_d = 18 N. The final
+// q differ (0.013 rad measured): the arm is redundant and ξ → 0 stops its self-motion wherever the
+// transient left it, so the final q is bounded like any other sample, not at the equilibrium's
+// precision.
+TEST(UrdfMujocoPlant, ThreeLinkAgreesWithTheAnalyticChainAndConverges) {
+  const Scenario sc = load_scenario_file(kSource + "/scenarios/three_link_planar.yaml", {"simulation.plant=mujoco"});
+  const RunResult run = run_scenario(sc);
+  ASSERT_TRUE(run.chain);
+  ASSERT_TRUE(run.analytic_chain);
+  const ChainSimulationResult& r = *run.chain;
+  EXPECT_EQ(r.status, RunStatus::ok);
+  EXPECT_TRUE(r.events.empty());
+  ASSERT_EQ(r.samples.size(), 10001u);
+  const PlantDifference d = compare_runs(r, *run.analytic_chain);
+  std::printf("three-link MuJoCo vs analytic: |dq| %.3g |ds| (%.3g, %.3g) |dp_tool| %.3g final |dq| %.3g\n", d.max_abs_dq,
+              d.max_abs_ds[0], d.max_abs_ds[1], d.max_abs_dp_wc, d.final_abs_dq);
+  EXPECT_LT(d.max_abs_dq, 0.1);
+  EXPECT_LT(d.max_abs_ds[0], 1.6);
+  EXPECT_LT(d.max_abs_ds[1], 45.0);
+  EXPECT_LT(d.max_abs_dp_wc, 0.025);
+  EXPECT_LT(d.final_abs_dq, 0.03);
+  const ChainSample& f = r.samples.back();
+  EXPECT_LT(f.s.cwiseAbs().maxCoeff(), 1e-6);
+  // F_x = F_d to the precision of s1 = F_x − F_d + ... at rest: the steady contact force is k_ex · pen.
+  EXPECT_NEAR(f.F[0], sc.controller.desired_force, 1e-6);
+  EXPECT_LT(f.xi.cwiseAbs().maxCoeff(), 1e-6);
+  // summary.json: the comparison and MuJoCo's final values.
+  const auto& s = run.summary;
+  EXPECT_EQ(s.at("plant"), "mujoco");
+  EXPECT_EQ(s.at("comparison_with_analytic").at("samples_compared"), 10001);
+  EXPECT_EQ(s.at("comparison_with_analytic").at("max_abs_dq").get<double>(), d.max_abs_dq);
+  EXPECT_EQ(s.at("final").at("q").size(), 3u);
+  EXPECT_EQ(s.at("final").at("q").at(2).get<double>(), f.q[2]);
+  EXPECT_EQ(s.at("mujoco").at("state_reset"), false);
+}
+
+}  // namespace
+#endif
