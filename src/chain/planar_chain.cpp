@@ -56,7 +56,7 @@ void check_planar(const RobotModel& model) {
 PlanarChain::PlanarChain(RobotModel model) : model_(std::move(model)), n_(model_.dof()) { check_planar(model_); }
 
 PlanarChainData PlanarChain::make_data() const {
-  PlanarChainData d{model_.make_data()};
+  PlanarChainData d(model_.make_data());
   d.J_tool.setZero(2, n_);
   d.J_cam.setZero(2, n_);
   d.J_y.setZero(2, n_);

@@ -55,7 +55,9 @@ TEST(ChainDissipation, TwoLinkUrdfIsTheClosedFormsInequality) {
       ASSERT_EQ(g2.has_value(), gn.has_value()) << "q = " << q.transpose();
       // Two eigen-solvers (fixed 4 × 4 and dynamic) on the same matrix: relative 1e-9 of γ, far
       // below any difference of the matrices' terms, which the lines above bound at 1e-12.
-      if (g2) EXPECT_NEAR(*gn, *g2, 1e-9 * *g2) << "q = " << q.transpose();
+      if (g2) {
+        EXPECT_NEAR(*gn, *g2, 1e-9 * *g2) << "q = " << q.transpose();
+      }
     }
   }
 }

@@ -3,6 +3,8 @@
 // through the paper's planar task: the tool's X_w (the wall's normal, the force of (8)), the camera's
 // position and image rotation in the X_w-Y_w plane (the image (4), the virtual image (7)) and the task
 // Jacobian J_y that replaces J_p in (16)-(26) (docs/planar-chain.md).
+#include <utility>
+
 #include <Eigen/Core>
 #include <Eigen/Cholesky>
 
@@ -14,6 +16,8 @@ namespace visforce {
 /// Everything the planar task needs of the arm at one state, and the arm's own workspace. Made by
 /// PlanarChain::make_data(); filling it never allocates.
 struct PlanarChainData {
+  explicit PlanarChainData(RobotData data) : robot(std::move(data)) {}
+
   RobotData robot;
   Vec2 p_tool;      ///< the tool's origin in the X_w-Y_w plane [m]
   Vec2 p_cam;       ///< the camera's origin in the plane [m]
