@@ -64,7 +64,7 @@ PlanarChainData PlanarChain::make_data() const {
   d.M.setZero(n_, n_);
   d.g.setZero(n_);
   d.Cv.setZero(n_);
-  d.llt = Eigen::LLT<Eigen::MatrixXd>(n_);
+  d.llt.compute(Eigen::MatrixXd::Identity(n_, n_));  // sized for n, status set
   d.ddq.setZero(n_);
   return d;
 }

@@ -16,7 +16,9 @@ namespace visforce {
 /// Everything the planar task needs of the arm at one state, and the arm's own workspace. Made by
 /// PlanarChain::make_data(); filling it never allocates.
 struct PlanarChainData {
-  explicit PlanarChainData(RobotData data) : robot(std::move(data)) {}
+  // The factor is computed once here: an LLT never computed holds an indeterminate status, which
+  // moving the data would read.
+  explicit PlanarChainData(RobotData data) : robot(std::move(data)), llt(Eigen::MatrixXd::Identity(1, 1)) {}
 
   RobotData robot;
   Vec2 p_tool;      ///< the tool's origin in the X_w-Y_w plane [m]
