@@ -63,9 +63,7 @@ void ChainClosedLoop::core(double t, const ChainState& x, ChainLoopWorkspace& w)
   w.d = p_.disturbance.at(t);
   // The wall (8) pushes on the tool; the camera (4) sees the target from its own origin.
   w.F = wall_.force(a.p_tool);
-  const Vec2 r = w.p_wo - a.p_cam;
-  const double k = camera_.scale();
-  w.f << k * (a.cos_theta * r[0] + a.sin_theta * r[1]), k * (-a.sin_theta * r[0] + a.cos_theta * r[1]);
+  w.f = camera_.image(rotation(a.cos_theta, a.sin_theta), a.p_cam, w.p_wo);
   controller_.update(ChainMeasurement{t, w.q, w.dq, w.F, w.f}, w.controller);
   // (3): every generalised force on the joints; the wall and the disturbance act at the tool.
   w.tau_total = w.controller.tau;
@@ -95,7 +93,7 @@ void ChainClosedLoop::evaluate(double t, const ChainState& x, ChainLoopWorkspace
   o.d = w.d;
   o.F = w.F;
   o.f = w.f;
-  o.c << a.cos_theta * w.f[0] - a.sin_theta * w.f[1], a.sin_theta * w.f[0] + a.cos_theta * w.f[1];
+  o.c = Camera::virtual_image(rotation(a.cos_theta, a.sin_theta), w.f);
   o.s = co.s;
   o.in_contact = wall_.in_contact(a.p_tool);
   o.in_image = camera_.in_image(w.f);

@@ -18,8 +18,10 @@ Camera::Camera(const CameraParameters& p) : p_(p) {
   scale_ = p.focal_length / p.depth;
 }
 
-Vec2 Camera::image(double theta, const Vec2& p_wc, const Vec2& p_wo) const {
-  return scale_ * (rotation(theta).transpose() * (p_wo - p_wc));
+Vec2 Camera::image(double theta, const Vec2& p_wc, const Vec2& p_wo) const { return image(rotation(theta), p_wc, p_wo); }
+
+Vec2 Camera::image(const Mat2& R, const Vec2& p_wc, const Vec2& p_wo) const {
+  return scale_ * (R.transpose() * (p_wo - p_wc));
 }
 
 Vec2 Camera::image_rate(double theta, double dtheta, const Vec2& f, const Vec2& dp_wc,
@@ -30,7 +32,7 @@ Vec2 Camera::image_rate(double theta, double dtheta, const Vec2& f, const Vec2& 
   return -scale_ * (Rt * dp_wc) - RtdR * f + scale_ * (Rt * dp_wo);
 }
 
-Vec2 Camera::virtual_image(double theta, const Vec2& f) { return rotation(theta) * f; }
+Vec2 Camera::virtual_image(double theta, const Vec2& f) { return virtual_image(rotation(theta), f); }
 
 bool Camera::in_image(const Vec2& f) const {
   if (!p_.image_size) return true;

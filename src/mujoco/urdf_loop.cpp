@@ -66,10 +66,9 @@ class ChainContinuous {
     o.F = P_.contact_force();
     // As on the two-link plant: MuJoCo's contact, or the tool on or behind the surface.
     o.in_contact = P_.has_contact() || P_.wall_surface() - o.p_tool[0] >= -1e-12;
-    const Vec2 r = o.p_wo - o.p_cam;
-    const double k = camera_.scale();
-    o.f << k * (cos_theta * r[0] + sin_theta * r[1]), k * (-sin_theta * r[0] + cos_theta * r[1]);
-    o.c << cos_theta * o.f[0] - sin_theta * o.f[1], sin_theta * o.f[0] + cos_theta * o.f[1];
+    const Mat2 R_image = rotation(cos_theta, sin_theta);
+    o.f = camera_.image(R_image, o.p_cam, o.p_wo);
+    o.c = Camera::virtual_image(R_image, o.f);
     o.in_image = camera_.in_image(o.f);
 
     controller_.update(ChainMeasurement{t, o.q, o.dq, o.F, o.f}, out_);

@@ -28,10 +28,13 @@ class Camera {
 
   /// Image f = (λ/z_wo) Rᵀ(θ)(p_wo − p_wc) of (4) [px].
   Vec2 image(double theta, const Vec2& p_wc, const Vec2& p_wo) const;
+  /// The same with R(θ) given (rotation(cos θ, sin θ)).
+  Vec2 image(const Mat2& R, const Vec2& p_wc, const Vec2& p_wo) const;
   /// ḟ of (6): −(λ/z_wo) Rᵀ J_p q̇ − RᵀṘ f + (λ/z_wo) Rᵀ ṗ_wo [px/s], where J_p q̇ = ṗ_wc.
   Vec2 image_rate(double theta, double dtheta, const Vec2& f, const Vec2& dp_wc, const Vec2& dp_wo) const;
   /// Virtual image c = R(θ) f of (7) [px].
   static Vec2 virtual_image(double theta, const Vec2& f);
+  static Vec2 virtual_image(const Mat2& R, const Vec2& f) { return R * f; }
   /// Whether f lies inside the image (always true without an image size).
   bool in_image(const Vec2& f) const;
 

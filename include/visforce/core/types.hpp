@@ -10,12 +10,14 @@ using Vec4 = Eigen::Vector4d;
 using Mat2 = Eigen::Matrix2d;
 using Mat4 = Eigen::Matrix4d;
 
-/// R(θ) of (7): rotation of the camera frame in the world frame.
-inline Mat2 rotation(double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
+/// R(θ) of (7) from θ's cosine and sine, as an arm model that has them gives them.
+inline Mat2 rotation(double c, double s) {
   Mat2 R;
   R << c, -s, s, c;
   return R;
 }
+
+/// R(θ) of (7): rotation of the camera frame in the world frame.
+inline Mat2 rotation(double theta) { return rotation(std::cos(theta), std::sin(theta)); }
 
 }  // namespace visforce
