@@ -34,7 +34,8 @@
 #include "visforce/sim/sensing.hpp"            // Sensing: the loop as it runs on hardware
 #include "visforce/sim/vision_options.hpp"     // where the camera's frames come from
 #include "visforce/sim/frame_source.hpp"       // FrameSource: a sampled camera's frames
-#include "visforce/sim/sampled_controller.hpp"  // the controller at its ticks, its sensors
+#include "visforce/sim/sampled_sensors.hpp"     // the sensors at the ticks, whatever the arm
+#include "visforce/sim/sampled_controller.hpp"  // the two-link controller at its ticks
 #include "visforce/sim/sampled_events.hpp"     // the sampled loop's events
 #include "visforce/sim/sampled_simulation.hpp"  // simulate_sampled(): the sampled loop
 
@@ -44,6 +45,8 @@
 #include "visforce/chain/chain_controller.hpp"  // ChainController: (19) with (26) for n joints
 #include "visforce/chain/chain_loop.hpp"        // ChainClosedLoop, ChainSample
 #include "visforce/chain/chain_simulation.hpp"  // simulate() of a ChainClosedLoop
+#include "visforce/chain/chain_sampled_controller.hpp"  // the chain's controller at its ticks
+#include "visforce/chain/chain_sampled_simulation.hpp"  // simulate_sampled() on a chain
 #include "visforce/chain/chain_scenario.hpp"    // make_chain_loop(): a scenario's loop on a URDF arm
 #include "visforce/chain/chain_dissipation.hpp" // Theorem 2's Q, B, P, gamma_min for n joints
 #include "visforce/chain/chain_certificate.hpp" // ChainScan over configurations, box_samples()

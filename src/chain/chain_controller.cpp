@@ -48,6 +48,18 @@ void ChainController::update(const ChainMeasurement& m, ChainControllerOutput& o
   arm_.controller_terms(m.q, m.dq, a);
   // s of (13) with c_y = sin θ f_x + cos θ f_y (7), θ the controller's model's.
   o.s << m.F[0] - p_.desired_force, a.sin_theta * m.f[0] + a.cos_theta * m.f[1] - p_.desired_image;
+  after_error(m, o);
+}
+
+void ChainController::update_from_error(const ChainMeasurement& m, const Vec2& s,
+                                        ChainControllerOutput& o) const noexcept {
+  arm_.controller_terms(m.q, m.dq, o.arm);
+  o.s = s;
+  after_error(m, o);
+}
+
+void ChainController::after_error(const ChainMeasurement& m, ChainControllerOutput& o) const noexcept {
+  PlanarChainData& a = o.arm;
   // ṡ of (16), (18) through J_y: the force moves with the tool's x, the image with the camera's y.
   const double dy_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t)[1] : 0.0;
   const Vec2 dy = a.J_y * m.dq;

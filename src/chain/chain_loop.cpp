@@ -52,7 +52,7 @@ ChainState ChainClosedLoop::initial_state(const Eigen::VectorXd& q0, const Eigen
   return x;
 }
 
-void ChainClosedLoop::core(double t, const ChainState& x, ChainLoopWorkspace& w) const noexcept {
+void ChainClosedLoop::core(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w) const noexcept {
   const int n = arm_.dof();
   w.q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   w.dq = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
@@ -66,7 +66,7 @@ void ChainClosedLoop::core(double t, const ChainState& x, ChainLoopWorkspace& w)
   w.f = camera_.image(rotation(a.cos_theta, a.sin_theta), a.p_cam, w.p_wo);
   controller_.update(ChainMeasurement{t, w.q, w.dq, w.F, w.f}, w.controller);
   // (3): every generalised force on the joints; the wall and the disturbance act at the tool.
-  w.tau_total = w.controller.tau;
+  w.tau_total = held ? *held : w.controller.tau;
   w.tau_total.noalias() += a.J_tool.transpose() * (w.F + w.d);
   arm_.forward_dynamics(w.q, w.dq, w.tau_total, a);
   // The supply (24) with the plant's J_y: the controller's J_yᵀK_Fc s is its model's.
@@ -74,7 +74,17 @@ void ChainClosedLoop::core(double t, const ChainState& x, ChainLoopWorkspace& w)
 }
 
 void ChainClosedLoop::evaluate(double t, const ChainState& x, ChainLoopWorkspace& w, ChainSample& o) const noexcept {
-  core(t, x, w);
+  fill(t, x, nullptr, w, o);
+}
+
+void ChainClosedLoop::evaluate(double t, const ChainState& x, const Eigen::VectorXd& tau, ChainLoopWorkspace& w,
+                               ChainSample& o) const noexcept {
+  fill(t, x, &tau, w, o);
+}
+
+void ChainClosedLoop::fill(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w,
+                           ChainSample& o) const noexcept {
+  core(t, x, held, w);
   const PlanarChainData& a = w.plant;
   const ChainControllerOutput& co = w.controller;
   o.t = t;
@@ -84,7 +94,7 @@ void ChainClosedLoop::evaluate(double t, const ChainState& x, ChainLoopWorkspace
   o.xi = co.xi;
   o.u_xi = co.u_xi;
   o.u_d = co.u_d;
-  o.tau = co.tau;
+  o.tau = held ? *held : co.tau;
   o.p_tool = a.p_tool;
   o.p_cam = a.p_cam;
   o.theta = std::atan2(a.sin_theta, a.cos_theta);
@@ -108,8 +118,18 @@ void ChainClosedLoop::evaluate(double t, const ChainState& x, ChainLoopWorkspace
 }
 
 void ChainClosedLoop::rhs(const ChainState& x, ChainState& dxdt, double t, ChainLoopWorkspace& w) const noexcept {
+  derivative(x, dxdt, t, nullptr, w);
+}
+
+void ChainClosedLoop::rhs(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd& tau,
+                          ChainLoopWorkspace& w) const noexcept {
+  derivative(x, dxdt, t, &tau, w);
+}
+
+void ChainClosedLoop::derivative(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd* held,
+                                 ChainLoopWorkspace& w) const noexcept {
   ++evaluations_;
-  core(t, x, w);
+  core(t, x, held, w);
   const int n = arm_.dof();
   const ChainControllerOutput& co = w.controller;
   for (int i = 0; i < n; ++i) {

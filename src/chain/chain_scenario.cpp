@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "visforce/chain/chain_sampled_simulation.hpp"
+
 namespace visforce {
 
 ChainClosedLoop make_chain_loop(const Scenario& sc, const PlanarChain& arm, std::optional<TargetVelocity> target_velocity) {
@@ -35,6 +37,13 @@ ChainClosedLoop make_chain_loop(const Scenario& sc, std::optional<TargetVelocity
 ChainState chain_initial_state(const Scenario& sc, const ChainClosedLoop& loop) {
   if (sc.urdf_arm) return loop.initial_state(sc.urdf_arm->q0, sc.urdf_arm->dq0);
   return loop.initial_state(Eigen::VectorXd(sc.q0), Eigen::VectorXd(sc.dq0));
+}
+
+ChainSimulationResult simulate(const Scenario& sc, const ChainClosedLoop& loop) {
+  const ChainState x0 = chain_initial_state(sc, loop);
+  if (!sc.sensing) return simulate(loop, x0, sc.simulation);
+  const Eigen::VectorXd limit = sc.urdf_arm ? sc.urdf_arm->torque_limit : Eigen::VectorXd(sc.sensing->torque_limit);
+  return simulate_sampled(loop, x0, sc.simulation, *sc.sensing, limit);
 }
 
 }  // namespace visforce

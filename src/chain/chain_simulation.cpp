@@ -1,5 +1,6 @@
 #include "visforce/chain/chain_simulation.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -38,7 +39,7 @@ class ChainRecorder {
     if (!integrate::all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     ChainSample s;
     loop_.evaluate(t, x, w_, s);
-    if (!finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
+    if (!sample_finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
     monitor_.watch(t, s.manipulability, "sqrt det(J_y J_y^T)", s.in_contact, s.p_tool[0], s.in_image, s.f);
     r_.samples.push_back(std::move(s));
     last_ = x;
@@ -52,11 +53,6 @@ class ChainRecorder {
   }
 
  private:
-  static bool finite(const ChainSample& s) {
-    return s.q.allFinite() && s.dq.allFinite() && s.ddq.allFinite() && s.tau.allFinite() && s.s.allFinite() &&
-           s.xi.allFinite() && std::isfinite(s.V) && std::isfinite(s.uv) && std::isfinite(s.z_norm);
-  }
-
   const ChainClosedLoop& loop_;
   ChainLoopWorkspace& w_;
   const SimulationOptions& o_;
@@ -69,13 +65,22 @@ class ChainRecorder {
 
 }  // namespace
 
-ChainSimulationResult simulate(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o) {
-  check(o);
+void check_initial_state(const ChainClosedLoop& loop, const ChainState& x0) {
   const std::size_t size = static_cast<std::size_t>(2 * loop.dof() + 3);
   if (x0.size() != size) {
     throw std::invalid_argument("the initial state has " + std::to_string(x0.size()) + " entries: the loop's has " +
                                 std::to_string(size) + " (q, dq and the three integrals)");
   }
+}
+
+bool sample_finite(const ChainSample& s) {
+  return s.q.allFinite() && s.dq.allFinite() && s.ddq.allFinite() && s.tau.allFinite() && s.s.allFinite() &&
+         s.xi.allFinite() && std::isfinite(s.V) && std::isfinite(s.uv) && std::isfinite(s.z_norm);
+}
+
+ChainSimulationResult simulate(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o) {
+  check(o);
+  check_initial_state(loop, x0);
   ChainSimulationResult r;
   ChainLoopWorkspace w = loop.make_workspace();
   ChainRecorder rec(loop, w, o, r);

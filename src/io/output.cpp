@@ -200,6 +200,23 @@ void write_trajectory_csv(const std::filesystem::path& path, const SimulationRes
   });
 }
 
+nlohmann::ordered_json io_detail::sensing_summary(const Scenario& sc, const SensingReport& sr) {
+  using J = nlohmann::ordered_json;
+  J sensing = {{"ticks", sr.ticks},
+               {"frames_captured", sr.frames_captured},
+               {"frames_lost", sr.frames_lost},
+               {"frames_used", sr.frames_used},
+               {"max_frame_age", sr.max_frame_age},
+               {"saturated_ticks", sr.saturated_ticks}};
+  if (sc.plant_kind == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
+  // Only the rendered camera's detector loses a target: the model camera's summaries stay as they were.
+  if (sc.vision.source == CameraSource::rendered) {
+    sensing["frames_target_lost"] = sr.frames_target_lost;
+    sensing["first_target_lost"] = sr.first_target_lost >= 0 ? J(sr.first_target_lost) : J();
+  }
+  return sensing;
+}
+
 nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, const SimulationResult& r) {
   using J = nlohmann::ordered_json;
   J j;
@@ -224,22 +241,7 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
       j, {r.samples.empty(), max_dq, max_tau, "min_abs_det_J", min_det, min_Fx,
           r.samples.empty() ? fin.V : r.samples.front().V, fin.V, max_rise, r.final_state[kSupplyIntegral],
           r.final_state[kZEnergy], r.final_state[kWEnergy], r.samples.size(), r.steps, r.rhs_evaluations});
-  if (r.sensing) {
-    const SensingReport& sr = *r.sensing;
-    J sensing = {{"ticks", sr.ticks},
-                 {"frames_captured", sr.frames_captured},
-                 {"frames_lost", sr.frames_lost},
-                 {"frames_used", sr.frames_used},
-                 {"max_frame_age", sr.max_frame_age},
-                 {"saturated_ticks", sr.saturated_ticks}};
-    if (sc.plant_kind == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
-    // Only the rendered camera's detector loses a target: the model camera's summaries stay as they were.
-    if (sc.vision.source == CameraSource::rendered) {
-      sensing["frames_target_lost"] = sr.frames_target_lost;
-      sensing["first_target_lost"] = sr.first_target_lost >= 0 ? J(sr.first_target_lost) : J();
-    }
-    j["sensing"] = sensing;
-  }
+  if (r.sensing) j["sensing"] = io_detail::sensing_summary(sc, *r.sensing);
   if (r.observer) j["observer"] = observer_summary(*r.observer);
   J events = J::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});

@@ -6,6 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+namespace visforce {
+struct Scenario;
+struct SensingReport;
+}  // namespace visforce
+
 namespace visforce::io_detail {
 
 struct RunFigures {
@@ -37,5 +42,8 @@ inline void put_run_figures(nlohmann::ordered_json& j, const RunFigures& f) {
   j["steps"] = f.steps;
   j["rhs_evaluations"] = f.rhs_evaluations;
 }
+
+/// summary.json's `sensing`: the sampled loop's counts (output.cpp).
+nlohmann::ordered_json sensing_summary(const Scenario& scenario, const SensingReport& report);
 
 }  // namespace visforce::io_detail

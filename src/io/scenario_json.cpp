@@ -152,6 +152,11 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                     {"torque_limit", {limit(s.torque_limit[0]), limit(s.torque_limit[1])}},
                     {"seed", s.seed},
                     {"divergence_rate", s.divergence_rate}};
+    if (urdf) {
+      J per_joint = J::array();
+      for (Eigen::Index i = 0; i < urdf->torque_limit.size(); ++i) per_joint.push_back(limit(urdf->torque_limit[i]));
+      j["sensing"]["torque_limit"] = per_joint;
+    }
   }
   return j;
 }

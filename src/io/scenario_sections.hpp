@@ -17,14 +17,18 @@ void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
                    const std::optional<std::filesystem::path>& directory);
 /// initial.q and dq of a URDF arm: q(0) where √det(J_y J_yᵀ) >= analysis.singular_det.
 void read_urdf_initial(Section& s, Scenario& sc);
-/// What a URDF arm does not run on yet: the MuJoCo plant and `sensing` (after both are read).
+/// What a URDF arm does not run on yet: `sensing` on the MuJoCo plant, the rendered camera (after
+/// simulation, camera and sensing are read).
 void check_urdf_arm_loop(Section& top, const Scenario& sc);
+/// sensing.torque_limit of a URDF arm: one limit per joint (.inf: none), or `urdf`, the URDF's
+/// effort limits (none where the URDF gives none); absent, no limit.
+void read_urdf_torque_limit(Section& s, Scenario& sc);
 /// analysis.region's joints and samples: a URDF arm's box of configurations certify samples (its
 /// q1, q2 and n are refused); refused without arm.urdf.
 void read_urdf_region(Section& s, Scenario& sc);
 /// A key with one entry per joint of the URDF arm (its dof).
 std::optional<Eigen::VectorXd> joint_list(Section& s, const std::string& key, const UrdfArm& arm, bool required,
-                                          std::initializer_list<Rule> rules = {});
+                                          std::initializer_list<Rule> rules = {}, bool allow_infinity = false);
 /// camera, with the rendered camera's keys (source, distortion, assumed_distortion).
 void read_camera(Section& top, CameraParameters& c, VisionOptions& v);
 void read_wall(Section& top, WallParameters& w);      // wall

@@ -31,7 +31,7 @@ void read_sensing(Section& top, Scenario& sc) {
             {{"control_rate", "Hz", "the controller ticks at t_k = k / control_rate and holds its torque"},
              {"camera", kNoUnit, "the camera's frames"},
              {"force_sensor", kNoUnit, "the force sensor's readings"},
-             {"torque_limit", "N m", "each |tau_i| clipped to it"},
+             {"torque_limit", "N m", "each |tau_i| clipped to it; with arm.urdf one per joint, or urdf: its effort limits"},
              {"seed", kNoUnit, "every noise draw and dropout comes from it"},
              {"divergence_rate", "rad/s", "a joint rate above it stops the run (event diverged, status failed)"}},
             false);
@@ -73,7 +73,11 @@ void read_sensing(Section& top, Scenario& sc) {
   fs.cutoff = f.number("cutoff", fs.cutoff);
   f.finish();
   s.rule("torque_limit", "must be > 0 (.inf: no limit)");
-  if (auto v = s.pair("torque_limit", Default::text("[.inf, .inf]: no limit"), {}, true)) o.torque_limit = vec(*v);
+  if (sc.urdf_arm) {
+    read_urdf_torque_limit(s, sc);
+  } else if (auto v = s.pair("torque_limit", Default::text("[.inf, .inf]: no limit"), {}, true)) {
+    o.torque_limit = vec(*v);
+  }
   const Default seed_default(static_cast<double>(o.seed));
   s.note("seed", "whole number in [0, 2^53]", seed_default);
   // 2^53: every whole number up to it is a double, so the seed reads back as written.

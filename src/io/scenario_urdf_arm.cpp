@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <limits>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -88,8 +90,9 @@ void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
 }
 
 std::optional<Eigen::VectorXd> joint_list(Section& s, const std::string& key, const UrdfArm& arm, bool required,
-                                          std::initializer_list<Rule> rules) {
-  const auto v = s.list(key, static_cast<std::size_t>(arm.dof), Default::text("one per joint of arm.urdf"), rules);
+                                          std::initializer_list<Rule> rules, bool allow_infinity) {
+  const auto v = s.list(key, static_cast<std::size_t>(arm.dof), Default::text("one per joint of arm.urdf"), rules,
+                        allow_infinity);
   if (!v && required && !s.has(key)) s.missing(key, "required: one entry per joint of arm.urdf");
   if (!v) return std::nullopt;
   return Eigen::Map<const Eigen::VectorXd>(v->data(), static_cast<Eigen::Index>(v->size()));
@@ -118,10 +121,33 @@ void read_urdf_initial(Section& s, Scenario& sc) {
 
 void check_urdf_arm_loop(Section& top, const Scenario& sc) {
   if (!sc.urdf_arm) return;
-  // Either plant runs a URDF arm (the MuJoCo one compiles the same URDF); the sampled loop does not yet.
-  if (top.has("sensing")) {
-    top.problems().push_back("sensing: not with arm.urdf yet (a URDF arm runs the paper's continuous loop)");
+  // Either plant runs a URDF arm's continuous loop (the MuJoCo one compiles the same URDF); the
+  // sampled loop runs on the analytic plant, with the model's image.
+  if (sc.sensing && sc.plant_kind == SimulationPlant::mujoco) {
+    top.problems().push_back(
+        "simulation.plant = mujoco: not with sensing and arm.urdf yet (a URDF arm's sampled loop runs on the "
+        "analytic plant)");
   }
+  if (sc.vision.source == CameraSource::rendered) {
+    top.problems().push_back("camera.source = rendered: not with arm.urdf yet (the model's image, camera.source: model)");
+  }
+}
+
+void read_urdf_torque_limit(Section& s, Scenario& sc) {
+  UrdfArm& u = *sc.urdf_arm;
+  u.torque_limit = Eigen::VectorXd::Constant(u.dof, std::numeric_limits<double>::infinity());
+  if (s.has("torque_limit") && s.get("torque_limit").IsScalar() && s.get("torque_limit").Scalar() == "urdf") {
+    (void)s.string("torque_limit", Default::text("no limit"));
+#if VISFORCE_HAS_URDF
+    const std::vector<JointLimits>& limits = RobotModel::from_urdf(u.robot).limits();
+    for (int i = 0; i < u.dof; ++i) {
+      const double e = limits[static_cast<std::size_t>(i)].effort;
+      if (e > 0) u.torque_limit[i] = e;
+    }
+#endif
+    return;
+  }
+  if (auto v = joint_list(s, "torque_limit", u, false, {kPositive}, true)) u.torque_limit = *v;
 }
 
 void read_urdf_region(Section& s, Scenario& sc) {

@@ -228,8 +228,8 @@ std::optional<std::array<double, 2>> Section::read_pair(const std::string& key, 
 }
 
 std::optional<std::vector<double>> Section::list(const std::string& key, std::size_t n, const Default& d,
-                                                 std::initializer_list<Rule> rules) {
-  note(key, "list of " + std::to_string(n) + " numbers", d);
+                                                 std::initializer_list<Rule> rules, bool allow_infinity) {
+  note(key, "list of " + std::to_string(n) + (allow_infinity ? " numbers (.inf allowed)" : " numbers"), d);
   note_rules(key, rules);
   const YAML::Node node = get(key);
   if (!node.IsDefined() || node.IsNull()) return std::nullopt;
@@ -240,7 +240,7 @@ std::optional<std::vector<double>> Section::list(const std::string& key, std::si
   std::vector<double> out(n);
   bool ok = true;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto v = to_number(node[i], key_path(key) + "[" + std::to_string(i) + "]");
+    const auto v = to_number(node[i], key_path(key) + "[" + std::to_string(i) + "]", allow_infinity);
     if (v) out[i] = *v; else ok = false;
   }
   if (!ok) return std::nullopt;

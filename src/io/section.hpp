@@ -125,9 +125,10 @@ class Section {
   std::optional<std::array<double, 2>> pair(const std::string& key, const Default& d,
                                             std::initializer_list<Rule> rules = {}, bool allow_infinity = false);
   std::optional<std::array<double, 2>> required_pair(const std::string& key, std::initializer_list<Rule> rules = {});
-  /// A list of exactly `n` finite numbers at `key`; nullopt when absent, or (with a problem) when not.
+  /// A list of exactly `n` finite numbers at `key` (with `allow_infinity`, .inf too); nullopt when
+  /// absent, or (with a problem) when not.
   std::optional<std::vector<double>> list(const std::string& key, std::size_t n, const Default& d,
-                                          std::initializer_list<Rule> rules = {});
+                                          std::initializer_list<Rule> rules = {}, bool allow_infinity = false);
   std::optional<std::string> string(const std::string& key, const Default& d);
 
   /// The enumerator named at `key`; `fallback` when absent; nullopt (with a problem) when the

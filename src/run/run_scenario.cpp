@@ -28,7 +28,7 @@ namespace {
 
 #if VISFORCE_HAS_URDF
 // A URDF arm: the paper's continuous loop on the chain, on the analytic plant or MuJoCo's (which also
-// runs the analytic one, for summary.json's comparison); the reader refuses `sensing`.
+// runs the analytic one, for summary.json's comparison); the sampled loop on the analytic plant.
 RunResult run_urdf_arm(const Scenario& sc) {
   const ChainClosedLoop loop = make_chain_loop(sc);
   RunResult out;
@@ -41,7 +41,7 @@ RunResult run_urdf_arm(const Scenario& sc) {
     return out;
   }
 #endif
-  out.chain = simulate(loop, chain_initial_state(sc, loop), sc.simulation);
+  out.chain = simulate(sc, loop);
   out.summary = chain_run_summary(sc, loop, *out.chain);
   return out;
 }

@@ -10,22 +10,23 @@ namespace visforce {
 namespace {
 
 // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
-std::string pair_text(const Vec2& v) {
+std::string vector_text(const Eigen::Ref<const Eigen::VectorXd>& v) {
   std::string out = "(";
-  out += format_short(v[0]);
-  out += ", ";
-  out += format_short(v[1]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += format_short(v[i]);
+  }
   out += ")";
   return out;
 }
 
 }  // namespace
 
-void SampledEventWatch::watch(const TickResult& k) {
+void SampledEventWatch::watch(const TickTiming& k, const Eigen::Ref<const Eigen::VectorXd>& tau) {
   if (k.saturated && !saturated_) {
     saturated_ = true;
     monitor_.note(k.t, EventKind::torque_saturated,
-                  "tau = " + pair_text(k.controller.tau) + " N m exceeds the limit " + pair_text(limit_) +
+                  "tau = " + vector_text(tau) + " N m exceeds the limit " + vector_text(limit_) +
                       " N m: clipped");
   }
   if (k.stale && !stale_) {
@@ -36,8 +37,9 @@ void SampledEventWatch::watch(const TickResult& k) {
   stale_ = k.stale;
 }
 
-bool SampledEventWatch::rates_bounded(double t, const Vec2& dq) {
-  const double rate = std::max(std::abs(dq[0]), std::abs(dq[1]));
+bool SampledEventWatch::rates_bounded(double t, const Eigen::Ref<const Eigen::VectorXd>& dq) {
+  double rate = 0;
+  for (Eigen::Index i = 0; i < dq.size(); ++i) rate = std::max(rate, std::abs(dq[i]));
   if (!(rate > divergence_rate_)) return true;
   monitor_.fail(t, EventKind::diverged,
                 "|dq| = " + format_short(rate) + " rad/s > sensing.divergence_rate = " +

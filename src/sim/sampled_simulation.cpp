@@ -11,6 +11,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "core/format.hpp"
+#include "sim/integrate_held.hpp"
 #include "visforce/sim/monitor.hpp"
 #include "visforce/sim/scenario.hpp"
 #include "visforce/sim/sampled_events.hpp"
@@ -185,6 +186,26 @@ class SampledRun {
     return true;
   }
 
+  bool fail(double t, EventKind kind, std::string detail) {
+    monitor_.fail(t, kind, std::move(detail));
+    return false;
+  }
+
+  bool integrate_dopri5(double b) {
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
+    return integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this);
+  }
+
+  bool integrate_rk4(double b) {
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
+    return integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
+  }
+
+ public:
+  // What the interval integrators (sim/integrate_held.hpp) call.
+  bool has_sample() const { return k_ < n_samples_; }
+  double sample_time() const { return sample_time(k_); }
+
   bool record(double t, const LoopState& x) {
     if (!state_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     LoopSample s;
@@ -209,11 +230,6 @@ class SampledRun {
     return true;
   }
 
-  bool fail(double t, EventKind kind, std::string detail) {
-    monitor_.fail(t, kind, std::move(detail));
-    return false;
-  }
-
   bool step_checks(double t, const LoopState& x) {
     ++r_.steps;
     if (!state_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
@@ -224,54 +240,7 @@ class SampledRun {
     return true;
   }
 
-  // dopri5 with dense output from t_ to b: steps end exactly at b, and the samples strictly inside
-  // come from the dense output. Each interval starts with the step the last one ended with.
-  bool integrate_dopri5(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
-    const double tol = kScheduleTolerance;
-    // 1e-12 of the run's time scale: the rounding of t + (b − t), as in the continuous loop.
-    const double eps = 1e-12 * std::max(1.0, o_.duration);
-    dense_.initialize(x_, t_, std::min(h_, b - t_));
-    LoopState xs;
-    while (dense_.current_time() < b - eps) {
-      if (dense_.current_time() + dense_.current_time_step() > b - eps) {
-        dense_.initialize(dense_.current_state(), dense_.current_time(), b - dense_.current_time());
-      }
-      const double t_new = dense_.do_step(std::cref(segment)).second;
-      if (!step_checks(t_new, dense_.current_state())) return false;
-      h_ = dense_.current_time_step();
-      while (k_ < n_samples_ && sample_time(k_) < b - tol && sample_time(k_) <= t_new) {
-        dense_.calc_state(sample_time(k_), xs);
-        if (!record(sample_time(k_), xs)) return false;
-      }
-    }
-    x_ = dense_.current_state();
-    return true;
-  }
-
-  // Classical RK4 from t_ to b in equal steps no longer than simulation.step that divide each
-  // interval between output samples.
-  bool integrate_rk4(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
-    const double tol = kScheduleTolerance;
-    double a = t_;
-    while (a < b) {
-      const bool sample_inside = k_ < n_samples_ && sample_time(k_) < b - tol;
-      const double c = sample_inside ? sample_time(k_) : b;
-      // 1e-9: an interval meant to be a whole number of steps is not given one more.
-      const auto n = static_cast<std::uint64_t>(std::max(1.0, std::ceil((c - a) / o_.step - 1e-9)));
-      const double dt = (c - a) / static_cast<double>(n);
-      for (std::uint64_t i = 0; i < n; ++i) {
-        const double t = i + 1 == n ? c : a + static_cast<double>(i + 1) * dt;
-        rk4_.do_step(std::cref(segment), x_, a + static_cast<double>(i) * dt, dt);
-        if (!step_checks(t, x_)) return false;
-      }
-      if (sample_inside && !record(c, x_)) return false;
-      a = c;
-    }
-    return true;
-  }
-
+ private:
   const ClosedLoop& loop_;
   FrameSource* source_;  // none: the model's image
   const SimulationOptions& o_;
@@ -284,7 +253,7 @@ class SampledRun {
   std::vector<double> ends_;
   std::size_t end_ = 0;
   std::size_t n_samples_, k_ = 0;
-  LoopState x_, last_recorded_{};
+  LoopState x_, last_recorded_{}, xs_{};
   double t_ = 0;
   double h_ = 1e-4;  // the first interval's first step, as the continuous loop's
   Vec2 tau_{0, 0};
@@ -305,13 +274,7 @@ SimulationResult simulate_hybrid(const ClosedLoop& loop, const LoopState& x0, co
   r.final_state = x0;
   {
     SampledRun run(loop, x0, o, sensing, source, r);
-    try {
-      run.run();
-    } catch (const std::exception& e) {
-      r.events.push_back({r.samples.empty() ? 0.0 : r.samples.back().t, EventKind::integrator_failure, e.what()});
-      r.status = RunStatus::failed;
-    }
-    run.finish();
+    integrate::run_to_end(run, r);
   }
   r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
   return r;

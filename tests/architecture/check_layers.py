@@ -34,7 +34,7 @@ DEPS = {
 # integrators that the planar chain's simulation shares with sim's (a template on Boost.Odeint, kept
 # out of the public headers).
 SHARED_PRIVATE = {"core"}
-SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain",)}
+SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain",), "sim/integrate_held.hpp": ("chain",)}
 # Public headers outside the layers: the generated version and configuration (no dependencies,
 # usable by all) and the umbrella (every layer, so for users of the library only).
 VERSION_HEADER = "visforce/version.hpp"

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
+#include "chain/chain_fixtures.hpp"
 #include "robot/robot_fixtures.hpp"
 #include "visforce/chain/chain_scenario.hpp"
 #include "visforce/chain/chain_simulation.hpp"
@@ -22,24 +23,11 @@
 namespace visforce {
 namespace {
 
-Eigen::VectorXd vec(const Vec2& v) { return Eigen::VectorXd(v); }
+using test::paper;
+using test::two_link_chain_loop;
 
-// The scenario's loop with models/two_link.urdf as both the plant's and the controller's arm. The
-// scenario's arm must be the file's (ArmParameters' defaults) with its gravity along −Y_w.
-ChainClosedLoop two_link_chain_loop(const Scenario& sc) {
-  const ArmParameters defaults;
-  EXPECT_EQ(sc.plant.arm.lengths, defaults.lengths);
-  EXPECT_EQ(sc.plant.arm.masses, defaults.masses);
-  EXPECT_EQ(sc.plant.arm.com, defaults.com);
-  EXPECT_EQ(sc.plant.arm.inertia, defaults.inertia);
-  const RobotDescription d{test::model_path("two_link.urdf"), "base_link", "link2", "tool", "camera_optical",
-                           Eigen::Vector3d(0, -sc.plant.arm.gravity, 0)};
-  return make_chain_loop(sc, PlanarChain(RobotModel::from_urdf(d)));
-}
+using test::vec;
 
-Scenario paper(const std::string& name) {
-  return load_scenario_file(std::string(VISFORCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-}
 
 TEST(ChainLoopTwoLink, RightHandSideIsTheClosedForms) {
   const Scenario sc = paper("paper_l2_gain_a");  // gravity, a moving target and a disturbance

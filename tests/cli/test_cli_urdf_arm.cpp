@@ -88,6 +88,34 @@ TEST_F(CliUrdfArm, TheThreeLinkScenarioRunsOnMujocoAndWritesItsFiles) {
   EXPECT_LT(std::abs(s["final"]["s"][1].get<double>()), 1e-6);
 }
 
+TEST_F(CliUrdfArm, TheThreeLinkArmRunsTheSampledLoopWithinItsEffortLimits) {
+  const CliResult r = run({"run", scenario_path("three_link_planar"), "--set", "sensing.camera.rate=30", "--set",
+                           "sensing.camera.latency=0.033", "--set", "sensing.torque_limit=urdf", "--out", "sampled"});
+  // Clipping is an assumption of (19) broken (docs/sampled-loop.md): exit status 3, the run complete.
+  ASSERT_EQ(r.status, 3) << r.err;
+  const Table t = read_table(work() / "sampled" / "trajectory.csv");
+  ASSERT_EQ(t.header.size(), 37u) << "the continuous loop's 34, then s1_used, s2_used, frame_age";
+  EXPECT_EQ(t.header[34], "s1_used");
+  EXPECT_EQ(t.header[36], "frame_age");
+  ASSERT_EQ(t.rows.size(), 10001u);
+  const std::array<double, 3> effort{30.0, 15.0, 5.0};  // models/three_link_planar.urdf
+  for (const auto& row : t.rows) {
+    for (std::size_t i = 0; i < 3; ++i) ASSERT_LE(std::abs(row[26 + i]), effort[i]) << "tau" << i + 1 << " at t = " << row[0];
+    // A frame is in use from its arrival, 33 ms after capture, until the next one's, a period later.
+    ASSERT_LE(row[36], 0.033 + 1.0 / 30 + 1e-9);
+  }
+  const Json s = Json::parse(read_text(work() / "sampled" / "summary.json"));
+  EXPECT_EQ(s.value("status", ""), "assumption_violated");
+  EXPECT_EQ(s["sensing"].value("ticks", 0), 10001);
+  EXPECT_EQ(s["sensing"].value("frames_captured", 0), 301);
+  EXPECT_GT(s["sensing"].value("saturated_ticks", 0), 0);
+  EXPECT_EQ(s["events"][0].value("kind", ""), "torque_saturated");
+  EXPECT_EQ(s["resolved_scenario"]["sensing"]["torque_limit"], Json::parse("[30.0, 15.0, 5.0]"));
+  // The clipped start still converges: s1 in N, s2 in px.
+  EXPECT_LT(std::abs(s["final"]["s"][0].get<double>()), 1e-6);
+  EXPECT_LT(std::abs(s["final"]["s"][1].get<double>()), 1e-4);
+}
+
 TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajectory) {
   // paper_stability with its arm named by the URDF of the same arm (its lengths and masses are the file's).
   std::string text = read_text(scenario_path("paper_stability"));

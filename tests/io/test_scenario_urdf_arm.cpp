@@ -86,7 +86,15 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
        "not with arm.urdf"},
       {"  desired_force: 18.0\n", "  desired_force: 18.0\n  target_velocity: estimated\n", "controller.target_velocity",
        "not with arm.urdf yet"},
-      {"simulation:", "sensing: {control_rate: 1000}\nsimulation:", "sensing", "not with arm.urdf yet"},
+      {"simulation:", "sensing: {torque_limit: [30, 15]}\nsimulation:", "sensing.torque_limit = [30, 15]",
+       "must be a list of 3 numbers"},
+      {"simulation:", "sensing: {torque_limit: [30, 0, 5]}\nsimulation:", "sensing.torque_limit", "must be > 0"},
+      {"simulation:", "sensing: {torque_limit: effort}\nsimulation:", "sensing.torque_limit = effort",
+       "must be a list of 3 numbers"},
+      {"  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\nsensing: {control_rate: 1000}\n",
+       "simulation.plant = mujoco", "not with sensing and arm.urdf yet"},
+      {"  depth: 0.5\n", "  depth: 0.5\n  source: rendered\nsensing: {control_rate: 1000}\n",
+       "camera.source = rendered", "not with arm.urdf yet"},
       {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {q1: [0, 1]}\n", "analysis.region.q1",
        "not with arm.urdf: its region is analysis.region.joints"},
       {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {joints: [[0, 1], [1, 0], [0, 1]]}\n",
@@ -112,6 +120,24 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
       << joined(problems_of(panda));
 }
 
+
+TEST(ScenarioUrdfArm, TorqueLimitsArePerJointOrTheUrdfsEffortLimits) {
+  const std::string t = three_link_text();
+  const auto limit = [&](const std::string& sensing) {
+    const Scenario sc = load_scenario_text(mutate(t, "simulation:", "sensing: " + sensing + "\nsimulation:"));
+    EXPECT_TRUE(sc.sensing);
+    return sc.urdf_arm->torque_limit;
+  };
+  EXPECT_EQ(limit("{control_rate: 500}"), Eigen::Vector3d::Constant(INFINITY));
+  EXPECT_EQ(limit("{torque_limit: [40, .inf, 2]}"), Eigen::Vector3d(40, INFINITY, 2));
+  // models/three_link_planar.urdf's <limit effort="30">, "15", "5".
+  EXPECT_EQ(limit("{torque_limit: urdf}"), Eigen::Vector3d(30, 15, 5));
+  // The dump gives the limits it resolved, and reads back to them.
+  const Scenario sc = load_scenario_text(mutate(t, "simulation:", "sensing: {torque_limit: [40, .inf, 2]}\nsimulation:"));
+  const std::string dump = scenario_to_yaml(sc);
+  EXPECT_NE(dump.find("torque_limit: [40, .inf, 2]"), std::string::npos) << dump;
+  EXPECT_EQ(scenario_to_yaml(load_scenario_text(dump)), dump);
+}
 
 TEST(ScenarioUrdfArm, TheRegionIsTheJointLimitsUnlessGiven) {
   const Scenario sc = load_scenario_file(kThreeLink);

@@ -63,8 +63,13 @@ class ChainController {
   /// One update of (19), (26) for n joints: s from the measured force and image, ṡ, u_d, u̇_d, ξ,
   /// u_ξ and τ = u_ξ + J_yᵀ K_Fc s + M u̇_d + C(q, q̇) u_d + g − J_toolᵀ F. Allocation-free, noexcept.
   void update(const ChainMeasurement& m, ChainControllerOutput& out) const noexcept;
+  /// The update from an error s already formed, as a sampled controller forms it from its sensors'
+  /// readings: `m.F` is the force reading in −J_toolᵀF; `m.f` is not used; ṡ is from the exact q, q̇.
+  void update_from_error(const ChainMeasurement& m, const Vec2& s, ChainControllerOutput& out) const noexcept;
 
  private:
+  // Everything after s (set in out.s, with out.arm's controller terms at m.q, m.dq).
+  void after_error(const ChainMeasurement& m, ChainControllerOutput& out) const noexcept;
   PlanarChain arm_;
   ChainControllerParameters p_;
   double scale_;

@@ -40,6 +40,8 @@ struct ChainSample {
   double V = 0;        ///< storage function (23)
   double uv = 0;       ///< supply rate uᵀν (24)
   double z_norm = 0, w_norm2 = 0;
+  Vec2 s_used{0, 0};   ///< the sampled loop: s of the last tick at or before t
+  double frame_age = 0;  ///< the sampled loop: t_k − t_j of that tick's frame [s]
   double manipulability = 0;  ///< √det(J_y J_yᵀ) of the plant: |det J_p| on a two-joint arm [m^2]
   bool in_contact = true, in_image = true;
 };
@@ -80,10 +82,25 @@ class ChainClosedLoop {
   /// The right-hand side of the augmented ODE.
   void rhs(const ChainState& x, ChainState& dxdt, double t, ChainLoopWorkspace& w) const noexcept;
 
+  /// What the sampled loop's sensors see at (t, x): w.q, w.dq, w.F, w.f and the plant's θ in
+  /// w.plant (the rest of w as rhs() leaves it). Allocation-free, noexcept.
+  void measure(double t, const ChainState& x, ChainLoopWorkspace& w) const noexcept { core(t, x, nullptr, w); }
+  /// The same for the sampled loop: the plant driven by the held torque `tau` (n entries); s, ξ, u,
+  /// V, uᵀν and z still follow the continuous loop's formulas at the true state, and `out.tau` is
+  /// `tau`, as ClosedLoop's.
+  void evaluate(double t, const ChainState& x, const Eigen::VectorXd& tau, ChainLoopWorkspace& w,
+                ChainSample& out) const noexcept;
+  void rhs(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd& tau,
+           ChainLoopWorkspace& w) const noexcept;
   std::uint64_t rhs_evaluations() const { return evaluations_; }
 
  private:
-  void core(double t, const ChainState& x, ChainLoopWorkspace& w) const noexcept;
+  // `held`: the torque that drives the plant, when it is not the controller's continuous one.
+  void core(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w) const noexcept;
+  void fill(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w,
+            ChainSample& out) const noexcept;
+  void derivative(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd* held,
+                  ChainLoopWorkspace& w) const noexcept;
 
   PlanarChain arm_;
   ChainPlantParameters p_;

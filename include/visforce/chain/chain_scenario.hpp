@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "visforce/chain/chain_loop.hpp"
+#include "visforce/chain/chain_simulation.hpp"
 #include "visforce/chain/planar_chain.hpp"
 #include "visforce/sim/scenario.hpp"
 
@@ -19,5 +20,9 @@ ChainClosedLoop make_chain_loop(const Scenario& scenario, const PlanarChain& arm
 ChainClosedLoop make_chain_loop(const Scenario& scenario, std::optional<TargetVelocity> target_velocity = std::nullopt);
 /// Its initial state, (q(0), q̇(0)) of the scenario.
 ChainState chain_initial_state(const Scenario& scenario, const ChainClosedLoop& loop);
+/// The run the scenario describes on the analytic plant: the sampled loop with `sensing` (its
+/// torque limits arm.urdf's per-joint ones, or sensing.torque_limit for a scenario of the closed-form
+/// arm), else the paper's continuous loop, from chain_initial_state().
+ChainSimulationResult simulate(const Scenario& scenario, const ChainClosedLoop& loop);
 
 }  // namespace visforce

@@ -2,6 +2,7 @@
 // Simulation of the planar chain's closed loop: the integrators, segments, output grid, events and
 // rules of simulate() (sim/simulation.hpp), on ChainClosedLoop.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "visforce/chain/chain_loop.hpp"
@@ -18,7 +19,14 @@ struct ChainSimulationResult {
   std::uint64_t steps = 0;
   std::uint64_t rhs_evaluations = 0;
   RunStatus status = RunStatus::ok;
+  std::optional<SensingReport> sensing;  ///< the sampled loop's counts, when the run had `sensing`
 };
+
+/// Throws std::invalid_argument when x0 does not have the loop's 2n + 3 entries.
+void check_initial_state(const ChainClosedLoop& loop, const ChainState& x0);
+
+/// Whether every quantity a run checks in a sample is finite (q, q̇, q̈, τ, s, ξ, V, uᵀν, ‖z‖).
+bool sample_finite(const ChainSample& s);
 
 /// Simulates `loop` from x0 at t = 0. Throws as check() does for invalid options, and
 /// std::invalid_argument when x0 does not have the loop's 2n + 3 entries; never throws for a failing

@@ -3,6 +3,10 @@
 // first clipped tick, camera_stale when the frame in use becomes stale, diverged when a joint rate
 // exceeds sensing.divergence_rate (docs/sampled-loop.md), target_lost at the first frame a rendered
 // camera's detector loses (docs/vision.md).
+#include <utility>
+
+#include <Eigen/Core>
+
 #include "visforce/sim/monitor.hpp"
 #include "visforce/sim/sampled_controller.hpp"
 
@@ -10,14 +14,18 @@ namespace visforce {
 
 class SampledEventWatch {
  public:
+  /// `limit`: the torque limits of the arm's joints (the two-link arm's are sensing.torque_limit).
+  SampledEventWatch(const SensingOptions& sensing, Eigen::VectorXd limit, AssumptionMonitor& monitor)
+      : limit_(std::move(limit)), divergence_rate_(sensing.divergence_rate), monitor_(monitor) {}
   SampledEventWatch(const SensingOptions& sensing, AssumptionMonitor& monitor)
-      : limit_(sensing.torque_limit), divergence_rate_(sensing.divergence_rate), monitor_(monitor) {}
+      : SampledEventWatch(sensing, sensing.torque_limit, monitor) {}
 
-  /// After each tick.
-  void watch(const TickResult& tick);
+  /// After each tick; `tau` is the torque before clipping.
+  void watch(const TickTiming& tick, const Eigen::Ref<const Eigen::VectorXd>& tau);
+  void watch(const TickResult& tick) { watch(tick, tick.controller.tau); }
   /// After each step: false, with the run failed by a `diverged` event, when some |q̇_i| at t
   /// exceeds the divergence rate.
-  bool rates_bounded(double t, const Vec2& dq);
+  bool rates_bounded(double t, const Eigen::Ref<const Eigen::VectorXd>& dq);
   /// After each frame of a FrameSource: a `target_lost` event at the first frame not found; false,
   /// with the run failed by that event, when it is frame 0 (the loop cannot start without one).
   bool frame_found(const CameraFrameRecord& frame);
@@ -25,7 +33,7 @@ class SampledEventWatch {
   static void finish(SimulationResult& result);
 
  private:
-  Vec2 limit_;
+  Eigen::VectorXd limit_;
   double divergence_rate_;
   AssumptionMonitor& monitor_;
   bool saturated_ = false, stale_ = false, target_lost_ = false;

@@ -29,6 +29,8 @@ struct UrdfArm {
   /// limits, a continuous joint's [−π, π]); analysis.region.samples: how many configurations.
   Eigen::VectorXd region_lower, region_upper;
   std::size_t region_samples = 4096;
+  /// sensing.torque_limit, one per joint (+inf: none), with `sensing`.
+  Eigen::VectorXd torque_limit;
 };
 
 /// A fully resolved scenario: every default filled in.

@@ -1,0 +1,185 @@
+#include "visforce/chain/chain_sampled_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "sim/integrate.hpp"
+#include "sim/integrate_held.hpp"
+#include "visforce/chain/chain_sampled_controller.hpp"
+#include "visforce/sim/monitor.hpp"
+#include "visforce/sim/sampled_events.hpp"
+
+namespace visforce {
+namespace odeint = boost::numeric::odeint;
+namespace {
+
+// The plant under a held torque on one interval [a, b): the last stages of a step that ends at b
+// are evaluated at b⁻.
+struct ChainHeldSegment {
+  const ChainClosedLoop& loop;
+  ChainLoopWorkspace& w;
+  double last;  // the largest double below b
+  const Eigen::VectorXd& tau;
+
+  void operator()(const ChainState& x, ChainState& dxdt, double t) const noexcept {
+    loop.rhs(x, dxdt, std::min(t, last), tau, w);
+  }
+};
+
+// One sampled run: integrates between breakpoints, captures frames and ticks the controller at
+// them, and records the samples, as the two-link arm's SampledRun (sim/sampled_simulation.cpp).
+class ChainSampledRun {
+ public:
+  ChainSampledRun(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
+                  const SensingOptions& sensing, const Eigen::VectorXd& limit, ChainSimulationResult& r)
+      : loop_(loop),
+        o_(o),
+        r_(r),
+        w_(loop.make_workspace()),
+        sampled_(loop.controller(), sensing, limit, o.duration),
+        monitor_(o.singular_det, loop.plant().wall.rest_point[0], "the wall", r.events, r.status),
+        events_(sensing, limit, monitor_),
+        n_samples_(output_sample_count(o)),
+        x_(x0),
+        xs_(x0),
+        tau_(Eigen::VectorXd::Zero(loop.dof())) {
+    PlantParameters breaks;  // segment_ends() reads the target motion and the disturbance alone
+    breaks.target = loop.plant().target;
+    breaks.disturbance = loop.plant().disturbance;
+    ends_ = segment_ends(breaks, o.duration);
+    r_.samples.reserve(n_samples_);
+  }
+
+  void run() {
+    act(0.0);  // frame 0 and tick 0
+    if (!record_due(0.0)) return;
+    const double tol = kScheduleTolerance;
+    while (t_ < o_.duration) {
+      while (end_ + 1 < ends_.size() && ends_[end_] <= t_ + tol) ++end_;
+      double b = std::min({ends_[end_], next_tick_time(), next_capture_time()});
+      if (b > o_.duration - tol) b = o_.duration;
+      const ChainHeldSegment segment{loop_, w_, std::nextafter(b, t_), tau_};
+      const bool ok = o_.integrator == Integrator::dopri5
+                          ? integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this)
+                          : integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
+      if (!ok) return;
+      t_ = b;
+      act(b);
+      if (!record_due(b)) return;
+    }
+    r_.final_state = x_;
+    r_.final_time = t_;
+  }
+
+  void finish() {
+    if (r_.status == RunStatus::failed && !r_.samples.empty()) {
+      r_.final_time = r_.samples.back().t;
+      r_.final_state = last_recorded_;
+    }
+    r_.sensing = sampled_.sensors().report();
+  }
+
+  // What the interval integrators (sim/integrate_held.hpp) call.
+  bool has_sample() const { return k_ < n_samples_; }
+  double sample_time() const { return static_cast<double>(k_) / o_.output_rate; }
+
+  bool record(double t, const ChainState& x) {
+    if (!integrate::all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    ChainSample s;
+    loop_.evaluate(t, x, tau_, w_, s);
+    s.s_used = sampled_.last_tick().s_used;
+    s.frame_age = sampled_.last_tick().frame_age;
+    if (!sample_finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
+    monitor_.watch(t, s.manipulability, "sqrt det(J_y J_y^T)", s.in_contact, s.p_tool[0], s.in_image, s.f);
+    r_.samples.push_back(std::move(s));
+    last_recorded_ = x;
+    ++k_;
+    return true;
+  }
+
+  bool step_checks(double t, const ChainState& x) {
+    ++r_.steps;
+    if (!integrate::all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    const int n = loop_.dof();
+    if (!events_.rates_bounded(t, Eigen::Map<const Eigen::VectorXd>(x.data() + n, n))) return false;
+    if (r_.steps >= o_.max_steps) {
+      return fail(t, EventKind::integrator_failure, "more than " + std::to_string(o_.max_steps) + " steps");
+    }
+    return true;
+  }
+
+ private:
+  double next_tick_time() const { return sampled_.sensors().tick_time(sampled_.sensors().next_tick()); }
+  double next_capture_time() const { return sampled_.sensors().capture_time(sampled_.sensors().next_frame()); }
+
+  // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
+  void act(double t) {
+    const double tol = kScheduleTolerance;
+    const bool capture = next_capture_time() <= t + tol;
+    const bool tick = next_tick_time() <= t + tol;
+    if (!capture && !tick) return;
+    loop_.measure(t, x_, w_);
+    const double theta = std::atan2(w_.plant.sin_theta, w_.plant.cos_theta);
+    while (next_capture_time() <= t + tol) sampled_.capture(w_.f, theta);
+    if (!tick) return;
+    const ChainTickResult& k = sampled_.tick(w_.q, w_.dq, w_.F);
+    tau_ = k.tau;
+    events_.watch(k, k.controller.tau);
+  }
+
+  bool record_due(double t) {
+    while (has_sample() && sample_time() <= t + kScheduleTolerance) {
+      if (!record(sample_time(), x_)) return false;
+    }
+    return true;
+  }
+
+  bool fail(double t, EventKind kind, std::string detail) {
+    monitor_.fail(t, kind, std::move(detail));
+    return false;
+  }
+
+  const ChainClosedLoop& loop_;
+  const SimulationOptions& o_;
+  ChainSimulationResult& r_;
+  ChainLoopWorkspace w_;
+  ChainSampledController sampled_;
+  AssumptionMonitor monitor_;
+  SampledEventWatch events_;
+  std::vector<double> ends_;
+  std::size_t end_ = 0;
+  std::size_t n_samples_, k_ = 0;
+  ChainState x_, xs_, last_recorded_;
+  double t_ = 0;
+  double h_ = 1e-4;  // the first interval's first step, as the continuous loop's
+  Eigen::VectorXd tau_;
+  odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<ChainState>>> dense_ =
+      odeint::make_dense_output(o_.atol, o_.rtol, odeint::runge_kutta_dopri5<ChainState>());
+  odeint::runge_kutta4<ChainState> rk4_;
+};
+
+}  // namespace
+
+ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
+                                       const SensingOptions& sensing, const Eigen::VectorXd& torque_limit) {
+  check(o);
+  check(sensing);
+  check_initial_state(loop, x0);
+  ChainSimulationResult r;
+  const std::uint64_t evaluations_before = loop.rhs_evaluations();
+  r.final_state = x0;
+  {
+    ChainSampledRun run(loop, x0, o, sensing, torque_limit, r);
+    integrate::run_to_end(run, r);
+  }
+  r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
+  return r;
+}
+
+}  // namespace visforce

@@ -1,0 +1,142 @@
+// The sampled loop of a planar chain (simulate_sampled on ChainClosedLoop): on models/two_link.urdf
+// it runs camera_30hz as the closed-form arm's sampled loop does, with every sensor effect and with
+// either integrator; on the redundant three-link arm it converges under a 30 Hz camera one frame
+// late, holds each joint within its URDF effort limit, and counts its ticks and frames.
+#include "visforce/chain/chain_sampled_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "chain/chain_fixtures.hpp"
+#include "visforce/sim/sampled_simulation.hpp"
+
+namespace visforce {
+namespace {
+
+using test::vec;
+
+void check_same_sampled_run(Scenario sc, const char* what) {
+  const ClosedLoop closed = make_closed_loop(sc);
+  const ChainClosedLoop chain = test::two_link_chain_loop(sc);
+  const SimulationResult a = simulate(sc, closed);
+  const ChainSimulationResult b = simulate(sc, chain);
+  ASSERT_EQ(a.samples.size(), b.samples.size()) << what;
+  EXPECT_EQ(a.status, b.status) << what;
+  ASSERT_EQ(a.events.size(), b.events.size()) << what;
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].kind, b.events[i].kind) << what;
+    EXPECT_EQ(a.events[i].t, b.events[i].t) << what;
+  }
+  ASSERT_TRUE(a.sensing && b.sensing);
+  EXPECT_EQ(a.sensing->ticks, b.sensing->ticks) << what;
+  EXPECT_EQ(a.sensing->frames_lost, b.sensing->frames_lost) << what;
+  EXPECT_EQ(a.sensing->frames_used, b.sensing->frames_used) << what;
+  EXPECT_EQ(a.sensing->saturated_ticks, b.sensing->saturated_ticks) << what;
+  double dq = 0, dtau = 0, ds = 0, dage = 0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const LoopSample& x = a.samples[k];
+    const ChainSample& y = b.samples[k];
+    ASSERT_EQ(x.t, y.t);
+    dq = std::max(dq, (vec(x.q) - y.q).cwiseAbs().maxCoeff());
+    dtau = std::max(dtau, (vec(x.tau) - y.tau).cwiseAbs().maxCoeff());
+    ds = std::max(ds, (x.s_used - y.s_used).cwiseAbs().maxCoeff());
+    dage = std::max(dage, std::abs(x.frame_age - y.frame_age));
+  }
+  std::printf("[ measured ] %s on two_link.urdf vs TwoLinkArm, %zu samples: max|dq| %.3g rad, max|d tau| %.3g N m, "
+              "max|d s_used| %.3g; steps %llu vs %llu\n",
+              what, a.samples.size(), dq, dtau, ds, static_cast<unsigned long long>(a.steps),
+              static_cast<unsigned long long>(b.steps));
+  // The two right-hand sides and laws differ by rounding (~1e-13 relative, test_chain_loop); the
+  // schedule, the noise draws and the frames are the same, so the runs differ by that rounding
+  // carried along, far below the integrator's own error. s_used is in N and px (hundreds of px).
+  EXPECT_LT(dq, 1e-9) << what;
+  EXPECT_LT(dtau, 1e-9) << what;
+  EXPECT_LT(ds, 1e-9 * 300) << what;
+  EXPECT_EQ(dage, 0.0) << what;  // the frame in use at each tick is the same
+}
+
+TEST(ChainSampledTwoLink, Camera30HzRunsAsOnTheClosedForm) {
+  check_same_sampled_run(test::paper("camera_30hz"), "camera_30hz");
+}
+
+TEST(ChainSampledTwoLink, EverySensorEffectAndRk4RunAsOnTheClosedForm) {
+  Scenario sc = test::paper("camera_30hz");
+  sc.simulation.duration = 3.0;
+  SensingOptions& o = *sc.sensing;
+  o.camera.noise = 0.7;
+  o.camera.quantization = 0.25;
+  o.camera.dropout = 0.2;
+  o.force_sensor = {0.004, 0.3, 40.0};
+  o.torque_limit = Vec2(9.0, 2.0);
+  o.seed = 11;
+  check_same_sampled_run(sc, "camera_30hz with every effect, dopri5");
+  sc.simulation.integrator = Integrator::rk4;
+  sc.simulation.step = 1e-4;
+  check_same_sampled_run(sc, "camera_30hz with every effect, rk4");
+}
+
+// three_link_planar behind a 30 Hz camera whose frames arrive one frame late.
+Scenario three_link_30hz() {
+  Scenario sc = test::paper("three_link_planar");
+  SensingOptions o;
+  o.control_rate = 1000;
+  o.camera.rate = 30;
+  o.camera.latency = 0.033;
+  sc.sensing = o;
+  sc.urdf_arm->torque_limit = Eigen::Vector3d::Constant(INFINITY);
+  return sc;
+}
+
+TEST(ChainSampledThreeLink, ConvergesBehindALateCamera) {
+  const Scenario sc = three_link_30hz();
+  const ChainClosedLoop loop = make_chain_loop(sc);
+  const ChainSimulationResult r = simulate(sc, loop);
+  ASSERT_EQ(r.status, RunStatus::ok);
+  ASSERT_TRUE(r.sensing);
+  // 10 s at 1 kHz: ticks 0 … 10000; frames 0 … 300 at 30 Hz, none lost; each in use at some tick
+  // but the last, which arrives after the end.
+  EXPECT_EQ(r.sensing->ticks, 10001u);
+  EXPECT_EQ(r.sensing->frames_captured, 301u);
+  EXPECT_EQ(r.sensing->frames_lost, 0u);
+  EXPECT_EQ(r.sensing->frames_used, 300u);
+  // A frame is in use from its arrival (latency after capture) until the next one's, one period on.
+  EXPECT_GE(r.sensing->max_frame_age, 0.033);
+  EXPECT_LE(r.sensing->max_frame_age, 0.033 + 1.0 / 30 + 1e-9);
+  const ChainSample& end = r.samples.back();
+  std::printf("[ measured ] three_link_planar at 30 Hz, 33 ms late: final |s| = (%.3g N, %.3g px), |xi| = %.3g\n",
+              std::abs(end.s[0]), std::abs(end.s[1]), end.xi.norm());
+  // After 10 s the errors have decayed by many orders from (−16.8 N, 40.8 px): the sampled loop
+  // with this latency is stable at these gains, and the self-motion has stopped (ξ → 0).
+  EXPECT_LT(std::abs(end.s[0]), 1e-6);
+  EXPECT_LT(std::abs(end.s[1]), 1e-4);
+  EXPECT_LT(end.xi.norm(), 1e-6);
+  // Each sample's torque is the one held from the tick at or before it: at 1 kHz output and
+  // control rates, the tick at the same instant, whose s the sample reports.
+  for (const ChainSample& s : r.samples) EXPECT_LE(s.frame_age, r.sensing->max_frame_age);
+}
+
+TEST(ChainSampledThreeLink, EachJointStaysWithinItsUrdfEffortLimit) {
+  Scenario sc = three_link_30hz();
+  sc.simulation.duration = 1.0;
+  const Eigen::Vector3d effort(30.0, 15.0, 5.0);  // models/three_link_planar.urdf's <limit effort>
+  sc.urdf_arm->torque_limit = effort;
+  const ChainClosedLoop loop = make_chain_loop(sc);
+  const ChainSimulationResult r = simulate(sc, loop);
+  ASSERT_TRUE(r.sensing);
+  EXPECT_GT(r.sensing->saturated_ticks, 0u);
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (const ChainSample& s : r.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
+  for (int i = 0; i < 3; ++i) EXPECT_LE(peak[i], effort[i]) << "joint " << i;
+  EXPECT_EQ(peak[0], effort[0]);  // the first joint's limit is reached: the start asks for 66 N m
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.front().kind, EventKind::torque_saturated);
+  EXPECT_NE(r.events.front().detail.find("exceeds the limit (30, 15, 5) N m"), std::string::npos)
+      << r.events.front().detail;
+}
+
+}  // namespace
+}  // namespace visforce
