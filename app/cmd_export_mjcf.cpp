@@ -33,7 +33,6 @@ Command add_export_mjcf(CLI::App& app) {
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
-            require_closed_form_arm(sc, "visforce export-mjcf");
             // The contact's stiffness S comes from MuJoCo's compiled model (Â = body_invweight0), so
             // the command needs the mujoco layer; without it the scenario is still checked first.
             require_mujoco_layer("export-mjcf",

@@ -11,6 +11,10 @@
 #include "mujoco/model_parts.hpp"
 #include "visforce/mujoco/mujoco_handlers.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/mujoco/mujoco_chain_plant.hpp"
+#endif
 
 namespace visforce {
 namespace {
@@ -155,6 +159,11 @@ Mat2 MujocoModel::jacobian() const {
   return J;
 }
 
-std::string export_mjcf(const Scenario& sc) { return MujocoModel(sc).xml(); }
+std::string export_mjcf(const Scenario& sc) {
+#if VISFORCE_HAS_URDF
+  if (sc.urdf_arm) return MujocoChainModel(sc).xml();
+#endif
+  return MujocoModel(sc).xml();
+}
 
 }  // namespace visforce

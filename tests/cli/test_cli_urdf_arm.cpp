@@ -116,6 +116,17 @@ TEST_F(CliUrdfArm, TheThreeLinkArmRunsTheSampledLoopWithinItsEffortLimits) {
   EXPECT_LT(std::abs(s["final"]["s"][1].get<double>()), 1e-4);
 }
 
+TEST_F(CliUrdfArm, ExportMjcfWritesTheArmsMujocoModel) {
+  if (!VISFORCE_HAS_MUJOCO) GTEST_SKIP() << "export-mjcf needs the mujoco layer (VISFORCE_WITH_MUJOCO)";
+  const CliResult r = run({"export-mjcf", scenario_path("three_link_planar"), "--out", "model"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string xml = read_text(work() / "model" / "three_link_planar.xml");
+  // One motor per joint, and the scene: the wall and the target's mocap body.
+  for (const char* part : {"<motor name=\"tau1\"", "<motor name=\"tau3\"", "name=\"wall\"", "mocap=\"true\""}) {
+    EXPECT_NE(xml.find(part), std::string::npos) << part;
+  }
+}
+
 TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajectory) {
   // paper_stability with its arm named by the URDF of the same arm (its lengths and masses are the file's).
   std::string text = read_text(scenario_path("paper_stability"));
@@ -148,12 +159,11 @@ TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajecto
 TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
   const std::string three = scenario_path("three_link_planar");
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"margins", three}, {"tune", three}, {"export-mjcf", three, "--out", "x.xml"}}) {
+       {std::vector<std::string>{"margins", three}, {"tune", three}}) {
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
     EXPECT_NE(r.err.find("visforce " + args[0] + " runs on the two-link arm"), std::string::npos) << r.err;
   }
-  EXPECT_FALSE(fs::exists(work() / "x.xml"));
   ASSERT_EQ(run({"run", three, "--out", "runs/three", "--set", "simulation.duration=0.1"}).status, 0);
   const CliResult report = run({"report", "runs"});
   EXPECT_EQ(report.status, 2);

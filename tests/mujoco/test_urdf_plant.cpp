@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -96,6 +97,30 @@ TEST(UrdfMujocoModel, TakesGravityFromTheDescriptionAndTheToolFromTheUrdf) {
   const int link2 = mj_name2id(m, mjOBJ_BODY, "link2");
   EXPECT_EQ(m->body_inertia[3 * link2 + 2], 0.004166666666666667);
   ASSERT_EQ(m->nu, 3);
+}
+
+TEST(UrdfMujocoModel, ItsExportLoadsOnItsOwnAsTheSameArm) {
+  const Scenario sc = load_scenario_file(kSource + "/scenarios/three_link_planar.yaml");
+  const std::string xml = export_mjcf(sc);
+  // A file of its own, with nothing of the URDF beside it: what MuJoCo's own tools would load.
+  const fs::path file = fs::path(testing::TempDir()) / "three_link_export.xml";
+  std::ofstream(file) << xml;
+  char error[1000] = "";
+  const std::unique_ptr<mjModel, void (*)(mjModel*)> loaded(mj_loadXML(file.c_str(), nullptr, error, sizeof error),
+                                                            mj_deleteModel);
+  ASSERT_TRUE(loaded) << error;
+  const MujocoChainModel plant(sc);
+  const mjModel* a = plant.model();
+  const mjModel* b = loaded.get();
+  ASSERT_EQ(b->nq, 3);
+  ASSERT_EQ(b->nu, 3);
+  // The same compiled numbers: the export is the plant's own model text.
+  for (int i = 0; i < a->nbody; ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(a->body_inertia[3 * i + k], b->body_inertia[3 * i + k]) << i;
+    EXPECT_EQ(a->body_mass[i], b->body_mass[i]) << i;
+  }
+  EXPECT_EQ(a->geom_solref[2 * plant.tip_geom()], b->geom_solref[2 * plant.tip_geom()]);
+  EXPECT_EQ(b->opt.gravity[1], -9.81);
 }
 
 TEST(UrdfMujocoModel, RefusesDampingAndFrictionInTheUrdf) {
