@@ -41,6 +41,7 @@ ChainLoopCertificate certify_loop(const Scenario& sc, const PlanarChain& arm, Ta
 
 ChainCertificate certify_chain(const Scenario& sc, std::uint64_t seed) {
   if (!sc.urdf_arm) throw std::invalid_argument("certify_chain: the scenario's arm is not arm.urdf");
+  require_analytic_plant(sc, "certify");
   const PlanarChain arm(RobotModel::from_urdf(sc.urdf_arm->robot));
   ChainCertificate c;
   c.scenario = sc.name;

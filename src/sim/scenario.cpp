@@ -5,6 +5,13 @@
 
 namespace visforce {
 
+void require_analytic_plant(const Scenario& sc, const char* what) {
+  if (sc.plant_kind == SimulationPlant::analytic) return;
+  throw std::invalid_argument(std::string("simulation.plant = ") + to_string(sc.plant_kind) + ": " + what +
+                              " simulates the analytic plant, whose model Theorems 1 and 2 are about; use "
+                              "simulation.plant = analytic (a MuJoCo run is compared with it by visforce run)");
+}
+
 void require_closed_form_arm(const Scenario& sc, const std::string& what) {
   if (!sc.urdf_arm) return;
   throw std::invalid_argument("arm.urdf = " + sc.urdf_arm->robot.urdf.string() + ": " + what +

@@ -21,6 +21,7 @@
 #include "sweep/lock.hpp"
 #include "sweep/text.hpp"
 #include "visforce/analysis/certify.hpp"
+#include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
@@ -64,26 +65,34 @@ std::string sweep_row(const SweepSpec& spec, std::size_t index) {
   }
   std::string status, message, results;
   try {
-    const Scenario sc = load_scenario_text(spec.base_text, overrides_for(spec, values));
+    const Scenario sc = load_sweep_scenario(spec, overrides_for(spec, values));
     const RunResult run = run_scenario(sc);
-    status = to_string(run.simulation.status);
-    append_summary(results, run.summary, run.simulation.events.size());
-    for (const Event& e : run.simulation.events) {
+    status = to_string(run.status());
+    append_summary(results, spec, run.summary, run.events().size());
+    for (const Event& e : run.events()) {
       append_message(message, "t = " + format_exact(e.t) + " s: " + to_string(e.kind) + ": " + e.detail);
     }
     if (spec.certify) {
       try {
         // The sweep's columns are the known and unknown loops'; the estimated loop's run is skipped.
-        CertifyOptions co;
-        co.worst_case = false;
-        co.estimated = false;
-        const Certificate c = certify(sc, co);
-        append_certificate(results, c.known);
-        append_certificate(results, c.unknown);
+        if (sc.urdf_arm) {
+#if VISFORCE_HAS_URDF
+          const ChainCertificate c = certify_chain(sc);
+          append_certificate(results, c.known);
+          append_certificate(results, c.unknown);
+#endif
+        } else {
+          CertifyOptions co;
+          co.worst_case = false;
+          co.estimated = false;
+          const Certificate c = certify(sc, co);
+          append_certificate(results, c.known);
+          append_certificate(results, c.unknown);
+        }
       } catch (const std::invalid_argument& e) {
         // The analysis layer refuses a scenario its certificate does not hold for (one on the
         // MuJoCo plant): the run's own fields stay, the certificate's are empty.
-        results += std::string(certificate_columns(), ',');
+        results += std::string(certificate_columns(spec), ',');
         append_message(message, std::string("not certified: ") + e.what());
       }
     }

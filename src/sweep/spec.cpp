@@ -78,12 +78,21 @@ bool number(const YAML::Node& n, double& out) {
   return true;
 }
 
-void problems_of(const std::string& prefix, const std::string& base_text, const std::vector<std::string>& overrides,
-                 Problems& problems) {
+// The problems of one run's scenario. `arm`: the base's arm (SweepSpec::urdf_dof), or −1 while the
+// base itself is read, which sets it.
+void problems_of(const std::string& prefix, const SweepSpec& spec, const std::vector<std::string>& overrides,
+                 Problems& problems, int& arm) {
   try {
-    const Scenario sc = load_scenario_text(base_text, overrides);
-    // A sweep's columns are the two-link run's (sweep/sweep.hpp).
-    if (sc.urdf_arm) problems.push_back(prefix + "arm.urdf: visforce sweep runs the two-link arm only, not yet a URDF arm");
+    const Scenario sc = load_sweep_scenario(spec, overrides);
+    const int dof = sc.urdf_arm ? sc.urdf_arm->dof : 0;
+    const auto name = [](int n) { return n ? "a URDF arm of " + std::to_string(n) + " joints" : std::string("the two-link arm"); };
+    if (arm < 0) {
+      arm = dof;
+    } else if (dof != arm) {
+      // sweep.csv has one column per joint of the base's arm.
+      problems.push_back(prefix + "arm: has " + name(dof) + ", the base " + name(arm) +
+                         ": every run of a sweep has the base's joints");
+    }
   } catch (const ScenarioError& e) {
     for (const auto& p : e.problems()) problems.push_back(prefix + p);
   } catch (const std::exception& e) {
@@ -92,6 +101,10 @@ void problems_of(const std::string& prefix, const std::string& base_text, const 
 }
 
 }  // namespace
+
+Scenario load_sweep_scenario(const SweepSpec& spec, const std::vector<std::string>& overrides) {
+  return load_scenario_text(spec.base_text, overrides, spec.base.parent_path());
+}
 
 std::size_t SweepSpec::grid_points() const {
   std::size_t n = 1;
@@ -151,7 +164,9 @@ SweepSpec load_sweep_file(const std::string& path) {
     }
     if (base_ok) {
       const std::size_t before = problems.size();
-      problems_of("base " + spec.base.string() + ": ", spec.base_text, {}, problems);
+      int arm = -1;
+      problems_of("base " + spec.base.string() + ": ", spec, {}, problems, arm);
+      spec.urdf_dof = std::max(arm, 0);
       base_ok = problems.size() == before;
     }
   }
@@ -164,7 +179,7 @@ SweepSpec load_sweep_file(const std::string& path) {
     if (!base_ok || open == std::string::npos || key.back() != ']') return;
     const std::string list = key.substr(0, open);
     YAML::Node node = YAML::Load(spec.base_text);
-    nlohmann::ordered_json resolved = scenario_to_json(load_scenario_text(spec.base_text));
+    nlohmann::ordered_json resolved = scenario_to_json(load_sweep_scenario(spec, {}));
     std::stringstream steps(list);
     std::string step;
     bool present = true;
@@ -229,8 +244,8 @@ SweepSpec load_sweep_file(const std::string& path) {
           gk.values.push_back(yaml_text(kv.second[i]));
           if (base_ok) {
             if (i == 0) fill_for(key);
-            problems_of("grid." + key + "[" + std::to_string(i) + "] = " + gk.values.back() + ": ", spec.base_text,
-                        with_fills(key + "=" + gk.values.back()), problems);
+            problems_of("grid." + key + "[" + std::to_string(i) + "] = " + gk.values.back() + ": ", spec,
+                        with_fills(key + "=" + gk.values.back()), problems, spec.urdf_dof);
           }
         }
         spec.grid.push_back(std::move(gk));
@@ -290,7 +305,8 @@ SweepSpec load_sweep_file(const std::string& path) {
         }
         if (base_ok) {
           fill_for(key);
-          problems_of(where + ": ", spec.base_text, with_fills(key + "=" + format_exact(representative(rk))), problems);
+          problems_of(where + ": ", spec, with_fills(key + "=" + format_exact(representative(rk))), problems,
+                      spec.urdf_dof);
         }
         spec.random.push_back(rk);
       }
@@ -311,7 +327,7 @@ SweepSpec load_sweep_file(const std::string& path) {
       const std::vector<std::string> o = overrides_for(spec, values);
       std::string label = "grid point";
       for (std::size_t k = 0; k < spec.grid.size(); ++k) label += " " + o[k];
-      problems_of(label + ": ", spec.base_text, o, problems);
+      problems_of(label + ": ", spec, o, problems, spec.urdf_dof);
     }
   }
   if (!problems.empty()) throw ScenarioError(problems);

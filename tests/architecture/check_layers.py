@@ -27,7 +27,7 @@ DEPS = {
     "mujoco": ["core", "sim", "io", "robot", "chain"],
     "vision": ["core", "sim", "io", "mujoco"],
     "run": ["core", "sim", "io", "robot", "chain", "mujoco", "vision"],
-    "sweep": ["core", "sim", "analysis", "io", "run"],
+    "sweep": ["core", "sim", "analysis", "io", "run", "robot", "chain"],
     "report": ["core", "sim", "io", "robot"],
 }
 # Private headers another layer may include: the one number printer (any of core's), and the

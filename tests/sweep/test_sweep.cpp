@@ -164,6 +164,48 @@ TEST_F(SweepTest, CertifyAddsTheCertificatesScalars) {
   EXPECT_EQ(fields(rows[2]), fields(rows[0]));
 }
 
+TEST_F(SweepTest, AUrdfArmHasAColumnPerJointAndItsCertificate) {
+  if (!VISFORCE_HAS_URDF) GTEST_SKIP() << "a URDF arm needs the robot layer (VISFORCE_WITH_URDF)";
+  const std::string three = std::string(VISFORCE_SOURCE_DIR) + "/scenarios/three_link_planar.yaml";
+  const fs::path f = write_sweep("base: " + three +
+                                 "\ngrid:\n  simulation.duration: [0.5]\n  controller.K_p[2]: [0.2, 0.4]\n"
+                                 "  simulation.plant: [analytic, mujoco]\ncertify: true\n");
+  ASSERT_EQ(run({"sweep", f.string(), "--out", "u", "--threads", "2"}), 0) << err_;
+  const auto rows = lines(read_text(root() / "u/sweep.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const CsvRow row(rows[0], rows[i]);
+    ASSERT_EQ(row.size(), csv_fields(rows[0]).size()) << rows[i];
+    EXPECT_EQ(row["status"], "ok") << rows[i];
+    // The row's run is the one `visforce run` makes with the row's keys.
+    const std::string out = "run" + std::to_string(i);
+    ASSERT_EQ(run({"run", three, "--set", "simulation.duration=0.5", "--set", "controller.K_p[2]=" + row["controller.K_p[2]"],
+                   "--set", "simulation.plant=" + row["simulation.plant"], "--out", out}),
+              0)
+        << err_;
+    const nlohmann::json summary = nlohmann::json::parse(read_text(root() / out / "summary.json"));
+    for (int j = 0; j < 3; ++j) {
+      const std::string k = "[" + std::to_string(j) + "]";
+      EXPECT_EQ(std::stod(row["final.q" + k]), summary["final"]["q"][j].get<double>()) << k;
+      EXPECT_EQ(std::stod(row["final.xi" + k]), summary["final"]["xi"][j].get<double>()) << k;
+    }
+    EXPECT_EQ(std::stod(row["min_manipulability"]), summary["min_manipulability"].get<double>());
+    if (row["simulation.plant"] == "analytic") {
+      // The chain's certificate: K ≻ 0 and the region's sample scanned.
+      EXPECT_GT(std::stod(row["certificate.known.K_min_eig"]), 0.0);
+      EXPECT_GT(std::stod(row["certificate.known.region_min_manipulability"]), 0.0);
+    } else {
+      EXPECT_NE(row["message"].find("not certified"), std::string::npos) << rows[i];
+    }
+  }
+  // Another arm in a row: its joint keys no longer fit, and the sweep is refused before it runs.
+  const fs::path mixed = write_sweep("base: " + three + "\ngrid:\n  arm.urdf: [" + std::string(VISFORCE_SOURCE_DIR) +
+                                     "/models/two_link.urdf]\n");
+  EXPECT_EQ(run({"sweep", mixed.string(), "--out", "m"}), 2);
+  EXPECT_NE(err_.find("grid.arm.urdf[0] = "), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(root() / "m" / "sweep.csv"));
+}
+
 TEST_F(SweepTest, EachRowRunsOnThePlantItNames) {
   // Gain A cut to 0.5 s, once on each plant.
   const fs::path f = write_sweep("base: " + kGainA +

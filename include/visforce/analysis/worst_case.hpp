@@ -26,9 +26,6 @@ struct WorstCaseResult {
   std::vector<WorstCaseProbe> probes;  ///< in the order frequency, then channel
 };
 
-/// Throws std::invalid_argument naming simulation.plant unless the scenario runs on the analytic
-/// plant: the analyses simulate the model the theorems are about, and never silently another plant.
-void require_analytic_plant(const Scenario& scenario, const char* what);
 
 /// The scenario moved to its equilibrium at q(0): q̇(0) = 0, the wall's rest point placed so that
 /// F(0) = (F_dx, 0) and the target so that c_ey(0) = 0, so x(0) = 0. Static target, no disturbance.

@@ -37,7 +37,7 @@ inline constexpr std::uint64_t kChainRegionSeed = 26;
 
 /// Runs the scenario with each loop on its URDF arm and certifies them, over analysis.region.samples
 /// configurations of the box analysis.region.joints. Throws std::invalid_argument for a scenario
-/// without arm.urdf.
+/// without arm.urdf, or on the MuJoCo plant (require_analytic_plant).
 ChainCertificate certify_chain(const Scenario& scenario, std::uint64_t seed = kChainRegionSeed);
 
 /// The claim `visforce certify` gates on, as for the two-link arm (certificate_holds): the known loop's

@@ -58,6 +58,9 @@ struct Scenario {
 /// Throws std::invalid_argument naming `what` when the scenario's arm is a URDF arm (arm.urdf): what
 /// runs on the closed-form TwoLinkArm only, so far (docs/planar-chain.md says what does run on one).
 void require_closed_form_arm(const Scenario& scenario, const std::string& what);
+/// Throws std::invalid_argument naming simulation.plant unless the scenario runs on the analytic
+/// plant: the analyses simulate the model the theorems are about, and never silently another plant.
+void require_analytic_plant(const Scenario& scenario, const char* what);
 
 /// The simulation a scenario describes, ready to run. Throws for a URDF arm's scenario
 /// (require_closed_form_arm): its loop is the chain layer's (chain/chain_scenario.hpp).

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "visforce/sim/scenario.hpp"
+
 namespace visforce {
 
 /// A key varied over a list of values: every combination of the grid keys is run.
@@ -40,6 +42,9 @@ struct SweepSpec {
   /// resolved base, when one of its elements is varied (e.g. arm.masses=[1, 1] for arm.masses[0]).
   std::vector<std::string> fills;
   std::string identity;                ///< a hash of the sweep file and the base scenario
+  /// The base's arm: 0 for the closed-form two-link arm, else the joints of its arm.urdf. Every run
+  /// has the same arm: the columns (one per joint) depend on it.
+  int urdf_dof = 0;
 
   std::size_t grid_points() const;
   /// Runs in the whole sweep: grid points × runs_per_point. Run i is grid point i / runs_per_point.
@@ -50,6 +55,10 @@ struct SweepSpec {
 /// point (with each random key at the middle of its distribution), and the distributions. Throws
 /// ScenarioError listing every problem, before anything runs.
 SweepSpec load_sweep_file(const std::string& path);
+
+/// A run's scenario: the base's text with `overrides`, a relative arm.urdf resolved against the base
+/// scenario's folder (as `visforce run` of the base resolves it). Throws ScenarioError.
+Scenario load_sweep_scenario(const SweepSpec& spec, const std::vector<std::string>& overrides);
 
 /// The values of run `index` (grid keys, then random keys, each as YAML text), as applied to the
 /// base scenario. A random key's value depends only on the sweep's seed and the run's index.
