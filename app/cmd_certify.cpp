@@ -10,6 +10,7 @@
 #include "progress.hpp"
 #include "visforce/analysis/certify.hpp"
 #include "visforce/analysis/gamma_map.hpp"
+#include "visforce/analysis/worst_case.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/config.hpp"
@@ -23,9 +24,17 @@ namespace {
 
 // A URDF arm's certificate (chain/chain_certify.hpp): the known and unknown loops along their runs and
 // over a seeded sample of the joints' limits; no worst-case search or estimated loop yet.
-int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir) {
+int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir, bool worst_case) {
 #if VISFORCE_HAS_URDF
-  const ChainCertificate c = certify_chain(sc);
+  ChainCertificate c = certify_chain(sc);
+  if (worst_case) {
+    ProgressLine line("certify: worst-case search", "probes");
+    ProgressCallback progress;
+    if (line.shown()) progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
+    c.known.worst_case = worst_case_search(sc, TargetVelocity::known, sc.worst_case, progress);
+    c.unknown.worst_case = worst_case_search(sc, TargetVelocity::unknown, sc.worst_case, progress);
+    line.finish();
+  }
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "certificate.json", chain_certificate_json(c).dump(2) + "\n");
   const bool holds = chain_certificate_holds(c);
@@ -36,6 +45,7 @@ int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir) {
   return holds ? kOk : kDoesNotHold;
 #else
   (void)dir;
+  (void)worst_case;
   require_closed_form_arm(sc, "visforce certify");
   return kBadInput;
 #endif
@@ -66,7 +76,7 @@ Command add_certify(CLI::App& app) {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
-            if (sc.urdf_arm) return certify_urdf_arm(sc, dir);
+            if (sc.urdf_arm) return certify_urdf_arm(sc, dir, !o->no_worst_case);
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;
             co.gamma_w = o->gamma_w;

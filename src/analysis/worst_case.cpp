@@ -9,7 +9,12 @@
 
 #include "analysis/progress_counter.hpp"
 #include "core/tsan.hpp"
+#include "visforce/config.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_scenario.hpp"
+#include "visforce/chain/chain_simulation.hpp"
+#endif
 
 namespace visforce {
 
@@ -69,11 +74,17 @@ std::vector<double> worst_case_frequencies(const WorstCaseOptions& o) {
   return f;
 }
 
-WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& o,
-                                  const ProgressCallback& progress) {
-  require_analytic_plant(scenario, "the worst-case search");
-  Scenario eq = at_equilibrium(scenario);
-  eq.controller.target_velocity = loop;
+namespace {
+
+// What a probe's run gives the search.
+struct ProbeOutcome {
+  RunStatus status = RunStatus::ok;
+  double z_energy = 0, w_energy = 0;  // ∫‖z‖² dt, ∫‖w‖² dt
+};
+
+// The family on `eq` (its loop set), each probe run by `run`, in parallel.
+template <class Run>
+WorstCaseResult search(const Scenario& eq, const WorstCaseOptions& o, const Run& run, const ProgressCallback& progress) {
   const std::vector<double> freqs = worst_case_frequencies(o);
   WorstCaseResult r;
   r.probes.resize(freqs.size() * 3);
@@ -81,18 +92,13 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
   const auto probe = [&](std::size_t i) {
     const double f = freqs[i / 3];
     const int channel = static_cast<int>(i % 3);
-    const Scenario sc = probe_scenario(eq, f, channel, o);
-    const ClosedLoop loop_model = make_closed_loop(sc);
-    // The continuous loop; the estimated one with its observer on the exact image (simulate_observed).
-    const SimulationResult run = loop == TargetVelocity::estimated
-                                     ? simulate_observed(loop_model, initial_state(sc), sc.simulation)
-                                     : simulate(loop_model, initial_state(sc), sc.simulation);
+    const ProbeOutcome out = run(probe_scenario(eq, f, channel, o));
     WorstCaseProbe& p = r.probes[i];
     p.frequency = f;
     p.channel = kChannels[channel];
-    p.status = run.status;
-    const double w = run.final_state[kWEnergy];
-    p.gain = (run.status != RunStatus::failed && w > 0) ? std::sqrt(run.final_state[kZEnergy] / w) : 0.0;
+    p.status = out.status;
+    const double w = out.w_energy;
+    p.gain = (out.status != RunStatus::failed && w > 0) ? std::sqrt(out.z_energy / w) : 0.0;
     counter.tick();
   };
   detail::tsan_ordered_loop(probe, [&](const auto& task) { tbb::parallel_for(std::size_t{0}, r.probes.size(), task); });
@@ -104,6 +110,39 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
     }
   }
   return r;
+}
+
+}  // namespace
+
+WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& o,
+                                  const ProgressCallback& progress) {
+  require_analytic_plant(scenario, "the worst-case search");
+  if (scenario.urdf_arm) {
+#if VISFORCE_HAS_URDF
+    Scenario eq = chain_at_equilibrium(scenario);
+    eq.controller.target_velocity = loop;
+    const auto run = [](const Scenario& sc) {
+      const ChainClosedLoop loop_model = make_chain_loop(sc);
+      const ChainSimulationResult r = simulate(loop_model, chain_initial_state(sc, loop_model), sc.simulation);
+      const std::size_t n = static_cast<std::size_t>(loop_model.dof());
+      return ProbeOutcome{r.status, r.final_state[2 * n + 1], r.final_state[2 * n + 2]};
+    };
+    return search(eq, o, run, progress);
+#else
+    require_closed_form_arm(scenario, "the worst-case search");
+#endif
+  }
+  Scenario eq = at_equilibrium(scenario);
+  eq.controller.target_velocity = loop;
+  const auto run = [loop](const Scenario& sc) {
+    const ClosedLoop loop_model = make_closed_loop(sc);
+    // The continuous loop; the estimated one with its observer on the exact image (simulate_observed).
+    const SimulationResult r = loop == TargetVelocity::estimated
+                                   ? simulate_observed(loop_model, initial_state(sc), sc.simulation)
+                                   : simulate(loop_model, initial_state(sc), sc.simulation);
+    return ProbeOutcome{r.status, r.final_state[kZEnergy], r.final_state[kWEnergy]};
+  };
+  return search(eq, o, run, progress);
 }
 
 }  // namespace visforce

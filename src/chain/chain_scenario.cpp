@@ -39,6 +39,26 @@ ChainState chain_initial_state(const Scenario& sc, const ChainClosedLoop& loop) 
   return loop.initial_state(Eigen::VectorXd(sc.q0), Eigen::VectorXd(sc.dq0));
 }
 
+Scenario chain_at_equilibrium(const Scenario& in) {
+  if (!in.urdf_arm) throw std::invalid_argument("chain_at_equilibrium: the scenario's arm is not arm.urdf");
+  Scenario sc = in;
+  const PlanarChain arm(RobotModel::from_urdf(sc.urdf_arm->robot));
+  PlanarChainData d = arm.make_data();
+  arm.kinematics(sc.urdf_arm->q0, d);
+  sc.urdf_arm->dq0 = Eigen::VectorXd::Zero(sc.urdf_arm->dof);
+  WallParameters& w = sc.plant.wall;
+  w.rest_point = Vec2(d.p_tool[0] + sc.controller.desired_force / w.stiffness[0], d.p_tool[1]);
+  // c_y = (λ/z_wo)(y_wo − y_c) = c_dy, with y_c the camera's.
+  const double scale = sc.plant.camera.focal_length / sc.plant.camera.depth;
+  sc.plant.target = TargetMotion{};
+  sc.plant.target.position = Vec2(d.p_cam[0], d.p_cam[1] + sc.controller.desired_image / scale);
+  sc.plant.disturbance = Disturbance{};
+  sc.has_disturbance = false;
+  sc.controller.k_ex = w.stiffness[0];
+  sc.controller.target = sc.plant.target;
+  return sc;
+}
+
 ChainSimulationResult simulate(const Scenario& sc, const ChainClosedLoop& loop) {
   const ChainState x0 = chain_initial_state(sc, loop);
   if (!sc.sensing) return simulate(loop, x0, sc.simulation);

@@ -155,6 +155,19 @@ nlohmann::ordered_json loop_json(const ChainLoopCertificate& c, const std::optio
   } else {
     j["inequality_32"] = J();
   }
+  // The worst-case search, as the two-link certificate.json gives it.
+  const WorstCaseResult& w = c.worst_case;
+  const bool searched = !w.probes.empty();
+  j["worst_case_lower_bound"] = searched ? J(w.lower_bound) : J();
+  j["worst_case_frequency"] = searched ? J(w.frequency) : J();
+  j["worst_case_channel"] = searched ? J(w.channel) : J();
+  j["band"] = searched ? J::array({w.lower_bound, opt(c.region.gamma_min())}) : J();
+  J probes = J::array();
+  for (const WorstCaseProbe& p : w.probes) {
+    probes.push_back({{"frequency", p.frequency}, {"channel", p.channel}, {"gain", p.gain},
+                      {"status", to_string(p.status)}});
+  }
+  j["worst_case_probes"] = probes;
   return j;
 }
 
@@ -175,8 +188,11 @@ nlohmann::ordered_json chain_certificate_json(const ChainCertificate& c) {
                  {"seed", c.region_seed},
                  {"min_manipulability", c.min_manipulability}};
   j["loops"] = {{"known", loop_json(c.known, c.gamma)}, {"unknown", loop_json(c.unknown, c.gamma)}};
-  j["not_covered"] = {"the worst-case search (analysis.worst_case)", "the estimated loop's two-channel certificate",
-                      "a proof over the box: its configurations are sampled, not gridded or bounded"};
+  J not_covered = J::array();
+  if (c.known.worst_case.probes.empty()) not_covered.push_back("the worst-case search (analysis.worst_case)");
+  not_covered.push_back("the estimated loop's two-channel certificate");
+  not_covered.push_back("a proof over the box: its configurations are sampled, not gridded or bounded");
+  j["not_covered"] = not_covered;
   return j;
 }
 

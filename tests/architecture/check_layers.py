@@ -22,7 +22,7 @@ DEPS = {
     "robot": ["core"],
     "sim": ["core"],
     "chain": ["core", "robot", "sim"],
-    "analysis": ["core", "sim"],
+    "analysis": ["core", "sim", "robot", "chain"],
     "io": ["core", "sim", "robot", "chain"],
     "mujoco": ["core", "sim", "io", "robot", "chain"],
     "vision": ["core", "sim", "io", "mujoco"],

@@ -173,7 +173,10 @@ TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
 TEST_F(CliUrdfArm, CertifyGatesOnTheKnownLoopsCertificate) {
   // The L2 scenario's holds (exit 0); the stability scenario's weights leave Q − ½εᵀε indefinite
   // (K_xi = 0.1 < ½ eps_xi² = 0.5), as on the two-link arm: no γ, exit 4, the file written all the same.
-  const CliResult ok = run({"certify", scenario_path("three_link_l2_gain"), "--out", "l2"});
+  // The worst-case search over a small family (the default's 120 probes a loop take minutes on a
+  // chain): probes of 2 s at 0.5 and 5 Hz on each channel.
+  const CliResult ok = run({"certify", scenario_path("three_link_l2_gain"), "--out", "l2", "--set",
+                            "analysis.worst_case={frequency_range: [0.5, 5], frequencies: 2, min_duration: 2, cycles: 1}"});
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_NE(ok.out.find("certificate holds"), std::string::npos) << ok.out;
   const Json c = Json::parse(read_text(work() / "l2" / "certificate.json"));
@@ -183,9 +186,17 @@ TEST_F(CliUrdfArm, CertifyGatesOnTheKnownLoopsCertificate) {
   EXPECT_EQ(c["region"].value("samples", 0), 4096);
   EXPECT_LE(known["empirical_l2_gain"].get<double>(), c["gamma"].get<double>());
   EXPECT_TRUE(known["inequality_32"].value("holds", false));
-  const CliResult no = run({"certify", scenario_path("three_link_planar"), "--out", "planar"});
+  // The search's lower bound, below the certified γ (Theorem 2), with its probes.
+  EXPECT_EQ(known["worst_case_probes"].size(), 6u);
+  EXPECT_GT(known["worst_case_lower_bound"].get<double>(), 0.0);
+  EXPECT_LE(known["worst_case_lower_bound"].get<double>(), known["gamma_min_region"].get<double>());
+  EXPECT_EQ(c["not_covered"].dump().find("worst-case"), std::string::npos) << c["not_covered"].dump();
+  const CliResult no = run({"certify", scenario_path("three_link_planar"), "--out", "planar", "--no-worst-case"});
   EXPECT_EQ(no.status, 4) << no.err;
   EXPECT_TRUE(fs::exists(work() / "planar" / "certificate.json"));
+  const Json p = Json::parse(read_text(work() / "planar" / "certificate.json"));
+  EXPECT_TRUE(p["loops"]["known"]["worst_case_lower_bound"].is_null());
+  EXPECT_NE(p["not_covered"].dump().find("the worst-case search"), std::string::npos);
 }
 
 TEST_F(CliUrdfArm, PlotDrawsEveryLinkAndEveryJoint) {

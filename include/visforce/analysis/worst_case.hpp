@@ -11,22 +11,6 @@
 
 namespace visforce {
 
-/// One disturbance of the family and the ratio it gave.
-struct WorstCaseProbe {
-  double frequency = 0;  ///< [Hz]
-  std::string channel;   ///< target_y | force_x | force_y
-  double gain = 0;       ///< √(∫‖z‖²/∫‖w‖²)
-  RunStatus status = RunStatus::ok;
-};
-
-struct WorstCaseResult {
-  double lower_bound = 0;
-  double frequency = 0;
-  std::string channel;
-  std::vector<WorstCaseProbe> probes;  ///< in the order frequency, then channel
-};
-
-
 /// The scenario moved to its equilibrium at q(0): q̇(0) = 0, the wall's rest point placed so that
 /// F(0) = (F_dx, 0) and the target so that c_ey(0) = 0, so x(0) = 0. Static target, no disturbance.
 Scenario at_equilibrium(const Scenario& scenario);
@@ -36,7 +20,8 @@ std::vector<double> worst_case_frequencies(const WorstCaseOptions& options);
 
 /// Runs the family on the equilibrium of `scenario` (analytic plant only) with the controller's target_velocity set to
 /// `loop` (the continuous loop; the estimated one with its observer on the exact image, as
-/// simulate_observed). Probes run in parallel; the result does not depend on the thread count.
+/// simulate_observed). A URDF arm's scenario (arm.urdf) runs on its chain, from chain_at_equilibrium
+/// (known and unknown loops). Probes run in parallel; the result does not depend on the thread count.
 /// `progress` is told of each finished probe (3 per frequency).
 WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop, const WorstCaseOptions& options,
                                   const ProgressCallback& progress = {});

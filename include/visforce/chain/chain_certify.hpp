@@ -7,6 +7,7 @@
 #include <string>
 
 #include "visforce/chain/chain_certificate.hpp"
+#include "visforce/sim/analysis_settings.hpp"
 #include "visforce/sim/events.hpp"
 #include "visforce/sim/scenario.hpp"
 
@@ -20,6 +21,9 @@ struct ChainLoopCertificate {
   double K_min_eig = 0;                     ///< Theorem 1: K = blockdiag(K_ξ, K_p) ≻ 0
   ChainScan trajectory;                     ///< over the run's output samples
   ChainScan region;                         ///< over the joint-limit sample
+  /// The worst-case search's lower bound on the L2 gain (worst_case_search, analysis layer): no
+  /// probes when it did not run; certify_chain leaves it empty.
+  WorstCaseResult worst_case;
 };
 
 struct ChainCertificate {

@@ -20,6 +20,11 @@ ChainClosedLoop make_chain_loop(const Scenario& scenario, const PlanarChain& arm
 ChainClosedLoop make_chain_loop(const Scenario& scenario, std::optional<TargetVelocity> target_velocity = std::nullopt);
 /// Its initial state, (q(0), q̇(0)) of the scenario.
 ChainState chain_initial_state(const Scenario& scenario, const ChainClosedLoop& loop);
+/// The scenario moved to its equilibrium at q(0), as at_equilibrium does for the two-link arm: q̇(0) =
+/// 0, the wall's rest point placed so that the tool's F(0) = (F_dx, 0), the target so that the
+/// camera's c_ey(0) = 0, a static target and no disturbance; so x = (ξ, s) = 0 at the start. For a
+/// scenario whose arm is arm.urdf.
+Scenario chain_at_equilibrium(const Scenario& scenario);
 /// The run the scenario describes on the analytic plant: the sampled loop with `sensing` (its
 /// torque limits arm.urdf's per-joint ones, or sensing.torque_limit for a scenario of the closed-form
 /// arm), else the paper's continuous loop, from chain_initial_state().

@@ -5,8 +5,10 @@
 #include <vector>
 #include <cstddef>
 #include <numbers>
+#include <string>
 
 #include "visforce/core/types.hpp"
+#include "visforce/sim/events.hpp"
 
 namespace visforce {
 
@@ -40,6 +42,22 @@ struct WorstCaseOptions {
   double force_amplitude = 0.5;     ///< sine force d along X_w or Y_w [N]
   double cycles = 3.0;              ///< each probe lasts max(min_duration, cycles / f)
   double min_duration = 2.0;        ///< [s]
+};
+
+/// One disturbance of the family and the ratio it gave.
+struct WorstCaseProbe {
+  double frequency = 0;  ///< [Hz]
+  std::string channel;   ///< target_y | force_x | force_y
+  double gain = 0;       ///< √(∫‖z‖²/∫‖w‖²)
+  RunStatus status = RunStatus::ok;
+};
+
+/// The worst-case search's result (analysis/worst_case.hpp): no probes when it did not run.
+struct WorstCaseResult {
+  double lower_bound = 0;
+  double frequency = 0;
+  std::string channel;
+  std::vector<WorstCaseProbe> probes;  ///< in the order frequency, then channel
 };
 
 /// `analysis.rho_max`'s default: `tune` keeps only gains whose sampled loop has ρ <= this at the
