@@ -42,13 +42,13 @@ RunResult run_for_python(const Scenario& sc) {
 // The chain's trajectory.csv as one column-major table: the values the text prints, −0 as +0.
 void fill_chain_table(RunHandle& h) {
   const ChainSimulationResult& c = *h.result->chain;
-  const bool sampled = c.sensing.has_value();
-  h.columns = chain_trajectory_columns(h.scenario.urdf_arm->dof, sampled);
+  const bool sampled = c.sensing.has_value(), estimated = c.observer.has_value();
+  h.columns = chain_trajectory_columns(h.scenario.urdf_arm->dof, sampled, estimated);
   const std::size_t n = c.samples.size(), m = h.columns.size();
   auto table = std::make_shared<std::vector<double>>(n * m);
   std::vector<double> row;
   for (std::size_t k = 0; k < n; ++k) {
-    chain_trajectory_row(c.samples[k], row, sampled);
+    chain_trajectory_row(c.samples[k], row, sampled, estimated);
     for (std::size_t j = 0; j < m; ++j) (*table)[j * n + k] = row[j];
   }
   h.offsets.resize(m);

@@ -13,6 +13,7 @@
 #include "visforce/sim/sampled_simulation.hpp"
 #if VISFORCE_HAS_URDF
 #include "visforce/chain/chain_scenario.hpp"
+#include "visforce/chain/chain_sampled_simulation.hpp"
 #include "visforce/chain/chain_simulation.hpp"
 #endif
 
@@ -121,9 +122,11 @@ WorstCaseResult worst_case_search(const Scenario& scenario, TargetVelocity loop,
 #if VISFORCE_HAS_URDF
     Scenario eq = chain_at_equilibrium(scenario);
     eq.controller.target_velocity = loop;
-    const auto run = [](const Scenario& sc) {
+    const auto run = [loop](const Scenario& sc) {
       const ChainClosedLoop loop_model = make_chain_loop(sc);
-      const ChainSimulationResult r = simulate(loop_model, chain_initial_state(sc, loop_model), sc.simulation);
+      const ChainState x0 = chain_initial_state(sc, loop_model);
+      const ChainSimulationResult r = loop == TargetVelocity::estimated ? simulate_observed(loop_model, x0, sc.simulation)
+                                                                        : simulate(loop_model, x0, sc.simulation);
       const std::size_t n = static_cast<std::size_t>(loop_model.dof());
       return ProbeOutcome{r.status, r.final_state[2 * n + 1], r.final_state[2 * n + 2]};
     };

@@ -20,7 +20,7 @@ void require_gains(const Eigen::VectorXd& v, int n, const char* name) {
 }  // namespace
 
 ChainController::ChainController(PlanarChain arm, const ChainControllerParameters& p)
-    : arm_(std::move(arm)), p_(p), scale_(Camera(p.camera).scale()) {
+    : arm_(std::move(arm)), p_(p), scale_(Camera(believed_camera(p.camera, p.target_velocity, p.observer)).scale()) {
   require_gains(p.K_xi, arm_.dof(), "K_xi");
   require_gains(p.K_p, arm_.dof(), "K_p");
   for (int i = 0; i < 2; ++i) require_positive(p.K_Fc[i], "controller.", "K_Fc[" + std::to_string(i) + "]");
@@ -29,9 +29,9 @@ ChainController::ChainController(PlanarChain arm, const ChainControllerParameter
   }
   if (!std::isfinite(p.desired_force)) throw std::invalid_argument("controller.desired_force: must be finite");
   if (!std::isfinite(p.desired_image)) throw std::invalid_argument("controller.desired_image: must be finite");
-  if (p.target_velocity == TargetVelocity::estimated) {
-    throw std::invalid_argument("controller.target_velocity = estimated: the target observer does not run on a URDF "
-                                "arm yet (known or unknown)");
+  if (p.image == ImageSource::predicted && p.target_velocity != TargetVelocity::estimated) {
+    throw std::invalid_argument("controller.image = predicted: needs controller.target_velocity = estimated (the "
+                                "prediction is the observer's)");
   }
 }
 
@@ -48,20 +48,39 @@ void ChainController::update(const ChainMeasurement& m, ChainControllerOutput& o
   arm_.controller_terms(m.q, m.dq, a);
   // s of (13) with c_y = sin θ f_x + cos θ f_y (7), θ the controller's model's.
   o.s << m.F[0] - p_.desired_force, a.sin_theta * m.f[0] + a.cos_theta * m.f[1] - p_.desired_image;
-  after_error(m, o);
+  after_error(m, target_velocity_y(m.t), o);
 }
 
 void ChainController::update_from_error(const ChainMeasurement& m, const Vec2& s,
                                         ChainControllerOutput& o) const noexcept {
   arm_.controller_terms(m.q, m.dq, o.arm);
   o.s = s;
-  after_error(m, o);
+  after_error(m, target_velocity_y(m.t), o);
 }
 
-void ChainController::after_error(const ChainMeasurement& m, ChainControllerOutput& o) const noexcept {
+void ChainController::update_estimated(const ChainMeasurement& m, const Vec2& s, const TargetEstimate& e,
+                                       ChainControllerOutput& o) const noexcept {
+  arm_.controller_terms(m.q, m.dq, o.arm);
+  o.s = s;
+  if (p_.image == ImageSource::predicted) o.s[1] = scale_ * (e.position[1] - o.arm.p_cam[1]) - p_.desired_image;
+  after_error(m, e.velocity[1], o);
+}
+
+Vec2 ChainController::target_measurement(const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2& f,
+                                         PlanarChainData& a) const noexcept {
+  arm_.kinematics(q, a);
+  // c = R(θ) f (7); p_wo − p_c = c / scale from (4).
+  return a.p_cam + Camera::virtual_image(rotation(a.cos_theta, a.sin_theta), f) / scale_;
+}
+
+double ChainController::target_velocity_y(double t) const noexcept {
+  // The estimated loop feeds forward its estimate through update_estimated(); without one, zero.
+  return p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(t)[1] : 0.0;
+}
+
+void ChainController::after_error(const ChainMeasurement& m, double dy_wo, ChainControllerOutput& o) const noexcept {
   PlanarChainData& a = o.arm;
   // ṡ of (16), (18) through J_y: the force moves with the tool's x, the image with the camera's y.
-  const double dy_wo = p_.target_velocity == TargetVelocity::known ? p_.target.velocity_at(m.t)[1] : 0.0;
   const Vec2 dy = a.J_y * m.dq;
   o.ds << -p_.k_ex * dy[0], scale_ * (dy_wo - dy[1]);
   const Vec2 Ks = p_.K_Fc.cwiseProduct(o.s);

@@ -34,6 +34,7 @@ ChainLoopWorkspace ChainClosedLoop::make_workspace() const {
                             Eigen::VectorXd::Zero(n),
                             Eigen::VectorXd::Zero(n),
                             Eigen::VectorXd::Zero(n),
+                            Eigen::VectorXd::Zero(n),
                             Vec2::Zero(),
                             Vec2::Zero(),
                             Vec2::Zero(),
@@ -52,7 +53,8 @@ ChainState ChainClosedLoop::initial_state(const Eigen::VectorXd& q0, const Eigen
   return x;
 }
 
-void ChainClosedLoop::core(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w) const noexcept {
+void ChainClosedLoop::core(double t, const ChainState& x, const Eigen::VectorXd* held, const TargetObserver* observer,
+                           ChainLoopWorkspace& w) const noexcept {
   const int n = arm_.dof();
   w.q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   w.dq = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
@@ -64,9 +66,23 @@ void ChainClosedLoop::core(double t, const ChainState& x, const Eigen::VectorXd*
   // The wall (8) pushes on the tool; the camera (4) sees the target from its own origin.
   w.F = wall_.force(a.p_tool);
   w.f = camera_.image(rotation(a.cos_theta, a.sin_theta), a.p_cam, w.p_wo);
-  controller_.update(ChainMeasurement{t, w.q, w.dq, w.F, w.f}, w.controller);
+  const ChainMeasurement m{t, w.q, w.dq, w.F, w.f};
+  if (observer) {
+    // The torque from the estimate. s, ξ and u (hence V, uᵀν, z) stay those of the true image: with
+    // image: frame they are the estimated update's own, with predicted a second update gives them.
+    w.estimate = observer->predict(t);
+    const ChainControllerParameters& p = controller_.parameters();
+    const Vec2 s(w.F[0] - p.desired_force, a.sin_theta * w.f[0] + a.cos_theta * w.f[1] - p.desired_image);
+    controller_.update_estimated(m, s, w.estimate, w.controller);
+    w.tau_total = w.controller.tau;
+    if (p.image == ImageSource::predicted) controller_.update(m, w.controller);
+  } else {
+    controller_.update(m, w.controller);
+    w.tau_total = w.controller.tau;
+  }
+  if (held) w.tau_total = *held;
+  w.tau = w.tau_total;  // the torque that drives the plant
   // (3): every generalised force on the joints; the wall and the disturbance act at the tool.
-  w.tau_total = held ? *held : w.controller.tau;
   w.tau_total.noalias() += a.J_tool.transpose() * (w.F + w.d);
   arm_.forward_dynamics(w.q, w.dq, w.tau_total, a);
   // The supply (24) with the plant's J_y: the controller's J_yᵀK_Fc s is its model's.
@@ -74,17 +90,24 @@ void ChainClosedLoop::core(double t, const ChainState& x, const Eigen::VectorXd*
 }
 
 void ChainClosedLoop::evaluate(double t, const ChainState& x, ChainLoopWorkspace& w, ChainSample& o) const noexcept {
-  fill(t, x, nullptr, w, o);
+  fill(t, x, nullptr, nullptr, w, o);
 }
 
 void ChainClosedLoop::evaluate(double t, const ChainState& x, const Eigen::VectorXd& tau, ChainLoopWorkspace& w,
                                ChainSample& o) const noexcept {
-  fill(t, x, &tau, w, o);
+  fill(t, x, &tau, nullptr, w, o);
 }
 
-void ChainClosedLoop::fill(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w,
-                           ChainSample& o) const noexcept {
-  core(t, x, held, w);
+void ChainClosedLoop::evaluate(double t, const ChainState& x, const TargetObserver& observer, ChainLoopWorkspace& w,
+                               ChainSample& o) const noexcept {
+  fill(t, x, nullptr, &observer, w, o);
+  o.p_wo_hat = w.estimate.position;
+  o.dp_wo_hat = w.estimate.velocity;
+}
+
+void ChainClosedLoop::fill(double t, const ChainState& x, const Eigen::VectorXd* held, const TargetObserver* observer,
+                           ChainLoopWorkspace& w, ChainSample& o) const noexcept {
+  core(t, x, held, observer, w);
   const PlanarChainData& a = w.plant;
   const ChainControllerOutput& co = w.controller;
   o.t = t;
@@ -94,7 +117,7 @@ void ChainClosedLoop::fill(double t, const ChainState& x, const Eigen::VectorXd*
   o.xi = co.xi;
   o.u_xi = co.u_xi;
   o.u_d = co.u_d;
-  o.tau = held ? *held : co.tau;
+  o.tau = w.tau;
   o.p_tool = a.p_tool;
   o.p_cam = a.p_cam;
   o.theta = std::atan2(a.sin_theta, a.cos_theta);
@@ -118,18 +141,23 @@ void ChainClosedLoop::fill(double t, const ChainState& x, const Eigen::VectorXd*
 }
 
 void ChainClosedLoop::rhs(const ChainState& x, ChainState& dxdt, double t, ChainLoopWorkspace& w) const noexcept {
-  derivative(x, dxdt, t, nullptr, w);
+  derivative(x, dxdt, t, nullptr, nullptr, w);
 }
 
 void ChainClosedLoop::rhs(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd& tau,
                           ChainLoopWorkspace& w) const noexcept {
-  derivative(x, dxdt, t, &tau, w);
+  derivative(x, dxdt, t, &tau, nullptr, w);
+}
+
+void ChainClosedLoop::rhs(const ChainState& x, ChainState& dxdt, double t, const TargetObserver& observer,
+                          ChainLoopWorkspace& w) const noexcept {
+  derivative(x, dxdt, t, nullptr, &observer, w);
 }
 
 void ChainClosedLoop::derivative(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd* held,
-                                 ChainLoopWorkspace& w) const noexcept {
+                                 const TargetObserver* observer, ChainLoopWorkspace& w) const noexcept {
   ++evaluations_;
-  core(t, x, held, w);
+  core(t, x, held, observer, w);
   const int n = arm_.dof();
   const ChainControllerOutput& co = w.controller;
   for (int i = 0; i < n; ++i) {

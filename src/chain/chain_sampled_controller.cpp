@@ -13,7 +13,8 @@ ChainSampledController::ChainSampledController(const ChainController& controller
     : controller_(controller),
       sensors_(sensing, duration),
       limit_(torque_limit),
-      last_{TickTiming{}, Eigen::VectorXd::Zero(controller_.arm().dof()), controller_.make_output()} {
+      last_{TickTiming{}, Eigen::VectorXd::Zero(controller_.arm().dof()), controller_.make_output(), TargetEstimate{}},
+      scratch_(controller_.arm().make_data()) {
   const int n = controller_.arm().dof();
   if (limit_.size() != n) {
     throw std::invalid_argument("sensing.torque_limit: has " + std::to_string(limit_.size()) +
@@ -25,13 +26,28 @@ ChainSampledController::ChainSampledController(const ChainController& controller
                                   ": must be > 0 (.inf: no limit)");
     }
   }
+  const ChainControllerParameters& p = controller_.parameters();
+  if (p.target_velocity == TargetVelocity::estimated) {
+    const SensingOptions& so = sensors_.sensing();
+    observer_.emplace(p.observer, p.observer.measurement_noise.value_or(default_measurement_noise(
+                                      controller_.camera_scale(), so.camera.noise, so.camera.quantization)));
+  }
   reset();
 }
 
 void ChainSampledController::reset() {
   sensors_.reset();
+  observed_ = 0;
+  if (observer_) observer_->reset();
+  last_.estimate = TargetEstimate{};
   static_cast<TickTiming&>(last_) = TickTiming{};
   last_.tau.setZero();
+}
+
+void ChainSampledController::capture(const Vec2& f, double theta, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                     bool found) noexcept {
+  CameraFrame& fr = sensors_.capture(f, theta, found);
+  if (observer_) fr.p_wo = controller_.target_measurement(q, fr.f, scratch_);
 }
 
 const ChainTickResult& ChainSampledController::tick(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -40,7 +56,15 @@ const ChainTickResult& ChainSampledController::tick(const Eigen::Ref<const Eigen
   ChainTickResult& r = last_;
   const ChainControllerParameters& p = controller_.parameters();
   const CameraFrame& fr = sensors_.read(F, p.desired_force, p.desired_image, r);
-  controller_.update_from_error(ChainMeasurement{r.t, q, dq, r.F_reading, fr.f}, r.s_used, r.controller);
+  if (observer_) update_observer(sensors_, r, *observer_, observed_);
+  const ChainMeasurement now{r.t, q, dq, r.F_reading, fr.f};
+  if (observer_ && observer_->initialised()) {
+    r.estimate = observer_->predict(r.t);
+    controller_.update_estimated(now, r.s_used, r.estimate, r.controller);
+    r.s_used = r.controller.s;  // with image: predicted, ĉ_y in place of the frame's
+  } else {
+    controller_.update_from_error(now, r.s_used, r.controller);
+  }
   r.saturated = clip_torque(r.controller.tau, limit_, r.tau);
   sensors_.count_tick(r.saturated);
   return r;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -26,9 +27,14 @@ struct ChainHeldSegment {
   ChainLoopWorkspace& w;
   double last;  // the largest double below b
   const Eigen::VectorXd& tau;
+  const TargetObserver* observer;  // the continuous estimated loop: the controller runs with it
 
   void operator()(const ChainState& x, ChainState& dxdt, double t) const noexcept {
-    loop.rhs(x, dxdt, std::min(t, last), tau, w);
+    if (observer) {
+      loop.rhs(x, dxdt, std::min(t, last), *observer, w);
+    } else {
+      loop.rhs(x, dxdt, std::min(t, last), tau, w);
+    }
   }
 };
 
@@ -36,24 +42,35 @@ struct ChainHeldSegment {
 // them, and records the samples, as the two-link arm's SampledRun (sim/sampled_simulation.cpp).
 class ChainSampledRun {
  public:
+  // Without `sensing` it is the continuous estimated loop: no ticks, the controller runs
+  // continuously, and the observer takes the exact image at t_j = j / observer.rate.
   ChainSampledRun(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
-                  const SensingOptions& sensing, const Eigen::VectorXd& limit, ChainSimulationResult& r)
+                  const SensingOptions* sensing, const Eigen::VectorXd& limit, ChainSimulationResult& r)
       : loop_(loop),
         o_(o),
         r_(r),
         w_(loop.make_workspace()),
-        sampled_(loop.controller(), sensing, limit, o.duration),
         monitor_(o.singular_det, loop.plant().wall.rest_point[0], "the wall", r.events, r.status),
-        events_(sensing, limit, monitor_),
+        // The continuous estimated loop watches the joint rates with the default divergence_rate.
+        events_(sensing ? *sensing : SensingOptions{}, limit, monitor_),
         n_samples_(output_sample_count(o)),
         x_(x0),
         xs_(x0),
-        tau_(Eigen::VectorXd::Zero(loop.dof())) {
+        tau_(Eigen::VectorXd::Zero(loop.dof())),
+        scratch_(loop.controller().arm().make_data()) {
     PlantParameters breaks;  // segment_ends() reads the target motion and the disturbance alone
     breaks.target = loop.plant().target;
     breaks.disturbance = loop.plant().disturbance;
     ends_ = segment_ends(breaks, o.duration);
     r_.samples.reserve(n_samples_);
+    const ChainControllerParameters& p = loop.controller().parameters();
+    if (sensing) {
+      sampled_.emplace(loop.controller(), *sensing, limit, o.duration);
+    } else {
+      observer_.emplace(p.observer, p.observer.measurement_noise.value_or(
+                                        default_measurement_noise(loop.controller().camera_scale(), 0.0, 0.0)));
+    }
+    if (p.target_velocity == TargetVelocity::estimated) r_.observer.emplace();
   }
 
   void run() {
@@ -64,11 +81,12 @@ class ChainSampledRun {
       while (end_ + 1 < ends_.size() && ends_[end_] <= t_ + tol) ++end_;
       double b = std::min({ends_[end_], next_tick_time(), next_capture_time()});
       if (b > o_.duration - tol) b = o_.duration;
-      const ChainHeldSegment segment{loop_, w_, std::nextafter(b, t_), tau_};
+      const ChainHeldSegment segment{loop_, w_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
       const bool ok = o_.integrator == Integrator::dopri5
                           ? integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this)
                           : integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
       if (!ok) return;
+      accumulate_velocity_error(t_, b);
       t_ = b;
       act(b);
       if (!record_due(b)) return;
@@ -82,7 +100,8 @@ class ChainSampledRun {
       r_.final_time = r_.samples.back().t;
       r_.final_state = last_recorded_;
     }
-    r_.sensing = sampled_.sensors().report();
+    if (sampled_) r_.sensing = sampled_->sensors().report();
+    if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
 
   // What the interval integrators (sim/integrate_held.hpp) call.
@@ -92,9 +111,19 @@ class ChainSampledRun {
   bool record(double t, const ChainState& x) {
     if (!integrate::all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
     ChainSample s;
-    loop_.evaluate(t, x, tau_, w_, s);
-    s.s_used = sampled_.last_tick().s_used;
-    s.frame_age = sampled_.last_tick().frame_age;
+    if (!sampled_) {
+      loop_.evaluate(t, x, *observer_, w_, s);
+    } else {
+      loop_.evaluate(t, x, tau_, w_, s);
+      s.s_used = sampled_->last_tick().s_used;
+      s.frame_age = sampled_->last_tick().frame_age;
+    }
+    if (const TargetObserver* obs = observer(); obs && obs->initialised()) {
+      const TargetEstimate e = obs->predict(t);
+      s.p_wo_hat = e.position;
+      s.dp_wo_hat = e.velocity;
+      r_.observer->max_position_error = std::max(r_.observer->max_position_error, (s.p_wo - e.position).norm());
+    }
     if (!sample_finite(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
     monitor_.watch(t, s.manipulability, "sqrt det(J_y J_y^T)", s.in_contact, s.p_tool[0], s.in_image, s.f);
     r_.samples.push_back(std::move(s));
@@ -115,20 +144,54 @@ class ChainSampledRun {
   }
 
  private:
-  double next_tick_time() const { return sampled_.sensors().tick_time(sampled_.sensors().next_tick()); }
-  double next_capture_time() const { return sampled_.sensors().capture_time(sampled_.sensors().next_frame()); }
+  double next_tick_time() const {
+    return sampled_ ? sampled_->sensors().tick_time(sampled_->sensors().next_tick())
+                    : std::numeric_limits<double>::infinity();
+  }
+  double next_capture_time() const {
+    return sampled_ ? sampled_->sensors().capture_time(sampled_->sensors().next_frame())
+                    : static_cast<double>(frames_) / observer_->parameters().rate;
+  }
+  // The observer whose estimate the samples report: the sampled controller's or the continuous
+  // loop's own; none without target_velocity: estimated.
+  const TargetObserver* observer() const {
+    if (!sampled_) return &*observer_;
+    return sampled_->observer() ? &*sampled_->observer() : nullptr;
+  }
+
+  // ∫‖ṗ_wo − ṗ̂_wo‖² dt over [a, b], where the estimate is one prediction.
+  void accumulate_velocity_error(double a, double b) {
+    const TargetObserver* obs = observer();
+    if (!r_.observer || !obs || !obs->initialised()) return;
+    r_.observer->add_velocity_error(loop_.plant().target, *obs, a, b);
+  }
+
+  // The continuous estimated loop's frames due at t: the exact image at t_j, the encoders at t_j.
+  void act_continuous(double t) {
+    const double tol = kScheduleTolerance;
+    if (next_capture_time() > t + tol) return;
+    loop_.measure(t, x_, w_);
+    while (next_capture_time() <= t + tol) {
+      observer_->update(next_capture_time(), loop_.controller().target_measurement(w_.q, w_.f, scratch_));
+      ++frames_;
+    }
+  }
 
   // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
   void act(double t) {
+    if (!sampled_) {
+      act_continuous(t);
+      return;
+    }
     const double tol = kScheduleTolerance;
     const bool capture = next_capture_time() <= t + tol;
     const bool tick = next_tick_time() <= t + tol;
     if (!capture && !tick) return;
     loop_.measure(t, x_, w_);
     const double theta = std::atan2(w_.plant.sin_theta, w_.plant.cos_theta);
-    while (next_capture_time() <= t + tol) sampled_.capture(w_.f, theta);
+    while (next_capture_time() <= t + tol) sampled_->capture(w_.f, theta, w_.q);
     if (!tick) return;
-    const ChainTickResult& k = sampled_.tick(w_.q, w_.dq, w_.F);
+    const ChainTickResult& k = sampled_->tick(w_.q, w_.dq, w_.F);
     tau_ = k.tau;
     events_.watch(k, k.controller.tau);
   }
@@ -149,7 +212,9 @@ class ChainSampledRun {
   const SimulationOptions& o_;
   ChainSimulationResult& r_;
   ChainLoopWorkspace w_;
-  ChainSampledController sampled_;
+  std::optional<ChainSampledController> sampled_;  // none: the continuous estimated loop
+  std::optional<TargetObserver> observer_;         // the continuous estimated loop's
+  std::uint64_t frames_ = 0;                       // its frames so far
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
   std::vector<double> ends_;
@@ -159,6 +224,7 @@ class ChainSampledRun {
   double t_ = 0;
   double h_ = 1e-4;  // the first interval's first step, as the continuous loop's
   Eigen::VectorXd tau_;
+  PlanarChainData scratch_;  // the controller's model at a frame of the continuous estimated loop
   odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<ChainState>>> dense_ =
       odeint::make_dense_output(o_.atol, o_.rtol, odeint::runge_kutta_dopri5<ChainState>());
   odeint::runge_kutta4<ChainState> rk4_;
@@ -166,10 +232,10 @@ class ChainSampledRun {
 
 }  // namespace
 
-ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
-                                       const SensingOptions& sensing, const Eigen::VectorXd& torque_limit) {
-  check(o);
-  check(sensing);
+namespace {
+
+ChainSimulationResult simulate_hybrid(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
+                                      const SensingOptions* sensing, const Eigen::VectorXd& torque_limit) {
   check_initial_state(loop, x0);
   ChainSimulationResult r;
   const std::uint64_t evaluations_before = loop.rhs_evaluations();
@@ -180,6 +246,23 @@ ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainS
   }
   r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
   return r;
+}
+
+}  // namespace
+
+ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
+                                       const SensingOptions& sensing, const Eigen::VectorXd& torque_limit) {
+  check(o);
+  check(sensing);
+  return simulate_hybrid(loop, x0, o, &sensing, torque_limit);
+}
+
+ChainSimulationResult simulate_observed(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o) {
+  check(o);
+  if (loop.controller().parameters().target_velocity != TargetVelocity::estimated) {
+    throw std::invalid_argument("simulate_observed: controller.target_velocity must be estimated");
+  }
+  return simulate_hybrid(loop, x0, o, nullptr, Eigen::VectorXd::Constant(loop.dof(), INFINITY));
 }
 
 }  // namespace visforce

@@ -23,7 +23,9 @@ ChainClosedLoop make_chain_loop(const Scenario& sc, const PlanarChain& arm, std:
                                      u ? u->K_p : Eigen::VectorXd(c.K_p),
                                      c.K_Fc,
                                      target_velocity.value_or(c.target_velocity),
-                                     c.target};
+                                     c.target,
+                                     c.image,
+                                     c.observer};
   const ChainPlantParameters pp{sc.plant.camera, sc.plant.wall, sc.plant.target, sc.plant.disturbance};
   return ChainClosedLoop(arm, pp, ChainController(arm, cp),
                          ChainOutputWeights{u ? u->eps_xi : Eigen::VectorXd(sc.weights.eps_xi), sc.weights.eps_s});
@@ -61,7 +63,12 @@ Scenario chain_at_equilibrium(const Scenario& in) {
 
 ChainSimulationResult simulate(const Scenario& sc, const ChainClosedLoop& loop) {
   const ChainState x0 = chain_initial_state(sc, loop);
-  if (!sc.sensing) return simulate(loop, x0, sc.simulation);
+  if (!sc.sensing) {
+    if (loop.controller().parameters().target_velocity == TargetVelocity::estimated) {
+      return simulate_observed(loop, x0, sc.simulation);
+    }
+    return simulate(loop, x0, sc.simulation);
+  }
   const Eigen::VectorXd limit = sc.urdf_arm ? sc.urdf_arm->torque_limit : Eigen::VectorXd(sc.sensing->torque_limit);
   return simulate_sampled(loop, x0, sc.simulation, *sc.sensing, limit);
 }

@@ -19,24 +19,20 @@ void require_positive(const Vec2& v, const char* name) {
 
 }  // namespace
 
-namespace {
-
-// The controller's camera model: its depth is observer.depth when the estimated loop gives one.
-CameraParameters believed_camera(const ControllerParameters& p) {
-  CameraParameters c = p.camera;
-  if (p.target_velocity == TargetVelocity::estimated && p.observer.depth) {
-    if (!(std::isfinite(*p.observer.depth) && *p.observer.depth > 0)) {
-      throw std::invalid_argument("controller.observer.depth = " + format_shortest(*p.observer.depth) + ": must be > 0");
+CameraParameters believed_camera(const CameraParameters& camera, TargetVelocity target_velocity,
+                                 const ObserverParameters& observer) {
+  CameraParameters c = camera;
+  if (target_velocity == TargetVelocity::estimated && observer.depth) {
+    if (!(std::isfinite(*observer.depth) && *observer.depth > 0)) {
+      throw std::invalid_argument("controller.observer.depth = " + format_shortest(*observer.depth) + ": must be > 0");
     }
-    c.depth = *p.observer.depth;
+    c.depth = *observer.depth;
   }
   return c;
 }
 
-}  // namespace
-
 PassivityController::PassivityController(const ControllerParameters& p)
-    : p_(p), arm_(p.arm), scale_(Camera(believed_camera(p)).scale()) {
+    : p_(p), arm_(p.arm), scale_(Camera(believed_camera(p.camera, p.target_velocity, p.observer)).scale()) {
   require_positive(p.K_xi, "K_xi");
   require_positive(p.K_p, "K_p");
   require_positive(p.K_Fc, "K_Fc");

@@ -8,6 +8,7 @@
 
 #include "core/format.hpp"
 #include "io/run_figures.hpp"
+#include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/version.hpp"
 
@@ -28,7 +29,7 @@ nlohmann::ordered_json list(const Vec2& v) { return {v[0], v[1]}; }
 
 }  // namespace
 
-std::vector<std::string> chain_trajectory_columns(int n, bool sampled) {
+std::vector<std::string> chain_trajectory_columns(int n, bool sampled, bool estimated) {
   std::vector<std::string> c{"t"};
   joint_columns(c, "q", n);
   joint_columns(c, "dq", n);
@@ -40,19 +41,22 @@ std::vector<std::string> chain_trajectory_columns(int n, bool sampled) {
   if (sampled) {
     for (const char* name : {"s1_used", "s2_used", "frame_age"}) c.push_back(name);
   }
+  if (estimated) {
+    for (const char* name : {"xo_hat", "yo_hat", "vxo_hat", "vyo_hat"}) c.push_back(name);
+  }
   return c;
 }
 
 std::string chain_trajectory_csv(const ChainSimulationResult& r, int n) {
   std::string out;
-  const bool sampled = r.sensing.has_value();
-  const std::vector<std::string> columns = chain_trajectory_columns(n, sampled);
+  const bool sampled = r.sensing.has_value(), estimated = r.observer.has_value();
+  const std::vector<std::string> columns = chain_trajectory_columns(n, sampled, estimated);
   for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
   out += '\n';
   std::vector<double> row;
   row.reserve(columns.size());
   for (const ChainSample& s : r.samples) {
-    chain_trajectory_row(s, row, sampled);
+    chain_trajectory_row(s, row, sampled, estimated);
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) out += ',';
       append_exact(out, row[i]);
@@ -62,7 +66,7 @@ std::string chain_trajectory_csv(const ChainSimulationResult& r, int n) {
   return out;
 }
 
-void chain_trajectory_row(const ChainSample& s, std::vector<double>& row, bool sampled) {
+void chain_trajectory_row(const ChainSample& s, std::vector<double>& row, bool sampled, bool estimated) {
   row.clear();
   const auto joints = [&](const Eigen::VectorXd& v) { row.insert(row.end(), v.data(), v.data() + v.size()); };
   row.push_back(s.t);
@@ -78,6 +82,9 @@ void chain_trajectory_row(const ChainSample& s, std::vector<double>& row, bool s
   for (double v : {s.V, s.uv, s.z_norm, s.p_cam[0], s.p_cam[1]}) row.push_back(v);
   if (sampled) {
     for (double v : {s.s_used[0], s.s_used[1], s.frame_age}) row.push_back(v);
+  }
+  if (estimated) {
+    for (double v : {s.p_wo_hat[0], s.p_wo_hat[1], s.dp_wo_hat[0], s.dp_wo_hat[1]}) row.push_back(v);
   }
   for (double& v : row) v += 0.0;  // −0 as 0, as the two-link trajectory.csv prints it
 }
@@ -111,6 +118,7 @@ nlohmann::ordered_json chain_run_summary(const Scenario& sc, const ChainClosedLo
                                  r.samples.empty() ? fin.V : r.samples.front().V, fin.V, max_rise, integral(0),
                                  integral(1), integral(2), r.samples.size(), r.steps, r.rhs_evaluations});
   if (r.sensing) j["sensing"] = io_detail::sensing_summary(sc, *r.sensing);
+  if (r.observer) j["observer"] = observer_summary(*r.observer);
   J events = J::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
   j["events"] = events;

@@ -107,9 +107,6 @@ void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf) {
   // only when the readers above found nothing, so it never repeats their messages (image:
   // predicted without estimated is one of both).
   library_check(s, before, [&] { PassivityController{c}; });
-  if (urdf && c.target_velocity == TargetVelocity::estimated) {
-    s.problem("target_velocity", "estimated", "not with arm.urdf yet: the target observer runs on the two-link arm only");
-  }
 }
 
 void read_initial(Section& top, Scenario& sc) {

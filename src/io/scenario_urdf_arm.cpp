@@ -128,6 +128,11 @@ void check_urdf_arm_loop(Section& top, const Scenario& sc) {
         "simulation.plant = mujoco: not with sensing and arm.urdf yet (a URDF arm's sampled loop runs on the "
         "analytic plant)");
   }
+  if (sc.plant_kind == SimulationPlant::mujoco && sc.controller.target_velocity == TargetVelocity::estimated) {
+    top.problems().push_back(
+        "controller.target_velocity = estimated: not with simulation.plant = mujoco and arm.urdf yet (a URDF arm's "
+        "estimated loop runs on the analytic plant)");
+  }
   if (sc.vision.source == CameraSource::rendered) {
     top.problems().push_back("camera.source = rendered: not with arm.urdf yet (the model's image, camera.source: model)");
   }

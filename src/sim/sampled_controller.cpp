@@ -37,21 +37,7 @@ const TickResult& SampledController::tick(const Vec2& q, const Vec2& dq, const V
   TickResult& r = last_;
   const ControllerParameters& p = controller_.parameters();
   const CameraFrame& fr = sensors_.read(F, p.desired_force, p.desired_image, r);
-  if (observer_) {
-    // Each arrived frame that is not lost updates the filter once, in order; frame 0 may have been
-    // used before it arrived (below).
-    for (std::uint64_t j = sensors_.arrived_begin(); j < sensors_.arrived_end(); ++j) {
-      const CameraFrame& a = sensors_.frame(j);
-      if (a.lost || j < observed_) continue;
-      observer_->update(a.t, a.p_wo);
-      observed_ = j + 1;
-    }
-    // The observer starts from frame 0 when it has not arrived yet, as the frame in use does.
-    if (!observer_->initialised() && sensors_.next_frame() > 0) {
-      observer_->update(fr.t, fr.p_wo);
-      observed_ = r.frame + 1;
-    }
-  }
+  if (observer_) update_observer(sensors_, r, *observer_, observed_);
 
   const Measurement now{r.t, q, dq, r.F_reading, fr.f};
   if (observer_ && observer_->initialised()) {

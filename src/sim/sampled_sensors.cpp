@@ -107,6 +107,22 @@ const CameraFrame& SampledSensors::read(const Vec2& F, double desired_force, dou
   return fr;
 }
 
+void update_observer(const SampledSensors& sensors, const TickTiming& r, TargetObserver& observer,
+                     std::uint64_t& observed) noexcept {
+  // Frame 0 may have been used before it arrived (below): each frame updates the filter once.
+  for (std::uint64_t j = sensors.arrived_begin(); j < sensors.arrived_end(); ++j) {
+    const CameraFrame& a = sensors.frame(j);
+    if (a.lost || j < observed) continue;
+    observer.update(a.t, a.p_wo);
+    observed = j + 1;
+  }
+  if (!observer.initialised() && sensors.next_frame() > 0) {
+    const CameraFrame& fr = sensors.frame(r.frame);
+    observer.update(fr.t, fr.p_wo);
+    observed = r.frame + 1;
+  }
+}
+
 void SampledSensors::count_tick(bool saturated) noexcept {
   if (saturated) ++report_.saturated_ticks;
   ++report_.ticks;

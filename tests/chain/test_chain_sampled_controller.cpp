@@ -46,7 +46,7 @@ TEST(ChainSampledController, OnTheTwoLinkUrdfItIsTheClosedFormsTickByTick) {
     for (; static_cast<double>(j) / o.camera.rate <= t + kScheduleTolerance; ++j) {
       const Vec2 f(40.0 * std::cos(2.0 * t), -25.0 + 30.0 * std::sin(t));
       closed.capture(f, q[0] + q[1]);
-      sampled.capture(f, q[0] + q[1]);
+      sampled.capture(f, q[0] + q[1], Eigen::VectorXd(q));
     }
     const TickResult& a = closed.tick(q, dq, F);
     const ChainTickResult& b = sampled.tick(Eigen::VectorXd(q), Eigen::VectorXd(dq), F);
@@ -88,7 +88,7 @@ TEST(ChainSampledController, EachJointIsClippedToItsOwnLimit) {
   const Eigen::Vector3d limit(30.0, 0.5, INFINITY);
   ChainSampledController c(setup.controller(), o, limit, 1.0);
   const Eigen::Vector3d q(0.2, 1.0, -1.1), dq(0.3, -0.2, 0.4);
-  c.capture(Vec2(10.0, 40.0), q.sum());
+  c.capture(Vec2(10.0, 40.0), q.sum(), q);
   const ChainTickResult& r = c.tick(q, dq, Vec2(1.2, 0.0));
   const Eigen::VectorXd& u = r.controller.tau;
   for (int i = 0; i < 3; ++i) {
@@ -122,11 +122,11 @@ TEST(ChainSampledController, CapturesAndTicksAllocateNothing) {
   const SensingOptions o;
   ChainSampledController c(setup.controller(), o, Eigen::Vector3d::Constant(20.0), 1.0);
   const Eigen::Vector3d q(0.2, 1.0, -1.1), dq(0.3, -0.2, 0.4);
-  c.capture(Vec2(10.0, 40.0), q.sum());
+  c.capture(Vec2(10.0, 40.0), q.sum(), q);
   c.tick(q, dq, Vec2(1.2, 0.0));  // the first tick, once
   AllocationCounter counter;
   for (int k = 1; k < 200; ++k) {
-    if (k % 33 == 0) c.capture(Vec2(10.0, 40.0 - 0.1 * k), q.sum());
+    if (k % 33 == 0) c.capture(Vec2(10.0, 40.0 - 0.1 * k), q.sum(), q);
     c.tick(q, dq, Vec2(1.2 + 0.01 * k, 0.0));
   }
   EXPECT_EQ(counter.count(), 0);

@@ -1,6 +1,6 @@
 // The sampled loop of a planar chain (simulate_sampled on ChainClosedLoop): on models/two_link.urdf
 // it runs camera_30hz as the closed-form arm's sampled loop does, with every sensor effect and with
-// either integrator; on the redundant three-link arm it converges under a 30 Hz camera one frame
+// either integrator, and observer_30hz's estimated loop, sampled and continuous; on the redundant three-link arm it converges under a 30 Hz camera one frame
 // late, holds each joint within its URDF effort limit, and counts its ticks and frames.
 #include "visforce/chain/chain_sampled_simulation.hpp"
 
@@ -31,36 +31,64 @@ void check_same_sampled_run(Scenario sc, const char* what) {
     EXPECT_EQ(a.events[i].kind, b.events[i].kind) << what;
     EXPECT_EQ(a.events[i].t, b.events[i].t) << what;
   }
-  ASSERT_TRUE(a.sensing && b.sensing);
-  EXPECT_EQ(a.sensing->ticks, b.sensing->ticks) << what;
-  EXPECT_EQ(a.sensing->frames_lost, b.sensing->frames_lost) << what;
-  EXPECT_EQ(a.sensing->frames_used, b.sensing->frames_used) << what;
-  EXPECT_EQ(a.sensing->saturated_ticks, b.sensing->saturated_ticks) << what;
-  double dq = 0, dtau = 0, ds = 0, dage = 0;
+  ASSERT_EQ(a.sensing.has_value(), b.sensing.has_value()) << what;
+  if (a.sensing) {
+    EXPECT_EQ(a.sensing->ticks, b.sensing->ticks) << what;
+    EXPECT_EQ(a.sensing->frames_lost, b.sensing->frames_lost) << what;
+    EXPECT_EQ(a.sensing->frames_used, b.sensing->frames_used) << what;
+    EXPECT_EQ(a.sensing->saturated_ticks, b.sensing->saturated_ticks) << what;
+  }
+  ASSERT_EQ(a.observer.has_value(), b.observer.has_value()) << what;
+  if (a.observer) {
+    EXPECT_EQ(a.observer->updates, b.observer->updates) << what;
+    // The estimate's error energy [m²/s] and largest position error [m], from two runs equal to
+    // rounding: relative 1e-9, with the energies' scale (1e-4 m²/s) as their floor.
+    EXPECT_NEAR(a.observer->velocity_error_energy, b.observer->velocity_error_energy,
+                1e-9 * std::max(1e-4, a.observer->velocity_error_energy)) << what;
+    EXPECT_NEAR(a.observer->max_position_error, b.observer->max_position_error, 1e-9) << what;
+  }
+  double dq = 0, dtau = 0, ds = 0, dage = 0, dhat = 0, tau_peak = 0;
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     const LoopSample& x = a.samples[k];
     const ChainSample& y = b.samples[k];
     ASSERT_EQ(x.t, y.t);
     dq = std::max(dq, (vec(x.q) - y.q).cwiseAbs().maxCoeff());
     dtau = std::max(dtau, (vec(x.tau) - y.tau).cwiseAbs().maxCoeff());
+    tau_peak = std::max(tau_peak, x.tau.cwiseAbs().maxCoeff());
     ds = std::max(ds, (x.s_used - y.s_used).cwiseAbs().maxCoeff());
     dage = std::max(dage, std::abs(x.frame_age - y.frame_age));
+    dhat = std::max({dhat, (x.p_wo_hat - y.p_wo_hat).cwiseAbs().maxCoeff(), (x.dp_wo_hat - y.dp_wo_hat).cwiseAbs().maxCoeff()});
   }
   std::printf("[ measured ] %s on two_link.urdf vs TwoLinkArm, %zu samples: max|dq| %.3g rad, max|d tau| %.3g N m, "
-              "max|d s_used| %.3g; steps %llu vs %llu\n",
-              what, a.samples.size(), dq, dtau, ds, static_cast<unsigned long long>(a.steps),
+              "max|d s_used| %.3g, max|d estimate| %.3g; steps %llu vs %llu\n",
+              what, a.samples.size(), dq, dtau, ds, dhat, static_cast<unsigned long long>(a.steps),
               static_cast<unsigned long long>(b.steps));
   // The two right-hand sides and laws differ by rounding (~1e-13 relative, test_chain_loop); the
   // schedule, the noise draws and the frames are the same, so the runs differ by that rounding
   // carried along, far below the integrator's own error. s_used is in N and px (hundreds of px).
   EXPECT_LT(dq, 1e-9) << what;
-  EXPECT_LT(dtau, 1e-9) << what;
+  EXPECT_LT(dtau, 1e-9 * std::max(1.0, tau_peak)) << what;
   EXPECT_LT(ds, 1e-9 * 300) << what;
   EXPECT_EQ(dage, 0.0) << what;  // the frame in use at each tick is the same
+  EXPECT_LT(dhat, 1e-9) << what;  // the observer's estimate [m, m/s]: from the same frames to rounding
 }
 
 TEST(ChainSampledTwoLink, Camera30HzRunsAsOnTheClosedForm) {
   check_same_sampled_run(test::paper("camera_30hz"), "camera_30hz");
+}
+
+TEST(ChainSampledTwoLink, TheEstimatedLoopRunsAsOnTheClosedForm) {
+  // observer_30hz: the sampled estimated loop with image: predicted; then the same without
+  // `sensing`, the continuous estimated loop, with image: frame.
+  Scenario sc = test::paper("observer_30hz");
+  check_same_sampled_run(sc, "observer_30hz");
+  sc.sensing.reset();
+  sc.controller.image = ImageSource::frame;
+  // Without ticks the runs' dopri5 step sequences part (6744 against 6752 steps at rtol 1e-9), and
+  // each run is then exact only to its tolerance: tightened, so that the integrator's error is far
+  // below the 1e-9 compared.
+  sc.simulation.rtol = sc.simulation.atol = 1e-12;
+  check_same_sampled_run(sc, "observer_30hz, continuous");
 }
 
 TEST(ChainSampledTwoLink, EverySensorEffectAndRk4RunAsOnTheClosedForm) {
@@ -136,6 +164,31 @@ TEST(ChainSampledThreeLink, EachJointStaysWithinItsUrdfEffortLimit) {
   EXPECT_EQ(r.events.front().kind, EventKind::torque_saturated);
   EXPECT_NE(r.events.front().detail.find("exceeds the limit (30, 15, 5) N m"), std::string::npos)
       << r.events.front().detail;
+}
+
+TEST(ChainSampledThreeLink, TheEstimatedLoopTracksAMovingTarget) {
+  // three_link_planar behind the late camera with the target moving along Y_w at 0.05 m/s for 2 s;
+  // the controller feeds forward the observer's velocity (the cv model).
+  Scenario sc = three_link_30hz();
+  sc.plant.target.kind = TargetMotionKind::line;
+  sc.plant.target.velocity = Vec2(0.0, 0.05);
+  sc.plant.target.interval = {0.0, 2.0};
+  sc.controller.target = sc.plant.target;
+  sc.controller.target_velocity = TargetVelocity::estimated;
+  const ChainClosedLoop loop = make_chain_loop(sc);
+  const ChainSimulationResult r = simulate(sc, loop);
+  ASSERT_EQ(r.status, RunStatus::ok);
+  ASSERT_TRUE(r.observer);
+  EXPECT_EQ(r.observer->updates, 300u);  // every frame that arrived within the run
+  // A line target is what the cv model assumes: from 1 s on, its velocity is the target's to
+  // 1e-6 m/s while it moves (the frames are exact: no noise, no quantisation).
+  for (const ChainSample& s : r.samples) {
+    if (s.t >= 1.0 && s.t <= 2.0) ASSERT_NEAR(s.dp_wo_hat[1], 0.05, 1e-6) << s.t;
+  }
+  const ChainSample& end = r.samples.back();
+  EXPECT_LT(std::abs(end.s[0]), 1e-6);
+  EXPECT_LT(std::abs(end.s[1]), 1e-4);
+  EXPECT_NEAR(end.p_wo_hat[1], end.p_wo[1], 1e-6);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "visforce/core/camera.hpp"
 #include "visforce/core/controller.hpp"
 #include "visforce/core/target.hpp"
+#include "visforce/core/target_observer.hpp"
 #include "visforce/core/types.hpp"
 
 namespace visforce {
@@ -22,8 +23,10 @@ struct ChainControllerParameters {
   Eigen::VectorXd K_xi;         ///< diagonal of K_ξ, n entries
   Eigen::VectorXd K_p;          ///< diagonal of K_p, n entries
   Vec2 K_Fc{10.0, 0.1};         ///< k_F, k_c of K_Fc
-  TargetVelocity target_velocity = TargetVelocity::known;  ///< known or unknown
+  TargetVelocity target_velocity = TargetVelocity::known;
   TargetMotion target;          ///< consulted for ṗ_wo only when target_velocity is known
+  ImageSource image = ImageSource::frame;
+  ObserverParameters observer;  ///< used when target_velocity is estimated
 };
 
 /// What Remark 1 calls measurable, for n joints.
@@ -52,7 +55,7 @@ struct ChainControllerOutput {
 class ChainController {
  public:
   /// Throws std::invalid_argument naming the parameter when a gain is not positive or has the wrong
-  /// number of entries, or the target velocity is `estimated` (not yet on a chain).
+  /// number of entries, or image is predicted without the estimated target velocity.
   ChainController(PlanarChain arm, const ChainControllerParameters& parameters);
 
   const ChainControllerParameters& parameters() const { return p_; }
@@ -66,10 +69,21 @@ class ChainController {
   /// The update from an error s already formed, as a sampled controller forms it from its sensors'
   /// readings: `m.F` is the force reading in −J_toolᵀF; `m.f` is not used; ṡ is from the exact q, q̇.
   void update_from_error(const ChainMeasurement& m, const Vec2& s, ChainControllerOutput& out) const noexcept;
+  /// The estimated loop's update, as PassivityController::update_estimated: ṗ̂_wo of `estimate` in ṡ
+  /// and, with image `predicted`, s_2 = ĉ_y − c_dy with ĉ_y = (λ/ẑ_wo)(p̂_wo,y − p_c,y), p_c the
+  /// camera's origin in the controller's model.
+  void update_estimated(const ChainMeasurement& m, const Vec2& s, const TargetEstimate& estimate,
+                        ChainControllerOutput& out) const noexcept;
+  /// A frame as a measurement of the target: p_wo = p_c(q) + (ẑ_wo/λ) R(θ) f, with the controller's
+  /// arm (its camera's origin and θ at the encoders' q) and depth; `scratch` is the model's workspace.
+  Vec2 target_measurement(const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2& f,
+                          PlanarChainData& scratch) const noexcept;
 
  private:
-  // Everything after s (set in out.s, with out.arm's controller terms at m.q, m.dq).
-  void after_error(const ChainMeasurement& m, ChainControllerOutput& out) const noexcept;
+  // Everything after s (set in out.s, with out.arm's controller terms at m.q, m.dq); dy_wo is the
+  // ṗ_wo,y that ṡ feeds forward.
+  void after_error(const ChainMeasurement& m, double dy_wo, ChainControllerOutput& out) const noexcept;
+  double target_velocity_y(double t) const noexcept;
   PlanarChain arm_;
   ChainControllerParameters p_;
   double scale_;

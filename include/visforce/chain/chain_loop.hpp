@@ -40,6 +40,7 @@ struct ChainSample {
   double V = 0;        ///< storage function (23)
   double uv = 0;       ///< supply rate uᵀν (24)
   double z_norm = 0, w_norm2 = 0;
+  Vec2 p_wo_hat{0, 0}, dp_wo_hat{0, 0};  ///< the estimated loop: the observer's estimate at t
   Vec2 s_used{0, 0};   ///< the sampled loop: s of the last tick at or before t
   double frame_age = 0;  ///< the sampled loop: t_k − t_j of that tick's frame [s]
   double manipulability = 0;  ///< √det(J_y J_yᵀ) of the plant: |det J_p| on a two-joint arm [m^2]
@@ -54,8 +55,10 @@ struct ChainLoopWorkspace {
   PlanarChainData plant;             ///< the plant's arm at (q, q̇)
   ChainControllerOutput controller;  ///< the controller's update
   Eigen::VectorXd q, dq, tau_total;
+  Eigen::VectorXd tau;               ///< the torque that drives the plant (the law's, or the held one)
   Eigen::VectorXd JtKs;              ///< J_yᵀ K_Fc s with the plant's J_y: the supply rate's
   Vec2 p_wo, dp_wo, d, F, f;         ///< target, disturbance, contact force (8) and image (4) at t
+  TargetEstimate estimate;           ///< the continuous estimated loop's, predicted to t
 };
 
 /// The closed loop as an immutable model; evaluate() and rhs() are const, allocation-free and never
@@ -84,7 +87,9 @@ class ChainClosedLoop {
 
   /// What the sampled loop's sensors see at (t, x): w.q, w.dq, w.F, w.f and the plant's θ in
   /// w.plant (the rest of w as rhs() leaves it). Allocation-free, noexcept.
-  void measure(double t, const ChainState& x, ChainLoopWorkspace& w) const noexcept { core(t, x, nullptr, w); }
+  void measure(double t, const ChainState& x, ChainLoopWorkspace& w) const noexcept {
+    core(t, x, nullptr, nullptr, w);
+  }
   /// The same for the sampled loop: the plant driven by the held torque `tau` (n entries); s, ξ, u,
   /// V, uᵀν and z still follow the continuous loop's formulas at the true state, and `out.tau` is
   /// `tau`, as ClosedLoop's.
@@ -92,15 +97,24 @@ class ChainClosedLoop {
                 ChainSample& out) const noexcept;
   void rhs(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd& tau,
            ChainLoopWorkspace& w) const noexcept;
+  /// The same for the continuous estimated loop: the law at the true state with the observer's
+  /// estimate predicted to t (update_estimated), as ClosedLoop's; `out.p_wo_hat`, `out.dp_wo_hat` are
+  /// that estimate. The observer is read, never changed.
+  void evaluate(double t, const ChainState& x, const TargetObserver& observer, ChainLoopWorkspace& w,
+                ChainSample& out) const noexcept;
+  void rhs(const ChainState& x, ChainState& dxdt, double t, const TargetObserver& observer,
+           ChainLoopWorkspace& w) const noexcept;
   std::uint64_t rhs_evaluations() const { return evaluations_; }
 
  private:
   // `held`: the torque that drives the plant, when it is not the controller's continuous one.
-  void core(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w) const noexcept;
-  void fill(double t, const ChainState& x, const Eigen::VectorXd* held, ChainLoopWorkspace& w,
-            ChainSample& out) const noexcept;
+  // `observer`: the continuous estimated loop's, whose prediction to t the controller uses.
+  void core(double t, const ChainState& x, const Eigen::VectorXd* held, const TargetObserver* observer,
+            ChainLoopWorkspace& w) const noexcept;
+  void fill(double t, const ChainState& x, const Eigen::VectorXd* held, const TargetObserver* observer,
+            ChainLoopWorkspace& w, ChainSample& out) const noexcept;
   void derivative(const ChainState& x, ChainState& dxdt, double t, const Eigen::VectorXd* held,
-                  ChainLoopWorkspace& w) const noexcept;
+                  const TargetObserver* observer, ChainLoopWorkspace& w) const noexcept;
 
   PlanarChain arm_;
   ChainPlantParameters p_;

@@ -4,6 +4,7 @@
 // frame that has arrived and the force sensor's reading, forms s from them, computes τ_k by (19),
 // (26) with the chain's Jacobians, clips it to the joints' limits and holds it until t_{k+1}.
 #include <cstdint>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -17,6 +18,7 @@ namespace visforce {
 struct ChainTickResult : TickTiming {
   Eigen::VectorXd tau;               ///< τ_k after clipping, held until t_{k+1}
   ChainControllerOutput controller;  ///< the update itself, τ before clipping
+  TargetEstimate estimate;           ///< estimated loop: the observer's prediction to t_k
 };
 
 class ChainSampledController {
@@ -32,18 +34,27 @@ class ChainSampledController {
   const Eigen::VectorXd& torque_limit() const { return limit_; }
 
   void reset();
-  /// Frame j = next_frame() from the true image f(t_j) [px] and the image's rotation θ(t_j) [rad].
-  void capture(const Vec2& f, double theta, bool found = true) noexcept { sensors_.capture(f, theta, found); }
-  /// Tick k = next_tick() at t_k from the exact q, q̇ and the true contact force F(t_k).
+  /// Frame j = next_frame() from the true image f(t_j) [px], the image's rotation θ(t_j) [rad] and
+  /// the encoders' q(t_j), from which the estimated loop's frame measures the target
+  /// (ChainController::target_measurement).
+  void capture(const Vec2& f, double theta, const Eigen::Ref<const Eigen::VectorXd>& q, bool found = true) noexcept;
+  /// Tick k = next_tick() at t_k from the exact q, q̇ and the true contact force F(t_k); the
+  /// estimated loop first updates its observer with the frames arrived since the last tick, as
+  /// SampledController does, and predicts it to t_k.
   const ChainTickResult& tick(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                               const Vec2& F) noexcept;
   const ChainTickResult& last_tick() const { return last_; }
+  /// The estimated loop's observer (none otherwise).
+  const std::optional<TargetObserver>& observer() const { return observer_; }
 
  private:
   ChainController controller_;
   SampledSensors sensors_;
   Eigen::VectorXd limit_;
   ChainTickResult last_;
+  std::optional<TargetObserver> observer_;
+  std::uint64_t observed_ = 0;  // frames [0, observed_) have updated the observer
+  PlanarChainData scratch_;     // the controller's model at a capture
 };
 
 }  // namespace visforce

@@ -20,4 +20,12 @@ ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainS
                                        const SimulationOptions& options, const SensingOptions& sensing,
                                        const Eigen::VectorXd& torque_limit);
 
+/// The continuous estimated loop of a chain (target_velocity: estimated, no `sensing`), as
+/// simulate_observed() runs the two-link arm's: the controller runs continuously with the
+/// observer's estimate predicted to t; the observer takes the exact image and the encoders at
+/// t_j = j / observer.rate, where the integration restarts. Throws std::invalid_argument when the
+/// controller is not the estimated one, and as check() does.
+ChainSimulationResult simulate_observed(const ChainClosedLoop& loop, const ChainState& x0,
+                                        const SimulationOptions& options);
+
 }  // namespace visforce

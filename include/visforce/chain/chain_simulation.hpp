@@ -20,6 +20,7 @@ struct ChainSimulationResult {
   std::uint64_t rhs_evaluations = 0;
   RunStatus status = RunStatus::ok;
   std::optional<SensingReport> sensing;  ///< the sampled loop's counts, when the run had `sensing`
+  std::optional<ObserverReport> observer;  ///< the estimated loop's, when target_velocity is estimated
 };
 
 /// Throws std::invalid_argument when x0 does not have the loop's 2n + 3 entries.

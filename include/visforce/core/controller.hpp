@@ -57,6 +57,11 @@ struct ControllerParameters {
   ObserverParameters observer;  ///< used when target_velocity is estimated
 };
 
+/// The controller's camera model: its depth is observer.depth when the estimated loop gives one.
+/// Throws std::invalid_argument when that depth is not > 0.
+CameraParameters believed_camera(const CameraParameters& camera, TargetVelocity target_velocity,
+                                 const ObserverParameters& observer);
+
 /// Everything one controller update computes.
 struct ControllerOutput {
   Vec2 tau;    ///< joint torques τ of (19) [N m]

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "visforce/core/target_observer.hpp"
 #include "visforce/core/types.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
@@ -107,6 +108,13 @@ class SampledSensors {
   std::uint64_t arrived_begin_ = 0;  // and [arrived_begin_, arrived_) at it
   SensingReport report_;
 };
+
+/// The estimated loop's observer after a read() at tick r: each frame that arrived at it and is not
+/// lost updates the observer once, in order (CameraFrame::p_wo); when none has arrived yet, the
+/// observer starts from the frame in use (frame 0), as the controller does. `observed`: frames
+/// [0, observed) have updated it.
+void update_observer(const SampledSensors& sensors, const TickTiming& r, TargetObserver& observer,
+                     std::uint64_t& observed) noexcept;
 
 /// Clips each τ_i to ±limit_i into `clipped`; true when some |τ_i| exceeded its limit.
 template <class Tau, class Limit>
