@@ -76,7 +76,13 @@ Command add_certify(CLI::App& app) {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
-            if (sc.urdf_arm) return certify_urdf_arm(sc, dir, !o->no_worst_case);
+            if (sc.urdf_arm) {
+              if (o->gamma_w) {
+                throw BadInput("--gamma-w: the estimated loop's two-channel certificate does not run on a URDF arm "
+                               "(arm.urdf) yet");
+              }
+              return certify_urdf_arm(sc, dir, !o->no_worst_case);
+            }
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;
             co.gamma_w = o->gamma_w;

@@ -15,6 +15,12 @@
 #include "bindings.hpp"
 #include "progress.hpp"
 #include "visforce/analysis/certify.hpp"
+#include "visforce/analysis/worst_case.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_certify.hpp"
+#include "visforce/io/chain_output.hpp"
+#endif
 #include "visforce/analysis/margins.hpp"
 #include "visforce/analysis/tune.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -70,6 +76,26 @@ py::dict tradeoff_columns(const std::vector<TunePoint>& points) {
   return d;
 }
 
+// certificate.json of a URDF arm (arm.urdf), as `visforce certify` writes it: the chain's certificate
+// and, unless skipped, the worst-case search of each loop.
+nlohmann::ordered_json certify_urdf_arm(const Scenario& sc, const CertifyOptions& o) {
+#if VISFORCE_HAS_URDF
+  if (o.gamma_w) {
+    throw py::value_error("gamma_w: the estimated loop's two-channel certificate does not run on a URDF arm yet");
+  }
+  ChainCertificate c = certify_chain(sc);
+  if (o.worst_case) {
+    c.known.worst_case = worst_case_search(sc, TargetVelocity::known, sc.worst_case, o.progress);
+    c.unknown.worst_case = worst_case_search(sc, TargetVelocity::unknown, sc.worst_case, o.progress);
+  }
+  return chain_certificate_json(c);
+#else
+  (void)o;
+  require_closed_form_arm(sc, "visforce.certify");
+  return {};
+#endif
+}
+
 }  // namespace
 
 void bind_analysis(py::module_& m) {
@@ -84,7 +110,7 @@ void bind_analysis(py::module_& m) {
           o.worst_case = worst_case;
           o.gamma_w = gamma_w;
           if (told.given()) o.progress = [&told](const WorkProgress& p) { told(p.done, p.total); };
-          j = certificate_json(certify(sc, o));
+          j = sc.urdf_arm ? certify_urdf_arm(sc, o) : certificate_json(certify(sc, o));
         }
         told.raise_if_failed();
         return to_python(j);

@@ -9,12 +9,12 @@ tune(...).tuned (the tuned scenario's YAML) and tune(...).tradeoff (tradeoff.csv
 
 import math
 import numbers
-from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _visforce
-from ._analysis_results import Certificate, MarginsReport, TuneResult
+from ._analysis_results import Certificate, ChainCertificate, MarginsReport, TuneResult
 from ._scenario_arg import ScenarioLike, as_scenario
 
 
@@ -44,9 +44,11 @@ def certify(
     worst_case: bool = True,
     gamma_w: Optional[float] = None,
     progress: Optional[Callable[[int, int], Any]] = None,
-) -> Certificate:
+) -> Union[Certificate, ChainCertificate]:
     """Certifies Theorems 1 and 2 for the scenario's known and unknown loops and the estimated loop's
-    two-channel inequality, as `visforce certify` does; returns certificate.json as a Certificate.
+    two-channel inequality, as `visforce certify` does; returns certificate.json as a Certificate,
+    or, for a scenario whose arm is a URDF (arm.urdf), as a ChainCertificate (no estimated loop:
+    gamma_w is refused).
 
     scenario: a Scenario or a scenario file's path. worst_case=False skips the worst-case search
     (`--no-worst-case`). gamma_w: the estimated loop's gamma_w, finite and > 0 (`--gamma-w`); None
@@ -64,7 +66,9 @@ def certify(
         gamma_w = _real(gamma_w, "gamma_w")
         if not (math.isfinite(gamma_w) and gamma_w > 0):
             raise ValueError(f"gamma_w = {gamma_w!r}: must be finite and > 0")
-    return Certificate.from_dict(_visforce._certify(as_scenario(scenario), worst_case, gamma_w, _progress(progress)))
+    tree = _visforce._certify(as_scenario(scenario), worst_case, gamma_w, _progress(progress))
+    # A URDF arm's certificate.json has the chain's fields (its region is sampled, not gridded).
+    return ChainCertificate.from_dict(tree) if "not_covered" in tree else Certificate.from_dict(tree)
 
 
 def margins(scenario: ScenarioLike, progress: Optional[Callable[[int, int], Any]] = None) -> MarginsReport:

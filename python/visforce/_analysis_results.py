@@ -43,7 +43,23 @@ class WorstCaseProbe(Record):
 
 
 @dataclasses.dataclass(frozen=True)
-class LoopCertificate(Record):
+class _RunAndSearch(Record):
+    # The fields a loop's certificate has whatever the arm: its run's L2 figures and (32), and the
+    # worst-case search (each subclass's docstring describes them).
+    empirical_l2_gain: Optional[float] = None
+    z_energy: Optional[float] = None
+    w_energy: Optional[float] = None
+    V_initial: Optional[float] = None
+    inequality_32: Optional[Inequality32] = nested(Inequality32)
+    worst_case_lower_bound: Optional[float] = None
+    worst_case_frequency: Optional[float] = None
+    worst_case_channel: Optional[str] = None
+    band: Optional[List[Optional[float]]] = None
+    worst_case_probes: Optional[List[WorstCaseProbe]] = nested(WorstCaseProbe, many=True)
+
+
+@dataclasses.dataclass(frozen=True)
+class LoopCertificate(_RunAndSearch):
     """Theorems 1 and 2 for one loop (known or unknown ṗ_wo): along the scenario's run (the fields
     ending in _trajectory) and over analysis.region (the fields ending in _region).
 
@@ -111,16 +127,6 @@ class LoopCertificate(Record):
     region_points_excluded: Optional[int] = None
     region_points_not_certifiable: Optional[int] = None
     trajectory_points_not_certifiable: Optional[int] = None
-    empirical_l2_gain: Optional[float] = None
-    z_energy: Optional[float] = None
-    w_energy: Optional[float] = None
-    V_initial: Optional[float] = None
-    inequality_32: Optional[Inequality32] = nested(Inequality32)
-    worst_case_lower_bound: Optional[float] = None
-    worst_case_frequency: Optional[float] = None
-    worst_case_channel: Optional[str] = None
-    band: Optional[List[Optional[float]]] = None
-    worst_case_probes: Optional[List[WorstCaseProbe]] = nested(WorstCaseProbe, many=True)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -245,6 +251,107 @@ class Certificate(Record):
         if self.estimated is not None:
             parts.append(f"estimated: gamma_e_region={short(self.estimated.gamma_e_region)}")
         return f"<visforce.Certificate {self.scenario!r}: " + ", ".join(parts) + ">"
+
+
+@dataclasses.dataclass(frozen=True)
+class ChainLoopCertificate(_RunAndSearch):
+    """Theorems 1 and 2 for one loop on a URDF arm (`visforce certify` of an arm.urdf scenario):
+    along its run (*_trajectory) and over the seeded sample of analysis.region.joints (*_region).
+    The fields are LoopCertificate's, with a configuration as a list of one angle per joint.
+
+    Attributes:
+
+    run_status, K_positive_definite
+        The run's status; whether K = blockdiag(K_ξ, K_p) ≻ 0 (Theorem 1).
+    gamma_min_trajectory, gamma_min_region
+        The smallest γ that holds at every configuration of the set (None when one has none).
+    gamma_min_certifiable_trajectory, gamma_min_certifiable_region
+        The same over the configurations that have one.
+    gamma_worst_q_trajectory, gamma_worst_q_region
+        Where γ is worst [rad].
+    P_min_eig_trajectory, P_min_eig_region
+        The least eigenvalue of P at the scenario's γ (None without analysis.gamma).
+    P_min_q_trajectory, P_min_q_region
+        Where that eigenvalue is least [rad].
+    holds_trajectory, holds_region
+        Whether P(γ) ⪰ 0 throughout (None without analysis.gamma).
+    min_manipulability_trajectory, min_manipulability_region
+        The least √det(J_y J_yᵀ) over the set [m²].
+    trajectory_points_used, trajectory_points_excluded, trajectory_points_not_certifiable,
+    region_points_used, region_points_excluded, region_points_not_certifiable
+        Each set's configurations used, excluded as near-singular, and without a γ.
+    empirical_l2_gain, z_energy, w_energy, V_initial, inequality_32
+        As LoopCertificate's.
+    worst_case_lower_bound, worst_case_frequency, worst_case_channel, band, worst_case_probes
+        The worst-case search on the chain, as LoopCertificate's.
+    """
+
+    run_status: Optional[str] = None
+    K_positive_definite: Optional[bool] = None
+    gamma_min_trajectory: Optional[float] = None
+    gamma_min_certifiable_trajectory: Optional[float] = None
+    gamma_worst_q_trajectory: Optional[List[float]] = None
+    P_min_eig_trajectory: Optional[float] = None
+    P_min_q_trajectory: Optional[List[float]] = None
+    holds_trajectory: Optional[bool] = None
+    min_manipulability_trajectory: Optional[float] = None
+    trajectory_points_used: Optional[int] = None
+    trajectory_points_excluded: Optional[int] = None
+    trajectory_points_not_certifiable: Optional[int] = None
+    gamma_min_region: Optional[float] = None
+    gamma_min_certifiable_region: Optional[float] = None
+    gamma_worst_q_region: Optional[List[float]] = None
+    P_min_eig_region: Optional[float] = None
+    P_min_q_region: Optional[List[float]] = None
+    holds_region: Optional[bool] = None
+    min_manipulability_region: Optional[float] = None
+    region_points_used: Optional[int] = None
+    region_points_excluded: Optional[int] = None
+    region_points_not_certifiable: Optional[int] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ChainRegion(Record):
+    """The configurations a URDF arm's certificate samples: `kind` (a seeded uniform sample),
+    `joints` (the box, one [lo, hi] per joint), `samples`, `seed`, and `min_manipulability` (below
+    it a configuration is excluded)."""
+
+    kind: Optional[str] = None
+    joints: Optional[List[List[float]]] = None
+    samples: Optional[int] = None
+    seed: Optional[int] = None
+    min_manipulability: Optional[float] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ChainCertificateLoops(Record):
+    """The two loops of a URDF arm's certificate: `known` and `unknown`, ChainLoopCertificate."""
+
+    known: Optional[ChainLoopCertificate] = nested(ChainLoopCertificate)
+    unknown: Optional[ChainLoopCertificate] = nested(ChainLoopCertificate)
+
+
+@dataclasses.dataclass(frozen=True)
+class ChainCertificate(Record):
+    """certificate.json of `visforce certify` on a URDF arm, as visforce.certify returns it for a
+    scenario with arm.urdf: scenario, gamma, region (ChainRegion), loops (ChainCertificateLoops), and
+    not_covered, what the certificate does not cover."""
+
+    scenario: Optional[str] = None
+    gamma: Optional[float] = None
+    region: Optional[ChainRegion] = nested(ChainRegion)
+    loops: Optional[ChainCertificateLoops] = nested(ChainCertificateLoops)
+    not_covered: Optional[List[str]] = None
+
+    def __repr__(self) -> str:
+        parts = [f"gamma={short(self.gamma)}"]
+        for name in ("known", "unknown"):
+            loop = getattr(self.loops, name, None) if self.loops else None
+            if loop is not None:
+                parts.append(
+                    f"{name}: gamma_min_region={short(loop.gamma_min_region)} holds_region={short(loop.holds_region)}"
+                )
+        return f"<visforce.ChainCertificate {self.scenario!r}: " + ", ".join(parts) + ">"
 
 
 # --- margins.json --------------------------------------------------------------------------------

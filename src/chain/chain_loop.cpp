@@ -39,7 +39,8 @@ ChainLoopWorkspace ChainClosedLoop::make_workspace() const {
                             Vec2::Zero(),
                             Vec2::Zero(),
                             Vec2::Zero(),
-                            Vec2::Zero()};
+                            Vec2::Zero(),
+                            TargetEstimate{}};
 }
 
 ChainState ChainClosedLoop::initial_state(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq0) const {

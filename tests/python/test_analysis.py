@@ -89,6 +89,26 @@ def test_certify_with_the_worst_case_search_equals_certificate_json(tmp_path, sc
     assert got.loops.known.worst_case_lower_bound == max(p.gain for p in probes)
 
 
+# The chain's worst-case search over two frequencies of 2 s probes.
+QUICK_CHAIN_SEARCH = ["analysis.worst_case.frequency_range=[0.5, 5]", "analysis.worst_case.frequencies=2",
+                      "analysis.worst_case.cycles=1", "analysis.worst_case.min_duration=2"]
+
+
+def test_certify_on_a_urdf_arm_equals_certificate_json(tmp_path, scenarios):
+    path = scenarios / "three_link_l2_gain.yaml"
+    run_cli("certify", path, *[a for o in QUICK_CHAIN_SEARCH for a in ("--set", o)], "--out", tmp_path)
+    got = visforce.certify(visforce.Scenario.load(path, overrides=QUICK_CHAIN_SEARCH))
+    assert isinstance(got, visforce.ChainCertificate)
+    is_the_file(got, tmp_path / "certificate.json")
+    known = got.loops.known
+    assert isinstance(known, visforce.ChainLoopCertificate) and len(known.gamma_worst_q_region) == 3
+    assert known.holds_region and len(known.worst_case_probes) == 6
+    assert known.worst_case_lower_bound <= known.gamma_min_region
+    assert got.region.samples == 4096 and len(got.region.joints) == 3
+    with pytest.raises(ValueError, match="gamma_w: the estimated loop's two-channel certificate does not run on a URDF"):
+        visforce.certify(path, worst_case=False, gamma_w=2.0)
+
+
 def test_certify_gamma_w_equals_the_command_line(tmp_path, scenarios):
     path = scenarios / "paper_l2_gain_a.yaml"
     run_cli("certify", path, "--no-worst-case", "--gamma-w", "7.5", "--out", tmp_path)
