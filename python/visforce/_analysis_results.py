@@ -256,7 +256,8 @@ class Certificate(Record):
 @dataclasses.dataclass(frozen=True)
 class ChainLoopCertificate(_RunAndSearch):
     """Theorems 1 and 2 for one loop on a URDF arm (`visforce certify` of an arm.urdf scenario):
-    along its run (*_trajectory) and over the seeded sample of analysis.region.joints (*_region).
+    along its run (the fields ending in _trajectory) and over the seeded sample of
+    analysis.region.joints (those ending in _region).
     The fields are LoopCertificate's, with a configuration as a list of one angle per joint.
 
     Attributes:
@@ -277,9 +278,10 @@ class ChainLoopCertificate(_RunAndSearch):
         Whether P(γ) ⪰ 0 throughout (None without analysis.gamma).
     min_manipulability_trajectory, min_manipulability_region
         The least √det(J_y J_yᵀ) over the set [m²].
-    trajectory_points_used, trajectory_points_excluded, trajectory_points_not_certifiable,
+    trajectory_points_used, trajectory_points_excluded, trajectory_points_not_certifiable
+        The run's samples used, excluded as near-singular, and without a γ.
     region_points_used, region_points_excluded, region_points_not_certifiable
-        Each set's configurations used, excluded as near-singular, and without a γ.
+        The same for the sampled configurations.
     empirical_l2_gain, z_energy, w_energy, V_initial, inequality_32
         As LoopCertificate's.
     worst_case_lower_bound, worst_case_frequency, worst_case_channel, band, worst_case_probes

@@ -121,13 +121,8 @@ void read_urdf_initial(Section& s, Scenario& sc) {
 
 void check_urdf_arm_loop(Section& top, const Scenario& sc) {
   if (!sc.urdf_arm) return;
-  // Either plant runs a URDF arm's continuous loop (the MuJoCo one compiles the same URDF); the
-  // sampled loop runs on the analytic plant, with the model's image.
-  if (sc.sensing && sc.plant_kind == SimulationPlant::mujoco) {
-    top.problems().push_back(
-        "simulation.plant = mujoco: not with sensing and arm.urdf yet (a URDF arm's sampled loop runs on the "
-        "analytic plant)");
-  }
+  // Either plant runs a URDF arm's continuous and sampled loops (the MuJoCo one compiles the same
+  // URDF), with the model's image; the estimated loop runs on the analytic plant.
   if (sc.plant_kind == SimulationPlant::mujoco && sc.controller.target_velocity == TargetVelocity::estimated) {
     top.problems().push_back(
         "controller.target_velocity = estimated: not with simulation.plant = mujoco and arm.urdf yet (a URDF arm's "

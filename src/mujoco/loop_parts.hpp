@@ -3,6 +3,7 @@
 // actuation of a step, the step itself with MuJoCo's warnings, the integrals and the final result.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -96,20 +97,39 @@ class Stepper {
   double time_before_ = 0;
 };
 
-/// run_continuous() from MuJoCo's current state at t = 0 (the loop itself).
-template <class Loop>
-bool continue_continuous(Loop& loop, const SimulationOptions& o, const std::vector<double>& ends, double h,
-                         const mjModel* m, mjData* d, Stepper& stepper, AssumptionMonitor& watcher,
-                         const std::uint64_t& steps) {
+/// The loop from MuJoCo's current state at t = 0, at each step end t:
+/// - continuous (run_continuous): `loop.measure(t)` (the sample at MuJoCo's state and its torque;
+///   false when not finite) and `loop.accumulate()`; then `loop.actuate()` and one mj_step of at most
+///   h, shortened to land on the next output sample, segment end and `loop.limit_stop(stop)`;
+/// - sampled (run_sampled): `loop.measure(t)`, `loop.act(t)` (the frames and the tick due at t; false
+///   stops the run), `loop.fill()` (the held torque and the tick's columns), `loop.finite()` and
+///   `loop.accumulate()`; then `loop.actuate()` and one mj_step to the next point of the grid i·h,
+///   or to the next tick, output sample or segment end when nearer; after it `loop.rates_bounded(t)`
+///   (false: the run diverged).
+/// Either way `loop.before_step(t, next)` comes just before the step, and `loop.record()` records the
+/// sample at t once the step has given its acceleration. Returns false when the run failed.
+template <bool Sampled, class Loop>
+bool continue_loop(Loop& loop, const SimulationOptions& o, const std::vector<double>& ends, double h,
+                   const mjModel* m, mjData* d, Stepper& stepper, AssumptionMonitor& watcher,
+                   const std::uint64_t& steps) {
   const double eps = 1e-12 * std::max(1.0, o.duration);
   const std::size_t n = output_sample_count(o);
   std::size_t k = 0;  // next output sample
   auto sample_time = [&](std::size_t i) { return static_cast<double>(i) / o.output_rate; };
+  const char* const non_finite = "a state, torque, error or storage value became non-finite";
   double t = 0.0;
   for (const double b : ends) {
     while (true) {
-      if (!loop.measure(t)) {
-        watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
+      if constexpr (Sampled) {
+        loop.measure(t);
+        if (!loop.act(t)) return false;
+        loop.fill();
+        if (!loop.finite()) {
+          watcher.fail(t, EventKind::non_finite, non_finite);
+          return false;
+        }
+      } else if (!loop.measure(t)) {
+        watcher.fail(t, EventKind::non_finite, non_finite);
         return false;
       }
       loop.accumulate();
@@ -125,15 +145,21 @@ bool continue_continuous(Loop& loop, const SimulationOptions& o, const std::vect
       }
 
       loop.actuate();
-      // The step: to the next sample, breakpoint or observer frame when nearer than h, without
-      // slivers.
-      double stop = std::min(b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b);
-      stop = loop.limit_stop(stop);
-      double next = t + h;
+      // The step, without slivers (1e-6 h): continuous, h or less to the next sample, breakpoint or
+      // observer frame; sampled, to the next point of the grid i·h (ticks are multiples of h·P, on
+      // it), or to the next tick, sample or breakpoint when nearer.
+      const double to_sample = k < n ? sample_time(k + (on_sample ? 1 : 0)) : b;
+      double stop = 0, next = 0;
+      if constexpr (Sampled) {
+        stop = std::min({b, to_sample, loop.next_tick_time()});
+        next = h * (std::floor(t / h + 1e-6) + 1.0);
+      } else {
+        stop = loop.limit_stop(std::min(b, to_sample));
+        next = t + h;
+      }
       if (next >= stop - 1e-6 * h) next = stop;
       loop.before_step(t, next);
       stepper.step(next - t);
-
       if (on_sample) {
         loop.record();  // with the acceleration of this step, at t
         ++k;
@@ -141,6 +167,9 @@ bool continue_continuous(Loop& loop, const SimulationOptions& o, const std::vect
       if (!stepper.take(next)) return false;
       t = next;
       mj_forward(m, d);  // contact and kinematics at the new state, for its measurement
+      if constexpr (Sampled) {
+        if (!loop.rates_bounded(t)) return false;
+      }
       if (steps >= o.max_steps) {
         watcher.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
         return false;
@@ -150,20 +179,11 @@ bool continue_continuous(Loop& loop, const SimulationOptions& o, const std::vect
   return true;
 }
 
-/// The continuous loop's schedule, whatever the arm: at each step end t, `loop.measure(t)` (the
-/// sample at MuJoCo's state and its torque; false when not finite: a non_finite failure) and
-/// `loop.accumulate()` (the integrals from the previous step end); then `loop.actuate()` (ctrl, the
-/// disturbance, the target) and one mj_step of at most `h`, shortened to land on the next output
-/// sample, the next segment end and `loop.limit_stop(stop)` (the observer's frames), with
-/// `loop.before_step(t, next)` just before it; `loop.record()` records the sample at t once the step
-/// has given its acceleration (d->qacc). Returns false when the run failed (the event is noted).
-///
-/// The run starts from MuJoCo's reset data with `set_initial_state()` (qpos, qvel) at t = 0; the
-/// model's compile warnings are noted first, MuJoCo's warnings of every step counted in `info`, the
-/// steps in `steps`; the model's time step is restored at the end.
-template <class Loop, class SetInitialState>
-bool run_continuous(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher, MujocoWarningReport& info,
-                    std::uint64_t& steps, const SetInitialState& set_initial_state) {
+// The run from MuJoCo's reset data at t = 0: the model's compile warnings, the initial state, then
+// the loop's schedule; the model's time step restored at the end.
+template <bool Sampled, class Loop, class SetInitialState>
+bool run_from_start(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher,
+                    MujocoWarningReport& info, std::uint64_t& steps, const SetInitialState& set_initial_state) {
   for (const std::string& w : P.warnings()) watcher.note(0.0, EventKind::mujoco_warning, w);
   mjModel* m = P.model();
   mjData* d = P.data();
@@ -173,10 +193,27 @@ bool run_continuous(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMo
   mj_forward(m, d);
   const double h = sc.mujoco.timestep;
   Stepper stepper(m, d, watcher, info, steps);
-  const bool ok = continue_continuous(loop, sc.simulation, segment_ends(sc.plant, sc.simulation.duration), h, m, d,
-                                      stepper, watcher, steps);
+  const std::vector<double> ends = segment_ends(sc.plant, sc.simulation.duration);
+  const bool ok = continue_loop<Sampled>(loop, sc.simulation, ends, h, m, d, stepper, watcher, steps);
   m->opt.timestep = h;
   return ok;
+}
+
+/// The continuous loop's schedule (continue_loop), whatever the arm, from MuJoCo's reset data with
+/// `set_initial_state()` (qpos, qvel) at t = 0: the model's compile warnings are noted first, MuJoCo's
+/// warnings of every step counted in `info`, the steps in `steps`; the model's time step is restored
+/// at the end. Returns false when the run failed (the event is noted).
+template <class Loop, class SetInitialState>
+bool run_continuous(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher, MujocoWarningReport& info,
+                    std::uint64_t& steps, const SetInitialState& set_initial_state) {
+  return run_from_start<false>(loop, P, sc, watcher, info, steps, set_initial_state);
+}
+
+/// The same with the sampled loop's schedule (continue_loop).
+template <class Loop, class SetInitialState>
+bool run_sampled(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher, MujocoWarningReport& info,
+                 std::uint64_t& steps, const SetInitialState& set_initial_state) {
+  return run_from_start<true>(loop, P, sc, watcher, info, steps, set_initial_state);
 }
 
 /// Sets the result's final time and state (q, q̇ from MuJoCo, the integrals) and info.final_sample:

@@ -91,6 +91,59 @@ class Ticker {
   Vec2 tau_{0, 0};
 };
 
+// The two-link arm's hooks of run_sampled() (continue_loop): measure() at MuJoCo's state, the
+// ticker's frames and tick, the samples and their integrals.
+class TwoLinkSampled {
+ public:
+  TwoLinkSampled(const Scenario& sc, MujocoModel& P, const PassivityController& controller, Ticker& ticker,
+                 AssumptionMonitor& watcher, SimulationResult& r)
+      : sc_(sc), P_(P), camera_(sc.plant.camera), controller_(controller), ticker_(ticker), watcher_(watcher), r_(r) {}
+
+  void measure(double t) { mujoco_detail::measure(sc_, P_, camera_, controller_, t, s_); }
+  bool act(double t) { return ticker_.act(t, s_); }
+  void fill() { ticker_.fill(s_); }
+  bool finite() const { return sample_finite(s_); }
+  void accumulate() {
+    if (have_prev_) mujoco_detail::accumulate(integrals_, kSupplyIntegral, prev_, s_);
+    prev_ = s_;
+    have_prev_ = true;
+  }
+  void actuate() { mujoco_detail::actuate(P_, s_, ticker_.tau()); }
+  double next_tick_time() const { return ticker_.next_tick_time(); }
+  // The estimate over the step is one prediction: the observer changes at ticks only.
+  void before_step(double t, double next) {
+    if (r_.observer && ticker_.observer()) r_.observer->add_velocity_error(sc_.plant.target, *ticker_.observer(), t, next);
+  }
+  void record() {
+    const mjData* d = P_.data();
+    s_.ddq = Vec2(d->qacc[0], d->qacc[1]);  // the acceleration of the step from t
+    watcher_.watch(s_);
+    r_.samples.push_back(s_);
+    if (r_.observer && ticker_.observer()) {
+      r_.observer->max_position_error = std::max(r_.observer->max_position_error, (s_.p_wo - s_.p_wo_hat).norm());
+    }
+  }
+  bool rates_bounded(double t) {
+    const mjData* d = P_.data();
+    return ticker_.rates_bounded(t, Vec2(d->qvel[0], d->qvel[1]));
+  }
+
+  const LoopSample& last() const { return s_; }
+  const LoopState& integrals() const { return integrals_; }
+
+ private:
+  const Scenario& sc_;
+  MujocoModel& P_;
+  const Camera camera_;
+  const PassivityController& controller_;
+  Ticker& ticker_;
+  AssumptionMonitor& watcher_;
+  SimulationResult& r_;
+  LoopSample s_, prev_;
+  LoopState integrals_{};
+  bool have_prev_ = false;
+};
+
 }  // namespace
 
 SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const PassivityController& controller,
@@ -103,102 +156,12 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   SimulationResult r;
   const SimulationOptions& o = sc.simulation;
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r);
-  const Camera camera(sc.plant.camera);
   Ticker ticker(controller, so, o.duration, watcher, source, r.camera_frames);
-  mjModel* m = P.model();
-  mjData* d = P.data();
-  const std::size_t n = output_sample_count(o);
-  r.samples.reserve(n);
-  for (const std::string& w : P.warnings()) watcher.note(0.0, EventKind::mujoco_warning, w);
-
-  mj_resetData(m, d);
-  P.set_state(sc.q0, sc.dq0);
-  d->time = 0.0;
-  mj_forward(m, d);
-
-  const double eps = 1e-12 * std::max(1.0, o.duration);
-  const std::vector<double> ends = segment_ends(sc.plant, o.duration);
-  std::size_t k = 0;  // next output sample
-  auto sample_time = [&](std::size_t i) { return static_cast<double>(i) / o.output_rate; };
-  double t = 0.0;
-  LoopSample s, prev;
-  LoopState integrals{};
-  bool have_prev = false, failed = false;
-  Stepper stepper(P.model(), P.data(), watcher, info, r.steps);
+  r.samples.reserve(output_sample_count(o));
   if (ticker.sampled().observer()) r.observer.emplace();
-  const auto record = [&](const LoopSample& sample) {
-    watcher.watch(sample);
-    r.samples.push_back(sample);
-    if (r.observer && ticker.observer()) {
-      r.observer->max_position_error =
-          std::max(r.observer->max_position_error, (sample.p_wo - sample.p_wo_hat).norm());
-    }
-  };
-
-  for (const double b : ends) {
-    while (!failed) {
-      measure(sc, P, camera, controller, t, s);
-      if (!ticker.act(t, s)) {
-        failed = true;
-        break;
-      }
-      ticker.fill(s);
-      if (!sample_finite(s)) {
-        watcher.fail(t, EventKind::non_finite, "a state, torque, error or storage value became non-finite");
-        failed = true;
-        break;
-      }
-      if (have_prev) accumulate(integrals, kSupplyIntegral, prev, s);
-      prev = s;
-      have_prev = true;
-      const bool on_sample = k < n && t >= sample_time(k) - eps;
-      if (t >= b - eps) {
-        // As in the continuous loop: a segment's last sample is recorded at the next one's start.
-        if (b == ends.back() && on_sample) {
-          s.ddq = Vec2(d->qacc[0], d->qacc[1]);
-          record(s);
-          ++k;
-        }
-        break;
-      }
-
-      actuate(P, s, ticker.tau());
-      // The step: to the next point of the grid i·h, or to the next tick, output sample or
-      // breakpoint when nearer, without slivers (1e-6 h). Ticks are multiples of h·P, on the grid.
-      const double stop = std::min({b, k < n ? sample_time(k + (on_sample ? 1 : 0)) : b, ticker.next_tick_time()});
-      double next = h * (std::floor(t / h + 1e-6) + 1.0);
-      if (next >= stop - 1e-6 * h) next = stop;
-      // The estimate over the step is one prediction: the observer changes at ticks only.
-      if (r.observer && ticker.observer()) {
-        r.observer->add_velocity_error(sc.plant.target, *ticker.observer(), t, next);
-      }
-      stepper.step(next - t);
-
-      if (on_sample) {
-        s.ddq = Vec2(d->qacc[0], d->qacc[1]);  // the acceleration of this step, at t
-        record(s);
-        ++k;
-      }
-      if (!stepper.take(next)) {
-        failed = true;
-        break;
-      }
-      t = next;
-      mj_forward(m, d);
-      if (!ticker.rates_bounded(t, Vec2(d->qvel[0], d->qvel[1]))) {
-        failed = true;
-        break;
-      }
-      if (r.steps >= o.max_steps) {
-        watcher.fail(t, EventKind::integrator_failure, "more than " + std::to_string(o.max_steps) + " steps");
-        failed = true;
-        break;
-      }
-    }
-    if (failed) break;
-  }
-  m->opt.timestep = h;
-  finish(r, info, s, failed, integrals);
+  TwoLinkSampled loop(sc, P, controller, ticker, watcher, r);
+  const bool failed = !run_sampled(loop, P, sc, watcher, info, r.steps, [&] { P.set_state(sc.q0, sc.dq0); });
+  finish(r, info, loop.last(), failed, loop.integrals());
   r.sensing = ticker.sampled().report();
   SampledEventWatch::finish(r);
   if (r.observer) r.observer->updates = ticker.sampled().observer()->updates();

@@ -2,6 +2,7 @@
 #include <utility>
 
 #include "mujoco/comparison_parts.hpp"
+#include "visforce/chain/chain_scenario.hpp"
 #include "visforce/config.hpp"
 #include "visforce/io/chain_output.hpp"
 #include "visforce/mujoco/mujoco_chain_plant.hpp"
@@ -42,8 +43,7 @@ MujocoChainRun run_on_mujoco(const Scenario& sc, const ChainClosedLoop& loop) {
   MujocoChainModel plant(sc);
   MujocoChainRunInfo info;
   run.result = simulate_mujoco(sc, plant, loop.controller(), &info);
-  const UrdfArm& u = *sc.urdf_arm;
-  run.analytic = simulate(loop, loop.initial_state(u.q0, u.dq0), sc.simulation);
+  run.analytic = simulate(sc, loop);  // the same loop, sampled with `sensing`
   run.summary = mujoco_run_summary(sc, plant, run.result, info, loop, run.analytic);
   return run;
 }

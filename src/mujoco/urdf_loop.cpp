@@ -2,6 +2,8 @@
 // MuJoCo loop's schedule (mujoco/loop_parts.hpp) around the chain's measurement.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <mujoco/mujoco.h>
 
@@ -10,7 +12,9 @@
 #include "visforce/core/storage.hpp"
 #include "visforce/mujoco/mujoco_chain_plant.hpp"
 #include "visforce/mujoco/mujoco_handlers.hpp"
+#include "visforce/chain/chain_sampled_controller.hpp"
 #include "visforce/sim/monitor.hpp"
+#include "visforce/sim/sampled_events.hpp"
 
 namespace visforce {
 namespace {
@@ -102,6 +106,7 @@ class ChainContinuous {
   }
 
   const ChainSample& last() const { return s_; }
+  ChainSample& sample() { return s_; }
   const ChainState& integrals() const { return integrals_.state(); }
 
  private:
@@ -121,6 +126,60 @@ class ChainContinuous {
   mujoco_detail::StepIntegrals<ChainSample, ChainState> integrals_;
 };
 
+// The sampled loop's hooks on a URDF arm (run_sampled): the continuous loop's measurement at each
+// step end, ChainSampledController's frames and ticks, its held torque in ctrl, as the two-link
+// MuJoCo plant's sampled loop runs SampledController.
+class ChainSampled {
+ public:
+  ChainSampled(const Scenario& sc, ChainContinuous& base, const ChainController& controller, AssumptionMonitor& watcher)
+      : base_(base),
+        n_(controller.arm().dof()),
+        sampled_(controller, *sc.sensing, sc.urdf_arm->torque_limit, sc.simulation.duration),
+        events_(*sc.sensing, sc.urdf_arm->torque_limit, watcher),
+        tau_(Eigen::VectorXd::Zero(n_)) {}
+
+  const ChainSampledController& sampled() const { return sampled_; }
+
+  void measure(double t) { finite_ = base_.measure(t); }
+  // The frames due at t (t_j <= t + 1e-9: each at the first step at or after its t_j), from MuJoCo's
+  // state, then the tick due at t.
+  bool act(double t) {
+    const double tol = kScheduleTolerance;
+    const ChainSample& now = base_.last();
+    const SampledSensors& sensors = sampled_.sensors();
+    while (sensors.capture_time(sensors.next_frame()) <= t + tol) sampled_.capture(now.f, now.theta, now.q);
+    if (sensors.tick_time(sensors.next_tick()) > t + tol) return true;
+    const ChainTickResult& k = sampled_.tick(now.q, now.dq, now.F);
+    tau_ = k.tau;
+    events_.watch(k, k.controller.tau);
+    return true;
+  }
+  // The sample's sampled columns: the held torque and the last tick's s and frame age.
+  void fill() {
+    ChainSample& s = base_.sample();
+    s.tau = tau_;
+    s.s_used = sampled_.last_tick().s_used;
+    s.frame_age = sampled_.last_tick().frame_age;
+  }
+  bool finite() const { return finite_ && tau_.allFinite(); }
+  void accumulate() { base_.accumulate(); }
+  void actuate() { base_.actuate(); }
+  double next_tick_time() const { return sampled_.sensors().tick_time(sampled_.sensors().next_tick()); }
+  static void before_step(double, double) {}
+  void record() { base_.record(); }
+  bool rates_bounded(double t) {
+    return events_.rates_bounded(t, Eigen::Map<const Eigen::VectorXd>(base_.sample().dq.data(), n_));
+  }
+
+ private:
+  ChainContinuous& base_;
+  const int n_;
+  ChainSampledController sampled_;
+  SampledEventWatch events_;
+  Eigen::VectorXd tau_;
+  bool finite_ = true;
+};
+
 }  // namespace
 
 ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, const ChainController& controller,
@@ -135,7 +194,19 @@ ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, c
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r.events, r.status);
   r.samples.reserve(output_sample_count(o));
   ChainContinuous loop(sc, P, controller, watcher, r);
-  const bool ok = mujoco_detail::run_continuous(loop, P, sc, watcher, info, r.steps, [&] { P.set_state(u.q0, u.dq0); });
+  const auto start = [&] { P.set_state(u.q0, u.dq0); };
+  bool ok = true;
+  if (sc.sensing) {
+    check(*sc.sensing);
+    if (const std::string problem = mujoco_timestep_problem(*sc.sensing, sc.mujoco.timestep); !problem.empty()) {
+      throw std::invalid_argument(problem);
+    }
+    ChainSampled sampled(sc, loop, controller, watcher);
+    ok = mujoco_detail::run_sampled(sampled, P, sc, watcher, info, r.steps, start);
+    r.sensing = sampled.sampled().sensors().report();
+  } else {
+    ok = mujoco_detail::run_continuous(loop, P, sc, watcher, info, r.steps, start);
+  }
   // The final state: q, q̇ from MuJoCo and the integrals, at the last recorded sample after a failure.
   info.final_sample = !ok && !r.samples.empty() ? r.samples.back() : loop.last();
   const ChainSample& f = info.final_sample;

@@ -93,8 +93,6 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
       {"simulation:", "sensing: {torque_limit: [30, 0, 5]}\nsimulation:", "sensing.torque_limit", "must be > 0"},
       {"simulation:", "sensing: {torque_limit: effort}\nsimulation:", "sensing.torque_limit = effort",
        "must be a list of 3 numbers"},
-      {"  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\nsensing: {control_rate: 1000}\n",
-       "simulation.plant = mujoco", "not with sensing and arm.urdf yet"},
       {"  depth: 0.5\n", "  depth: 0.5\n  source: rendered\nsensing: {control_rate: 1000}\n",
        "camera.source = rendered", "not with arm.urdf yet"},
       {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {q1: [0, 1]}\n", "analysis.region.q1",
@@ -113,6 +111,9 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
   // Either plant runs a URDF arm: MuJoCo's compiles the same URDF (docs/mujoco-plant.md).
   EXPECT_EQ(load_scenario_text(mutate(t, "  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\n")).plant_kind,
             SimulationPlant::mujoco);
+  // Its sampled loop too.
+  EXPECT_TRUE(load_scenario_text(mutate(t, "  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\nsensing: {}\n"))
+                  .sensing);
   // A non-planar arm: the Panda's second joint turns about Y_w.
   std::string panda = mutate(t, "three_link_planar.urdf\n  base", "panda.urdf\n  base");
   panda = mutate(mutate(panda, "base: base_link", "base: panda_link0"), "tip: link3", "tip: panda_link8");

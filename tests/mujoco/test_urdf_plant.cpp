@@ -152,6 +152,46 @@ TEST(UrdfMujocoModel, RefusesDampingAndFrictionInTheUrdf) {
 // rounding level, ~1e-15 per step; the closed loop is stable, so those do not grow beyond ~1e-12
 // over the 1e5 steps (measured: docs/mujoco-plant.md). The bounds are 1e-9: a thousand times the
 // rounding and far below any modelling difference (the contact's softness alone moves q by 0.07 rad).
+TEST(UrdfMujocoPlant, TwoLinkUrdfRunsTheTwoLinkPlantsSampledRun) {
+  // paper_stability sampled as camera_30hz samples Gain A: 1 kHz ticks, a 30 Hz camera 33 ms late,
+  // and torque limits that clip its violent start, on both MuJoCo plants.
+  const std::vector<std::string> sampled = {"simulation.plant=mujoco", "simulation.duration=3",
+                                            "sensing={camera: {rate: 30, latency: 0.033}}"};
+  std::vector<std::string> limited = sampled;
+  limited.push_back("sensing.torque_limit=[60, 30]");
+  const Scenario two = load_scenario_file(kSource + "/scenarios/paper_stability.yaml", limited);
+  const Scenario urdf = load_scenario_text(stability_on_urdf(kSource + "/models/two_link.urdf"), limited);
+  ASSERT_EQ(urdf.urdf_arm->torque_limit, Eigen::Vector2d(60, 30));
+  const SimulationResult a = simulate_mujoco(two);
+  const RunResult b = run_scenario(urdf);
+  ASSERT_TRUE(b.chain && a.sensing && b.chain->sensing);
+  const ChainSimulationResult& r = *b.chain;
+  ASSERT_EQ(a.samples.size(), r.samples.size());
+  EXPECT_EQ(a.steps, r.steps);
+  EXPECT_EQ(a.sensing->ticks, r.sensing->ticks);
+  EXPECT_EQ(a.sensing->saturated_ticks, r.sensing->saturated_ticks);
+  EXPECT_GT(r.sensing->saturated_ticks, 0u);
+  ASSERT_EQ(r.events.size(), a.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i].kind, r.events[i].kind);
+  double dq = 0, dtau = 0, ds = 0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const LoopSample& x = a.samples[k];
+    const ChainSample& y = r.samples[k];
+    dq = std::max(dq, (x.q - Vec2(y.q[0], y.q[1])).cwiseAbs().maxCoeff());
+    dtau = std::max(dtau, (x.tau - Vec2(y.tau[0], y.tau[1])).cwiseAbs().maxCoeff());
+    ds = std::max(ds, (x.s_used - y.s_used).cwiseAbs().maxCoeff());
+  }
+  std::printf("two-link URDF vs two-link MuJoCo, sampled: |dq| %.3g |dtau| %.3g |d s_used| %.3g\n", dq, dtau, ds);
+  // The same MuJoCo steps and ticks on the same model (the MJCF of the same arm, to the last digit):
+  // the runs differ by the laws' rounding (1e-13 relative), carried along.
+  EXPECT_LT(dq, 1e-9);
+  EXPECT_LT(dtau, 1e-9 * 60);
+  EXPECT_LT(ds, 1e-9 * 300);
+  // The summary compares the MuJoCo run with the analytic chain's sampled run.
+  EXPECT_EQ(b.summary["comparison_with_analytic"].value("analytic_status", ""), "assumption_violated");
+  EXPECT_EQ(b.summary["sensing"].value("frame_capture", ""), "first MuJoCo step at or after t_j");
+}
+
 TEST(UrdfMujocoPlant, TwoLinkUrdfRunsTheTwoLinkPlantsRun) {
   const Scenario two = load_scenario_file(kSource + "/scenarios/paper_stability.yaml", {"simulation.plant=mujoco"});
   const Scenario urdf = load_scenario_text(stability_on_urdf(kSource + "/models/two_link.urdf"), {"simulation.plant=mujoco"});
