@@ -139,7 +139,8 @@ void read_urdf_torque_limit(Section& s, Scenario& sc) {
   if (s.has("torque_limit") && s.get("torque_limit").IsScalar() && s.get("torque_limit").Scalar() == "urdf") {
     (void)s.string("torque_limit", Default::text("no limit"));
 #if VISFORCE_HAS_URDF
-    const std::vector<JointLimits>& limits = RobotModel::from_urdf(u.robot).limits();
+    const RobotModel model = RobotModel::from_urdf(u.robot);
+    const std::vector<JointLimits>& limits = model.limits();
     for (int i = 0; i < u.dof; ++i) {
       const double e = limits[static_cast<std::size_t>(i)].effort;
       if (e > 0) u.torque_limit[i] = e;
