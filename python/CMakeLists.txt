@@ -2,7 +2,7 @@
 # on the library's public API, and the pure-Python files beside it. The build tree's package is
 # ${PROJECT_BINARY_DIR}/python/visforce, so PYTHONPATH=build/python imports it without installing.
 set(package_dir ${PROJECT_BINARY_DIR}/python/visforce)
-set(package_files __init__.py _scenario_arg.py _run.py _analysis.py _analysis_results.py _record.py _renamed.py
+set(package_files __init__.py _scenario_arg.py _run.py _analysis.py _analysis_results.py _certificate_results.py _record.py _renamed.py
   _export.py _sweep.py _visforce.pyi py.typed)
 
 # NO_EXTRAS: no link-time optimisation (minutes of linking on two cores for nothing measurable) and

@@ -29,25 +29,27 @@ from ._run import Run, run, run_many  # noqa: F401
 from ._analysis import certify, margins, tune  # noqa: F401
 from ._analysis_results import (  # noqa: F401
     CameraMargin,
-    Certificate,
-    CertificateLoops,
-    ChainCertificate,
-    ChainCertificateLoops,
-    ChainLoopCertificate,
-    ChainRegion,
     ContinuousOptimum,
     Equilibrium,
-    EstimatedBound,
-    EstimatedLoopCertificate,
     ForceSensorMargin,
-    Inequality32,
-    LoopCertificate,
     MarginCost,
     MarginsReport,
     ObserverSteadyState,
     TuneBounds,
     TuneGains,
     TuneResult,
+)
+from ._certificate_results import (  # noqa: F401
+    Certificate,
+    CertificateLoops,
+    ChainCertificate,
+    ChainCertificateLoops,
+    ChainLoopCertificate,
+    ChainRegion,
+    EstimatedBound,
+    EstimatedLoopCertificate,
+    Inequality32,
+    LoopCertificate,
     WorstCaseProbe,
 )
 from ._export import FIGURES, export_mjcf, plot  # noqa: F401

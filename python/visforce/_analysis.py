@@ -1,7 +1,7 @@
 """visforce.certify, visforce.margins and visforce.tune: the files `visforce certify|margins|tune`
 write, as Python objects.
 
-Each returns a record (visforce/_analysis_results.py) whose to_dict() equals the command line's JSON
+Each returns a record (visforce/_certificate_results.py, visforce/_analysis_results.py) whose to_dict() equals the command line's JSON
 file read with json.load (same keys in the same order, same numbers to the last bit). What the
 command line writes beside it is an attribute of the record: margins(...).map (margins_map.csv),
 tune(...).tuned (the tuned scenario's YAML) and tune(...).tradeoff (tradeoff.csv).
@@ -14,7 +14,8 @@ from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple, Unio
 import numpy as np
 
 from . import _visforce
-from ._analysis_results import Certificate, ChainCertificate, MarginsReport, TuneResult
+from ._analysis_results import MarginsReport, TuneResult
+from ._certificate_results import Certificate, ChainCertificate
 from ._scenario_arg import ScenarioLike, as_scenario
 
 

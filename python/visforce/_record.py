@@ -8,7 +8,10 @@ field says so (nested(...)), a list of [re, im] pairs a list of complex numbers 
 
 import copy
 import dataclasses
-from typing import Any, Dict, Optional, Type, TypeVar
+from typing import Any, Dict, List, Optional, Type, TypeVar
+
+# Two numbers of a file (a configuration of the two-link arm, a point of the plane).
+Pair = List[float]
 
 R = TypeVar("R", bound="Record")
 

@@ -187,8 +187,8 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double ste
     o.parameters = cp.observer;
     // σ_m as the sampled controller resolves it (from the camera when not given).
     const CameraSensing camera = sc.sensing ? sc.sensing->camera : CameraSensing{};
-    o.parameters.measurement_noise = cp.observer.measurement_noise.value_or(
-        default_measurement_noise(controller.camera_scale(), camera.noise, camera.quantization));
+    o.parameters.measurement_noise =
+        measurement_noise_of(cp.observer, controller.camera_scale(), camera.noise, camera.quantization);
     o.image = cp.image;
     o.p_hat = p_hat0[1];
     o.C_m = C_m;

@@ -29,8 +29,8 @@ ChainSampledController::ChainSampledController(const ChainController& controller
   const ChainControllerParameters& p = controller_.parameters();
   if (p.target_velocity == TargetVelocity::estimated) {
     const SensingOptions& so = sensors_.sensing();
-    observer_.emplace(p.observer, p.observer.measurement_noise.value_or(default_measurement_noise(
-                                      controller_.camera_scale(), so.camera.noise, so.camera.quantization)));
+    observer_.emplace(p.observer, 
+                      measurement_noise_of(p.observer, controller_.camera_scale(), so.camera.noise, so.camera.quantization));
   }
   reset();
 }

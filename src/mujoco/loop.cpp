@@ -21,8 +21,7 @@ class ContinuousObserver {
   explicit ContinuousObserver(const PassivityController& controller)
       : controller_(controller),
         observer_(controller.parameters().observer,
-                  controller.parameters().observer.measurement_noise.value_or(
-                      default_measurement_noise(controller.camera_scale(), 0.0, 0.0))) {}
+                  measurement_noise_of(controller.parameters().observer, controller.camera_scale(), 0.0, 0.0)) {}
 
   const TargetObserver& observer() const { return observer_; }
   double next_frame_time() const { return static_cast<double>(frames_) / observer_.parameters().rate; }

@@ -8,8 +8,8 @@ SampledController::SampledController(const PassivityController& controller, cons
   const ControllerParameters& p = controller.parameters();
   if (p.target_velocity == TargetVelocity::estimated) {
     const SensingOptions& o = sensors_.sensing();
-    observer_.emplace(p.observer, p.observer.measurement_noise.value_or(default_measurement_noise(
-                                      controller.camera_scale(), o.camera.noise, o.camera.quantization)));
+    observer_.emplace(p.observer, 
+                      measurement_noise_of(p.observer, controller.camera_scale(), o.camera.noise, o.camera.quantization));
   }
   reset();
 }

@@ -66,8 +66,7 @@ class SampledRun {
       sampled_.emplace(loop.controller(), *sensing, o.duration);
       if (source_) r_.camera_frames.reserve(sampled_->frame_capacity());
     } else {
-      observer_.emplace(p.observer, p.observer.measurement_noise.value_or(
-                                        default_measurement_noise(loop.controller().camera_scale(), 0.0, 0.0)));
+      observer_.emplace(p.observer, measurement_noise_of(p.observer, loop.controller().camera_scale(), 0.0, 0.0));
     }
     if (p.target_velocity == TargetVelocity::estimated) r_.observer.emplace();
   }

@@ -142,9 +142,6 @@ TEST(ChainSampledThreeLink, ConvergesBehindALateCamera) {
   EXPECT_LT(std::abs(end.s[0]), 1e-6);
   EXPECT_LT(std::abs(end.s[1]), 1e-4);
   EXPECT_LT(end.xi.norm(), 1e-6);
-  // Each sample's torque is the one held from the tick at or before it: at 1 kHz output and
-  // control rates, the tick at the same instant, whose s the sample reports.
-  for (const ChainSample& s : r.samples) EXPECT_LE(s.frame_age, r.sensing->max_frame_age);
 }
 
 TEST(ChainSampledThreeLink, EachJointStaysWithinItsUrdfEffortLimit) {

@@ -27,7 +27,7 @@ def is_the_file(record, path):
     assert same_tree(record.to_dict(), tree)
     assert_attributes(record, tree)
     pickled = pickle.dumps(record)
-    assert b"visforce._analysis_results" not in pickled  # by the public name: visforce.Certificate
+    assert b"visforce._analysis_results" not in pickled and b"visforce._certificate_results" not in pickled  # by name
     back = pickle.loads(pickled)
     assert type(back) is type(record) and back == record
     assert same_tree(back.to_dict(), tree)

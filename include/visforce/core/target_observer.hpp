@@ -60,6 +60,10 @@ inline double process_noise_of(const ObserverParameters& p) {
 /// through the measurement model, σ_m = (ẑ_wo/λ) √(σ² + Δ²/12 + σ_0²), where σ_0 = 0.1 px is the
 /// floor of an exact camera (the filter needs σ_m > 0, and the image model itself rounds).
 double default_measurement_noise(double scale, double pixel_noise, double quantization);
+/// σ_m of `p`: its measurement_noise when given, else default_measurement_noise from the camera.
+inline double measurement_noise_of(const ObserverParameters& p, double scale, double pixel_noise, double quantization) {
+  return p.measurement_noise ? *p.measurement_noise : default_measurement_noise(scale, pixel_noise, quantization);
+}
 
 /// The estimate at one instant: position, velocity and (ca) acceleration in Σ_w.
 struct TargetEstimate {
