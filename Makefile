@@ -60,12 +60,16 @@ test: deps-build+test build
 # took twice GCC's CPU time under clang's ASan + UBSan (docs/ci.md). -g1: line tables for the sanitizers' stack traces, without
 # the full debug information, which takes a quarter of the compile time. Everything at -O1, as ASan
 # advises: the build took 541 s against 719 s with -O2 libraries, and the tests 165 s against 181 s.
+# The test executables' own code leaves out UBSan's three checks of every pointer use (null,
+# alignment, object-size: ASan reports a null dereference and an access out of bounds at run time);
+# they made its compile 1.6 times as long (docs/ci.md). The libraries keep every check.
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
+SANITIZE_TEST_FLAGS = -fno-sanitize=null,alignment,object-size
 test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
 	  -DVISFORCE_TEST_REPRODUCTIONS=OFF -DVISFORCE_INSTALL=OFF \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS="$(SANITIZE_TEST_FLAGS)"
 	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
@@ -94,13 +98,14 @@ test-slurm: deps-build+slurm $(BUILD)/CMakeCache.txt
 # urdfdom, MuJoCo and pybind11 are made unfindable, so that the configure fails if anything still asks for them. Its tests
 # are those whose code differs there (run, cli, sweep: the refusals, the plants and cameras left out)
 # and the installed package's; the other layers compile to the same code as in make test's build,
-# whose tests they keep (the whole minimal suite built 3.7 times as long, docs/ci.md).
+# whose tests they keep (the whole minimal suite built 3.7 times as long, docs/ci.md). Everything at
+# -O1: the configuration is what is checked, and -O3's code is make test's.
 MINIMAL_FLAGS = -DVISFORCE_WITH_URDF=OFF -DVISFORCE_WITH_MUJOCO=OFF -DVISFORCE_WITH_VISION=OFF -DVISFORCE_WITH_PYTHON=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON \
   -DCMAKE_DISABLE_FIND_PACKAGE_orocos_kdl=ON -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON -DVISFORCE_TEST_LAYERS=run,cli,sweep
 test-minimal: deps-build+test
 	$(STAGE) "minimal: configure" cmake -S . -B build-minimal $(call generator,build-minimal) -DCMAKE_BUILD_TYPE=Release \
-	  -DVISFORCE_TEST_CXX_FLAGS=-O1 $(MINIMAL_FLAGS) $(CMAKE_FLAGS)
+	  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS=-O1 $(MINIMAL_FLAGS) $(CMAKE_FLAGS)
 	$(STAGE) "minimal: build" cmake --build build-minimal -j$(JOBS)
 	$(STAGE) "minimal: tests" ctest --test-dir build-minimal --output-on-failure -j$(JOBS)
 

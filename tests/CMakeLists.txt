@@ -170,8 +170,8 @@ foreach(path IN LISTS VISFORCE_TESTS)
 endforeach()
 
 # Compile flags of the test executables alone, after the build's own (the libraries they test keep
-# theirs): `make test-sanitize` compiles the tests at -O1, their thin bodies calling into the -O2
-# libraries.
+# theirs): `make test` compiles the tests at -O1, their thin bodies calling into the -O3 libraries;
+# `make test-sanitize` leaves UBSan's pointer checks out of them (the Makefile says why).
 set(VISFORCE_TEST_CXX_FLAGS "" CACHE STRING "Compile flags added to the test executables' own")
 separate_arguments(visforce_test_cxx_flags UNIX_COMMAND "${VISFORCE_TEST_CXX_FLAGS}")
 

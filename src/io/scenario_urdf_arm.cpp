@@ -20,6 +20,7 @@
 namespace visforce::scenario_io {
 namespace {
 
+#if VISFORCE_HAS_URDF
 // The key of arm a RobotModel message is about: "<file>: tip link 'x' is not in the URDF ..." names tip.
 std::string key_of(const std::string& message) {
   for (const char* key : {"base", "tip", "tool", "camera"}) {
@@ -28,6 +29,7 @@ std::string key_of(const std::string& message) {
   if (message.find(": camera frame ") != std::string::npos) return "camera";
   return "urdf";
 }
+#endif
 
 }  // namespace
 

@@ -24,7 +24,9 @@
 #include <GL/osmesa.h>
 
 namespace visforce {
-namespace {
+// Named, not anonymous: GlContext::Impl holds pointers to its types, and GCC warns of a class whose
+// members have internal linkage (-Wsubobject-linkage) once the file is part of a unity batch.
+namespace gl_loader {
 
 std::string hex(unsigned v) {
   char b[16];
@@ -131,7 +133,9 @@ struct OsmesaApi {
 // framebuffer is not complete" from an OSMesa context made after an EGL one). -1: none yet.
 std::atomic<int> g_process_backend{-1};
 
-}  // namespace
+}  // namespace gl_loader
+
+using namespace gl_loader;
 
 GlBackend gl_backend_from_environment() {
   const char* v = std::getenv("VISFORCE_GL");

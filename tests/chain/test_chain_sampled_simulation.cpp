@@ -180,7 +180,9 @@ TEST(ChainSampledThreeLink, TheEstimatedLoopTracksAMovingTarget) {
   // A line target is what the cv model assumes: from 1 s on, its velocity is the target's to
   // 1e-6 m/s while it moves (the frames are exact: no noise, no quantisation).
   for (const ChainSample& s : r.samples) {
-    if (s.t >= 1.0 && s.t <= 2.0) ASSERT_NEAR(s.dp_wo_hat[1], 0.05, 1e-6) << s.t;
+    if (s.t >= 1.0 && s.t <= 2.0) {
+      ASSERT_NEAR(s.dp_wo_hat[1], 0.05, 1e-6) << s.t;
+    }
   }
   const ChainSample& end = r.samples.back();
   EXPECT_LT(std::abs(end.s[0]), 1e-6);

@@ -58,9 +58,10 @@ TEST_F(CliTest, NoProgressLineWhenStderrIsAFile) {
   ASSERT_EQ(sweep.status, 0) << sweep.err;
   EXPECT_EQ(sweep.err, "") << "no progress on a file, not even every few seconds";
 
-  const std::vector<std::string> certify{"certify", scenario_path("paper_l2_gain_a"), "--out", "c", "--set",
-                                         "simulation.duration=1", "--set", "analysis.region.n=[5,5]", "--set",
-                                         "analysis.worst_case.frequencies=2"};
+  // 2 frequencies x 3 channels = 12 probes of 2 s each (the default family's 0.01 Hz probes last 300 s).
+  const std::vector<std::string> certify{
+      "certify", scenario_path("paper_l2_gain_a"), "--out", "c", "--set", "simulation.duration=1", "--set",
+      "analysis.region.n=[5,5]", "--set", "analysis.worst_case={frequency_range: [1, 10], frequencies: 2, cycles: 1}"};
   const CliResult c = run(certify);
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(c.err, "");

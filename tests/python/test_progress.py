@@ -35,9 +35,12 @@ def test_margins_reports_every_cell_of_the_map(scenarios):
 
 
 def test_certify_reports_both_loops_probes(scenarios):
-    # 2 frequencies x 3 channels per loop, the known loop's then the unknown's.
+    # 2 frequencies x 3 channels per loop, the known loop's then the unknown's, of 2 s each (the
+    # default family's 0.01 Hz probes last 300 s).
     sc = visforce.Scenario.load(scenarios / "paper_l2_gain_a.yaml",
-                                overrides={"analysis.worst_case.frequencies": 2, "analysis.region.n": [5, 5],
+                                overrides={"analysis.worst_case.frequencies": 2,
+                                           "analysis.worst_case.frequency_range": [1, 10],
+                                           "analysis.worst_case.cycles": 1, "analysis.region.n": [5, 5],
                                            "simulation.duration": 1.0})
     calls, progress = recorded()
     got = visforce.certify(sc, progress=progress)

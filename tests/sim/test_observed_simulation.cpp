@@ -169,8 +169,11 @@ TEST(ObservedSimulation, NothingOfTheTargetsVelocityReachesTheTorqueBeforeTheSec
   EXPECT_GT(after, 0.1);
   // The arm has not moved before then: with the same torques from rest, the response to the
   // target alone is what ∫‖z‖² holds up to there.
-  for (const LoopSample& x : a.samples)
-    if (x.t < seen - 1e-9) EXPECT_LT(x.dq.norm(), 1e-12) << x.t;
+  for (const LoopSample& x : a.samples) {
+    if (x.t < seen - 1e-9) {
+      EXPECT_LT(x.dq.norm(), 1e-12) << x.t;
+    }
+  }
 }
 
 TEST(ObservedSimulation, ReportsTheObserversErrorsAndUpdates) {

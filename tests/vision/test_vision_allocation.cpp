@@ -135,7 +135,6 @@ class AllocationCounter {
   ~AllocationCounter() { g_counting = false; }
   long count() const { return g_allocations.load(); }
 };
-#endif
 
 std::vector<RgbImage> rendered_frames(const synthetic::Scene& scene) {
   std::vector<RgbImage> out;
@@ -163,6 +162,7 @@ std::vector<RgbImage> rendered_frames(const synthetic::Scene& scene) {
   out.push_back(RgbImage(scene.width / 2, scene.height / 2));
   return out;
 }
+#endif  // VISFORCE_COUNT_ALLOCATIONS
 
 TEST(VisionAllocation, DetectAllocatesNothingAfterTheFirstFrame) {
 #if !VISFORCE_COUNT_ALLOCATIONS
