@@ -36,6 +36,7 @@ set(VISFORCE_TESTS
   analysis/test_margins
   analysis/test_worst_case
   analysis/test_margins_estimated
+  analysis/test_chain_margins
   analysis/test_observer_steady_state
   analysis/test_tune
   io/test_output

@@ -63,6 +63,7 @@
 #include "visforce/analysis/tune.hpp"         // `visforce tune`
 #include "visforce/analysis/gamma_map.hpp"    // γ_min(q) over a region
 #include "visforce/analysis/margins.hpp"      // `visforce margins`: ρ, delay margins, maps
+#include "visforce/analysis/chain_margins.hpp" // the margins on a URDF arm, the self-motion left out (VISFORCE_HAS_URDF)
 
 // io: scenario files, run outputs, run folders.
 #include "visforce/io/scenario_file.hpp"  // load_scenario_file(), ScenarioError

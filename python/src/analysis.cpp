@@ -21,6 +21,7 @@
 #include "visforce/chain/chain_certify.hpp"
 #include "visforce/io/chain_output.hpp"
 #endif
+#include "visforce/analysis/chain_margins.hpp"
 #include "visforce/analysis/margins.hpp"
 #include "visforce/analysis/tune.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -122,18 +123,28 @@ void bind_analysis(py::module_& m) {
   m.def(
       "_margins",
       [](const Scenario& sc, const py::object& progress) {
-        std::optional<MarginsReport> r;
+        MarginsMap map;
         nlohmann::ordered_json j;
         PythonProgress told(progress);
         {
           py::gil_scoped_release free;
           ProgressCallback each;
           if (told.given()) each = [&told](const WorkProgress& p) { told(p.done, p.total); };
-          r.emplace(margins(sc, each));
-          j = margins_json(sc, *r, scenario_to_json(sc));
+#if VISFORCE_HAS_URDF
+          if (sc.urdf_arm) {
+            const ChainMarginsReport r = chain_margins(sc, each);
+            j = margins_json(sc, r, scenario_to_json(sc));
+            map = r.map;
+          } else
+#endif
+          {
+            const MarginsReport r = margins(sc, each);
+            j = margins_json(sc, r, scenario_to_json(sc));
+            map = r.map;
+          }
         }
         told.raise_if_failed();
-        return py::make_tuple(to_python(j), map_columns(r->map));
+        return py::make_tuple(to_python(j), map_columns(map));
       },
       py::arg("scenario"), py::arg("progress") = py::none(), "(margins.json's tree, margins_map.csv's columns); use visforce.margins.");
 

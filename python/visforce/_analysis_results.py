@@ -157,6 +157,74 @@ class MarginsReport(Record):
         )
 
 
+@dataclasses.dataclass(frozen=True)
+class ChainEquilibrium(Record):
+    """The sampled loop's equilibrium on a URDF arm (visforce/analysis/chain_margins.hpp).
+
+    Attributes:
+
+    q, tau
+        One entry per joint [rad or m], [N m].
+    p_tool, p_cam, p_wo
+        The tool's and the camera's origins and the target there [m], each a pair.
+    manipulability
+        sqrt(det(J_y J_y^T)) there [m^2].
+    residual, gauss_newton_steps
+        The task's residual [m] and the Gauss-Newton steps from q(0) that reached it.
+    """
+
+    q: Optional[List[float]] = None
+    p_tool: Optional[Pair] = None
+    p_cam: Optional[Pair] = None
+    p_wo: Optional[Pair] = None
+    tau: Optional[List[float]] = None
+    manipulability: Optional[float] = None
+    residual: Optional[float] = None
+    gauss_newton_steps: Optional[int] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class SelfMotion(Record):
+    """The equilibria's manifold of a redundant arm, left out of the monodromy's eigenvalues.
+
+    Attributes:
+
+    dimension
+        n - 2: the eigenvalues at 1 left out.
+    basis
+        An orthonormal basis of null J_y(q*), one list of n entries per direction.
+    residual
+        The largest entry of abs(Phi V - V) over that basis V (the finite differences' error).
+    transversal_dimension
+        The size of the quotient whose eigenvalues `eigenvalues` holds.
+    """
+
+    dimension: Optional[int] = None
+    basis: Optional[List[List[float]]] = None
+    residual: Optional[float] = None
+    transversal_dimension: Optional[int] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ChainMarginsReport(MarginsReport):
+    """margins.json of `visforce margins` on a URDF arm (arm.urdf), as visforce.margins returns it
+    (docs/margins.md, "On a URDF arm"): MarginsReport's fields, with equilibrium a ChainEquilibrium
+    and self_motion a SelfMotion.
+
+    scenario, visforce_version, period, period_ticks, period_frames, camera, force_sensor,
+    control_rate, control_rate_margin, control_rate_reason, observer, resolved_scenario and map are
+    MarginsReport's; state_dimension is the whole monodromy's; rho, stable, decay_rate, eigenvalues
+    and continuous_eigenvalues are those transversal to the self-motion (its eigenvalues at 1, and
+    the continuous loop's zeros, left out).
+    """
+
+    equilibrium: Optional[ChainEquilibrium] = nested(ChainEquilibrium)
+    self_motion: Optional[SelfMotion] = nested(SelfMotion)
+
+    def __repr__(self) -> str:
+        return super().__repr__().replace("<visforce.MarginsReport", "<visforce.ChainMarginsReport", 1)
+
+
 # --- tune.json -----------------------------------------------------------------------------------
 
 

@@ -5,31 +5,17 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "analysis/at_rest.hpp"
 #include "core/format.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce {
 namespace {
 
-// The scenario with the target at rest where the run ends and no disturbance: the loop whose
-// equilibrium and linearisation the margins are about.
-Scenario at_rest(const Scenario& sc) {
-  Scenario r = sc;
-  const Vec2 p = sc.plant.target.position_at(sc.simulation.duration);
-  r.plant.target = TargetMotion{};
-  r.plant.target.kind = TargetMotionKind::static_target;
-  r.plant.target.position = p;
-  r.controller.target = r.plant.target;
-  r.plant.disturbance = Disturbance{};
-  r.has_disturbance = false;
-  return r;
-}
+using analysis_detail::at_rest;
+using analysis_detail::kDefaultStep;
 
 LoopState state(const Vec2& q, const Vec2& dq) { return ClosedLoop::initial_state(q, dq); }
-
-// Central differences: the step h = 1e-6 of each variable's scale balances the truncation error
-// (h² |f'''|, about 1e-12 relative) against the rounding (1e-16 |f| / h, about 1e-10 relative).
-constexpr double kDefaultStep = 1e-6;
 
 }  // namespace
 
@@ -183,17 +169,7 @@ SampledLinearisation linearise_sampled_loop(const Scenario& scenario, double ste
     }
   }
   if (estimated) {
-    ObserverLinearisation& o = L.observer.emplace();
-    o.parameters = cp.observer;
-    // σ_m as the sampled controller resolves it (from the camera when not given).
-    const CameraSensing camera = sc.sensing ? sc.sensing->camera : CameraSensing{};
-    o.parameters.measurement_noise =
-        measurement_noise_of(cp.observer, controller.camera_scale(), camera.noise, camera.quantization);
-    o.image = cp.image;
-    o.p_hat = p_hat0[1];
-    o.C_m = C_m;
-    o.G_p = G_p;
-    o.G_v = G_v;
+    analysis_detail::set_observer(L.observer.emplace(), cp, controller.camera_scale(), sc, p_hat0[1], C_m, G_p, G_v);
   }
   return L;
 }

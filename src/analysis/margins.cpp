@@ -4,18 +4,23 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include <tbb/parallel_for.h>
 
 #include "analysis/progress_counter.hpp"
 #include "core/format.hpp"
 #include "core/tsan.hpp"
+#include "visforce/analysis/chain_margins.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce {
 namespace {
 
-bool stable(const SampledLinearisation& lin, const SensingOptions& s) { return monodromy(lin, s).rho < 1.0; }
+template <class Lin>
+bool stable(const Lin& lin, const SensingOptions& s) {
+  return monodromy(lin, s).rho < 1.0;
+}
 
 // Every crossing t_k − t_j in [0, max_latency]: where some frame's arrival meets a tick, so that the
 // frame in use changes just above it. Within one period of ticks, every frame j <= its tick.
@@ -39,9 +44,8 @@ std::vector<double> crossings(const SensingOptions& s, double max_latency) {
   return distinct;
 }
 
-}  // namespace
-
-Margin camera_delay_margin(const SampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+template <class Lin>
+Margin camera_delay_margin_of(const Lin& lin, const SensingOptions& sensing, double max_latency) {
   SensingOptions s = sensing;
   // ρ is constant on each (L_{i−1}, L_i]: evaluated at L_i, which belongs to that interval.
   std::optional<double> last_stable;
@@ -56,7 +60,8 @@ Margin camera_delay_margin(const SampledLinearisation& lin, const SensingOptions
   return {std::nullopt, "stable for every camera latency up to " + format_short(max_latency) + " s"};
 }
 
-Margin force_delay_margin(const SampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+template <class Lin>
+Margin force_delay_margin_of(const Lin& lin, const SensingOptions& sensing, double max_latency) {
   SensingOptions s = sensing;
   const double period = 1.0 / sensing.control_rate;
   std::optional<double> last_stable;
@@ -71,7 +76,8 @@ Margin force_delay_margin(const SampledLinearisation& lin, const SensingOptions&
   return {std::nullopt, "stable for every force sensor latency up to " + format_short(max_latency) + " s"};
 }
 
-Margin control_rate_margin(const SampledLinearisation& lin, const SensingOptions& sensing, std::vector<double> rates) {
+template <class Lin>
+Margin control_rate_margin_of(const Lin& lin, const SensingOptions& sensing, std::vector<double> rates) {
   std::sort(rates.begin(), rates.end(), std::greater<>());
   std::optional<double> lowest;
   std::string reason = "no control rate given";
@@ -98,8 +104,9 @@ Margin control_rate_margin(const SampledLinearisation& lin, const SensingOptions
   return {std::nullopt, reason};
 }
 
-MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& o,
-                       const ProgressCallback& progress) {
+template <class Lin>
+MarginsMap margins_map_of(const Lin& lin, const SensingOptions& sensing, const MarginsOptions& o,
+                          const ProgressCallback& progress) {
   MarginsMap map;
   // Log-spaced rates rounded to whole Hz, so that each has a period with a 1 kHz-like controller.
   std::set<double> rates;
@@ -127,11 +134,41 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
   return map;
 }
 
-}  // namespace visforce
+}  // namespace
 
-namespace visforce {
+Margin camera_delay_margin(const SampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+  return camera_delay_margin_of(lin, sensing, max_latency);
+}
+Margin force_delay_margin(const SampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+  return force_delay_margin_of(lin, sensing, max_latency);
+}
+Margin control_rate_margin(const SampledLinearisation& lin, const SensingOptions& sensing, std::vector<double> rates) {
+  return control_rate_margin_of(lin, sensing, std::move(rates));
+}
+MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& o,
+                       const ProgressCallback& progress) {
+  return margins_map_of(lin, sensing, o, progress);
+}
 
-MarginsReport margins(const Scenario& sc, const ProgressCallback& progress) {
+#if VISFORCE_HAS_URDF
+Margin camera_delay_margin(const ChainSampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+  return camera_delay_margin_of(lin, sensing, max_latency);
+}
+Margin force_delay_margin(const ChainSampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+  return force_delay_margin_of(lin, sensing, max_latency);
+}
+Margin control_rate_margin(const ChainSampledLinearisation& lin, const SensingOptions& sensing, std::vector<double> rates) {
+  return control_rate_margin_of(lin, sensing, std::move(rates));
+}
+MarginsMap margins_map(const ChainSampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& o,
+                       const ProgressCallback& progress) {
+  return margins_map_of(lin, sensing, o, progress);
+}
+#endif
+
+namespace {
+
+void check_margins_scenario(const Scenario& sc) {
   if (!sc.sensing) {
     throw std::invalid_argument("sensing: missing: the margins are those of the sampled loop (add a sensing section)");
   }
@@ -139,16 +176,37 @@ MarginsReport margins(const Scenario& sc, const ProgressCallback& progress) {
     throw std::invalid_argument(std::string("simulation.plant = ") + to_string(sc.plant_kind) +
                                 ": the margins are of the analytic model's linearisation (use the analytic plant)");
   }
+}
+
+template <class Lin>
+BasicMarginsReport<Lin> report_of(const Scenario& sc, Lin lin, std::vector<std::complex<double>> continuous,
+                                  const ProgressCallback& progress) {
   const MarginsOptions o = sc.margins.value_or(MarginsOptions{});
-  MarginsReport r;
-  r.linearisation = linearise_sampled_loop(sc);
+  BasicMarginsReport<Lin> r;
+  r.linearisation = std::move(lin);
   r.at_operating_point = monodromy(r.linearisation, *sc.sensing);
-  r.continuous = continuous_eigenvalues(sc);
+  r.continuous = std::move(continuous);
   r.camera = camera_delay_margin(r.linearisation, *sc.sensing, o.max_latency);
   r.force_sensor = force_delay_margin(r.linearisation, *sc.sensing, o.max_latency);
   r.control_rate = control_rate_margin(r.linearisation, *sc.sensing, o.control_rates);
   r.map = margins_map(r.linearisation, *sc.sensing, o, progress);
   return r;
 }
+
+}  // namespace
+
+MarginsReport margins(const Scenario& sc, const ProgressCallback& progress) {
+  check_margins_scenario(sc);
+  SampledLinearisation lin = linearise_sampled_loop(sc);
+  return report_of(sc, std::move(lin), continuous_eigenvalues(sc), progress);
+}
+
+#if VISFORCE_HAS_URDF
+ChainMarginsReport chain_margins(const Scenario& sc, const ProgressCallback& progress) {
+  check_margins_scenario(sc);
+  ChainSampledLinearisation lin = linearise_chain_sampled_loop(sc);
+  return report_of(sc, std::move(lin), chain_continuous_eigenvalues(sc), progress);
+}
+#endif
 
 }  // namespace visforce

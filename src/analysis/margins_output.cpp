@@ -1,10 +1,13 @@
 // margins.json and margins_map.csv.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
+#include "analysis/monodromy_of.hpp"
 #include "core/format.hpp"
+#include "visforce/analysis/chain_margins.hpp"
 #include "visforce/analysis/margins.hpp"
 #include "visforce/version.hpp"
 
@@ -21,16 +24,6 @@ J complex_list(const std::vector<std::complex<double>>& v) {
 
 J margin_value(const Margin& m) { return m.value ? J(*m.value) : J(); }
 
-// Eigenvalues by decreasing modulus, as the monodromy's.
-std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::MatrixXd& A) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(A, false);
-  std::vector<std::complex<double>> out(solver.eigenvalues().begin(), solver.eigenvalues().end());
-  std::sort(out.begin(), out.end(), [](auto a, auto b) {
-    return std::abs(a) > std::abs(b) || (std::abs(a) == std::abs(b) && a.imag() > b.imag());
-  });
-  return out;
-}
-
 J vector_list(const Eigen::VectorXd& v) {
   J out = J::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
@@ -38,7 +31,8 @@ J vector_list(const Eigen::VectorXd& v) {
 }
 
 // The estimated loop's observer as the monodromy uses it: its steady state at the camera's rate.
-J observer_json(const ObserverLinearisation& o, double rate) {
+template <class ObserverLin>
+J observer_json(const ObserverLin& o, double rate) {
   const TargetObserver filter(o.parameters, *o.parameters.measurement_noise);
   const SteadyStateObserver ss = steady_state_observer(filter, 1.0 / rate);
   const Eigen::Index n = o.parameters.model == MotionModel::ca ? 3 : 2;
@@ -53,7 +47,7 @@ J observer_json(const ObserverLinearisation& o, double rate) {
   j["gain"] = vector_list(ss.gain.head(n));
   j["gain_frames"] = ss.iterations;
   j["posterior_std"] = vector_list(ss.covariance.diagonal().head(n).cwiseSqrt());
-  j["posterior_map_eigenvalues"] = complex_list(sorted_eigenvalues(A));
+  j["posterior_map_eigenvalues"] = complex_list(analysis_detail::by_modulus(A));
   j["p_hat"] = o.p_hat;
   j["C_m"] = vector_list(o.C_m.transpose());
   j["G_p"] = vector_list(o.G_p);
@@ -61,21 +55,20 @@ J observer_json(const ObserverLinearisation& o, double rate) {
   return j;
 }
 
-}  // namespace
-
-nlohmann::ordered_json margins_json(const Scenario& sc, const MarginsReport& r, const nlohmann::ordered_json& resolved) {
+// margins.json's keys in order: `equilibrium` the arm's, `after_dimension` adds a chain's own.
+template <class Report, class Extra>
+J margins_json_of(const Scenario& sc, const Report& r, const J& resolved, J equilibrium, const Extra& after_dimension) {
   const SensingOptions& s = *sc.sensing;
   const Monodromy& m = r.at_operating_point;
   J j;
   j["scenario"] = sc.name;
   j["visforce_version"] = kVersion;
-  const Equilibrium& e = r.linearisation.x_star;
-  j["equilibrium"] = {{"q", {e.q[0], e.q[1]}}, {"p_wc", {e.p_wc[0], e.p_wc[1]}}, {"p_wo", {e.p_wo[0], e.p_wo[1]}},
-                      {"tau", {e.tau[0], e.tau[1]}}};
+  j["equilibrium"] = std::move(equilibrium);
   j["period"] = m.period.period;
   j["period_ticks"] = m.period.ticks;
   j["period_frames"] = m.period.frames;
   j["state_dimension"] = m.Phi.rows();
+  after_dimension(j);
   j["rho"] = m.rho;
   j["stable"] = m.rho < 1.0;
   j["decay_rate"] = m.decay_rate;
@@ -95,6 +88,35 @@ nlohmann::ordered_json margins_json(const Scenario& sc, const MarginsReport& r, 
   j["resolved_scenario"] = resolved;
   return j;
 }
+
+J pair_json(const Vec2& v) { return {v[0], v[1]}; }
+
+}  // namespace
+
+nlohmann::ordered_json margins_json(const Scenario& sc, const MarginsReport& r, const nlohmann::ordered_json& resolved) {
+  const Equilibrium& e = r.linearisation.x_star;
+  J equilibrium = {{"q", pair_json(e.q)}, {"p_wc", pair_json(e.p_wc)}, {"p_wo", pair_json(e.p_wo)}, {"tau", pair_json(e.tau)}};
+  return margins_json_of(sc, r, resolved, std::move(equilibrium), [](J&) {});
+}
+
+#if VISFORCE_HAS_URDF
+nlohmann::ordered_json margins_json(const Scenario& sc, const ChainMarginsReport& r, const nlohmann::ordered_json& resolved) {
+  const ChainEquilibrium& e = r.linearisation.x_star;
+  J equilibrium = {{"q", vector_list(e.q)},   {"p_tool", pair_json(e.p_tool)},
+                   {"p_cam", pair_json(e.p_cam)},  {"p_wo", pair_json(e.p_wo)},
+                   {"tau", vector_list(e.tau)}, {"manipulability", e.manipulability},
+                   {"residual", e.residual},  {"gauss_newton_steps", e.iterations}};
+  const Monodromy& m = r.at_operating_point;
+  return margins_json_of(sc, r, resolved, std::move(equilibrium), [&](J& j) {
+    J basis = J::array();
+    for (Eigen::Index c = 0; c < e.self_motion.cols(); ++c) basis.push_back(vector_list(e.self_motion.col(c)));
+    j["self_motion"] = {{"dimension", e.self_motion.cols()},
+                        {"basis", basis},
+                        {"residual", m.self_motion_residual},
+                        {"transversal_dimension", m.Phi.rows() - e.self_motion.cols()}};
+  });
+}
+#endif
 
 std::string margins_map_csv(const MarginsMap& map) {
   std::string out = "camera_rate,latency,rho\n";

@@ -1,62 +1,15 @@
 // The monodromy of the sampled loop linearised at its equilibrium: the exact map of the linear
 // periodic system over one period of the sampling pattern (docs/margins.md).
-#include <algorithm>
 #include <cmath>
-#include <map>
-#include <numbers>
-#include <optional>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-#include <unsupported/Eigen/MatrixFunctions>
-
+#include "analysis/monodromy_of.hpp"
 #include "core/format.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce {
-namespace {
-
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// The frame in use at t_k: the newest j (any integer: the steady pattern has frames from earlier
-// periods) with t_j + latency <= t_k + tolerance, by the sampled controller's own comparison.
-long frame_in_use(double t_k, double rate, double latency) {
-  const double tol = kScheduleTolerance;
-  auto j = static_cast<long>(std::floor((t_k - latency) * rate));
-  while (static_cast<double>(j + 1) / rate + latency <= t_k + tol) ++j;
-  while (static_cast<double>(j) / rate + latency > t_k + tol) --j;
-  return j;
-}
-
-// exp([[A, B], [0, 0]] Δ): the plant's exact step under a held torque, x ← A_d x + B_d τ.
-struct Step {
-  Eigen::Matrix4d Ad;
-  Eigen::Matrix<double, 4, 2> Bd;
-};
-
-class StepCache {
- public:
-  StepCache(const Eigen::Matrix4d& A, const Eigen::Matrix<double, 4, 2>& B) : A_(A), B_(B) {}
-  const Step& at(double dt) {
-    // Intervals of the same length differ only by the rounding of their ends.
-    const long long key = std::llround(dt * 1e13);
-    auto it = cache_.find(key);
-    if (it != cache_.end()) return it->second;
-    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
-    M.topLeftCorner<4, 4>() = A_ * dt;
-    M.topRightCorner<4, 2>() = B_ * dt;
-    const Eigen::Matrix<double, 6, 6> E = M.exp();
-    return cache_.emplace(key, Step{E.topLeftCorner<4, 4>(), E.topRightCorner<4, 2>()}).first->second;
-  }
-
- private:
-  Eigen::Matrix4d A_;
-  Eigen::Matrix<double, 4, 2> B_;
-  std::map<long long, Step> cache_;
-};
-
-}  // namespace
 
 SamplingPeriod sampling_period(const SensingOptions& s) {
   check(s);
@@ -74,119 +27,8 @@ SamplingPeriod sampling_period(const SensingOptions& s) {
 }
 
 Monodromy monodromy(const SampledLinearisation& L, const SensingOptions& s) {
-  Monodromy out;
-  out.period = sampling_period(s);
-  const std::uint64_t Nt = out.period.ticks, Nf = out.period.frames;
-  const double rate = s.camera.rate, latency = s.camera.latency, tol = kScheduleTolerance;
-  const auto tick_time = [&](std::uint64_t k) { return static_cast<double>(k) / s.control_rate; };
-  const auto capture_time = [&](long j) { return static_cast<double>(j) / rate; };
-
-  // Force sensor: filter gain α and delay L_f ticks; the filtered readings kept across ticks.
-  const auto Lf = static_cast<long>(std::llround(s.force_sensor.latency * s.control_rate));
-  const double alpha = s.force_sensor.cutoff > 0 ? -std::expm1(-2.0 * std::numbers::pi * s.force_sensor.cutoff / s.control_rate) : 1.0;
-  const long nf = std::max(Lf, alpha < 1.0 ? 1L : 0L);
-
-  // The estimated loop's observer at its steady-state gain for frames every 1 / rate, on the y
-  // axis (p, ṗ and, for ca, p̈): frame j's posterior x̂_j = A_o x̂_{j−1} + K δp_wo,j, formed at
-  // capture (the update at arrival depends on frames alone), and used at tick k with frame j in
-  // use as Φ(t_k − t_j) x̂_j.
-  const ObserverLinearisation* ob = L.observer ? &*L.observer : nullptr;
-  const long no = ob ? (ob->parameters.model == MotionModel::ca ? 3 : 2) : 0;
-  std::optional<TargetObserver> filter;
-  RowMatrix A_o, K_o;
-  if (ob) {
-    filter.emplace(ob->parameters, *ob->parameters.measurement_noise);
-    const SteadyStateObserver ss = steady_state_observer(*filter, 1.0 / rate);
-    A_o = ss.posterior_map.topLeftCorner(no, no);
-    K_o = ss.gain.head(no);
-  }
-
-  // The state at the start of the period: δx, the frames [j0, −1] still to be used, the readings
-  // y_{−nf} … y_{−1}, and with the observer the posteriors of frames [min(j0, −1), −1] (those
-  // still to be used and the last one captured, which frame 0's update starts from).
-  const long j0 = frame_in_use(0.0, rate, latency);
-  const long m = std::max(0L, -j0);
-  const long first_frame = std::min(j0, 0L);
-  const long first_posterior = std::min(j0, -1L);
-  const long mo = ob ? -first_posterior : 0;
-  const long n = 4 + m + 2 * nf + no * mo;
-  const long posterior_column = 4 + m + 2 * nf;
-
-  RowMatrix X = RowMatrix::Zero(4, n);
-  X.leftCols(4).setIdentity();
-  std::vector<Eigen::RowVectorXd> frames(static_cast<std::size_t>(Nf + static_cast<std::uint64_t>(-first_frame)),
-                                         Eigen::RowVectorXd::Zero(n));
-  for (long j = first_frame; j < 0; ++j) frames[static_cast<std::size_t>(j - first_frame)](4 + (j - first_frame)) = 1.0;
-  std::vector<RowMatrix> y(static_cast<std::size_t>(nf) + Nt, RowMatrix::Zero(2, n));
-  for (long k = -nf; k < 0; ++k) {
-    RowMatrix& r = y[static_cast<std::size_t>(k + nf)];
-    r(0, 4 + m + 2 * (k + nf)) = 1.0;
-    r(1, 4 + m + 2 * (k + nf) + 1) = 1.0;
-  }
-
-  std::vector<RowMatrix> posteriors;
-  if (ob) {
-    posteriors.assign(static_cast<std::size_t>(static_cast<long>(Nf) + mo), RowMatrix::Zero(no, n));
-    for (long j = first_posterior; j < 0; ++j) {
-      posteriors[static_cast<std::size_t>(j - first_posterior)].middleCols(posterior_column + no * (j - first_posterior), no).setIdentity();
-    }
-  }
-  const auto posterior = [&](long j) -> RowMatrix& { return posteriors[static_cast<std::size_t>(j - first_posterior)]; };
-
-  StepCache steps(L.A, L.B);
-  long next_frame = 0;  // the next frame of this period to capture
-  const auto capture = [&](long j) {
-    frames[static_cast<std::size_t>(j - first_frame)] = L.C_c * X;
-    if (ob) posterior(j) = A_o * posterior(j - 1) + K_o * (ob->C_m * X);
-  };
-  RowMatrix T(2, n), F(2, n);
-  for (std::uint64_t k = 0; k < Nt; ++k) {
-    const double tk = tick_time(k);
-    // Captures due at the tick (t_j <= t_k + tolerance), then the tick.
-    while (next_frame < static_cast<long>(Nf) && capture_time(next_frame) <= tk + tol) capture(next_frame++);
-    const auto ki = static_cast<long>(k);
-    const RowMatrix mk = L.C_F * X;
-    if (nf > 0) {
-      RowMatrix& yk = y[static_cast<std::size_t>(ki + nf)];
-      yk = alpha < 1.0 ? RowMatrix((1.0 - alpha) * y[static_cast<std::size_t>(ki + nf - 1)] + alpha * mk) : mk;
-      F = y[static_cast<std::size_t>(ki - Lf + nf)];
-    } else {
-      F = mk;
-    }
-    const long j = frame_in_use(tk, rate, latency);
-    T = L.G_x * X + L.G_F * F + L.G_c * frames[static_cast<std::size_t>(j - first_frame)];
-    if (ob) {
-      const RowMatrix estimate = filter->transition(tk - capture_time(j)).topLeftCorner(no, no) * posterior(j);
-      T += ob->G_p * estimate.row(0) + ob->G_v * estimate.row(1);
-    }
-    // To the next tick, stopping at the captures between.
-    const double t_next = tick_time(k + 1);
-    double t = tk;
-    while (next_frame < static_cast<long>(Nf) && capture_time(next_frame) < t_next - tol) {
-      const double tj = capture_time(next_frame);
-      const Step& st = steps.at(tj - t);
-      X = st.Ad * X + st.Bd * T;
-      capture(next_frame++);
-      t = tj;
-    }
-    const Step& st = steps.at(t_next - t);
-    X = st.Ad * X + st.Bd * T;
-  }
-
-  // The same quantities one period later: δx, frames [j0 + Nf, Nf − 1], y_{Nt−nf} … y_{Nt−1}.
-  Eigen::MatrixXd Phi(n, n);
-  Phi.topRows(4) = X;
-  for (long i = 0; i < m; ++i) Phi.row(4 + i) = frames[static_cast<std::size_t>(j0 + static_cast<long>(Nf) + i - first_frame)];
-  for (long i = 0; i < nf; ++i) Phi.middleRows(4 + m + 2 * i, 2) = y[static_cast<std::size_t>(static_cast<long>(Nt) - nf + i + nf)];
-  for (long i = 0; i < mo; ++i) Phi.middleRows(posterior_column + no * i, no) = posterior(first_posterior + static_cast<long>(Nf) + i);
-  out.Phi = Phi;
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(Phi, false);
-  out.eigenvalues.assign(solver.eigenvalues().begin(), solver.eigenvalues().end());
-  std::sort(out.eigenvalues.begin(), out.eigenvalues.end(), [](auto a, auto b) {
-    return std::abs(a) > std::abs(b) || (std::abs(a) == std::abs(b) && a.imag() > b.imag());
-  });
-  out.rho = out.eigenvalues.empty() ? 0.0 : std::abs(out.eigenvalues.front());
-  out.decay_rate = -std::log(out.rho) / out.period.period;
+  Monodromy out = analysis_detail::monodromy_of(L, s);
+  analysis_detail::set_spectrum(out, analysis_detail::by_modulus(out.Phi));
   return out;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// The margins tests' runs off the equilibrium (test_margins.cpp, test_margins_estimated.cpp).
+// The margins tests' runs off the equilibrium and helpers (test_margins.cpp, test_margins_estimated.cpp,
+// test_chain_margins.cpp).
 #include "visforce/analysis/margins.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
 
@@ -30,5 +31,8 @@ inline double energy(const SimulationResult& r, const Vec2& q_star, double t, do
   }
   return e;
 }
+
+/// The largest |entry| of a matrix.
+inline double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
 }  // namespace visforce::test

@@ -18,6 +18,7 @@ namespace {
 
 using namespace visforce;
 using visforce::test::energy;
+using visforce::test::max_abs;
 using visforce::test::perturbed;
 
 // camera_30hz (Gain A, 1 kHz, 30 Hz, 33 ms) with the observer; `depth`: observer.depth [m]
@@ -29,7 +30,6 @@ Scenario estimated(const std::string& image, std::optional<double> depth = std::
   return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/camera_30hz.yaml", sets);
 }
 
-double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
 // The measurement p_wo,y = p_wc,y(q) + (ẑ/λ) c_y with the true image c_y = (λ/z)(p_wo,y − p_wc,y)
 // (4), (7) is p_wc,y + (ẑ/z)(p_wo,y − p_wc,y): its gradient in q is (1 − ẑ/z) times the row y of

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include <tbb/global_control.h>
@@ -18,6 +16,7 @@
 #include "visforce/io/scenario_file.hpp"
 #if VISFORCE_HAS_URDF
 #include "visforce/chain/chain_certify.hpp"
+#include "urdf_scenarios.hpp"
 #endif
 
 namespace {
@@ -74,19 +73,7 @@ INSTANTIATE_TEST_SUITE_P(Loops, WorstCaseThreads,
 
 #if VISFORCE_HAS_URDF
 
-// paper_l2_gain_a with its arm named by the URDF of the same arm (the default arm's lengths and
-// masses, gravity 0); its region is the two-link arm's grid, which a URDF arm does not take (the
-// search does not use it).
-Scenario gain_a_on_two_link_urdf() {
-  std::ifstream in(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string region = "  region:\n    q1: [1.4, 1.7]\n    q2: [-1.7, -1.05]\n    n: [61, 131]\n";
-  EXPECT_NE(text.find(region), std::string::npos);
-  text.erase(text.find(region), region.size());
-  text += "arm:\n  urdf: " VISFORCE_SOURCE_DIR "/models/two_link.urdf\n  base: base_link\n  tip: link2\n"
-          "  tool: tool\n  camera: camera_optical\n  gravity: 0\n";
-  return load_scenario_text(text);
-}
+using visforce::test::gain_a_on_two_link_urdf;
 
 TEST(WorstCaseChain, OnTheTwoLinkUrdfTheProbesAreTheClosedForms) {
   const Scenario closed = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/paper_l2_gain_a.yaml");

@@ -156,14 +156,43 @@ TEST_F(CliUrdfArm, ThePapersScenarioOnTheTwoLinkUrdfWritesTheClosedFormsTrajecto
   for (std::size_t k = 0; k < b.rows.size(); ++k) EXPECT_EQ(b.rows[k][27], b.rows[k][5]) << "xc = x at row " << k;
 }
 
+// margins on the three-link arm: the self-motion's eigenvalue at 1 left out and said so; without a
+// sensing section, or with an equilibrium out of reach, exit 2 naming why.
+TEST_F(CliUrdfArm, MarginsLeaveOutTheSelfMotion) {
+  const std::string three = scenario_path("three_link_planar");
+  const std::vector<std::string> camera{"--set", "sensing.control_rate=1000", "--set", "sensing.camera.rate=30",
+                                        "--set", "sensing.camera.latency=0.033"};
+  std::vector<std::string> args{"margins", three, "--out", "m"};
+  args.insert(args.end(), camera.begin(), camera.end());
+  const CliResult r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("self-motion: 1 eigenvalue at 1 left out"), std::string::npos) << r.out;
+  const Json j = Json::parse(read_text(work() / "m" / "margins.json"));
+  EXPECT_EQ(j["equilibrium"]["q"].size(), 3u);
+  EXPECT_EQ(j["equilibrium"]["tau"].size(), 3u);
+  EXPECT_EQ(j["self_motion"]["dimension"], 1);
+  EXPECT_EQ(j["self_motion"]["basis"][0].size(), 3u);
+  EXPECT_EQ(j["self_motion"]["transversal_dimension"].get<int>(), j["state_dimension"].get<int>() - 1);
+  EXPECT_EQ(j["eigenvalues"].size(), j["self_motion"]["transversal_dimension"].get<std::size_t>());
+  EXPECT_LT(j["rho"].get<double>(), 1.0);
+  EXPECT_TRUE(fs::exists(work() / "m" / "margins_map.csv"));
+
+  const CliResult none = run({"margins", three, "--out", "none"});
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("sensing: missing"), std::string::npos) << none.err;
+  args = {"margins", three, "--out", "far", "--set", "target.position=[0.534, 2.0]"};
+  args.insert(args.end(), camera.begin(), camera.end());
+  const CliResult far = run(args);
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("is not reached from arm.q0"), std::string::npos) << far.err;
+  EXPECT_FALSE(fs::exists(work() / "far"));
+}
+
 TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
   const std::string three = scenario_path("three_link_planar");
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"margins", three}, {"tune", three}}) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
-    EXPECT_NE(r.err.find("visforce " + args[0] + " runs on the two-link arm"), std::string::npos) << r.err;
-  }
+  const CliResult tune = run({"tune", three});
+  EXPECT_EQ(tune.status, 2) << tune.err;
+  EXPECT_NE(tune.err.find("visforce tune runs on the two-link arm"), std::string::npos) << tune.err;
   ASSERT_EQ(run({"run", three, "--out", "runs/three", "--set", "simulation.duration=0.1"}).status, 0);
   const CliResult report = run({"report", "runs"});
   EXPECT_EQ(report.status, 2);

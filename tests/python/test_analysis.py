@@ -187,6 +187,19 @@ def test_margins_equal_margins_json_and_the_map(tmp_path, scenarios, name):
     assert "map" not in got.to_dict()
 
 
+def test_margins_on_a_urdf_arm_equal_margins_json(tmp_path, scenarios):
+    camera = ["sensing.control_rate=1000", "sensing.camera.rate=30", "sensing.camera.latency=0.033"]
+    path = scenarios / "three_link_planar.yaml"
+    run_cli("margins", path, *[a for o in camera for a in ("--set", o)], "--out", tmp_path)
+    got = visforce.margins(visforce.Scenario.load(path, overrides=camera))
+    assert isinstance(got, visforce.ChainMarginsReport) and isinstance(got, visforce.MarginsReport)
+    is_the_file(got, tmp_path / "margins.json")
+    assert isinstance(got.equilibrium, visforce.ChainEquilibrium) and len(got.equilibrium.q) == 3
+    assert isinstance(got.self_motion, visforce.SelfMotion) and got.self_motion.dimension == 1
+    assert len(got.eigenvalues) == got.self_motion.transversal_dimension == got.state_dimension - 1
+    assert got.stable == (got.rho < 1) and repr(got).startswith("<visforce.ChainMarginsReport")
+
+
 def test_margins_needs_a_sensing_section(scenarios):
     with pytest.raises(ValueError, match="sensing"):
         visforce.margins(scenarios / "paper_l2_gain_a.yaml")

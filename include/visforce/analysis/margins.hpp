@@ -54,6 +54,10 @@ struct Monodromy {
   std::vector<std::complex<double>> eigenvalues;  ///< by decreasing modulus
   double rho = 0;         ///< max |eig Φ|
   double decay_rate = 0;  ///< −ln ρ / P [1/s]
+  /// A chain's (analysis/chain_margins.hpp): the dimension of the self-motion left out of the
+  /// eigenvalues, and max |Φ V − V| over its basis V. 0 on the two-link arm.
+  int self_motion = 0;
+  double self_motion_residual = 0;
 };
 
 /// The estimated loop's part of the linearisation (target_velocity: estimated): the frame's
@@ -138,14 +142,16 @@ MarginsMap margins_map(const SampledLinearisation& lin, const SensingOptions& se
                        const ProgressCallback& progress = {});
 
 /// Everything `visforce margins` reports for a scenario with `sensing` (analysis.margins or its
-/// defaults for the ranges).
-struct MarginsReport {
-  SampledLinearisation linearisation;
+/// defaults for the ranges), of the two-link arm's linearisation or a chain's.
+template <class Linearisation>
+struct BasicMarginsReport {
+  Linearisation linearisation;
   Monodromy at_operating_point;
   std::vector<std::complex<double>> continuous;
   Margin camera, force_sensor, control_rate;
   MarginsMap map;
 };
+using MarginsReport = BasicMarginsReport<SampledLinearisation>;
 /// Throws std::invalid_argument (bad input: exit 2) without `sensing`, on the MuJoCo plant, or when
 /// the equilibrium or the period cannot be formed. `progress` is told of each finished cell of the map.
 MarginsReport margins(const Scenario& scenario, const ProgressCallback& progress = {});
