@@ -123,13 +123,8 @@ void read_urdf_initial(Section& s, Scenario& sc) {
 
 void check_urdf_arm_loop(Section& top, const Scenario& sc) {
   if (!sc.urdf_arm) return;
-  // Either plant runs a URDF arm's continuous and sampled loops (the MuJoCo one compiles the same
-  // URDF), with the model's image; the estimated loop runs on the analytic plant.
-  if (sc.plant_kind == SimulationPlant::mujoco && sc.controller.target_velocity == TargetVelocity::estimated) {
-    top.problems().push_back(
-        "controller.target_velocity = estimated: not with simulation.plant = mujoco and arm.urdf yet (a URDF arm's "
-        "estimated loop runs on the analytic plant)");
-  }
+  // Either plant runs a URDF arm's continuous, sampled and estimated loops (the MuJoCo one compiles
+  // the same URDF), with the model's image.
   if (sc.vision.source == CameraSource::rendered) {
     top.problems().push_back("camera.source = rendered: not with arm.urdf yet (the model's image, camera.source: model)");
   }

@@ -68,13 +68,6 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoModel&
 
   const PlantDifference dif = compare_runs(r, analytic);
   J cmp = mujoco_detail::comparison(sc, dif, r, analytic);
-  // The estimated loop: how far apart the two plants' estimates are, and the analytic observer's
-  // report beside this run's `observer`.
-  if (r.observer && analytic.observer) {
-    cmp["max_dp_wo_hat"] = dif.max_dp_wo_hat;
-    cmp["max_ddp_wo_hat"] = dif.max_ddp_wo_hat;
-    cmp["analytic_observer"] = observer_summary(*analytic.observer);
-  }
   return mujoco_detail::with_mujoco_sections(j, mujoco_detail::mujoco_settings(sc, P, info), std::move(cmp));
 }
 

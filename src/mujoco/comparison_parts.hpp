@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "visforce/io/output.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
 #include "visforce/sim/events.hpp"
 
@@ -48,8 +49,8 @@ inline double first_contact_lost(const std::vector<Event>& events) {
 nlohmann::ordered_json mujoco_settings(const Scenario& sc, const MujocoScene& P, const MujocoWarningReport& info);
 
 /// summary.json's `comparison_with_analytic` of a MuJoCo run `r` against its analytic twin (a
-/// SimulationResult or a ChainSimulationResult): the differences, the analytic run's smallest F_x
-/// and both runs' first loss of contact.
+/// SimulationResult or a ChainSimulationResult): the differences, the analytic run's smallest F_x,
+/// both runs' first loss of contact and, for the estimated loop, the estimates' differences.
 template <class Result>
 nlohmann::ordered_json comparison(const Scenario& sc, const PlantDifference& dif, const Result& r, const Result& analytic) {
   using J = nlohmann::ordered_json;
@@ -70,6 +71,13 @@ nlohmann::ordered_json comparison(const Scenario& sc, const PlantDifference& dif
   const double lost_mj = first_contact_lost(r.events), lost_an = first_contact_lost(analytic.events);
   cmp["contact_lost_t"] = lost_mj >= 0 ? J(lost_mj) : J();
   cmp["analytic_contact_lost_t"] = lost_an >= 0 ? J(lost_an) : J();
+  // The estimated loop: how far apart the two plants' estimates are, and the analytic observer's
+  // report beside this run's `observer`.
+  if (r.observer && analytic.observer) {
+    cmp["max_dp_wo_hat"] = dif.max_dp_wo_hat;
+    cmp["max_ddp_wo_hat"] = dif.max_ddp_wo_hat;
+    cmp["analytic_observer"] = observer_summary(*analytic.observer);
+  }
   return cmp;
 }
 

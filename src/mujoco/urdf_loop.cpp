@@ -2,6 +2,8 @@
 // MuJoCo loop's schedule (mujoco/loop_parts.hpp) around the chain's measurement.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -21,19 +23,53 @@ namespace {
 
 using RowJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
 
+// The estimated loop's observer in the continuous loop on a URDF arm, as the two-link MuJoCo loop's:
+// frames of the exact image and the encoders at t_j = j / observer.rate, each a step end (the steps
+// are shortened to land there).
+class ChainContinuousObserver {
+ public:
+  explicit ChainContinuousObserver(const ChainController& controller)
+      : controller_(controller),
+        observer_(controller.parameters().observer,
+                  measurement_noise_of(controller.parameters().observer, controller.camera_scale(), 0.0, 0.0)),
+        scratch_(controller.arm().make_data()) {}
+
+  const TargetObserver& observer() const { return observer_; }
+  double next_frame_time() const { return static_cast<double>(frames_) / observer_.parameters().rate; }
+
+  /// The frames due at t (t_j <= t + 1e-9) from the sample's q and image f, then the estimate
+  /// predicted to t.
+  TargetEstimate at(double t, const ChainSample& s) noexcept {
+    while (next_frame_time() <= t + kScheduleTolerance) {
+      observer_.update(next_frame_time(), controller_.target_measurement(s.q, s.f, scratch_));
+      ++frames_;
+    }
+    return observer_.predict(t);
+  }
+
+ private:
+  const ChainController& controller_;
+  TargetObserver observer_;
+  PlanarChainData scratch_;
+  std::uint64_t frames_ = 0;
+};
+
 // The continuous loop's hooks on a URDF arm (run_continuous). Every quantity of the sample is
 // MuJoCo's: q, q̇, the tool's and the camera frame's poses and Jacobians, M(q), the contact force;
 // the image (4) from the camera frame's pose in MuJoCo, as ChainClosedLoop forms it from the chain's.
 class ChainContinuous {
  public:
+  /// `observer`: the continuous estimated loop's (none in the sampled loop, whose controller has
+  /// its own).
   ChainContinuous(const Scenario& sc, MujocoChainModel& P, const ChainController& controller, AssumptionMonitor& watcher,
-                  ChainSimulationResult& r)
+                  ChainSimulationResult& r, ChainContinuousObserver* observer = nullptr)
       : sc_(sc),
         P_(P),
         controller_(controller),
         camera_(sc.plant.camera),
         watcher_(watcher),
         r_(r),
+        observer_(observer),
         n_(P.dof()),
         out_(controller.make_output()),
         jac_tool_(3, n_),
@@ -75,7 +111,17 @@ class ChainContinuous {
     o.c = Camera::virtual_image(R_image, o.f);
     o.in_image = camera_.in_image(o.f);
 
-    controller_.update(ChainMeasurement{t, o.q, o.dq, o.F, o.f}, out_);
+    const ChainMeasurement measured{t, o.q, o.dq, o.F, o.f};
+    if (observer_) {
+      // o.s is the true image's s: update_estimated replaces its c_y with the prediction when asked to.
+      const TargetEstimate e = observer_->at(t, o);
+      const Vec2 s_true(o.F[0] - controller_.parameters().desired_force, o.c[1] - controller_.parameters().desired_image);
+      controller_.update_estimated(measured, s_true, e, out_);
+      o.p_wo_hat = e.position;
+      o.dp_wo_hat = e.velocity;
+    } else {
+      controller_.update(measured, out_);
+    }
     mujoco_detail::take_controller_output(o, out_);
 
     // Storage, supply and the L2 quantities with MuJoCo's M and J_y and the controller's gains, as the
@@ -97,13 +143,21 @@ class ChainContinuous {
     for (int i = 0; i < n_; ++i) d->ctrl[i] = s_.tau[i];
     mujoco_detail::apply_disturbance_and_target(P_, s_.d, s_.p_wo);
   }
-  static double limit_stop(double stop) { return stop; }
-  static void before_step(double, double) {}
+  double limit_stop(double stop) const { return observer_ ? std::min(stop, observer_->next_frame_time()) : stop; }
+  void before_step(double t, double next) {
+    if (observer_) r_.observer->add_velocity_error(sc_.plant.target, observer_->observer(), t, next);
+  }
   void record() {
     s_.ddq = Eigen::Map<const Eigen::VectorXd>(P_.data()->qacc, n_);
     watcher_.watch(s_.t, s_.manipulability, "sqrt det(J_y J_y^T)", s_.in_contact, s_.p_tool[0], s_.in_image, s_.f);
     r_.samples.push_back(s_);
+    if (observer_) note_estimate();
   }
+  /// The estimated loop's largest position error so far, with the sample's estimate.
+  void note_estimate() {
+    r_.observer->max_position_error = std::max(r_.observer->max_position_error, (s_.p_wo - s_.p_wo_hat).norm());
+  }
+  ChainSimulationResult& result() { return r_; }
 
   const ChainSample& last() const { return s_; }
   ChainSample& sample() { return s_; }
@@ -116,6 +170,7 @@ class ChainContinuous {
   const Camera camera_;
   AssumptionMonitor& watcher_;
   ChainSimulationResult& r_;
+  ChainContinuousObserver* observer_;
   const int n_;
   ChainControllerOutput out_;
   RowJacobian jac_tool_, jac_cam_;
@@ -132,7 +187,8 @@ class ChainContinuous {
 class ChainSampled {
  public:
   ChainSampled(const Scenario& sc, ChainContinuous& base, const ChainController& controller, AssumptionMonitor& watcher)
-      : base_(base),
+      : sc_(sc),
+        base_(base),
         n_(controller.arm().dof()),
         sampled_(controller, *sc.sensing, sc.urdf_arm->torque_limit, sc.simulation.duration),
         events_(*sc.sensing, sc.urdf_arm->torque_limit, watcher),
@@ -160,18 +216,37 @@ class ChainSampled {
     s.tau = tau_;
     s.s_used = sampled_.last_tick().s_used;
     s.frame_age = sampled_.last_tick().frame_age;
+    if (const TargetObserver* o = observer()) {
+      const TargetEstimate e = o->predict(s.t);
+      s.p_wo_hat = e.position;
+      s.dp_wo_hat = e.velocity;
+    }
+  }
+  // The observer once it has its first frame (at the first tick); none without target_velocity:
+  // estimated.
+  const TargetObserver* observer() const {
+    const auto& o = sampled_.observer();
+    return o && o->initialised() ? &*o : nullptr;
   }
   bool finite() const { return finite_ && tau_.allFinite(); }
   void accumulate() { base_.accumulate(); }
   void actuate() { base_.actuate(); }
   double next_tick_time() const { return sampled_.sensors().tick_time(sampled_.sensors().next_tick()); }
-  static void before_step(double, double) {}
-  void record() { base_.record(); }
+  // The estimate over the step is one prediction: the observer changes at ticks only.
+  void before_step(double t, double next) {
+    ChainSimulationResult& r = base_.result();
+    if (r.observer && observer()) r.observer->add_velocity_error(sc_.plant.target, *observer(), t, next);
+  }
+  void record() {
+    base_.record();
+    if (base_.result().observer && observer()) base_.note_estimate();
+  }
   bool rates_bounded(double t) {
     return events_.rates_bounded(t, Eigen::Map<const Eigen::VectorXd>(base_.sample().dq.data(), n_));
   }
 
  private:
+  const Scenario& sc_;
   ChainContinuous& base_;
   const int n_;
   ChainSampledController sampled_;
@@ -193,7 +268,11 @@ ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, c
   const SimulationOptions& o = sc.simulation;
   AssumptionMonitor watcher(o.singular_det, P.wall_surface(), "MuJoCo's unilateral contact", r.events, r.status);
   r.samples.reserve(output_sample_count(o));
-  ChainContinuous loop(sc, P, controller, watcher, r);
+  const bool estimated = controller.parameters().target_velocity == TargetVelocity::estimated;
+  std::optional<ChainContinuousObserver> observer;
+  if (estimated) r.observer.emplace();
+  if (estimated && !sc.sensing) observer.emplace(controller);
+  ChainContinuous loop(sc, P, controller, watcher, r, observer ? &*observer : nullptr);
   const auto start = [&] { P.set_state(u.q0, u.dq0); };
   bool ok = true;
   if (sc.sensing) {
@@ -204,8 +283,10 @@ ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, c
     ChainSampled sampled(sc, loop, controller, watcher);
     ok = mujoco_detail::run_sampled(sampled, P, sc, watcher, info, r.steps, start);
     r.sensing = sampled.sampled().sensors().report();
+    if (r.observer) r.observer->updates = sampled.sampled().observer()->updates();
   } else {
     ok = mujoco_detail::run_continuous(loop, P, sc, watcher, info, r.steps, start);
+    if (observer) r.observer->updates = observer->observer().updates();
   }
   // The final state: q, q̇ from MuJoCo and the integrals, at the last recorded sample after a failure.
   info.final_sample = !ok && !r.samples.empty() ? r.samples.back() : loop.last();

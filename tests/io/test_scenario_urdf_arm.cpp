@@ -84,10 +84,6 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
       {"gravity: 9.81", "gravity: -9.81", "arm.gravity = -9.81", "must be >= 0"},
       {"  base: base_link\n", "  lengths: [0.3, 0.3]\n  base: base_link\n", "arm.lengths = [0.3, 0.3]",
        "not with arm.urdf"},
-      {"  K_Fc: [10.0, 0.1]\ninitial:\n  q: [0.2, 1.0, -1.1]\n  dq: [0.0, 0.0, 0.0]\nsimulation:\n",
-       "  K_Fc: [10.0, 0.1]\n  target_velocity: estimated\ninitial:\n  q: [0.2, 1.0, -1.1]\n  dq: [0.0, 0.0, 0.0]\n"
-       "simulation:\n  plant: mujoco\n",
-       "controller.target_velocity = estimated", "not with simulation.plant = mujoco and arm.urdf yet"},
       {"simulation:", "sensing: {torque_limit: [30, 15]}\nsimulation:", "sensing.torque_limit = [30, 15]",
        "must be a list of 3 numbers"},
       {"simulation:", "sensing: {torque_limit: [30, 0, 5]}\nsimulation:", "sensing.torque_limit", "must be > 0"},

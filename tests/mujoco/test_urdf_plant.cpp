@@ -192,6 +192,83 @@ TEST(UrdfMujocoPlant, TwoLinkUrdfRunsTheTwoLinkPlantsSampledRun) {
   EXPECT_EQ(b.summary["sensing"].value("frame_capture", ""), "first MuJoCo step at or after t_j");
 }
 
+// The estimated loop on both MuJoCo plants, continuous (frames at observer.rate, image: frame) and
+// sampled (behind camera_30hz's camera, image: predicted, the start clipped as above): the same
+// steps and observer updates, and the runs and the estimates the same to the laws' rounding carried
+// along (bounds as above).
+TEST(UrdfMujocoPlant, TwoLinkUrdfRunsTheTwoLinkPlantsEstimatedLoops) {
+  const std::vector<std::string> continuous = {"simulation.plant=mujoco", "simulation.duration=2",
+                                               "controller.target_velocity=estimated"};
+  std::vector<std::string> sampled = continuous;
+  sampled.insert(sampled.end(), {"controller.image=predicted", "sensing={camera: {rate: 30, latency: 0.033}}",
+                                 "sensing.torque_limit=[60, 30]"});
+  for (const std::vector<std::string>& sets : {continuous, sampled}) {
+    const bool is_sampled = sets.size() > continuous.size();
+    SCOPED_TRACE(is_sampled ? "sampled" : "continuous");
+    const Scenario two = load_scenario_file(kSource + "/scenarios/paper_stability.yaml", sets);
+    const Scenario urdf = load_scenario_text(stability_on_urdf(kSource + "/models/two_link.urdf"), sets);
+    const SimulationResult a = simulate_mujoco(two);
+    const RunResult b = run_scenario(urdf);
+    ASSERT_TRUE(b.chain && a.observer && b.chain->observer);
+    const ChainSimulationResult& r = *b.chain;
+    ASSERT_EQ(a.samples.size(), r.samples.size());
+    EXPECT_EQ(a.steps, r.steps);
+    EXPECT_EQ(a.observer->updates, r.observer->updates);
+    EXPECT_GT(r.observer->updates, 10u);
+    EXPECT_EQ(r.sensing.has_value(), is_sampled);
+    double dq = 0, dtau = 0, dp = 0, dv = 0;
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+      const LoopSample& x = a.samples[k];
+      const ChainSample& y = r.samples[k];
+      dq = std::max(dq, (x.q - Vec2(y.q[0], y.q[1])).cwiseAbs().maxCoeff());
+      dtau = std::max(dtau, (x.tau - Vec2(y.tau[0], y.tau[1])).cwiseAbs().maxCoeff());
+      dp = std::max(dp, (x.p_wo_hat - y.p_wo_hat).cwiseAbs().maxCoeff());
+      dv = std::max(dv, (x.dp_wo_hat - y.dp_wo_hat).cwiseAbs().maxCoeff());
+    }
+    std::printf("two-link URDF vs two-link MuJoCo, estimated %s: |dq| %.3g |dtau| %.3g |dp_hat| %.3g |dv_hat| %.3g\n",
+                is_sampled ? "sampled" : "continuous", dq, dtau, dp, dv);
+    EXPECT_LT(dq, 1e-9);
+    EXPECT_LT(dtau, 1e-9 * 60);
+    EXPECT_LT(dp, 1e-9);
+    EXPECT_LT(dv, 1e-9);
+    EXPECT_NEAR(a.observer->max_position_error, r.observer->max_position_error, 1e-9);
+    EXPECT_NEAR(a.observer->velocity_error_energy, r.observer->velocity_error_energy, 1e-9 * std::max(1.0, a.observer->velocity_error_energy));
+    EXPECT_TRUE(b.summary.contains("observer"));
+    // The comparison with the analytic chain's estimated run has the two-link summary's fields.
+    const auto& cmp = b.summary["comparison_with_analytic"];
+    EXPECT_TRUE(cmp.contains("max_dp_wo_hat") && cmp.contains("max_ddp_wo_hat") && cmp.contains("analytic_observer"))
+        << cmp.dump();
+  }
+}
+
+// The three-link arm's estimated loop on MuJoCo behind a 30 Hz camera 33 ms late, the target moving
+// along Y_w at 0.05 m/s for 2 s: every frame that arrived updates the observer, whose velocity is the
+// target's while it moves from 1 s on (the cv model is the line's; MuJoCo's own arm moves the camera,
+// which the measurement undoes through the encoders). To 2e-4 m/s, not the analytic plant's 1e-6: a
+// frame is taken at the first 1 ms step at or after its t_j, so the target it sees is up to
+// 0.05 m/s x 1 ms = 5e-5 m from where it was at t_j, a pattern over the frames that the filter turns
+// into a velocity error of a fraction of 5e-5 m / (1/30 s) = 1.5e-3 m/s (measured: 9.4e-5).
+TEST(UrdfMujocoPlant, ThreeLinkEstimatedLoopFollowsAMovingTarget) {
+  const Scenario sc = load_scenario_file(
+      kSource + "/scenarios/three_link_planar.yaml",
+      {"simulation.plant=mujoco", "simulation.duration=3", "controller.target_velocity=estimated",
+       "target={motion: line, position: [0.534, 0.328], velocity: [0, 0.05], interval: [0, 2]}",
+       "sensing={control_rate: 1000, camera: {rate: 30, latency: 0.033}}"});
+  const RunResult b = run_scenario(sc);
+  ASSERT_TRUE(b.chain && b.chain->observer);
+  const ChainSimulationResult& r = *b.chain;
+  EXPECT_NE(r.status, RunStatus::failed);
+  EXPECT_EQ(r.observer->updates, 90u);  // frames 0..89 arrive by 3 s: j / 30 + 0.033 <= 3
+  double worst = 0;
+  for (const ChainSample& s : r.samples) {
+    if (s.t >= 1.0 && s.t <= 2.0) worst = std::max(worst, std::abs(s.dp_wo_hat[1] - 0.05));
+  }
+  std::printf("three-link MuJoCo, estimated: |v_hat - v| %.3g m/s over [1, 2] s\n", worst);
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_NEAR(r.samples.back().p_wo_hat[1], r.samples.back().p_wo[1], 1e-5);
+  EXPECT_TRUE(b.summary.contains("observer"));
+}
+
 TEST(UrdfMujocoPlant, TwoLinkUrdfRunsTheTwoLinkPlantsRun) {
   const Scenario two = load_scenario_file(kSource + "/scenarios/paper_stability.yaml", {"simulation.plant=mujoco"});
   const Scenario urdf = load_scenario_text(stability_on_urdf(kSource + "/models/two_link.urdf"), {"simulation.plant=mujoco"});
