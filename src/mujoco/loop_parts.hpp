@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,20 @@ class StepIntegrals {
   Sample prev_;
   bool have_prev_ = false;
 };
+
+/// A sampled controller's observer once it has its first frame (at the first tick); none before, or
+/// without target_velocity: estimated.
+inline const TargetObserver* initialised(const std::optional<TargetObserver>& o) {
+  return o && o->initialised() ? &*o : nullptr;
+}
+
+/// The estimated loop's columns of a sample (LoopSample or ChainSample): the estimate predicted to its time.
+template <class Sample>
+void set_estimate(Sample& s, const TargetObserver& observer) {
+  const TargetEstimate e = observer.predict(s.t);
+  s.p_wo_hat = e.position;
+  s.dp_wo_hat = e.velocity;
+}
 
 /// The controller's results in a sample: s, ξ, u_ξ, u_d and τ (a ControllerOutput into a LoopSample,
 /// a ChainControllerOutput into a ChainSample).

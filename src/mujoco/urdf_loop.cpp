@@ -216,18 +216,9 @@ class ChainSampled {
     s.tau = tau_;
     s.s_used = sampled_.last_tick().s_used;
     s.frame_age = sampled_.last_tick().frame_age;
-    if (const TargetObserver* o = observer()) {
-      const TargetEstimate e = o->predict(s.t);
-      s.p_wo_hat = e.position;
-      s.dp_wo_hat = e.velocity;
-    }
+    if (const TargetObserver* o = observer()) mujoco_detail::set_estimate(s, *o);
   }
-  // The observer once it has its first frame (at the first tick); none without target_velocity:
-  // estimated.
-  const TargetObserver* observer() const {
-    const auto& o = sampled_.observer();
-    return o && o->initialised() ? &*o : nullptr;
-  }
+  const TargetObserver* observer() const { return mujoco_detail::initialised(sampled_.observer()); }
   bool finite() const { return finite_ && tau_.allFinite(); }
   void accumulate() { base_.accumulate(); }
   void actuate() { base_.actuate(); }
