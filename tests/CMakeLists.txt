@@ -18,6 +18,7 @@ set(VISFORCE_TESTS
   chain/test_planar_chain
   chain/test_chain_loop
   chain/test_chain_certificate
+  chain/test_chain_two_channel
   chain/test_chain_sampled_controller
   chain/test_chain_sampled_simulation
   paper/test_lemma1

@@ -49,6 +49,7 @@
 #include "visforce/chain/chain_sampled_simulation.hpp"  // simulate_sampled() on a chain
 #include "visforce/chain/chain_scenario.hpp"    // make_chain_loop(): a scenario's loop on a URDF arm
 #include "visforce/chain/chain_dissipation.hpp" // Theorem 2's Q, B, P, gamma_min for n joints
+#include "visforce/chain/chain_two_channel.hpp" // the estimated loop's b_e, P(gamma_w, gamma_e), gamma_e for n joints
 #include "visforce/chain/chain_certificate.hpp" // ChainScan over configurations, box_samples()
 #include "visforce/chain/chain_certify.hpp"     // certify_chain(): visforce certify on a URDF arm
 #endif

@@ -33,20 +33,16 @@ Eigen::MatrixXd chain_dissipation_B(const ChainDissipationModel& m, const TaskJa
   return B;
 }
 
-namespace {
-
-Eigen::MatrixXd half_output_weight(const ChainDissipationModel& m) {
+Eigen::MatrixXd chain_half_output_weight(const ChainDissipationModel& m) {
   Eigen::VectorXd e(m.eps_xi.size() + 2);
   e << m.eps_xi, m.eps_s;
   return (0.5 * e.cwiseAbs2()).asDiagonal();
 }
 
-}  // namespace
-
 Eigen::MatrixXd chain_theorem2_P(const ChainDissipationModel& m, const TaskJacobian& J_y, const TaskJacobian& J_tool,
                                  const Eigen::MatrixXd& M, double gamma) {
   const Eigen::MatrixXd B = chain_dissipation_B(m, J_y, J_tool, M);
-  return chain_dissipation_Q(m, J_y) - half_output_weight(m) - (B * B.transpose()) / (2.0 * gamma * gamma);
+  return chain_dissipation_Q(m, J_y) - chain_half_output_weight(m) - (B * B.transpose()) / (2.0 * gamma * gamma);
 }
 
 double smallest_eigenvalue(const Eigen::MatrixXd& P) {
@@ -56,7 +52,7 @@ double smallest_eigenvalue(const Eigen::MatrixXd& P) {
 
 std::optional<double> chain_gamma_min(const ChainDissipationModel& m, const TaskJacobian& J_y,
                                       const TaskJacobian& J_tool, const Eigen::MatrixXd& M) {
-  const Eigen::MatrixXd A = chain_dissipation_Q(m, J_y) - half_output_weight(m);
+  const Eigen::MatrixXd A = chain_dissipation_Q(m, J_y) - chain_half_output_weight(m);
   Eigen::LLT<Eigen::MatrixXd> llt(A);
   if (llt.info() != Eigen::Success || smallest_eigenvalue(A) <= 0.0) return std::nullopt;
   const Eigen::MatrixXd B = chain_dissipation_B(m, J_y, J_tool, M);

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "finite_difference.hpp"
+#include "chain_fixtures.hpp"
 #include "robot/robot_fixtures.hpp"
 #include "visforce/analysis/dissipation.hpp"
 #include "visforce/chain/chain_loop.hpp"
@@ -92,22 +92,13 @@ TEST(ChainDissipation, ThreeLinkStorageRateIsTheInequalitysEquality) {
   const ChainDissipationModel m{u.K_xi, u.K_p, sc.controller.K_Fc, u.eps_xi, sc.weights.eps_s, sc.controller.k_ex,
                                 Camera(sc.controller.camera).scale(), TargetVelocity::known};
   std::mt19937_64 rng(265);
-  std::uniform_real_distribution<double> dq(-0.3, 0.3), dqq(-0.05, 0.05);
   for (int k = 0; k < 50; ++k) {
     const double t = 0.1 + 0.03 * k;  // inside the target's interval [0, 2] s: ṗ_wo = (0, 0.05) m/s
-    Eigen::VectorXd q0 = u.q0;
-    for (int i = 0; i < 3; ++i) q0[i] += dqq(rng);
-    const ChainState x = loop.initial_state(q0, Eigen::Vector3d(dq(rng), dq(rng), dq(rng)));
+    const ChainState x = test::random_state_near(loop, u.q0, rng);
     ChainState dx(x.size());
     loop.rhs(x, dx, t, w);
-    const auto V_at = [&](double h) {
-      ChainState y = x;
-      for (std::size_t i = 0; i < 6; ++i) y[i] += h * dx[i];
-      ChainSample s;
-      loop.evaluate(t + h, y, w, s);
-      return s.V;
-    };
-    const double Vdot = fd::derivative(V_at, 0.0);
+    const double Vdot =
+        test::storage_rate(x, dx, t, 6, [&](double at, const ChainState& y, ChainSample& s) { loop.evaluate(at, y, w, s); });
     ChainSample s;
     loop.evaluate(t, x, w, s);
     PlanarChainData d = arm.make_data();

@@ -39,6 +39,8 @@ Eigen::MatrixXd chain_theorem2_P(const ChainDissipationModel& m, const TaskJacob
 /// γ_min = √(λ_max(BBᵀ, A) / 2) with A = Q − ½ εᵀε ≻ 0; nullopt when A is not positive definite.
 std::optional<double> chain_gamma_min(const ChainDissipationModel& m, const TaskJacobian& J_y,
                                       const TaskJacobian& J_tool, const Eigen::MatrixXd& M);
+/// ½ εᵀε, (n + 2) × (n + 2) diagonal: the controlled output's part of P.
+Eigen::MatrixXd chain_half_output_weight(const ChainDissipationModel& m);
 /// The smallest eigenvalue of a symmetric matrix.
 double smallest_eigenvalue(const Eigen::MatrixXd& P);
 
