@@ -23,10 +23,14 @@ namespace visforce::cli {
 namespace {
 
 // A URDF arm's certificate (chain/chain_certify.hpp): the known and unknown loops along their runs and
-// over a seeded sample of the joints' limits; no worst-case search or estimated loop yet.
-int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir, bool worst_case) {
+// over a seeded sample of the joints' limits, the estimated loop's two-channel certificate at
+// `gamma_w`, and the worst-case search.
+int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir, bool worst_case,
+                     std::optional<double> gamma_w) {
 #if VISFORCE_HAS_URDF
-  ChainCertificate c = certify_chain(sc);
+  ChainCertifyOptions co;
+  co.gamma_w = gamma_w;
+  ChainCertificate c = certify_chain(sc, co);
   if (worst_case) {
     ProgressLine line("certify: worst-case search", "probes");
     ProgressCallback progress;
@@ -46,6 +50,7 @@ int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir, bool 
 #else
   (void)dir;
   (void)worst_case;
+  (void)gamma_w;
   require_closed_form_arm(sc, "visforce certify");
   return kBadInput;
 #endif
@@ -76,13 +81,7 @@ Command add_certify(CLI::App& app) {
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
-            if (sc.urdf_arm) {
-              if (o->gamma_w) {
-                throw BadInput("--gamma-w: the estimated loop's two-channel certificate does not run on a URDF arm "
-                               "(arm.urdf) yet");
-              }
-              return certify_urdf_arm(sc, dir, !o->no_worst_case);
-            }
+            if (sc.urdf_arm) return certify_urdf_arm(sc, dir, !o->no_worst_case, o->gamma_w);
             CertifyOptions co;
             co.worst_case = !o->no_worst_case;
             co.gamma_w = o->gamma_w;

@@ -81,10 +81,9 @@ py::dict tradeoff_columns(const std::vector<TunePoint>& points) {
 // and, unless skipped, the worst-case search of each loop.
 nlohmann::ordered_json certify_urdf_arm(const Scenario& sc, const CertifyOptions& o) {
 #if VISFORCE_HAS_URDF
-  if (o.gamma_w) {
-    throw py::value_error("gamma_w: the estimated loop's two-channel certificate does not run on a URDF arm yet");
-  }
-  ChainCertificate c = certify_chain(sc);
+  ChainCertifyOptions co;
+  co.gamma_w = o.gamma_w;
+  ChainCertificate c = certify_chain(sc, co);
   if (o.worst_case) {
     c.known.worst_case = worst_case_search(sc, TargetVelocity::known, sc.worst_case, o.progress);
     c.unknown.worst_case = worst_case_search(sc, TargetVelocity::unknown, sc.worst_case, o.progress);

@@ -332,13 +332,15 @@ class ChainCertificateLoops(Record):
 @dataclasses.dataclass(frozen=True)
 class ChainCertificate(Record):
     """certificate.json of `visforce certify` on a URDF arm, as visforce.certify returns it for a
-    scenario with arm.urdf: scenario, gamma, region (ChainRegion), loops (ChainCertificateLoops), and
+    scenario with arm.urdf: scenario, gamma, region (ChainRegion), loops (ChainCertificateLoops),
+    estimated (the EstimatedLoopCertificate of the estimated loop, its configurations lists of n), and
     not_covered, what the certificate does not cover."""
 
     scenario: Optional[str] = None
     gamma: Optional[float] = None
     region: Optional[ChainRegion] = nested(ChainRegion)
     loops: Optional[ChainCertificateLoops] = nested(ChainCertificateLoops)
+    estimated: Optional[EstimatedLoopCertificate] = nested(EstimatedLoopCertificate)
     not_covered: Optional[List[str]] = None
 
     def __repr__(self) -> str:

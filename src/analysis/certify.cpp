@@ -46,19 +46,7 @@ LoopCertificate certify_loop(const Scenario& base, TargetVelocity loop, bool wor
 EstimatedLoopCertificate certify_estimated(const Scenario& base, const LoopCertificate& known,
                                            const CertifyOptions& o) {
   EstimatedLoopCertificate c;
-  Scenario sc = base;
-  if (sc.sensing) c.not_covered.emplace_back("sensing: the certified run is the continuous loop");
-  if (sc.controller.image == ImageSource::predicted) {
-    c.not_covered.emplace_back("controller.image = predicted: the position error enters s; the certified run uses frame");
-  }
-  if (const auto& z = sc.controller.observer.depth; z && *z != sc.controller.camera.depth) {
-    c.not_covered.emplace_back("controller.observer.depth = " + format_shortest(*z) +
-                               ": the certified run uses the true depth");
-  }
-  sc.sensing.reset();
-  sc.controller.target_velocity = TargetVelocity::estimated;
-  sc.controller.image = ImageSource::frame;
-  sc.controller.observer.depth.reset();
+  const Scenario sc = estimated_certificate_run(base, c.not_covered);
   const ClosedLoop closed = make_closed_loop(sc);
   const SimulationResult run = simulate(sc, closed);
   c.run_status = run.status;

@@ -10,35 +10,27 @@ ChainScan scan_chain_configurations(const ChainDissipationModel& m, const Planar
                                     const std::vector<Eigen::VectorXd>& configurations, double min_det,
                                     std::optional<double> gamma) {
   ChainScan s;
-  s.min_manipulability = std::numeric_limits<double>::infinity();
-  PlanarChainData d = arm.make_data();
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(arm.dof());
-  for (const Eigen::VectorXd& q : configurations) {
-    arm.controller_terms(q, zero, d);
-    const double manipulability = std::sqrt(std::max(0.0, (d.J_y * d.J_y.transpose()).determinant()));
-    s.min_manipulability = std::min(s.min_manipulability, manipulability);
-    if (manipulability < min_det) {
-      ++s.excluded;
-      continue;
-    }
-    ++s.used;
-    if (const auto g = chain_gamma_min(m, d.J_y, d.J_tool, d.M)) {
-      if (!s.gamma_min_certifiable || *g > *s.gamma_min_certifiable) {
-        s.gamma_min_certifiable = *g;
-        s.gamma_worst_q = q;
-      }
-    } else {
-      ++s.not_certifiable;
-    }
-    if (gamma) {
-      const double e = smallest_eigenvalue(chain_theorem2_P(m, d.J_y, d.J_tool, d.M, *gamma));
-      if (!s.P_min_eig || e < *s.P_min_eig) {
-        s.P_min_eig = e;
-        s.P_min_q = q;
-      }
-    }
-  }
-  if (!std::isfinite(s.min_manipulability)) s.min_manipulability = 0.0;
+  const ConfigurationCounts counts =
+      visit_configurations(arm, configurations, min_det, [&](const Eigen::VectorXd& q, const PlanarChainData& d) {
+        if (const auto g = chain_gamma_min(m, d.J_y, d.J_tool, d.M)) {
+          if (!s.gamma_min_certifiable || *g > *s.gamma_min_certifiable) {
+            s.gamma_min_certifiable = *g;
+            s.gamma_worst_q = q;
+          }
+        } else {
+          ++s.not_certifiable;
+        }
+        if (gamma) {
+          const double e = smallest_eigenvalue(chain_theorem2_P(m, d.J_y, d.J_tool, d.M, *gamma));
+          if (!s.P_min_eig || e < *s.P_min_eig) {
+            s.P_min_eig = e;
+            s.P_min_q = q;
+          }
+        }
+      });
+  s.used = counts.used;
+  s.excluded = counts.excluded;
+  s.min_manipulability = counts.min_manipulability;
   return s;
 }
 

@@ -1,8 +1,12 @@
 #include "visforce/chain/chain_two_channel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
+
+#include "visforce/chain/chain_certificate.hpp"
 
 namespace visforce {
 namespace {
@@ -47,6 +51,34 @@ std::optional<double> chain_gamma_e_min(const ChainDissipationModel& m, const Ta
   // λ_max(b bᵀ, A') = bᵀA'⁻¹b = ‖L⁻¹b‖² with A' = L Lᵀ.
   const Eigen::VectorXd y = llt.matrixL().solve(chain_estimation_error_B(m, J_y, M));
   return std::sqrt(0.5 * y.squaredNorm());
+}
+
+ChainTwoChannelScan scan_chain_two_channel(const ChainDissipationModel& m, const PlanarChain& arm,
+                                           const std::vector<Eigen::VectorXd>& configurations, double min_det,
+                                           double gamma_w) {
+  ChainTwoChannelScan s;
+  s.gamma_w = gamma_w;
+  double worst_a = std::numeric_limits<double>::infinity();
+  const ConfigurationCounts counts =
+      visit_configurations(arm, configurations, min_det, [&](const Eigen::VectorXd& q, const PlanarChainData& d) {
+        if (const auto g = chain_gamma_e_min(m, d.J_y, d.J_tool, d.M, gamma_w)) {
+          if (!s.gamma_e_certifiable || *g > *s.gamma_e_certifiable) {
+            s.gamma_e_certifiable = *g;
+            s.gamma_e_worst_q = q;
+          }
+        } else {
+          ++s.not_certifiable;
+          const double a = smallest_eigenvalue(chain_A_prime(m, d.J_y, d.J_tool, d.M, gamma_w));
+          if (a < worst_a) {
+            worst_a = a;
+            s.worst_uncertifiable_q = q;
+          }
+        }
+      });
+  s.used = counts.used;
+  s.excluded = counts.excluded;
+  s.min_manipulability = counts.min_manipulability;
+  return s;
 }
 
 }  // namespace visforce

@@ -179,6 +179,50 @@ nlohmann::ordered_json loop_json(const ChainLoopCertificate& c, const std::optio
   return j;
 }
 
+// The estimated loop's certificate, with the two-link certificate.json's `estimated` keys (lists of n
+// for the configurations).
+nlohmann::ordered_json estimated_json(const ChainEstimatedCertificate& c) {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["certificate"] = "the continuous loop with the estimation error e_v,y as an input; not the sampled loop";
+  j["not_covered"] = c.not_covered;
+  j["gamma_w"] = opt(c.gamma_w);
+  j["gamma_w_source"] = c.gamma_w_given ? "given" : "1.01 x the known loop's gamma_min_region";
+  j["gamma_e_region"] = opt(c.region.gamma_e());
+  j["gamma_e_certifiable_region"] = opt(c.region.gamma_e_certifiable);
+  j["worst_q_region"] = c.region.worst_uncertifiable_q ? list(*c.region.worst_uncertifiable_q)
+                        : c.region.gamma_e_certifiable ? list(c.region.gamma_e_worst_q)
+                                                       : J();
+  j["region_points_used"] = c.region.used;
+  j["region_points_excluded"] = c.region.excluded;
+  j["region_points_not_certifiable"] = c.region.not_certifiable;
+  j["gamma_e_trajectory"] = opt(c.trajectory.gamma_e());
+  j["trajectory_points_not_certifiable"] = c.trajectory.not_certifiable;
+  j["run_status"] = to_string(c.run_status);
+  j["empirical_l2_gain"] = opt(c.empirical_l2_gain);
+  j["z_energy"] = c.z_energy;
+  j["w_energy"] = c.w_energy;
+  j["e_energy"] = c.e_energy;
+  j["velocity_error_energy"] = c.velocity_error_energy;
+  j["V_initial"] = c.V_initial;
+  j["V_final"] = c.V_final;
+  // ∫‖z‖² ≤ 2(V(0) − V(T)) + γ_w² ∫‖w‖² + γ_e² ∫e_v,y² at the region's γ_e; covers_run: P(γ_w, γ_e) ⪰ 0
+  // at every output sample of the run too (P grows with γ_e), none of them excluded.
+  const std::optional<double> ge = c.region.gamma_e();
+  if (c.gamma_w && ge) {
+    const double storage = 2.0 * (c.V_initial - c.V_final), w_term = (*c.gamma_w) * (*c.gamma_w) * c.w_energy,
+                 e_term = (*ge) * (*ge) * c.e_energy, rhs = storage + w_term + e_term;
+    const auto t = c.trajectory.gamma_e();
+    j["bound"] = {{"gamma_w", *c.gamma_w}, {"gamma_e", *ge}, {"lhs", c.z_energy},
+                  {"storage_term", storage}, {"w_term", w_term}, {"e_term", e_term},
+                  {"rhs", rhs}, {"rhs_without_V_final", 2.0 * c.V_initial + w_term + e_term},
+                  {"holds", c.z_energy <= rhs}, {"covers_run", t && *t <= *ge && c.trajectory.excluded == 0}};
+  } else {
+    j["bound"] = J();
+  }
+  return j;
+}
+
 std::string short_number(const std::optional<double>& v) { return v ? format_short(*v, 4) : "none"; }
 
 }  // namespace
@@ -196,9 +240,9 @@ nlohmann::ordered_json chain_certificate_json(const ChainCertificate& c) {
                  {"seed", c.region_seed},
                  {"min_manipulability", c.min_manipulability}};
   j["loops"] = {{"known", loop_json(c.known, c.gamma)}, {"unknown", loop_json(c.unknown, c.gamma)}};
+  if (c.estimated) j["estimated"] = estimated_json(*c.estimated);
   J not_covered = J::array();
   if (c.known.worst_case.probes.empty()) not_covered.push_back("the worst-case search (analysis.worst_case)");
-  not_covered.push_back("the estimated loop's two-channel certificate");
   not_covered.push_back("a proof over the box: its configurations are sampled, not gridded or bounded");
   j["not_covered"] = not_covered;
   return j;
@@ -212,6 +256,11 @@ std::string chain_certificate_table(const ChainCertificate& c) {
     std::snprintf(line, sizeof line, "%-9s %-16s %-22s %s\n", to_string(l->loop), short_number(l->trajectory.gamma_min()).c_str(),
                   short_number(l->region.gamma_min()).c_str(), short_number(l->empirical_l2_gain).c_str());
     out += line;
+  }
+  if (c.estimated && c.estimated->gamma_w) {
+    const ChainEstimatedCertificate& e = *c.estimated;
+    out += "estimated (continuous, image: frame): gamma_w " + short_number(e.gamma_w) + ", gamma_e " +
+           short_number(e.region.gamma_e()) + " (sample), " + short_number(e.trajectory.gamma_e()) + " (run)\n";
   }
   return out;
 }

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "core/format.hpp"
 
 namespace visforce {
 
@@ -17,6 +20,22 @@ void require_closed_form_arm(const Scenario& sc, const std::string& what) {
   throw std::invalid_argument("arm.urdf = " + sc.urdf_arm->robot.urdf.string() + ": " + what +
                               " runs on the two-link arm of arm.lengths and arm.masses only, not yet on a URDF arm "
                               "(visforce run and validate take one; docs/planar-chain.md)");
+}
+
+Scenario estimated_certificate_run(const Scenario& base, std::vector<std::string>& not_covered) {
+  Scenario sc = base;
+  if (sc.sensing) not_covered.emplace_back("sensing: the certified run is the continuous loop");
+  if (sc.controller.image == ImageSource::predicted) {
+    not_covered.emplace_back("controller.image = predicted: the position error enters s; the certified run uses frame");
+  }
+  if (const auto& z = sc.controller.observer.depth; z && *z != sc.controller.camera.depth) {
+    not_covered.emplace_back("controller.observer.depth = " + format_shortest(*z) + ": the certified run uses the true depth");
+  }
+  sc.sensing.reset();
+  sc.controller.target_velocity = TargetVelocity::estimated;
+  sc.controller.image = ImageSource::frame;
+  sc.controller.observer.depth.reset();
+  return sc;
 }
 
 ClosedLoop make_closed_loop(const Scenario& sc) {

@@ -77,7 +77,9 @@ std::string sweep_row(const SweepSpec& spec, std::size_t index) {
         // The sweep's columns are the known and unknown loops'; the estimated loop's run is skipped.
         if (sc.urdf_arm) {
 #if VISFORCE_HAS_URDF
-          const ChainCertificate c = certify_chain(sc);
+          ChainCertifyOptions co;
+          co.estimated = false;
+          const ChainCertificate c = certify_chain(sc, co);
           append_certificate(results, c.known);
           append_certificate(results, c.unknown);
 #endif

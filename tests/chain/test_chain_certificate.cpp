@@ -1,6 +1,6 @@
 // Theorem 2 on a planar chain (chain_dissipation.hpp, chain_certify.hpp): on models/two_link.urdf the
 // closed form's Q, B, P and γ_min; on the three-link arm V̇ = −xᵀQx + xᵀBw along the loop, by finite
-// differences; and the L2 scenario's certificate against its measured gain.
+// differences; and the L2 scenario's certificate, the estimated loop's with it, against its measured gain.
 #include "visforce/chain/chain_certify.hpp"
 
 #include <cmath>
@@ -12,6 +12,8 @@
 
 #include "chain_fixtures.hpp"
 #include "robot/robot_fixtures.hpp"
+#include "analysis/urdf_scenarios.hpp"
+#include "visforce/analysis/certify.hpp"
 #include "visforce/analysis/dissipation.hpp"
 #include "visforce/chain/chain_loop.hpp"
 #include "visforce/chain/chain_scenario.hpp"
@@ -130,9 +132,57 @@ TEST(ChainCertify, TheL2ScenariosCertificateHoldsAndBoundsItsRun) {
   EXPECT_LT(k.V_initial, 1e-20);
   EXPECT_EQ(k.region.used, 4096u);
   // Deterministic: the same sample, the same figures.
-  const ChainCertificate again = certify_chain(sc);
+  ChainCertifyOptions no_estimated;
+  no_estimated.estimated = false;
+  const ChainCertificate again = certify_chain(sc, no_estimated);
   EXPECT_EQ(*again.known.region.gamma_min(), *k.region.gamma_min());
   EXPECT_EQ(again.known.region.gamma_worst_q, k.region.gamma_worst_q);
+  EXPECT_FALSE(again.estimated);
+
+  // The estimated loop's two-channel certificate at γ_w = 1.01 × the known loop's γ over the sample:
+  // γ_e over the sample and along its run, and the bound ∫‖z‖² ≤ 2(V(0) − V(T)) + γ_w² ∫‖w‖² +
+  // γ_e² ∫e_v,y² holds on the run it certifies.
+  ASSERT_TRUE(c.estimated);
+  const ChainEstimatedCertificate& e = *c.estimated;
+  ASSERT_TRUE(e.gamma_w && e.region.gamma_e() && e.trajectory.gamma_e());
+  EXPECT_EQ(*e.gamma_w, 1.01 * *k.region.gamma_min());
+  EXPECT_FALSE(e.gamma_w_given);
+  EXPECT_EQ(e.run_status, RunStatus::ok);
+  EXPECT_EQ(e.region.used, 4096u);
+  EXPECT_GT(e.e_energy, 0.0) << "the observer's error must enter the bound";
+  const double ge = *e.region.gamma_e();
+  const double rhs = 2.0 * (e.V_initial - e.V_final) + (*e.gamma_w) * (*e.gamma_w) * e.w_energy + ge * ge * e.e_energy;
+  std::printf("[ measured ] three_link_l2_gain estimated: gamma_w %.4g, gamma_e sample %.4g, run %.4g; "
+              "int |z|^2 %.4g <= %.4g\n", *e.gamma_w, ge, *e.trajectory.gamma_e(), e.z_energy, rhs);
+  EXPECT_LE(*e.trajectory.gamma_e(), ge) << "the run stays where the sample's gamma_e holds";
+  EXPECT_LE(e.z_energy, rhs);
+}
+
+// On models/two_link.urdf at one γ_w the estimated loop's run and its γ_e along it are the closed
+// form's (analysis/certify.hpp): the two runs integrate the same ODE, whose right-hand sides differ
+// by rounding, so their energies agree to 1e-6 relative (the rounding carried along an adaptive run
+// whose steps may part), and γ_e over the run's samples likewise.
+TEST(ChainCertify, TwoLinkUrdfEstimatedLoopIsTheClosedForms) {
+  const Scenario closed = shipped("paper_l2_gain_a");
+  const Scenario urdf = test::gain_a_on_two_link_urdf();
+  CertifyOptions co;
+  co.worst_case = false;
+  co.gamma_w = 8.0;
+  const Certificate a = certify(closed, co);
+  ChainCertifyOptions cc;
+  cc.gamma_w = 8.0;
+  const ChainCertificate b = certify_chain(urdf, cc);
+  ASSERT_TRUE(a.estimated && b.estimated);
+  const EstimatedLoopCertificate& x = *a.estimated;
+  const ChainEstimatedCertificate& y = *b.estimated;
+  EXPECT_TRUE(y.gamma_w_given);
+  EXPECT_NEAR(y.z_energy, x.z_energy, 1e-6 * x.z_energy);
+  EXPECT_NEAR(y.w_energy, x.w_energy, 1e-6 * x.w_energy);
+  EXPECT_NEAR(y.e_energy, x.e_energy, 1e-6 * x.e_energy);
+  EXPECT_NEAR(y.V_final, x.V_final, 1e-6 * (1.0 + x.V_final));
+  ASSERT_TRUE(x.trajectory.gamma_e() && y.trajectory.gamma_e());
+  EXPECT_NEAR(*y.trajectory.gamma_e(), *x.trajectory.gamma_e(), 1e-6 * *x.trajectory.gamma_e());
+  EXPECT_EQ(y.trajectory.used, x.trajectory.used);
 }
 
 TEST(ChainCertify, BoxSamplesAreSeededAndInsideTheBox) {

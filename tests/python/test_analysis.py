@@ -105,8 +105,12 @@ def test_certify_on_a_urdf_arm_equals_certificate_json(tmp_path, scenarios):
     assert known.holds_region and len(known.worst_case_probes) == 6
     assert known.worst_case_lower_bound <= known.gamma_min_region
     assert got.region.samples == 4096 and len(got.region.joints) == 3
-    with pytest.raises(ValueError, match="gamma_w: the estimated loop's two-channel certificate does not run on a URDF"):
-        visforce.certify(path, worst_case=False, gamma_w=2.0)
+    # The estimated loop's two-channel certificate, at the default and at a given gamma_w.
+    estimated = got.estimated
+    assert isinstance(estimated, visforce.EstimatedLoopCertificate) and len(estimated.worst_q_region) == 3
+    assert estimated.gamma_w_source.startswith("1.01 x") and estimated.bound.holds
+    given = visforce.certify(visforce.Scenario.load(path, overrides=QUICK_CHAIN_SEARCH), worst_case=False, gamma_w=2.0)
+    assert given.estimated.gamma_w == 2.0 and given.estimated.gamma_w_source == "given"
 
 
 def test_certify_gamma_w_equals_the_command_line(tmp_path, scenarios):

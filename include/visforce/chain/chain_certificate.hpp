@@ -1,7 +1,11 @@
 #pragma once
 // Theorem 1's precondition and Theorem 2's certificate over a set of configurations of a planar chain:
 // a run's samples, or a seeded sample of its joint limits (ConfigurationScan's counterpart for n joints).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -27,6 +31,36 @@ struct ChainScan {
   /// γ works everywhere in the set.
   bool holds() const { return P_min_eig.has_value() && *P_min_eig >= 0.0 && not_certifiable == 0; }
 };
+
+/// What a scan of configurations counts, whatever it computes at each.
+struct ConfigurationCounts {
+  std::size_t used = 0, excluded = 0;
+  double min_manipulability = 0;  ///< over every configuration, used or not [m^2]
+};
+
+/// Calls visit(q, data) for each configuration with √det(J_y J_yᵀ) >= min_det, `data` holding the arm's
+/// terms at (q, q̇ = 0); the others are excluded.
+template <class Visit>
+ConfigurationCounts visit_configurations(const PlanarChain& arm, const std::vector<Eigen::VectorXd>& configurations,
+                                         double min_det, Visit&& visit) {
+  ConfigurationCounts c;
+  c.min_manipulability = std::numeric_limits<double>::infinity();
+  PlanarChainData d = arm.make_data();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(arm.dof());
+  for (const Eigen::VectorXd& q : configurations) {
+    arm.controller_terms(q, zero, d);
+    const double manipulability = std::sqrt(std::max(0.0, (d.J_y * d.J_y.transpose()).determinant()));
+    c.min_manipulability = std::min(c.min_manipulability, manipulability);
+    if (manipulability < min_det) {
+      ++c.excluded;
+      continue;
+    }
+    ++c.used;
+    visit(q, d);
+  }
+  if (!std::isfinite(c.min_manipulability)) c.min_manipulability = 0.0;
+  return c;
+}
 
 /// Scans `configurations` with the chain's J_y, J_tool and M; `gamma`: where P's smallest eigenvalue
 /// is reported (none: not reported).

@@ -3,6 +3,7 @@
 // state, how to simulate it and what to certify). io/scenario_file.hpp reads and writes it.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "visforce/sim/analysis_settings.hpp"
 #include "visforce/sim/closed_loop.hpp"
@@ -61,6 +62,12 @@ void require_closed_form_arm(const Scenario& scenario, const std::string& what);
 /// Throws std::invalid_argument naming simulation.plant unless the scenario runs on the analytic
 /// plant: the analyses simulate the model the theorems are about, and never silently another plant.
 void require_analytic_plant(const Scenario& scenario, const char* what);
+
+/// The run the estimated loop's two-channel certificate is about (analysis/certify.hpp, and
+/// chain/chain_certify.hpp on a URDF arm): the scenario's continuous loop (no `sensing`) with
+/// target_velocity estimated, `image: frame` and ẑ_wo = z_wo. Appends to `not_covered` each of the
+/// scenario's settings it leaves out.
+Scenario estimated_certificate_run(const Scenario& scenario, std::vector<std::string>& not_covered);
 
 /// The simulation a scenario describes, ready to run. Throws for a URDF arm's scenario
 /// (require_closed_form_arm): its loop is the chain layer's (chain/chain_scenario.hpp).
