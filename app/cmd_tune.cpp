@@ -42,6 +42,15 @@ std::string ms(const std::optional<Margin>& m) {
   return "none (" + m->reason + ")";
 }
 
+// "[a, b, ...]" with the stream's default six digits, as the two-link arm's lines always were.
+std::string entries(const Eigen::VectorXd& v) {
+  std::ostringstream out;
+  out << "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+  out << "]";
+  return out.str();
+}
+
 }  // namespace
 
 Command add_tune(CLI::App& app) {
@@ -88,7 +97,6 @@ Command add_tune(CLI::App& app) {
             }
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
-            require_closed_form_arm(sc, "visforce tune");
             const auto start = std::chrono::steady_clock::now();
             ProgressLine line("tune", "evaluations");
             if (line.shown()) t.progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
@@ -107,8 +115,8 @@ Command add_tune(CLI::App& app) {
               return v ? format_short(*v) : std::string("none (not certifiable)");
             };
             std::cout << sc.name << ", " << o->loop << " loop, gamma over the region: " << g(r.gamma_before)
-                      << " -> " << g(r.gamma_after) << "\n  K_xi = [" << r.K_xi[0] << ", " << r.K_xi[1]
-                      << "], K_p = [" << r.K_p[0] << ", " << r.K_p[1] << "]  (" << r.evaluations
+                      << " -> " << g(r.gamma_after) << "\n  K_xi = " << entries(r.K_xi)
+                      << ", K_p = " << entries(r.K_p) << "  (" << r.evaluations
                       << " evaluations)\n";
             if (sampled || t.objective != TuneObjective::gamma) {
               std::cout << "  K_Fc = [" << r.K_Fc[0] << ", " << r.K_Fc[1] << "]"
@@ -142,9 +150,8 @@ Command add_tune(CLI::App& app) {
               if (r.continuous_optimum_cut) {
                 std::cout << "  the "
                           << (t.objective == TuneObjective::gamma ? "continuous optimum" : "optimum with rho < 1")
-                          << " (K_xi = [" << r.K_xi_continuous[0] << ", " << r.K_xi_continuous[1]
-                          << "], K_p = [" << r.K_p_continuous[0] << ", " << r.K_p_continuous[1]
-                          << "]) was cut: its sampled loop has rho = " << r.rho_continuous << " > "
+                          << " (K_xi = " << entries(r.K_xi_continuous) << ", K_p = " << entries(r.K_p_continuous)
+                          << ") was cut: its sampled loop has rho = " << r.rho_continuous << " > "
                           << short_number(r.rho_max) << "\n";
               }
               std::cout << "  " << seconds << " s\n";

@@ -40,6 +40,7 @@ set(VISFORCE_TESTS
   analysis/test_chain_margins
   analysis/test_observer_steady_state
   analysis/test_tune
+  analysis/test_tune_chain
   io/test_output
   io/test_overrides
   io/test_run_data

@@ -59,20 +59,26 @@ py::dict map_columns(const MarginsMap& map) {
   return d;
 }
 
-// tradeoff.csv's columns; delay_margin NaN where the margin has no value, frontier as bool.
-py::dict tradeoff_columns(const std::vector<TunePoint>& points) {
-  const char* names[] = {"K_xi1", "K_xi2", "K_p1", "K_p2", "K_Fc1", "K_Fc2", "gamma", "rho", "delay_margin"};
-  std::vector<std::vector<double>> c(std::size(names), std::vector<double>(points.size()));
+// tradeoff.csv's columns (K_xi1..K_xin, K_p1..K_pn on n joints); delay_margin NaN where the margin
+// has no value, frontier as bool.
+py::dict tradeoff_columns(const std::vector<TunePoint>& points, Eigen::Index joints) {
+  std::vector<std::string> names;
+  for (const char* gain : {"K_xi", "K_p"}) {
+    for (Eigen::Index i = 1; i <= joints; ++i) names.push_back(gain + std::to_string(i));
+  }
+  for (const char* name : {"K_Fc1", "K_Fc2", "gamma", "rho", "delay_margin"}) names.emplace_back(name);
+  std::vector<std::vector<double>> c(names.size(), std::vector<double>(points.size()));
   py::array_t<bool> frontier(static_cast<py::ssize_t>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i) {
     const TunePoint& p = points[i];
-    const double row[] = {p.K_xi[0], p.K_xi[1], p.K_p[0], p.K_p[1], p.K_Fc[0], p.K_Fc[1], p.gamma, p.rho,
-                          p.delay_margin.value ? *p.delay_margin.value : NAN};
-    for (std::size_t k = 0; k < std::size(names); ++k) c[k][i] = row[k];
+    std::vector<double> row(p.K_xi.begin(), p.K_xi.end());
+    row.insert(row.end(), p.K_p.begin(), p.K_p.end());
+    row.insert(row.end(), {p.K_Fc[0], p.K_Fc[1], p.gamma, p.rho, p.delay_margin.value ? *p.delay_margin.value : NAN});
+    for (std::size_t k = 0; k < names.size(); ++k) c[k][i] = row[k];
     frontier.mutable_data()[i] = p.frontier;
   }
   py::dict d;
-  for (std::size_t k = 0; k < std::size(names); ++k) d[names[k]] = array_of(c[k]);
+  for (std::size_t k = 0; k < names.size(); ++k) d[names[k].c_str()] = array_of(c[k]);
   d["frontier"] = frontier;
   return d;
 }
@@ -181,7 +187,7 @@ void bind_analysis(py::module_& m) {
         }
         told.raise_if_failed();
         // tradeoff.csv is written for a scenario with `sensing` only.
-        py::object tradeoff = sc.sensing ? py::object(tradeoff_columns(r->tradeoff)) : py::object(py::none());
+        py::object tradeoff = sc.sensing ? py::object(tradeoff_columns(r->tradeoff, r->K_xi.size())) : py::object(py::none());
         return py::make_tuple(to_python(j), r->tuned, tradeoff);
       },
       py::arg("scenario"), py::arg("loop"), py::arg("objective"), py::arg("K_xi_bounds"), py::arg("K_p_bounds"),

@@ -14,6 +14,7 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
+from ._certificate_results import ChainRegion
 from ._record import Pair, Record, beside, complex_list, nested, short
 
 
@@ -240,7 +241,7 @@ class TuneBounds(Record):
 
 @dataclasses.dataclass(frozen=True)
 class TuneGains(Record):
-    """One set of gains, before or after the search: K_xi, K_p (diagonals), gamma_region (Theorem 2's
+    """One set of gains, before or after the search: K_xi, K_p (diagonals, one entry per joint), gamma_region (Theorem 2's
     γ over the region, None when not certifiable); with `sensing` or objective delay_margin also
     K_Fc, rho (the sampled loop's at its rates and latency) and camera_delay_margin [s] (None with
     camera_delay_margin_reason)."""
@@ -281,14 +282,16 @@ class MarginCost(Record):
 class TuneResult(Record):
     """tune.json of `visforce tune`, as returned by visforce.tune.
 
-    scenario: the scenario's name; loop: "known" or "unknown"; bounds: TuneBounds; before, after:
-    TuneGains; evaluations: certificates computed. With `sensing` or objective delay_margin also:
+    scenario: the scenario's name; loop: "known" or "unknown"; bounds: TuneBounds; region: on a URDF
+    arm, the configurations searched (ChainRegion, certificate.json's; None on the two-link arm);
+    before, after: TuneGains; evaluations: certificates computed. With `sensing` or objective delay_margin also:
     objective, certificate (what gamma certifies), gamma_bound (analysis.gamma), target_latency [s]
     and feasible; rho_max, the stability margin kept (analysis.rho_max), and margin_cost, what it
     cost (MarginCost); continuous_optimum_cut and continuous_optimum.
 
     Beside the file: tuned, the tuned Scenario (named <name>_tuned, the YAML file's), and tradeoff,
-    tradeoff.csv's columns as numpy arrays (K_xi1, K_xi2, K_p1, K_p2, K_Fc1, K_Fc2, gamma, rho,
+    tradeoff.csv's columns as numpy arrays (K_xi1, K_xi2, K_p1, K_p2 (K_xi1..K_xin, K_p1..K_pn on n
+    joints), K_Fc1, K_Fc2, gamma, rho,
     delay_margin [s] as float64, NaN where the margin has no value; frontier as bool), or None for a
     scenario without `sensing` (the command line writes no tradeoff.csv then).
     """
@@ -296,6 +299,7 @@ class TuneResult(Record):
     scenario: Optional[str] = None
     loop: Optional[str] = None
     bounds: Optional[TuneBounds] = nested(TuneBounds)
+    region: Optional[ChainRegion] = nested(ChainRegion)
     before: Optional[TuneGains] = nested(TuneGains)
     after: Optional[TuneGains] = nested(TuneGains)
     evaluations: Optional[int] = None

@@ -9,6 +9,12 @@
 
 #include "analysis/tune_sampled.hpp"
 #include "visforce/analysis/certificate.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/analysis/chain_margins.hpp"
+#include "visforce/chain/chain_certify.hpp"
+#include "visforce/chain/chain_scenario.hpp"
+#endif
 
 namespace visforce {
 namespace {
@@ -16,15 +22,76 @@ namespace {
 using tune_detail::margin_length;
 
 struct Gains {
-  Vec2 K_xi, K_p, K_Fc;
+  Eigen::VectorXd K_xi, K_p;  ///< one entry per joint
+  Vec2 K_Fc;
 };
 
+// What the search asks of the arm, the closed-form two-link arm's here and a URDF arm's below: the
+// scenario with given gains, the region's certificate at them and the sampled loop's linearisation.
+struct TwoLinkTuning {
+  TwoLinkTuning(const Scenario& scenario, TargetVelocity l) : sc(&scenario), loop(l), arm(scenario.controller.arm) {}
+  const Scenario* sc;
+  TargetVelocity loop;
+  TwoLinkArm arm;
+
+  int dof() const { return 2; }
+  Gains given() const { return {Eigen::VectorXd(sc->controller.K_xi), Eigen::VectorXd(sc->controller.K_p), sc->controller.K_Fc}; }
+  Scenario with(const Gains& g) const {
+    Scenario s = *sc;
+    s.controller.K_xi = Vec2(g.K_xi);
+    s.controller.K_p = Vec2(g.K_p);
+    s.controller.K_Fc = g.K_Fc;
+    s.controller.target_velocity = loop;
+    return s;
+  }
+  ConfigurationScan scan(const Gains& g) const {
+    ControllerParameters c = sc->controller;
+    c.K_xi = Vec2(g.K_xi);
+    c.K_p = Vec2(g.K_p);
+    c.K_Fc = g.K_Fc;
+    return scan_region(DissipationModel::from(c, sc->weights, loop), arm, sc->region, std::nullopt);
+  }
+  SampledLinearisation linearise(const Gains& g) const { return linearise_sampled_loop(with(g)); }
+};
+
+#if VISFORCE_HAS_URDF
+// On a URDF arm the region is certify's seeded sample of analysis.region.joints, whose arm terms
+// are computed once: only the gains change from one evaluation to the next.
+struct ChainTuning {
+  ChainTuning(const Scenario& scenario, TargetVelocity l) : sc(&scenario), loop(l) {
+    const UrdfArm& u = *scenario.urdf_arm;
+    const PlanarChain arm(RobotModel::from_urdf(u.robot));
+    terms = chain_configuration_terms(arm, box_samples(u.region_lower, u.region_upper, u.region_samples, kChainRegionSeed),
+                                      scenario.region.min_det);
+  }
+  const Scenario* sc;
+  TargetVelocity loop;
+  ChainConfigurationTerms terms;
+
+  int dof() const { return sc->urdf_arm->dof; }
+  Gains given() const { return {sc->urdf_arm->K_xi, sc->urdf_arm->K_p, sc->controller.K_Fc}; }
+  Scenario with(const Gains& g) const {
+    Scenario s = *sc;
+    s.urdf_arm->K_xi = g.K_xi;
+    s.urdf_arm->K_p = g.K_p;
+    s.controller.K_Fc = g.K_Fc;
+    s.controller.target_velocity = loop;
+    return s;
+  }
+  ChainScan scan(const Gains& g) const {
+    return scan_chain_configurations(chain_dissipation_model(with(g), loop), terms, std::nullopt);
+  }
+  ChainSampledLinearisation linearise(const Gains& g) const { return linearise_chain_sampled_loop(with(g)); }
+};
+#endif
+
+template <class Tuning>
 struct Objective {
   Objective(const Scenario& scenario, const TuneOptions& options)
-      : sc(&scenario), o(&options), arm(scenario.controller.arm) {}
+      : sc(&scenario), o(&options), arm(scenario, options.loop) {}
   const Scenario* sc;
   const TuneOptions* o;
-  TwoLinkArm arm;
+  Tuning arm;
   double max_latency = 0.5;  ///< analysis.margins.max_latency
   /// With sensing, the bound on ρ at the scenario's rates and latency: none (infinity) in the gamma
   /// objective's first pass, ρ < 1 in the delay_margin objective's, analysis.rho_max in a second pass.
@@ -37,35 +104,25 @@ struct Objective {
   std::vector<TunePoint> seen;
   std::vector<double> seen_score;
 
+  // x: the logarithms of K_ξ's n entries, K_p's n, and K_Fc's two when it is tuned.
   Gains gains(const std::vector<double>& x) const {
-    Gains g{Vec2(std::pow(10.0, x[0]), std::pow(10.0, x[1])), Vec2(std::pow(10.0, x[2]), std::pow(10.0, x[3])),
-            sc->controller.K_Fc};
-    if (x.size() == 6) g.K_Fc = Vec2(std::pow(10.0, x[4]), std::pow(10.0, x[5]));
+    const int n = arm.dof();
+    Gains g{Eigen::VectorXd(n), Eigen::VectorXd(n), sc->controller.K_Fc};
+    for (int i = 0; i < n; ++i) {
+      g.K_xi[i] = std::pow(10.0, x[static_cast<std::size_t>(i)]);
+      g.K_p[i] = std::pow(10.0, x[static_cast<std::size_t>(n + i)]);
+    }
+    if (x.size() == static_cast<std::size_t>(2 * n + 2)) {
+      g.K_Fc = Vec2(std::pow(10.0, x[static_cast<std::size_t>(2 * n)]), std::pow(10.0, x[static_cast<std::size_t>(2 * n + 1)]));
+    }
     return g;
   }
 
-  Scenario with(const Gains& g) const {
-    Scenario s = *sc;
-    s.controller.K_xi = g.K_xi;
-    s.controller.K_p = g.K_p;
-    s.controller.K_Fc = g.K_Fc;
-    s.controller.target_velocity = o->loop;
-    return s;
-  }
+  auto scan(const Gains& g) const { return arm.scan(g); }
 
-  ConfigurationScan scan(const Gains& g) const {
-    ControllerParameters c = sc->controller;
-    c.K_xi = g.K_xi;
-    c.K_p = g.K_p;
-    c.K_Fc = g.K_Fc;
-    return scan_region(DissipationModel::from(c, sc->weights, o->loop), arm, sc->region, std::nullopt);
-  }
+  double rho(const Gains& g) const { return monodromy(arm.linearise(g), *sc->sensing).rho; }
 
-  double rho(const Gains& g) const { return monodromy(linearise_sampled_loop(with(g)), *sc->sensing).rho; }
-
-  Margin margin(const Gains& g) const {
-    return camera_delay_margin(linearise_sampled_loop(with(g)), *sc->sensing, max_latency);
-  }
+  Margin margin(const Gains& g) const { return camera_delay_margin(arm.linearise(g), *sc->sensing, max_latency); }
 
   bool within(double rho) const { return strict ? rho < rho_limit : rho <= rho_limit; }
 
@@ -87,7 +144,7 @@ struct Objective {
     ++evaluations;
     if (o->progress) o->progress(WorkProgress{static_cast<std::size_t>(evaluations), std::max(planned, static_cast<std::size_t>(evaluations))});
     const Gains g = gains(x);
-    const ConfigurationScan s = scan(g);
+    const auto s = scan(g);
     const auto gamma = s.gamma_min();
     if (!gamma) {
       const double share = s.used ? static_cast<double>(s.not_certifiable) / static_cast<double>(s.used) : 1.0;
@@ -102,7 +159,7 @@ struct Objective {
       return *gamma;
     }
     if (*gamma > *sc->gamma) return 1e4 * (1.0 + (*gamma - *sc->gamma) / *sc->gamma);
-    const SampledLinearisation lin = linearise_sampled_loop(with(g));
+    const auto lin = arm.linearise(g);
     const double r = monodromy(lin, *sc->sensing).rho;
     const double w = tune_detail::worst_log_rho(lin, *sc->sensing, target_latency);
     record(g, *gamma, r, w);
@@ -111,8 +168,9 @@ struct Objective {
   }
 };
 
+template <class Tuning>
 double call(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
-  return (*static_cast<Objective*>(data))(x);
+  return (*static_cast<Objective<Tuning>*>(data))(x);
 }
 
 void check_bounds(const std::array<double, 2>& b, const char* name) {
@@ -150,18 +208,16 @@ void check_inputs(const Scenario& sc, const TuneOptions& o) {
   }
 }
 
-}  // namespace
-
-TuneResult tune(const Scenario& sc, const TuneOptions& o) {
-  check_inputs(sc, o);
-  Objective f(sc, o);
+template <class Tuning>
+TuneResult tune_on(const Scenario& sc, const TuneOptions& o) {
+  Objective<Tuning> f(sc, o);
   f.max_latency = sc.margins.value_or(MarginsOptions{}).max_latency;
   f.target_latency = o.target_latency;
   const bool sampled = sc.sensing.has_value();
   TuneResult r;
   r.objective = o.objective;
   r.rho_max = sc.rho_max.value_or(kDefaultRhoMax);
-  const Gains before{sc.controller.K_xi, sc.controller.K_p, sc.controller.K_Fc};
+  const Gains before = f.arm.given();
   r.K_xi_before = before.K_xi;
   r.K_p_before = before.K_p;
   r.K_Fc_before = before.K_Fc;
@@ -172,22 +228,23 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
   }
 
   // Gains span decades: search their logarithms.
-  const int n = o.tune_K_Fc ? 6 : 4;
-  std::vector<double> lo = {std::log10(o.K_xi_bounds[0]), std::log10(o.K_xi_bounds[0]),
-                            std::log10(o.K_p_bounds[0]), std::log10(o.K_p_bounds[0])};
-  std::vector<double> hi = {std::log10(o.K_xi_bounds[1]), std::log10(o.K_xi_bounds[1]),
-                            std::log10(o.K_p_bounds[1]), std::log10(o.K_p_bounds[1])};
+  const auto joints = static_cast<std::size_t>(f.arm.dof());
+  std::vector<double> lo(joints, std::log10(o.K_xi_bounds[0]));
+  std::vector<double> hi(joints, std::log10(o.K_xi_bounds[1]));
+  lo.insert(lo.end(), joints, std::log10(o.K_p_bounds[0]));
+  hi.insert(hi.end(), joints, std::log10(o.K_p_bounds[1]));
   if (o.tune_K_Fc) {
     lo.insert(lo.end(), 2, std::log10(o.K_Fc_bounds[0]));
     hi.insert(hi.end(), 2, std::log10(o.K_Fc_bounds[1]));
   }
-  std::vector<double> x(n);
+  const int n = static_cast<int>(lo.size());
+  std::vector<double> x(lo.size());
   auto run = [&](nlopt::algorithm algorithm, int evaluations) {
     f.planned = std::max(f.planned, static_cast<std::size_t>(f.evaluations + evaluations));
     nlopt::opt opt(algorithm, n);
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
-    opt.set_min_objective(call, &f);
+    opt.set_min_objective(call<Tuning>, &f);
     opt.set_maxeval(evaluations);
     opt.set_xtol_rel(1e-6);
     double best = 0;
@@ -318,18 +375,26 @@ TuneResult tune(const Scenario& sc, const TuneOptions& o) {
     tune_detail::mark_frontier(r.tradeoff, f.max_latency);
   }
 
-  r.tuned = sc;
+  r.tuned = f.arm.with(Gains{r.K_xi, r.K_p, r.K_Fc});
   r.tuned.name = sc.name + "_tuned";
-  r.tuned.controller.K_xi = r.K_xi;
-  r.tuned.controller.K_p = r.K_p;
-  r.tuned.controller.K_Fc = r.K_Fc;
-  r.tuned.controller.target_velocity = o.loop;
   // The tuned γ, rounded up to 4 significant digits, so that certify confirms P(γ) ⪰ 0 with margin.
   if (r.gamma_after) {
     const double scale = std::pow(10.0, std::floor(std::log10(*r.gamma_after)) - 3);
     r.tuned.gamma = std::ceil(*r.gamma_after / scale * (1.0 + 1e-12)) * scale;
   }
   return r;
+}
+
+}  // namespace
+
+TuneResult tune(const Scenario& sc, const TuneOptions& o) {
+  check_inputs(sc, o);
+  if (!sc.urdf_arm) return tune_on<TwoLinkTuning>(sc, o);
+#if VISFORCE_HAS_URDF
+  return tune_on<ChainTuning>(sc, o);
+#else
+  throw std::invalid_argument("arm.urdf: this visforce was built without the robot layer (VISFORCE_WITH_URDF)");
+#endif
 }
 
 }  // namespace visforce

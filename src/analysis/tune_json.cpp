@@ -1,13 +1,22 @@
 // tune.json, the file `visforce tune` writes (and visforce.tune returns).
 #include "visforce/analysis/tune.hpp"
 
+#include <vector>
+
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_certify.hpp"
+#endif
+
 namespace visforce {
 namespace {
 
 using J = nlohmann::ordered_json;
 
-J gains(const Vec2& K_xi, const Vec2& K_p, const std::optional<double>& gamma) {
-  return {{"K_xi", {K_xi[0], K_xi[1]}}, {"K_p", {K_p[0], K_p[1]}}, {"gamma_region", gamma ? J(*gamma) : J()}};
+J entries(const Eigen::VectorXd& v) { return J(std::vector<double>(v.begin(), v.end())); }
+
+J gains(const Eigen::VectorXd& K_xi, const Eigen::VectorXd& K_p, const std::optional<double>& gamma) {
+  return {{"K_xi", entries(K_xi)}, {"K_p", entries(K_p)}, {"gamma_region", gamma ? J(*gamma) : J()}};
 }
 
 J margin_json(const Margin& m) {
@@ -34,6 +43,20 @@ J tune_json(const Scenario& sc, const TuneOptions& t, const TuneResult& r) {
   j["scenario"] = sc.name;
   j["loop"] = to_string(t.loop);
   j["bounds"] = {{"K_xi", t.K_xi_bounds}, {"K_p", t.K_p_bounds}};
+#if VISFORCE_HAS_URDF
+  if (sc.urdf_arm) {
+    // A URDF arm's region is certify's seeded sample of the box, told as certificate.json tells it
+    // (the two-link arm's is the grid of analysis.region).
+    const UrdfArm& u = *sc.urdf_arm;
+    J box = J::array();
+    for (Eigen::Index i = 0; i < u.region_lower.size(); ++i) box.push_back({u.region_lower[i], u.region_upper[i]});
+    j["region"] = {{"kind", "seeded uniform sample of the box analysis.region.joints"},
+                   {"joints", box},
+                   {"samples", u.region_samples},
+                   {"seed", kChainRegionSeed},
+                   {"min_manipulability", sc.region.min_det}};
+  }
+#endif
   j["before"] = gains(r.K_xi_before, r.K_p_before, r.gamma_before);
   j["after"] = gains(r.K_xi, r.K_p, r.gamma_after);
   j["evaluations"] = r.evaluations;
@@ -59,8 +82,8 @@ J tune_json(const Scenario& sc, const TuneOptions& t, const TuneResult& r) {
     }
     j["continuous_optimum_cut"] = r.continuous_optimum_cut;
     if (r.continuous_optimum_cut) {
-      j["continuous_optimum"] = {{"K_xi", {r.K_xi_continuous[0], r.K_xi_continuous[1]}},
-                                 {"K_p", {r.K_p_continuous[0], r.K_p_continuous[1]}},
+      j["continuous_optimum"] = {{"K_xi", entries(r.K_xi_continuous)},
+                                 {"K_p", entries(r.K_p_continuous)},
                                  {"K_Fc", {r.K_Fc_continuous[0], r.K_Fc_continuous[1]}},
                                  {"rho", r.rho_continuous}};
     }

@@ -8,7 +8,10 @@
 
 namespace visforce::tune_detail {
 
-double worst_log_rho(const SampledLinearisation& lin, const SensingOptions& sensing, double target_latency) {
+namespace {
+
+template <class Linearisation>
+double worst_log_rho_of(const Linearisation& lin, const SensingOptions& sensing, double target_latency) {
   SensingOptions s = sensing;
   // ρ is constant between crossings, which at 1 kHz / 30 Hz lie 1/3 ms apart: a quarter frame is
   // coarser, so a narrow unstable interval can slip through; the exact margin of the result is
@@ -22,6 +25,18 @@ double worst_log_rho(const SampledLinearisation& lin, const SensingOptions& sens
   // A loop far beyond instability tells the search nothing more; the bound keeps the objective finite.
   return std::min(worst, 50.0);
 }
+
+}  // namespace
+
+double worst_log_rho(const SampledLinearisation& lin, const SensingOptions& sensing, double target_latency) {
+  return worst_log_rho_of(lin, sensing, target_latency);
+}
+
+#if VISFORCE_HAS_URDF
+double worst_log_rho(const ChainSampledLinearisation& lin, const SensingOptions& sensing, double target_latency) {
+  return worst_log_rho_of(lin, sensing, target_latency);
+}
+#endif
 
 double margin_length(const Margin& m, double max_latency) {
   if (m.value) return *m.value;
@@ -62,11 +77,17 @@ void mark_frontier(std::vector<TunePoint>& points, double max_latency) {
 namespace visforce {
 
 std::string tradeoff_csv(const TuneResult& r) {
-  std::string out = "K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier\n";
+  const Eigen::Index n = r.K_xi.size();
+  std::string out;
+  for (const char* gain : {"K_xi", "K_p"}) {
+    for (Eigen::Index i = 1; i <= n; ++i) out += gain + std::to_string(i) + ",";
+  }
+  out += "K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier\n";
   for (const TunePoint& p : r.tradeoff) {
-    for (const double v : {p.K_xi[0], p.K_xi[1], p.K_p[0], p.K_p[1], p.K_Fc[0], p.K_Fc[1], p.gamma, p.rho}) {
-      out += format_shortest(v) + ",";
+    for (const Eigen::VectorXd* gain : {&p.K_xi, &p.K_p}) {
+      for (const double v : *gain) out += format_shortest(v) + ",";
     }
+    for (const double v : {p.K_Fc[0], p.K_Fc[1], p.gamma, p.rho}) out += format_shortest(v) + ",";
     out += (p.delay_margin.value ? format_shortest(*p.delay_margin.value) : std::string()) + "," +
            (p.frontier ? "1" : "0") + "\n";
   }

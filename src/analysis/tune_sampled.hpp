@@ -4,6 +4,10 @@
 #include <vector>
 
 #include "visforce/analysis/tune.hpp"
+#include "visforce/config.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/analysis/chain_margins.hpp"
+#endif
 
 namespace visforce::tune_detail {
 
@@ -11,6 +15,9 @@ namespace visforce::tune_detail {
 /// latency: below 0 the loop is stable on that grid. Smooth where one latency stays the worst,
 /// unlike the exact margin, which jumps from crossing to crossing.
 double worst_log_rho(const SampledLinearisation& lin, const SensingOptions& sensing, double target_latency);
+#if VISFORCE_HAS_URDF
+double worst_log_rho(const ChainSampledLinearisation& lin, const SensingOptions& sensing, double target_latency);
+#endif
 
 /// The margin as a length for ordering: its value, 0 when unstable without latency, max_latency
 /// when stable up to it.

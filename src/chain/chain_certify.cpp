@@ -29,9 +29,7 @@ ChainLoopCertificate certify_loop(const Scenario& sc, const PlanarChain& arm, Ta
   c.V_initial = r.samples.empty() ? 0.0 : r.samples.front().V;
   if (c.w_energy > 0) c.empirical_l2_gain = std::sqrt(c.z_energy / c.w_energy);
   // The controller's model of the arm is the plant's (the scenario's one URDF).
-  const ControllerParameters& p = sc.controller;
-  const ChainDissipationModel m{u.K_xi,  u.K_p,      p.K_Fc, u.eps_xi, sc.weights.eps_s, p.k_ex,
-                                Camera(p.camera).scale(), loop};
+  const ChainDissipationModel m = chain_dissipation_model(sc, loop);
   std::vector<Eigen::VectorXd> along;
   along.reserve(r.samples.size());
   for (const ChainSample& s : r.samples) along.push_back(s.q);
@@ -70,10 +68,7 @@ ChainEstimatedCertificate certify_estimated(const Scenario& base, const PlanarCh
     c.gamma_w = 1.01 * *g;  // just above the known loop's γ: A' ≻ 0 over the region, γ_e finite
   }
   if (!c.gamma_w) return c;
-  const UrdfArm& u = *sc.urdf_arm;
-  const ControllerParameters& p = sc.controller;
-  const ChainDissipationModel m{u.K_xi, u.K_p, p.K_Fc, u.eps_xi, sc.weights.eps_s, p.k_ex, Camera(p.camera).scale(),
-                                TargetVelocity::estimated};
+  const ChainDissipationModel m = chain_dissipation_model(sc, TargetVelocity::estimated);
   std::vector<Eigen::VectorXd> along;
   along.reserve(r.samples.size());
   for (const ChainSample& s : r.samples) along.push_back(s.q);

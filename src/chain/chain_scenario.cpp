@@ -36,6 +36,13 @@ ChainClosedLoop make_chain_loop(const Scenario& sc, std::optional<TargetVelocity
   return make_chain_loop(sc, PlanarChain(RobotModel::from_urdf(sc.urdf_arm->robot)), target_velocity);
 }
 
+ChainDissipationModel chain_dissipation_model(const Scenario& sc, TargetVelocity loop) {
+  if (!sc.urdf_arm) throw std::invalid_argument("chain_dissipation_model: the scenario's arm is not arm.urdf");
+  const UrdfArm& u = *sc.urdf_arm;
+  const ControllerParameters& p = sc.controller;
+  return ChainDissipationModel{u.K_xi, u.K_p, p.K_Fc, u.eps_xi, sc.weights.eps_s, p.k_ex, Camera(p.camera).scale(), loop};
+}
+
 ChainState chain_initial_state(const Scenario& sc, const ChainClosedLoop& loop) {
   if (sc.urdf_arm) return loop.initial_state(sc.urdf_arm->q0, sc.urdf_arm->dq0);
   return loop.initial_state(Eigen::VectorXd(sc.q0), Eigen::VectorXd(sc.dq0));

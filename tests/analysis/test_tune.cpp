@@ -15,6 +15,7 @@
 #include "visforce/analysis/margins.hpp"
 #include "visforce/analysis/tune.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "tune_options.hpp"
 
 namespace visforce {
 namespace {
@@ -25,14 +26,7 @@ Scenario scenario(const std::string& name, const std::vector<std::string>& sets 
   return load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/" + name + ".yaml", sets);
 }
 
-TuneOptions small(TuneObjective objective, TargetVelocity loop) {
-  TuneOptions o;
-  o.objective = objective;
-  o.loop = loop;
-  o.global_evaluations = 80;
-  o.local_evaluations = 40;
-  return o;
-}
+TuneOptions small(TuneObjective objective, TargetVelocity loop) { return test::small_tune(objective, loop, 80, 40); }
 
 // The region's certified γ of a scenario's gains, computed here from the certificate alone.
 std::optional<double> region_gamma(const Scenario& sc) {

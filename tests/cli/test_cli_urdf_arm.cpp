@@ -190,9 +190,6 @@ TEST_F(CliUrdfArm, MarginsLeaveOutTheSelfMotion) {
 
 TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
   const std::string three = scenario_path("three_link_planar");
-  const CliResult tune = run({"tune", three});
-  EXPECT_EQ(tune.status, 2) << tune.err;
-  EXPECT_NE(tune.err.find("visforce tune runs on the two-link arm"), std::string::npos) << tune.err;
   ASSERT_EQ(run({"run", three, "--out", "runs/three", "--set", "simulation.duration=0.1"}).status, 0);
   const CliResult report = run({"report", "runs"});
   EXPECT_EQ(report.status, 2);
@@ -226,6 +223,35 @@ TEST_F(CliUrdfArm, CertifyGatesOnTheKnownLoopsCertificate) {
   const Json p = Json::parse(read_text(work() / "planar" / "certificate.json"));
   EXPECT_TRUE(p["loops"]["known"]["worst_case_lower_bound"].is_null());
   EXPECT_NE(p["not_covered"].dump().find("the worst-case search"), std::string::npos);
+}
+
+TEST_F(CliUrdfArm, TuneWritesEachJointsGainsAndTheTunedScenarioCertifies) {
+  // 256 configurations of the region: the search's 700 evaluations each scan them.
+  const std::string l2 = scenario_path("three_link_l2_gain");
+  const CliResult r = run({"tune", l2, "--out", "t", "--set", "analysis.region.samples=256"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("K_xi = ["), std::string::npos) << r.out;
+  const Json j = Json::parse(read_text(work() / "t" / "tune.json"));
+  EXPECT_EQ(j["region"]["joints"].size(), 3u);
+  EXPECT_EQ(j["region"].value("samples", 0), 256);
+  ASSERT_EQ(j["after"]["K_xi"].size(), 3u);
+  ASSERT_EQ(j["after"]["K_p"].size(), 3u);
+  const double before = j["before"]["gamma_region"].get<double>(), after = j["after"]["gamma_region"].get<double>();
+  EXPECT_LT(after, before);
+  // certify of the written scenario finds the unknown loop's γ_min over the same sample equal to tune's.
+  const fs::path tuned = work() / "t" / "three_link_l2_gain_tuned.yaml";
+  ASSERT_TRUE(fs::exists(tuned));
+  const CliResult c = run({"certify", tuned.string(), "--out", "c", "--no-worst-case", "--set", "simulation.duration=1"});
+  ASSERT_EQ(c.status, 0) << c.err << c.out;
+  const Json cert = Json::parse(read_text(work() / "c" / "certificate.json"));
+  EXPECT_EQ(cert["loops"]["unknown"]["gamma_min_region"].get<double>(), after);
+  EXPECT_EQ(cert["region"].value("samples", 0), 256);
+  // Bad input names the bound, its value and the rule; nothing is written.
+  const CliResult bad = run({"tune", l2, "--out", "bad", "--bounds", "K_p=[0,1]"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("K_p"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("0 < lo <= hi"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(work() / "bad"));
 }
 
 TEST_F(CliUrdfArm, PlotDrawsEveryLinkAndEveryJoint) {

@@ -253,6 +253,25 @@ def test_tune_delay_margin_equals_tune_json_and_tradeoff_csv(tmp_path, scenarios
             assert same_column(got.tradeoff[name], column), name
 
 
+def test_tune_on_a_urdf_arm_equals_tune_json_and_tradeoff_csv(tmp_path, scenarios):
+    # The three-link arm behind a 30 Hz camera, on 64 configurations of its region: each joint's gains.
+    path = scenarios / "three_link_l2_gain.yaml"
+    sets = ["analysis.region.samples=64", "sensing.control_rate=1000", "sensing.camera.rate=30",
+            "sensing.camera.latency=0.033"]
+    run_cli("tune", path, *[a for o in sets for a in ("--set", o)], "--out", tmp_path)
+    got = visforce.tune(visforce.Scenario.load(path, overrides=sets))
+    is_the_file(got, tmp_path / "tune.json")
+    assert isinstance(got.region, visforce.ChainRegion) and got.region.samples == 64 and len(got.region.joints) == 3
+    assert len(got.after.K_xi) == 3 and len(got.after.K_p) == 3
+    assert got.tuned["controller.K_p"] == got.after.K_p
+    assert got.tuned == visforce.Scenario.load(tmp_path / "three_link_l2_gain_tuned.yaml")
+    expected = read_csv_exact(tmp_path / "tradeoff.csv")
+    assert list(got.tradeoff) == list(expected) and "K_xi3" in expected and "K_p3" in expected
+    for name, column in expected.items():
+        if name != "frontier":
+            assert same_column(got.tradeoff[name], column), name
+
+
 @pytest.mark.parametrize(
     "kwargs, error, message",
     [

@@ -1,12 +1,13 @@
 #pragma once
 // `visforce tune`: the gains K_ξ and K_p (and, if asked, K_Fc; ε fixed) that minimise the certified γ
 // over the scenario's region, or that maximise the sampled loop's camera delay margin while that γ
-// stays within analysis.gamma, within bounds on each gain.
+// stays within analysis.gamma, within bounds on each gain; on the two-link arm or a planar URDF arm.
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "visforce/analysis/margins.hpp"
@@ -39,7 +40,8 @@ struct TuneOptions {
 
 /// One set of gains the search evaluated, for the trade-off between γ and the delay margin.
 struct TunePoint {
-  Vec2 K_xi, K_p, K_Fc;
+  Eigen::VectorXd K_xi, K_p;          ///< one entry per joint
+  Vec2 K_Fc;
   double gamma = 0;                   ///< the region's certified γ
   double rho = 0;                     ///< ρ at the scenario's rates and latency
   Margin delay_margin;                ///< exact, at the scenario's control and camera rates
@@ -48,7 +50,8 @@ struct TunePoint {
 
 struct TuneResult {
   TuneObjective objective = TuneObjective::gamma;
-  Vec2 K_xi_before, K_p_before, K_Fc_before, K_xi, K_p, K_Fc;
+  Eigen::VectorXd K_xi_before, K_p_before, K_xi, K_p;  ///< one entry per joint
+  Vec2 K_Fc_before, K_Fc;
   std::optional<double> gamma_before;  ///< the region's certified γ; none if not certifiable
   std::optional<double> gamma_after;
   int evaluations = 0;
@@ -62,7 +65,8 @@ struct TuneResult {
   /// The optimum of the first pass (gamma: the continuous optimum, no bound on ρ; delay_margin:
   /// ρ < 1) had ρ > rho_max and was dropped for a second pass with ρ <= rho_max (its gains and ρ).
   bool continuous_optimum_cut = false;
-  Vec2 K_xi_continuous, K_p_continuous, K_Fc_continuous;
+  Eigen::VectorXd K_xi_continuous, K_p_continuous;
+  Vec2 K_Fc_continuous;
   double rho_continuous = 0;
   /// With sensing, what the margin cost: the objective (gamma: the region's certified γ;
   /// delay_margin: the exact camera delay margin [s], 0 when unstable at zero latency) at the first
@@ -79,7 +83,9 @@ struct TuneResult {
 /// plant the scenario names. Throws std::invalid_argument naming the key when a bound has lo <= 0
 /// or lo > hi, when analysis.rho_max lies outside (0, 1), or when delay_margin lacks `sensing` or
 /// analysis.gamma. The sampled loop is that of the analytic model linearised at its equilibrium
-/// (visforce margins).
+/// (visforce margins). On a URDF arm (arm.urdf) each of K_ξ's and K_p's n entries is searched, the
+/// region is certify's seeded sample of analysis.region.joints (kChainRegionSeed), and the sampled
+/// loop is linearised at chain_equilibrium's posture with the self-motion left out (chain_margins.hpp).
 TuneResult tune(const Scenario& scenario, const TuneOptions& options);
 
 /// tune.json: the scenario, the loop, the bounds, the gains and γ before and after, the evaluations;
@@ -88,8 +94,9 @@ TuneResult tune(const Scenario& scenario, const TuneOptions& options);
 /// when it was cut.
 nlohmann::ordered_json tune_json(const Scenario& scenario, const TuneOptions& options, const TuneResult& result);
 
-/// tradeoff.csv: K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier; delay_margin is
-/// empty where the margin has no value (unstable at zero latency, or stable up to max_latency).
+/// tradeoff.csv: K_xi1,K_xi2,K_p1,K_p2,K_Fc1,K_Fc2,gamma,rho,delay_margin,frontier (on n joints
+/// K_xi1..K_xin, K_p1..K_pn); delay_margin is empty where the margin has no value (unstable at zero
+/// latency, or stable up to max_latency).
 std::string tradeoff_csv(const TuneResult& result);
 
 }  // namespace visforce

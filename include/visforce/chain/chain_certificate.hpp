@@ -62,10 +62,26 @@ ConfigurationCounts visit_configurations(const PlanarChain& arm, const std::vect
   return c;
 }
 
+/// The arm's terms of the certificate (J_y, J_tool, M at q̇ = 0) at each used configuration: they do
+/// not depend on the gains, so scans of one set at many gains (`tune`) compute them once.
+struct ChainConfigurationTerms {
+  ConfigurationCounts counts;
+  std::vector<Eigen::VectorXd> q;  ///< the used configurations, in the given order
+  std::vector<TaskJacobian> J_y, J_tool;
+  std::vector<Eigen::MatrixXd> M;
+};
+
+/// visit_configurations's used configurations and their terms.
+ChainConfigurationTerms chain_configuration_terms(const PlanarChain& arm, const std::vector<Eigen::VectorXd>& configurations,
+                                                  double min_det);
+
 /// Scans `configurations` with the chain's J_y, J_tool and M; `gamma`: where P's smallest eigenvalue
 /// is reported (none: not reported).
 ChainScan scan_chain_configurations(const ChainDissipationModel& m, const PlanarChain& arm,
                                     const std::vector<Eigen::VectorXd>& configurations, double min_det,
+                                    std::optional<double> gamma);
+/// The same scan over terms computed once.
+ChainScan scan_chain_configurations(const ChainDissipationModel& m, const ChainConfigurationTerms& terms,
                                     std::optional<double> gamma);
 
 /// `count` configurations drawn uniformly from the box [lower, upper] by a std::mt19937_64 seeded with

@@ -3,6 +3,7 @@
 // output weights of a Scenario, with a URDF arm in place of its closed-form TwoLinkArm.
 #include <optional>
 
+#include "visforce/chain/chain_dissipation.hpp"
 #include "visforce/chain/chain_loop.hpp"
 #include "visforce/chain/chain_simulation.hpp"
 #include "visforce/chain/planar_chain.hpp"
@@ -18,6 +19,8 @@ ChainClosedLoop make_chain_loop(const Scenario& scenario, const PlanarChain& arm
                                 std::optional<TargetVelocity> target_velocity = std::nullopt);
 /// The loop of a scenario whose arm is a URDF arm (arm.urdf), loaded from it.
 ChainClosedLoop make_chain_loop(const Scenario& scenario, std::optional<TargetVelocity> target_velocity = std::nullopt);
+/// The dissipation inequality's gains, weights and camera of a scenario whose arm is arm.urdf, for `loop`.
+ChainDissipationModel chain_dissipation_model(const Scenario& scenario, TargetVelocity loop);
 /// Its initial state, (q(0), q̇(0)) of the scenario.
 ChainState chain_initial_state(const Scenario& scenario, const ChainClosedLoop& loop);
 /// The scenario moved to its equilibrium at q(0), as at_equilibrium does for the two-link arm: q̇(0) =
