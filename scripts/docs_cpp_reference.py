@@ -13,7 +13,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 # The layers in the order they depend on each other (docs/architecture.md).
-LAYERS = ["core", "robot", "sim", "chain", "analysis", "io", "mujoco", "vision", "run", "sweep", "report"]
+LAYERS = ["core", "robot", "sim", "chain", "spatial", "analysis", "io", "mujoco", "vision", "run", "sweep", "report"]
 MEMBER_DIRECTIVES = {"function": "doxygenfunction", "enum": "doxygenenum", "typedef": "doxygentypedef",
                      "variable": "doxygenvariable", "define": "doxygendefine"}
 

@@ -1,5 +1,5 @@
 # The library, one target per layer, in the order they depend on each other (docs/architecture.md).
-# robot (and chain, on it), mujoco and vision are optional (VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION;
+# robot (and chain and spatial, on it), mujoco and vision are optional (VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION;
 # docs/building.md).
 add_subdirectory(core)
 if(VISFORCE_WITH_URDF)
@@ -8,6 +8,7 @@ endif()
 add_subdirectory(sim)
 if(VISFORCE_WITH_URDF)
   add_subdirectory(chain)
+  add_subdirectory(spatial)
 endif()
 add_subdirectory(analysis)
 add_subdirectory(io)

@@ -21,6 +21,7 @@ set(VISFORCE_TESTS
   chain/test_chain_two_channel
   chain/test_chain_sampled_controller
   chain/test_chain_sampled_simulation
+  spatial/test_wall_task
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation
@@ -128,7 +129,7 @@ endif()
 # The optional layers' own tests only with the layers (docs/building.md); the tests of the other
 # layers that run the MuJoCo plant or the rendered camera skip those runs by visforce/config.hpp.
 if(NOT VISFORCE_WITH_URDF)
-  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^robot/|^chain/|^mujoco/test_panda_model$|^mujoco/test_robot_against_mujoco$|^mujoco/test_urdf_plant$")
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^robot/|^chain/|^spatial/|^mujoco/test_panda_model$|^mujoco/test_robot_against_mujoco$|^mujoco/test_urdf_plant$")
 endif()
 if(NOT VISFORCE_WITH_MUJOCO)
   list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^mujoco/")

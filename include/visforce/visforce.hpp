@@ -54,6 +54,11 @@
 #include "visforce/chain/chain_certify.hpp"     // certify_chain(): visforce certify on a URDF arm
 #endif
 
+// spatial: the three-dimensional visual force task (docs/three-d.md); with VISFORCE_WITH_URDF.
+#if VISFORCE_HAS_URDF
+#include "visforce/spatial/wall_task.hpp"  // WallTask: s ∈ R⁶, the virtual image, e_R, J_y (6 × n)
+#endif
+
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
 #include "visforce/analysis/progress.hpp"     // WorkProgress: the long analyses' callback
 #include "visforce/analysis/dissipation.hpp"  // dissipation inequality (28)-(32)

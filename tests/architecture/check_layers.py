@@ -22,6 +22,7 @@ DEPS = {
     "robot": ["core"],
     "sim": ["core"],
     "chain": ["core", "robot", "sim"],
+    "spatial": ["core", "robot"],
     "analysis": ["core", "sim", "robot", "chain"],
     "io": ["core", "sim", "robot", "chain"],
     "mujoco": ["core", "sim", "io", "robot", "chain"],
@@ -45,7 +46,7 @@ UMBRELLA_PATH = "include/" + UMBRELLA_HEADER
 # The optional layers (CMake's VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION): outside
 # its own layer, a header of one is included only under `#if VISFORCE_HAS_<...>`, so that a build
 # without it compiles. vision, built only with mujoco (a configure error otherwise), includes mujoco freely.
-OPTIONAL_LAYERS = {"robot": "VISFORCE_HAS_URDF", "chain": "VISFORCE_HAS_URDF", "mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION"}
+OPTIONAL_LAYERS = {"robot": "VISFORCE_HAS_URDF", "chain": "VISFORCE_HAS_URDF", "spatial": "VISFORCE_HAS_URDF", "mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION"}
 CONDITIONAL_RE = re.compile(r"^\s*#\s*(if|ifdef|ifndef|elif|else|endif)\b\s*(.*?)\s*$")
 
 SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in"}

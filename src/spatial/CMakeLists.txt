@@ -1,0 +1,5 @@
+# The three-dimensional visual force task on a serial arm from URDF: the wall, the virtual image, the
+# orientation error and the task Jacobian (docs/three-d.md).
+visforce_layer(spatial
+  SOURCES wall_task.cpp
+  PUBLIC visforce::robot)
