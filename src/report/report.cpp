@@ -36,11 +36,8 @@ std::vector<RunData> load_runs(const std::filesystem::path& dir) {
   std::vector<RunData> runs;
   for (const auto& d : dirs) {
     runs.push_back(load_run(d));
-    // The report's tables are the two-link summary's (min_abs_det_J, the paper's claims).
-    if (runs.back().urdf_arm) {
-      throw std::invalid_argument(d.string() + ": a run of a URDF arm: visforce report takes the two-link arm's "
-                                  "runs only, not yet a URDF arm's (visforce plot draws it; docs/planar-chain.md)");
-    }
+    // A URDF arm's tables are per joint: what they read is checked before anything is written.
+    check_urdf_summary(runs.back());
   }
   if (runs.empty()) throw std::invalid_argument(dir.string() + ": no run folder (with summary.json) in it");
   return runs;
@@ -52,12 +49,15 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
   Sources src;
   std::vector<Block> doc;
 
-  // The report is about its runs: the title names their scenarios, the paper's labels only its own.
+  // The report is about its runs: the title names their scenarios, the paper's labels only its own
+  // (on the two-link arm: a URDF arm's run is none of the paper's experiments).
   std::vector<std::string> scenario_names, paper_names;
+  const auto add = [](std::vector<std::string>& names, const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  };
   for (const RunData& r : runs) {
-    if (std::find(scenario_names.begin(), scenario_names.end(), r.scenario) != scenario_names.end()) continue;
-    scenario_names.push_back(r.scenario);
-    if (paper_scenario(r.scenario)) paper_names.push_back(r.scenario);
+    add(scenario_names, r.scenario);
+    if (paper_run(r)) add(paper_names, r.scenario);
   }
   const bool any_paper = !paper_names.empty();
   std::string title = "visforce report: ";

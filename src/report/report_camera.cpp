@@ -27,6 +27,7 @@ std::vector<RunData> sampled_runs(const std::filesystem::path& dir) {
   std::vector<RunData> runs;
   for (const auto& d : folders_with(dir / kSampledFolder, "summary.json")) {
     RunData r = load_run(d);
+    check_urdf_summary(r);
     if (r.plant == RunPlant::analytic && r.resolved().contains("sensing")) runs.push_back(std::move(r));
   }
   return runs;
@@ -139,7 +140,7 @@ void sampled_table(const std::string& sc, const std::vector<RunData>& runs, cons
   std::sort(cameras.begin(), cameras.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
-  add_heading(doc, 3, "`" + sc + "`");
+  add_heading(doc, 3, "`" + sc + "`" + (first->urdf_arm ? " on " + arm_text(*first) : std::string()));
   add_paragraph(doc, "Controller at " + format_short(first->resolved().at("sensing").value("control_rate", 0.0), 4) +
                          " Hz. The sampled runs are in `" + std::string(kSampledFolder) +
                          "/`, the continuous ones beside them.");

@@ -45,9 +45,19 @@ class Sources {
   /// order: the operands of + are not evaluated in a fixed order).
   template <class Doc>
   std::string pair(const Doc& doc, const std::string& file, const std::string& pointer, int digits) {
-    const std::string a = number(doc, file, pointer + "/0", digits);
-    const std::string b = number(doc, file, pointer + "/1", digits);
-    return "(" + a + ", " + b + ")";
+    return list(doc, file, pointer, 2, digits);
+  }
+  /// "(a, b, ...)" of the first `count` numbers of the list `doc`[`pointer`] (a URDF arm's per joint),
+  /// each recorded in order.
+  template <class Doc>
+  std::string list(const Doc& doc, const std::string& file, const std::string& pointer, std::size_t count,
+                   int digits) {
+    std::string out = "(";
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i) out += ", ";
+      out += number(doc, file, pointer + "/" + std::to_string(i), digits);
+    }
+    return out + ")";
   }
   /// Entries recorded from now on are marked with `section` (e.g. "verdicts": numbers outside the
   /// tables); "" for the tables'.
@@ -76,6 +86,25 @@ std::string slurp(const std::filesystem::path& path);
 /// Whether a scenario is one of the paper's (paper_stability, paper_l2_gain_a, paper_l2_gain_b; their
 /// variants keep the name): only these get the paper's labels (Fig. 4, Gain A, ...).
 bool paper_scenario(const std::string& name);
+
+/// Whether a run is one of the paper's experiments: a paper scenario on the closed-form two-link arm
+/// (a URDF arm's run is not, whatever its scenario's name).
+bool paper_run(const RunData& run);
+
+/// The arm of a run, as the report describes it: "the two-link arm", or "the URDF arm `FILE`, N
+/// joints" (FILE the name of summary.json's arm.urdf; check_urdf_summary has read it).
+std::string arm_text(const RunData& run);
+/// The same for a table, N recorded through `src` from `file` (summary.json's arm.dof).
+std::string arm_text(const RunData& run, const std::string& file, Sources& src);
+
+/// The number of joints of a URDF arm's run (summary.json arm.dof; check_urdf_summary has read it).
+std::size_t joint_count(const RunData& run);
+
+/// A URDF arm's summary.json has what the report reads of it: arm.urdf a file name, arm.dof an
+/// integer ≥ 2, final.q and final.xi lists of arm.dof numbers, final.s a list of 2. Throws
+/// std::invalid_argument naming the file, the key, its value and the rule; does nothing for the
+/// two-link arm's run.
+void check_urdf_summary(const RunData& run);
 
 /// The loop a run closed, for a table: "continuous", or "sampled: controller N Hz, camera N Hz,
 /// latency L ms", with ", target estimated" for the observer's loop; numbers through `src`.

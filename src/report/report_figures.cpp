@@ -2,9 +2,11 @@
 // names the runs it draws (the paper's wording when they are all the paper's).
 #include <algorithm>
 #include <set>
+#include <utility>
 
 #include "report/plot_detail.hpp"
 #include "report/report_doc.hpp"
+#include "visforce/report/report.hpp"
 
 namespace visforce::report_detail {
 namespace {
@@ -12,14 +14,15 @@ namespace {
 /// A figure the report shows when DIR has it: FILE.png (arm.gif for the animation), with FILE.svg.
 struct Figure {
   const char* file;
-  const char* paper_caption;  ///< when every run it draws is one of the paper's
+  const char* paper_caption;  ///< when every run it draws is one of the paper's (none: the other)
   const char* caption;        ///< otherwise; {runs} stands for the scenarios it draws
+  bool per_joint = false;     ///< a panel per joint (as many as the arm with the most joints has)
 };
 
 const Figure kFigures[] = {
     {"fig4_xi", "Fig. 4 of the paper: ξ(t) = q̇ − u_d (20) for paper_stability. ξ(0) is not 0 (loose end 3): "
                 "u_d = K_p J_pᵀ K_Fc s (26) is large while s(0) ≠ 0.",
-     "ξ(t) = q̇ − u_d (20) for {runs}."},
+     "ξ(t) = q̇ − u_d (20) for {runs}.", true},
     {"fig5_s", "Fig. 5 of the paper: the visual force error s = (F_ex, c_ey) (13)–(14) for paper_stability, "
                "which converges to 0 (Theorem 1).",
      "The visual force error s = (F_ex, c_ey) (13)–(14) for {runs}; Theorem 1 says it converges to 0."},
@@ -36,7 +39,7 @@ const Figure kFigures[] = {
      "summary.json has the one integrated with the state), and V(t)."},
     {"torques", "The joint torques τ(t) of (19) for paper_stability: the paper's stability gains command a large "
                 "transient (loose end 10).",
-     "The joint torques τ(t) of (19) for {runs}."},
+     "The joint torques τ(t) of (19) for {runs}.", true},
     {"image_plane", "The target's path in the virtual image plane c = R(θ) f (7); the image border is drawn when the "
                     "scenario sets camera.image_size.",
      "The target's path in the virtual image plane c = R(θ) f (7) for {runs}; the image border is drawn when the "
@@ -57,15 +60,19 @@ const Figure kFigures[] = {
      "px image when the scenario sets none) and the target, over {runs}."},
 };
 
-/// The scenarios a figure draws, in the order of `runs`: those whose folder names one of its data
-/// files (gnuplot/NAME__<folder>.dat or NAME__<folder>__*.dat), else those its script names.
-std::vector<std::string> figure_scenarios(const std::filesystem::path& dir, const std::string& name,
-                                          const std::vector<const RunData*>& runs) {
+/// The observer's estimate, when the report has no section "Estimating the target" to show it in.
+const Figure kObserverFigure = {
+    "observer", nullptr,
+    "The estimate against the truth for {runs}: ṗ̂_wo,y against the target's ẏ_wo, and the position error of the "
+    "estimate predicted to each sample (log scale)."};
+
+/// The runs a figure draws, in the order of `runs`: those whose folder names one of its data files
+/// (gnuplot/NAME__<folder>.dat or NAME__<folder>__*.dat), else those its script names.
+std::vector<const RunData*> figure_runs(const std::filesystem::path& dir, const std::string& name,
+                                        const std::vector<const RunData*>& runs) {
   const std::filesystem::path gp = dir / "gnuplot";
-  std::vector<std::string> found;
-  auto add = [&](const std::string& scenario) {
-    if (std::find(found.begin(), found.end(), scenario) == found.end()) found.push_back(scenario);
-  };
+  std::vector<const RunData*> found;
+  auto add = [&](const RunData* r) { found.push_back(r); };
   std::set<std::string> data;
   if (std::filesystem::is_directory(gp)) {
     for (const auto& e : std::filesystem::directory_iterator(gp)) data.insert(e.path().filename().string());
@@ -73,7 +80,7 @@ std::vector<std::string> figure_scenarios(const std::filesystem::path& dir, cons
   for (const RunData* r : runs) {
     const std::string stem = name + "__" + plot_detail::safe_file_name(r->folder);
     const auto next = data.lower_bound(stem + "__");
-    if (data.count(stem + ".dat") || (next != data.end() && next->rfind(stem + "__", 0) == 0)) add(r->scenario);
+    if (data.count(stem + ".dat") || (next != data.end() && next->rfind(stem + "__", 0) == 0)) add(r);
   }
   if (!found.empty()) return found;
   const std::string script = slurp(gp / (name + ".gp"));
@@ -82,19 +89,47 @@ std::vector<std::string> figure_scenarios(const std::filesystem::path& dir, cons
     std::string escaped;
     for (const char ch : r->folder) escaped += ch == '_' ? std::string("\\\\_") : std::string(1, ch);
     if (script.find("\"" + escaped + "\"") != std::string::npos || script.find("\"" + escaped + ":") != std::string::npos) {
-      add(r->scenario);
+      add(r);
     }
   }
   return found;
 }
 
-/// The caption of `f` for the `scenarios` it draws.
-std::string caption_of(const Figure& f, const std::vector<std::string>& scenarios) {
-  const bool paper = !scenarios.empty() && std::all_of(scenarios.begin(), scenarios.end(), paper_scenario);
-  if (paper) return f.paper_caption;
+/// The caption of `f` for the `runs` it draws; a URDF arm's are named with their arm.
+std::string caption_of(const Figure& f, const std::vector<const RunData*>& runs) {
+  const bool paper = !runs.empty() && std::all_of(runs.begin(), runs.end(), [](const RunData* r) { return paper_run(*r); });
+  if (paper && f.paper_caption) return f.paper_caption;
+  std::vector<std::string> scenarios;
+  // Each URDF arm with the scenarios drawn on it, in the order of the runs.
+  std::vector<std::pair<std::string, std::vector<std::string>>> arms;
+  const auto add = [](std::vector<std::string>& names, const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  };
+  for (const RunData* r : runs) {
+    add(scenarios, r->scenario);
+    if (!r->urdf_arm) continue;
+    const std::string arm = arm_text(*r);
+    auto it = std::find_if(arms.begin(), arms.end(), [&](const auto& a) { return a.first == arm; });
+    if (it == arms.end()) it = arms.insert(arms.end(), {arm, {}});
+    add(it->second, r->scenario);
+  }
   std::string c = f.caption;
   const auto at = c.find("{runs}");
-  return c.replace(at, 6, names_text(scenarios));
+  c.replace(at, 6, names_text(scenarios));
+  const char* panels = f.per_joint ? ", a panel per joint (as many as the arm with the most joints has)." : ".";
+  for (const auto& [arm, names] : arms) {
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string.
+    if (arms.size() == 1 && names.size() == scenarios.size()) {
+      c += " On ";
+    } else {
+      c += " ";
+      c += names_text(names);
+      c += names.size() > 1 ? " run on " : " runs on ";
+    }
+    c += arm;
+    c += panels;
+  }
+  return c;
 }
 
 }  // namespace
@@ -105,12 +140,26 @@ void figures_section(const std::filesystem::path& dir, const std::vector<RunData
   std::vector<const RunData*> drawn;
   for (const RunData& r : runs) drawn.push_back(&r);
   for (const RunData& r : sampled) drawn.push_back(&r);
-  for (const Figure& f : kFigures) {
+  auto show = [&](const Figure& f) {
     const std::string file = f.file;
     const std::string image = file == "arm" ? "arm.gif" : file + ".png";
-    if (!std::filesystem::exists(dir / image)) continue;
+    if (!std::filesystem::exists(dir / image)) return;
     const std::string svg = std::filesystem::exists(dir / (file + ".svg")) ? file + ".svg" : "";
-    doc.push_back({Block::figure, 0, caption_of(f, figure_scenarios(dir, file, drawn)), {}, image, svg});
+    doc.push_back({Block::figure, 0, caption_of(f, figure_runs(dir, file, drawn)), {}, image, svg});
+  };
+  for (const Figure& f : kFigures) show(f);
+  // `visforce plot` draws the observer's figure for any run of the estimated loop; the section
+  // "Estimating the target" shows it with DIR/observer/'s runs, and this one without them.
+  if (folders_with(dir / kObserverFolder, "summary.json").empty()) show(kObserverFigure);
+  // certify writes gamma_map_<loop>.csv for the two-link arm's (q1, q2) grid only.
+  const bool urdf_certified = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
+    return r.urdf_arm && r.certificate && !r.gamma_map("known") && !r.gamma_map("unknown");
+  });
+  if (urdf_certified) {
+    add_paragraph(doc, "No map of γ_min(q) is drawn for a URDF arm: its certified region is a seeded sample of an "
+                       "n-dimensional box (`certificate.json` region), not a grid over (q1, q2), and `visforce "
+                       "certify` writes no gamma_map_<loop>.csv for it; the table above gives its γ over the run and "
+                       "over the sample.");
   }
 }
 

@@ -71,7 +71,7 @@ void parameters_section(const std::vector<RunData>& runs, bool any_paper, std::v
     const auto& resolved = summary.at("resolved_scenario");
     const bool l2 = resolved.contains("analysis") && resolved["analysis"].contains("gamma");
     parameter_rows(summary, r.folder + "/summary.json", resolved, "", "/resolved_scenario", l2,
-                   paper_scenario(r.scenario), src, rows);
+                   paper_run(r), src, rows);
     add_table(doc, std::move(rows));
   }
 }

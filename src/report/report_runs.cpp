@@ -1,4 +1,7 @@
 // The report's section "The runs": what the report is about, and a row per run folder of DIR.
+#include <algorithm>
+#include <utility>
+
 #include "report/report_doc.hpp"
 #include "visforce/version.hpp"
 
@@ -7,9 +10,32 @@ namespace visforce::report_detail {
 void runs_section(const std::vector<RunData>& runs, const std::vector<std::string>& paper_names,
                   std::vector<Block>& doc, Sources& src) {
   add_heading(doc, 2, "The runs");
-  std::string intro =
-      "Passivity-based visual force feedback control of a two-link planar arm with an eye-in-hand camera pushing on "
-      "a compliant wall. Every number below is read from the `summary.json` and `certificate.json` files in this "
+  // The arms, each with the scenarios run on it, in the order of the runs.
+  std::vector<std::pair<std::string, std::vector<std::string>>> arms;
+  bool urdf = false;
+  for (const RunData& r : runs) {
+    urdf = urdf || r.urdf_arm;
+    const std::string arm = arm_text(r);
+    auto it = std::find_if(arms.begin(), arms.end(), [&](const auto& a) { return a.first == arm; });
+    if (it == arms.end()) it = arms.insert(arms.end(), {arm, {}});
+    if (std::find(it->second.begin(), it->second.end(), r.scenario) == it->second.end()) it->second.push_back(r.scenario);
+  }
+  std::string intro = "Passivity-based visual force feedback control of a two-link planar arm";
+  if (urdf) {
+    // A URDF arm: the paper's loop with its task Jacobian J_y in place of J_p (docs/planar-chain.md).
+    intro = "Passivity-based visual force feedback control of a planar arm (docs/planar-chain.md: a URDF arm's loop "
+            "is the paper's with the task Jacobian J_y in place of J_p)";
+  }
+  intro += " with an eye-in-hand camera pushing on a compliant wall";
+  if (urdf) {
+    intro += ": ";
+    for (std::size_t i = 0; i < arms.size(); ++i) {
+      if (i) intro += i + 1 == arms.size() ? " and " : ", ";
+      intro += arms[i].first + " (" + names_text(arms[i].second) + ")";
+    }
+  }
+  intro +=
+      ". Every number below is read from the `summary.json` and `certificate.json` files in this "
       "folder (`report_data/report_sources.json` lists where each one comes from); the figures are drawn by "
       "`visforce plot` from the same files, and each one's gnuplot script and data are in `gnuplot/`.";
   if (!paper_names.empty()) {
@@ -22,7 +48,11 @@ void runs_section(const std::vector<RunData>& runs, const std::vector<std::strin
   add_paragraph(doc, std::move(intro));
   std::vector<std::vector<std::string>> rows = {
       {"run folder", "scenario", "plant", "loop", "target velocity", "visforce version", "status"}};
+  // The arm's column only where a URDF arm's run makes it tell runs apart.
+  if (urdf) rows[0].insert(rows[0].begin() + 2, "arm");
   for (const RunData& r : runs) {
+    // In the row's order: the arm's number of joints before the loop's rates.
+    const std::string arm = urdf ? arm_text(r, r.folder + "/summary.json", src) : "";
     const std::string loop = loop_text(r, r.folder + "/summary.json", src);
     // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "`" + std::string.
     std::string version = "`";
@@ -30,6 +60,7 @@ void runs_section(const std::vector<RunData>& runs, const std::vector<std::strin
     version += "`";
     rows.push_back({"`" + r.folder + "`", "`" + r.scenario + "`", r.plant_name(), loop, r.target_velocity, version,
                     r.summary.value("status", "?")});
+    if (urdf) rows.back().insert(rows.back().begin() + 2, arm);
   }
   add_table(doc, std::move(rows));
 }

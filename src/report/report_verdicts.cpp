@@ -132,12 +132,15 @@ void verdicts_section(const std::filesystem::path& dir, const std::vector<RunDat
   }
   lines.pop_back();
   doc.push_back({Block::list, 0, lines, {}, "", ""});
-  doc.push_back({Block::paragraph, 0,
-                 "Each line compares two numbers of the files named (docs/report.md says how). Lemma 1 and Theorem 1 "
-                 "are checked on the continuous runs of the analytic model without disturbance, Theorem 2 on "
-                 "`visforce certify`'s runs, the sampled loop's stability and delay margin on `visforce margins`' "
-                 "folders.",
-                 {}, "", ""});
+  std::string closing =
+      "Each line compares two numbers of the files named (docs/report.md says how). Lemma 1 and Theorem 1 are checked "
+      "on the continuous runs of the analytic model without disturbance, Theorem 2 on `visforce certify`'s runs, the "
+      "sampled loop's stability and delay margin on `visforce margins`' folders.";
+  if (std::any_of(runs.begin(), runs.end(), [](const RunData& r) { return r.urdf_arm; })) {
+    closing += " On a URDF arm the claims are the same with the task Jacobian J_y in place of J_p "
+               "(docs/planar-chain.md), and its analytic model is the arm's rigid-body model.";
+  }
+  doc.push_back({Block::paragraph, 0, closing, {}, "", ""});
 }
 
 }  // namespace visforce::report_detail
