@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -191,9 +192,43 @@ TEST_F(CliUrdfArm, MarginsLeaveOutTheSelfMotion) {
 TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
   const std::string three = scenario_path("three_link_planar");
   ASSERT_EQ(run({"run", three, "--out", "runs/three", "--set", "simulation.duration=0.1"}).status, 0);
+  // report takes a URDF arm's run: its table holds the final q of each of the three joints, each
+  // printed as the report prints a joint angle (printf %.4g) of summary.json's value.
+  const CliResult report = run({"report", "runs"});
+  ASSERT_EQ(report.status, 0) << report.err;
+  const std::string md = read_text(work() / "runs" / "report.md");
+  const Json q = Json::parse(read_text(work() / "runs" / "three" / "summary.json"))["final"]["q"];
+  ASSERT_EQ(q.size(), 3u);
+  std::string cell = "(";
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", q[i].get<double>());
+    cell += (i ? ", " : "") + std::string(buf);
+  }
+  cell += ")";
+  EXPECT_NE(md.find("| final q [rad], one per joint | `three` | — | " + cell + " | `summary.json` final.q |"),
+            std::string::npos)
+      << cell << "\n" << md;
+  EXPECT_NE(md.find("| `three` | `three_link_planar` | the URDF arm `three_link_planar.urdf`, 3 joints |"),
+            std::string::npos);
+}
+
+// A URDF arm's summary.json without a value per joint is bad input for report: exit 2 naming the
+// file, the key, its value and the rule, and no report written.
+TEST_F(CliUrdfArm, ReportRefusesAUrdfSummaryWithoutEachJoint) {
+  ASSERT_EQ(run({"run", scenario_path("three_link_planar"), "--out", "runs/three", "--set", "simulation.duration=0.1"})
+                .status,
+            0);
+  const fs::path summary = work() / "runs" / "three" / "summary.json";
+  Json s = Json::parse(read_text(summary));
+  s["final"]["xi"] = {0.0, 0.0};
+  std::ofstream(summary) << s.dump();
   const CliResult report = run({"report", "runs"});
   EXPECT_EQ(report.status, 2);
-  EXPECT_NE(report.err.find("visforce report takes the two-link arm's runs only"), std::string::npos) << report.err;
+  EXPECT_NE(report.err.find("three/summary.json: final.xi is [0.0,0.0]: it must be a list of arm.dof = 3 numbers"),
+            std::string::npos)
+      << report.err;
+  EXPECT_FALSE(fs::exists(work() / "runs" / "report.md"));
 }
 
 TEST_F(CliUrdfArm, CertifyGatesOnTheKnownLoopsCertificate) {

@@ -4,11 +4,14 @@
 
 #include <cstdio>
 #include <regex>
+#include <set>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "reproduction_fixture.hpp"
 #include "text_files.hpp"
+#include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/run_data.hpp"
 #include "visforce/report/report.hpp"
@@ -40,14 +43,15 @@ std::vector<std::string> cells_of(const std::string& row) {
   return cells;
 }
 
-TEST(Report, EveryRecordedNumberEqualsItsSource) {
-  const auto& r = Reproduction::get();
-  const nlohmann::json sources = read_json(r.dir / "report_data" / "report_sources.json");
-  ASSERT_GT(sources.size(), 50u);
+/// Each number report_sources.json records in `dir` is printf(format) of the value at its file and
+/// pointer; there are more than `at_least` of them.
+void expect_every_recorded_number_equals_its_source(const std::filesystem::path& dir, std::size_t at_least) {
+  const nlohmann::json sources = read_json(dir / "report_data" / "report_sources.json");
+  ASSERT_GT(sources.size(), at_least);
   for (const auto& s : sources) {
     const std::string file = s.at("file");
     SCOPED_TRACE(file + " " + s.at("pointer").get<std::string>());
-    const nlohmann::json doc = read_json(r.dir / file);
+    const nlohmann::json doc = read_json(dir / file);
     const nlohmann::json::json_pointer p(s.at("pointer").get<std::string>());
     ASSERT_TRUE(doc.contains(p));
     char buf[64];
@@ -60,14 +64,15 @@ TEST(Report, EveryRecordedNumberEqualsItsSource) {
   }
 }
 
-TEST(Report, EveryNumberInItsTablesIsARecordedOne) {
-  const auto& r = Reproduction::get();
+/// Every number in the tables of `dir`/report.md is the next one report_sources.json records (outside
+/// the verdicts), in order, and every one recorded is in a table; more than `at_least` of them.
+void expect_every_table_number_recorded(const std::filesystem::path& dir, std::size_t at_least) {
   // The verdicts' numbers are outside the tables (tests/report/test_report_verdicts.cpp checks them).
   nlohmann::json sources = nlohmann::json::array();
-  for (const auto& s : read_json(r.dir / "report_data" / "report_sources.json")) {
+  for (const auto& s : read_json(dir / "report_data" / "report_sources.json")) {
     if (!s.contains("section")) sources.push_back(s);
   }
-  std::istringstream md(read_text(r.dir / "report.md"));
+  std::istringstream md(read_text(dir / "report.md"));
   // What the paper states, quoted as words: these are the paper's, not a file's.
   const std::vector<std::string> statements = {"s → 0", "ξ → 0", "0, eq. (25)"};
   std::size_t next = 0, table_numbers = 0;
@@ -90,7 +95,15 @@ TEST(Report, EveryNumberInItsTablesIsARecordedOne) {
     }
   }
   EXPECT_EQ(next, sources.size()) << "every recorded number appears in a table, in order";
-  EXPECT_GT(table_numbers, 50u);
+  EXPECT_GT(table_numbers, at_least);
+}
+
+TEST(Report, EveryRecordedNumberEqualsItsSource) {
+  expect_every_recorded_number_equals_its_source(Reproduction::get().dir, 50);
+}
+
+TEST(Report, EveryNumberInItsTablesIsARecordedOne) {
+  expect_every_table_number_recorded(Reproduction::get().dir, 50);
 }
 
 TEST(Report, NamesTheVersionOfEachRun) {
@@ -345,6 +358,225 @@ TEST(Report, RefusesASummaryOfAnotherShape) {
         << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "report.md"));
+}
+
+/// A report of URDF arms' runs beside a two-link one, made by the `visforce` binary once per test
+/// process: paper_stability (the two-link arm), three_link_planar, three_link_l2_gain with its
+/// certificate (a small sample, no worst-case search) and its estimated loop; every figure `plot`
+/// draws of them, then the report. Short runs: the report does not depend on the duration.
+struct UrdfReport {
+  std::filesystem::path dir;
+
+  static const UrdfReport& get() {
+    static const UrdfReport r = make();
+    // Removed when the test process ends (its tests share it).
+    static const struct Remove {
+      std::filesystem::path dir;
+      ~Remove() {
+        std::error_code ec;
+        std::filesystem::remove_all(dir, ec);
+      }
+    } remove{r.dir};
+    return r;
+  }
+
+ private:
+  static UrdfReport make() {
+    UrdfReport r;
+    r.dir = test::fresh_test_folder("visforce_report_urdf");
+    const std::string sc = std::string(VISFORCE_SOURCE_DIR) + "/scenarios/";
+    auto run = [&](const std::vector<std::string>& a) {
+      if (const int s = testing::cli(a, r.dir); s != 0) throw std::runtime_error("visforce exited with " + std::to_string(s));
+    };
+    run({"run", sc + "paper_stability.yaml", "--out", "paper_stability", "--set", "simulation.duration=0.5"});
+    run({"run", sc + "three_link_planar.yaml", "--out", "three_link_planar", "--set", "simulation.duration=0.5"});
+    run({"run", sc + "three_link_l2_gain.yaml", "--out", "three_link_l2_gain", "--set", "simulation.duration=1"});
+    run({"certify", sc + "three_link_l2_gain.yaml", "--out", "three_link_l2_gain", "--no-worst-case", "--set",
+         "simulation.duration=1", "--set", "analysis.region.samples=128"});
+    run({"run", sc + "three_link_l2_gain.yaml", "--out", "three_link_l2_gain_estimated", "--set",
+         "simulation.duration=1", "--set", "controller.target_velocity=estimated"});
+    run({"plot", "--out", ".", "paper_stability", "three_link_planar", "three_link_l2_gain",
+         "three_link_l2_gain_estimated"});
+    run({"report", "."});
+    return r;
+  }
+};
+
+/// The cells of the row of report.md that starts with `start` ("| quantity | `folder` |"); none when
+/// there is no such row.
+std::vector<std::string> row_starting(const std::string& md, const std::string& start) {
+  const auto at = md.find("\n" + start);
+  if (at == std::string::npos) return {};
+  return cells_of(md.substr(at + 1, md.find('\n', at + 1) - at - 1));
+}
+
+/// "(a, b, ...)" of the list `j` with printf(`format`) per number: the report's cell of a list.
+std::string list_text(const nlohmann::json& j, const char* format) {
+  std::string out = "(";
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, j[i].get<double>());
+    out += (i ? ", " : "") + std::string(buf);
+  }
+  return out + ")";
+}
+
+#define SKIP_WITHOUT_URDF() \
+  if (!VISFORCE_HAS_URDF) GTEST_SKIP() << "a URDF arm needs the robot layer (VISFORCE_WITH_URDF)"
+
+TEST(ReportUrdfArm, EveryNumberEqualsItsSourceAndIsInATable) {
+  SKIP_WITHOUT_URDF();
+  const auto& r = UrdfReport::get();
+  // Four runs' parameters alone hold well over 100 numbers.
+  expect_every_recorded_number_equals_its_source(r.dir, 100);
+  expect_every_table_number_recorded(r.dir, 100);
+}
+
+TEST(ReportUrdfArm, TablesHoldEachJointOfTheSummary) {
+  SKIP_WITHOUT_URDF();
+  const auto& r = UrdfReport::get();
+  const std::string md = read_text(r.dir / "report.md");
+  // The paper's table for its scenario on the two-link arm, a table of their own for the URDF arm's.
+  EXPECT_NE(md.find("\n## The paper states, visforce measures\n"), std::string::npos);
+  const auto urdf_table = md.find("\n### Runs on a URDF arm: the theorems state, the runs measure\n");
+  ASSERT_NE(urdf_table, std::string::npos) << md;
+  EXPECT_NE(md.find("The runs on the URDF arm `three_link_planar.urdf`, 3 joints are held against the theorems"),
+            std::string::npos);
+  for (const char* folder : {"three_link_planar", "three_link_l2_gain", "three_link_l2_gain_estimated"}) {
+    SCOPED_TRACE(folder);
+    const nlohmann::json s = read_json(r.dir / folder / "summary.json");
+    ASSERT_EQ(s["final"]["q"].size(), 3u);
+    const std::string f = std::string(" | `") + folder + "` |";
+    // Columns: quantity, folder, stated, measured, from. q to 4 digits, ξ to 2 (the report's formats).
+    const auto q = row_starting(md, "| final q [rad], one per joint" + f);
+    ASSERT_EQ(q.size(), 5u);
+    EXPECT_EQ(q[3], " " + list_text(s["final"]["q"], "%.4g") + " ");
+    const auto xi = row_starting(md, "| final ξ [rad/s], one per joint" + f);
+    ASSERT_EQ(xi.size(), 5u);
+    EXPECT_EQ(xi[3], " " + list_text(s["final"]["xi"], "%.2g") + " ");
+    EXPECT_EQ(xi[2], " ξ → 0 ");
+    const auto m = row_starting(md, "| least manipulability √det(J_y J_yᵀ) along the run [m]" + f);
+    ASSERT_EQ(m.size(), 5u);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4g", s.at("min_manipulability").get<double>());
+    EXPECT_EQ(m[3], " " + std::string(buf) + " ");
+    EXPECT_GT(md.find("| final q [rad], one per joint" + f), urdf_table) << "in the URDF arm's table";
+    // The runs' table names the arm.
+    EXPECT_NE(md.find("| `" + std::string(folder) + "` | `" + s.at("scenario").get<std::string>() +
+                      "` | the URDF arm `three_link_planar.urdf`, 3 joints | analytic model |"),
+              std::string::npos);
+  }
+  // The two-link run keeps its pair of ξ and no per-joint rows.
+  const auto xi = row_starting(md, "| final ξ [rad/s] | `paper_stability` |");
+  ASSERT_EQ(xi.size(), 5u);
+  EXPECT_EQ(xi[3], " " + list_text(read_json(r.dir / "paper_stability" / "summary.json")["final"]["xi"], "%.2g") + " ");
+  EXPECT_EQ(md.find("| final q [rad], one per joint | `paper_stability` |"), std::string::npos);
+  EXPECT_NE(md.find("| `paper_stability` | `paper_stability` | the two-link arm |"), std::string::npos);
+  // The certificate's γ over the run and over the sample of the region, per loop.
+  const nlohmann::json c = read_json(r.dir / "three_link_l2_gain" / "certificate.json");
+  for (const char* loop : {"known", "unknown"}) {
+    const auto g = row_starting(md, std::string("| certified γ over the region's sample, loop ") + loop +
+                                        " | `three_link_l2_gain` |");
+    ASSERT_EQ(g.size(), 5u) << loop;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4g", c["loops"][loop].at("gamma_min_region").get<double>());
+    EXPECT_EQ(g[3], " " + std::string(buf) + " ") << loop;
+  }
+}
+
+TEST(ReportUrdfArm, EmbedsEveryFigurePlotDrewAndNamesTheArm) {
+  SKIP_WITHOUT_URDF();
+  const auto& r = UrdfReport::get();
+  const std::string md = read_text(r.dir / "report.md");
+  // Every picture `visforce plot` drew (its PNGs and the GIF) is in the report, and the report links
+  // nothing else.
+  std::set<std::string> drawn, shown;
+  for (const auto& e : std::filesystem::directory_iterator(r.dir)) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".png" || ext == ".gif") drawn.insert(e.path().filename().string());
+  }
+  static const std::regex image("!\\[[^\\]]*\\]\\(([^)]*)\\)");
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it) {
+    shown.insert((*it)[1].str());
+  }
+  EXPECT_EQ(shown, drawn);
+  // fig4..6, passivity, torques, image_plane, arm_strobe, arm.gif and the observer's (the estimated run).
+  EXPECT_EQ(drawn.size(), 9u);
+  EXPECT_TRUE(drawn.count("observer.png"));
+  // The per-joint figures say so, naming the arm; no caption is the paper's (not every run is).
+  EXPECT_NE(md.find("*ξ(t) = q̇ − u_d (20) for `paper_stability`, `three_link_l2_gain` and `three_link_planar`. "
+                    "`three_link_l2_gain` and `three_link_planar` run on the URDF arm `three_link_planar.urdf`, 3 "
+                    "joints, a panel per joint"),
+            std::string::npos);
+  for (const char* paper : {"Fig. 4 of the paper", "Fig. 5 of the paper", "Fig. 6 of the paper"}) {
+    EXPECT_EQ(md.find(paper), std::string::npos) << paper;
+  }
+  // certify writes no gamma map for a URDF arm: the report says why there is none.
+  EXPECT_NE(md.find("No map of γ_min(q) is drawn for a URDF arm"), std::string::npos);
+}
+
+TEST(ReportUrdfArm, APaperScenarioOnAUrdfArmIsNotThePapers) {
+  SKIP_WITHOUT_URDF();
+  // paper_stability's name, but the arm of models/two_link.urdf: not one of the paper's experiments.
+  const auto dir = test::fresh_test_folder("visforce_report_urdf_paper");
+  const std::string arm = std::string("arm={urdf: ") + VISFORCE_SOURCE_DIR +
+                          "/models/two_link.urdf, base: base_link, tip: link2, tool: tool, camera: camera_optical}";
+  ASSERT_EQ(testing::cli({"run", std::string(VISFORCE_SOURCE_DIR) + "/scenarios/paper_stability.yaml", "--out",
+                          "paper_stability", "--set", "simulation.duration=0.2", "--set", arm},
+                         dir),
+            0);
+  ASSERT_EQ(testing::cli({"plot", "--out", ".", "--figures", "xi", "paper_stability"}, dir), 0);
+  ReportOptions o;
+  o.dir = dir;
+  o.paper_notes = std::filesystem::path(VISFORCE_SOURCE_DIR) / "docs" / "paper-notes.md";
+  write_report(o);
+  const std::string md = read_text(dir / "report.md");
+  EXPECT_NE(md.find("\n## The theorems state, the runs measure\n"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Where the paper is loose"), std::string::npos);
+  EXPECT_EQ(md.find("Fig. 4 of the paper"), std::string::npos);
+  EXPECT_EQ(md.find("the paper's (Sec. IV)"), std::string::npos);
+  EXPECT_NE(md.find("the URDF arm `two_link.urdf`, 2 joints"), std::string::npos);
+  EXPECT_EQ(md.find("| the paper |"), std::string::npos) << "no parameter is the paper's";
+  std::filesystem::remove_all(dir);
+}
+
+// A URDF arm's summary.json without what the tables read of it is bad input naming the file, the key,
+// its value and the rule, and no report is written.
+TEST(ReportUrdfArm, RefusesASummaryWithoutEachJoint) {
+  const std::filesystem::path dir = test::fresh_test_folder("visforce_report_urdf_bad");
+  std::filesystem::create_directories(dir / "run");
+  const nlohmann::json good = {
+      {"scenario", "three"}, {"status", "ok"},
+      {"arm", {{"urdf", "/models/three_link_planar.urdf"}, {"dof", 3}}},
+      {"final", {{"q", {0.1, 0.2, 0.3}}, {"s", {0.0, 0.0}}, {"xi", {0.0, 0.0, 0.0}}}},
+      {"resolved_scenario", {{"arm", {{"urdf", "/models/three_link_planar.urdf"}}}, {"controller", nlohmann::json::object()}}}};
+  test::write_text(dir / "run" / "trajectory.csv", "t\n0\n");
+  const std::string file = (dir / "run" / "summary.json").string();
+  for (const auto& [pointer, value, message] : std::vector<std::tuple<std::string, nlohmann::json, std::string>>{
+           {"/final/q", {0.1, 0.2}, ": final.q is [0.1,0.2]: it must be a list of arm.dof = 3 numbers, one per joint"},
+           {"/final/xi", "0", ": final.xi is \"0\": it must be a list of arm.dof = 3 numbers, one per joint"},
+           {"/arm/dof", 1, ": arm.dof is 1: it must be the arm's number of joints, an integer of at least 2"},
+           {"/arm/dof", 2.5, ": arm.dof is 2.5: it must be the arm's number of joints, an integer of at least 2"},
+           {"/arm/urdf", 7, ": arm.urdf is 7: it must name the arm's URDF file"}}) {
+    SCOPED_TRACE(pointer + " = " + value.dump());
+    nlohmann::json s = good;
+    s[nlohmann::json::json_pointer(pointer)] = value;
+    test::write_text(dir / "run" / "summary.json", s.dump());
+    try {
+      write_report(ReportOptions{dir, {}, {}});
+      ADD_FAILURE() << "accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(file + message), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "report.md"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "report_data"));
+  }
+  // The same summary with each joint is a report.
+  test::write_text(dir / "run" / "summary.json", good.dump());
+  write_report(ReportOptions{dir, {}, {}});
+  EXPECT_NE(read_text(dir / "report.md").find("| final q [rad], one per joint | `run` | — | (0.1, 0.2, 0.3) |"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
