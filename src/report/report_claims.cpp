@@ -1,8 +1,6 @@
 // The report's section "The paper states, visforce measures" ("The theorems state, the runs measure"
 // for a user's scenario): per run, what the theory claims beside what summary.json and
 // certificate.json measure.
-#include <algorithm>
-
 #include "report/report_doc.hpp"
 
 namespace visforce::report_detail {
@@ -92,16 +90,13 @@ void claims_section(const std::vector<RunData>& runs, bool any_paper, std::vecto
   if (urdf.empty()) return;
   // The paper's experiments are on its two-link arm: a URDF arm's runs are held against the theorems
   // as docs/planar-chain.md carries them over, in a table of their own.
-  std::vector<std::string> arms;
-  for (const RunData* r : urdf) {
-    const std::string arm = arm_text(*r);
-    if (std::find(arms.begin(), arms.end(), arm) == arms.end()) arms.push_back(arm);
-  }
+  const auto arms = scenarios_by_arm(urdf, true);
   if (!two_link.empty()) add_heading(doc, 3, "Runs on a URDF arm: the theorems state, the runs measure");
   std::string intro = "The runs on ";
-  for (std::size_t i = 0; i < arms.size(); ++i) intro += (i ? (i + 1 == arms.size() ? " and " : ", ") : "") + arms[i];
+  for (std::size_t i = 0; i < arms.size(); ++i) intro += (i ? (i + 1 == arms.size() ? " and " : ", ") : "") + arms[i].first;
   intro += " are held against the theorems as docs/planar-chain.md carries them over, with the task Jacobian "
-           "J_y = [e_xᵀ J_tool; e_yᵀ J_cam] in place of J_p: Lemma 1 and Theorems 1 and 2 hold on any planar arm, but "
+           "J_y = [e_xᵀ J_tool; e_yᵀ J_cam] in place of J_p: Lemma 1 and Theorems 1 and 2 hold on any planar arm "
+           "(Theorem 1 where J_y has full row rank), but "
            "the paper's experiments are on its two-link arm, and none of these runs is one of them. q and ξ have one "
            "entry per joint, and the least manipulability √det(J_y J_yᵀ) takes the place of |det J_p|. With more "
            "joints than the task's two, the self-motion stops wherever the start sends it: the theorems state no "

@@ -97,6 +97,11 @@ std::string arm_text(const RunData& run);
 /// The same for a table, N recorded through `src` from `file` (summary.json's arm.dof).
 std::string arm_text(const RunData& run, const std::string& file, Sources& src);
 
+/// The arms of `runs` (arm_text), each with the scenarios run on it, in the order of the runs; only
+/// the URDF arms' with `urdf_only`.
+std::vector<std::pair<std::string, std::vector<std::string>>> scenarios_by_arm(const std::vector<const RunData*>& runs,
+                                                                               bool urdf_only);
+
 /// The number of joints of a URDF arm's run (summary.json arm.dof; check_urdf_summary has read it).
 std::size_t joint_count(const RunData& run);
 

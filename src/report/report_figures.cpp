@@ -2,7 +2,6 @@
 // names the runs it draws (the paper's wording when they are all the paper's).
 #include <algorithm>
 #include <set>
-#include <utility>
 
 #include "report/plot_detail.hpp"
 #include "report/report_doc.hpp"
@@ -100,23 +99,14 @@ std::string caption_of(const Figure& f, const std::vector<const RunData*>& runs)
   const bool paper = !runs.empty() && std::all_of(runs.begin(), runs.end(), [](const RunData* r) { return paper_run(*r); });
   if (paper && f.paper_caption) return f.paper_caption;
   std::vector<std::string> scenarios;
-  // Each URDF arm with the scenarios drawn on it, in the order of the runs.
-  std::vector<std::pair<std::string, std::vector<std::string>>> arms;
-  const auto add = [](std::vector<std::string>& names, const std::string& name) {
-    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-  };
   for (const RunData* r : runs) {
-    add(scenarios, r->scenario);
-    if (!r->urdf_arm) continue;
-    const std::string arm = arm_text(*r);
-    auto it = std::find_if(arms.begin(), arms.end(), [&](const auto& a) { return a.first == arm; });
-    if (it == arms.end()) it = arms.insert(arms.end(), {arm, {}});
-    add(it->second, r->scenario);
+    if (std::find(scenarios.begin(), scenarios.end(), r->scenario) == scenarios.end()) scenarios.push_back(r->scenario);
   }
   std::string c = f.caption;
   const auto at = c.find("{runs}");
   c.replace(at, 6, names_text(scenarios));
   const char* panels = f.per_joint ? ", a panel per joint (as many as the arm with the most joints has)." : ".";
+  const auto arms = scenarios_by_arm(runs, true);
   for (const auto& [arm, names] : arms) {
     // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on " " + std::string.
     if (arms.size() == 1 && names.size() == scenarios.size()) {

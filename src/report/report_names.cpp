@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/report_doc.hpp"
@@ -92,6 +93,19 @@ std::string arm_text(const RunData& r) {
 std::string arm_text(const RunData& r, const std::string& file, Sources& src) {
   if (!r.urdf_arm) return "the two-link arm";
   return "the URDF arm `" + urdf_file(r) + "`, " + src.number(r.summary, file, "/arm/dof", 6) + " joints";
+}
+
+std::vector<std::pair<std::string, std::vector<std::string>>> scenarios_by_arm(const std::vector<const RunData*>& runs,
+                                                                               bool urdf_only) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> arms;
+  for (const RunData* r : runs) {
+    if (urdf_only && !r->urdf_arm) continue;
+    const std::string arm = arm_text(*r);
+    auto it = std::find_if(arms.begin(), arms.end(), [&](const auto& a) { return a.first == arm; });
+    if (it == arms.end()) it = arms.insert(arms.end(), {arm, {}});
+    if (std::find(it->second.begin(), it->second.end(), r->scenario) == it->second.end()) it->second.push_back(r->scenario);
+  }
+  return arms;
 }
 
 std::string loop_text(const RunData& r, const std::string& file, Sources& src) {

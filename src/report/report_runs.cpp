@@ -1,6 +1,5 @@
 // The report's section "The runs": what the report is about, and a row per run folder of DIR.
 #include <algorithm>
-#include <utility>
 
 #include "report/report_doc.hpp"
 #include "visforce/version.hpp"
@@ -10,16 +9,10 @@ namespace visforce::report_detail {
 void runs_section(const std::vector<RunData>& runs, const std::vector<std::string>& paper_names,
                   std::vector<Block>& doc, Sources& src) {
   add_heading(doc, 2, "The runs");
-  // The arms, each with the scenarios run on it, in the order of the runs.
-  std::vector<std::pair<std::string, std::vector<std::string>>> arms;
-  bool urdf = false;
-  for (const RunData& r : runs) {
-    urdf = urdf || r.urdf_arm;
-    const std::string arm = arm_text(r);
-    auto it = std::find_if(arms.begin(), arms.end(), [&](const auto& a) { return a.first == arm; });
-    if (it == arms.end()) it = arms.insert(arms.end(), {arm, {}});
-    if (std::find(it->second.begin(), it->second.end(), r.scenario) == it->second.end()) it->second.push_back(r.scenario);
-  }
+  std::vector<const RunData*> all;
+  for (const RunData& r : runs) all.push_back(&r);
+  const bool urdf = std::any_of(runs.begin(), runs.end(), [](const RunData& r) { return r.urdf_arm; });
+  const auto arms = scenarios_by_arm(all, false);
   std::string intro = "Passivity-based visual force feedback control of a two-link planar arm";
   if (urdf) {
     // A URDF arm: the paper's loop with its task Jacobian J_y in place of J_p (docs/planar-chain.md).
