@@ -138,9 +138,14 @@ void figures_section(const std::filesystem::path& dir, const std::vector<RunData
     doc.push_back({Block::figure, 0, caption_of(f, figure_runs(dir, file, drawn)), {}, image, svg});
   };
   for (const Figure& f : kFigures) show(f);
-  // `visforce plot` draws the observer's figure for any run of the estimated loop; the section
-  // "Estimating the target" shows it with DIR/observer/'s runs, and this one without them.
-  if (folders_with(dir / kObserverFolder, "summary.json").empty()) show(kObserverFigure);
+  // `visforce plot` draws the observer's figure for a URDF arm's run of the estimated loop; the section
+  // "Estimating the target" shows it with DIR/observer/'s runs, and this one without them. (Only for
+  // a URDF arm's: a two-link report is as it was.)
+  const auto observed = figure_runs(dir, kObserverFigure.file, drawn);
+  if (folders_with(dir / kObserverFolder, "summary.json").empty() &&
+      std::any_of(observed.begin(), observed.end(), [](const RunData* r) { return r->urdf_arm; })) {
+    show(kObserverFigure);
+  }
   // certify writes gamma_map_<loop>.csv for the two-link arm's (q1, q2) grid only.
   const bool urdf_certified = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
     return r.urdf_arm && r.certificate && !r.gamma_map("known") && !r.gamma_map("unknown");
