@@ -46,16 +46,17 @@ void tune_section(const std::filesystem::path& dir, std::vector<Block>& doc, Sou
       const std::string after = src.number(t, f, "/after/" + key, digits, scale);
       rows.push_back({name, before, after, "before." + key + ", after." + key});
     };
-    {
-      const std::string before = src.pair(t, f, "/before/K_xi", 4);
-      const std::string after = src.pair(t, f, "/after/K_xi", 4);
-      rows.push_back({"K_ξ", before, after, "before.K_xi, after.K_xi"});
-    }
-    {
-      const std::string before = src.pair(t, f, "/before/K_p", 4);
-      const std::string after = src.pair(t, f, "/after/K_p", 4);
-      rows.push_back({"K_p", before, after, "before.K_p, after.K_p"});
-    }
+    // One entry per joint: two on the two-link arm, n in a URDF arm's tune.json (a list that is not
+    // one is refused by the entries' reading, naming them).
+    auto gains = [&](const std::string& name, const std::string& key) {
+      const auto where = Json::json_pointer("/before/" + key);
+      const std::size_t n = t.contains(where) && t.at(where).is_array() ? t.at(where).size() : 2;
+      const std::string before = src.list(t, f, "/before/" + key, n, 4);
+      const std::string after = src.list(t, f, "/after/" + key, n, 4);
+      rows.push_back({name, before, after, "before." + key + ", after." + key});
+    };
+    gains("K_ξ", "K_xi");
+    gains("K_p", "K_p");
     row("certified γ over the region (Theorem 2, the continuous loop)", "gamma_region", 4, 1);
     row("ρ at the scenario's rates and latency", "rho", 4, 1);
     row("camera delay margin [ms]", "camera_delay_margin", 4, 1000);

@@ -1,6 +1,6 @@
 // A URDF arm through the real binary (arm.urdf, docs/planar-chain.md): the shipped three-link
 // scenario runs with its files complete; the paper's scenario on models/two_link.urdf writes the
-// closed form's trajectory; what does not take a URDF arm yet says so with exit status 2.
+// closed form's trajectory; tune, certify, margins, plot and report take one.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -189,7 +189,7 @@ TEST_F(CliUrdfArm, MarginsLeaveOutTheSelfMotion) {
   EXPECT_FALSE(fs::exists(work() / "far"));
 }
 
-TEST_F(CliUrdfArm, WhatDoesNotTakeAUrdfArmYetSaysSo) {
+TEST_F(CliUrdfArm, ReportOfAThreeLinkRunHoldsEachJointsFinalQ) {
   const std::string three = scenario_path("three_link_planar");
   ASSERT_EQ(run({"run", three, "--out", "runs/three", "--set", "simulation.duration=0.1"}).status, 0);
   // report takes a URDF arm's run: its table holds the final q of each of the three joints, each
@@ -281,6 +281,18 @@ TEST_F(CliUrdfArm, TuneWritesEachJointsGainsAndTheTunedScenarioCertifies) {
   const Json cert = Json::parse(read_text(work() / "c" / "certificate.json"));
   EXPECT_EQ(cert["loops"]["unknown"]["gamma_min_region"].get<double>(), after);
   EXPECT_EQ(cert["region"].value("samples", 0), 256);
+  // With sensing, the report's section on tuning lists each joint's gains of tune.json.
+  ASSERT_EQ(run({"tune", l2, "--out", "R/tune/t3", "--set", "analysis.region.samples=64", "--set",
+                 "sensing.camera.rate=30", "--set", "sensing.camera.latency=0.033"})
+                .status,
+            0);
+  ASSERT_EQ(run({"run", l2, "--out", "R/three", "--set", "simulation.duration=0.1"}).status, 0);
+  ASSERT_EQ(run({"report", "R"}).status, 0);
+  const Json t3 = Json::parse(read_text(work() / "R" / "tune" / "t3" / "tune.json"));
+  ASSERT_EQ(t3["after"]["K_p"].size(), 3u);
+  const std::string md = read_text(work() / "R" / "report.md");
+  EXPECT_NE(md.find("| K_ξ | (5, 5, 5) |"), std::string::npos) << md.substr(0, 3000);
+  EXPECT_NE(md.find("| K_p | (80, 40, 20) |"), std::string::npos);
   // Bad input names the bound, its value and the rule; nothing is written.
   const CliResult bad = run({"tune", l2, "--out", "bad", "--bounds", "K_p=[0,1]"});
   EXPECT_EQ(bad.status, 2);
