@@ -22,6 +22,7 @@ set(VISFORCE_TESTS
   chain/test_chain_sampled_controller
   chain/test_chain_sampled_simulation
   spatial/test_wall_task
+  spatial/test_spatial_loop
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation

@@ -56,7 +56,9 @@
 
 // spatial: the three-dimensional visual force task (docs/three-d.md); with VISFORCE_WITH_URDF.
 #if VISFORCE_HAS_URDF
-#include "visforce/spatial/wall_task.hpp"  // WallTask: s ∈ R⁶, the virtual image, e_R, J_y (6 × n)
+#include "visforce/spatial/wall_task.hpp"           // WallTask: s ∈ R⁶, the virtual image, e_R, J_y (6 × n)
+#include "visforce/spatial/spatial_controller.hpp"  // SpatialController: the three-dimensional (19), (26)
+#include "visforce/spatial/spatial_loop.hpp"        // SpatialClosedLoop, simulate() of it
 #endif
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.

@@ -1,8 +1,8 @@
 #pragma once
 // The integration of a continuous loop over its segments, for any state type and system: Boost.Odeint's
 // controlled dopri5 with dense output, or fixed-step RK4, with the output grid's samples handed to a
-// recorder. The closed-form loop (sim/simulation.cpp) and the planar chain's (chain/chain_simulation.cpp)
-// share it.
+// recorder. The closed-form loop (sim/simulation.cpp), the planar chain's (chain/chain_simulation.cpp)
+// and the three-dimensional loop (spatial/spatial_loop.cpp) share it.
 //
 // A System is called as sys(x, dxdt, t). A Recorder has done(), next_time(), record(x) (false stops
 // the run) and fail(t, kind, detail); a Result has steps, final_state and final_time.
@@ -10,12 +10,14 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include <boost/numeric/odeint.hpp>
 
 #include "visforce/sim/events.hpp"
+#include "visforce/sim/monitor.hpp"
 #include "visforce/sim/simulation.hpp"
 
 namespace visforce::integrate {
@@ -114,6 +116,61 @@ void run_rk4(const System& system, State x, const SimulationOptions& o, const st
   }
   r.final_state = x;
   r.final_time = t;
+}
+
+// The Recorder of a run on the output grid t_k = k / output_rate: at each t_k it fills a sample
+// from the state (fill(t, x, sample)), stops the run when the state or the sample (finite(sample))
+// is not finite, lets the monitor watch it (watch(monitor, sample)) and keeps it in r.samples. Every
+// loop's simulate() uses it: the closed-form arm's, the planar chain's and the spatial loop's.
+template <class State, class Sample, class Result, class Fill, class Finite, class Watch>
+class GridRecorder {
+ public:
+  GridRecorder(const SimulationOptions& o, Result& r, AssumptionMonitor monitor, Fill fill, Finite finite, Watch watch)
+      : o_(o), r_(r), monitor_(std::move(monitor)), fill_(std::move(fill)), finite_(std::move(finite)),
+        watch_(std::move(watch)), n_(output_sample_count(o)) {
+    r_.samples.reserve(n_);
+  }
+
+  const State& last_recorded_state() const { return last_; }
+  bool done() const { return k_ >= n_; }
+  double next_time() const { return static_cast<double>(k_) / o_.output_rate; }
+
+  // Records the sample at next_time() from the state there; false when it is not finite.
+  bool record(const State& x) {
+    const double t = next_time();
+    if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+    Sample s;
+    fill_(t, x, s);
+    if (!finite_(s)) return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");
+    watch_(monitor_, s);
+    r_.samples.push_back(std::move(s));
+    last_ = x;
+    ++k_;
+    return true;
+  }
+
+  bool fail(double t, EventKind kind, std::string detail) {
+    monitor_.fail(t, kind, std::move(detail));
+    return false;
+  }
+
+ private:
+  const SimulationOptions& o_;
+  Result& r_;
+  AssumptionMonitor monitor_;
+  Fill fill_;
+  Finite finite_;
+  Watch watch_;
+  std::size_t n_;
+  std::size_t k_ = 0;
+  State last_{};
+};
+
+template <class State, class Sample, class Result, class Fill, class Finite, class Watch>
+GridRecorder<State, Sample, Result, Fill, Finite, Watch> grid_recorder(const SimulationOptions& o, Result& r,
+                                                                        AssumptionMonitor monitor, Fill fill,
+                                                                        Finite finite, Watch watch) {
+  return {o, r, std::move(monitor), std::move(fill), std::move(finite), std::move(watch)};
 }
 
 // A whole run from x0: records x0, integrates over the segments ending at `ends` with the options'

@@ -22,7 +22,7 @@ DEPS = {
     "robot": ["core"],
     "sim": ["core"],
     "chain": ["core", "robot", "sim"],
-    "spatial": ["core", "robot"],
+    "spatial": ["core", "robot", "sim"],
     "analysis": ["core", "sim", "robot", "chain"],
     "io": ["core", "sim", "robot", "chain"],
     "mujoco": ["core", "sim", "io", "robot", "chain"],
@@ -32,10 +32,10 @@ DEPS = {
     "report": ["core", "sim", "io", "robot"],
 }
 # Private headers another layer may include: the one number printer (any of core's), and the
-# integrators that the planar chain's simulation shares with sim's (a template on Boost.Odeint, kept
+# integrators that the planar chain's and the spatial loop's simulations share with sim's (a template on Boost.Odeint, kept
 # out of the public headers).
 SHARED_PRIVATE = {"core"}
-SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain",), "sim/integrate_held.hpp": ("chain",)}
+SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain", "spatial"), "sim/integrate_held.hpp": ("chain",)}
 # Public headers outside the layers: the generated version and configuration (no dependencies,
 # usable by all) and the umbrella (every layer, so for users of the library only).
 VERSION_HEADER = "visforce/version.hpp"

@@ -28,6 +28,12 @@ inline RobotModel three_link_urdf() {
                                 Eigen::Vector3d(0, -kGravity, 0)});
 }
 
+/// models/panda.urdf from its base to the flange, the probe's tip the tool; gravity along −Z_w.
+inline RobotModel panda_urdf() {
+  return RobotModel::from_urdf({model_path("panda.urdf"), "panda_link0", "panda_link8", "panda_tool", "panda_camera",
+                                Eigen::Vector3d(0, 0, -kGravity)});
+}
+
 /// Debian's dart-doc ships it; a 7-DOF Barrett WAM nobody here wrote.
 inline const std::filesystem::path kWamUrdf = "/usr/share/doc/dart/data/urdf/wam/wam.urdf";
 

@@ -24,11 +24,6 @@ namespace {
 
 double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
-RobotModel panda() {
-  return RobotModel::from_urdf({test::model_path("panda.urdf"), "panda_link0", "panda_link8", "panda_tool",
-                                "panda_camera", Eigen::Vector3d(0, 0, -test::kGravity)});
-}
-
 // A wall under the Panda's flange, where its camera looks at the ready pose (a table, tilted 20°
 // about X_w and 10° about the tilted Y): its normal points up, towards the arm; the camera's desired
 // x axis is level.
@@ -76,7 +71,7 @@ State random_state(std::mt19937_64& rng, const WallTaskParameters& p) {
 }
 
 TEST(WallTask, TheVirtualImageIsTheHomographyOfTheRealOne) {
-  const WallTask task(panda(), tilted_wall());
+  const WallTask task(test::panda_urdf(), tilted_wall());
   WallTaskData d = task.make_data();
   std::mt19937_64 rng(2701);
   int seen = 0;
@@ -100,7 +95,7 @@ TEST(WallTask, SRateIsMinusKJyQdotPlusBoVoByCentralDifferences) {
   for (const ContactModel contact : {ContactModel::bilateral, ContactModel::unilateral}) {
     WallTaskParameters p = tilted_wall();
     p.contact = contact;
-    const WallTask task(panda(), p);
+    const WallTask task(test::panda_urdf(), p);
     WallTaskData d = task.make_data();
     const Eigen::Matrix<double, 3, 2> T = p.R_d.leftCols<2>();
     std::mt19937_64 rng(2702);
@@ -124,7 +119,7 @@ TEST(WallTask, SRateIsMinusKJyQdotPlusBoVoByCentralDifferences) {
 
 TEST(WallTask, PhiFallsAtERTimesTheBodyAngularVelocity) {
   // φ̇ = e_Rᵀω_c^b is what makes Lemma 1's orientation storage work (docs/three-d.md).
-  const WallTask task(panda(), tilted_wall());
+  const WallTask task(test::panda_urdf(), tilted_wall());
   WallTaskData d = task.make_data();
   std::mt19937_64 rng(2703);
   for (int k = 0; k < 100; ++k) {
@@ -149,7 +144,7 @@ TEST(WallTask, PhiFallsAtERTimesTheBodyAngularVelocity) {
 }
 
 TEST(WallTask, JyDotIsTheTimeDerivativeOfJy) {
-  const WallTask task(panda(), tilted_wall());
+  const WallTask task(test::panda_urdf(), tilted_wall());
   WallTaskData d = task.make_data();
   std::mt19937_64 rng(2704);
   for (int k = 0; k < 100; ++k) {
@@ -170,7 +165,7 @@ TEST(WallTask, SIsZeroWhereTheToolPressesWithFdAndTheCameraSeesTheTargetAtCdWith
   // height z_d above the plane and the target at c_d, s must vanish but for the force row, which is
   // k_e δ − F_d with the tool's own penetration.
   const WallTaskParameters p = tilted_wall();
-  const WallTask task(panda(), p);
+  const WallTask task(test::panda_urdf(), p);
   WallTaskData d = task.make_data();
   const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.0, -0.3, 0.0, -2.2, 0.0, 1.6, 0.8).finished();
   task.evaluate(q, Eigen::VectorXd::Zero(7), p.target_plane.point, d);
@@ -180,7 +175,7 @@ TEST(WallTask, SIsZeroWhereTheToolPressesWithFdAndTheCameraSeesTheTargetAtCdWith
   at.target_plane = {-d.camera.R.col(2), d.camera.p + 0.3 * d.camera.R.col(2)};
   at.wall = at.target_plane;
   const Eigen::Vector3d p_o = at.target_plane.point + (0.3 / 1000.0) * at.R_d.leftCols<2>() * at.desired_image;
-  const WallTask goal(panda(), at);
+  const WallTask goal(test::panda_urdf(), at);
   goal.evaluate(q, Eigen::VectorXd::Zero(7), p_o, d);
   EXPECT_NEAR(d.height, 0.3, 1e-12);
   EXPECT_LT(d.s.tail<5>().cwiseAbs().maxCoeff(), 1e-9) << d.s.transpose();
@@ -232,7 +227,7 @@ TEST(WallTask, OnTheTwoLinkUrdfTheForceAndImageRowsAreThePlanarChains) {
 }
 
 TEST(WallTask, EvaluateAllocatesNothing) {
-  const WallTask task(panda(), tilted_wall());
+  const WallTask task(test::panda_urdf(), tilted_wall());
   WallTaskData d = task.make_data();
   std::mt19937_64 rng(2706);
   const State st = random_state(rng, task.parameters());
@@ -248,7 +243,7 @@ TEST(WallTask, EvaluateAllocatesNothing) {
 
 std::string refusal(const WallTaskParameters& p) {
   try {
-    WallTask task(panda(), p);
+    WallTask task(test::panda_urdf(), p);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }

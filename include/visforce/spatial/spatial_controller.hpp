@@ -1,0 +1,61 @@
+#pragma once
+// The law of docs/three-d.md, generalising (19) with (26) to the three-dimensional task of WallTask:
+//   u_d = K_p J_yᵀ K_Fc s,  ξ = q̇ − u_d,  u_ξ = −K_ξ ξ,
+//   τ = u_ξ + J_yᵀ K_Fc s + M u̇_d + C(q, q̇) u_d + g − J_t,vᵀ F,
+//   u̇_d = K_p (J̇_yᵀ K_Fc s + J_yᵀ K_Fc ṡ),  ṡ = −K(q) J_y q̇ + B_o v_o,
+// with K_Fc = blockdiag(k_F, K_c, k_R I₃).
+#include <Eigen/Core>
+
+#include "visforce/core/controller.hpp"
+#include "visforce/spatial/wall_task.hpp"
+
+namespace visforce {
+
+struct SpatialControllerParameters {
+  Eigen::VectorXd K_xi, K_p;  ///< the diagonals of K_ξ and K_p, one entry per joint
+  double k_F = 1.0;           ///< K_Fc's force entry
+  Eigen::Vector2d K_c{1.0, 1.0};  ///< K_Fc's image entries
+  double k_R = 1.0;           ///< K_Fc's orientation entry, one number (docs/three-d.md, Lemma 1)
+  /// known: ṡ with the target's velocity v_o (the loop of Theorem 2); unknown: with v_o = 0, the
+  /// implementable loop.
+  TargetVelocity target_velocity = TargetVelocity::known;
+};
+
+/// What one update computes; made by SpatialController::make_output(), filled without allocating.
+struct SpatialControllerOutput {
+  explicit SpatialControllerOutput(WallTaskData data) : task(std::move(data)) {}
+
+  WallTaskData task;               ///< the controller's task at (q, q̇, p_o), s[0] from the measured force
+  Vector6d K_Fc_s = Vector6d::Zero();  ///< K_Fc s
+  Vector6d ds = Vector6d::Zero();  ///< the ṡ the law used (v_o = 0 for the unknown loop)
+  Eigen::VectorXd JtKs, u_d, du_d, xi, u_xi, tau;
+};
+
+/// The law on the controller's own model of the arm and the task. Immutable; update() never
+/// allocates or throws.
+class SpatialController {
+ public:
+  /// Throws std::invalid_argument naming the gain when K_ξ or K_p has not n entries or one is not
+  /// finite and > 0, when k_F, K_c or k_R is not, or for target_velocity estimated.
+  SpatialController(WallTask task, const SpatialControllerParameters& parameters);
+
+  const WallTask& task() const { return task_; }
+  const SpatialControllerParameters& parameters() const { return p_; }
+  int dof() const { return task_.dof(); }
+  /// The diagonal of K_Fc.
+  const Vector6d& K_Fc() const { return K_Fc_; }
+  SpatialControllerOutput make_output() const;
+
+  /// τ at (q, q̇) with the target at p_o moving at v_o (read only by the known loop) and the measured
+  /// wall force F on the tool [N].
+  void update(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+              const Eigen::Vector3d& p_o, const Eigen::Vector2d& v_o, const Eigen::Vector3d& F,
+              SpatialControllerOutput& out) const noexcept;
+
+ private:
+  WallTask task_;
+  SpatialControllerParameters p_;
+  Vector6d K_Fc_;
+};
+
+}  // namespace visforce
