@@ -12,6 +12,7 @@
 
 #include "sim/integrate.hpp"
 #include "sim/integrate_held.hpp"
+#include "sim/rendered_frames.hpp"
 #include "visforce/chain/chain_sampled_controller.hpp"
 #include "visforce/sim/monitor.hpp"
 #include "visforce/sim/sampled_events.hpp"
@@ -45,7 +46,8 @@ class ChainSampledRun {
   // Without `sensing` it is the continuous estimated loop: no ticks, the controller runs
   // continuously, and the observer takes the exact image at t_j = j / observer.rate.
   ChainSampledRun(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
-                  const SensingOptions* sensing, const Eigen::VectorXd& limit, ChainSimulationResult& r)
+                  const SensingOptions* sensing, const Eigen::VectorXd& limit, FrameSource* source,
+                  ChainSimulationResult& r)
       : loop_(loop),
         o_(o),
         r_(r),
@@ -66,6 +68,11 @@ class ChainSampledRun {
     const ChainControllerParameters& p = loop.controller().parameters();
     if (sensing) {
       sampled_.emplace(loop.controller(), *sensing, limit, o.duration);
+      if (source) {
+        ChainCameraFrameRecord blank;
+        blank.q = Eigen::VectorXd::Zero(loop.dof());
+        rendered_.emplace(*source, r_.camera_frames, sampled_->sensors().frame_capacity(), blank);
+      }
     } else {
       observer_.emplace(p.observer, measurement_noise_of(p.observer, loop.controller().camera_scale(), 0.0, 0.0));
     }
@@ -73,7 +80,7 @@ class ChainSampledRun {
   }
 
   void run() {
-    act(0.0);  // frame 0 and tick 0
+    if (!act(0.0)) return;  // frame 0 and tick 0
     if (!record_due(0.0)) return;
     const double tol = kScheduleTolerance;
     while (t_ < o_.duration) {
@@ -87,7 +94,7 @@ class ChainSampledRun {
       if (!ok) return;
       accumulate_velocity_error(t_, b);
       t_ = b;
-      act(b);
+      if (!act(b)) return;
       if (!record_due(b)) return;
     }
     r_.final_state = x_;
@@ -100,6 +107,8 @@ class ChainSampledRun {
       r_.final_state = last_recorded_;
     }
     if (sampled_) r_.sensing = sampled_->sensors().report();
+    if (rendered_) rendered_->finish();
+    SampledEventWatch::finish(r_.events, r_.sensing);
     if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
 
@@ -176,23 +185,35 @@ class ChainSampledRun {
     }
   }
 
-  // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t.
-  void act(double t) {
+  // Captures due at t (t_j <= t + tol), then the tick due at t, from the true state at t. False
+  // when the run stops: a rendered frame 0 without the target.
+  bool act(double t) {
     if (!sampled_) {
       act_continuous(t);
-      return;
+      return true;
     }
     const double tol = kScheduleTolerance;
     const bool capture = next_capture_time() <= t + tol;
     const bool tick = next_tick_time() <= t + tol;
-    if (!capture && !tick) return;
+    if (!capture && !tick) return true;
     loop_.measure(t, x_, w_);
     const double theta = std::atan2(w_.plant.sin_theta, w_.plant.cos_theta);
-    while (next_capture_time() <= t + tol) sampled_->capture(w_.f, theta, w_.q);
-    if (!tick) return;
+    while (next_capture_time() <= t + tol) {
+      if (!rendered_) {
+        sampled_->capture(w_.f, theta, w_.q);
+        continue;
+      }
+      // Frame j from the FrameSource, posed from the true state at t; recorded for camera.csv.
+      const std::uint64_t j = sampled_->sensors().next_frame();
+      const ChainCameraFrameRecord& fr = rendered_->capture(j, next_capture_time(), w_.q, theta, w_.p_wo, w_.f);
+      sampled_->capture(fr.capture.f, theta, w_.q, fr.capture.found);
+      if (!events_.frame_found(fr)) return false;
+    }
+    if (!tick) return true;
     const ChainTickResult& k = sampled_->tick(w_.q, w_.dq, w_.F);
     tau_ = k.tau;
     events_.watch(k, k.controller.tau);
+    return true;
   }
 
   bool record_due(double t) {
@@ -214,6 +235,7 @@ class ChainSampledRun {
   std::optional<ChainSampledController> sampled_;  // none: the continuous estimated loop
   std::optional<TargetObserver> observer_;         // the continuous estimated loop's
   std::uint64_t frames_ = 0;                       // its frames so far
+  std::optional<sim_detail::RenderedFrames<ChainCameraFrameRecord>> rendered_;  // none: the model's image
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
   std::vector<double> ends_;
@@ -234,13 +256,14 @@ class ChainSampledRun {
 namespace {
 
 ChainSimulationResult simulate_hybrid(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
-                                      const SensingOptions* sensing, const Eigen::VectorXd& torque_limit) {
+                                      const SensingOptions* sensing, const Eigen::VectorXd& torque_limit,
+                                      FrameSource* source) {
   check_initial_state(loop, x0);
   ChainSimulationResult r;
   const std::uint64_t evaluations_before = loop.rhs_evaluations();
   r.final_state = x0;
   {
-    ChainSampledRun run(loop, x0, o, sensing, torque_limit, r);
+    ChainSampledRun run(loop, x0, o, sensing, torque_limit, source, r);
     integrate::run_to_end(run, r);
   }
   r.rhs_evaluations = loop.rhs_evaluations() - evaluations_before;
@@ -250,10 +273,11 @@ ChainSimulationResult simulate_hybrid(const ChainClosedLoop& loop, const ChainSt
 }  // namespace
 
 ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o,
-                                       const SensingOptions& sensing, const Eigen::VectorXd& torque_limit) {
+                                       const SensingOptions& sensing, const Eigen::VectorXd& torque_limit,
+                                       FrameSource* source) {
   check(o);
   check(sensing);
-  return simulate_hybrid(loop, x0, o, &sensing, torque_limit);
+  return simulate_hybrid(loop, x0, o, &sensing, torque_limit, source);
 }
 
 ChainSimulationResult simulate_observed(const ChainClosedLoop& loop, const ChainState& x0, const SimulationOptions& o) {
@@ -261,7 +285,7 @@ ChainSimulationResult simulate_observed(const ChainClosedLoop& loop, const Chain
   if (loop.controller().parameters().target_velocity != TargetVelocity::estimated) {
     throw std::invalid_argument("simulate_observed: controller.target_velocity must be estimated");
   }
-  return simulate_hybrid(loop, x0, o, nullptr, Eigen::VectorXd::Constant(loop.dof(), INFINITY));
+  return simulate_hybrid(loop, x0, o, nullptr, Eigen::VectorXd::Constant(loop.dof(), INFINITY), nullptr);
 }
 
 }  // namespace visforce

@@ -68,7 +68,7 @@ Scenario chain_at_equilibrium(const Scenario& in) {
   return sc;
 }
 
-ChainSimulationResult simulate(const Scenario& sc, const ChainClosedLoop& loop) {
+ChainSimulationResult simulate(const Scenario& sc, const ChainClosedLoop& loop, FrameSource* source) {
   const ChainState x0 = chain_initial_state(sc, loop);
   if (!sc.sensing) {
     if (loop.controller().parameters().target_velocity == TargetVelocity::estimated) {
@@ -77,7 +77,7 @@ ChainSimulationResult simulate(const Scenario& sc, const ChainClosedLoop& loop) 
     return simulate(loop, x0, sc.simulation);
   }
   const Eigen::VectorXd limit = sc.urdf_arm ? sc.urdf_arm->torque_limit : Eigen::VectorXd(sc.sensing->torque_limit);
-  return simulate_sampled(loop, x0, sc.simulation, *sc.sensing, limit);
+  return simulate_sampled(loop, x0, sc.simulation, *sc.sensing, limit, source);
 }
 
 }  // namespace visforce

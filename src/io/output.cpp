@@ -250,15 +250,20 @@ nlohmann::ordered_json run_summary(const Scenario& sc, const ClosedLoop& loop, c
   return j;
 }
 
-std::string camera_csv(const std::vector<CameraFrameRecord>& frames) {
-  std::string out = kCameraCsvHeader;
+namespace {
+
+// camera.csv of either arm's frames: `header`'s columns, q's entries between f_model and p_wo.
+template <class Record>
+std::string camera_csv_text(const std::vector<Record>& frames, const std::string& header) {
+  std::string out = header;
   out += '\n';
-  out.reserve(frames.size() * 15 * 25 + out.size());
+  const std::size_t columns = frames.empty() ? 15 : 13 + static_cast<std::size_t>(frames.front().q.size());
+  out.reserve(frames.size() * columns * 25 + out.size());
   const auto cell = [&](double v) {
     out += ',';
     append_exact(out, v);
   };
-  for (const CameraFrameRecord& fr : frames) {
+  for (const Record& fr : frames) {
     const FrameCapture& c = fr.capture;
     out += std::to_string(fr.j);
     cell(fr.t);
@@ -277,21 +282,22 @@ std::string camera_csv(const std::vector<CameraFrameRecord>& frames) {
     } else {
       out += ",,";
     }
-    for (const double v : {fr.f_model[0], fr.f_model[1], fr.q[0], fr.q[1], fr.p_wo[0], fr.p_wo[1]}) cell(v);
+    cell(fr.f_model[0]);
+    cell(fr.f_model[1]);
+    for (Eigen::Index i = 0; i < fr.q.size(); ++i) cell(fr.q[i]);
+    cell(fr.p_wo[0]);
+    cell(fr.p_wo[1]);
     out += '\n';
   }
   return out;
 }
 
-void write_camera_csv(const std::filesystem::path& path, const std::vector<CameraFrameRecord>& frames) {
-  write_file_atomically(path, camera_csv(frames));
-}
-
-nlohmann::ordered_json detection_summary(const std::vector<CameraFrameRecord>& frames) {
+template <class Record>
+nlohmann::ordered_json detection_summary_of(const std::vector<Record>& frames) {
   using J = nlohmann::ordered_json;
   std::uint64_t found = 0, border = 0, none = 0;
   double sum = 0, max = 0;
-  for (const CameraFrameRecord& fr : frames) {
+  for (const Record& fr : frames) {
     if (fr.capture.found) {
       const double e = (fr.capture.f - fr.f_model).norm();
       ++found;
@@ -313,7 +319,38 @@ nlohmann::ordered_json detection_summary(const std::vector<CameraFrameRecord>& f
   return j;
 }
 
+}  // namespace
+
+std::string camera_csv_header(std::size_t dof) {
+  std::string h = "j,t,found,touches_border,u,v,area,fx,fy,fx_model,fy_model";
+  for (std::size_t i = 1; i <= dof; ++i) h += ",q" + std::to_string(i);
+  return h + ",xo,yo";
+}
+
+std::string camera_csv(const std::vector<CameraFrameRecord>& frames) { return camera_csv_text(frames, kCameraCsvHeader); }
+
+std::string camera_csv(const std::vector<ChainCameraFrameRecord>& frames, std::size_t dof) {
+  return camera_csv_text(frames, camera_csv_header(dof));
+}
+
+void write_camera_csv(const std::filesystem::path& path, const std::vector<CameraFrameRecord>& frames) {
+  write_file_atomically(path, camera_csv(frames));
+}
+
+nlohmann::ordered_json detection_summary(const std::vector<CameraFrameRecord>& frames) {
+  return detection_summary_of(frames);
+}
+
+nlohmann::ordered_json detection_summary(const std::vector<ChainCameraFrameRecord>& frames) {
+  return detection_summary_of(frames);
+}
+
 nlohmann::ordered_json camera_summary(const Scenario& sc, const SimulationResult& r, const std::string& gl,
+                                      const std::string& renderer) {
+  return camera_summary(sc, detection_summary(r.camera_frames), gl, renderer);
+}
+
+nlohmann::ordered_json camera_summary(const Scenario& sc, nlohmann::ordered_json detection, const std::string& gl,
                                       const std::string& renderer) {
   using J = nlohmann::ordered_json;
   J j;
@@ -322,7 +359,7 @@ nlohmann::ordered_json camera_summary(const Scenario& sc, const SimulationResult
   j["image_size"] = size ? J{(*size)[0], (*size)[1]} : J();
   j["gl"] = gl;
   j["renderer"] = renderer;
-  j["detection"] = detection_summary(r.camera_frames);
+  j["detection"] = std::move(detection);
   return j;
 }
 

@@ -17,9 +17,6 @@ void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
                    const std::optional<std::filesystem::path>& directory);
 /// initial.q and dq of a URDF arm: q(0) where √det(J_y J_yᵀ) >= analysis.singular_det.
 void read_urdf_initial(Section& s, Scenario& sc);
-/// What a URDF arm does not run on yet: `sensing` on the MuJoCo plant, the rendered camera (after
-/// simulation, camera and sensing are read).
-void check_urdf_arm_loop(Section& top, const Scenario& sc);
 /// sensing.torque_limit of a URDF arm: one limit per joint (.inf: none), or `urdf`, the URDF's
 /// effort limits (none where the URDF gives none); absent, no limit.
 void read_urdf_torque_limit(Section& s, Scenario& sc);

@@ -121,15 +121,6 @@ void read_urdf_initial(Section& s, Scenario& sc) {
 #endif
 }
 
-void check_urdf_arm_loop(Section& top, const Scenario& sc) {
-  if (!sc.urdf_arm) return;
-  // Either plant runs a URDF arm's continuous, sampled and estimated loops (the MuJoCo one compiles
-  // the same URDF), with the model's image.
-  if (sc.vision.source == CameraSource::rendered) {
-    top.problems().push_back("camera.source = rendered: not with arm.urdf yet (the model's image, camera.source: model)");
-  }
-}
-
 void read_urdf_torque_limit(Section& s, Scenario& sc) {
   UrdfArm& u = *sc.urdf_arm;
   u.torque_limit = Eigen::VectorXd::Constant(u.dof, std::numeric_limits<double>::infinity());

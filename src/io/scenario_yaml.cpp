@@ -70,7 +70,6 @@ Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
   scenario_io::read_initial(top, sc);
   scenario_io::read_sensing(top, sc);
   scenario_io::read_rendered_camera(top, sc);
-  scenario_io::check_urdf_arm_loop(top, sc);
   top.finish();
   // analysis.region.q2 defaults to the elbow branch of q(0): q2 in [0, pi] or [-pi, 0].
   if (!region_q2_given) {

@@ -140,9 +140,9 @@ std::string tool_position(const mjModel* m, int tool, int weld) {
   return mjcf_vec3(p[0], p[1], p[2]);
 }
 
-// Body `b` of the URDF's model and its subtree as MJCF, every number to 17 digits; `tip` goes into
-// the body `tip_body`.
-void write_body(std::string& x, const mjModel* m, int b, int depth, int tip_body, const std::string& tip) {
+// Body `b` of the URDF's model and its subtree as MJCF, every number to 17 digits; `inside[b]` goes
+// into body b (the tip into the tool's body, the camera into the camera frame's).
+void write_body(std::string& x, const mjModel* m, int b, int depth, const std::vector<std::string>& inside) {
   const std::string indent(static_cast<std::size_t>(4 + 2 * depth), ' ');
   x += indent + "<body name=\"" + body_name(m, b) + "\" pos=\"" +
        mjcf_vec3(m->body_pos[3 * b], m->body_pos[3 * b + 1], m->body_pos[3 * b + 2]) + "\" quat=\"" +
@@ -160,15 +160,15 @@ void write_body(std::string& x, const mjModel* m, int b, int depth, int tip_body
          (m->jnt_type[j] == mjJNT_SLIDE ? "slide" : "hinge") + "\" pos=\"" + mjcf_vec3(p[0], p[1], p[2]) + "\" axis=\"" +
          mjcf_vec3(a[0], a[1], a[2]) + "\" limited=\"false\" damping=\"0\" armature=\"0\" frictionloss=\"0\"/>\n";
   }
-  if (b == tip_body) x += tip;
+  x += inside[static_cast<std::size_t>(b)];
   for (int c = b + 1; c < m->nbody; ++c) {
-    if (m->body_parentid[c] == b) write_body(x, m, c, depth + 1, tip_body, tip);
+    if (m->body_parentid[c] == b) write_body(x, m, c, depth + 1, inside);
   }
   x += indent + "</body>\n";
 }
 
 // The plant's MJCF from MuJoCo's compile of the URDF, with solref's direct stiffness S.
-std::string chain_mjcf_text(const Scenario& sc, const mjModel* urdf, int tool, int tip_body, double S) {
+std::string chain_mjcf_text(const Scenario& sc, const mjModel* urdf, int tool, int tip_body, int camera, double S) {
   const UrdfArm& u = *sc.urdf_arm;
   const double x0 = sc.plant.wall.rest_point[0];
   const std::string arm_group = " group=\"" + std::to_string(kArmGeomGroup) + "\"";
@@ -183,11 +183,14 @@ std::string chain_mjcf_text(const Scenario& sc, const mjModel* urdf, int tool, i
        format_exact(x0) + " m. The plane lies one tip radius in front\n";
   x += "     of x0; solref's direct stiffness S = k_ex (1 - d) A, A = body_invweight0 of the tip's body '" +
        body_name(urdf, tip_body) + "',\n";
-  x += "     makes the steady contact force k_ex (x0 - x). Torques: one motor per joint (gear 1). -->\n";
+  x += "     makes the steady contact force k_ex (x0 - x). Torques: one motor per joint (gear 1). The\n";
+  x += "     eye-in-hand camera sits on the camera frame '" + u.robot.camera + "'. -->\n";
   x += "<mujoco model=\"visforce_" + sc.name + "\">\n";
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   x += mujoco_detail::mjcf_option(sc, u.robot.gravity[0], u.robot.gravity[1], u.robot.gravity[2]);
+  x += mujoco_detail::mjcf_visual(sc);
   x += "  <worldbody>\n";
+  x += mujoco_detail::mjcf_light_and_background(sc);
   x += "    <!-- the wall: solid for x < x0, normal +X_w -->\n";
   x += mujoco_detail::mjcf_wall(x0, S);
   // In the body the tool is fixed to, indented as its children would be (the text stays valid at
@@ -195,8 +198,15 @@ std::string chain_mjcf_text(const Scenario& sc, const mjModel* urdf, int tool, i
   std::string tip_text = "      <!-- the tool frame's origin: force sensor and contact point -->\n";
   tip_text += "      <site name=\"end_effector\" pos=\"" + at + "\" size=\"0.004\"/>\n";
   tip_text += mujoco_detail::mjcf_tip("      ", at, S, arm_group);
+  std::vector<std::string> inside(static_cast<std::size_t>(urdf->nbody));
+  inside[static_cast<std::size_t>(tip_body)] = tip_text;
+  // The frame's z is the optical axis and x, y the image's (u right, v down); a MuJoCo camera looks
+  // along its −z with its y up: x_cam = x, y_cam = −y.
+  inside[static_cast<std::size_t>(camera)] +=
+      "      <!-- the eye-in-hand camera: the optical axis along the frame's z, the image's x and y its x and y -->\n";
+  inside[static_cast<std::size_t>(camera)] += mujoco_detail::mjcf_camera("      ", "0 0 0", "1 0 0 0 -1 0", sc);
   for (int b = 1; b < urdf->nbody; ++b) {
-    if (urdf->body_parentid[b] == 0) write_body(x, urdf, b, 0, tip_body, tip_text);
+    if (urdf->body_parentid[b] == 0) write_body(x, urdf, b, 0, inside);
   }
   x += "    <!-- the target: a disc whose face lies on the target plane, z_wo below the camera; moved each step -->\n";
   x += mujoco_detail::mjcf_target(sc);
@@ -227,8 +237,9 @@ MujocoChainModel::MujocoChainModel(const Scenario& sc) : MujocoScene(sc.plant.wa
   check_urdf_model(urdf.get(), u, RobotModel::from_urdf(u.robot).joint_names());
   const int tool = id_of(urdf.get(), mjOBJ_BODY, u.robot.tool.c_str());
   const int tip_body = urdf->body_weldid[tool];
+  const int camera = id_of(urdf.get(), mjOBJ_BODY, u.robot.camera.c_str());
   const mjModel* m = urdf.get();
-  build([&](double S) { return chain_mjcf_text(sc, m, tool, tip_body, S); }, sc.plant.wall.stiffness[0],
+  build([&](double S) { return chain_mjcf_text(sc, m, tool, tip_body, camera, S); }, sc.plant.wall.stiffness[0],
         body_name(m, tip_body));
   camera_body_ = id_of(model(), mjOBJ_BODY, u.robot.camera.c_str());
   if (model()->nu != n_) throw std::runtime_error("MuJoCo model of the URDF arm: one motor per joint expected");

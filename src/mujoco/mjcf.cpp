@@ -17,9 +17,6 @@ std::string mjcf_text(const Scenario& sc, double S) {
   const ArmParameters& a = sc.plant.arm;
   const WallParameters& w = sc.plant.wall;
   const double x0 = w.rest_point[0];
-  const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
-  // MuJoCo's fovy is the vertical field of view: tan(fovy / 2) = (H / 2) / λ for square pixels.
-  const double fovy = 2.0 * std::atan(0.5 * image[1] / sc.plant.camera.focal_length) * 180.0 / std::numbers::pi;
   const std::string arm_group = " group=\"" + std::to_string(kArmGeomGroup) + "\"";
 
   std::string x;
@@ -32,18 +29,9 @@ std::string mjcf_text(const Scenario& sc, double S) {
   x += "<mujoco model=\"visforce_" + sc.name + "\">\n";
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   x += mujoco_detail::mjcf_option(sc, 0.0, -a.gravity, 0.0);
-  x += "  <visual>\n";
-  x += "    <global offwidth=\"" + format_exact(image[0]) + "\" offheight=\"" + format_exact(image[1]) + "\"/>\n";
-  x += "    <quality offsamples=\"8\"/>\n";
-  x += "    <headlight active=\"0\" ambient=\"0 0 0\" diffuse=\"0 0 0\" specular=\"0 0 0\"/>\n";
-  x += "  </visual>\n";
+  x += mujoco_detail::mjcf_visual(sc);
   x += "  <worldbody>\n";
-  x += "    <!-- straight down, ambient + diffuse = 1: a face normal to Z_w shows its own colour -->\n";
-  x += "    <light name=\"light\" directional=\"true\" pos=\"" + mjcf_vec3(0.3, 0.3, 2.0) +
-       "\" dir=\"0 0 -1\" ambient=\"0.3 0.3 0.3\" diffuse=\"0.7 0.7 0.7\" specular=\"0 0 0\" castshadow=\"false\"/>\n";
-  x += "    <!-- the plain background, 1 mm behind the target plane -->\n";
-  x += "    <geom name=\"background\" type=\"box\" pos=\"" + mjcf_vec3(0.0, 0.0, -sc.plant.camera.depth - 0.001 - 0.005) +
-       "\" size=\"5 5 0.005\" rgba=\"0.55 0.6 0.65 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+  x += mujoco_detail::mjcf_light_and_background(sc);
   x += "    <!-- the wall: solid for x < x0, normal +X_w -->\n";
   x += mujoco_detail::mjcf_wall(x0, S);
   x += "    <body name=\"link1\" pos=\"0 0 0\">\n";
@@ -62,8 +50,7 @@ std::string mjcf_text(const Scenario& sc, double S) {
   x += "        <site name=\"end_effector\" pos=\"" + mjcf_vec3(a.lengths[1], 0.0, 0.0) + "\" size=\"0.004\"/>\n";
   x += mujoco_detail::mjcf_tip("        ", mjcf_vec3(a.lengths[1], 0.0, 0.0), S, arm_group);
   x += "        <!-- looking along -Z_w, x and y of the image along the link's: f of (4) -->\n";
-  x += "        <camera name=\"eye_in_hand\" pos=\"" + mjcf_vec3(a.lengths[1], 0.0, 0.0) + "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" +
-       format_exact(fovy) + "\"/>\n";
+  x += mujoco_detail::mjcf_camera("        ", mjcf_vec3(a.lengths[1], 0.0, 0.0), "1 0 0 0 1 0", sc);
   x += "      </body>\n";
   x += "    </body>\n";
   x += "    <!-- the target: a disc whose face lies on the target plane, z_wo below the camera; moved each step -->\n";

@@ -2,6 +2,9 @@
 // The MJCF pieces every plant's model shares, whatever the arm: the contact parameters, the options,
 // the wall plane, the tip sphere and the target's mocap body (src/mujoco/mjcf.cpp writes the two-link
 // arm around them, src/mujoco/chain_mjcf.cpp a URDF arm).
+#include <array>
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "core/format.hpp"
@@ -43,6 +46,40 @@ inline std::string mjcf_tip(const std::string& indent, const std::string& pos, d
                             const std::string& group_attribute) {
   return indent + "<geom name=\"tip\" type=\"sphere\" pos=\"" + pos + "\" size=\"" + format_exact(kMujocoTipRadius) +
          "\" rgba=\"0.9 0.6 0.2 1\" contype=\"1\" conaffinity=\"0\" " + mjcf_contact(S) + group_attribute + "/>\n";
+}
+
+/// The offscreen buffer of camera.image_size (the rendered camera's), and no headlight.
+inline std::string mjcf_visual(const Scenario& sc) {
+  const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
+  std::string x;
+  x += "  <visual>\n";
+  x += "    <global offwidth=\"" + format_exact(image[0]) + "\" offheight=\"" + format_exact(image[1]) + "\"/>\n";
+  x += "    <quality offsamples=\"8\"/>\n";
+  x += "    <headlight active=\"0\" ambient=\"0 0 0\" diffuse=\"0 0 0\" specular=\"0 0 0\"/>\n";
+  x += "  </visual>\n";
+  return x;
+}
+
+/// The rendered camera's light and the plain background behind the target plane (worldbody children).
+inline std::string mjcf_light_and_background(const Scenario& sc) {
+  std::string x;
+  x += "    <!-- straight down, ambient + diffuse = 1: a face normal to Z_w shows its own colour -->\n";
+  x += "    <light name=\"light\" directional=\"true\" pos=\"" + mjcf_vec3(0.3, 0.3, 2.0) +
+       "\" dir=\"0 0 -1\" ambient=\"0.3 0.3 0.3\" diffuse=\"0.7 0.7 0.7\" specular=\"0 0 0\" castshadow=\"false\"/>\n";
+  x += "    <!-- the plain background, 1 mm behind the target plane -->\n";
+  x += "    <geom name=\"background\" type=\"box\" pos=\"" + mjcf_vec3(0.0, 0.0, -sc.plant.camera.depth - 0.001 - 0.005) +
+       "\" size=\"5 5 0.005\" rgba=\"0.55 0.6 0.65 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+  return x;
+}
+
+/// The eye-in-hand camera at `pos` of its body, its axes `xyaxes` there, with the vertical field of
+/// view of λ and camera.image_size: tan(fovy / 2) = (H / 2) / λ for square pixels.
+inline std::string mjcf_camera(const std::string& indent, const std::string& pos, const char* xyaxes,
+                               const Scenario& sc) {
+  const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
+  const double fovy = 2.0 * std::atan(0.5 * image[1] / sc.plant.camera.focal_length) * 180.0 / std::numbers::pi;
+  return indent + "<camera name=\"eye_in_hand\" pos=\"" + pos + "\" xyaxes=\"" + xyaxes + "\" fovy=\"" +
+         format_exact(fovy) + "\"/>\n";
 }
 
 /// The target: a mocap body with a disc whose face lies on the target plane, z_wo below the camera.

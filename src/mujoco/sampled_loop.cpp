@@ -2,12 +2,14 @@
 // of the SampledController every control period, its torque held in ctrl between ticks.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <mujoco/mujoco.h>
 
 #include "mujoco/loop_parts.hpp"
+#include "sim/rendered_frames.hpp"
 #include "visforce/sim/sampled_controller.hpp"
 #include "visforce/sim/sampled_events.hpp"
 
@@ -19,8 +21,8 @@ class Ticker {
  public:
   Ticker(const PassivityController& controller, const SensingOptions& so, double duration, AssumptionMonitor& watcher,
          FrameSource* source, std::vector<CameraFrameRecord>& frames)
-      : sampled_(controller, so, duration), events_(so, watcher), source_(source), frames_(frames) {
-    if (source_) frames_.reserve(sampled_.frame_capacity());
+      : sampled_(controller, so, duration), events_(so, watcher) {
+    if (source) rendered_.emplace(*source, frames, sampled_.frame_capacity(), CameraFrameRecord{});
   }
 
   const SampledController& sampled() const { return sampled_; }
@@ -36,16 +38,9 @@ class Ticker {
     const double tol = kScheduleTolerance;
     while (sampled_.capture_time(sampled_.next_frame()) <= t + tol) {
       const std::uint64_t j = sampled_.next_frame();
-      if (source_) {
-        CameraFrameRecord fr;
-        fr.j = j;
-        fr.t = sampled_.capture_time(j);
-        fr.q = now.q;
-        fr.p_wo = now.p_wo;
-        fr.f_model = now.f;
-        fr.capture = source_->capture(fr.j, fr.t, fr.q, fr.p_wo, fr.f_model);
+      if (rendered_) {
+        const CameraFrameRecord& fr = rendered_->capture(j, sampled_.capture_time(j), now.q, now.theta, now.p_wo, now.f);
         sampled_.capture(fr.capture.f, now.q, fr.capture.found);
-        if (frames_.size() < frames_.capacity()) frames_.push_back(fr);
         if (!events_.frame_found(fr)) return false;
       } else if (sampled_.observer()) {
         sampled_.capture(now.f, now.q);
@@ -62,6 +57,10 @@ class Ticker {
   }
 
   bool rates_bounded(double t, const Vec2& dq) { return events_.rates_bounded(t, dq); }
+  // The rendered frames' list down to those captured.
+  void finish() {
+    if (rendered_) rendered_->finish();
+  }
 
   // The sample's sampled columns: the held torque and the last tick's s and frame age; the
   // estimated loop's estimate predicted to the sample's time.
@@ -77,8 +76,7 @@ class Ticker {
  private:
   SampledController sampled_;
   SampledEventWatch events_;
-  FrameSource* source_;
-  std::vector<CameraFrameRecord>& frames_;
+  std::optional<sim_detail::RenderedFrames<CameraFrameRecord>> rendered_;  // none: the model's image
   Vec2 tau_{0, 0};
 };
 
@@ -154,6 +152,7 @@ SimulationResult simulate_sampled(const Scenario& sc, MujocoModel& P, const Pass
   const bool failed = !run_sampled(loop, P, sc, watcher, info, r.steps, [&] { P.set_state(sc.q0, sc.dq0); });
   finish(r, info, loop.last(), failed, loop.integrals());
   r.sensing = ticker.sampled().report();
+  ticker.finish();
   SampledEventWatch::finish(r);
   if (r.observer) r.observer->updates = ticker.sampled().observer()->updates();
   return r;

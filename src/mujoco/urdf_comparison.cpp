@@ -38,12 +38,13 @@ nlohmann::ordered_json mujoco_run_summary(const Scenario& sc, const MujocoChainM
                                              mujoco_detail::comparison(sc, compare_runs(r, analytic), r, analytic));
 }
 
-MujocoChainRun run_on_mujoco(const Scenario& sc, const ChainClosedLoop& loop) {
+MujocoChainRun run_on_mujoco(const Scenario& sc, const ChainClosedLoop& loop, FrameSource* source,
+                             FrameSource* analytic_source) {
   MujocoChainRun run;
   MujocoChainModel plant(sc);
   MujocoChainRunInfo info;
-  run.result = simulate_mujoco(sc, plant, loop.controller(), &info);
-  run.analytic = simulate(sc, loop);  // the same loop, sampled with `sensing`
+  run.result = simulate_mujoco(sc, plant, loop.controller(), &info, source);
+  run.analytic = simulate(sc, loop, analytic_source);  // the same loop, sampled with `sensing`
   run.summary = mujoco_run_summary(sc, plant, run.result, info, loop, run.analytic);
   return run;
 }

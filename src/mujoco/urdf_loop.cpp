@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "mujoco/loop_parts.hpp"
+#include "sim/rendered_frames.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/core/storage.hpp"
 #include "visforce/mujoco/mujoco_chain_plant.hpp"
@@ -183,27 +184,44 @@ class ChainContinuous {
 
 // The sampled loop's hooks on a URDF arm (run_sampled): the continuous loop's measurement at each
 // step end, ChainSampledController's frames and ticks, its held torque in ctrl, as the two-link
-// MuJoCo plant's sampled loop runs SampledController.
+// MuJoCo plant's sampled loop runs SampledController. With a `source` (a rendered camera) each frame
+// comes from it, posed from MuJoCo's state at the step end where it is captured.
 class ChainSampled {
  public:
-  ChainSampled(const Scenario& sc, ChainContinuous& base, const ChainController& controller, AssumptionMonitor& watcher)
+  ChainSampled(const Scenario& sc, ChainContinuous& base, const ChainController& controller, AssumptionMonitor& watcher,
+               FrameSource* source)
       : sc_(sc),
         base_(base),
         n_(controller.arm().dof()),
         sampled_(controller, *sc.sensing, sc.urdf_arm->torque_limit, sc.simulation.duration),
         events_(*sc.sensing, sc.urdf_arm->torque_limit, watcher),
-        tau_(Eigen::VectorXd::Zero(n_)) {}
+        tau_(Eigen::VectorXd::Zero(n_)) {
+    if (!source) return;
+    ChainCameraFrameRecord blank;
+    blank.q = Eigen::VectorXd::Zero(n_);
+    rendered_.emplace(*source, base.result().camera_frames, sampled_.sensors().frame_capacity(), blank);
+  }
 
   const ChainSampledController& sampled() const { return sampled_; }
 
   void measure(double t) { finite_ = base_.measure(t); }
   // The frames due at t (t_j <= t + 1e-9: each at the first step at or after its t_j), from MuJoCo's
-  // state, then the tick due at t.
+  // state, then the tick due at t. False when the run stops: a rendered frame 0 without the target.
   bool act(double t) {
     const double tol = kScheduleTolerance;
     const ChainSample& now = base_.last();
     const SampledSensors& sensors = sampled_.sensors();
-    while (sensors.capture_time(sensors.next_frame()) <= t + tol) sampled_.capture(now.f, now.theta, now.q);
+    while (sensors.capture_time(sensors.next_frame()) <= t + tol) {
+      if (!rendered_) {
+        sampled_.capture(now.f, now.theta, now.q);
+        continue;
+      }
+      const std::uint64_t j = sensors.next_frame();
+      const ChainCameraFrameRecord& fr =
+          rendered_->capture(j, sensors.capture_time(j), now.q, now.theta, now.p_wo, now.f);
+      sampled_.capture(fr.capture.f, now.theta, now.q, fr.capture.found);
+      if (!events_.frame_found(fr)) return false;
+    }
     if (sensors.tick_time(sensors.next_tick()) > t + tol) return true;
     const ChainTickResult& k = sampled_.tick(now.q, now.dq, now.F);
     tau_ = k.tau;
@@ -235,6 +253,10 @@ class ChainSampled {
   bool rates_bounded(double t) {
     return events_.rates_bounded(t, Eigen::Map<const Eigen::VectorXd>(base_.sample().dq.data(), n_));
   }
+  // The rendered frames' list down to those captured.
+  void finish() {
+    if (rendered_) rendered_->finish();
+  }
 
  private:
   const Scenario& sc_;
@@ -242,6 +264,7 @@ class ChainSampled {
   const int n_;
   ChainSampledController sampled_;
   SampledEventWatch events_;
+  std::optional<sim_detail::RenderedFrames<ChainCameraFrameRecord>> rendered_;  // none: the model's image
   Eigen::VectorXd tau_;
   bool finite_ = true;
 };
@@ -249,7 +272,7 @@ class ChainSampled {
 }  // namespace
 
 ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, const ChainController& controller,
-                                      MujocoChainRunInfo* info_out) {
+                                      MujocoChainRunInfo* info_out, FrameSource* source) {
   const mujoco_detail::HandlerScope handlers;
   take_mujoco_warnings();
   check(sc.simulation);
@@ -271,9 +294,11 @@ ChainSimulationResult simulate_mujoco(const Scenario& sc, MujocoChainModel& P, c
     if (const std::string problem = mujoco_timestep_problem(*sc.sensing, sc.mujoco.timestep); !problem.empty()) {
       throw std::invalid_argument(problem);
     }
-    ChainSampled sampled(sc, loop, controller, watcher);
+    ChainSampled sampled(sc, loop, controller, watcher, source);
     ok = mujoco_detail::run_sampled(sampled, P, sc, watcher, info, r.steps, start);
     r.sensing = sampled.sampled().sensors().report();
+    sampled.finish();
+    SampledEventWatch::finish(r.events, r.sensing);
     if (r.observer) r.observer->updates = sampled.sampled().observer()->updates();
   } else {
     ok = mujoco_detail::run_continuous(loop, P, sc, watcher, info, r.steps, start);

@@ -26,22 +26,61 @@ namespace visforce {
 
 namespace {
 
+// The rendered camera's frames: one camera per run, so the MuJoCo run and its analytic twin each
+// render from their own state. Both are made before either run, so a missing GL context fails
+// before any simulation. Without the layers, require_built_layers has refused what needs them.
+struct Cameras {
+  FrameSource* source = nullptr;
+  FrameSource* twin_source = nullptr;
+#if VISFORCE_HAS_VISION
+  std::optional<RenderedCamera> camera, twin;
+#endif
+
+  explicit Cameras(const Scenario& sc) {
+#if VISFORCE_HAS_VISION
+    if (sc.vision.source != CameraSource::rendered) return;
+    const GlBackend backend = gl_backend_from_environment();
+    camera.emplace(sc, backend);
+    if (sc.plant_kind == SimulationPlant::mujoco) twin.emplace(sc, backend);
+    source = &*camera;
+    if (twin) twin_source = &*twin;
+#else
+    (void)sc;
+#endif
+  }
+
+  // summary.json's `camera`, from the run's detection and its analytic twin's.
+  void summarise(const Scenario& sc, nlohmann::ordered_json& summary, nlohmann::ordered_json detection,
+                 std::optional<nlohmann::ordered_json> twin_detection) {
+#if VISFORCE_HAS_VISION
+    if (!camera) return;
+    const GlContext& gl = camera->renderer().context();
+    nlohmann::ordered_json cam = camera_summary(sc, std::move(detection), to_string(gl.backend()), gl.renderer());
+    if (twin_detection) cam["analytic_detection"] = std::move(*twin_detection);
+    insert_before_events(summary, "camera", std::move(cam));
+#else
+    (void)sc, (void)summary, (void)detection, (void)twin_detection;
+#endif
+  }
+};
+
 #if VISFORCE_HAS_URDF
-// A URDF arm: the paper's continuous loop on the chain, on the analytic plant or MuJoCo's (which also
-// runs the analytic one, for summary.json's comparison); the sampled loop on the analytic plant.
-RunResult run_urdf_arm(const Scenario& sc) {
+// A URDF arm: the chain's loop on the analytic plant or MuJoCo's (which also runs the analytic one, for
+// summary.json's comparison), continuous, sampled or estimated, with the model's image or the
+// rendered camera's frames.
+RunResult run_urdf_arm(const Scenario& sc, FrameSource* source, [[maybe_unused]] FrameSource* twin_source) {
   const ChainClosedLoop loop = make_chain_loop(sc);
   RunResult out;
 #if VISFORCE_HAS_MUJOCO
   if (sc.plant_kind == SimulationPlant::mujoco) {
-    MujocoChainRun run = run_on_mujoco(sc, loop);
+    MujocoChainRun run = run_on_mujoco(sc, loop, source, twin_source);
     out.chain = std::move(run.result);
     out.analytic_chain = std::move(run.analytic);
     out.summary = std::move(run.summary);
     return out;
   }
 #endif
-  out.chain = simulate(sc, loop);
+  out.chain = simulate(sc, loop, source);
   out.summary = chain_run_summary(sc, loop, *out.chain);
   return out;
 }
@@ -62,12 +101,6 @@ std::uint64_t RunResult::steps() const { return simulation.steps; }
 #endif
 
 RunResult run_scenario(const Scenario& sc) {
-#if VISFORCE_HAS_URDF
-  if (sc.urdf_arm) {
-    require_built_layers(sc);
-    return run_urdf_arm(sc);
-  }
-#endif
   RunResult out;
   const bool rendered = sc.vision.source == CameraSource::rendered;
   if (rendered && !sc.sensing) {
@@ -75,25 +108,20 @@ RunResult run_scenario(const Scenario& sc) {
                                 "sensing.camera.rate)");
   }
   require_built_layers(sc);
-  // The rendered camera's frames: one camera per run, so the MuJoCo run and its analytic twin each
-  // render from their own state. Both are made before either run, so a missing GL context fails
-  // before any simulation. Without the layers, require_built_layers has refused what needs them.
-  FrameSource* source = nullptr;
-  [[maybe_unused]] FrameSource* twin_source = nullptr;
-#if VISFORCE_HAS_VISION
-  std::optional<RenderedCamera> camera, twin;
-  if (rendered) {
-    const GlBackend backend = gl_backend_from_environment();
-    camera.emplace(sc, backend);
-    if (sc.plant_kind == SimulationPlant::mujoco) twin.emplace(sc, backend);
+  Cameras cameras(sc);
+#if VISFORCE_HAS_URDF
+  if (sc.urdf_arm) {
+    out = run_urdf_arm(sc, cameras.source, cameras.twin_source);
+    std::optional<nlohmann::ordered_json> twin;
+    if (out.analytic_chain) twin = detection_summary(out.analytic_chain->camera_frames);
+    cameras.summarise(sc, out.summary, detection_summary(out.chain->camera_frames), std::move(twin));
+    return out;
   }
-  if (camera) source = &*camera;
-  if (twin) twin_source = &*twin;
 #endif
   switch (sc.plant_kind) {
     case SimulationPlant::mujoco: {
 #if VISFORCE_HAS_MUJOCO
-      MujocoRun run = run_on_mujoco(sc, source, twin_source);
+      MujocoRun run = run_on_mujoco(sc, cameras.source, cameras.twin_source);
       out.simulation = std::move(run.result);
       out.summary = std::move(run.summary);
       out.analytic = std::move(run.analytic);
@@ -102,19 +130,14 @@ RunResult run_scenario(const Scenario& sc) {
     }
     case SimulationPlant::analytic: {
       const ClosedLoop loop = make_closed_loop(sc);
-      out.simulation = simulate(sc, loop, source);
+      out.simulation = simulate(sc, loop, cameras.source);
       out.summary = run_summary(sc, loop, out.simulation);
       break;
     }
   }
-#if VISFORCE_HAS_VISION
-  if (camera) {
-    const GlContext& gl = camera->renderer().context();
-    nlohmann::ordered_json cam = camera_summary(sc, out.simulation, to_string(gl.backend()), gl.renderer());
-    if (out.analytic) cam["analytic_detection"] = detection_summary(out.analytic->camera_frames);
-    insert_before_events(out.summary, "camera", std::move(cam));
-  }
-#endif
+  std::optional<nlohmann::ordered_json> twin;
+  if (out.analytic) twin = detection_summary(out.analytic->camera_frames);
+  cameras.summarise(sc, out.summary, detection_summary(out.simulation.camera_frames), std::move(twin));
   return out;
 }
 

@@ -47,25 +47,25 @@ bool SampledEventWatch::rates_bounded(double t, const Eigen::Ref<const Eigen::Ve
   return false;
 }
 
-bool SampledEventWatch::frame_found(const CameraFrameRecord& fr) {
-  if (fr.capture.found || target_lost_) return true;
+bool SampledEventWatch::frame_found(std::uint64_t j, double t, const FrameCapture& capture) {
+  if (capture.found || target_lost_) return true;
   target_lost_ = true;
-  const std::string what = "frame " + std::to_string(fr.j) + " (t_j = " + format_short(fr.t) + " s): " +
-                           (fr.capture.touches_border ? "the target's blob touches the image border"
-                                                      : "the detector found no target");
-  if (fr.j == 0) {
-    monitor_.fail(fr.t, EventKind::target_lost, what + "; the loop cannot start without a first frame");
+  const std::string what = "frame " + std::to_string(j) + " (t_j = " + format_short(t) + " s): " +
+                           (capture.touches_border ? "the target's blob touches the image border"
+                                                   : "the detector found no target");
+  if (j == 0) {
+    monitor_.fail(t, EventKind::target_lost, what + "; the loop cannot start without a first frame");
     return false;
   }
-  monitor_.note(fr.t, EventKind::target_lost, what + "; the controller keeps its last frame");
+  monitor_.note(t, EventKind::target_lost, what + "; the controller keeps its last frame");
   return true;
 }
 
-void SampledEventWatch::finish(SimulationResult& r) {
-  if (!r.sensing || r.sensing->frames_target_lost == 0) return;
-  for (Event& e : r.events) {
+void SampledEventWatch::finish(std::vector<Event>& events, const std::optional<SensingReport>& sensing) {
+  if (!sensing || sensing->frames_target_lost == 0) return;
+  for (Event& e : events) {
     if (e.kind != EventKind::target_lost) continue;
-    e.detail += " (" + std::to_string(r.sensing->frames_target_lost) + " frames lost to the detector in all)";
+    e.detail += " (" + std::to_string(sensing->frames_target_lost) + " frames lost to the detector in all)";
     return;
   }
 }

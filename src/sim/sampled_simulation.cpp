@@ -12,6 +12,7 @@
 
 #include "core/format.hpp"
 #include "sim/integrate_held.hpp"
+#include "sim/rendered_frames.hpp"
 #include "visforce/sim/monitor.hpp"
 #include "visforce/sim/scenario.hpp"
 #include "visforce/sim/sampled_events.hpp"
@@ -51,7 +52,6 @@ class SampledRun {
   SampledRun(const ClosedLoop& loop, const LoopState& x0, const SimulationOptions& o, const SensingOptions* sensing,
              FrameSource* source, SimulationResult& r)
       : loop_(loop),
-        source_(source),
         o_(o),
         r_(r),
         monitor_(o.singular_det, loop.plant().parameters().wall.rest_point[0], "the wall", r),
@@ -64,7 +64,7 @@ class SampledRun {
     const ControllerParameters& p = loop.controller().parameters();
     if (sensing) {
       sampled_.emplace(loop.controller(), *sensing, o.duration);
-      if (source_) r_.camera_frames.reserve(sampled_->frame_capacity());
+      if (source) rendered_.emplace(*source, r_.camera_frames, sampled_->frame_capacity(), CameraFrameRecord{});
     } else {
       observer_.emplace(p.observer, measurement_noise_of(p.observer, loop.controller().camera_scale(), 0.0, 0.0));
     }
@@ -97,6 +97,7 @@ class SampledRun {
       r_.final_state = last_recorded_;
     }
     if (sampled_) r_.sensing = sampled_->report();
+    if (rendered_) rendered_->finish();
     SampledEventWatch::finish(r_);
     if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
@@ -149,7 +150,7 @@ class SampledRun {
     if (!capture && !tick) return true;
     loop_.evaluate(t, x_, tau_, now_);
     while (sampled_->capture_time(sampled_->next_frame()) <= t + tol) {
-      if (!source_) {
+      if (!rendered_) {
         sampled_->capture(now_.f, now_.q);
         continue;
       }
@@ -164,15 +165,9 @@ class SampledRun {
 
   // Frame j from the FrameSource, posed from the true state in now_; recorded for camera.csv.
   bool capture_rendered() {
-    CameraFrameRecord fr;
-    fr.j = sampled_->next_frame();
-    fr.t = sampled_->capture_time(fr.j);
-    fr.q = now_.q;
-    fr.p_wo = now_.p_wo;
-    fr.f_model = now_.f;
-    fr.capture = source_->capture(fr.j, fr.t, fr.q, fr.p_wo, fr.f_model);
+    const std::uint64_t j = sampled_->next_frame();
+    const CameraFrameRecord& fr = rendered_->capture(j, sampled_->capture_time(j), now_.q, now_.theta, now_.p_wo, now_.f);
     sampled_->capture(fr.capture.f, now_.q, fr.capture.found);
-    if (r_.camera_frames.size() < r_.camera_frames.capacity()) r_.camera_frames.push_back(fr);
     return events_.frame_found(fr);
   }
 
@@ -241,12 +236,12 @@ class SampledRun {
 
  private:
   const ClosedLoop& loop_;
-  FrameSource* source_;  // none: the model's image
   const SimulationOptions& o_;
   SimulationResult& r_;
   std::optional<SampledController> sampled_;  // none: the continuous estimated loop
   std::optional<TargetObserver> observer_;    // the continuous estimated loop's
   std::uint64_t frames_ = 0;                 // its frames so far
+  std::optional<sim_detail::RenderedFrames<CameraFrameRecord>> rendered_;  // none: the model's image
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
   std::vector<double> ends_;

@@ -192,11 +192,28 @@ struct Temporaries {
 
 }  // namespace
 
+// Either arm's frame: θ is the image's rotation at t_j.
+template <class JointVector>
+void annotate_frame_at(RgbImage& image, const Scenario& sc, const CameraFrameRecordOf<JointVector>& frame,
+                       double theta);
+template <class Record>
+void write_camera_video_of(const Scenario& sc, const std::vector<Record>& frames, const std::filesystem::path& dir,
+                           bool save_frames);
+
 void annotate_frame(RgbImage& image, const Scenario& sc, const CameraFrameRecord& frame) {
+  annotate_frame_at(image, sc, frame, image_rotation(frame));
+}
+
+void annotate_frame(RgbImage& image, const Scenario& sc, const ChainCameraFrameRecord& frame) {
+  annotate_frame_at(image, sc, frame, image_rotation(frame));
+}
+
+template <class JointVector>
+void annotate_frame_at(RgbImage& image, const Scenario& sc, const CameraFrameRecordOf<JointVector>& frame,
+                       double theta) {
   if (image.width <= 0 || image.height <= 0) return;
   cv::Mat m(image.height, image.width, CV_8UC3, image.data.data());
   const Camera cam = camera_of(sc, image);
-  const double theta = frame.q[0] + frame.q[1];
   const double c = std::cos(theta), s = std::sin(theta);
   // Rᵀ(θ) g: the image f whose virtual image R(θ) f is g (7).
   const auto image_of_virtual = [&](double gx, double gy) { return Vec2(c * gx + s * gy, -s * gx + c * gy); };
@@ -236,6 +253,17 @@ void annotate_frame(RgbImage& image, const Scenario& sc, const CameraFrameRecord
 
 void write_camera_video(const Scenario& sc, const std::vector<CameraFrameRecord>& frames,
                         const std::filesystem::path& dir, bool save_frames) {
+  write_camera_video_of(sc, frames, dir, save_frames);
+}
+
+void write_camera_video(const Scenario& sc, const std::vector<ChainCameraFrameRecord>& frames,
+                        const std::filesystem::path& dir, bool save_frames) {
+  write_camera_video_of(sc, frames, dir, save_frames);
+}
+
+template <class Record>
+void write_camera_video_of(const Scenario& sc, const std::vector<Record>& frames, const std::filesystem::path& dir,
+                           bool save_frames) {
   if (!sc.sensing) throw std::invalid_argument("write_camera_video: the scenario has no `sensing` (no camera rate)");
   if (frames.empty()) throw std::invalid_argument("write_camera_video: no frames to write");
   // The renderer's size (SceneRenderer: camera.image_size, else the default), known before it is
@@ -270,10 +298,10 @@ void write_camera_video(const Scenario& sc, const std::vector<CameraFrameRecord>
       throw std::logic_error("write_camera_video: the renderer's frames are not camera.image_size");
     }
     RgbImage frame(w, h);
-    for (const CameraFrameRecord& fr : frames) {
+    for (const Record& fr : frames) {
       const RgbImage& rendered = renderer.render(fr.q, fr.p_wo);
       std::copy(rendered.data.begin(), rendered.data.end(), frame.data.begin());
-      annotate_frame(frame, sc, fr);
+      annotate_frame_at(frame, sc, fr, image_rotation(fr));
       if (!encoder.write(frame.data.data(), frame.data.size())) break;
     }
     encoder.finish();

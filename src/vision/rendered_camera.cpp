@@ -12,7 +12,8 @@ RenderedCamera::RenderedCamera(const Scenario& sc, GlBackend backend)
           }(),
           sc.vision.appearance, sc.vision.assumed()) {}
 
-FrameCapture RenderedCamera::capture(std::uint64_t, double, const Vec2& q, const Vec2& p_wo, const Vec2&) noexcept {
+FrameCapture RenderedCamera::capture(std::uint64_t, double, const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2& p_wo,
+                                     const Vec2&) noexcept {
   last_ = &renderer_.render(q, p_wo);
   return detector_.detect(*last_);
 }

@@ -71,6 +71,7 @@ struct SceneRenderer::Impl {
   mjvCamera camera;
   mjrContext context;
   int mocap = -1;
+  int dof = 0;                          // qpos's entries: the arm's joints
   std::vector<unsigned char> readback;  // MuJoCo's rows, from the bottom
   RgbImage ideal;                       // the pinhole view, rows from the top (render size)
   RgbImage out;                         // the camera's image
@@ -144,8 +145,10 @@ SceneRenderer::SceneRenderer(const Scenario& sc, GlBackend backend) : impl_(std:
   const std::lock_guard<std::mutex> lock(gl_setup_mutex());
   r.gl = std::make_unique<GlContext>(backend, r.render_width, r.render_height);
   const mujoco_detail::HandlerScope handlers;
-  // The scene's S is irrelevant (nothing is simulated): k_ex keeps the text valid.
-  r.m = compile_mjcf(mjcf_text(sc, sc.plant.wall.stiffness[0]));
+  // The scene's S is irrelevant (nothing is simulated): k_ex keeps the text valid. A URDF arm's is
+  // the chain plant's own MJCF.
+  r.m = compile_mjcf(sc.urdf_arm ? export_mjcf(sc) : mjcf_text(sc, sc.plant.wall.stiffness[0]));
+  r.dof = r.m->nq;
   r.d = mj_makeData(r.m);
   if (!r.d) throw std::runtime_error("MuJoCo: cannot allocate the rendered camera's scene data");
   const int cam = id_of(r.m, mjOBJ_CAMERA, "eye_in_hand");
@@ -194,12 +197,13 @@ SceneRenderer::~SceneRenderer() = default;
 int SceneRenderer::width() const { return impl_->width; }
 int SceneRenderer::height() const { return impl_->height; }
 const GlContext& SceneRenderer::context() const { return *impl_->gl; }
+int SceneRenderer::dof() const { return impl_->dof; }
 
-const RgbImage& SceneRenderer::render(const Vec2& q, const Vec2& p_wo) noexcept {
+const RgbImage& SceneRenderer::render(const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2& p_wo) noexcept {
   Impl& r = *impl_;
   r.gl->make_current();
-  r.d->qpos[0] = q[0];
-  r.d->qpos[1] = q[1];
+  // Both MJCFs have exactly the arm's hinges, in the chain's order (MujocoChainModel checks it).
+  for (int i = 0; i < r.dof; ++i) r.d->qpos[i] = q[i];
   r.d->mocap_pos[3 * r.mocap + 0] = p_wo[0];
   r.d->mocap_pos[3 * r.mocap + 1] = p_wo[1];
   r.d->mocap_pos[3 * r.mocap + 2] = -r.depth - kTargetDiscHalfHeight;

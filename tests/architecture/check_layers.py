@@ -31,11 +31,13 @@ DEPS = {
     "sweep": ["core", "sim", "analysis", "io", "run", "robot", "chain"],
     "report": ["core", "sim", "io", "robot"],
 }
-# Private headers another layer may include: the one number printer (any of core's), and the
-# integrators that the planar chain's and the spatial loop's simulations share with sim's (a template on Boost.Odeint, kept
-# out of the public headers).
+# Private headers another layer may include: the one number printer (any of core's), the
+# integrators that the planar chain's and the spatial loop's simulations share with sim's (a template
+# on Boost.Odeint, kept out of the public headers), and the rendered frames' list that every sampled
+# loop keeps.
 SHARED_PRIVATE = {"core"}
-SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain", "spatial"), "sim/integrate_held.hpp": ("chain",)}
+SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain", "spatial"), "sim/integrate_held.hpp": ("chain",),
+                          "sim/rendered_frames.hpp": ("chain", "mujoco")}
 # Public headers outside the layers: the generated version and configuration (no dependencies,
 # usable by all) and the umbrella (every layer, so for users of the library only).
 VERSION_HEADER = "visforce/version.hpp"

@@ -73,6 +73,83 @@ void check_same_sampled_run(Scenario sc, const char* what) {
   EXPECT_LT(dhat, 1e-9) << what;  // the observer's estimate [m, m/s]: from the same frames to rounding
 }
 
+// A camera that sees the model's image 0.25 px off and loses frame 3: what a FrameSource gives the
+// loop, without rendering.
+class OffsetSource final : public FrameSource {
+ public:
+  FrameCapture capture(std::uint64_t j, double, const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2&,
+                       const Vec2& f_model) noexcept override {
+    joints = static_cast<int>(q.size());
+    FrameCapture c;
+    c.f = f_model + Vec2(0.25, -0.25);
+    c.found = j != 3;
+    return c;
+  }
+  int joints = 0;
+};
+
+// The sampled loop's frames from a FrameSource on a chain, as on the closed-form arm: the same frames
+// captured at the same t_j from the same pose, the lost one raising the same target_lost event, and
+// the runs the same to rounding (check_same_sampled_run's bounds).
+TEST(ChainSampledTwoLink, FramesFromASourceRunAsOnTheClosedForm) {
+  Scenario sc = test::paper("camera_30hz");
+  sc.simulation.duration = 1.0;
+  const ClosedLoop closed = make_closed_loop(sc);
+  const ChainClosedLoop chain = test::two_link_chain_loop(sc);
+  OffsetSource a_source, b_source;
+  const SimulationResult a = simulate_sampled(closed, initial_state(sc), sc.simulation, *sc.sensing, &a_source);
+  const ChainSimulationResult b =
+      simulate_sampled(chain, chain_initial_state(sc, chain), sc.simulation, *sc.sensing, vec(sc.sensing->torque_limit),
+                       &b_source);
+  EXPECT_EQ(b_source.joints, 2);
+  ASSERT_EQ(a.camera_frames.size(), 31u);
+  ASSERT_EQ(b.camera_frames.size(), a.camera_frames.size());
+  for (std::size_t j = 0; j < a.camera_frames.size(); ++j) {
+    const CameraFrameRecord& x = a.camera_frames[j];
+    const ChainCameraFrameRecord& y = b.camera_frames[j];
+    EXPECT_EQ(x.j, y.j);
+    EXPECT_EQ(x.t, y.t);
+    EXPECT_EQ(x.capture.found, y.capture.found);
+    EXPECT_LT((vec(x.q) - y.q).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_NEAR(y.theta, x.q[0] + x.q[1], 1e-9);
+    EXPECT_LT((x.f_model - y.f_model).norm(), 1e-6);
+    EXPECT_LT((x.capture.f - y.capture.f).norm(), 1e-6);
+  }
+  ASSERT_TRUE(a.sensing && b.sensing);
+  EXPECT_EQ(b.sensing->frames_target_lost, 1u);
+  EXPECT_EQ(b.sensing->frames_target_lost, a.sensing->frames_target_lost);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].kind, b.events[i].kind);
+    EXPECT_EQ(a.events[i].detail, b.events[i].detail);
+  }
+  double dq = 0;
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) dq = std::max(dq, (vec(a.samples[k].q) - b.samples[k].q).cwiseAbs().maxCoeff());
+  EXPECT_LT(dq, 1e-9);
+}
+
+// A frame lost at j = 0 stops the chain's run, as the closed-form arm's: the loop cannot start.
+TEST(ChainSampledTwoLink, AFirstFrameWithoutTheTargetStopsTheRun) {
+  class Blind final : public FrameSource {
+    FrameCapture capture(std::uint64_t, double, const Eigen::Ref<const Eigen::VectorXd>&, const Vec2&,
+                         const Vec2&) noexcept override {
+      FrameCapture c;
+      c.found = false;
+      return c;
+    }
+  } source;
+  const Scenario sc = test::paper("camera_30hz");
+  const ChainClosedLoop chain = test::two_link_chain_loop(sc);
+  const ChainSimulationResult r = simulate_sampled(chain, chain_initial_state(sc, chain), sc.simulation, *sc.sensing,
+                                                   vec(sc.sensing->torque_limit), &source);
+  EXPECT_EQ(r.status, RunStatus::failed);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.back().kind, EventKind::target_lost);
+  EXPECT_NE(r.events.back().detail.find("cannot start without a first frame"), std::string::npos);
+  EXPECT_EQ(r.camera_frames.size(), 1u);
+}
+
 TEST(ChainSampledTwoLink, Camera30HzRunsAsOnTheClosedForm) {
   check_same_sampled_run(test::paper("camera_30hz"), "camera_30hz");
 }

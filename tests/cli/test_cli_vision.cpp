@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "cli_fixture.hpp"
+#include "visforce/config.hpp"
 
 namespace {
 
@@ -72,6 +73,37 @@ TEST_F(CliTest, RenderedRunWritesTheCameraFiles) {
 }
 
 // Without --save-frames: no camera/ folder.
+#if VISFORCE_HAS_URDF
+// A URDF arm's rendered run writes the same files; camera.csv has a column per joint, and the run
+// is the same on the MuJoCo plant (whose analytic twin renders its own frames).
+TEST_F(CliTest, RenderedRunOnAUrdfArmWritesTheCameraFiles) {
+  for (const char* plant : {"analytic", "mujoco"}) {
+    const std::string out = std::string("res_") + plant;
+    std::vector<std::string> args = {"run", scenario_path("three_link_planar"), "--out", out,
+                                     "--set", "camera.source=rendered", "--set", "sensing={}",
+                                     "--set", std::string("simulation.plant=") + plant};
+    args.insert(args.end(), kShort.begin(), kShort.end());
+    const CliResult r = run(args);
+    // The three-link arm's first 0.2 s leave the image (exit 3: target_outside_image, target_lost).
+    ASSERT_TRUE(r.status == 0 || r.status == 3) << plant << ": " << r.err;
+    const fs::path dir = work() / out;
+    expect_no_temporary_files(dir);
+    const std::string csv = read_text(dir / "camera.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), visforce::camera_csv_header(3)) << plant;
+    EXPECT_NE(csv.find(",q1,q2,q3,xo,yo\n"), std::string::npos) << plant;
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 7) << plant << ": " << csv;
+    EXPECT_EQ(read_text(dir / "camera.mp4").substr(4, 4), "ftyp") << plant;
+    EXPECT_EQ(head(dir / "camera.gif", 6), "GIF89a") << plant;
+    const Json s = read_summary(dir / "summary.json");
+    ASSERT_TRUE(s.contains("camera")) << s.dump(2);
+    EXPECT_EQ(s["camera"]["detection"]["frames"], 7) << plant;
+    EXPECT_EQ(s["sensing"]["frames_captured"], 7) << plant;
+    EXPECT_TRUE(s["sensing"].contains("frames_target_lost")) << plant;
+    EXPECT_EQ(s["camera"].contains("analytic_detection"), std::string(plant) == "mujoco") << plant;
+  }
+}
+#endif
+
 TEST_F(CliTest, RenderedRunWithoutSaveFramesHasNoFrameFolder) {
   std::vector<std::string> args = {"run", scenario_path("vision_30hz"), "--out", "res"};
   args.insert(args.end(), kShort.begin(), kShort.end());

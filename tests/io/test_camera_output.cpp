@@ -28,7 +28,8 @@ class OffsetSource final : public FrameSource {
  public:
   explicit OffsetSource(const Camera& camera) : camera_(camera) {}
   static constexpr double kDx = 0.25, kDy = -0.5;
-  FrameCapture capture(std::uint64_t j, double, const Vec2&, const Vec2&, const Vec2& f_model) noexcept override {
+  FrameCapture capture(std::uint64_t j, double, const Eigen::Ref<const Eigen::VectorXd>&, const Vec2&,
+                       const Vec2& f_model) noexcept override {
     FrameCapture c;
     c.f = f_model + Vec2(kDx, kDy);
     c.pixel = camera_.pixel(c.f);
@@ -144,7 +145,8 @@ TEST(CameraSummary, SensingCountsTheTargetLost) {
 // A rendered camera that never loses the target: first_target_lost is null, not -1.
 TEST(CameraSummary, FirstTargetLostIsNullWhenNone) {
   class Exact final : public FrameSource {
-    FrameCapture capture(std::uint64_t, double, const Vec2&, const Vec2&, const Vec2& f) noexcept override {
+    FrameCapture capture(std::uint64_t, double, const Eigen::Ref<const Eigen::VectorXd>&, const Vec2&,
+                         const Vec2& f) noexcept override {
       FrameCapture c;
       c.f = f;
       return c;
@@ -180,7 +182,7 @@ TEST(CameraSummary, DetectionAgainstAHandComputation) {
   const double e = std::sqrt(0.3125);
   EXPECT_NEAR(d.at("mean_error_px").get<double>(), e, 1e-12);
   EXPECT_NEAR(d.at("max_error_px").get<double>(), e, 1e-12);
-  const auto none = detection_summary({});
+  const auto none = detection_summary(std::vector<CameraFrameRecord>{});
   EXPECT_TRUE(none.at("mean_error_px").is_null());
   EXPECT_TRUE(none.at("max_error_px").is_null());
 }

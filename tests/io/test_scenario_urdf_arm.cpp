@@ -89,8 +89,10 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
       {"simulation:", "sensing: {torque_limit: [30, 0, 5]}\nsimulation:", "sensing.torque_limit", "must be > 0"},
       {"simulation:", "sensing: {torque_limit: effort}\nsimulation:", "sensing.torque_limit = effort",
        "must be a list of 3 numbers"},
-      {"  depth: 0.5\n", "  depth: 0.5\n  source: rendered\nsensing: {control_rate: 1000}\n",
-       "camera.source = rendered", "not with arm.urdf yet"},
+      // The rendered camera's own rules hold on a URDF arm as on the two-link one.
+      {"  depth: 0.5\n", "  depth: 0.5\n  source: rendered\n", "camera.source = rendered", "needs a `sensing` section"},
+      {"  depth: 0.5\n", "  depth: 0.5\n  source: rendered\n  image_size: [8, 480]\nsensing: {}\n",
+       "camera.image_size[0] = 8", "must be in [16, 4096] px with camera.source: rendered"},
       {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {q1: [0, 1]}\n", "analysis.region.q1",
        "not with arm.urdf: its region is analysis.region.joints"},
       {"  output_rate: 1000\n", "  output_rate: 1000\nanalysis:\n  region: {joints: [[0, 1], [1, 0], [0, 1]]}\n",
@@ -110,6 +112,14 @@ TEST(ScenarioUrdfArm, EveryRefusalNamesItsKey) {
   // Its sampled loop too.
   EXPECT_TRUE(load_scenario_text(mutate(t, "  output_rate: 1000\n", "  output_rate: 1000\n  plant: mujoco\nsensing: {}\n"))
                   .sensing);
+  // And the rendered camera, on either plant: the scene is the chain's MJCF (docs/vision.md).
+  for (const char* plant : {"analytic", "mujoco"}) {
+    const Scenario rendered = load_scenario_text(
+        mutate(mutate(t, "  depth: 0.5\n", "  depth: 0.5\n  source: rendered\n"), "  output_rate: 1000\n",
+               "  output_rate: 1000\n  plant: " + std::string(plant) + "\nsensing: {}\n"));
+    EXPECT_EQ(rendered.vision.source, CameraSource::rendered) << plant;
+    EXPECT_EQ(rendered.plant.camera.image_size, kDefaultRenderedImageSize) << plant;
+  }
   // A non-planar arm: the Panda's second joint turns about Y_w.
   std::string panda = mutate(t, "three_link_planar.urdf\n  base", "panda.urdf\n  base");
   panda = mutate(mutate(panda, "base: base_link", "base: panda_link0"), "tip: link3", "tip: panda_link8");

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <boost/numeric/odeint.hpp>
 
 #include "allocation_counter.hpp"
+#include "sim/rendered_frames.hpp"
 #include "visforce/sim/closed_loop.hpp"
 #include "visforce/core/controller.hpp"
 #include "visforce/io/scenario_file.hpp"
@@ -156,6 +158,43 @@ TEST(Allocation, SampledControllerCaptureAndTickAllocateNothing) {
   EXPECT_EQ(c.next_tick(), 10000u);
   EXPECT_EQ(c.next_frame(), 300u);  // t_j = j / 30 <= 9.999 s
   EXPECT_GT(c.report().saturated_ticks, 0u);
+}
+
+// A rendered camera's frames are kept for camera.csv in records made when the run starts: keeping
+// one, on either arm (a chain's q has n entries), allocates nothing, nor does one beyond the list.
+TEST(Allocation, KeepingAFrameAllocatesNothing) {
+  class Source final : public FrameSource {
+    FrameCapture capture(std::uint64_t, double, const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2&,
+                         const Vec2& f) noexcept override {
+      FrameCapture c;
+      c.f = f + Vec2(q[0], 0.0);
+      return c;
+    }
+  } source;
+  std::vector<CameraFrameRecord> two;
+  std::vector<ChainCameraFrameRecord> chain;
+  ChainCameraFrameRecord blank;
+  blank.q = Eigen::VectorXd::Zero(5);
+  sim_detail::RenderedFrames<CameraFrameRecord> a(source, two, 100, CameraFrameRecord{});
+  sim_detail::RenderedFrames<ChainCameraFrameRecord> b(source, chain, 100, blank);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(5, 0.1, 0.5);
+  {
+    AllocationCounter counter;
+    for (std::uint64_t j = 0; j < 120; ++j) {
+      const double t = static_cast<double>(j) / 30;
+      a.capture(j, t, Vec2(0.2, -0.1), 0.1, Vec2(0.3, 0.1), Vec2(1.0, 2.0));
+      b.capture(j, t, q, 0.7, Vec2(0.3, 0.1), Vec2(1.0, 2.0));
+    }
+    EXPECT_EQ(counter.count(), 0);
+  }
+  a.finish();
+  b.finish();
+  ASSERT_EQ(two.size(), 100u);
+  ASSERT_EQ(chain.size(), 100u);
+  EXPECT_EQ(two[99].j, 99u);
+  EXPECT_EQ(chain[99].q, q);
+  EXPECT_EQ(chain[99].theta, 0.7);
+  EXPECT_EQ(chain[99].capture.f, Vec2(1.1, 2.0));
 }
 
 // The result, the frames and the delay line are sized once for the run: 4 s of ticks (4,000, and

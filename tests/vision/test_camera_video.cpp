@@ -191,7 +191,7 @@ TEST(WriteCameraVideo, FailedEncodeThrowsWithFfmpegsMessageAndWritesNothing) {
 
 TEST(WriteCameraVideo, RefusesNoFramesAndNoSensing) {
   const fs::path dir = test::fresh_test_folder("visforce_camera_video");
-  EXPECT_THROW(write_camera_video(scenario(), {}, dir, false), std::invalid_argument);
+  EXPECT_THROW(write_camera_video(scenario(), std::vector<CameraFrameRecord>{}, dir, false), std::invalid_argument);
   Scenario sc = scenario();
   sc.sensing.reset();
   EXPECT_THROW(write_camera_video(sc, frames(1), dir, false), std::invalid_argument);

@@ -1,7 +1,10 @@
 // The rendered camera end to end (docs/vision.md): a scene rendered from a pose and the target
 // found in its pixels give the model's image f of (4); a lens the detector knows is undone, one it
 // does not know shows as the distortion model predicts; the target is lost when its disc reaches
-// the border; and the sampled loop closed on rendered frames ends where the model camera's does.
+// the border; and the sampled loop closed on rendered frames ends where the model camera's does. On a
+// URDF arm (arm.urdf) the scene is the chain's MJCF: on models/two_link.urdf its rendered run is the
+// closed-form arm's, on the three-link arm its frames give the model's image and its loop follows
+// the target, on either plant.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,11 +13,18 @@
 #include <random>
 
 #include "vision/vision_fixture.hpp"
+#include "visforce/config.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/run/run_scenario.hpp"
 #include "visforce/sim/sampled_simulation.hpp"
 #include "visforce/vision/lens.hpp"
 #include "visforce/vision/rendered_camera.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/chain/chain_scenario.hpp"
+#include "visforce/chain/planar_chain.hpp"
+#include "visforce/robot/robot_model.hpp"
+#endif
 
 namespace {
 
@@ -173,5 +183,207 @@ TEST(RenderedCamera, TheLoopOnRenderedFramesEndsWhereTheModelCamerasDoes) {
   EXPECT_NEAR(b.s[1], a.s[1], 0.1);
   EXPECT_NEAR(l2_gain(rendered) / l2_gain(model), 1.0, 0.03);
 }
+
+#if VISFORCE_HAS_URDF
+
+// camera_30hz with the rendered camera, as scenarios/vision_30hz.yaml has it.
+Scenario rendered_camera_30hz() {
+  Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/camera_30hz.yaml");
+  sc.plant.camera.image_size = kDefaultRenderedImageSize;
+  sc.vision.source = CameraSource::rendered;
+  return sc;
+}
+
+// The closed-form arm's rendered run and the same scenario's on models/two_link.urdf: the chain's
+// loop is the closed form's to rounding (docs/planar-chain.md: |Δq| ~ 1e-14 rad), and the two MJCFs
+// put the same geoms (the target, the background, the wall) and the camera at the same pose, the
+// camera through the URDF's optical frame. Rendering is in single precision, so poses 1e-14 apart are
+// the same floats nearly always: measured, every frame's centroid, area and image are bit-identical
+// (llvmpipe). The tolerance allows for a pose that rounds to the neighbouring float: one of the 8
+// samples of one rim pixel flipped moves a 20 px disc's centroid by about (1/8) · 20 px / 1257 px²
+// ≈ 0.002 px; 0.01 px is five of them.
+TEST(RenderedCamera, OnTheTwoLinkUrdfTheRenderedRunIsTheClosedFormArmsOne) {
+  const Scenario sc = rendered_camera_30hz();
+  const Scenario urdf = vision_test::on_two_link_urdf(sc);
+  RenderedCamera camera(sc), chain_camera(urdf);
+  ASSERT_EQ(chain_camera.renderer().dof(), 2);
+  const ClosedLoop loop = make_closed_loop(sc);
+  const SimulationResult a = simulate(sc, loop, &camera);
+  const ChainClosedLoop chain_loop = make_chain_loop(urdf);
+  const ChainSimulationResult b = simulate(urdf, chain_loop, &chain_camera);
+  ASSERT_EQ(a.status, RunStatus::ok);
+  ASSERT_EQ(b.status, RunStatus::ok);
+  ASSERT_EQ(a.camera_frames.size(), b.camera_frames.size());
+  ASSERT_EQ(a.camera_frames.size(), a.sensing->frames_captured);
+  double d_pixel = 0, d_f = 0, d_model = 0, d_area = 0;
+  std::size_t identical = 0;
+  for (std::size_t j = 0; j < a.camera_frames.size(); ++j) {
+    const CameraFrameRecord& x = a.camera_frames[j];
+    const ChainCameraFrameRecord& y = b.camera_frames[j];
+    ASSERT_EQ(x.j, y.j);
+    ASSERT_EQ(x.t, y.t);
+    ASSERT_EQ(x.capture.found, y.capture.found) << "frame " << j;
+    ASSERT_EQ(y.q.size(), 2);
+    EXPECT_NEAR(y.theta, x.q[0] + x.q[1], 1e-12);
+    d_pixel = std::max(d_pixel, (x.capture.pixel - y.capture.pixel).norm());
+    d_f = std::max(d_f, (x.capture.f - y.capture.f).norm());
+    d_model = std::max(d_model, (x.f_model - y.f_model).norm());
+    d_area = std::max(d_area, std::abs(x.capture.area - y.capture.area));
+    if (x.capture.pixel == y.capture.pixel && x.capture.area == y.capture.area) ++identical;
+  }
+  double d_q = 0, d_s2 = 0;
+  const std::size_t n = std::min(a.samples.size(), b.samples.size());
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    d_q = std::max(d_q, (Eigen::VectorXd(a.samples[k].q) - b.samples[k].q).cwiseAbs().maxCoeff());
+    d_s2 = std::max(d_s2, std::abs(a.samples[k].s[1] - b.samples[k].s[1]));
+  }
+  std::printf("two_link.urdf against the closed form, rendered: %zu of %zu frames bit-identical; max |d pixel| %.3g px, "
+              "|d f| %.3g px, |d f_model| %.3g px, |d area| %.3g px^2; trajectories |d q| %.3g rad, |d s2| %.3g px\n",
+              identical, a.camera_frames.size(), d_pixel, d_f, d_model, d_area, d_q, d_s2);
+  EXPECT_LT(d_pixel, 0.01);
+  EXPECT_LT(d_f, 0.01);
+  EXPECT_LT(d_model, 1e-9);  // the chain's image (4) is the closed form's to rounding
+  // The loops see the same frames, so their trajectories differ by the chain's rounding alone (the
+  // continuous loops' 8e-14 rad, docs/planar-chain.md), grown by the loop over 5 s.
+  EXPECT_LT(d_q, 1e-9);
+  EXPECT_LT(d_s2, 1e-6);
+}
+
+// The three-link arm at `q` and the target placed where the model's image of it is f: the chain's
+// camera pose, as vision_test::pose() does for the two-link arm.
+vision_test::Pose chain_pose(const Scenario& sc, const PlanarChain& chain, PlanarChainData& d, const Eigen::VectorXd& q,
+                             const Vec2& f) {
+  chain.kinematics(q, d);
+  const Camera camera(sc.plant.camera);
+  const Mat2 R = rotation(d.cos_theta, d.sin_theta);
+  const Vec2 p_wo = d.p_cam + R * f / camera.scale();
+  return {Vec2::Zero(), p_wo, camera.image(R, d.p_cam, p_wo)};
+}
+
+// On the three-link arm the chain's scene and the detector give the model's image (4) of the same
+// state, as on the two-link arm (TheDetectedImageIsTheModelsOverFiftyPoses, whose bounds and reasons
+// these are): seeded poses around q(0) with the target anywhere in view, on the near side of the wall
+// (seen through the translucent wall, a disc changes colour: the scenario's own start is such a pose).
+TEST(RenderedCamera, OnAThreeLinkArmTheDetectedImageIsTheModels) {
+  Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/three_link_planar.yaml");
+  sc.plant.camera.image_size = kDefaultRenderedImageSize;
+  sc.vision.source = CameraSource::rendered;
+  sc.sensing.emplace();
+  RenderedCamera camera(sc);
+  ASSERT_EQ(camera.renderer().dof(), 3);
+  const PlanarChain chain(RobotModel::from_urdf(sc.urdf_arm->robot));
+  PlanarChainData d = chain.make_data();
+  std::mt19937_64 rng(20261225);
+  std::uniform_real_distribution<double> dq(-0.4, 0.4), fx(-295, 295), fy(-215, 215);
+  const double wall = sc.plant.wall.rest_point[0] - 0.02;
+  Errors e;
+  int n = 0;
+  while (n < 60) {
+    Eigen::VectorXd q = sc.urdf_arm->q0;
+    for (int i = 0; i < 3; ++i) q[i] += dq(rng);
+    const vision_test::Pose p = chain_pose(sc, chain, d, q, Vec2(fx(rng), fy(rng)));
+    if (!(p.p_wo[0] < wall && d.p_cam[0] < wall)) continue;
+    const FrameCapture c = camera.capture(0, 0.0, q, p.p_wo, p.f);
+    ASSERT_TRUE(c.found) << "q = " << q.transpose() << ", f = " << p.f.transpose();
+    const double err = (c.f - p.f).norm();
+    e.worst = std::max(e.worst, err);
+    e.mean += err;
+    ++n;
+  }
+  e.mean /= n;
+  std::printf("three-link arm, no lens: worst %.4f px, mean %.4f px over %d poses\n", e.worst, e.mean, n);
+  EXPECT_LT(e.worst, 0.1);
+  EXPECT_LT(e.mean, 0.05);
+}
+
+// The three-link arm at rest at q(0) (chain_at_equilibrium: F = F_d, c_ey = 0), the target right
+// under its camera, then moving along Y_w at 1 cm/s for 2 s: the sampled loop (1 kHz, a 30 Hz camera
+// one frame late) on rendered frames against the same loop on the model's image. As on the two-link
+// arm, frames that differ by the detector's δ ≤ 0.1 px make the image errors differ by about δ: the
+// loop follows the target as closely as on the model camera.
+Scenario three_link_following() {
+  Scenario sc = chain_at_equilibrium(load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/three_link_planar.yaml"));
+  const PlanarChain chain(RobotModel::from_urdf(sc.urdf_arm->robot));
+  PlanarChainData d = chain.make_data();
+  chain.kinematics(sc.urdf_arm->q0, d);
+  sc.plant.target.position = d.p_cam;
+  sc.plant.target.kind = TargetMotionKind::line;
+  sc.plant.target.velocity = Vec2(0.0, 0.01);
+  sc.plant.target.interval = {0.5, 2.5};
+  sc.controller.target = sc.plant.target;
+  sc.plant.camera.image_size = kDefaultRenderedImageSize;
+  sc.simulation.duration = 4.0;
+  SensingOptions so;
+  so.control_rate = 1000;
+  so.camera.rate = 30;
+  so.camera.latency = 0.033;
+  sc.sensing = so;
+  sc.urdf_arm->torque_limit = Eigen::VectorXd::Constant(3, INFINITY);  // what the reader gives `sensing`
+  return sc;
+}
+
+TEST(RenderedCamera, OnAThreeLinkArmTheLoopOnRenderedFramesFollowsTheTarget) {
+  Scenario sc = three_link_following();
+  const ChainClosedLoop loop = make_chain_loop(sc);
+  const ChainSimulationResult model = simulate(sc, loop);
+  sc.vision.source = CameraSource::rendered;
+  RenderedCamera camera(sc);
+  const ChainSimulationResult rendered = simulate(sc, loop, &camera);
+  ASSERT_EQ(model.status, RunStatus::ok);
+  ASSERT_EQ(rendered.status, RunStatus::ok);
+  ASSERT_EQ(rendered.camera_frames.size(), rendered.sensing->frames_captured);
+  EXPECT_EQ(rendered.sensing->frames_target_lost, 0u);
+  double worst = 0, worst_s2 = 0, d_s2 = 0;
+  for (const ChainCameraFrameRecord& fr : rendered.camera_frames) {
+    ASSERT_EQ(fr.q.size(), 3);
+    worst = std::max(worst, (fr.capture.f - fr.f_model).norm());
+  }
+  ASSERT_EQ(model.samples.size(), rendered.samples.size());
+  for (std::size_t k = 0; k < model.samples.size(); ++k) {
+    worst_s2 = std::max(worst_s2, std::abs(rendered.samples[k].s[1]));
+    d_s2 = std::max(d_s2, std::abs(rendered.samples[k].s[1] - model.samples[k].s[1]));
+  }
+  const ChainSample& a = model.samples.back();
+  const ChainSample& b = rendered.samples.back();
+  std::printf("three-link loop: detector's worst error %.4f px; |s2| up to %.3f px, against the model camera's run "
+              "|d s2| up to %.4f px; final s model (%.6f, %.6f), rendered (%.6f, %.6f); camera y - target y %.3g m\n",
+              worst, worst_s2, d_s2, a.s[0], a.s[1], b.s[0], b.s[1], b.p_cam[1] - b.p_wo[1]);
+  EXPECT_LT(worst, 0.1);
+  // Followed: the target has moved 2 cm (40 px at λ / z_wo = 2000 px/m) and the camera with it.
+  EXPECT_GT(b.p_wo[1] - sc.plant.target.position[1], 0.0199);
+  EXPECT_LT(std::abs(b.s[1]), 1.0);
+  EXPECT_NEAR(b.s[0], a.s[0], 1e-3);
+  EXPECT_NEAR(b.s[1], a.s[1], 0.1);
+  EXPECT_LT(d_s2, 0.2);
+}
+
+#if VISFORCE_HAS_MUJOCO
+// The same on the MuJoCo plant, through run_scenario: the run and its analytic twin each render their
+// own frames, summary.json's camera has both detections, and the loop follows the target.
+TEST(RenderedCamera, OnAThreeLinkArmMujocosLoopOnRenderedFramesFollowsTheTarget) {
+  Scenario sc = three_link_following();
+  sc.vision.source = CameraSource::rendered;
+  sc.plant_kind = SimulationPlant::mujoco;
+  const RunResult run = run_scenario(sc);
+  ASSERT_TRUE(run.chain && run.analytic_chain);
+  ASSERT_EQ(run.status(), RunStatus::ok);
+  const ChainSimulationResult& r = *run.chain;
+  ASSERT_EQ(r.camera_frames.size(), r.sensing->frames_captured);
+  ASSERT_EQ(run.analytic_chain->camera_frames.size(), run.analytic_chain->sensing->frames_captured);
+  const auto& cam = run.summary.at("camera");
+  EXPECT_EQ(cam.at("detection").at("frames_found"), r.camera_frames.size());
+  EXPECT_EQ(cam.at("analytic_detection").at("frames_found"), run.analytic_chain->camera_frames.size());
+  const double worst = cam.at("detection").at("max_error_px").get<double>();
+  const ChainSample& b = r.samples.back();
+  std::printf("three-link loop on MuJoCo: detector's worst error %.4f px; final s (%.6f, %.6f)\n", worst, b.s[0],
+              b.s[1]);
+  EXPECT_LT(worst, 0.1);
+  EXPECT_GT(b.p_wo[1] - sc.plant.target.position[1], 0.0199);
+  EXPECT_LT(std::abs(b.s[1]), 1.0);
+}
+#endif
+
+#endif  // VISFORCE_HAS_URDF
 
 }  // namespace

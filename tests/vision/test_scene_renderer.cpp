@@ -8,6 +8,7 @@
 
 #include "allocation_counter.hpp"
 #include "vision/vision_fixture.hpp"
+#include "visforce/config.hpp"
 #include "visforce/core/camera.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/vision/scene_renderer.hpp"
@@ -106,6 +107,29 @@ TEST(SceneRenderer, RenderingAllocatesNothingAfterTheFirstFrame) {
     EXPECT_EQ(n, 0) << (lens[0] != 0 ? "with" : "without") << " distortion";
   }
 }
+
+#if VISFORCE_HAS_URDF
+// A URDF arm's scene (the chain's MJCF) is posed from its n joints and renders without allocating
+// either.
+TEST(SceneRenderer, AUrdfArmsSceneAllocatesNothingAfterTheFirstFrame) {
+  Scenario sc = load_scenario_file(VISFORCE_SOURCE_DIR "/scenarios/three_link_planar.yaml");
+  sc.plant.camera.image_size = kDefaultRenderedImageSize;
+  SceneRenderer renderer(sc);
+  ASSERT_EQ(renderer.dof(), 3);
+  Eigen::VectorXd q = sc.urdf_arm->q0;
+  renderer.render(q, sc.plant.target.position);
+  long n = 0;
+  {
+    AllocationCounter counter;
+    for (int i = 0; i < 5; ++i) {
+      q[2] += 0.01;
+      renderer.render(q, sc.plant.target.position + Vec2(0, 0.002 * i));
+    }
+    n = counter.count();
+  }
+  EXPECT_EQ(n, 0);
+}
+#endif
 
 TEST(SceneRenderer, AnUnknownBackendIsRefusedByName) {
   ::setenv("VISFORCE_GL", "vulkan", 1);

@@ -7,6 +7,7 @@
 
 #include "visforce/chain/chain_loop.hpp"
 #include "visforce/chain/chain_simulation.hpp"
+#include "visforce/sim/frame_source.hpp"
 #include "visforce/sim/sensing.hpp"
 
 namespace visforce {
@@ -15,10 +16,12 @@ namespace visforce {
 /// `torque_limit` (one per joint) in place of sensing.torque_limit. Throws as check() does for
 /// invalid options and as ChainSampledController for the limits; never throws for a failing
 /// integration: that becomes an event. The result's `sensing` holds the counts; each sample's tau is
-/// the torque held at its time, s_used and frame_age those of the last tick at or before it.
+/// the torque held at its time, s_used and frame_age those of the last tick at or before it. With a
+/// `source` (a rendered camera) each frame comes from it, posed from the true state at t_j, as in
+/// the two-link arm's simulate_sampled(), and the result's camera_frames lists them.
 ChainSimulationResult simulate_sampled(const ChainClosedLoop& loop, const ChainState& x0,
                                        const SimulationOptions& options, const SensingOptions& sensing,
-                                       const Eigen::VectorXd& torque_limit);
+                                       const Eigen::VectorXd& torque_limit, FrameSource* source = nullptr);
 
 /// The continuous estimated loop of a chain (target_velocity: estimated, no `sensing`), as
 /// simulate_observed() runs the two-link arm's: the controller runs continuously with the

@@ -30,7 +30,8 @@ ChainState chain_initial_state(const Scenario& scenario, const ChainClosedLoop& 
 Scenario chain_at_equilibrium(const Scenario& scenario);
 /// The run the scenario describes on the analytic plant: the sampled loop with `sensing` (its
 /// torque limits arm.urdf's per-joint ones, or sensing.torque_limit for a scenario of the closed-form
-/// arm), else the paper's continuous loop, from chain_initial_state().
-ChainSimulationResult simulate(const Scenario& scenario, const ChainClosedLoop& loop);
+/// arm), else the paper's continuous loop, from chain_initial_state(). `source` is used by the sampled
+/// loop only (a rendered camera needs `sensing`).
+ChainSimulationResult simulate(const Scenario& scenario, const ChainClosedLoop& loop, FrameSource* source = nullptr);
 
 }  // namespace visforce

@@ -7,6 +7,7 @@
 
 #include "visforce/chain/chain_loop.hpp"
 #include "visforce/sim/events.hpp"
+#include "visforce/sim/frame_source.hpp"
 #include "visforce/sim/simulation.hpp"
 
 namespace visforce {
@@ -21,6 +22,7 @@ struct ChainSimulationResult {
   RunStatus status = RunStatus::ok;
   std::optional<SensingReport> sensing;  ///< the sampled loop's counts, when the run had `sensing`
   std::optional<ObserverReport> observer;  ///< the estimated loop's, when target_velocity is estimated
+  std::vector<ChainCameraFrameRecord> camera_frames;  ///< a rendered camera's frames (camera.csv); else empty
 };
 
 /// Throws std::invalid_argument when x0 does not have the loop's 2n + 3 entries.

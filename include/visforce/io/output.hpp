@@ -52,9 +52,13 @@ void write_trajectory_csv(const std::filesystem::path& path, const SimulationRes
 /// the pose the frame was rendered from, q [rad] and p_wo [m]. A lost frame (found = 0) leaves u, v,
 /// fx and fy empty (the detector's values mean nothing then); its area is the blob's, 0 without one.
 inline constexpr const char* kCameraCsvHeader = "j,t,found,touches_border,u,v,area,fx,fy,fx_model,fy_model,q1,q2,xo,yo";
+/// The same columns on an arm of `dof` joints (arm.urdf): q1 … q_n between fy_model and xo.
+std::string camera_csv_header(std::size_t dof);
 
 /// camera.csv: the header, then one row per frame, numbers with 17 significant digits.
 std::string camera_csv(const std::vector<CameraFrameRecord>& frames);
+/// A URDF arm's, with camera_csv_header(dof).
+std::string camera_csv(const std::vector<ChainCameraFrameRecord>& frames, std::size_t dof);
 /// The same text written to `path` atomically.
 void write_camera_csv(const std::filesystem::path& path, const std::vector<CameraFrameRecord>& frames);
 
@@ -62,10 +66,14 @@ void write_camera_csv(const std::filesystem::path& path, const std::vector<Camer
 /// because the blob touched the border), frames_without_target (no blob), and over the found frames
 /// mean_error_px and max_error_px of ‖f − f_model‖ (null without a found frame).
 nlohmann::ordered_json detection_summary(const std::vector<CameraFrameRecord>& frames);
+nlohmann::ordered_json detection_summary(const std::vector<ChainCameraFrameRecord>& frames);
 
 /// summary.json's `camera` of a rendered run: source, image_size [px], gl (the GL backend's name),
 /// renderer (GL_RENDERER) and detection (detection_summary of the run's camera_frames).
 nlohmann::ordered_json camera_summary(const Scenario& scenario, const SimulationResult& result, const std::string& gl,
+                                      const std::string& renderer);
+/// The same with the detection already summarised (a URDF arm's run: detection_summary of its frames).
+nlohmann::ordered_json camera_summary(const Scenario& scenario, nlohmann::ordered_json detection, const std::string& gl,
                                       const std::string& renderer);
 
 /// Puts `value` under `key` in `summary` just before its "events" (at the end when there are none),

@@ -54,8 +54,10 @@ struct MujocoChainRunInfo : MujocoWarningReport {
 /// `controller` measuring q, q̇ and the tip's contact force from MuJoCo, and the image (4) from the
 /// camera frame's pose in MuJoCo. Events as simulate() gives them for the chain (AssumptionMonitor,
 /// with √det(J_y J_yᵀ) from MuJoCo's Jacobians); contact is unilateral, as on the two-link plant.
+/// With a `source` (a rendered camera, sampled loop only) each frame comes from it, posed from
+/// MuJoCo's state at the step where the frame is captured; the result's camera_frames lists them.
 ChainSimulationResult simulate_mujoco(const Scenario& scenario, MujocoChainModel& plant, const ChainController& controller,
-                                      MujocoChainRunInfo* info = nullptr);
+                                      MujocoChainRunInfo* info = nullptr, FrameSource* source = nullptr);
 
 /// The largest differences between two runs of a URDF arm on their common output samples: as
 /// compare_runs of two-link runs, over every joint, with the tool's position for p_wc.
@@ -75,7 +77,10 @@ struct MujocoChainRun {
   ChainSimulationResult analytic;
   nlohmann::ordered_json summary;
 };
-MujocoChainRun run_on_mujoco(const Scenario& scenario, const ChainClosedLoop& loop);
+/// `source` and `analytic_source` are the frames of the MuJoCo run and of its analytic twin (both
+/// or neither; camera.source: rendered).
+MujocoChainRun run_on_mujoco(const Scenario& scenario, const ChainClosedLoop& loop, FrameSource* source = nullptr,
+                             FrameSource* analytic_source = nullptr);
 
 }  // namespace visforce
 #endif

@@ -3,7 +3,10 @@
 // first clipped tick, camera_stale when the frame in use becomes stale, diverged when a joint rate
 // exceeds sensing.divergence_rate (docs/sampled-loop.md), target_lost at the first frame a rendered
 // camera's detector loses (docs/vision.md).
+#include <cstdint>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -28,9 +31,15 @@ class SampledEventWatch {
   bool rates_bounded(double t, const Eigen::Ref<const Eigen::VectorXd>& dq);
   /// After each frame of a FrameSource: a `target_lost` event at the first frame not found; false,
   /// with the run failed by that event, when it is frame 0 (the loop cannot start without one).
-  bool frame_found(const CameraFrameRecord& frame);
+  /// Of frame j at t_j, on any arm.
+  bool frame_found(std::uint64_t j, double t, const FrameCapture& capture);
+  template <class JointVector>
+  bool frame_found(const CameraFrameRecordOf<JointVector>& frame) {
+    return frame_found(frame.j, frame.t, frame.capture);
+  }
   /// At the end of a run: the target_lost event's detail gets the count of lost frames.
-  static void finish(SimulationResult& result);
+  static void finish(std::vector<Event>& events, const std::optional<SensingReport>& sensing);
+  static void finish(SimulationResult& result) { finish(result.events, result.sensing); }
 
  private:
   Eigen::VectorXd limit_;

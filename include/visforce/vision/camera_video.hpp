@@ -19,6 +19,8 @@ namespace visforce {
 /// circle at the desired image point f_d = Rᵀ(θ)(0, c_dy) with the line c_y = c_dy through it, and
 /// "t = … s" with "target lost" when it is.
 void annotate_frame(RgbImage& image, const Scenario& scenario, const CameraFrameRecord& frame);
+/// The same on a URDF arm's frame (θ its camera frame's).
+void annotate_frame(RgbImage& image, const Scenario& scenario, const ChainCameraFrameRecord& frame);
 
 /// The ffmpeg command is not on PATH: the machine lacks what a rendered run needs (the command line
 /// exits with 5).
@@ -31,6 +33,9 @@ class FfmpegUnavailable : public MachineLacks {
 /// FfmpegUnavailable when the ffmpeg command is missing, std::runtime_error naming the file or the
 /// command when it fails.
 void write_camera_video(const Scenario& scenario, const std::vector<CameraFrameRecord>& frames,
+                        const std::filesystem::path& dir, bool save_frames);
+/// The same for a URDF arm's run (arm.urdf), its frames rendered from the chain's scene.
+void write_camera_video(const Scenario& scenario, const std::vector<ChainCameraFrameRecord>& frames,
                         const std::filesystem::path& dir, bool save_frames);
 
 }  // namespace visforce

@@ -15,7 +15,8 @@ class RenderedCamera final : public FrameSource {
   /// Throws RenderingUnavailable when no GL context can be made.
   explicit RenderedCamera(const Scenario& scenario, GlBackend backend = gl_backend_from_environment());
 
-  FrameCapture capture(std::uint64_t j, double t, const Vec2& q, const Vec2& p_wo, const Vec2& f_model) noexcept override;
+  FrameCapture capture(std::uint64_t j, double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2& p_wo,
+                       const Vec2& f_model) noexcept override;
 
   SceneRenderer& renderer() { return renderer_; }
   /// The last frame rendered.
