@@ -250,6 +250,44 @@ TEST(RenderedCamera, OnTheTwoLinkUrdfTheRenderedRunIsTheClosedFormArmsOne) {
   EXPECT_LT(d_s2, 1e-6);
 }
 
+#if VISFORCE_HAS_MUJOCO
+// The same on the MuJoCo plant (run_scenario: the run and its analytic twin, each with its camera):
+// MuJoCo compiles the two MJCFs into the same dynamics to rounding (docs/mujoco-plant.md), and the
+// frames, posed from MuJoCo's state, are those of the closed-form arm's run, for the reason and to
+// the bound above. 2 s: 61 frames.
+TEST(RenderedCamera, OnTheTwoLinkUrdfMujocosRenderedRunIsTheClosedFormArmsOne) {
+  Scenario sc = rendered_camera_30hz();
+  sc.plant_kind = SimulationPlant::mujoco;
+  sc.simulation.duration = 2.0;
+  const RunResult a = run_scenario(sc);
+  const RunResult b = run_scenario(vision_test::on_two_link_urdf(sc));
+  ASSERT_TRUE(b.chain && b.analytic_chain && a.analytic);
+  ASSERT_EQ(a.status(), RunStatus::ok);
+  ASSERT_EQ(b.status(), RunStatus::ok);
+  const auto compare = [](const std::vector<CameraFrameRecord>& x, const std::vector<ChainCameraFrameRecord>& y,
+                          const char* which) {
+    ASSERT_EQ(x.size(), y.size()) << which;
+    ASSERT_EQ(x.size(), 61u) << which;
+    double d = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      ASSERT_EQ(x[j].capture.found, y[j].capture.found) << which << " frame " << j;
+      d = std::max({d, (x[j].capture.pixel - y[j].capture.pixel).norm(), (x[j].capture.f - y[j].capture.f).norm()});
+    }
+    std::printf("two_link.urdf against the closed form on %s, rendered: max |d pixel|, |d f| %.3g px\n", which, d);
+    EXPECT_LT(d, 0.01) << which;
+  };
+  compare(a.simulation.camera_frames, b.chain->camera_frames, "MuJoCo");
+  compare(a.analytic->camera_frames, b.analytic_chain->camera_frames, "the analytic twin");
+  double d_q = 0;
+  ASSERT_EQ(a.simulation.samples.size(), b.chain->samples.size());
+  for (std::size_t k = 0; k < a.simulation.samples.size(); ++k) {
+    d_q = std::max(d_q, (Eigen::VectorXd(a.simulation.samples[k].q) - b.chain->samples[k].q).cwiseAbs().maxCoeff());
+  }
+  std::printf("two_link.urdf against the closed form on MuJoCo, rendered: |d q| %.3g rad\n", d_q);
+  EXPECT_LT(d_q, 1e-9);
+}
+#endif
+
 // The three-link arm at `q` and the target placed where the model's image of it is f: the chain's
 // camera pose, as vision_test::pose() does for the two-link arm.
 vision_test::Pose chain_pose(const Scenario& sc, const PlanarChain& chain, PlanarChainData& d, const Eigen::VectorXd& q,

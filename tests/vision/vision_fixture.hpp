@@ -43,6 +43,9 @@ inline Scenario on_two_link_urdf(Scenario sc) {
   u.dq0 = sc.dq0;
   u.eps_xi = sc.weights.eps_xi;
   u.torque_limit = sc.sensing ? Eigen::VectorXd(sc.sensing->torque_limit) : Eigen::VectorXd::Constant(2, INFINITY);
+  // The reader's region for its continuous joints (summary.json's resolved scenario lists it).
+  u.region_lower = Eigen::VectorXd::Constant(2, -M_PI);
+  u.region_upper = Eigen::VectorXd::Constant(2, M_PI);
   sc.urdf_arm = std::move(u);
   return sc;
 }
