@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
@@ -49,17 +50,18 @@ struct Cameras {
 #endif
   }
 
-  // summary.json's `camera`, from the run's detection and its analytic twin's.
-  void summarise(const Scenario& sc, nlohmann::ordered_json& summary, nlohmann::ordered_json detection,
-                 std::optional<nlohmann::ordered_json> twin_detection) {
+  // summary.json's `camera`, from the run's frames and its analytic twin's (none on the analytic plant).
+  template <class Record>
+  void summarise(const Scenario& sc, nlohmann::ordered_json& summary, const std::vector<Record>& frames,
+                 const std::vector<Record>* twin_frames) {
 #if VISFORCE_HAS_VISION
     if (!camera) return;
     const GlContext& gl = camera->renderer().context();
-    nlohmann::ordered_json cam = camera_summary(sc, std::move(detection), to_string(gl.backend()), gl.renderer());
-    if (twin_detection) cam["analytic_detection"] = std::move(*twin_detection);
+    nlohmann::ordered_json cam = camera_summary(sc, detection_summary(frames), to_string(gl.backend()), gl.renderer());
+    if (twin_frames) cam["analytic_detection"] = detection_summary(*twin_frames);
     insert_before_events(summary, "camera", std::move(cam));
 #else
-    (void)sc, (void)summary, (void)detection, (void)twin_detection;
+    (void)sc, (void)summary, (void)frames, (void)twin_frames;
 #endif
   }
 };
@@ -112,9 +114,8 @@ RunResult run_scenario(const Scenario& sc) {
 #if VISFORCE_HAS_URDF
   if (sc.urdf_arm) {
     out = run_urdf_arm(sc, cameras.source, cameras.twin_source);
-    std::optional<nlohmann::ordered_json> twin;
-    if (out.analytic_chain) twin = detection_summary(out.analytic_chain->camera_frames);
-    cameras.summarise(sc, out.summary, detection_summary(out.chain->camera_frames), std::move(twin));
+    cameras.summarise(sc, out.summary, out.chain->camera_frames,
+                      out.analytic_chain ? &out.analytic_chain->camera_frames : nullptr);
     return out;
   }
 #endif
@@ -135,9 +136,7 @@ RunResult run_scenario(const Scenario& sc) {
       break;
     }
   }
-  std::optional<nlohmann::ordered_json> twin;
-  if (out.analytic) twin = detection_summary(out.analytic->camera_frames);
-  cameras.summarise(sc, out.summary, detection_summary(out.simulation.camera_frames), std::move(twin));
+  cameras.summarise(sc, out.summary, out.simulation.camera_frames, out.analytic ? &out.analytic->camera_frames : nullptr);
   return out;
 }
 

@@ -38,7 +38,8 @@ struct RunResult {
 /// integration: that is an event and RunStatus::failed. Throws std::invalid_argument when the
 /// scenario cannot be built on its plant (a MuJoCo wall with a tangential stiffness). With
 /// camera.source: rendered every frame comes from a RenderedCamera (two on the MuJoCo plant: the run
-/// and its analytic twin), the result's camera_frames lists them and summary.json gets `camera`;
+/// and its analytic twin), on either arm, the result's camera_frames (a URDF arm's: chain's) lists
+/// them and summary.json gets `camera`;
 /// throws RenderingUnavailable (vision/gl_context.hpp) when no GL context can be made.
 RunResult run_scenario(const Scenario& scenario);
 
