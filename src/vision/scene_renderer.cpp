@@ -56,6 +56,19 @@ std::array<int, 2> image_size(const Scenario& sc) {
   return {static_cast<int>(s[0]), static_cast<int>(s[1])};
 }
 
+// The scene's MJCF: the plant's (its S is irrelevant, nothing is simulated: k_ex keeps the text
+// valid); a URDF arm's is the chain plant's, whose refusals (a joint with damping) are the rendered
+// camera's too, even on the analytic plant.
+std::string scene_mjcf(const Scenario& sc) {
+  if (!sc.urdf_arm) return mjcf_text(sc, sc.plant.wall.stiffness[0]);
+  try {
+    return export_mjcf(sc);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("camera.source = rendered: the scene is MuJoCo's model of arm.urdf, which "
+                                            "cannot be built: ") + e.what());
+  }
+}
+
 }  // namespace
 
 struct SceneRenderer::Impl {
@@ -142,12 +155,12 @@ SceneRenderer::SceneRenderer(const Scenario& sc, GlBackend backend) : impl_(std:
   mjv_defaultScene(&r.scene);
   mjr_defaultContext(&r.context);
 
+  const std::string xml = scene_mjcf(sc);  // before the lock: a URDF arm's takes three compiles
+
   const std::lock_guard<std::mutex> lock(gl_setup_mutex());
   r.gl = std::make_unique<GlContext>(backend, r.render_width, r.render_height);
   const mujoco_detail::HandlerScope handlers;
-  // The scene's S is irrelevant (nothing is simulated): k_ex keeps the text valid. A URDF arm's is
-  // the chain plant's own MJCF.
-  r.m = compile_mjcf(sc.urdf_arm ? export_mjcf(sc) : mjcf_text(sc, sc.plant.wall.stiffness[0]));
+  r.m = compile_mjcf(xml);
   r.dof = r.m->nq;
   r.d = mj_makeData(r.m);
   if (!r.d) throw std::runtime_error("MuJoCo: cannot allocate the rendered camera's scene data");

@@ -102,6 +102,24 @@ TEST_F(CliTest, RenderedRunOnAUrdfArmWritesTheCameraFiles) {
     EXPECT_EQ(s["camera"].contains("analytic_detection"), std::string(plant) == "mujoco") << plant;
   }
 }
+
+// The scene of a URDF arm is MuJoCo's model of it, so what that model refuses (a joint with damping)
+// the rendered camera refuses too, on the analytic plant as well: exit 2 naming the key and why, and
+// nothing written.
+TEST_F(CliTest, RenderedRunOnAUrdfArmMujocoCannotModelExitsTwoNamingIt) {
+  std::string urdf = read_text(fs::path(VISFORCE_SOURCE_DIR) / "models" / "three_link_planar.urdf");
+  const std::string joint = "<joint name=\"q2\" type=\"revolute\">";
+  ASSERT_NE(urdf.find(joint), std::string::npos);
+  urdf.insert(urdf.find(joint) + joint.size(), "<dynamics damping=\"0.3\"/>");
+  write_text(work() / "damped.urdf", urdf);
+  const CliResult r = run({"run", scenario_path("three_link_planar"), "--out", "res", "--set",
+                           "arm.urdf=" + (work() / "damped.urdf").string(), "--set", "camera.source=rendered", "--set",
+                           "sensing={}", "--set", "simulation.duration=0.1"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("camera.source = rendered: the scene is MuJoCo's model of arm.urdf"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("joint 'q2' has damping"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work() / "res"));
+}
 #endif
 
 TEST_F(CliTest, RenderedRunWithoutSaveFramesHasNoFrameFolder) {
