@@ -121,7 +121,9 @@ TEST(SpatialLoop, TheoremOneVFallsAndSAndTheJointRatesVanish) {
   // O(1e-16) of its terms), and V falls from sample to sample up to dopri5's error (rtol 1e-9).
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     EXPECT_LE(r.samples[k].uv, 1e-12) << r.samples[k].t;
-    if (k > 0) EXPECT_LE(r.samples[k].V, r.samples[k - 1].V + 1e-9 * first.V) << r.samples[k].t;
+    if (k > 0) {
+      EXPECT_LE(r.samples[k].V, r.samples[k - 1].V + 1e-9 * first.V) << r.samples[k].t;
+    }
     EXPECT_LT(r.samples[k].phi, 2.0);  // θ < π all along
   }
   // s → 0 and q̇ → 0 (measured at 10 s: |s_F| 6e-8 N, |s_c| 2e-8 px, |e_R| 3e-11, |q̇| 2e-10 rad/s).
