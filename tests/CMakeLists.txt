@@ -23,6 +23,7 @@ set(VISFORCE_TESTS
   chain/test_chain_sampled_simulation
   spatial/test_wall_task
   spatial/test_spatial_loop
+  spatial/test_spatial_dissipation
   paper/test_lemma1
   paper/test_theorem1
   sim/test_allocation
@@ -43,6 +44,7 @@ set(VISFORCE_TESTS
   analysis/test_observer_steady_state
   analysis/test_tune
   analysis/test_tune_chain
+  analysis/test_spatial_region_search
   io/test_output
   io/test_overrides
   io/test_run_data

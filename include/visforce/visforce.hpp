@@ -15,6 +15,7 @@
 #include "visforce/core/visual_force_error.hpp"  // s of (13)-(14), ṡ of (16)/(18)
 #include "visforce/core/controller.hpp"          // PassivityController: (19) with (26)
 #include "visforce/core/storage.hpp"             // V (23), ν and uᵀν (22), (24), z
+#include "visforce/core/l2_gain.hpp"             // smallest_l2_gain(): γ_min of a Theorem 2 inequality
 #include "visforce/core/target_observer.hpp"     // TargetObserver: the Kalman filter on p_wo
 #include "visforce/core/robot_description.hpp"   // RobotDescription: which URDF arm to load
 
@@ -59,6 +60,7 @@
 #include "visforce/spatial/wall_task.hpp"           // WallTask: s ∈ R⁶, the virtual image, e_R, J_y (6 × n)
 #include "visforce/spatial/spatial_controller.hpp"  // SpatialController: the three-dimensional (19), (26)
 #include "visforce/spatial/spatial_loop.hpp"        // SpatialClosedLoop, simulate() of it
+#include "visforce/spatial/spatial_dissipation.hpp" // Theorem 2 in 3-D: Q, B, P(γ), γ_min
 #endif
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
@@ -71,6 +73,7 @@
 #include "visforce/analysis/tune.hpp"         // `visforce tune`
 #include "visforce/analysis/gamma_map.hpp"    // γ_min(q) over a region
 #include "visforce/analysis/margins.hpp"      // `visforce margins`: ρ, delay margins, maps
+#include "visforce/analysis/spatial_region_search.hpp"  // Theorem 2 in 3-D over a joint box: a seeded multi-start search (VISFORCE_HAS_URDF)
 #include "visforce/analysis/chain_margins.hpp" // the margins on a URDF arm, the self-motion left out (VISFORCE_HAS_URDF)
 
 // io: scenario files, run outputs, run folders.

@@ -45,23 +45,10 @@ Eigen::MatrixXd chain_theorem2_P(const ChainDissipationModel& m, const TaskJacob
   return chain_dissipation_Q(m, J_y) - chain_half_output_weight(m) - (B * B.transpose()) / (2.0 * gamma * gamma);
 }
 
-double smallest_eigenvalue(const Eigen::MatrixXd& P) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P, Eigen::EigenvaluesOnly);
-  return es.eigenvalues()[0];
-}
-
 std::optional<double> chain_gamma_min(const ChainDissipationModel& m, const TaskJacobian& J_y,
                                       const TaskJacobian& J_tool, const Eigen::MatrixXd& M) {
   const Eigen::MatrixXd A = chain_dissipation_Q(m, J_y) - chain_half_output_weight(m);
-  Eigen::LLT<Eigen::MatrixXd> llt(A);
-  if (llt.info() != Eigen::Success || smallest_eigenvalue(A) <= 0.0) return std::nullopt;
-  const Eigen::MatrixXd B = chain_dissipation_B(m, J_y, J_tool, M);
-  // λ_max(G, A) = λ_max(L⁻¹ G L⁻ᵀ) with A = L Lᵀ, G = B Bᵀ: L⁻¹B's largest singular value squared.
-  const Eigen::MatrixXd LB = llt.matrixL().solve(B);
-  const Eigen::MatrixXd S = LB * LB.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (S + S.transpose()), Eigen::EigenvaluesOnly);
-  const double lambda_max = std::max(0.0, es.eigenvalues()[S.rows() - 1]);
-  return std::sqrt(0.5 * lambda_max);
+  return smallest_l2_gain(A, chain_dissipation_B(m, J_y, J_tool, M));
 }
 
 }  // namespace visforce

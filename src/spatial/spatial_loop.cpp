@@ -30,9 +30,10 @@ SpatialClosedLoop::SpatialClosedLoop(WallTask plant, const SpatialPlantParameter
 
 SpatialLoopWorkspace SpatialClosedLoop::make_workspace() const {
   const Eigen::Index n = dof();
-  SpatialLoopWorkspace w{plant_.make_data(), controller_.make_output(), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
-                         Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::LLT<Eigen::MatrixXd>(n),
-                         Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()};
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  SpatialLoopWorkspace w{plant_.make_data(), controller_.make_output(), zero, zero, zero, zero, zero, zero,
+                         Eigen::LLT<Eigen::MatrixXd>(n), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                         Eigen::Vector2d::Zero()};
   // An LLT never computed reads an indeterminate status when moved: compute it once here.
   w.llt.compute(Eigen::MatrixXd::Identity(n, n));
   return w;
@@ -89,7 +90,16 @@ void SpatialClosedLoop::rhs(const SpatialState& x, SpatialState& dxdt, double t,
   dxdt[2 * n] = c.u_xi.dot(c.xi) - c.JtKs.dot(c.u_d);
   dxdt[2 * n + 1] = weights_.eps_xi.cwiseProduct(c.xi).squaredNorm() + weights_.eps_s.cwiseProduct(s).squaredNorm();
   dxdt[2 * n + 2] = w.d.squaredNorm() + w.v_o.squaredNorm();
-  dxdt[2 * n + 3] = c.xi.dot(w.plant.J_tool.topRows<3>().transpose() * w.d) + s.segment<2>(1).dot(K_c.cwiseProduct(w.v_o));
+  double supply = (w.plant.J_tool.topRows<3>() * c.xi).dot(w.d) + s.segment<2>(1).dot(K_c.cwiseProduct(w.v_o));
+  if (controller_.parameters().target_velocity == TargetVelocity::unknown) {
+    // The torque the implementable law leaves out, with the controller's M (its update's).
+    const Vector6d Bv = controller_.task().target_input() * w.v_o;
+    w.deficit_rate.noalias() = c.task.J_y.transpose() * controller_.K_Fc().cwiseProduct(Bv);
+    w.deficit_rate = controller_.parameters().K_p.cwiseProduct(w.deficit_rate);
+    w.deficit.noalias() = c.task.robot.M * w.deficit_rate;
+    supply -= c.xi.dot(w.deficit);
+  }
+  dxdt[2 * n + 3] = supply;
 }
 
 void SpatialClosedLoop::evaluate(double t, const SpatialState& x, SpatialLoopWorkspace& w, SpatialSample& out) const noexcept {

@@ -23,7 +23,7 @@ DEPS = {
     "sim": ["core"],
     "chain": ["core", "robot", "sim"],
     "spatial": ["core", "robot", "sim"],
-    "analysis": ["core", "sim", "robot", "chain"],
+    "analysis": ["core", "sim", "robot", "chain", "spatial"],
     "io": ["core", "sim", "robot", "chain"],
     "mujoco": ["core", "sim", "io", "robot", "chain"],
     "vision": ["core", "sim", "io", "mujoco"],

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "visforce/core/controller.hpp"
+#include "visforce/core/l2_gain.hpp"
 #include "visforce/core/types.hpp"
 
 namespace visforce {
@@ -41,7 +42,5 @@ std::optional<double> chain_gamma_min(const ChainDissipationModel& m, const Task
                                       const TaskJacobian& J_tool, const Eigen::MatrixXd& M);
 /// ½ εᵀε, (n + 2) × (n + 2) diagonal: the controlled output's part of P.
 Eigen::MatrixXd chain_half_output_weight(const ChainDissipationModel& m);
-/// The smallest eigenvalue of a symmetric matrix.
-double smallest_eigenvalue(const Eigen::MatrixXd& P);
 
 }  // namespace visforce

@@ -2,7 +2,7 @@
 // The three-dimensional closed loop of docs/three-d.md: the arm (3) with the wall's force and a
 // disturbance at the tool, the target moving in its plane, under SpatialController; an ODE in (q, q̇)
 // augmented with the integrals Lemma 1 and Theorem 2 are checked on: ∫uᵀν, ∫‖z‖², ∫‖w‖² and ∫xᵀBw
-// (the supply of w, ξᵀJ_t,vᵀd + s_cᵀK_c v_o).
+// (the supply of w: ξᵀJ_t,vᵀd + s_cᵀK_c v_o, and for the unknown loop −ξᵀM K_p J_yᵀK_Fc B_o v_o).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -51,7 +51,7 @@ struct SpatialSample {
   double height = 0, phi = 0;
   double V = 0;          ///< the storage of docs/three-d.md's Lemma 1
   double uv = 0;         ///< uᵀν
-  double supply_w = 0;   ///< xᵀBw = ξᵀJ_t,vᵀd + s_cᵀK_c v_o
+  double supply_w = 0;   ///< xᵀBw (spatial_dissipation.hpp's B of the controller's loop)
   double z_norm = 0, w_norm2 = 0;
   /// The state's integrals at t: ∫uᵀν, ∫‖z‖², ∫‖w‖², ∫xᵀBw.
   double uv_integral = 0, z_energy = 0, w_energy = 0, supply_w_integral = 0;
@@ -66,6 +66,7 @@ struct SpatialLoopWorkspace {
   WallTaskData plant;                  ///< the plant's task at (q, q̇)
   SpatialControllerOutput controller;  ///< the controller's update
   Eigen::VectorXd q, dq, ddq, rhs;
+  Eigen::VectorXd deficit_rate, deficit;  ///< the unknown loop's K_p J_yᵀK_Fc B_o v_o and M times it
   Eigen::LLT<Eigen::MatrixXd> llt;
   Eigen::Vector3d p_o, d;
   Eigen::Vector2d v_o;
