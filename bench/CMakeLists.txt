@@ -3,7 +3,7 @@ find_package(benchmark REQUIRED)
 # VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION); MuJoCo on the Panda with both of the first two.
 set(bench_sources bench_closed_loop.cpp bench_sampled.cpp bench_margins.cpp bench_observer.cpp)
 if(VISFORCE_WITH_URDF)
-  list(APPEND bench_sources bench_robot.cpp bench_chain_loop.cpp)
+  list(APPEND bench_sources bench_robot.cpp bench_chain_loop.cpp bench_spatial_loop.cpp)
 endif()
 if(VISFORCE_WITH_MUJOCO)
   list(APPEND bench_sources bench_mujoco.cpp)
