@@ -7,8 +7,36 @@
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
 #include "visforce/run/write_run.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/io/spatial_output.hpp"
+#include "visforce/io/spatial_scenario_file.hpp"
+#endif
 
 namespace visforce::cli {
+namespace {
+
+#if VISFORCE_HAS_URDF
+// A three-dimensional scenario (task: {space: spatial}): its loop on the analytic plant.
+int run_spatial(const ScenarioOptions& o) {
+  const SpatialScenario sc = load_spatial_scenario_file(o.file, o.sets);
+  if (o.dump) {
+    std::cout << scenario_yaml_of(spatial_scenario_to_json(sc));
+    return kOk;
+  }
+  const std::filesystem::path dir = o.output_dir(sc.name);
+  const SpatialClosedLoop loop = make_spatial_loop(sc);
+  const SpatialSimulationResult run = simulate(sc, loop);
+  write_spatial_run(sc, loop, run, dir);
+  for (const auto& e : run.events) {
+    std::cerr << "event at t = " << format_short(e.t) << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
+  }
+  std::cerr << sc.name << ": " << to_string(run.status) << ", " << run.samples.size() << " samples, " << run.steps
+            << " steps -> " << dir.string() << "\n";
+  return run.status == RunStatus::ok ? kOk : kAssumptionBroken;
+}
+#endif
+
+}  // namespace
 
 Command add_run(CLI::App& app) {
   struct Options : ScenarioOptions {
@@ -23,6 +51,9 @@ Command add_run(CLI::App& app) {
   cmd->add_flag("--save-frames", o->save_frames,
                 "camera.source: rendered: also write every annotated frame as camera/frame_NNNN.png");
   return {cmd, [o] {
+#if VISFORCE_HAS_URDF
+            if (names_spatial_task(o->file)) return run_spatial(*o);
+#endif
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
@@ -43,6 +74,17 @@ Command add_validate(CLI::App& app) {
   o->add_to(cmd, false);
   cmd->footer("Example: visforce validate scenarios/paper_l2_gain_a.yaml --set controller.K_p=[5,2.5]\nExit status: 0 valid; 2 not (every problem named) (docs/command-line.md)");
   return {cmd, [o] {
+#if VISFORCE_HAS_URDF
+            if (names_spatial_task(o->file)) {
+              const SpatialScenario sc = load_spatial_scenario_file(o->file, o->sets);
+              if (o->dump) {
+                std::cout << scenario_yaml_of(spatial_scenario_to_json(sc));
+                return kOk;
+              }
+              std::cout << o->file << ": valid (" << sc.name << ", three-dimensional)\n";
+              return kOk;
+            }
+#endif
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             std::cout << o->file << ": valid (" << sc.name << ")\n";

@@ -53,6 +53,8 @@ set(VISFORCE_TESTS
   io/test_scenario_dump
   io/test_scenario_schema
   io/test_scenario_urdf_arm
+  io/test_scenario_spatial
+  io/test_spatial_output
   io/test_scenario_margins
   io/test_scenario_observer
   io/test_scenario_sensing
@@ -96,6 +98,7 @@ set(VISFORCE_TESTS
   cli/test_cli_progress
   cli/test_cli_schema
   cli/test_cli_urdf_arm
+  cli/test_cli_spatial
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with

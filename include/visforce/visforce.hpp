@@ -61,6 +61,7 @@
 #include "visforce/spatial/spatial_controller.hpp"  // SpatialController: the three-dimensional (19), (26)
 #include "visforce/spatial/spatial_loop.hpp"        // SpatialClosedLoop, simulate() of it
 #include "visforce/spatial/spatial_dissipation.hpp" // Theorem 2 in 3-D: Q, B, P(γ), γ_min
+#include "visforce/spatial/spatial_scenario.hpp"    // SpatialScenario: a three-dimensional scenario as data
 #endif
 
 // analysis: Theorems 1 and 2 over runs and regions, worst case, tuning.
@@ -81,6 +82,8 @@
 #include "visforce/io/scenario_schema.hpp"  // scenario_schema(): every key, as the validator knows it
 #include "visforce/io/output.hpp"         // trajectory.csv, summary.json
 #include "visforce/io/chain_output.hpp"   // a URDF arm's trajectory.csv and summary.json (VISFORCE_HAS_URDF)
+#include "visforce/io/spatial_scenario_file.hpp"  // three-dimensional scenario files (VISFORCE_HAS_URDF)
+#include "visforce/io/spatial_output.hpp"  // a three-dimensional run's trajectory.csv and summary.json (VISFORCE_HAS_URDF)
 #include "visforce/io/run_data.hpp"       // load_run(), read_csv()
 #include "visforce/io/file_error.hpp"     // FileError: a file the machine could not write
 #include "visforce/io/machine_lacks.hpp"  // MachineLacks: what the scenario needs is not on the machine

@@ -50,7 +50,8 @@ double call(const std::vector<double>& x, std::vector<double>& /*grad*/, void* d
 
 double spatial_P_min_eigenvalue(const SpatialDissipationModel& m, const WallTask& task, const Eigen::VectorXd& q,
                                 double gamma) {
-  RegionObjective f{m, task, gamma, task.make_data(), task.model().make_data(), Eigen::VectorXd::Zero(task.dof())};
+  RegionObjective f{m, task, gamma, task.make_data(), task.model().make_data(), Eigen::VectorXd::Zero(task.dof()), 0,
+                    std::numeric_limits<double>::infinity(), Eigen::VectorXd()};
   return f(std::vector<double>(q.begin(), q.end()));
 }
 
@@ -74,7 +75,8 @@ SpatialRegionSearchResult search_spatial_region(const SpatialDissipationModel& m
     throw std::invalid_argument("evaluations_per_start = " + std::to_string(o.evaluations_per_start) + ": must be at least 1");
   }
 
-  RegionObjective f{m, task, gamma, task.make_data(), task.model().make_data(), Eigen::VectorXd::Zero(n)};
+  RegionObjective f{m, task, gamma, task.make_data(), task.model().make_data(), Eigen::VectorXd::Zero(n), 0,
+                    std::numeric_limits<double>::infinity(), Eigen::VectorXd()};
   SpatialRegionSearchResult r;
   r.gamma = gamma;
   const std::vector<double> lo(o.lower.begin(), o.lower.end()), hi(o.upper.begin(), o.upper.end());

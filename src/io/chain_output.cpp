@@ -15,10 +15,6 @@
 namespace visforce {
 namespace {
 
-void joint_columns(std::vector<std::string>& out, const char* name, int n) {
-  for (int i = 1; i <= n; ++i) out.push_back(name + std::to_string(i));
-}
-
 nlohmann::ordered_json list(const Eigen::VectorXd& v) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
@@ -31,12 +27,12 @@ nlohmann::ordered_json list(const Vec2& v) { return {v[0], v[1]}; }
 
 std::vector<std::string> chain_trajectory_columns(int n, bool sampled, bool estimated) {
   std::vector<std::string> c{"t"};
-  joint_columns(c, "q", n);
-  joint_columns(c, "dq", n);
+  io_detail::joint_columns(c, "q", n);
+  io_detail::joint_columns(c, "dq", n);
   for (const char* name : {"x", "y", "theta", "xo", "yo", "Fx", "Fy", "fx", "fy", "cx", "cy", "s1", "s2"}) c.push_back(name);
-  joint_columns(c, "xi", n);
-  joint_columns(c, "ud", n);
-  joint_columns(c, "tau", n);
+  io_detail::joint_columns(c, "xi", n);
+  io_detail::joint_columns(c, "ud", n);
+  io_detail::joint_columns(c, "tau", n);
   for (const char* name : {"V", "uv", "z", "xc", "yc"}) c.push_back(name);
   if (sampled) {
     for (const char* name : {"s1_used", "s2_used", "frame_age"}) c.push_back(name);
@@ -93,11 +89,7 @@ nlohmann::ordered_json chain_run_summary(const Scenario& sc, const ChainClosedLo
   using J = nlohmann::ordered_json;
   const int n = loop.dof();
   J j;
-  j["scenario"] = sc.name;
-  j["status"] = to_string(r.status);
-  j["visforce_version"] = kVersion;
-  const RobotModel& model = loop.plant_arm().model();
-  j["arm"] = {{"urdf", model.description().urdf.string()}, {"dof", n}, {"joints", model.joint_names()}};
+  io_detail::put_arm_run_head(j, sc.name, to_string(r.status), kVersion, loop.plant_arm().model());
 
   ChainLoopWorkspace w = loop.make_workspace();
   ChainSample fin;

@@ -1,8 +1,10 @@
 #pragma once
 // summary.json's figures of a run, in their order, for the two-link arm's run (output.cpp) and a URDF
-// arm's (chain_output.cpp).
+// arm's (chain_output.cpp, spatial_output.cpp), and their per-joint columns.
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +24,23 @@ struct RunFigures {
   double supply = 0, z_energy = 0, w_energy = 0;  ///< the integrals of uᵀν, ‖z‖², ‖w‖²
   std::uint64_t samples = 0, steps = 0, rhs_evaluations = 0;
 };
+
+/// name1 .. name<n>: a column per joint.
+inline void joint_columns(std::vector<std::string>& out, const char* name, int n) {
+  for (int i = 1; i <= n; ++i) out.push_back(name + std::to_string(i));
+}
+
+/// summary.json's head of a URDF arm's run: scenario, status, version and the arm (urdf, dof, joints).
+template <class Model>
+void put_arm_run_head(nlohmann::ordered_json& j, const std::string& scenario, const char* status, const char* version,
+                      const Model& model) {
+  j["scenario"] = scenario;
+  j["status"] = status;
+  j["visforce_version"] = version;
+  j["arm"] = {{"urdf", model.description().urdf.string()},
+              {"dof", model.dof()},
+              {"joints", model.joint_names()}};
+}
 
 /// Lemma 1's residual V(T) − V(0) − ∫uᵀν and the measured L2 gain √(∫‖z‖² / ∫‖w‖²) with the rest.
 inline void put_run_figures(nlohmann::ordered_json& j, const RunFigures& f) {

@@ -4,7 +4,9 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -28,6 +30,16 @@ YAML::Node resolve_bases(const YAML::Node& root, const BaseOrigin& origin);
 
 /// `own` merged over `base`: the rule of resolve_bases for one value.
 YAML::Node merge_over(const YAML::Node& base, const YAML::Node& own);
+
+/// The tree `read` returns with its bases merged in and `overrides` ("KEY=VALUE", as --set) applied;
+/// `has_base`: whether the tree named a base. Throws ScenarioError for text that is not YAML, a bad
+/// base or override.
+YAML::Node merged_tree(const std::function<YAML::Node()>& read, const BaseOrigin& origin,
+                       const std::vector<std::string>& overrides, bool& has_base);
+/// The file's text; throws ScenarioError naming it when it cannot be read.
+std::string read_file_text(const std::string& path);
+/// A file's origin: relative bases resolved against its folder.
+BaseOrigin file_origin(const std::string& path);
 
 /// The tree as YAML text that YAML::Load reads back to the same tree (a quoted scalar stays quoted).
 std::string tree_to_yaml(const YAML::Node& root);

@@ -1,5 +1,7 @@
 #include "visforce/io/scenario_file.hpp"
 
+#include "io/scenario_json_parts.hpp"
+
 #include <cmath>
 
 namespace visforce {
@@ -23,6 +25,34 @@ nlohmann::ordered_json vector(const V& v) {
 }
 
 }  // namespace
+
+namespace scenario_io {
+
+nlohmann::ordered_json target_motion_json(const TargetMotion& m) {
+  nlohmann::ordered_json target = {{"motion", to_string(m.kind)}, {"position", pair(m.position)}};
+  if (m.kind == TargetMotionKind::line) {
+    target["velocity"] = pair(m.velocity);
+    target["interval"] = pair(m.interval);
+  } else if (m.kind == TargetMotionKind::sine) {
+    target["amplitude"] = pair(m.amplitude);
+    target["frequency"] = m.frequency;
+  }
+  return target;
+}
+
+nlohmann::ordered_json simulation_json(const SimulationOptions& o, SimulationPlant plant, const MujocoOptions& mujoco) {
+  return {{"duration", o.duration},
+          {"output_rate", o.output_rate},
+          {"integrator", to_string(o.integrator)},
+          {"rtol", o.rtol},
+          {"atol", o.atol},
+          {"step", o.step},
+          {"plant", to_string(plant)},
+          {"mujoco_timestep", mujoco.timestep},
+          {"mujoco_integrator", to_string(mujoco.integrator)}};
+}
+
+}  // namespace scenario_io
 
 nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   using J = nlohmann::ordered_json;
@@ -54,14 +84,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   j["wall"] = {{"stiffness", pair(p.wall.stiffness)},
                {"rest_point", pair(p.wall.rest_point)},
                {"contact", to_string(p.wall.contact)}};
-  J target = {{"motion", to_string(p.target.kind)}, {"position", pair(p.target.position)}};
-  if (p.target.kind == TargetMotionKind::line) {
-    target["velocity"] = pair(p.target.velocity);
-    target["interval"] = pair(p.target.interval);
-  } else if (p.target.kind == TargetMotionKind::sine) {
-    target["amplitude"] = pair(p.target.amplitude);
-    target["frequency"] = p.target.frequency;
-  }
+  J target = scenario_io::target_motion_json(p.target);
   if (rendered) {
     target["appearance"] = {{"radius", sc.vision.appearance.radius}, {"colour", list(sc.vision.appearance.colour)}};
   }
@@ -94,15 +117,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   j["initial"] = urdf ? J{{"q", vector(urdf->q0)}, {"dq", vector(urdf->dq0)}}
                       : J{{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};
   const SimulationOptions& o = sc.simulation;
-  j["simulation"] = {{"duration", o.duration},
-                     {"output_rate", o.output_rate},
-                     {"integrator", to_string(o.integrator)},
-                     {"rtol", o.rtol},
-                     {"atol", o.atol},
-                     {"step", o.step},
-                     {"plant", to_string(sc.plant_kind)},
-                     {"mujoco_timestep", sc.mujoco.timestep},
-                     {"mujoco_integrator", to_string(sc.mujoco.integrator)}};
+  j["simulation"] = scenario_io::simulation_json(o, sc.plant_kind, sc.mujoco);
   J analysis = {{"eps_xi", urdf ? vector(urdf->eps_xi) : pair(sc.weights.eps_xi)}, {"eps_s", pair(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
   if (sc.rho_max) analysis["rho_max"] = *sc.rho_max;

@@ -4,9 +4,6 @@
 #include "io/scenario_sections.hpp"
 
 namespace visforce::scenario_io {
-namespace {
-
-// [t0, t1) at `interval`; all of [0, duration] when absent.
 void read_interval(Section& s, double duration, std::array<double, 2>& out) {
   out = {0.0, duration};
   const std::string rule = s.rule("interval", "must satisfy 0 <= t0 < t1");
@@ -15,6 +12,8 @@ void read_interval(Section& s, double duration, std::array<double, 2>& out) {
     out = *v;
   }
 }
+
+namespace {
 
 // target.appearance: the disc the rendered camera sees (read for any camera, used by the rendered one).
 void read_appearance(Section& target, TargetAppearance& a) {

@@ -3,18 +3,30 @@
 // that is absent keeps the default of the option struct it belongs to, never one of the reader's.
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 
 #include "io/section.hpp"
 #include "visforce/sim/scenario.hpp"
 
 namespace visforce::scenario_io {
 
+/// name: letters, digits, '_', '.', '-' (it names the output folder); required (`has_base`: the
+/// message says a base's name is not inherited).
+void read_name(Section& top, std::string& name, bool has_base);
 /// arm: the closed form's keys, or urdf and its links (read_urdf_arm); `directory` is the scenario
 /// file's folder, for a relative urdf (none: the current folder's).
 void read_arm(Section& top, Scenario& sc, const std::optional<std::filesystem::path>& directory);
 /// arm.urdf given as `urdf`: the chain loaded and checked (planar, its links), into sc.urdf_arm.
 void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
                    const std::optional<std::filesystem::path>& directory);
+/// arm.urdf's file (relative: to `directory`, else the current folder), base, tip, tool, camera and
+/// gravity (a vector in Σ_w, or its magnitude along `down`, with `down_rule` for a negative one);
+/// nullopt when one of them has a problem.
+std::optional<RobotDescription> read_robot_description(Section& s, const std::filesystem::path& urdf,
+                                                       const std::optional<std::filesystem::path>& directory,
+                                                       const Eigen::Vector3d& down, const char* down_rule);
+/// The robot layer's refusal `e` of the arm `r` as a problem of the key of arm it is about.
+void report_urdf_problem(Section& s, const RobotDescription& r, const std::invalid_argument& e);
 /// initial.q and dq of a URDF arm: q(0) where √det(J_y J_yᵀ) >= analysis.singular_det.
 void read_urdf_initial(Section& s, Scenario& sc);
 /// sensing.torque_limit of a URDF arm: one limit per joint (.inf: none), or `urdf`, the URDF's
@@ -34,6 +46,8 @@ void read_simulation(Section& top, Scenario& sc);
 /// target and disturbance; after simulation: their default intervals span the duration.
 void read_target(Section& top, Scenario& sc);
 void read_disturbance(Section& top, Scenario& sc);
+/// [t0, t1) at `interval` (0 <= t0 < t1); all of [0, duration] when absent.
+void read_interval(Section& s, double duration, std::array<double, 2>& out);
 /// controller, with its observer (`urdf`: the URDF arm's joint gains go there); before sensing, so it asks the tree whether `sensing` is there
 /// (observer.rate is refused with it).
 void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf);

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <limits>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -33,34 +34,60 @@ std::string key_of(const std::string& message) {
 
 }  // namespace
 
-void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
-                   const std::optional<std::filesystem::path>& directory) {
+std::optional<RobotDescription> read_robot_description(Section& s, const std::filesystem::path& urdf,
+                                                       const std::optional<std::filesystem::path>& directory,
+                                                       const Eigen::Vector3d& down, const char* down_rule) {
   const std::size_t before = s.problems().size();
-  for (const char* key : {"lengths", "masses", "com", "inertia"}) {
-    if (s.has(key)) s.problem(key, show(s.get(key)), "not with arm.urdf: the URDF gives the arm's links and inertia");
-  }
-  UrdfArm u;
+  RobotDescription r;
   // A relative path is the scenario file's folder's (the current folder's for a scenario text).
   std::filesystem::path path = urdf;
   if (path.is_relative()) path = directory.value_or(std::filesystem::current_path()) / path;
-  u.robot.urdf = std::filesystem::absolute(path).lexically_normal();
+  r.urdf = std::filesystem::absolute(path).lexically_normal();
   const auto link = [&](const char* key, bool required) {
     const auto v = s.string(key, Default::text(required ? "required with urdf" : "the tip"));
     if (!v && required && !s.has(key)) s.missing(key, "required with arm.urdf");
     return v.value_or("");
   };
-  u.robot.base = link("base", true);
-  u.robot.tip = link("tip", true);
-  u.robot.tool = link("tool", false);
-  u.robot.camera = link("camera", false);
-  // gravity: its magnitude along −Y_w (the paper's vertical plane), or the vector in Σ_w.
+  r.base = link("base", true);
+  r.tip = link("tip", true);
+  r.tool = link("tool", false);
+  r.camera = link("camera", false);
+  // gravity: its magnitude along `down`, or the vector in Σ_w.
   if (s.has("gravity") && s.get("gravity").IsSequence()) {
-    if (auto g = s.list("gravity", 3, Default::text("0"))) u.robot.gravity = Eigen::Vector3d((*g)[0], (*g)[1], (*g)[2]);
+    if (auto g = s.list("gravity", 3, Default::text("0"))) r.gravity = Eigen::Vector3d((*g)[0], (*g)[1], (*g)[2]);
   } else {
     // 0.0 - g: +0 for no gravity, never -0.
-    u.robot.gravity = Eigen::Vector3d(0, 0.0 - s.number("gravity", 0.0, {{kNonNegative.ok, "must be >= 0 (it acts along -Y_w)"}}), 0);
+    const double g = s.number("gravity", 0.0, {{kNonNegative.ok, down_rule}});
+    for (int i = 0; i < 3; ++i) r.gravity[i] = down[i] == 0 ? 0.0 : (down[i] < 0 ? 0.0 - g : g);
   }
-  if (s.problems().size() != before) return;
+  if (s.problems().size() != before) return std::nullopt;
+  return r;
+}
+
+void report_urdf_problem(Section& s, const RobotDescription& r, const std::invalid_argument& e) {
+  // The model's message starts with the file, which the key's value shows already.
+  std::string what = e.what();
+#if VISFORCE_HAS_URDF
+  const std::string file = r.urdf.string() + ": ";
+  if (what.rfind(file, 0) == 0) what = what.substr(file.size());
+  const std::string key = key_of(e.what());
+#else
+  const std::string key = "urdf";
+#endif
+  s.problem(key, key == "urdf" || !s.has(key) ? r.urdf.string() : s.get(key).as<std::string>(), what);
+}
+
+void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
+                   const std::optional<std::filesystem::path>& directory) {
+  for (const char* key : {"lengths", "masses", "com", "inertia"}) {
+    if (s.has(key)) s.problem(key, show(s.get(key)), "not with arm.urdf: the URDF gives the arm's links and inertia");
+  }
+  const std::size_t before = s.problems().size();
+  UrdfArm u;
+  const auto robot = read_robot_description(s, urdf, directory, Eigen::Vector3d(0, -1, 0),
+                                            "must be >= 0 (it acts along -Y_w)");
+  if (!robot || s.problems().size() != before) return;
+  u.robot = *robot;
 #if VISFORCE_HAS_URDF
   try {
     const PlanarChain chain(RobotModel::from_urdf(u.robot));
@@ -75,12 +102,7 @@ void read_urdf_arm(Section& s, Scenario& sc, const std::filesystem::path& urdf,
     // The names the model resolved (an unnamed frame is the tip's).
     u.robot = chain.model().description();
   } catch (const std::invalid_argument& e) {
-    // The model's message starts with the file, which the key's value shows already.
-    std::string what = e.what();
-    const std::string file = u.robot.urdf.string() + ": ";
-    if (what.rfind(file, 0) == 0) what = what.substr(file.size());
-    const std::string key = key_of(e.what());
-    s.problem(key, key == "urdf" || !s.has(key) ? u.robot.urdf.string() : s.get(key).as<std::string>(), what);
+    report_urdf_problem(s, u.robot, e);
     return;
   }
 #else

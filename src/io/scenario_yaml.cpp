@@ -18,12 +18,9 @@
 #include "visforce/io/scenario_file.hpp"
 
 namespace visforce {
-namespace {
+namespace scenario_io {
 
-using scenario_io::Problems;
-using scenario_io::Section;
-
-void read_name(Section& top, Scenario& sc, bool has_base) {
+void read_name(Section& top, std::string& out, bool has_base) {
   const std::string rule =
       top.rule("name", "must be letters, digits, '_', '.' or '-' (it names the output folder)");
   if (const auto name = top.string("name", scenario_io::Default::required())) {
@@ -32,13 +29,57 @@ void read_name(Section& top, Scenario& sc, bool has_base) {
         !std::all_of(name->begin(), name->end(), allowed)) {
       top.problem("name", *name, rule);
     }
-    sc.name = *name;
+    out = *name;
   } else if (!top.has("name")) {
     top.missing("name", has_base ? "required: a file with a base names its own output folder, the base's name "
                                    "is not inherited"
                                  : "required");
   }
 }
+
+YAML::Node merged_tree(const std::function<YAML::Node()>& read, const BaseOrigin& origin,
+                       const std::vector<std::string>& overrides, bool& has_base) {
+  Problems problems;
+  YAML::Node root;
+  try {
+    root = read();
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({"not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")"});
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  const YAML::Node& given = root;
+  has_base = given.IsMap() && given["base"] && !given["base"].IsNull();
+  root = resolve_bases(root, origin);
+  for (const auto& o : overrides) apply_override(root, o, problems);
+  if (const YAML::Node& tree = root; tree.IsMap() && tree["base"]) {
+    problems.push_back("--set base = " + show(tree["base"]) +
+                       ": the base cannot be overridden (it is merged before the overrides apply); "
+                       "name it in the file");
+  }
+  if (!problems.empty()) throw ScenarioError(problems);
+  return root;
+}
+
+std::string read_file_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError({path + ": cannot be read (no such file, or no permission)"});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+BaseOrigin file_origin(const std::string& path) {
+  return {path, std::filesystem::path(path), std::filesystem::path(path).parent_path()};
+}
+
+}  // namespace scenario_io
+
+namespace {
+
+using scenario_io::file_origin;
+using scenario_io::Problems;
+using scenario_io::read_file_text;
+using scenario_io::Section;
 
 Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                const std::optional<std::filesystem::path>& directory) {
@@ -57,8 +98,13 @@ Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                {"analysis", kNoUnit, "the output weights, gamma, and what certify, tune and margins check"},
                {"sensing", kNoUnit, "the loop as it runs on hardware (absent: the paper's continuous loop)"}});
   if (!top.present()) return sc;
+  if (root.IsMap() && root["task"].IsDefined()) {
+    problems.push_back("task: a three-dimensional scenario (docs/three-d.md): visforce run and visforce validate "
+                       "read it; this command does not yet");
+    return sc;
+  }
   // The order matters where a section's defaults or rules depend on another's values.
-  read_name(top, sc, has_base);
+  scenario_io::read_name(top, sc.name, has_base);
   scenario_io::read_arm(top, sc, directory);
   scenario_io::read_camera(top, sc.plant.camera, sc.vision);
   scenario_io::read_wall(top, sc.plant.wall);
@@ -86,39 +132,12 @@ Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
 
 Scenario load(const std::function<YAML::Node()>& read, const scenario_io::BaseOrigin& origin,
               const std::vector<std::string>& overrides) {
+  bool has_base = false;
+  const YAML::Node root = scenario_io::merged_tree(read, origin, overrides, has_base);
   Problems problems;
-  YAML::Node root;
-  try {
-    root = read();
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError({"not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")"});
-  }
-  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  const YAML::Node& given = root;
-  const bool has_base = given.IsMap() && given["base"] && !given["base"].IsNull();
-  root = scenario_io::resolve_bases(root, origin);
-  for (const auto& o : overrides) scenario_io::apply_override(root, o, problems);
-  if (const YAML::Node& tree = root; tree.IsMap() && tree["base"]) {
-    problems.push_back("--set base = " + scenario_io::show(tree["base"]) +
-                       ": the base cannot be overridden (it is merged before the overrides apply); "
-                       "name it in the file");
-  }
-  if (!problems.empty()) throw ScenarioError(problems);
   Scenario sc = parse(root, problems, has_base, origin.directory);
   if (!problems.empty()) throw ScenarioError(problems);
   return sc;
-}
-
-std::string read_file_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError({path + ": cannot be read (no such file, or no permission)"});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-scenario_io::BaseOrigin file_origin(const std::string& path) {
-  return {path, std::filesystem::path(path), std::filesystem::path(path).parent_path()};
 }
 
 void emit(YAML::Emitter& e, const nlohmann::ordered_json& j) {
@@ -165,6 +184,18 @@ Scenario load_scenario_text(const std::string& yaml, const std::vector<std::stri
   return load([&] { return YAML::Load(yaml); }, {"the scenario text", std::nullopt, base_directory}, overrides);
 }
 
+bool names_spatial_task(const std::string& path) {
+  try {
+    bool has_base = false;
+    const std::string text = scenario_io::read_file_text(path);
+    const YAML::Node root =
+        scenario_io::merged_tree([&] { return YAML::Load(text); }, scenario_io::file_origin(path), {}, has_base);
+    return root.IsMap() && root["task"].IsDefined();
+  } catch (const std::exception&) {
+    return false;  // the planar loader reports it
+  }
+}
+
 std::string resolve_scenario_bases(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
@@ -177,10 +208,12 @@ std::string resolve_scenario_bases(const std::string& text, const std::string& p
   return scenario_io::tree_to_yaml(scenario_io::resolve_bases(root, file_origin(path)));
 }
 
-std::string scenario_to_yaml(const Scenario& sc) {
+std::string scenario_yaml_of(const nlohmann::ordered_json& tree) {
   YAML::Emitter e;
-  emit(e, scenario_to_json(sc));
+  emit(e, tree);
   return std::string(e.c_str()) + "\n";
 }
+
+std::string scenario_to_yaml(const Scenario& sc) { return scenario_yaml_of(scenario_to_json(sc)); }
 
 }  // namespace visforce

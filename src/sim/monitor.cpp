@@ -25,7 +25,7 @@ void AssumptionMonitor::watch(double t, double singular, const char* measure, bo
            " (Assumption 1)";
   });
   flag(!in_contact, lost_contact_, t, EventKind::contact_lost, [&] {
-    return "penetration x0 - x = " + format_short(x0_ - x) + " m < 0: " + contact_ +
+    return std::string("penetration ") + penetration_ + " = " + format_short(x0_ - x) + " m < 0: " + contact_ +
            " no longer touches the end-effector";
   });
   flag(!in_image, outside_, t, EventKind::target_outside_image, [&] {

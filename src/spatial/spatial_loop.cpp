@@ -170,7 +170,7 @@ SpatialSimulationResult simulate(const SpatialClosedLoop& loop, const SpatialSta
   SpatialLoopWorkspace w = loop.make_workspace();
   // The monitor's contact is the wall's: its surface at 0 and the tool at −δ, so that x0 − x = δ.
   auto rec = integrate::grid_recorder<SpatialState, SpatialSample>(
-      o, r, AssumptionMonitor(o.singular_det, 0.0, "the wall", r.events, r.status),
+      o, r, AssumptionMonitor(o.singular_det, 0.0, "the wall", r.events, r.status, "n^T(p_w - p_t)"),
       [&](double t, const SpatialState& x, SpatialSample& s) { loop.evaluate(t, x, w, s); }, finite,
       [&w](AssumptionMonitor& m, const SpatialSample& s) {
         m.watch(s.t, s.manipulability, "sqrt det(J_y J_y^T)", s.in_contact, -w.plant.penetration,

@@ -24,7 +24,7 @@ DEPS = {
     "chain": ["core", "robot", "sim"],
     "spatial": ["core", "robot", "sim"],
     "analysis": ["core", "sim", "robot", "chain", "spatial"],
-    "io": ["core", "sim", "robot", "chain"],
+    "io": ["core", "sim", "robot", "chain", "spatial"],
     "mujoco": ["core", "sim", "io", "robot", "chain"],
     "vision": ["core", "sim", "io", "mujoco"],
     "run": ["core", "sim", "io", "robot", "chain", "mujoco", "vision"],

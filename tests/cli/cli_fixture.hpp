@@ -33,15 +33,19 @@ inline const fs::path kScenarios = fs::path(VISFORCE_SOURCE_DIR) / "scenarios";
 
 inline std::string scenario_path(const std::string& name) { return (kScenarios / (name + ".yaml")).string(); }
 
-// The shipped scenarios of the two-link arm (urdf: false) or of URDF arms (urdf: true, those whose
-// arm names a URDF file: chain layer, docs/planar-chain.md), by name.
-inline std::vector<std::string> shipped_scenarios(bool urdf = false) {
+// The shipped scenarios of the two-link arm (urdf: false) or of planar URDF arms (urdf: true, those
+// whose arm names a URDF file: chain layer, docs/planar-chain.md), or (spatial: true) the
+// three-dimensional ones (docs/three-d.md), by name.
+inline std::vector<std::string> shipped_scenarios(bool urdf = false, bool spatial = false) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(kScenarios)) {
     if (e.path().extension() != ".yaml") continue;
     std::ifstream in(e.path());
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if ((text.find("\n  urdf:") != std::string::npos) == urdf) names.push_back(e.path().stem().string());
+    // A three-dimensional scenario (task: {space: spatial}) is on a URDF arm too, but a kind of its own.
+    const bool is_spatial = text.find("\ntask:") != std::string::npos;
+    if (is_spatial != spatial) continue;
+    if (spatial || (text.find("\n  urdf:") != std::string::npos) == urdf) names.push_back(e.path().stem().string());
   }
   std::sort(names.begin(), names.end());
   return names;

@@ -135,6 +135,9 @@ TEST_F(CliTest, ValidateAcceptsEveryShippedScenarioAndWritesNothing) {
     const auto urdf = shipped_scenarios(true);
     EXPECT_FALSE(urdf.empty());
     names.insert(names.end(), urdf.begin(), urdf.end());
+    const auto spatial = shipped_scenarios(false, true);
+    EXPECT_FALSE(spatial.empty());
+    names.insert(names.end(), spatial.begin(), spatial.end());
   }
   for (const auto& name : names) {
     const CliResult r = run({"validate", scenario_path(name)});

@@ -48,6 +48,7 @@ TEST(ScenarioLoad, EveryShippedScenarioIsValid) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
+    if (names_spatial_task(e.path().string())) continue;  // three-dimensional: test_scenario_spatial.cpp
     ++n;
     EXPECT_NO_THROW(load_scenario_file(e.path().string())) << e.path();
   }

@@ -67,6 +67,7 @@ TEST(ScenarioDump, ShippedScenariosRoundTripByteForByte) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(VISFORCE_SOURCE_DIR) + "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
+    if (names_spatial_task(e.path().string())) continue;  // three-dimensional: test_scenario_spatial.cpp
     ++n;
     expect_dump_is_stable(load_scenario_file(e.path().string()), e.path().string());
   }
@@ -272,7 +273,9 @@ TEST(ScenarioRoundTrip, FullAndMinimal) {
 
 TEST(ScenarioRoundTrip, ShippedScenarios) {
   for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
-    if (e.path().extension() == ".yaml") expect_round_trip(e.path().filename().string(), load_scenario_file(e.path().string()));
+    if (e.path().extension() != ".yaml") continue;
+    if (names_spatial_task(e.path().string())) continue;  // three-dimensional: test_scenario_spatial.cpp
+    expect_round_trip(e.path().filename().string(), load_scenario_file(e.path().string()));
   }
 }
 

@@ -187,6 +187,7 @@ TEST(ScenarioVision, ShippedModelScenariosDumpNoneOfTheKeys) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
+    if (names_spatial_task(e.path().string())) continue;  // three-dimensional: test_scenario_spatial.cpp
     const Scenario sc = visforce::load_scenario_file(e.path().string());
     if (sc.vision.source != CameraSource::model) continue;
     ++n;

@@ -28,6 +28,10 @@ class ScenarioError : public std::runtime_error {
 /// KEY a path such as controller.K_p or arm.masses[1] and VALUE in YAML; they are applied to the
 /// merged tree before validation. Throws ScenarioError listing every problem.
 Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Whether the scenario file (with its bases merged in) has a `task` section: a three-dimensional
+/// scenario (io/spatial_scenario_file.hpp reads it; load_scenario_file refuses it). False for a file
+/// that cannot be read or is not YAML (load_scenario_file reports it).
+bool names_spatial_task(const std::string& path);
 /// A scenario from YAML text, which names no base: a text has no folder to resolve one against.
 Scenario load_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides = {});
 /// A scenario from YAML text whose relative `base:` is resolved against `base_directory`.
@@ -47,5 +51,8 @@ nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 std::vector<std::string> scenario_keys();
 /// The resolved scenario as YAML that load_scenario_text reads back to the same scenario.
 std::string scenario_to_yaml(const Scenario& scenario);
+/// A scenario's tree (scenario_to_json, spatial_scenario_to_json) as YAML, numbers in their shortest
+/// exact form.
+std::string scenario_yaml_of(const nlohmann::ordered_json& tree);
 
 }  // namespace visforce

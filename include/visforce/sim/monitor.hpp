@@ -21,10 +21,16 @@ class AssumptionMonitor {
   /// `wall_surface`: x0 of the wall [m]; `contact`: how contact_lost's detail names the contact.
   AssumptionMonitor(double singular_det, double wall_surface, const char* contact, SimulationResult& result)
       : AssumptionMonitor(singular_det, wall_surface, contact, result.events, result.status) {}
-  /// The same for any result that keeps its events and status.
+  /// The same for any result that keeps its events and status; `penetration` names the penetration
+  /// x0 − x in contact_lost's detail (the three-dimensional wall's is nᵀ(p_w − p_t)).
   AssumptionMonitor(double singular_det, double wall_surface, const char* contact, std::vector<Event>& events,
-                    RunStatus& status)
-      : singular_det_(singular_det), x0_(wall_surface), contact_(contact), events_(events), status_(status) {}
+                    RunStatus& status, const char* penetration = "x0 - x")
+      : singular_det_(singular_det),
+        x0_(wall_surface),
+        contact_(contact),
+        penetration_(penetration),
+        events_(events),
+        status_(status) {}
 
   /// Assumption 1 (|det J_p| >= singular_det), contact with the wall, the target in the image.
   void watch(const LoopSample& s);
@@ -45,6 +51,7 @@ class AssumptionMonitor {
 
   double singular_det_, x0_;
   const char* contact_;
+  const char* penetration_;
   std::vector<Event>& events_;
   RunStatus& status_;
   bool singular_ = false, lost_contact_ = false, outside_ = false;

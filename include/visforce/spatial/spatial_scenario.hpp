@@ -1,0 +1,37 @@
+#pragma once
+// A three-dimensional scenario (docs/three-d.md, "Scenario files"): the arm from URDF, the wall task,
+// the target's motion in its plane, a disturbance on the tool, the law's gains, the output weights of
+// Theorem 2, the initial state and how to simulate it, as plain data. io/spatial_scenario_file.hpp
+// reads it from a file with `task: {space: spatial, ...}`.
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "visforce/core/robot_description.hpp"
+#include "visforce/sim/simulation.hpp"
+#include "visforce/spatial/spatial_loop.hpp"
+
+namespace visforce {
+
+struct SpatialScenario {
+  std::string name;
+  RobotDescription robot;              ///< urdf as an absolute path, gravity in Σ_w
+  WallTaskParameters task;             ///< the plant's task; the controller's is a copy of it
+  SpatialPlantParameters plant;        ///< the target's motion and the disturbance
+  SpatialControllerParameters controller;
+  SpatialOutputWeights weights;        ///< Theorem 2's z = [ε_ξ ξ; ε_s s]
+  std::optional<double> gamma;         ///< γ of Theorem 2, when the scenario states one
+  Eigen::VectorXd q0, dq0;             ///< the initial state, n entries each
+  SimulationOptions simulation;
+};
+
+/// The scenario's loop: the arm loaded from its URDF, the plant's task and the controller's the same.
+/// Throws std::invalid_argument as the robot layer and the task, controller and loop constructors do.
+SpatialClosedLoop make_spatial_loop(const SpatialScenario& scenario);
+/// (q(0), q̇(0)) and zero integrals.
+SpatialState spatial_initial_state(const SpatialScenario& scenario, const SpatialClosedLoop& loop);
+/// The run the scenario describes, on the analytic plant.
+SpatialSimulationResult simulate(const SpatialScenario& scenario, const SpatialClosedLoop& loop);
+
+}  // namespace visforce

@@ -1,0 +1,16 @@
+#pragma once
+// Parts of a resolved scenario's tree that the planar and the three-dimensional scenarios share.
+#include <nlohmann/json.hpp>
+
+#include "visforce/core/target.hpp"
+#include "visforce/sim/mujoco_options.hpp"
+#include "visforce/sim/simulation.hpp"
+
+namespace visforce::scenario_io {
+
+/// target: motion, position and the motion's own keys (not the appearance).
+nlohmann::ordered_json target_motion_json(const TargetMotion& motion);
+/// simulation: every key, in the file format's order.
+nlohmann::ordered_json simulation_json(const SimulationOptions& options, SimulationPlant plant, const MujocoOptions& mujoco);
+
+}  // namespace visforce::scenario_io
