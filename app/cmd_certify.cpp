@@ -15,8 +15,11 @@
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/config.hpp"
 #if VISFORCE_HAS_URDF
+#include "visforce/analysis/spatial_certify.hpp"
 #include "visforce/chain/chain_certify.hpp"
 #include "visforce/io/chain_output.hpp"
+#include "visforce/io/spatial_output.hpp"
+#include "visforce/io/spatial_scenario_file.hpp"
 #endif
 
 namespace visforce::cli {
@@ -56,6 +59,29 @@ int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir, bool 
 #endif
 }
 
+#if VISFORCE_HAS_URDF
+// A three-dimensional scenario's certificate (analysis/spatial_certify.hpp). It has no worst-case
+// search and no estimated loop: --gamma-w is refused, --no-worst-case changes nothing.
+int certify_spatial_scenario(const ScenarioOptions& o, std::optional<double> gamma_w) {
+  const SpatialScenario sc = load_spatial_scenario_file(o.file, o.sets);
+  if (o.dump) {
+    std::cout << scenario_yaml_of(spatial_scenario_to_json(sc));
+    return kOk;
+  }
+  if (gamma_w) throw BadInput("--gamma-w: a three-dimensional scenario has no estimated loop to certify");
+  const std::filesystem::path dir = o.output_dir(sc.name);
+  const SpatialCertificate c = certify_spatial(sc);
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "certificate.json", spatial_certificate_json(c).dump(2) + "\n");
+  const bool holds = c.holds();
+  std::cout << spatial_certificate_table(c) << (holds ? "certificate holds" : "certificate does NOT hold")
+            << " (known loop in three dimensions: Lemma 1 along the run, P(gamma) >= 0 along it and wherever "
+            << c.search.starts << " seeded searches of the joint box looked)\n"
+            << "-> " << (dir / "certificate.json").string() << "\n";
+  return holds ? kOk : kDoesNotHold;
+}
+#endif
+
 }  // namespace
 
 Command add_certify(CLI::App& app) {
@@ -78,6 +104,9 @@ Command add_certify(CLI::App& app) {
               v << *o->gamma_w;
               throw BadInput("--gamma-w = " + v.str() + ": must be finite and > 0");
             }
+#if VISFORCE_HAS_URDF
+            if (names_spatial_task(o->file)) return certify_spatial_scenario(*o, o->gamma_w);
+#endif
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);

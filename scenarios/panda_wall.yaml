@@ -43,6 +43,11 @@ initial:
 simulation:
   duration: 10.0
   output_rate: 200
+# Theorem 2's weights: small on the force and the image, whose rows of K_Fc J_y K_p J_y^T K_Fc are
+# small at these gains, so that Q - eps^T eps / 2 stays positive definite. Along the run gamma_min is
+# 3.59; over the joint box around the runs (visforce certify) the search finds P(10) below 0 and
+# P(20) nowhere.
 analysis:
   eps_xi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
   eps_s: [0.001, 0.001, 0.001, 0.1, 0.1, 0.1]
+  gamma: 20.0

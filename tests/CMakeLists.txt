@@ -45,6 +45,7 @@ set(VISFORCE_TESTS
   analysis/test_tune
   analysis/test_tune_chain
   analysis/test_spatial_region_search
+  analysis/test_spatial_certify
   io/test_output
   io/test_overrides
   io/test_run_data

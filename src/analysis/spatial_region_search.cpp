@@ -67,9 +67,7 @@ SpatialRegionSearchResult search_spatial_region(const SpatialDissipationModel& m
                                   ", " + format_shortest(o.upper[i]) + "]: must be finite with lower <= upper");
     }
   }
-  if (!(std::isfinite(gamma) && gamma > 0)) {
-    throw std::invalid_argument("gamma = " + format_shortest(gamma) + ": must be finite and > 0");
-  }
+  if (!(gamma > 0)) throw std::invalid_argument("gamma = " + format_shortest(gamma) + ": must be > 0");
   if (o.starts == 0) throw std::invalid_argument("starts = 0: must be at least 1");
   if (o.evaluations_per_start <= 0) {
     throw std::invalid_argument("evaluations_per_start = " + std::to_string(o.evaluations_per_start) + ": must be at least 1");

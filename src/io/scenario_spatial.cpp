@@ -192,11 +192,46 @@ void read_controller(Section& top, SpatialScenario& sc, int n) {
   s.finish();
 }
 
+// analysis.region: joints, one [lo, hi] per joint (lo <= hi), and the search's starts.
+void read_region(Section& analysis, SpatialScenario& sc, int n) {
+  Section s(analysis.get("region"), "analysis.region", analysis.problems(),
+            {{"joints", "rad", "one [lo, hi] per joint (default: the runs' ranges widened by 0.1 rad, within the URDF's limits)"},
+             {"starts", kNoUnit, "the seeded starts of the search of min eig P over the box"}},
+            false);
+  s.note("joints", "list of [lo, hi] ranges", Default::text("around the runs"));
+  const std::string rule = s.rule("joints", "must be a list of one [lo, hi] range per joint of arm.urdf, lo <= hi");
+  if (s.has("joints")) {
+    const YAML::Node j = s.get("joints");
+    Eigen::VectorXd lo(n), hi(n);
+    bool ok = j.IsSequence() && static_cast<int>(j.size()) == n;
+    for (int i = 0; ok && i < n; ++i) {
+      const YAML::Node r = j[static_cast<std::size_t>(i)];
+      ok = r.IsSequence() && r.size() == 2;
+      double a = 0, b = 0;
+      ok = ok && YAML::convert<double>::decode(r[0], a) && YAML::convert<double>::decode(r[1], b) && std::isfinite(a) &&
+           std::isfinite(b) && a <= b;
+      if (ok) {
+        lo[i] = a;
+        hi[i] = b;
+      }
+    }
+    if (ok) {
+      sc.region_lower = lo;
+      sc.region_upper = hi;
+    } else {
+      s.problem("joints", show(j), rule);
+    }
+  }
+  sc.region_starts = static_cast<std::size_t>(scenario_io::whole_number(s, "starts", 32, 1, 100000));
+  s.finish();
+}
+
 void read_analysis(Section& top, SpatialScenario& sc, int n) {
   Section s(top.get("analysis"), "analysis", top.problems(),
             {{"eps_xi", kNoUnit, "the diagonal of eps_xi, one entry per joint (Theorem 2's z)"},
              {"eps_s", kNoUnit, "the diagonal of eps_s: force, image x, image y, orientation x, y, z"},
-             {"gamma", kNoUnit, "gamma of Theorem 2"}},
+             {"gamma", kNoUnit, "gamma of Theorem 2"},
+             {"region", kNoUnit, "the joint box certify searches"}},
             false);
   sc.weights.eps_xi = Eigen::VectorXd::Ones(n);
   if (auto v = joints(s, "eps_xi", n, false, {kPositive})) sc.weights.eps_xi = *v;
@@ -204,6 +239,7 @@ void read_analysis(Section& top, SpatialScenario& sc, int n) {
     sc.weights.eps_s = Eigen::Map<const Vector6d>(v->data());
   }
   if (auto v = s.number("gamma", Default::text("none"), {kPositive})) sc.gamma = *v;
+  read_region(s, sc, n);
   s.finish();
 }
 

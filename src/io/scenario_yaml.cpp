@@ -99,7 +99,7 @@ Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                {"sensing", kNoUnit, "the loop as it runs on hardware (absent: the paper's continuous loop)"}});
   if (!top.present()) return sc;
   if (root.IsMap() && root["task"].IsDefined()) {
-    problems.push_back("task: a three-dimensional scenario (docs/three-d.md): visforce run and visforce validate "
+    problems.push_back("task: a three-dimensional scenario (docs/three-d.md): visforce run, validate and certify "
                        "read it; this command does not yet");
     return sc;
   }

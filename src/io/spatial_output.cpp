@@ -164,6 +164,14 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   j["simulation"] = scenario_io::simulation_json(sc.simulation, SimulationPlant::analytic, MujocoOptions{});
   J analysis = {{"eps_xi", vector_json(sc.weights.eps_xi)}, {"eps_s", vector_json(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
+  J region = J::object();
+  if (sc.region_lower) {
+    J joints = J::array();
+    for (Eigen::Index i = 0; i < sc.region_lower->size(); ++i) joints.push_back({(*sc.region_lower)[i], (*sc.region_upper)[i]});
+    region["joints"] = joints;
+  }
+  region["starts"] = sc.region_starts;
+  analysis["region"] = region;
   j["analysis"] = analysis;
   return j;
 }

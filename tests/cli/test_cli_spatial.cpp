@@ -1,6 +1,6 @@
 // A three-dimensional scenario through the real binary (docs/three-d.md): run writes its two files and
-// gates on the run's status; validate names it; the commands that do not take one yet refuse it with
-// exit 2, writing nothing.
+// gates on the run's status; certify on its verdict; validate names it; the commands that do not take
+// one yet refuse it with exit 2, writing nothing.
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
@@ -49,12 +49,36 @@ TEST_F(CliSpatial, ValidateNamesItAndTheOtherCommandsRefuseIt) {
   const CliResult bad = run({"validate", scenario_path("panda_wall"), "--set", "task.wall.stiffness=-5"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("task.wall.stiffness = -5: must be > 0"), std::string::npos) << bad.err;
-  for (const char* command : {"certify", "margins", "tune"}) {
+  for (const char* command : {"margins", "tune", "export-mjcf"}) {
     const CliResult r = run({command, scenario_path("panda_wall"), "--out", "x"});
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_NE(r.err.find("task: a three-dimensional scenario"), std::string::npos) << command << ": " << r.err;
   }
   EXPECT_TRUE(listing().empty());
+}
+
+TEST_F(CliSpatial, CertifyGatesOnItsVerdictAndWritesTheCertificate) {
+  const std::vector<std::string> shorter{"--set", "simulation.duration=1", "--set", "analysis.region.starts=4"};
+  const auto certify = [&](const std::string& gamma, const std::string& out) {
+    std::vector<std::string> args{"certify", scenario_path("panda_wall"), "--set", "analysis.gamma=" + gamma, "--out", out};
+    args.insert(args.end(), shorter.begin(), shorter.end());
+    return run(args);
+  };
+  const CliResult ok = certify("20", "c20");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("certificate holds"), std::string::npos) << ok.out;
+  const Json c = Json::parse(read_text(work() / "c20" / "certificate.json"));
+  EXPECT_EQ(c.value("holds", false), true);
+  EXPECT_EQ(c["loops"]["known"]["region_worst_q"].size(), 7u);
+  // γ = 1 is below the run's γ_min (3.6): the verdict fails, the certificate is still written.
+  const CliResult no = certify("1", "c1");
+  EXPECT_EQ(no.status, 4) << no.err;
+  EXPECT_NE(no.out.find("certificate does NOT hold"), std::string::npos) << no.out;
+  EXPECT_TRUE(fs::exists(work() / "c1" / "certificate.json"));
+  const CliResult w = run({"certify", scenario_path("panda_wall"), "--gamma-w", "2", "--out", "cw"});
+  EXPECT_EQ(w.status, 2) << w.err;
+  EXPECT_NE(w.err.find("--gamma-w: a three-dimensional scenario has no estimated loop"), std::string::npos) << w.err;
+  EXPECT_FALSE(fs::exists(work() / "cw"));
 }
 
 }  // namespace

@@ -133,6 +133,8 @@ TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
       {"initial.q=[0,0]", "initial.q", "7"},
       {"analysis.eps_s=[1,1]", "analysis.eps_s", "6"},
       {"disturbance.force=[1,2]", "disturbance.force", "3"},
+      {"analysis.region.joints=[[0,1]]", "analysis.region.joints", "one [lo, hi] range per joint"},
+      {"analysis.region.starts=0", "analysis.region.starts = 0", "whole number"},
   };
   for (const Case& c : cases) {
     const auto p = spatial_problems({c.set});

@@ -40,7 +40,8 @@ double spatial_P_min_eigenvalue(const SpatialDissipationModel& m, const WallTask
                                 double gamma);
 
 /// Throws std::invalid_argument naming the option when the box has not n entries, is not finite
-/// or has lower > upper, when γ is not finite and > 0, or when starts or evaluations_per_start is 0.
+/// or has lower > upper, when γ is not > 0, or when starts or evaluations_per_start is 0. γ = +∞
+/// searches λ_min(Q − ½εᵀε): whether some γ holds at every q of the box.
 SpatialRegionSearchResult search_spatial_region(const SpatialDissipationModel& m, const WallTask& task, double gamma,
                                                 const SpatialRegionSearchOptions& options);
 

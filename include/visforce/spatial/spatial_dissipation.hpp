@@ -33,7 +33,7 @@ Eigen::MatrixXd spatial_dissipation_Q(const SpatialDissipationModel& m, const Ta
 Eigen::MatrixXd spatial_dissipation_B(const SpatialDissipationModel& m, const TaskJacobian6& J_y,
                                       const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& J_tool_v,
                                       const Eigen::MatrixXd& M);
-/// P(γ) = Q − ½ εᵀε − (1/(2γ²)) B Bᵀ.
+/// P(γ) = Q − ½ εᵀε − (1/(2γ²)) B Bᵀ; γ = +∞ gives Q − ½ εᵀε.
 Eigen::MatrixXd spatial_theorem2_P(const SpatialDissipationModel& m, const TaskJacobian6& J_y,
                                    const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& J_tool_v,
                                    const Eigen::MatrixXd& M, double gamma);

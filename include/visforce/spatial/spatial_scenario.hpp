@@ -22,6 +22,9 @@ struct SpatialScenario {
   SpatialControllerParameters controller;
   SpatialOutputWeights weights;        ///< Theorem 2's z = [ε_ξ ξ; ε_s s]
   std::optional<double> gamma;         ///< γ of Theorem 2, when the scenario states one
+  /// analysis.region.joints: the box certify searches, one [lo, hi] per joint (none: around the runs).
+  std::optional<Eigen::VectorXd> region_lower, region_upper;
+  std::size_t region_starts = 32;      ///< analysis.region.starts: the search's seeded starts
   Eigen::VectorXd q0, dq0;             ///< the initial state, n entries each
   SimulationOptions simulation;
 };
