@@ -9,7 +9,7 @@ set(package_files __init__.py _scenario_arg.py _run.py _analysis.py _analysis_re
 # no stripping (the sanitizers' stack traces need the symbols).
 pybind11_add_module(visforce_python MODULE NO_EXTRAS
   src/module.cpp src/convert.cpp src/scenario.cpp src/run.cpp src/analysis.cpp src/sweep.cpp src/blocks.cpp
-  src/blocks_args.cpp src/blocks_controller.cpp src/renamed.cpp src/export.cpp)
+  src/blocks_args.cpp src/blocks_controller.cpp src/renamed.cpp src/export.cpp src/spatial.cpp)
 set_target_properties(visforce_python PROPERTIES OUTPUT_NAME _visforce LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 visforce_unity(visforce_python)
 target_link_libraries(visforce_python PRIVATE visforce TBB::tbb)

@@ -17,6 +17,7 @@ PYBIND11_MODULE(_visforce, m) {
   visforce::python::bind_blocks(m);
   visforce::python::bind_export(m);
   visforce::python::bind_renamed(m);
+  visforce::python::bind_spatial(m);
   // The public classes and exceptions under the name users import them by (visforce.Scenario, not
   // visforce._visforce.Scenario): in help(), in tracebacks and in pickles.
   for (const auto& item : m.attr("__dict__").cast<pybind11::dict>()) {

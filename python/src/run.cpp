@@ -93,7 +93,9 @@ py::array samples_view(const RunHandle& h, const py::object& owner, std::ptrdiff
   return view;
 }
 
-py::list events_of(const std::vector<Event>& events) {
+}  // namespace
+
+py::list events_to_python(const std::vector<Event>& events) {
   py::list out;
   for (const Event& e : events) {
     py::dict d;
@@ -104,8 +106,6 @@ py::list events_of(const std::vector<Event>& events) {
   }
   return out;
 }
-
-}  // namespace
 
 void bind_run(py::module_& m) {
   py::class_<RunHandle>(m, "_RunResult", "The compiled half of visforce.Run; use visforce.Run's attributes.")
@@ -139,7 +139,7 @@ void bind_run(py::module_& m) {
       .def_property_readonly(
           "summary", [](const RunHandle& h) { return to_python(h.result->summary); }, "summary.json's content.")
       .def_property_readonly(
-          "events", [](const RunHandle& h) { return events_of(h.result->events()); }, "The run's events.")
+          "events", [](const RunHandle& h) { return events_to_python(h.result->events()); }, "The run's events.")
       .def_property_readonly(
           "steps", [](const RunHandle& h) { return h.result->steps(); }, "Accepted integrator steps.")
       .def(

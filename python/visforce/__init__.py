@@ -55,7 +55,9 @@ from ._certificate_results import (  # noqa: F401
     LoopCertificate,
     WorstCaseProbe,
 )
+from ._certificate_results import SpatialCertificate  # noqa: F401
 from ._export import FIGURES, export_mjcf, plot  # noqa: F401
+from ._scenario_arg import SpatialScenario  # noqa: F401
 from ._sweep import SweepTable, sweep  # noqa: F401
 from . import _renamed
 
@@ -69,6 +71,8 @@ def __getattr__(name: str):
 
 __all__ = [
     "Scenario",
+    "SpatialScenario",
+    "SpatialCertificate",
     "ScenarioError",
     "RenderingUnavailable",
     "Run",
@@ -112,3 +116,6 @@ __all__ = [
     "PassivityController",
     "__version__",
 ]
+# The three-dimensional loop needs the robot layer (VISFORCE_WITH_URDF).
+if SpatialScenario is None:
+    __all__.remove("SpatialScenario")

@@ -15,8 +15,8 @@ import numpy as np
 
 from . import _visforce
 from ._analysis_results import ChainMarginsReport, MarginsReport, TuneResult
-from ._certificate_results import Certificate, ChainCertificate
-from ._scenario_arg import ScenarioLike, as_scenario
+from ._certificate_results import Certificate, ChainCertificate, SpatialCertificate
+from ._scenario_arg import ScenarioLike, SpatialScenario, as_scenario
 
 
 def _real(value: Any, name: str) -> float:
@@ -45,11 +45,12 @@ def certify(
     worst_case: bool = True,
     gamma_w: Optional[float] = None,
     progress: Optional[Callable[[int, int], Any]] = None,
-) -> Union[Certificate, ChainCertificate]:
+) -> Union[Certificate, ChainCertificate, SpatialCertificate]:
     """Certifies Theorems 1 and 2 for the scenario's known and unknown loops and the estimated loop's
     two-channel inequality, as `visforce certify` does; returns certificate.json as a Certificate,
     or, for a scenario whose arm is a URDF (arm.urdf), as a ChainCertificate (no estimated loop:
-    gamma_w is refused).
+    gamma_w is refused), or for a three-dimensional scenario (a SpatialScenario, or a file with a
+    task section) as a SpatialCertificate (worst_case and progress do not apply, gamma_w is refused).
 
     scenario: a Scenario or a scenario file's path. worst_case=False skips the worst-case search
     (`--no-worst-case`). gamma_w: the estimated loop's gamma_w, finite and > 0 (`--gamma-w`); None
@@ -67,7 +68,13 @@ def certify(
         gamma_w = _real(gamma_w, "gamma_w")
         if not (math.isfinite(gamma_w) and gamma_w > 0):
             raise ValueError(f"gamma_w = {gamma_w!r}: must be finite and > 0")
-    tree = _visforce._certify(as_scenario(scenario), worst_case, gamma_w, _progress(progress))
+    resolved = as_scenario(scenario, spatial=True)
+    if SpatialScenario is not None and isinstance(resolved, SpatialScenario):
+        if gamma_w is not None:
+            raise ValueError("gamma_w: a three-dimensional scenario has no estimated loop to certify")
+        tree, table = _visforce._certify_spatial(resolved)
+        return SpatialCertificate(tree, table)
+    tree = _visforce._certify(resolved, worst_case, gamma_w, _progress(progress))
     # A URDF arm's certificate.json has the chain's fields (its region is sampled, not gridded).
     return ChainCertificate.from_dict(tree) if "not_covered" in tree else Certificate.from_dict(tree)
 
@@ -85,7 +92,7 @@ def margins(scenario: ScenarioLike, progress: Optional[Callable[[int, int], Any]
     while it computes. Raises ValueError for a scenario without a `sensing` section, on the MuJoCo
     plant, or whose equilibrium or sampling period cannot be formed.
     """
-    tree, rho_map = _visforce._margins(as_scenario(scenario), _progress(progress))
+    tree, rho_map = _visforce._margins(as_scenario(scenario, what="visforce.margins"), _progress(progress))
     # A URDF arm's margins.json has the chain's equilibrium and its self-motion.
     record = ChainMarginsReport if "self_motion" in tree else MarginsReport
     return record.from_dict(tree, map=rho_map)
@@ -151,7 +158,7 @@ def tune(
         raise ValueError(f"target_latency = {target_latency!r}: must be finite and > 0")
     b = _bounds(bounds, tune_K_Fc)
     tree, tuned, tradeoff = _visforce._tune(
-        as_scenario(scenario),
+        as_scenario(scenario, what="visforce.tune"),
         loop,
         objective,
         b.get("K_xi"),

@@ -359,3 +359,49 @@ for _cls in list(globals().values()):
     if isinstance(_cls, type) and issubclass(_cls, Record) and _cls is not Record:
         _cls.__module__ = "visforce"
 del _cls
+
+
+class SpatialCertificate:
+    """certificate.json of a three-dimensional scenario (visforce/analysis/spatial_certify.hpp,
+    docs/three-d.md#certify): the known loop's verdict, the joint box searched, and per loop
+    ("known", "unknown") Lemma 1's residual, the largest u^T nu, gamma_min and min eig P along the
+    run, the run's L2 bound, and the search's least min eig P over the box. to_dict() equals the file
+    read with json.load; table is what `visforce certify` prints."""
+
+    def __init__(self, tree, table: str):
+        self._tree = tree
+        self._table = table
+
+    @property
+    def holds(self) -> bool:
+        """The known loop's verdict (certificate.json's "holds")."""
+        return bool(self._tree["holds"])
+
+    @property
+    def gamma(self) -> Optional[float]:
+        """The scenario's gamma, or None."""
+        return self._tree["gamma"]
+
+    @property
+    def region(self) -> dict:
+        """The joint box searched (lower, upper) and the search's starts, evaluations and seed."""
+        return dict(self._tree["region"])
+
+    @property
+    def loops(self) -> dict:
+        """{"known": {...}, "unknown": {...}}: each loop's figures, as in certificate.json."""
+        return {k: dict(v) for k, v in self._tree["loops"].items()}
+
+    @property
+    def table(self) -> str:
+        """The table `visforce certify` prints."""
+        return self._table
+
+    def to_dict(self) -> dict:
+        """certificate.json's tree (a deep copy)."""
+        import copy
+
+        return copy.deepcopy(self._tree)
+
+    def __repr__(self) -> str:
+        return f"<visforce.SpatialCertificate '{self._tree['scenario']}': holds={self.holds}>"

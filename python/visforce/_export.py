@@ -28,7 +28,7 @@ def export_mjcf(scenario: ScenarioLike, path: Optional[PathLike] = None) -> str:
     """
     if path is not None and not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path = {path!r}: must be a str, an os.PathLike or None")
-    return _visforce._export_mjcf(as_scenario(scenario), None if path is None else os.fspath(path))
+    return _visforce._export_mjcf(as_scenario(scenario, what="visforce.export_mjcf"), None if path is None else os.fspath(path))
 
 
 def _names(value, name: str) -> List[str]:

@@ -30,6 +30,20 @@ _PAIRS = {
 }
 
 
+# A three-dimensional run's vectors: name -> (its first column, its length).
+_SPATIAL_VECTORS = {
+    "s": ("sF", 6),
+    "p_tool": ("xt", 3),
+    "p_cam": ("xc", 3),
+    "p_o": ("xo", 3),
+    "F": ("Fx", 3),
+    "d": ("dx", 3),
+    "e_R": ("eRx", 3),
+    "f": ("fx", 2),
+    "c": ("cx", 2),
+}
+
+
 class Run:
     """One finished run of a scenario: its trajectory as numpy arrays, its summary and its events.
 
@@ -85,6 +99,14 @@ class Run:
         index = self.__dict__.get("_index", {})
         if name in index:
             return self._views[index[name]]
+        spatial = _SPATIAL_VECTORS.get(name)
+        if spatial and "sF" in index:
+            if name not in self._pairs:
+                first, size = spatial
+                stacked = np.stack([self._views[index[first] + i] for i in range(size)], axis=1)
+                stacked.flags.writeable = False
+                self._pairs[name] = stacked
+            return self._pairs[name]
         prefix = _JOINT_VECTORS.get(name)
         if prefix and f"{prefix}3" in index:
             # A URDF arm of n > 2 joints: its joint vectors are (samples, n), a read-only copy.
@@ -95,7 +117,7 @@ class Run:
                 self._pairs[name] = stacked
             return self._pairs[name]
         pair = _PAIRS.get(name)
-        if pair and pair[0] in index:
+        if pair and pair[0] in index and "sF" not in index:
             if name not in self._pairs:
                 self._pairs[name] = self._result.pair(index[pair[0]])
             return self._pairs[name]
@@ -125,10 +147,16 @@ def run(scenario: ScenarioLike) -> Run:
 
     The GIL is released while it runs, so Python threads can run scenarios in parallel. Raises
     ScenarioError for an invalid file, ValueError when the scenario cannot be built on its plant, and
-    RenderingUnavailable when a rendered camera finds no GL context. A run whose assumptions break
+    RenderingUnavailable when a rendered camera finds no GL context. A three-dimensional scenario (a
+    SpatialScenario, or a file with a task section) runs its loop on the analytic plant; its vectors
+    are run.s (6 columns: sF, scx, scy, eRx, eRy, eRz), run.p_tool, run.p_cam, run.p_o, run.F, run.d,
+    run.e_R (3 each), run.f and run.c (2 each), and the joint vectors (samples, n). A run whose assumptions break
     or whose integration fails still returns, with run.status and run.events saying so.
     """
-    return Run(_visforce._run(as_scenario(scenario)))
+    resolved = as_scenario(scenario, spatial=True)
+    if isinstance(resolved, _visforce.Scenario):
+        return Run(_visforce._run(resolved))
+    return Run(_visforce._run_spatial(resolved))
 
 
 def run_many(
@@ -145,5 +173,5 @@ def run_many(
         raise ValueError(f"threads = {threads!r}: must be an int >= 1, or None for every core")
     if progress is not None and not callable(progress):
         raise TypeError(f"progress = {progress!r}: must be callable or None")
-    resolved = [as_scenario(s) for s in scenarios]
+    resolved = [as_scenario(s, what="visforce.run_many") for s in scenarios]
     return [Run(r) for r in _visforce._run_many(resolved, threads or 0, progress)]

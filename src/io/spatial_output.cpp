@@ -27,7 +27,7 @@ std::vector<std::string> spatial_trajectory_columns(int n) {
   std::vector<std::string> c{"t"};
   io_detail::joint_columns(c, "q", n);
   io_detail::joint_columns(c, "dq", n);
-  for (const char* name : {"x", "y", "z", "xc", "yc", "zc", "xo", "yo", "zo", "Fx", "Fy", "Fz", "dx", "dy", "dz", "fx",
+  for (const char* name : {"xt", "yt", "zt", "xc", "yc", "zc", "xo", "yo", "zo", "Fx", "Fy", "Fz", "dx", "dy", "dz", "fx",
                            "fy", "cx", "cy", "h", "phi", "sF", "scx", "scy", "eRx", "eRy", "eRz"}) {
     c.push_back(name);
   }

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -68,6 +69,10 @@ TEST(SpatialOutput, TrajectoryCsvReadsBackToTheSamplesExactly) {
   EXPECT_EQ(at("eRz"), s.s[5]);
   EXPECT_EQ(at("tau7"), s.tau[6]);
   EXPECT_EQ(at("zc"), s.p_cam[2]);
+  EXPECT_EQ(at("zt"), s.p_tool[2]);
+  EXPECT_EQ(at("z"), s.z_norm);
+  // Every column has a name of its own (a table read by name loses none).
+  EXPECT_EQ(std::set<std::string>(columns.begin(), columns.end()).size(), columns.size());
   EXPECT_EQ(at("h"), s.height);
 }
 

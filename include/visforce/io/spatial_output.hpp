@@ -15,7 +15,7 @@
 namespace visforce {
 
 /// The columns of a three-dimensional trajectory.csv for n joints, in order: t, q1..qn, dq1..dqn,
-/// x, y, z (the tool), xc, yc, zc (the camera), xo, yo, zo (the target), Fx, Fy, Fz, dx, dy, dz (the
+/// xt, yt, zt (the tool), xc, yc, zc (the camera), xo, yo, zo (the target), Fx, Fy, Fz, dx, dy, dz (the
 /// disturbance), fx, fy (the real image), cx, cy (the virtual image), h (the camera's height above
 /// the target plane), phi, sF, scx, scy, eRx, eRy, eRz, xi1..xin, ud1..udn, tau1..taun, V, uv,
 /// supply_w, z, manipulability.
