@@ -85,6 +85,7 @@ set(VISFORCE_TESTS
   report/test_plot_tradeoff
   report/test_plot_observer
   report/test_plot_camera
+  report/test_plot_spatial
   report/test_report
   report/test_report_verdicts
   cli/test_cli

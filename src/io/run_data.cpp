@@ -127,6 +127,7 @@ RunData load_run(const std::filesystem::path& dir) {
   try {
     r.scenario = r.summary.value("scenario", r.folder);
     r.urdf_arm = r.resolved().value("arm", nlohmann::json::object()).contains("urdf");
+    r.spatial = r.resolved().contains("task");
     r.target_velocity = r.resolved().at("controller").value("target_velocity", "known");
     r.image = r.resolved().at("controller").value("image", "frame");
     r.camera_source = r.resolved().value("camera", nlohmann::json::object()).value("source", "model");

@@ -87,6 +87,10 @@ nlohmann::ordered_json spatial_run_summary(const SpatialScenario& sc, const Spat
   const int n = loop.dof();
   J j;
   io_detail::put_arm_run_head(j, sc.name, to_string(r.status), kVersion, loop.plant().model());
+  // The URDF's effort limits, against which the torques are drawn (null where it gives none).
+  J limits = J::array();
+  for (const JointLimits& l : loop.plant().model().limits()) limits.push_back(std::isfinite(l.effort) ? J(l.effort) : J());
+  j["arm"]["effort_limits"] = limits;
   SpatialLoopWorkspace w = loop.make_workspace();
   SpatialSample fin;
   loop.evaluate(r.final_time, r.final_state, w, fin);

@@ -26,6 +26,7 @@ struct Panel {
   std::string column;            ///< trajectory column
   std::vector<const RunData*> runs;
   bool log_y = false;
+  std::optional<double> limit = std::nullopt;  ///< drawn as ±limit (a joint's effort limit)
 };
 
 /// A stack of panels over t, the time-series figures (Figs. 4-6, torques).
@@ -72,6 +73,10 @@ void time_figure(const std::string& name, const std::string& what, const std::ve
       plot += "\"" + files[&r] + "\" using 1:" + y + " with lines " + line_spec(r, p.runs) +
               " title " + gnuplot_text(run_label(r, p.runs));
     }
+    if (p.limit) {
+      plot += ", \\\n     " + format_exact(*p.limit) + " with lines lc rgb \"black\" dt 2 title \"effort limit\", \\\n     " +
+              format_exact(-*p.limit) + " with lines lc rgb \"black\" dt 2 notitle";
+    }
     g += plot + "\n";
   }
   g += "unset multiplot\n";
@@ -108,6 +113,17 @@ void plot_xi(const std::vector<RunData>& runs, const PlotOptions& o, std::vector
 
 void plot_s(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
   const auto rs = all(runs);
+  if (!runs.empty() && runs.front().spatial) {
+    time_figure("fig5_s", "The visual force error s = (s_F, s_c, e_R) of the three-dimensional task (docs/three-d.md)",
+                {{"s_F(t) = F − F_d along the wall's normal", "s_F [N]", "sF", rs},
+                 {"s_{c,x}(t): the virtual image along x_d", "s_{c,x} [px]", "scx", rs},
+                 {"s_{c,y}(t): the virtual image along y_d", "s_{c,y} [px]", "scy", rs},
+                 {"e_{R,x}(t) = sk(R_d^T R_c)^∨_x", "e_{R,x}", "eRx", rs},
+                 {"e_{R,y}(t)", "e_{R,y}", "eRy", rs},
+                 {"e_{R,z}(t)", "e_{R,z}", "eRz", rs}},
+                o, w);
+    return;
+  }
   time_figure("fig5_s", "The visual force error s = (F_ex, c_ey), eqs. (13)-(14): the paper's Fig. 5",
               {{"F_{ex}(t) = F_x − F_{dx}", "F_{ex} [N]", "s1", rs},
                {"c_{ey}(t) = c_y − c_{dy}", "c_{ey} [px]", "s2", rs}},
@@ -115,7 +131,19 @@ void plot_s(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<
 }
 
 void plot_torques(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
-  time_figure("torques", "Joint torques τ of the control law (19)", joint_panels(runs, "τ", "N m", "tau"), o, w);
+  std::vector<Panel> panels = joint_panels(runs, "τ", "N m", "tau");
+  // A three-dimensional run's summary gives the URDF's effort limits: drawn as ±limit in each panel.
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    for (const RunData* r : panels[i].runs) {
+      const auto& arm = r->summary.value("arm", nlohmann::json::object());
+      const auto limits = arm.value("effort_limits", nlohmann::json::array());
+      if (i < limits.size() && limits[i].is_number()) {
+        panels[i].limit = limits[i].get<double>();
+        break;
+      }
+    }
+  }
+  time_figure("torques", "Joint torques τ of the control law (19)", panels, o, w);
 }
 
 void plot_z(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w) {
@@ -142,11 +170,16 @@ void plot_passivity(const std::vector<RunData>& runs, const PlotOptions& o, std:
   for (const RunData& r : runs) {
     const CsvTable& t = r.trajectory;
     const std::size_t ct = t.column("t"), cV = t.column("V"), cu = t.column("uv");
-    std::string out = "# t V-V(0) integral_of_uv V   (the integral: trapezoidal rule over the samples of uv)\n";
+    // A three-dimensional run's equality also has w's supply xᵀBw (docs/three-d.md, Lemma 1).
+    const std::optional<std::size_t> cw = r.spatial ? t.find_column("supply_w") : std::nullopt;
+    std::string out = cw ? "# t V-V(0) integral_of_(uv+supply_w) V   (the integral: trapezoidal rule over the samples)\n"
+                         : "# t V-V(0) integral_of_uv V   (the integral: trapezoidal rule over the samples of uv)\n";
     double integral = 0, V0 = 0, t_prev = 0, u_prev = 0;
     bool first = true;
     for (std::size_t k = 0; k < t.rows(); ++k) {
-      const auto tt = t.number(k, ct), V = t.number(k, cV), u = t.number(k, cu);
+      const auto tt = t.number(k, ct), V = t.number(k, cV);
+      auto u = t.number(k, cu);
+      if (u && cw) u = *u + t.number(k, *cw).value_or(0.0);
       if (!tt || !V || !u) continue;
       if (first) {
         V0 = *V;
@@ -171,7 +204,8 @@ void plot_passivity(const std::vector<RunData>& runs, const PlotOptions& o, std:
     plot += "\"" + files[i] + "\" using 1:2 with lines ls " + std::to_string(line_style(runs[i])) + " lw 5 title " +
             gnuplot_label(enhanced_literal(prefix) + "V(t) − V(0)") + ", \\\n     \"" + files[i] +
             "\" using 1:3 with lines lc rgb \"#F0E442\" lw 2 dt (6,4) title " +
-            gnuplot_label(enhanced_literal(prefix) + "∫_0^t u^Tν dτ (trapezoidal rule on the samples)");
+            gnuplot_label(enhanced_literal(prefix) + (runs[i].spatial ? "∫_0^t (u^Tν + x^TBw) dτ (trapezoidal rule on the samples)"
+                                                                       : "∫_0^t u^Tν dτ (trapezoidal rule on the samples)"));
   }
   g += plot + "\n";
   g += "set title \"Theorem 1: V(t) → 0\"\nset ylabel \"V [J]\"\nset logscale y\nset format y \"10^{%T}\"\n";
@@ -191,7 +225,10 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
   const std::string name = "image_plane";
   FigureStyle style;
   style.height = 800;
-  std::string g = gnuplot_preamble(name, style, "The target's path in the virtual image plane c = R(θ) f, eq. (7)");
+  const bool spatial = !runs.empty() && runs.front().spatial;
+  std::string g = gnuplot_preamble(name, style, spatial ? "The target's path in the virtual image plane c, the rotation homography's "
+                                                          "(docs/three-d.md)"
+                                                        : "The target's path in the virtual image plane c = R(θ) f, eq. (7)");
   g += "set xlabel \"c_x [px]\"\nset ylabel \"c_y [px]\"\nset key outside bottom center horizontal maxrows 3\n";
   g += "set title \"Target in the virtual image plane (o: t = 0, □: end)\"\n";
   const auto rs = all(runs);
@@ -208,7 +245,7 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
             file + "\" every ::0::0 using 2:3 with points ls " + ls + " pt 7 ps 1.5 notitle, \\\n     \"" + file +
             "\" every ::" + std::to_string(std::max<std::size_t>(r.trajectory.rows(), 1) - 1) +
             " using 2:3 with points ls " + ls + " pt 5 ps 1.5 notitle";
-    const auto& cam = r.resolved().at("camera");
+    const auto cam = r.resolved().value("camera", nlohmann::json::object());
     if (!border && cam.contains("image_size") && cam["image_size"].is_array()) {
       // The image's border in c = R(θ) f, at the final θ.
       const double wpx = cam["image_size"][0].get<double>(), hpx = cam["image_size"][1].get<double>();
@@ -226,7 +263,14 @@ void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o,
       plot += ", \\\n     \"" + det + "\" using 1:2 with points ls " + ls + " pt 6 ps 0.8 title " +
               gnuplot_text(run_label(r, rs) + ": detected in the rendered frames");
     }
-    if (i == 0) {
+    if (i == 0 && spatial) {
+      const auto& cd = r.resolved().at("task").at("desired_image");
+      const std::string file = write_data(o.out_dir, name + "__desired.dat",
+                                          "# c_dx c_dy\n" + format_exact(cd[0].get<double>()) + " " +
+                                              format_exact(cd[1].get<double>()) + "\n",
+                                          w);
+      plot += ", \\\n     \"" + file + "\" using 1:2 with points ls 9 pt 3 ps 3 title \"c = c_d (desired)\"";
+    } else if (i == 0) {
       const double cdy = r.resolved().at("controller").value("desired_image", 0.0);
       plot += ", \\\n     " + format_exact(cdy) + " with lines ls 9 title \"c_y = c_{dy} (desired)\"";
     }
@@ -347,10 +391,18 @@ std::vector<std::filesystem::path> plot_runs_unchecked(const std::vector<RunData
       throw std::invalid_argument("two margins folders are named " + m.folder + ": give each its own folder name");
     }
   }
+  // The three-dimensional runs' figures are their own (fig5_s has six panels): not mixed with planar ones.
+  const auto is_spatial = [](const RunData& r) { return r.spatial; };
+  const bool spatial = std::any_of(runs.begin(), runs.end(), is_spatial);
+  if (spatial && !std::all_of(runs.begin(), runs.end(), is_spatial)) {
+    throw std::invalid_argument("three-dimensional and planar runs cannot share figures: plot them apart");
+  }
+  const auto planar_only = [](const std::string& f) { return f == "arm" || f == "gamma_map" || f == "observer"; };
   const bool any_map = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
     return r.gamma_map("known").has_value() || r.gamma_map("unknown").has_value();
   });
   auto has_data = [&](const std::string& f) {
+    if (spatial && planar_only(f)) return false;
     if (f == "gamma_map") return any_map;
     if (f == "sampling_map") return !sweeps.empty();
     if (f == "stability_map") return !margins.empty();
@@ -366,6 +418,9 @@ std::vector<std::filesystem::path> plot_runs_unchecked(const std::vector<RunData
   }
   for (const std::string& f : figures) {
     if (has_data(f)) continue;
+    if (spatial && planar_only(f)) {
+      throw std::invalid_argument("--figures " + f + ": not drawn for a three-dimensional run yet (docs/three-d.md)");
+    }
     if (f == "gamma_map") {
       throw std::invalid_argument("--figures gamma_map: no run folder holds gamma_map_known.csv or "
                                   "gamma_map_unknown.csv (run visforce certify into it first)");

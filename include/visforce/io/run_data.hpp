@@ -48,6 +48,7 @@ struct RunData {
   std::string folder;              ///< the folder's name, e.g. paper_l2_gain_a_unknown
   std::string scenario;            ///< summary.json's scenario name
   bool urdf_arm = false;           ///< a URDF arm's run (arm.urdf): its columns are per joint
+  bool spatial = false;            ///< a three-dimensional run (task: {space: spatial}, docs/three-d.md)
   std::string target_velocity;     ///< "known", "unknown" or "estimated" (the controller's loop)
   std::string image = "frame";     ///< controller.image: "frame", or "predicted" (estimated loop only)
   std::string camera_source = "model";  ///< camera.source: "model", or "rendered"
