@@ -88,6 +88,7 @@ set(VISFORCE_TESTS
   report/test_plot_spatial
   report/test_report
   report/test_report_verdicts
+  report/test_report_spatial
   cli/test_cli
   cli/test_cli_bad_input
   cli/test_cli_margins

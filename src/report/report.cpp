@@ -26,8 +26,9 @@ std::string slurp(const std::filesystem::path& p) {
 
 namespace {
 
-/// The run folders of `dir` (those with a summary.json), in name order; there must be one.
-std::vector<RunData> load_runs(const std::filesystem::path& dir) {
+/// The run folders of `dir` (those with a summary.json), in name order; there must be one. The
+/// three-dimensional ones go to `spatial`: their section is their own.
+std::vector<RunData> load_runs(const std::filesystem::path& dir, std::vector<RunData>& spatial) {
   std::vector<std::filesystem::path> dirs;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     if (e.is_directory() && std::filesystem::exists(e.path() / "summary.json")) dirs.push_back(e.path());
@@ -35,17 +36,23 @@ std::vector<RunData> load_runs(const std::filesystem::path& dir) {
   std::sort(dirs.begin(), dirs.end());
   std::vector<RunData> runs;
   for (const auto& d : dirs) {
-    runs.push_back(load_run(d));
+    RunData r = load_run(d);
+    if (r.spatial) {
+      spatial.push_back(std::move(r));
+      continue;
+    }
+    runs.push_back(std::move(r));
     // A URDF arm's tables are per joint: what they read is checked before anything is written.
     check_urdf_summary(runs.back());
   }
-  if (runs.empty()) throw std::invalid_argument(dir.string() + ": no run folder (with summary.json) in it");
+  if (runs.empty() && spatial.empty()) throw std::invalid_argument(dir.string() + ": no run folder (with summary.json) in it");
   return runs;
 }
 
 /// write_report, but for turning a JSON file of the wrong shape into bad input.
 std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o) {
-  const std::vector<RunData> runs = load_runs(o.dir);
+  std::vector<RunData> spatial;
+  const std::vector<RunData> runs = load_runs(o.dir, spatial);
   Sources src;
   std::vector<Block> doc;
 
@@ -59,23 +66,27 @@ std::vector<std::filesystem::path> write_report_unchecked(const ReportOptions& o
     add(scenario_names, r.scenario);
     if (paper_run(r)) add(paper_names, r.scenario);
   }
+  for (const RunData& r : spatial) add(scenario_names, r.scenario);
   const bool any_paper = !paper_names.empty();
   std::string title = "visforce report: ";
   for (std::size_t i = 0; i < scenario_names.size(); ++i) title += (i ? ", " : "") + scenario_names[i];
   add_heading(doc, 1, title);
 
-  verdicts_section(o.dir, runs, doc, src);
-  runs_section(runs, paper_names, doc, src);
-  claims_section(runs, any_paper, doc, src);
+  if (!runs.empty()) verdicts_section(o.dir, runs, doc, src);
+  spatial_section(spatial, doc, src);
+  if (!runs.empty()) {
+    runs_section(runs, paper_names, doc, src);
+    claims_section(runs, any_paper, doc, src);
+  }
   const std::vector<RunData> sampled = sampled_runs(o.dir);
-  figures_section(o.dir, runs, sampled, doc);
+  if (!runs.empty()) figures_section(o.dir, runs, sampled, doc);
   camera_section(o.dir, runs, sampled, doc, src);
   observer_section(o.dir, doc, src);
   vision_section(o.dir, doc, src);
   tune_section(o.dir, doc, src);
   // The paper's loose ends are about its experiments: only with one of its scenarios.
   if (any_paper) loose_ends_section(o.paper_notes, doc);
-  parameters_section(runs, any_paper, doc, src);
+  if (!runs.empty()) parameters_section(runs, any_paper, doc, src);
   const std::filesystem::path data = o.dir / kReportDataFolder;
   std::filesystem::create_directories(data);
   timings_section(o.timings, data, doc, src);

@@ -69,6 +69,13 @@ class Sources {
   std::string section_;
 };
 
+/// A verdict's word: "**held**" or "**failed**".
+inline const char* held(bool ok) { return ok ? "**held**" : "**failed**"; }
+/// j[key] when it is a number, else `fallback`.
+inline double number_or(const Json& j, const char* key, double fallback) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+}
+
 /// Appends a heading, a paragraph or a table to `doc`.
 inline void add_heading(std::vector<Block>& doc, int level, std::string text) {
   doc.push_back({Block::heading, level, std::move(text), {}, "", ""});
@@ -122,6 +129,11 @@ std::string names_text(const std::vector<std::string>& names);
 /// held or failed, with the two numbers it compares. `runs` are DIR's run folders.
 void verdicts_section(const std::filesystem::path& dir, const std::vector<RunData>& runs, std::vector<Block>& doc,
                       Sources& src);
+
+/// The section "In three dimensions" (src/report/report_spatial.cpp): the three-dimensional runs'
+/// verdicts (Lemma 1, the torque limits, Theorem 2's certificate when certify wrote one into the
+/// folder) and a row per run. Nothing for none.
+void spatial_section(const std::vector<RunData>& runs, std::vector<Block>& doc, Sources& src);
 
 /// The section "The runs" (src/report/report_runs.cpp): what the report is about and a row per run;
 /// `paper_names` are the paper's scenarios among them.

@@ -12,11 +12,6 @@
 namespace visforce::report_detail {
 namespace {
 
-const char* held(bool ok) { return ok ? "**held**" : "**failed**"; }
-
-double number_or(const Json& j, const char* key, double fallback) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
-}
 
 /// A tolerance computed by the report (not a file's number): printed, not recorded.
 std::string computed(double v) { return format_short(v, 3); }
