@@ -56,6 +56,30 @@ std::optional<Eigen::VectorXd> joints(Section& s, const std::string& key, int n,
   return Eigen::Map<const Eigen::VectorXd>(v->data(), static_cast<Eigen::Index>(v->size()));
 }
 
+// {xyz, rpy} at `key` of arm, as a URDF <origin>; nullopt when absent.
+std::optional<Vector6d> read_offset(Section& arm, const char* key) {
+  Section s(arm.get(key), arm.key_path(key), arm.problems(),
+            {{"xyz", "m", "the frame's origin in the link's frame"},
+             {"rpy", "rad", "roll, pitch, yaw about the link's fixed x, y, z axes"}},
+            false);
+  if (!s.present()) return std::nullopt;
+  Vector6d v = Vector6d::Zero();
+  if (auto x = s.list("xyz", 3, Default(std::vector<double>(3, 0.0)))) v.head<3>() = Eigen::Vector3d((*x)[0], (*x)[1], (*x)[2]);
+  if (auto r = s.list("rpy", 3, Default(std::vector<double>(3, 0.0)))) v.tail<3>() = Eigen::Vector3d((*r)[0], (*r)[1], (*r)[2]);
+  s.finish();
+  return v;
+}
+
+// URDF's origin: p = xyz, R = R_z(yaw) R_y(pitch) R_x(roll).
+Eigen::Isometry3d isometry(const Vector6d& xyz_rpy) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(xyz_rpy[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(xyz_rpy[4], Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(xyz_rpy[3], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = xyz_rpy.head<3>();
+  return T;
+}
+
 // arm: the URDF arm, loaded; nullopt (with a problem) when it cannot be.
 std::optional<RobotModel> read_arm(Section& top, SpatialScenario& sc, const std::optional<std::filesystem::path>& dir) {
   Section s(top.get("arm"), "arm", top.problems(),
@@ -64,13 +88,21 @@ std::optional<RobotModel> read_arm(Section& top, SpatialScenario& sc, const std:
              {"tip", kNoUnit, "the chain's last link"},
              {"tool", kNoUnit, "the link of the tool frame, where the wall pushes"},
              {"camera", kNoUnit, "the link of the camera's optical frame (z along the optical axis)"},
-             {"gravity", "m/s^2", "g along -Z_w, or [g_x, g_y, g_z] in the base frame"}});
+             {"gravity", "m/s^2", "g along -Z_w, or [g_x, g_y, g_z] in the base frame"},
+             {"tool_offset", kNoUnit, "the tool frame from the tool's link: {xyz [m], rpy [rad]}, as a URDF origin"},
+             {"camera_offset", kNoUnit, "the optical frame from the camera's link: {xyz [m], rpy [rad]}, as a URDF origin"}});
   std::optional<RobotModel> model;
   const auto urdf = s.string("urdf", Default::required());
   if (!urdf && !s.has("urdf")) s.missing("urdf", "required: the three-dimensional task runs on an arm from URDF");
   if (urdf) {
-    if (const auto robot = scenario_io::read_robot_description(s, *urdf, dir, Eigen::Vector3d(0, 0, -1),
-                                                               "must be >= 0 (it acts along -Z_w)")) {
+    auto robot = scenario_io::read_robot_description(s, *urdf, dir, Eigen::Vector3d(0, 0, -1),
+                                                     "must be >= 0 (it acts along -Z_w)");
+    const std::size_t before = s.problems().size();
+    sc.tool_offset = read_offset(s, "tool_offset");
+    sc.camera_offset = read_offset(s, "camera_offset");
+    if (robot && s.problems().size() == before) {
+      if (sc.tool_offset) robot->tool_offset = isometry(*sc.tool_offset);
+      if (sc.camera_offset) robot->camera_offset = isometry(*sc.camera_offset);
       try {
         model = RobotModel::from_urdf(*robot);
         sc.robot = model->description();

@@ -144,6 +144,11 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   const RobotDescription& r = sc.robot;
   j["arm"] = {{"urdf", r.urdf.string()}, {"base", r.base},      {"tip", r.tip},
               {"tool", r.tool},          {"camera", r.camera}, {"gravity", vector_json(r.gravity)}};
+  const auto offset = [](const Vector6d& v) {
+    return J{{"xyz", vector_json(Eigen::Vector3d(v.head<3>()))}, {"rpy", vector_json(Eigen::Vector3d(v.tail<3>()))}};
+  };
+  if (sc.tool_offset) j["arm"]["tool_offset"] = offset(*sc.tool_offset);
+  if (sc.camera_offset) j["arm"]["camera_offset"] = offset(*sc.camera_offset);
   const WallTaskParameters& p = sc.task;
   J wall = plane_json(p.wall);
   wall["stiffness"] = p.stiffness;

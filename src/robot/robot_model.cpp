@@ -16,6 +16,7 @@
 #include <kdl/jntarray.hpp>
 #include <kdl/jntarrayvel.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
+#include <kdl/segment.hpp>
 
 #include "core/format.hpp"
 #include "robot/urdf_chain.hpp"
@@ -140,6 +141,20 @@ RobotModel RobotModel::from_urdf(const RobotDescription& d) {
   // An unnamed frame is the tip's.
   impl->frames[0] = urdf_frame_chain(file, impl->chain, "tool", d.tool.empty() ? d.tip : d.tool);
   impl->frames[1] = urdf_frame_chain(file, impl->chain, "camera", d.camera.empty() ? d.tip : d.camera);
+  // A frame's offset from its link: one more fixed segment on its chain (no joint: q is unchanged).
+  const auto append = [&](UrdfChain& c, const Eigen::Isometry3d& T, const char* key) {
+    const Eigen::Matrix3d R = T.linear();
+    if (!T.matrix().allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
+        std::abs(R.determinant() - 1.0) > 1e-9) {
+      throw std::invalid_argument(file.name + ": " + key + "_offset: must be a rigid transform (finite, its rotation orthonormal to 1e-9)");
+    }
+    if (T.matrix() == Eigen::Matrix4d::Identity()) return;
+    KDL::Rotation r(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
+    c.chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None),
+                                    KDL::Frame(r, KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()))));
+  };
+  append(impl->frames[0], d.tool_offset, "tool");
+  append(impl->frames[1], d.camera_offset, "camera");
   if (d.tool.empty()) impl->description.tool = d.tip;
   if (d.camera.empty()) impl->description.camera = d.tip;
   return RobotModel(std::move(impl));

@@ -19,7 +19,7 @@ class CliSpatial : public CliTest {
 };
 
 TEST_F(CliSpatial, ThePandaScenarioIsShippedAndRuns) {
-  ASSERT_EQ(shipped_scenarios(false, true), (std::vector<std::string>{"panda_wall"}));
+  ASSERT_EQ(shipped_scenarios(false, true), (std::vector<std::string>{"panda_wall", "wam_wall"}));
   const CliResult r = run({"run", scenario_path("panda_wall"), "--set", "simulation.duration=1", "--out", "pw"});
   ASSERT_EQ(r.status, 0) << r.err;
   const Json s = Json::parse(read_text(work() / "pw" / "summary.json"));
@@ -30,6 +30,16 @@ TEST_F(CliSpatial, ThePandaScenarioIsShippedAndRuns) {
   // 1 s at 200 Hz: 201 rows and the header.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);
   expect_no_temporary_files(work() / "pw");
+}
+
+TEST_F(CliSpatial, TheWamScenarioRunsWithItsToolAndCameraOffsets) {
+  const CliResult r = run({"run", scenario_path("wam_wall"), "--set", "simulation.duration=1", "--out", "wam"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json s = Json::parse(read_text(work() / "wam" / "summary.json"));
+  EXPECT_EQ(s["arm"].value("dof", 0), 7);
+  EXPECT_EQ(s["resolved_scenario"]["arm"]["camera_offset"]["xyz"], Json::parse("[0.06, 0.0, 0.04]"));
+  // dopri5 at rtol 1e-9: Lemma 1's equality to that order of V(0).
+  EXPECT_LT(std::abs(s.value("passivity_residual", 1.0)), 1e-8 * std::max(1.0, s.value("V_initial", 0.0)));
 }
 
 TEST_F(CliSpatial, ALostContactIsExitThreeWithItsEvent) {

@@ -135,6 +135,8 @@ TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
       {"disturbance.force=[1,2]", "disturbance.force", "3"},
       {"analysis.region.joints=[[0,1]]", "analysis.region.joints", "one [lo, hi] range per joint"},
       {"analysis.region.starts=0", "analysis.region.starts = 0", "whole number"},
+      {"arm.camera_offset={xyz: [1, 2]}", "arm.camera_offset.xyz", "3"},
+      {"arm.tool_offset={up: 1}", "arm.tool_offset.up", "unknown key"},
   };
   for (const Case& c : cases) {
     const auto p = spatial_problems({c.set});

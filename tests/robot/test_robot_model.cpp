@@ -311,3 +311,50 @@ TEST(RobotModelAllocation, WorkspacesAreIndependent) {
 
 }  // namespace
 }  // namespace visforce
+
+namespace visforce {
+namespace {
+
+// arm.tool_offset and camera_offset: the offset frame is the link's frame composed with the fixed
+// transform, its Jacobian the link's with the lever arm, v = v_link + ω × (R_link p_offset), and
+// J̇q̇ the time derivative of J q̇ along a step (central difference).
+TEST(RobotModelOffsets, AnOffsetFrameIsItsLinksComposedWithTheTransform) {
+  VISFORCE_REQUIRE_WAM();
+  RobotDescription d = test::wam_urdf().description();
+  d.camera = d.tip;
+  RobotDescription shifted = d;
+  shifted.camera_offset.translation() = Eigen::Vector3d(0.06, -0.01, 0.04);
+  shifted.camera_offset.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const RobotModel plain = RobotModel::from_urdf(d), offset = RobotModel::from_urdf(shifted);
+  RobotData a = plain.make_data(), b = offset.make_data();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    Eigen::VectorXd q(7), dq(7);
+    for (int i = 0; i < 7; ++i) q[i] = u(rng), dq[i] = u(rng);
+    const FramePose link = plain.frame_pose(RobotFrame::camera, q, a);
+    const FramePose frame = offset.frame_pose(RobotFrame::camera, q, b);
+    // Rounding of one more KDL frame product: 1e-15 of unit-size entries.
+    EXPECT_LT((frame.p - (link.p + link.R * shifted.camera_offset.translation())).norm(), 1e-14) << k;
+    EXPECT_LT((frame.R - link.R * shifted.camera_offset.linear()).norm(), 1e-14) << k;
+    const Eigen::MatrixXd Jl = plain.jacobian(RobotFrame::camera, q, a);
+    const Eigen::MatrixXd Jf = offset.jacobian(RobotFrame::camera, q, b);
+    const Eigen::Vector3d r = link.R * shifted.camera_offset.translation();
+    Eigen::MatrixXd expected = Jl;
+    for (int i = 0; i < 7; ++i) expected.block<3, 1>(0, i) += Eigen::Vector3d(Jl.block<3, 1>(3, i)).cross(r);
+    EXPECT_LT((Jf - expected).norm(), 1e-13) << k;
+    // J̇q̇ against (J(q + h q̇) − J(q − h q̇)) q̇ / 2h: h = 1e-6 leaves O(h²) and 1e-10 of rounding.
+    const double h = 1e-6;
+    const Eigen::MatrixXd Jp = offset.jacobian(RobotFrame::camera, q + h * dq, b);
+    const Eigen::MatrixXd Jm = offset.jacobian(RobotFrame::camera, q - h * dq, b);
+    const Eigen::VectorXd fd = (Jp - Jm) * dq / (2 * h);
+    const Eigen::Matrix<double, 6, 1> dJdq = offset.jacobian_derivative_times_velocity(RobotFrame::camera, q, dq, b);
+    EXPECT_LT((dJdq - fd).norm(), 1e-7) << k;
+  }
+  RobotDescription bad = d;
+  bad.tool_offset.linear() = 2.0 * Eigen::Matrix3d::Identity();
+  EXPECT_THROW(RobotModel::from_urdf(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace visforce

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace visforce {
 
@@ -18,6 +19,10 @@ struct RobotDescription {
   std::string camera;          ///< the camera's optical frame's link: a chain link or fixed to one
   /// Gravitational acceleration in the base frame [m/s^2]; g(q) is computed for it.
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  /// Fixed transforms from the tool's and the camera's link to the frame itself (identity: the link's
+  /// own frame), for a URDF that has no link at the tool's tip or the camera's optical centre.
+  Eigen::Isometry3d tool_offset = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d camera_offset = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace visforce

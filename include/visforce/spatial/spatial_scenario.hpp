@@ -17,6 +17,9 @@ namespace visforce {
 struct SpatialScenario {
   std::string name;
   RobotDescription robot;              ///< urdf as an absolute path, gravity in Σ_w
+  /// arm.tool_offset and arm.camera_offset as given: (x, y, z) [m] and URDF's (roll, pitch, yaw)
+  /// [rad] about the fixed axes, R = R_z(yaw) R_y(pitch) R_x(roll); robot's offsets are made of them.
+  std::optional<Vector6d> tool_offset, camera_offset;
   WallTaskParameters task;             ///< the plant's task; the controller's is a copy of it
   SpatialPlantParameters plant;        ///< the target's motion and the disturbance
   SpatialControllerParameters controller;
