@@ -56,6 +56,8 @@ std::string control_rate_label(const RunData& run);
 /// either way (a factor on a log axis).
 std::vector<double> cell_edges(const std::vector<double>& v, bool geometric, double single_half_width);
 
+/// image_plane (plot_image_plane.cpp): the target's path in the virtual image plane c of every run.
+void plot_image_plane(const std::vector<RunData>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& w);
 void plot_arm(const std::vector<const RunData*>& runs, const PlotOptions& o, std::vector<std::filesystem::path>& written);
 void plot_gamma_map(const std::vector<const RunData*>& runs, const PlotOptions& o,
                     std::vector<std::filesystem::path>& written);
