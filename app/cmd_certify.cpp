@@ -64,10 +64,7 @@ int certify_urdf_arm(const Scenario& sc, const std::filesystem::path& dir, bool 
 // search and no estimated loop: --gamma-w is refused, --no-worst-case changes nothing.
 int certify_spatial_scenario(const ScenarioOptions& o, std::optional<double> gamma_w) {
   const SpatialScenario sc = load_spatial_scenario_file(o.file, o.sets);
-  if (o.dump) {
-    std::cout << scenario_yaml_of(spatial_scenario_to_json(sc));
-    return kOk;
-  }
+  if (o.dumped(sc)) return kOk;
   if (gamma_w) throw BadInput("--gamma-w: a three-dimensional scenario has no estimated loop to certify");
   const std::filesystem::path dir = o.output_dir(sc.name);
   const SpatialCertificate c = certify_spatial(sc);

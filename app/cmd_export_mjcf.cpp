@@ -8,8 +8,15 @@
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/availability.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/io/spatial_output.hpp"
+#include "visforce/io/spatial_scenario_file.hpp"
+#endif
 #if VISFORCE_HAS_MUJOCO
 #include "visforce/mujoco/mujoco_plant.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/mujoco/mujoco_spatial_plant.hpp"
+#endif
 #endif
 
 namespace visforce::cli {
@@ -31,26 +38,42 @@ Command add_export_mjcf(CLI::App& app) {
               throw BadInput("-o/--output = " + o->old_output +
                              ": renamed; use --out FOLDER (writes FOLDER/<scenario name>.xml) or --out - (standard output)");
             }
-            const Scenario sc = load_scenario_file(o->file, o->sets);
-            if (o->dumped(sc)) return kOk;
             // The contact's stiffness S comes from MuJoCo's compiled model (Â = body_invweight0), so
             // the command needs the mujoco layer; without it the scenario is still checked first.
-            require_mujoco_layer("export-mjcf",
-                                 "the model's contact stiffness is computed from MuJoCo's compiled model");
+            const auto need_mujoco = [] {
+              require_mujoco_layer("export-mjcf",
+                                   "the model's contact stiffness is computed from MuJoCo's compiled model");
+            };
+            std::string name, xml;
+#if VISFORCE_HAS_URDF
+            if (names_spatial_task(o->file)) {
+              const SpatialScenario sc = load_spatial_scenario_file(o->file, o->sets);
+              if (o->dumped(sc)) return kOk;
+              need_mujoco();
+              name = sc.name;
 #if VISFORCE_HAS_MUJOCO
-            // Compiled by MuJoCo before it is written: what is written loads.
-            const std::string xml = export_mjcf(sc);
-#else
-            const std::string xml;  // not reached: require_mujoco_layer threw
+              xml = export_mjcf(sc);
 #endif
+            }
+#endif
+            if (name.empty()) {
+              const Scenario sc = load_scenario_file(o->file, o->sets);
+              if (o->dumped(sc)) return kOk;
+              need_mujoco();
+              name = sc.name;
+#if VISFORCE_HAS_MUJOCO
+              // Compiled by MuJoCo before it is written: what is written loads.
+              xml = export_mjcf(sc);
+#endif
+            }
             if (o->out_dir == "-") {
               std::cout << xml;
             } else {
-              const std::filesystem::path dir = o->output_dir(sc.name);
-              const std::filesystem::path file = dir / (sc.name + ".xml");
+              const std::filesystem::path dir = o->output_dir(name);
+              const std::filesystem::path file = dir / (name + ".xml");
               std::filesystem::create_directories(dir);
               write_file_atomically(file, xml);
-              std::cerr << sc.name << ": MJCF model -> " << file.string() << "\n";
+              std::cerr << name << ": MJCF model -> " << file.string() << "\n";
             }
             return kOk;
           }};

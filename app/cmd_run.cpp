@@ -10,23 +10,22 @@
 #if VISFORCE_HAS_URDF
 #include "visforce/io/spatial_output.hpp"
 #include "visforce/io/spatial_scenario_file.hpp"
+#include "visforce/run/run_spatial.hpp"
 #endif
 
 namespace visforce::cli {
 namespace {
 
 #if VISFORCE_HAS_URDF
-// A three-dimensional scenario (task: {space: spatial}): its loop on the analytic plant.
+// A three-dimensional scenario (task: {space: spatial}): its loop on the plant it names.
 int run_spatial(const ScenarioOptions& o) {
   const SpatialScenario sc = load_spatial_scenario_file(o.file, o.sets);
-  if (o.dump) {
-    std::cout << scenario_yaml_of(spatial_scenario_to_json(sc));
-    return kOk;
-  }
+  if (o.dumped(sc)) return kOk;
   const std::filesystem::path dir = o.output_dir(sc.name);
   const SpatialClosedLoop loop = make_spatial_loop(sc);
-  const SpatialSimulationResult run = simulate(sc, loop);
-  write_spatial_run(sc, loop, run, dir);
+  const SpatialRunResult result = run_spatial_scenario(sc, loop);
+  const SpatialSimulationResult& run = result.simulation;
+  write_spatial_run(run, loop.dof(), result.summary, dir);
   for (const auto& e : run.events) {
     std::cerr << "event at t = " << format_short(e.t) << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
   }
@@ -77,10 +76,7 @@ Command add_validate(CLI::App& app) {
 #if VISFORCE_HAS_URDF
             if (names_spatial_task(o->file)) {
               const SpatialScenario sc = load_spatial_scenario_file(o->file, o->sets);
-              if (o->dump) {
-                std::cout << scenario_yaml_of(spatial_scenario_to_json(sc));
-                return kOk;
-              }
+              if (o->dumped(sc)) return kOk;
               std::cout << o->file << ": valid (" << sc.name << ", three-dimensional)\n";
               return kOk;
             }

@@ -8,7 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "visforce/config.hpp"
 #include "visforce/sim/scenario.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/spatial/spatial_scenario.hpp"
+#endif
 
 namespace visforce::cli {
 
@@ -49,6 +53,10 @@ struct ScenarioOptions {
   /// With --dump-scenario: prints the resolved scenario as YAML and returns true (the command then
   /// exits 0, having written nothing).
   bool dumped(const Scenario& scenario) const;
+#if VISFORCE_HAS_URDF
+  /// The same for a three-dimensional scenario.
+  bool dumped(const SpatialScenario& scenario) const;
+#endif
 };
 
 Command add_run(CLI::App& app);

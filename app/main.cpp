@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/io/spatial_output.hpp"
+#endif
 #include "progress.hpp"
 #include "visforce/io/file_error.hpp"
 #include "visforce/io/machine_lacks.hpp"
@@ -27,6 +30,13 @@ bool ScenarioOptions::dumped(const Scenario& scenario) const {
   if (dump) std::cout << scenario_to_yaml(scenario);
   return dump;
 }
+
+#if VISFORCE_HAS_URDF
+bool ScenarioOptions::dumped(const SpatialScenario& scenario) const {
+  if (dump) std::cout << scenario_yaml_of(spatial_scenario_to_json(scenario));
+  return dump;
+}
+#endif
 
 void add_set_option(CLI::App* app, std::vector<std::string>& sets, const std::string& example) {
   app->add_option("--set", sets, "override one key of the scenario, VALUE in YAML; repeat --set for more, before or after the "

@@ -67,6 +67,7 @@ set(VISFORCE_TESTS
   mujoco/test_panda_model
   mujoco/test_robot_against_mujoco
   mujoco/test_urdf_plant
+  mujoco/test_spatial_plant
   vision/test_camera_video
   vision/test_lens
   vision/test_scene_renderer
@@ -138,7 +139,7 @@ endif()
 # The optional layers' own tests only with the layers (docs/building.md); the tests of the other
 # layers that run the MuJoCo plant or the rendered camera skip those runs by visforce/config.hpp.
 if(NOT VISFORCE_WITH_URDF)
-  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^robot/|^chain/|^spatial/|^mujoco/test_panda_model$|^mujoco/test_robot_against_mujoco$|^mujoco/test_urdf_plant$")
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^robot/|^chain/|^spatial/|^mujoco/test_panda_model$|^mujoco/test_robot_against_mujoco$|^mujoco/test_urdf_plant$|^mujoco/test_spatial_plant$")
 endif()
 if(NOT VISFORCE_WITH_MUJOCO)
   list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^mujoco/")

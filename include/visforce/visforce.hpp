@@ -95,6 +95,7 @@
 #include "visforce/mujoco/mujoco_plant.hpp"  // MJCF export, MuJoCo closed loop
 #include "visforce/mujoco/mujoco_handlers.hpp"  // MuJoCo's handlers, scoped
 #include "visforce/mujoco/mujoco_chain_plant.hpp"  // the MuJoCo plant of a URDF arm (VISFORCE_HAS_URDF)
+#include "visforce/mujoco/mujoco_spatial_plant.hpp"  // the MuJoCo plant of a three-dimensional scenario (VISFORCE_HAS_URDF)
 #endif
 
 // vision: the rendered camera (MuJoCo's renderer, OpenCV's detector; both private); built with
@@ -112,6 +113,7 @@
 // run: the one entry that picks the plant.
 #include "visforce/run/availability.hpp"  // require_built_layers()
 #include "visforce/run/run_scenario.hpp"  // run_scenario()
+#include "visforce/run/run_spatial.hpp"  // run_spatial_scenario(): a three-dimensional scenario on its plant (VISFORCE_HAS_URDF)
 #include "visforce/run/write_run.hpp"     // write_run(): the files of `visforce run`
 
 // sweep: grids and random draws of runs.

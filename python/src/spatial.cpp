@@ -14,6 +14,7 @@
 #include "visforce/analysis/spatial_certify.hpp"
 #include "visforce/io/spatial_output.hpp"
 #include "visforce/io/spatial_scenario_file.hpp"
+#include "visforce/run/run_spatial.hpp"
 #endif
 
 namespace visforce::python {
@@ -27,13 +28,16 @@ struct SpatialRunHandle {
   SpatialScenario scenario;
   std::shared_ptr<const SpatialClosedLoop> loop;
   std::shared_ptr<const SpatialSimulationResult> result;
+  std::shared_ptr<const nlohmann::ordered_json> summary;  ///< summary.json (a MuJoCo run's has its comparison)
   std::vector<std::string> columns;
   std::shared_ptr<const std::vector<double>> table;
 };
 
 SpatialRunHandle run_spatial(const SpatialScenario& sc) {
-  SpatialRunHandle h{sc, std::make_shared<const SpatialClosedLoop>(make_spatial_loop(sc)), nullptr, {}, nullptr};
-  h.result = std::make_shared<const SpatialSimulationResult>(simulate(sc, *h.loop));
+  SpatialRunHandle h{sc, std::make_shared<const SpatialClosedLoop>(make_spatial_loop(sc)), nullptr, nullptr, {}, nullptr};
+  SpatialRunResult run = run_spatial_scenario(sc, *h.loop);
+  h.result = std::make_shared<const SpatialSimulationResult>(std::move(run.simulation));
+  h.summary = std::make_shared<const nlohmann::ordered_json>(std::move(run.summary));
   h.columns = spatial_trajectory_columns(h.loop->dof());
   const std::size_t n = h.result->samples.size(), m = h.columns.size();
   auto table = std::make_shared<std::vector<double>>(n * m);
@@ -94,7 +98,7 @@ key or value raises ScenarioError listing every problem.)doc")
       .def_property_readonly(
           "status", [](const SpatialRunHandle& h) { return to_string(h.result->status); }, "The run's status.")
       .def_property_readonly(
-          "summary", [](const SpatialRunHandle& h) { return to_python(spatial_run_summary(h.scenario, *h.loop, *h.result)); },
+          "summary", [](const SpatialRunHandle& h) { return to_python(*h.summary); },
           "summary.json's content.")
       .def_property_readonly(
           "events",
@@ -106,7 +110,7 @@ key or value raises ScenarioError listing every problem.)doc")
           [](const SpatialRunHandle& h, const std::filesystem::path& dir, bool save_frames) {
             if (save_frames) throw py::value_error("save_frames: a three-dimensional run has no rendered camera yet");
             py::gil_scoped_release free;
-            write_spatial_run(h.scenario, *h.loop, *h.result, dir);
+            write_spatial_run(*h.result, h.loop->dof(), *h.summary, dir);
           },
           py::arg("folder"), py::arg("save_frames") = false, "The files of `visforce run --out folder`.");
 

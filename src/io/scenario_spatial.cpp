@@ -334,10 +334,8 @@ SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
   Scenario planar;
   scenario_io::read_simulation(top, planar);
   sc.simulation = planar.simulation;
-  if (planar.plant_kind != SimulationPlant::analytic) {
-    problems.push_back(std::string("simulation.plant = ") + to_string(planar.plant_kind) +
-                       ": the three-dimensional loop runs on the analytic plant (docs/three-d.md)");
-  }
+  sc.plant_kind = planar.plant_kind;
+  sc.mujoco = planar.mujoco;
   scenario_io::read_target(top, planar);
   sc.plant.target = planar.plant.target;
   read_disturbance(top, sc);

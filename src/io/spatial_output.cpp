@@ -83,6 +83,14 @@ std::string spatial_trajectory_csv(const SpatialSimulationResult& r, int n) {
 
 nlohmann::ordered_json spatial_run_summary(const SpatialScenario& sc, const SpatialClosedLoop& loop,
                                            const SpatialSimulationResult& r) {
+  SpatialLoopWorkspace w = loop.make_workspace();
+  SpatialSample fin;
+  loop.evaluate(r.final_time, r.final_state, w, fin);
+  return spatial_run_summary(sc, loop, r, fin);
+}
+
+nlohmann::ordered_json spatial_run_summary(const SpatialScenario& sc, const SpatialClosedLoop& loop,
+                                           const SpatialSimulationResult& r, const SpatialSample& fin) {
   using J = nlohmann::ordered_json;
   const int n = loop.dof();
   J j;
@@ -91,9 +99,6 @@ nlohmann::ordered_json spatial_run_summary(const SpatialScenario& sc, const Spat
   J limits = J::array();
   for (const JointLimits& l : loop.plant().model().limits()) limits.push_back(std::isfinite(l.effort) ? J(l.effort) : J());
   j["arm"]["effort_limits"] = limits;
-  SpatialLoopWorkspace w = loop.make_workspace();
-  SpatialSample fin;
-  loop.evaluate(r.final_time, r.final_state, w, fin);
   j["final"] = {{"t", r.final_time}, {"q", vector_json(fin.q)}, {"dq", vector_json(fin.dq)}, {"s", vector_json(fin.s)}, {"phi", fin.phi}};
   const bool empty = r.samples.empty();
   Eigen::VectorXd max_tau = Eigen::VectorXd::Zero(n);
@@ -132,9 +137,14 @@ nlohmann::ordered_json spatial_run_summary(const SpatialScenario& sc, const Spat
 
 void write_spatial_run(const SpatialScenario& sc, const SpatialClosedLoop& loop, const SpatialSimulationResult& r,
                        const std::filesystem::path& dir) {
+  write_spatial_run(r, loop.dof(), spatial_run_summary(sc, loop, r), dir);
+}
+
+void write_spatial_run(const SpatialSimulationResult& r, int n, const nlohmann::ordered_json& summary,
+                       const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "trajectory.csv", spatial_trajectory_csv(r, loop.dof()));
-  write_file_atomically(dir / "summary.json", spatial_run_summary(sc, loop, r).dump(2) + "\n");
+  write_file_atomically(dir / "trajectory.csv", spatial_trajectory_csv(r, n));
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 }
 
 nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
@@ -170,7 +180,7 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   j["controller"] = {{"K_xi", vector_json(c.K_xi)}, {"K_p", vector_json(c.K_p)}, {"k_F", c.k_F},
                      {"K_c", vector_json(c.K_c)},   {"k_R", c.k_R},      {"target_velocity", to_string(c.target_velocity)}};
   j["initial"] = {{"q", vector_json(sc.q0)}, {"dq", vector_json(sc.dq0)}};
-  j["simulation"] = scenario_io::simulation_json(sc.simulation, SimulationPlant::analytic, MujocoOptions{});
+  j["simulation"] = scenario_io::simulation_json(sc.simulation, sc.plant_kind, sc.mujoco);
   J analysis = {{"eps_xi", vector_json(sc.weights.eps_xi)}, {"eps_s", vector_json(sc.weights.eps_s)}};
   if (sc.gamma) analysis["gamma"] = *sc.gamma;
   J region = J::object();

@@ -19,13 +19,18 @@ double first_contact_lost(const SimulationResult& r) { return mujoco_detail::fir
 
 nlohmann::ordered_json mujoco_detail::mujoco_settings(const Scenario& sc, const MujocoScene& P,
                                                       const MujocoWarningReport& info) {
+  return mujoco_settings(sc.mujoco, sc.plant.wall.contact, P, info);
+}
+
+nlohmann::ordered_json mujoco_detail::mujoco_settings(const MujocoOptions& options, ContactModel scenario_contact,
+                                                      const MujocoScene& P, const MujocoWarningReport& info) {
   using J = nlohmann::ordered_json;
   J mj;
   mj["version"] = mj_versionString();
-  mj["timestep"] = sc.mujoco.timestep;
-  mj["integrator"] = to_string(sc.mujoco.integrator);
+  mj["timestep"] = options.timestep;
+  mj["integrator"] = to_string(options.integrator);
   mj["contact"] = to_string(ContactModel::unilateral);  // MuJoCo's contact only pushes
-  mj["scenario_wall_contact"] = to_string(sc.plant.wall.contact);
+  mj["scenario_wall_contact"] = to_string(scenario_contact);
   mj["tip_radius"] = kMujocoTipRadius;
   mj["solimp_d"] = kMujocoImpedance;
   mj["solref"] = {-P.solref_stiffness(), 0.0};

@@ -47,6 +47,9 @@ inline double first_contact_lost(const std::vector<Event>& events) {
 
 /// summary.json's `mujoco`: the version, the settings of the scenario's model and MuJoCo's warnings.
 nlohmann::ordered_json mujoco_settings(const Scenario& sc, const MujocoScene& P, const MujocoWarningReport& info);
+/// The same from the MuJoCo options and the contact the scenario's wall names.
+nlohmann::ordered_json mujoco_settings(const MujocoOptions& options, ContactModel scenario_contact, const MujocoScene& P,
+                                       const MujocoWarningReport& info);
 
 /// summary.json's `comparison_with_analytic` of a MuJoCo run `r` against its analytic twin (a
 /// SimulationResult or a ChainSimulationResult): the differences, the analytic run's smallest F_x,

@@ -194,11 +194,13 @@ bool continue_loop(Loop& loop, const SimulationOptions& o, const std::vector<dou
   return true;
 }
 
-// The run from MuJoCo's reset data at t = 0: the model's compile warnings, the initial state, then
-// the loop's schedule; the model's time step restored at the end.
+/// The run from MuJoCo's reset data at t = 0, whatever the scenario: the model's compile warnings, the
+/// initial state, then the loop's schedule (continue_loop) with MuJoCo time step `h` over the segments
+/// ending at `ends`; the model's time step restored at the end.
 template <bool Sampled, class Loop, class SetInitialState>
-bool run_from_start(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher,
-                    MujocoWarningReport& info, std::uint64_t& steps, const SetInitialState& set_initial_state) {
+bool run_segments(Loop& loop, MujocoScene& P, const SimulationOptions& o, double h, const std::vector<double>& ends,
+                  AssumptionMonitor& watcher, MujocoWarningReport& info, std::uint64_t& steps,
+                  const SetInitialState& set_initial_state) {
   for (const std::string& w : P.warnings()) watcher.note(0.0, EventKind::mujoco_warning, w);
   mjModel* m = P.model();
   mjData* d = P.data();
@@ -206,12 +208,18 @@ bool run_from_start(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMo
   set_initial_state();
   d->time = 0.0;
   mj_forward(m, d);
-  const double h = sc.mujoco.timestep;
   Stepper stepper(m, d, watcher, info, steps);
-  const std::vector<double> ends = segment_ends(sc.plant, sc.simulation.duration);
-  const bool ok = continue_loop<Sampled>(loop, sc.simulation, ends, h, m, d, stepper, watcher, steps);
+  const bool ok = continue_loop<Sampled>(loop, o, ends, h, m, d, stepper, watcher, steps);
   m->opt.timestep = h;
   return ok;
+}
+
+// A planar scenario's run (run_segments) with its time step and segments.
+template <bool Sampled, class Loop, class SetInitialState>
+bool run_from_start(Loop& loop, MujocoScene& P, const Scenario& sc, AssumptionMonitor& watcher,
+                    MujocoWarningReport& info, std::uint64_t& steps, const SetInitialState& set_initial_state) {
+  return run_segments<Sampled>(loop, P, sc.simulation, sc.mujoco.timestep, segment_ends(sc.plant, sc.simulation.duration),
+                               watcher, info, steps, set_initial_state);
 }
 
 /// The continuous loop's schedule (continue_loop), whatever the arm, from MuJoCo's reset data with

@@ -26,10 +26,13 @@ inline std::string mjcf_contact(double S) {
 
 /// The <option> line: the scenario's time step and integrator, `gravity` in Σ_w, Newton's solver run
 /// to convergence.
-inline std::string mjcf_option(const Scenario& sc, double gx, double gy, double gz) {
-  const char* integrator = sc.mujoco.integrator == MujocoIntegrator::rk4 ? "RK4" : "Euler";
-  return "  <option timestep=\"" + format_exact(sc.mujoco.timestep) + "\" integrator=\"" + integrator + "\" gravity=\"" +
+inline std::string mjcf_option(const MujocoOptions& mujoco, double gx, double gy, double gz) {
+  const char* integrator = mujoco.integrator == MujocoIntegrator::rk4 ? "RK4" : "Euler";
+  return "  <option timestep=\"" + format_exact(mujoco.timestep) + "\" integrator=\"" + integrator + "\" gravity=\"" +
          mjcf_vec3(gx, gy, gz) + "\" solver=\"Newton\" iterations=\"100\" tolerance=\"1e-12\"/>\n";
+}
+inline std::string mjcf_option(const Scenario& sc, double gx, double gy, double gz) {
+  return mjcf_option(sc.mujoco, gx, gy, gz);
 }
 
 /// The wall's plane geom, one tip radius in front of the surface x0, normal +X_w; it collides only with
@@ -49,8 +52,7 @@ inline std::string mjcf_tip(const std::string& indent, const std::string& pos, d
 }
 
 /// The offscreen buffer of camera.image_size (the rendered camera's), and no headlight.
-inline std::string mjcf_visual(const Scenario& sc) {
-  const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
+inline std::string mjcf_visual(const std::array<double, 2>& image) {
   std::string x;
   x += "  <visual>\n";
   x += "    <global offwidth=\"" + format_exact(image[0]) + "\" offheight=\"" + format_exact(image[1]) + "\"/>\n";
@@ -58,6 +60,9 @@ inline std::string mjcf_visual(const Scenario& sc) {
   x += "    <headlight active=\"0\" ambient=\"0 0 0\" diffuse=\"0 0 0\" specular=\"0 0 0\"/>\n";
   x += "  </visual>\n";
   return x;
+}
+inline std::string mjcf_visual(const Scenario& sc) {
+  return mjcf_visual(sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize));
 }
 
 /// The rendered camera's light and the plain background behind the target plane (worldbody children).
@@ -74,12 +79,16 @@ inline std::string mjcf_light_and_background(const Scenario& sc) {
 
 /// The eye-in-hand camera at `pos` of its body, its axes `xyaxes` there, with the vertical field of
 /// view of λ and camera.image_size: tan(fovy / 2) = (H / 2) / λ for square pixels.
-inline std::string mjcf_camera(const std::string& indent, const std::string& pos, const char* xyaxes,
-                               const Scenario& sc) {
-  const std::array<double, 2> image = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
-  const double fovy = 2.0 * std::atan(0.5 * image[1] / sc.plant.camera.focal_length) * 180.0 / std::numbers::pi;
+inline std::string mjcf_camera(const std::string& indent, const std::string& pos, const std::string& xyaxes,
+                               double focal_length, const std::array<double, 2>& image) {
+  const double fovy = 2.0 * std::atan(0.5 * image[1] / focal_length) * 180.0 / std::numbers::pi;
   return indent + "<camera name=\"eye_in_hand\" pos=\"" + pos + "\" xyaxes=\"" + xyaxes + "\" fovy=\"" +
          format_exact(fovy) + "\"/>\n";
+}
+inline std::string mjcf_camera(const std::string& indent, const std::string& pos, const char* xyaxes,
+                               const Scenario& sc) {
+  return mjcf_camera(indent, pos, xyaxes, sc.plant.camera.focal_length,
+                     sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize));
 }
 
 /// The target: a mocap body with a disc whose face lies on the target plane, z_wo below the camera.

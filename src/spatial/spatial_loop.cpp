@@ -15,6 +15,11 @@ Eigen::Vector3d SpatialDisturbance::at(double t) const {
   return frequency == 0.0 ? force : Eigen::Vector3d(force * std::sin(2.0 * std::numbers::pi * frequency * t));
 }
 
+Eigen::Vector3d target_position(const WallTaskParameters& task, const TargetMotion& target, double t) {
+  const Vec2 uv = target.position_at(t);
+  return task.target_plane.point + task.R_d.col(0) * uv[0] + task.R_d.col(1) * uv[1];
+}
+
 SpatialClosedLoop::SpatialClosedLoop(WallTask plant, const SpatialPlantParameters& parameters,
                                      SpatialController controller, SpatialOutputWeights weights)
     : plant_(std::move(plant)), p_(parameters), controller_(std::move(controller)), weights_(std::move(weights)) {
@@ -58,9 +63,8 @@ void SpatialClosedLoop::core(double t, const SpatialState& x, SpatialLoopWorkspa
     w.q[i] = x[static_cast<std::size_t>(i)];
     w.dq[i] = x[static_cast<std::size_t>(n + i)];
   }
-  const WallTaskParameters& tp = plant_.parameters();
-  const Vec2 uv = p_.target.position_at(t), dv = p_.target.velocity_at(t);
-  w.p_o = tp.target_plane.point + tp.R_d.col(0) * uv[0] + tp.R_d.col(1) * uv[1];
+  w.p_o = target_position(plant_.parameters(), p_.target, t);
+  const Vec2 dv = p_.target.velocity_at(t);
   w.v_o = Eigen::Vector2d(dv[0], dv[1]);
   w.d = p_.disturbance.at(t);
   plant_.evaluate(w.q, w.dq, w.p_o, w.plant);
@@ -160,6 +164,14 @@ bool finite(const SpatialSample& s) {
 
 }  // namespace
 
+std::vector<double> segment_ends(const SpatialPlantParameters& p, double duration) {
+  PlantParameters breaks;  // segment_ends() reads the target motion and the disturbance's interval alone
+  breaks.target = p.target;
+  breaks.disturbance.interval = p.disturbance.interval;
+  breaks.disturbance.force = p.disturbance.force.isZero(0.0) ? Vec2::Zero() : Vec2(1.0, 0.0);
+  return segment_ends(breaks, duration);
+}
+
 SpatialSimulationResult simulate(const SpatialClosedLoop& loop, const SpatialState& x0, const SimulationOptions& o) {
   check(o);
   if (x0.size() != static_cast<std::size_t>(2 * loop.dof() + 4)) {
@@ -176,12 +188,7 @@ SpatialSimulationResult simulate(const SpatialClosedLoop& loop, const SpatialSta
         m.watch(s.t, s.manipulability, "sqrt det(J_y J_y^T)", s.in_contact, -w.plant.penetration,
                 w.plant.image_depth > 0, Vec2(s.image[0], s.image[1]));
       });
-  PlantParameters breaks;  // segment_ends() reads the target motion and the disturbance's interval alone
-  breaks.target = loop.parameters().target;
-  const SpatialDisturbance& d = loop.parameters().disturbance;
-  breaks.disturbance.interval = d.interval;
-  breaks.disturbance.force = d.force.isZero(0.0) ? Vec2::Zero() : Vec2(1.0, 0.0);
-  integrate::run(SpatialSystem{loop, w}, x0, o, segment_ends(breaks, o.duration), rec, r);
+  integrate::run(SpatialSystem{loop, w}, x0, o, segment_ends(loop.parameters(), o.duration), rec, r);
   return r;
 }
 

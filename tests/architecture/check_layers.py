@@ -25,9 +25,9 @@ DEPS = {
     "spatial": ["core", "robot", "sim"],
     "analysis": ["core", "sim", "robot", "chain", "spatial"],
     "io": ["core", "sim", "robot", "chain", "spatial"],
-    "mujoco": ["core", "sim", "io", "robot", "chain"],
+    "mujoco": ["core", "sim", "io", "robot", "chain", "spatial"],
     "vision": ["core", "sim", "io", "mujoco"],
-    "run": ["core", "sim", "io", "robot", "chain", "mujoco", "vision"],
+    "run": ["core", "sim", "io", "robot", "chain", "spatial", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run", "robot", "chain"],
     "report": ["core", "sim", "io", "robot"],
 }

@@ -59,12 +59,33 @@ TEST_F(CliSpatial, ValidateNamesItAndTheOtherCommandsRefuseIt) {
   const CliResult bad = run({"validate", scenario_path("panda_wall"), "--set", "task.wall.stiffness=-5"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("task.wall.stiffness = -5: must be > 0"), std::string::npos) << bad.err;
-  for (const char* command : {"margins", "tune", "export-mjcf"}) {
+  for (const char* command : {"margins", "tune"}) {
     const CliResult r = run({command, scenario_path("panda_wall"), "--out", "x"});
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_NE(r.err.find("task: a three-dimensional scenario"), std::string::npos) << command << ": " << r.err;
   }
   EXPECT_TRUE(listing().empty());
+}
+
+// simulation.plant: mujoco runs the loop on MuJoCo's model of the URDF and compares it with the
+// analytic plant's run in summary.json (tests/mujoco/test_spatial_plant.cpp checks the numbers);
+// export-mjcf writes that model, which MuJoCo compiled before it was written.
+TEST_F(CliSpatial, RunsOnMujocoAndExportsItsModel) {
+  const CliResult r = run({"run", scenario_path("panda_wall"), "--set", "simulation.duration=0.2", "--set",
+                           "simulation.plant=mujoco", "--out", "pm"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json s = Json::parse(read_text(work() / "pm" / "summary.json"));
+  EXPECT_EQ(s.value("plant", ""), "mujoco");
+  EXPECT_EQ(s["comparison_with_analytic"].value("samples_compared", 0), 41);
+  EXPECT_LT(s["comparison_with_analytic"].value("max_abs_dq", 1.0), 1e-4);
+  EXPECT_EQ(s["mujoco"].value("contact", ""), "unilateral");
+  const CliResult x = run({"export-mjcf", scenario_path("panda_wall"), "--out", "-"});
+  ASSERT_EQ(x.status, 0) << x.err;
+  EXPECT_NE(x.out.find("<geom name=\"wall\" type=\"plane\""), std::string::npos);
+  EXPECT_NE(x.out.find("<site name=\"camera_frame\""), std::string::npos);
+  const CliResult bad = run({"export-mjcf", scenario_path("panda_wall"), "--set", "task.wall.stiffness=-5", "--out", "-"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(bad.out.empty());
 }
 
 TEST_F(CliSpatial, CertifyGatesOnItsVerdictAndWritesTheCertificate) {

@@ -127,7 +127,7 @@ TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
       {"controller.K_xi=[1,2]", "controller.K_xi", "7"},
       {"controller.k_R=0", "controller.k_R = 0", "must be > 0"},
       {"controller.target_velocity=estimated", "controller.target_velocity = estimated", "must be known or unknown"},
-      {"simulation.plant=mujoco", "simulation.plant = mujoco", "analytic plant"},
+      {"simulation.mujoco_timestep=0", "simulation.mujoco_timestep = 0", "must be in (0, 0.01] s"},
       {"arm.tip=panda_link99", "arm.tip = panda_link99", "panda_link99"},
       {"arm.gravity=-1", "arm.gravity = -1", "-Z_w"},
       {"initial.q=[0,0]", "initial.q", "7"},

@@ -37,6 +37,18 @@ def test_run_equals_the_command_lines_files(scenarios, tmp_path):
         assert filecmp.cmp(tmp_path / "cli" / f, tmp_path / "py" / f, shallow=False), f
 
 
+def test_a_mujoco_run_equals_the_command_lines_files(scenarios, tmp_path):
+    path = scenarios / "panda_wall.yaml"
+    short = {"simulation.duration": 0.3, "simulation.plant": "mujoco"}
+    run_cli("run", path, *[a for k, v in short.items() for a in ("--set", f"{k}={v}")], "--out", tmp_path / "cli")
+    run = visforce.run(visforce.SpatialScenario.load(path, overrides=short))
+    assert run.summary["plant"] == "mujoco"
+    assert run.summary["comparison_with_analytic"]["samples_compared"] == len(run) == 61
+    run.write(tmp_path / "py")
+    for f in ("trajectory.csv", "summary.json"):
+        assert filecmp.cmp(tmp_path / "cli" / f, tmp_path / "py" / f, shallow=False), f
+
+
 def test_the_vectors_are_the_columns_side_by_side(scenarios):
     run = visforce.run(visforce.SpatialScenario.load(scenarios / "panda_wall.yaml", overrides=SHORT))
     assert run.s.shape == (201, 6) and run.q.shape == (201, 7) and run.F.shape == (201, 3)

@@ -29,10 +29,17 @@ std::string spatial_trajectory_csv(const SpatialSimulationResult& result, int n)
 /// the L2 energies and their measured gain, counts, events and the resolved scenario.
 nlohmann::ordered_json spatial_run_summary(const SpatialScenario& scenario, const SpatialClosedLoop& loop,
                                            const SpatialSimulationResult& result);
+/// The same with the final values from `final_sample` (a MuJoCo run's, which the analytic model would
+/// not reproduce from the final state).
+nlohmann::ordered_json spatial_run_summary(const SpatialScenario& scenario, const SpatialClosedLoop& loop,
+                                           const SpatialSimulationResult& result, const SpatialSample& final_sample);
 /// Writes trajectory.csv, then summary.json, into `dir` (made when missing), each to a temporary
 /// name renamed into place: a folder with summary.json holds both files whole.
 void write_spatial_run(const SpatialScenario& scenario, const SpatialClosedLoop& loop,
                        const SpatialSimulationResult& result, const std::filesystem::path& dir);
+/// The same with a given summary.json (a MuJoCo run's, mujoco/mujoco_spatial_plant.hpp), n joints.
+void write_spatial_run(const SpatialSimulationResult& result, int n, const nlohmann::ordered_json& summary,
+                       const std::filesystem::path& dir);
 /// The resolved scenario as a tree that the loader reads back to the same scenario.
 nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& scenario);
 

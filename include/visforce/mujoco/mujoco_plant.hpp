@@ -85,6 +85,8 @@ class MujocoScene {
   /// Throws std::invalid_argument when the wall has a tangential stiffness (k_ey ≠ 0), which a
   /// frictionless contact cannot give.
   explicit MujocoScene(const WallParameters& wall);
+  /// A scene whose wall is not the planar scenario's (x0 = 0): the three-dimensional plant's.
+  MujocoScene() = default;
 
  private:
   struct ModelDeleter {

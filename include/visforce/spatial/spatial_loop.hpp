@@ -35,6 +35,9 @@ struct SpatialPlantParameters {
   SpatialDisturbance disturbance;
 };
 
+/// The target's point p_o(t) = target_plane.point + T position_at(t) in Σ_w [m].
+Eigen::Vector3d target_position(const WallTaskParameters& task, const TargetMotion& target, double t);
+
 /// Weights of z = [ε_ξ ξ; ε_s s] (Theorem 2): ε_ξ has n entries, ε_s six.
 struct SpatialOutputWeights {
   Eigen::VectorXd eps_xi;
@@ -83,6 +86,7 @@ class SpatialClosedLoop {
   const WallTask& plant() const { return plant_; }
   const SpatialPlantParameters& parameters() const { return p_; }
   const SpatialController& controller() const { return controller_; }
+  const SpatialOutputWeights& weights() const { return weights_; }
   int dof() const { return plant_.dof(); }
   SpatialLoopWorkspace make_workspace() const;
   SpatialState initial_state(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq0) const;
@@ -107,6 +111,10 @@ struct SpatialSimulationResult {
   std::uint64_t steps = 0;
   RunStatus status = RunStatus::ok;
 };
+
+/// The ends of the segments a run is integrated over: the breakpoints of the target's motion and the
+/// disturbance's interval in (0, duration), and the duration (sim's segment_ends).
+std::vector<double> segment_ends(const SpatialPlantParameters& parameters, double duration);
 
 /// Simulates the loop from x0 with sim's integrators (dopri5 or RK4, segments at the target's and the
 /// disturbance's breakpoints). Throws as check() does for invalid options and when x0 has not 2n + 4

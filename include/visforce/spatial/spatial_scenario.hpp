@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "visforce/core/robot_description.hpp"
+#include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/simulation.hpp"
 #include "visforce/spatial/spatial_loop.hpp"
 
@@ -30,6 +31,10 @@ struct SpatialScenario {
   std::size_t region_starts = 32;      ///< analysis.region.starts: the search's seeded starts
   Eigen::VectorXd q0, dq0;             ///< the initial state, n entries each
   SimulationOptions simulation;
+  /// simulation.plant: the analytic (KDL) plant, or MuJoCo's (mujoco/mujoco_spatial_plant.hpp), with
+  /// simulation.mujoco_timestep and mujoco_integrator.
+  SimulationPlant plant_kind = SimulationPlant::analytic;
+  MujocoOptions mujoco;
 };
 
 /// The scenario's loop: the arm loaded from its URDF, the plant's task and the controller's the same.
