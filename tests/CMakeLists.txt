@@ -23,6 +23,7 @@ set(VISFORCE_TESTS
   chain/test_chain_sampled_simulation
   spatial/test_wall_task
   spatial/test_spatial_loop
+  spatial/test_spatial_sampled
   spatial/test_spatial_dissipation
   paper/test_lemma1
   paper/test_theorem1

@@ -61,6 +61,8 @@
 #include "visforce/spatial/spatial_controller.hpp"  // SpatialController: the three-dimensional (19), (26)
 #include "visforce/spatial/spatial_loop.hpp"        // SpatialClosedLoop, simulate() of it
 #include "visforce/spatial/spatial_dissipation.hpp" // Theorem 2 in 3-D: Q, B, P(γ), γ_min
+#include "visforce/spatial/spatial_sampled_controller.hpp"  // SpatialSampledController: the 3-D law at the sensors' ticks
+#include "visforce/spatial/spatial_sampled_simulation.hpp"  // simulate_sampled() of the 3-D loop
 #include "visforce/spatial/spatial_scenario.hpp"    // SpatialScenario: a three-dimensional scenario as data
 #endif
 

@@ -80,23 +80,7 @@ class ChainSampledRun {
   }
 
   void run() {
-    if (!act(0.0)) return;  // frame 0 and tick 0
-    if (!record_due(0.0)) return;
-    const double tol = kScheduleTolerance;
-    while (t_ < o_.duration) {
-      while (end_ + 1 < ends_.size() && ends_[end_] <= t_ + tol) ++end_;
-      double b = std::min({ends_[end_], next_tick_time(), next_capture_time()});
-      if (b > o_.duration - tol) b = o_.duration;
-      const ChainHeldSegment segment{loop_, w_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
-      const bool ok = o_.integrator == Integrator::dopri5
-                          ? integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this)
-                          : integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
-      if (!ok) return;
-      accumulate_velocity_error(t_, b);
-      t_ = b;
-      if (!act(b)) return;
-      if (!record_due(b)) return;
-    }
+    if (!integrate::held_schedule(*this, ends_, o_.duration, t_)) return;
     r_.final_state = x_;
     r_.final_time = t_;
   }
@@ -141,17 +125,17 @@ class ChainSampledRun {
   }
 
   bool step_checks(double t, const ChainState& x) {
-    ++r_.steps;
-    if (!integrate::all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
-    const int n = loop_.dof();
-    if (!events_.rates_bounded(t, Eigen::Map<const Eigen::VectorXd>(x.data() + n, n))) return false;
-    if (r_.steps >= o_.max_steps) {
-      return fail(t, EventKind::integrator_failure, "more than " + std::to_string(o_.max_steps) + " steps");
-    }
-    return true;
+    return integrate::held_step_checks(t, x, loop_.dof(), r_.steps, o_.max_steps, events_,
+                                       [this](double at, EventKind kind, std::string detail) { return fail(at, kind, std::move(detail)); });
   }
 
- private:
+  // What integrate::held_schedule calls.
+  bool integrate(double b) {
+    const ChainHeldSegment segment{loop_, w_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
+    return o_.integrator == Integrator::dopri5 ? integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this)
+                                               : integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
+  }
+  void interval_done(double a, double b) { accumulate_velocity_error(a, b); }
   double next_tick_time() const {
     return sampled_ ? sampled_->sensors().tick_time(sampled_->sensors().next_tick())
                     : std::numeric_limits<double>::infinity();
@@ -160,6 +144,7 @@ class ChainSampledRun {
     return sampled_ ? sampled_->sensors().capture_time(sampled_->sensors().next_frame())
                     : static_cast<double>(frames_) / observer_->parameters().rate;
   }
+
   // The observer whose estimate the samples report: the sampled controller's or the continuous
   // loop's own; none without target_velocity: estimated.
   const TargetObserver* observer() const {
@@ -223,6 +208,7 @@ class ChainSampledRun {
     return true;
   }
 
+ private:
   bool fail(double t, EventKind kind, std::string detail) {
     monitor_.fail(t, kind, std::move(detail));
     return false;
@@ -239,7 +225,6 @@ class ChainSampledRun {
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
   std::vector<double> ends_;
-  std::size_t end_ = 0;
   std::size_t n_samples_, k_ = 0;
   ChainState x_, xs_, last_recorded_;
   double t_ = 0;

@@ -201,6 +201,10 @@ void write_trajectory_csv(const std::filesystem::path& path, const SimulationRes
 }
 
 nlohmann::ordered_json io_detail::sensing_summary(const Scenario& sc, const SensingReport& sr) {
+  return sensing_summary(sr, sc.plant_kind, sc.vision.source);
+}
+
+nlohmann::ordered_json io_detail::sensing_summary(const SensingReport& sr, SimulationPlant plant, CameraSource source) {
   using J = nlohmann::ordered_json;
   J sensing = {{"ticks", sr.ticks},
                {"frames_captured", sr.frames_captured},
@@ -208,9 +212,9 @@ nlohmann::ordered_json io_detail::sensing_summary(const Scenario& sc, const Sens
                {"frames_used", sr.frames_used},
                {"max_frame_age", sr.max_frame_age},
                {"saturated_ticks", sr.saturated_ticks}};
-  if (sc.plant_kind == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
+  if (plant == SimulationPlant::mujoco) sensing["frame_capture"] = "first MuJoCo step at or after t_j";
   // Only the rendered camera's detector loses a target: the model camera's summaries stay as they were.
-  if (sc.vision.source == CameraSource::rendered) {
+  if (source == CameraSource::rendered) {
     sensing["frames_target_lost"] = sr.frames_target_lost;
     sensing["first_target_lost"] = sr.first_target_lost >= 0 ? J(sr.first_target_lost) : J();
   }

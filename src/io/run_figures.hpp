@@ -64,5 +64,7 @@ inline void put_run_figures(nlohmann::ordered_json& j, const RunFigures& f) {
 
 /// summary.json's `sensing`: the sampled loop's counts (output.cpp).
 nlohmann::ordered_json sensing_summary(const Scenario& scenario, const SensingReport& report);
+/// The same from the plant and the camera's source.
+nlohmann::ordered_json sensing_summary(const SensingReport& report, SimulationPlant plant, CameraSource source);
 
 }  // namespace visforce::io_detail

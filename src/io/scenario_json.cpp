@@ -52,6 +52,25 @@ nlohmann::ordered_json simulation_json(const SimulationOptions& o, SimulationPla
           {"mujoco_integrator", to_string(mujoco.integrator)}};
 }
 
+nlohmann::ordered_json sensing_json(const SensingOptions& s, const Eigen::VectorXd& torque_limit) {
+  using J = nlohmann::ordered_json;
+  // .inf as a string: JSON has no infinity, and "inf" reads back as .inf from YAML too.
+  const auto limit = [](double v) { return std::isinf(v) ? J(".inf") : J(v); };
+  J limits = J::array();
+  for (Eigen::Index i = 0; i < torque_limit.size(); ++i) limits.push_back(limit(torque_limit[i]));
+  return {{"control_rate", s.control_rate},
+          {"camera",
+           {{"rate", s.camera.rate},
+            {"latency", s.camera.latency},
+            {"noise", s.camera.noise},
+            {"quantization", s.camera.quantization},
+            {"dropout", s.camera.dropout}}},
+          {"force_sensor", {{"latency", s.force_sensor.latency}, {"noise", s.force_sensor.noise}, {"cutoff", s.force_sensor.cutoff}}},
+          {"torque_limit", limits},
+          {"seed", s.seed},
+          {"divergence_rate", s.divergence_rate}};
+}
+
 }  // namespace scenario_io
 
 nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
@@ -150,28 +169,9 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   }
   j["analysis"] = analysis;
   if (sc.sensing) {
-    const SensingOptions& s = *sc.sensing;
-    // .inf as a string: JSON has no infinity, and "inf" reads back as .inf from YAML too.
-    const auto limit = [](double v) { return std::isinf(v) ? J(".inf") : J(v); };
-    j["sensing"] = {{"control_rate", s.control_rate},
-                    {"camera",
-                     {{"rate", s.camera.rate},
-                      {"latency", s.camera.latency},
-                      {"noise", s.camera.noise},
-                      {"quantization", s.camera.quantization},
-                      {"dropout", s.camera.dropout}}},
-                    {"force_sensor",
-                     {{"latency", s.force_sensor.latency},
-                      {"noise", s.force_sensor.noise},
-                      {"cutoff", s.force_sensor.cutoff}}},
-                    {"torque_limit", {limit(s.torque_limit[0]), limit(s.torque_limit[1])}},
-                    {"seed", s.seed},
-                    {"divergence_rate", s.divergence_rate}};
-    if (urdf) {
-      J per_joint = J::array();
-      for (Eigen::Index i = 0; i < urdf->torque_limit.size(); ++i) per_joint.push_back(limit(urdf->torque_limit[i]));
-      j["sensing"]["torque_limit"] = per_joint;
-    }
+    const Vec2& pair_limit = sc.sensing->torque_limit;
+    j["sensing"] = scenario_io::sensing_json(
+        *sc.sensing, urdf ? urdf->torque_limit : Eigen::VectorXd(Eigen::Vector2d(pair_limit[0], pair_limit[1])));
   }
   return j;
 }

@@ -1,9 +1,11 @@
 #pragma once
 // Parts of a resolved scenario's tree that the planar and the three-dimensional scenarios share.
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "visforce/core/target.hpp"
 #include "visforce/sim/mujoco_options.hpp"
+#include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
 
 namespace visforce::scenario_io {
@@ -12,5 +14,8 @@ namespace visforce::scenario_io {
 nlohmann::ordered_json target_motion_json(const TargetMotion& motion);
 /// simulation: every key, in the file format's order.
 nlohmann::ordered_json simulation_json(const SimulationOptions& options, SimulationPlant plant, const MujocoOptions& mujoco);
+
+/// The resolved `sensing` section, torque_limit one entry per joint (the two-link arm's pair).
+nlohmann::ordered_json sensing_json(const SensingOptions& sensing, const Eigen::VectorXd& torque_limit);
 
 }  // namespace visforce::scenario_io

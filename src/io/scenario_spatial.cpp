@@ -326,6 +326,7 @@ SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                {"controller", kNoUnit, "the law's gains"},
                {"initial", kNoUnit, "the initial state"},
                {"simulation", kNoUnit, "how the run is integrated and written"},
+               {"sensing", kNoUnit, "the loop as it runs on hardware: control rate, camera, force sensor, torque limits"},
                {"analysis", kNoUnit, "the output weights and gamma of Theorem 2"}});
   scenario_io::read_name(top, sc.name, has_base);
   const std::optional<RobotModel> arm = read_arm(top, sc, directory);
@@ -343,6 +344,13 @@ SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
     read_controller(top, sc, arm->dof());
     read_analysis(top, sc, arm->dof());
     read_initial(top, sc, *arm, defaults);
+    // The planar reader of sensing, with the arm's joints for torque_limit.
+    planar.urdf_arm.emplace();
+    planar.urdf_arm->robot = sc.robot;
+    planar.urdf_arm->dof = arm->dof();
+    scenario_io::read_sensing(top, planar);
+    sc.sensing = planar.sensing;
+    if (sc.sensing) sc.torque_limit = planar.urdf_arm->torque_limit;
   }
   top.finish();
   if (arm && problems.empty()) {

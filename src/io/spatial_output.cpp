@@ -23,7 +23,7 @@ nlohmann::ordered_json plane_json(const Plane& p) { return {{"normal", vector_js
 
 }  // namespace
 
-std::vector<std::string> spatial_trajectory_columns(int n) {
+std::vector<std::string> spatial_trajectory_columns(int n, bool sampled) {
   std::vector<std::string> c{"t"};
   io_detail::joint_columns(c, "q", n);
   io_detail::joint_columns(c, "dq", n);
@@ -35,10 +35,15 @@ std::vector<std::string> spatial_trajectory_columns(int n) {
   io_detail::joint_columns(c, "ud", n);
   io_detail::joint_columns(c, "tau", n);
   for (const char* name : {"V", "uv", "supply_w", "z", "manipulability"}) c.push_back(name);
+  if (sampled) {
+    for (const char* name : {"sF_used", "scx_used", "scy_used", "eRx_used", "eRy_used", "eRz_used", "frame_age"}) {
+      c.push_back(name);
+    }
+  }
   return c;
 }
 
-void spatial_trajectory_row(const SpatialSample& s, std::vector<double>& row) {
+void spatial_trajectory_row(const SpatialSample& s, std::vector<double>& row, bool sampled) {
   row.clear();
   const auto put = [&](const auto& v) {
     for (Eigen::Index i = 0; i < v.size(); ++i) row.push_back(v[i]);
@@ -60,18 +65,23 @@ void spatial_trajectory_row(const SpatialSample& s, std::vector<double>& row) {
   put(s.u_d);
   put(s.tau);
   for (double v : {s.V, s.uv, s.supply_w, s.z_norm, s.manipulability}) row.push_back(v);
+  if (sampled) {
+    put(s.s_used);
+    row.push_back(s.frame_age);
+  }
   for (double& v : row) v += 0.0;  // −0 as 0, as every trajectory.csv prints it
 }
 
 std::string spatial_trajectory_csv(const SpatialSimulationResult& r, int n) {
   std::string out;
-  const std::vector<std::string> columns = spatial_trajectory_columns(n);
+  const bool sampled = r.sensing.has_value();
+  const std::vector<std::string> columns = spatial_trajectory_columns(n, sampled);
   for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
   out += '\n';
   std::vector<double> row;
   row.reserve(columns.size());
   for (const SpatialSample& s : r.samples) {
-    spatial_trajectory_row(s, row);
+    spatial_trajectory_row(s, row, sampled);
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) out += ',';
       append_exact(out, row[i]);
@@ -128,6 +138,7 @@ nlohmann::ordered_json spatial_run_summary(const SpatialScenario& sc, const Spat
   j["empirical_l2_gain"] = fin.w_energy > 0 ? J(std::sqrt(fin.z_energy / fin.w_energy)) : J();
   j["samples"] = r.samples.size();
   j["steps"] = r.steps;
+  if (r.sensing) j["sensing"] = io_detail::sensing_summary(*r.sensing, sc.plant_kind, CameraSource::model);
   J events = J::array();
   for (const Event& e : r.events) events.push_back({{"t", e.t}, {"kind", to_string(e.kind)}, {"detail", e.detail}});
   j["events"] = events;
@@ -192,6 +203,7 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   region["starts"] = sc.region_starts;
   analysis["region"] = region;
   j["analysis"] = analysis;
+  if (sc.sensing) j["sensing"] = scenario_io::sensing_json(*sc.sensing, sc.torque_limit);
   return j;
 }
 

@@ -10,6 +10,8 @@
 #include "visforce/mujoco/mujoco_handlers.hpp"
 #include "visforce/mujoco/mujoco_spatial_plant.hpp"
 #include "visforce/sim/monitor.hpp"
+#include "visforce/sim/sampled_events.hpp"
+#include "visforce/spatial/spatial_sampled_controller.hpp"
 
 namespace visforce {
 namespace {
@@ -144,6 +146,8 @@ class SpatialContinuous {
   }
 
   const SpatialSample& last() const { return s_; }
+  SpatialSample& sample() { return s_; }
+  SpatialSimulationResult& result() { return r_; }
   /// The state's integrals, after q and q̇: 2n + 4 entries with the last sample's q, q̇.
   SpatialState state() const {
     SpatialState x(static_cast<std::size_t>(2 * n_ + 4), 0.0);
@@ -173,6 +177,57 @@ class SpatialContinuous {
   bool have_prev_ = false;
 };
 
+// The sampled loop's hooks (run_segments<true>): the continuous loop's measurement at each step end,
+// SpatialSampledController's frames (the image from MuJoCo's camera pose, the encoders with it) and
+// ticks, its held torque in ctrl, as the planar chain's MuJoCo plant runs ChainSampledController.
+class SpatialSampled {
+ public:
+  SpatialSampled(const SpatialScenario& sc, SpatialContinuous& base, const SpatialClosedLoop& loop,
+                 AssumptionMonitor& watcher)
+      : base_(base),
+        n_(loop.dof()),
+        sampled_(loop.controller(), *sc.sensing, sc.torque_limit, sc.simulation.duration),
+        events_(*sc.sensing, sc.torque_limit, watcher),
+        tau_(Eigen::VectorXd::Zero(n_)) {}
+
+  const SpatialSampledController& sampled() const { return sampled_; }
+
+  void measure(double t) { finite_ = base_.measure(t); }
+  // The frames due at t (each at the first step at or after its t_j), then the tick due at t.
+  bool act(double t) {
+    const double tol = kScheduleTolerance;
+    const SpatialSample& now = base_.last();
+    const SampledSensors& sensors = sampled_.sensors();
+    while (sensors.capture_time(sensors.next_frame()) <= t + tol) sampled_.capture(now.image, now.q);
+    if (sensors.tick_time(sensors.next_tick()) > t + tol) return true;
+    const SpatialTickResult& k = sampled_.tick(now.q, now.dq, now.F, now.v_o);
+    tau_ = k.tau;
+    events_.watch(k, k.controller.tau);
+    return true;
+  }
+  void fill() {
+    SpatialSample& s = base_.sample();
+    s.tau = tau_;
+    s.s_used = sampled_.last_tick().s;
+    s.frame_age = sampled_.last_tick().frame_age;
+  }
+  bool finite() const { return finite_ && tau_.allFinite(); }
+  void accumulate() { base_.accumulate(); }
+  void actuate() { base_.actuate(); }
+  double next_tick_time() const { return sampled_.sensors().tick_time(sampled_.sensors().next_tick()); }
+  void before_step(double, double) {}
+  void record() { base_.record(); }
+  bool rates_bounded(double t) { return events_.rates_bounded(t, base_.sample().dq); }
+
+ private:
+  SpatialContinuous& base_;
+  const int n_;
+  SpatialSampledController sampled_;
+  SampledEventWatch events_;
+  Eigen::VectorXd tau_;
+  bool finite_ = true;
+};
+
 }  // namespace
 
 SpatialSimulationResult simulate_mujoco(const SpatialScenario& sc, MujocoSpatialModel& P, const SpatialClosedLoop& loop,
@@ -191,9 +246,20 @@ SpatialSimulationResult simulate_mujoco(const SpatialScenario& sc, MujocoSpatial
   r.samples.reserve(output_sample_count(o));
   SpatialContinuous hooks(loop, P, watcher, r);
   const auto start = [&] { P.set_state(sc.q0, sc.dq0); };
-  const bool ok = mujoco_detail::run_segments<false>(hooks, P, o, sc.mujoco.timestep,
-                                                     segment_ends(loop.parameters(), o.duration), watcher, info,
-                                                     r.steps, start);
+  const std::vector<double> ends = segment_ends(loop.parameters(), o.duration);
+  bool ok = true;
+  if (sc.sensing) {
+    check(*sc.sensing);
+    if (const std::string problem = mujoco_timestep_problem(*sc.sensing, sc.mujoco.timestep); !problem.empty()) {
+      throw std::invalid_argument(problem);
+    }
+    SpatialSampled sampled(sc, hooks, loop, watcher);
+    ok = mujoco_detail::run_segments<true>(sampled, P, o, sc.mujoco.timestep, ends, watcher, info, r.steps, start);
+    r.sensing = sampled.sampled().sensors().report();
+    SampledEventWatch::finish(r.events, r.sensing);
+  } else {
+    ok = mujoco_detail::run_segments<false>(hooks, P, o, sc.mujoco.timestep, ends, watcher, info, r.steps, start);
+  }
   // The final state: MuJoCo's q, q̇ and the integrals, at the last recorded sample after a failure.
   info.final_sample = !ok && !r.samples.empty() ? r.samples.back() : hooks.last();
   r.final_time = info.final_sample.t;

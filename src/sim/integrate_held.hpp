@@ -11,7 +11,12 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <string>
+#include <vector>
 
+#include <Eigen/Core>
+
+#include "sim/integrate.hpp"
 #include "visforce/sim/events.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
@@ -66,6 +71,45 @@ bool held_rk4(Stepper& stepper, const Segment& segment, State& x, double t, doub
     if (sample_inside && !run.record(c, x)) return false;
     a = c;
   }
+  return true;
+}
+
+// A sampled run's schedule from t = 0, whatever the arm: run.act(0) (frame 0 and tick 0) and the
+// samples due at 0 (run.record_due), then interval after interval up to `duration`, each ending at
+// the next of `ends` (the target's and the disturbance's breakpoints), run.next_tick_time() and
+// run.next_capture_time(): run.integrate(b) takes the state from `t` to b under the held torque,
+// run.interval_done(t, b) follows it, then act(b) and the samples due at b. Each call returns false
+// when the run stops; so does this, and true when the run reached the duration (t is then it).
+template <class Run>
+bool held_schedule(Run& run, const std::vector<double>& ends, double duration, double& t) {
+  if (!run.act(0.0)) return false;
+  if (!run.record_due(0.0)) return false;
+  const double tol = kScheduleTolerance;
+  std::size_t end = 0;
+  while (t < duration) {
+    while (end + 1 < ends.size() && ends[end] <= t + tol) ++end;
+    double b = std::min({ends[end], run.next_tick_time(), run.next_capture_time()});
+    if (b > duration - tol) b = duration;
+    if (!run.integrate(b)) return false;
+    run.interval_done(t, b);
+    t = b;
+    if (!run.act(b)) return false;
+    if (!run.record_due(b)) return false;
+  }
+  return true;
+}
+
+// What a sampled run checks after each step of its interval integrator: the step counted in
+// `steps`, the state finite, the joint rates (q̇ the n entries after q in x) within the divergence
+// bound of `events` (SampledEventWatch), at most max_steps steps; `fail(t, kind, detail)` records
+// the failure. False when the run stops.
+template <class State, class Events, class Fail>
+bool held_step_checks(double t, const State& x, int n, std::uint64_t& steps, std::uint64_t max_steps, Events& events,
+                      Fail fail) {
+  ++steps;
+  if (!all_finite(x)) return fail(t, EventKind::non_finite, "the state became non-finite");
+  if (!events.rates_bounded(t, Eigen::Map<const Eigen::VectorXd>(x.data() + n, n))) return false;
+  if (steps >= max_steps) return fail(t, EventKind::integrator_failure, "more than " + std::to_string(max_steps) + " steps");
   return true;
 }
 

@@ -72,21 +72,7 @@ class SampledRun {
   }
 
   void run() {
-    if (!act(0.0)) return;  // frame 0 and tick 0
-    if (!record_due(0.0)) return;
-    const double tol = kScheduleTolerance;
-    while (t_ < o_.duration) {
-      // The next breakpoint: a tick, a capture, or an end of the continuous loop's segments.
-      while (end_ + 1 < ends_.size() && ends_[end_] <= t_ + tol) ++end_;
-      double b = std::min({ends_[end_], next_tick_time(), next_capture_time()});
-      if (b > o_.duration - tol) b = o_.duration;
-      const bool ok = o_.integrator == Integrator::dopri5 ? integrate_dopri5(b) : integrate_rk4(b);
-      if (!ok) return;
-      accumulate_velocity_error(t_, b);
-      t_ = b;
-      if (!act(b)) return;
-      if (!record_due(b)) return;
-    }
+    if (!integrate::held_schedule(*this, ends_, o_.duration, t_)) return;
     r_.final_state = x_;
     r_.final_time = t_;
   }
@@ -102,7 +88,7 @@ class SampledRun {
     if (r_.observer && observer()) r_.observer->updates = observer()->updates();
   }
 
- private:
+ // What integrate::held_schedule calls, and what they need.
   double sample_time(std::size_t k) const { return static_cast<double>(k) / o_.output_rate; }
 
   double next_tick_time() const {
@@ -180,22 +166,18 @@ class SampledRun {
     return true;
   }
 
+  bool integrate(double b) {
+    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
+    return o_.integrator == Integrator::dopri5 ? integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this)
+                                               : integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
+  }
+  void interval_done(double a, double b) { accumulate_velocity_error(a, b); }
+
   bool fail(double t, EventKind kind, std::string detail) {
     monitor_.fail(t, kind, std::move(detail));
     return false;
   }
 
-  bool integrate_dopri5(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
-    return integrate::held_dopri5(dense_, segment, x_, xs_, t_, b, h_, o_, *this);
-  }
-
-  bool integrate_rk4(double b) {
-    const HeldSegment segment{loop_, std::nextafter(b, t_), tau_, sampled_ ? nullptr : &*observer_};
-    return integrate::held_rk4(rk4_, segment, x_, t_, b, o_, *this);
-  }
-
- public:
   // What the interval integrators (sim/integrate_held.hpp) call.
   bool has_sample() const { return k_ < n_samples_; }
   double sample_time() const { return sample_time(k_); }
@@ -245,7 +227,6 @@ class SampledRun {
   AssumptionMonitor monitor_;
   SampledEventWatch events_;
   std::vector<double> ends_;
-  std::size_t end_ = 0;
   std::size_t n_samples_, k_ = 0;
   LoopState x_, last_recorded_{}, xs_{};
   double t_ = 0;

@@ -51,6 +51,25 @@ void SpatialController::update(const Eigen::Ref<const Eigen::VectorXd>& q, const
   task_.evaluate(q, dq, p_o, d);
   // The force error from the measured force, not from the controller's model of the wall.
   d.s[0] = task_.parameters().wall.normal.dot(F) - task_.parameters().desired_force;
+  law(q, dq, v_o, F, out);
+}
+
+void SpatialController::update_from_measurements(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& dq, double s_F,
+                                          const Eigen::Vector2d& s_c, const Eigen::Vector2d& v_o,
+                                          const Eigen::Vector3d& F, SpatialControllerOutput& out) const noexcept {
+  WallTaskData& d = out.task;
+  // J_y, J̇_y, K and the frames do not depend on the target: any point of its plane will do.
+  task_.evaluate(q, dq, task_.parameters().target_plane.point, d);
+  d.s[0] = s_F;
+  d.s.segment<2>(1) = s_c;
+  law(q, dq, v_o, F, out);
+}
+
+void SpatialController::law(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                            const Eigen::Vector2d& v_o, const Eigen::Vector3d& F,
+                            SpatialControllerOutput& out) const noexcept {
+  WallTaskData& d = out.task;
   out.K_Fc_s = K_Fc_.cwiseProduct(d.s);
   out.JtKs.noalias() = d.J_y.transpose() * out.K_Fc_s;
   out.u_d = p_.K_p.cwiseProduct(out.JtKs);

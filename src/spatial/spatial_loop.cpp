@@ -57,7 +57,8 @@ SpatialState SpatialClosedLoop::initial_state(const Eigen::VectorXd& q0, const E
   return x;
 }
 
-void SpatialClosedLoop::core(double t, const SpatialState& x, SpatialLoopWorkspace& w) const noexcept {
+void SpatialClosedLoop::core(double t, const SpatialState& x, SpatialLoopWorkspace& w,
+                             const Eigen::VectorXd* held) const noexcept {
   const Eigen::Index n = dof();
   for (Eigen::Index i = 0; i < n; ++i) {
     w.q[i] = x[static_cast<std::size_t>(i)];
@@ -73,7 +74,7 @@ void SpatialClosedLoop::core(double t, const SpatialState& x, SpatialLoopWorkspa
   // (3) with the wall and the disturbance at the tool: M q̈ = τ + J_t,vᵀ(F + d) − C(q, q̇) q̇ − g.
   const RobotModel& model = plant_.model();
   RobotData& r = w.plant.robot;
-  w.rhs = w.controller.tau;
+  w.rhs = held ? *held : w.controller.tau;
   w.rhs.noalias() += w.plant.J_tool.topRows<3>().transpose() * (w.plant.force + w.d);
   w.rhs -= model.bias(w.q, w.dq, r);
   w.rhs -= model.gravity(w.q, r);
@@ -82,7 +83,17 @@ void SpatialClosedLoop::core(double t, const SpatialState& x, SpatialLoopWorkspa
 }
 
 void SpatialClosedLoop::rhs(const SpatialState& x, SpatialState& dxdt, double t, SpatialLoopWorkspace& w) const noexcept {
-  core(t, x, w);
+  derivative(x, dxdt, t, w, nullptr);
+}
+
+void SpatialClosedLoop::rhs(const SpatialState& x, SpatialState& dxdt, double t, const Eigen::VectorXd& tau,
+                            SpatialLoopWorkspace& w) const noexcept {
+  derivative(x, dxdt, t, w, &tau);
+}
+
+void SpatialClosedLoop::derivative(const SpatialState& x, SpatialState& dxdt, double t, SpatialLoopWorkspace& w,
+                                   const Eigen::VectorXd* held) const noexcept {
+  core(t, x, w, held);
   const auto n = static_cast<std::size_t>(dof());
   for (std::size_t i = 0; i < n; ++i) {
     dxdt[i] = w.dq[static_cast<Eigen::Index>(i)];
@@ -107,8 +118,18 @@ void SpatialClosedLoop::rhs(const SpatialState& x, SpatialState& dxdt, double t,
 }
 
 void SpatialClosedLoop::evaluate(double t, const SpatialState& x, SpatialLoopWorkspace& w, SpatialSample& out) const noexcept {
+  fill(t, x, w, nullptr, out);
+}
+
+void SpatialClosedLoop::evaluate(double t, const SpatialState& x, const Eigen::VectorXd& tau, SpatialLoopWorkspace& w,
+                                 SpatialSample& out) const noexcept {
+  fill(t, x, w, &tau, out);
+}
+
+void SpatialClosedLoop::fill(double t, const SpatialState& x, SpatialLoopWorkspace& w, const Eigen::VectorXd* held,
+                             SpatialSample& out) const noexcept {
   SpatialState dxdt(x.size());
-  rhs(x, dxdt, t, w);
+  derivative(x, dxdt, t, w, held);
   const SpatialControllerOutput& c = w.controller;
   const WallTaskParameters& cp = controller_.task().parameters();
   const SpatialControllerParameters& g = controller_.parameters();
@@ -120,7 +141,7 @@ void SpatialClosedLoop::evaluate(double t, const SpatialState& x, SpatialLoopWor
   out.xi = c.xi;
   out.u_xi = c.u_xi;
   out.u_d = c.u_d;
-  out.tau = c.tau;
+  out.tau = held ? *held : c.tau;
   out.s = c.task.s;
   out.p_tool = w.plant.tool.p;
   out.p_cam = w.plant.camera.p;

@@ -1,5 +1,7 @@
 #include "visforce/spatial/spatial_scenario.hpp"
 
+#include "visforce/spatial/spatial_sampled_simulation.hpp"
+
 namespace visforce {
 
 SpatialClosedLoop make_spatial_loop(const SpatialScenario& scenario) {
@@ -13,7 +15,9 @@ SpatialState spatial_initial_state(const SpatialScenario& scenario, const Spatia
 }
 
 SpatialSimulationResult simulate(const SpatialScenario& scenario, const SpatialClosedLoop& loop) {
-  return simulate(loop, spatial_initial_state(scenario, loop), scenario.simulation);
+  const SpatialState x0 = spatial_initial_state(scenario, loop);
+  if (scenario.sensing) return simulate_sampled(loop, x0, scenario.simulation, *scenario.sensing, scenario.torque_limit);
+  return simulate(loop, x0, scenario.simulation);
 }
 
 }  // namespace visforce

@@ -75,6 +75,11 @@ Eigen::Vector2d WallTask::rotate_image(const Eigen::Vector2d& f, const Eigen::Ma
   return focal_length * Eigen::Vector2d(m[0] / m[2], m[1] / m[2]);
 }
 
+Eigen::Vector2d WallTask::frame_image_error(const Eigen::Vector2d& f, const FramePose& camera) const noexcept {
+  const double h = p_.target_plane.normal.dot(camera.p - p_.target_plane.point);
+  return (h / p_.reference_depth) * rotate_image(f, camera.R, p_.R_d, p_.focal_length) - p_.desired_image;
+}
+
 Eigen::Vector3d WallTask::skew_part(const Eigen::Matrix3d& R) noexcept {
   return 0.5 * Eigen::Vector3d(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
 }

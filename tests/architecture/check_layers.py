@@ -36,7 +36,7 @@ DEPS = {
 # on Boost.Odeint, kept out of the public headers), and the rendered frames' list that every sampled
 # loop keeps.
 SHARED_PRIVATE = {"core"}
-SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain", "spatial"), "sim/integrate_held.hpp": ("chain",),
+SHARED_PRIVATE_HEADERS = {"sim/integrate.hpp": ("chain", "spatial"), "sim/integrate_held.hpp": ("chain", "spatial"),
                           "sim/rendered_frames.hpp": ("chain", "mujoco")}
 # Public headers outside the layers: the generated version and configuration (no dependencies,
 # usable by all) and the umbrella (every layer, so for users of the library only).
@@ -60,8 +60,8 @@ THIRD_PARTY = [
     ("Eigen", ("Eigen/", "unsupported/Eigen/"), lambda k, l, p: None),
     ("Boost", ("boost/",),
      lambda k, l, p: None if (k == "source" and ((l == "sim" and (p.suffix == ".cpp" or p.name == "integrate.hpp"))
-                                                 or (l == "chain" and p.suffix == ".cpp")))
-     else "<boost/...> only in src/sim/*.cpp, src/sim/integrate.hpp and src/chain/*.cpp"),
+                                                 or (l in ("chain", "spatial") and p.suffix == ".cpp")))
+     else "<boost/...> only in src/sim/*.cpp, src/sim/integrate.hpp, src/chain/*.cpp and src/spatial/*.cpp"),
     ("yaml-cpp", ("yaml-cpp/",),
      lambda k, l, p: None if (k == "source" and l in ("io", "sweep"))
      else "<yaml-cpp/...> only in src/io and src/sweep"),

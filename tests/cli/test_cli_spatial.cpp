@@ -88,6 +88,22 @@ TEST_F(CliSpatial, RunsOnMujocoAndExportsItsModel) {
   EXPECT_TRUE(bad.out.empty());
 }
 
+// With `sensing` the run is the sampled loop: trajectory.csv adds the s each tick used and the
+// frame's age, summary.json the sensors' counts.
+TEST_F(CliSpatial, RunsTheSampledLoopWithSensing) {
+  const CliResult r = run({"run", scenario_path("panda_wall"), "--set", "simulation.duration=0.5", "--set",
+                           "sensing={control_rate: 1000, camera: {rate: 30, latency: 0.033}, torque_limit: urdf}",
+                           "--out", "ps"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read_text(work() / "ps" / "trajectory.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",manipulability,sF_used,scx_used,scy_used,eRx_used,eRy_used,eRz_used,frame_age"),
+            std::string::npos);
+  const Json s = Json::parse(read_text(work() / "ps" / "summary.json"));
+  EXPECT_EQ(s["sensing"].value("ticks", 0), 501);
+  EXPECT_EQ(s["sensing"].value("frames_captured", 0), 16);
+  EXPECT_EQ(s["resolved_scenario"]["sensing"]["torque_limit"][4], 12.0);
+}
+
 TEST_F(CliSpatial, CertifyGatesOnItsVerdictAndWritesTheCertificate) {
   const std::vector<std::string> shorter{"--set", "simulation.duration=1", "--set", "analysis.region.starts=4"};
   const auto certify = [&](const std::string& gamma, const std::string& out) {

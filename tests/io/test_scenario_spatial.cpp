@@ -112,6 +112,29 @@ TEST(ScenarioSpatial, TheDumpReadsBackToTheSameScenario) {
   EXPECT_EQ(back.plant.disturbance.interval[1], sc.simulation.duration);
 }
 
+// The planar sensing section, its torque_limit one per joint or the URDF's effort limits; the dump
+// writes it and reads back to the same scenario.
+TEST(ScenarioSpatial, ReadsTheSensingSectionWithOneTorqueLimitPerJoint) {
+  const SpatialScenario urdf = load_spatial_scenario_file(
+      kPanda, {"sensing={control_rate: 500, camera: {rate: 30, latency: 0.02, noise: 0.5}, torque_limit: urdf}"});
+  ASSERT_TRUE(urdf.sensing);
+  EXPECT_EQ(urdf.sensing->control_rate, 500.0);
+  EXPECT_EQ(urdf.sensing->camera.latency, 0.02);
+  // models/panda.urdf's effort limits (its <limit effort>): 87 N m on joints 1-4, 12 N m on 5-7.
+  EXPECT_EQ(urdf.torque_limit, (Eigen::VectorXd(7) << 87, 87, 87, 87, 12, 12, 12).finished());
+  const SpatialScenario given = load_spatial_scenario_file(kPanda, {"sensing={torque_limit: [1, 2, 3, 4, 5, 6, .inf]}"});
+  EXPECT_EQ(given.torque_limit[6], INFINITY);
+  EXPECT_FALSE(load_spatial_scenario_file(kPanda).sensing);
+  const nlohmann::ordered_json tree = spatial_scenario_to_json(urdf);
+  EXPECT_EQ(tree["sensing"]["torque_limit"].size(), 7u);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "visforce_spatial_sensing_dump.yaml";
+  std::ofstream(file) << scenario_yaml_of(tree);
+  const SpatialScenario back = load_spatial_scenario_file(file.string());
+  std::filesystem::remove(file);
+  EXPECT_EQ(spatial_scenario_to_json(back), tree);
+  EXPECT_EQ(back.torque_limit, urdf.torque_limit);
+}
+
 TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
   struct Case {
     std::string set, key, rule;
@@ -137,11 +160,17 @@ TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
       {"analysis.region.starts=0", "analysis.region.starts = 0", "whole number"},
       {"arm.camera_offset={xyz: [1, 2]}", "arm.camera_offset.xyz", "3"},
       {"arm.tool_offset={up: 1}", "arm.tool_offset.up", "unknown key"},
+      {"sensing={torque_limit: [1, 2]}", "sensing.torque_limit", "7"},
+      {"sensing={control_rate: 0}", "sensing.control_rate = 0", "must be finite and > 0"},
+      {"sensing={camera: {dropout: 1}}", "sensing.camera.dropout = 1", "must be in [0, 1)"},
   };
   for (const Case& c : cases) {
     const auto p = spatial_problems({c.set});
     EXPECT_TRUE(has_problem(p, c.key, c.rule)) << c.set << ": " << joined(p);
   }
+  // On MuJoCo the control period must be a whole number of steps.
+  const auto p = spatial_problems({"simulation.plant=mujoco", "sensing={control_rate: 300}"});
+  EXPECT_TRUE(has_problem(p, "simulation.mujoco_timestep", "must divide the control period")) << joined(p);
   const std::string file = panda_with("  space: spatial\n", "", "visforce_spatial_no_space.yaml");
   std::vector<std::string> missing;
   try {

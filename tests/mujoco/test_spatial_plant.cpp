@@ -164,6 +164,33 @@ TEST(MujocoSpatialPlant, Lemma1ClosesWithADisturbanceOnTheUnknownLoop) {
   EXPECT_LT(std::abs(f.V - V0 - f.uv_integral - f.supply_w_integral), 1e-3 * V0);
 }
 
+// In the sampled loop both plants hold the same torque from the same sensors' semantics (1 kHz
+// control, 30 Hz camera with 33 ms of latency), so they differ by MuJoCo's integration of the plant
+// alone: measured 3.5e-5 rad and 0.0059 N m over 10 s, the bounds below are three times those over
+// 1.5 s. The frame counts are the same.
+TEST(MujocoSpatialPlant, ItsSampledLoopIsTheAnalyticPlantsSampledLoop) {
+  SpatialScenario sc = panda(1.5);
+  SensingOptions o;
+  o.camera.rate = 30;
+  o.camera.latency = 0.033;
+  sc.sensing = o;
+  sc.torque_limit = (Eigen::VectorXd(7) << 87, 87, 87, 87, 12, 12, 12).finished();
+  const SpatialClosedLoop loop = make_spatial_loop(sc);
+  const MujocoSpatialRun run = run_on_mujoco(sc, loop);
+  ASSERT_EQ(run.result.status, RunStatus::ok);
+  ASSERT_TRUE(run.result.sensing && run.analytic.sensing);
+  EXPECT_EQ(run.result.sensing->ticks, 1501u);
+  EXPECT_EQ(run.result.sensing->frames_captured, run.analytic.sensing->frames_captured);
+  EXPECT_EQ(run.result.sensing->frames_used, run.analytic.sensing->frames_used);
+  const SpatialPlantDifference dif = compare_runs(run.result, run.analytic);
+  EXPECT_LT(dif.max_abs_dq, 1e-4);
+  EXPECT_LT(dif.max_abs_dtau, 0.02);
+  EXPECT_EQ(run.summary["sensing"]["frame_capture"], "first MuJoCo step at or after t_j");
+  sc.mujoco.timestep = 3e-4;  // 1 ms is not a whole number of 0.3 ms steps
+  MujocoSpatialModel P(sc);
+  EXPECT_THROW((void)simulate_mujoco(sc, P, loop), std::invalid_argument);
+}
+
 // The WAM's light wrist makes its loop faster than the Panda's, and the held torque's O(h) error
 // larger: measured over 1.5 s at h = 1e-4, 5.4e-4 rad and 0.028 N (2.7e-4 and 0.014 at h/2, 1.4e-4
 // and 0.007 at h/4); the bounds are twice those.

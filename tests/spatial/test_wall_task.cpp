@@ -91,6 +91,27 @@ TEST(WallTask, TheVirtualImageIsTheHomographyOfTheRealOne) {
   EXPECT_GT(seen, 150);
 }
 
+// The sampled loop's s_c of a frame (the homography of the frame's pixels with R_c at capture, then
+// h/z_d) against evaluate()'s s_c, the metric form (λ/z_d)Tᵀ(p_o − p_c) − c_d: two derivations, equal
+// to rounding (1e-9 px as above). With c_d ≠ 0 both subtract it.
+TEST(WallTask, AFramesImageErrorIsTheTasksForTheExactImage) {
+  WallTaskParameters p = tilted_wall();
+  p.desired_image = Eigen::Vector2d(12.5, -7.0);
+  const WallTask task(test::panda_urdf(), p);
+  WallTaskData d = task.make_data();
+  std::mt19937_64 rng(2702);
+  int seen = 0;
+  for (int k = 0; k < 200; ++k) {
+    const State s = random_state(rng, task.parameters());
+    task.evaluate(s.q, s.dq, s.p_o, d);
+    if (d.image_depth <= 0.05) continue;
+    ++seen;
+    const Eigen::Vector2d s_c = task.frame_image_error(d.image, d.camera);
+    EXPECT_LT((s_c - d.s.segment<2>(1)).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + s_c.norm())) << k;
+  }
+  EXPECT_GT(seen, 150);
+}
+
 TEST(WallTask, SRateIsMinusKJyQdotPlusBoVoByCentralDifferences) {
   for (const ContactModel contact : {ContactModel::bilateral, ContactModel::unilateral}) {
     WallTaskParameters p = tilted_wall();

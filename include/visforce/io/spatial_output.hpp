@@ -18,10 +18,11 @@ namespace visforce {
 /// xt, yt, zt (the tool), xc, yc, zc (the camera), xo, yo, zo (the target), Fx, Fy, Fz, dx, dy, dz (the
 /// disturbance), fx, fy (the real image), cx, cy (the virtual image), h (the camera's height above
 /// the target plane), phi, sF, scx, scy, eRx, eRy, eRz, xi1..xin, ud1..udn, tau1..taun, V, uv,
-/// supply_w, z, manipulability.
-std::vector<std::string> spatial_trajectory_columns(int n);
+/// supply_w, z, manipulability; a sampled run's (`sensing`) then sF_used, scx_used, scy_used,
+/// eRx_used, eRy_used, eRz_used (the s of the last tick) and frame_age.
+std::vector<std::string> spatial_trajectory_columns(int n, bool sampled = false);
 /// One sample's row of that table, into `row`: the values the text prints, −0 as +0.
-void spatial_trajectory_row(const SpatialSample& sample, std::vector<double>& row);
+void spatial_trajectory_row(const SpatialSample& sample, std::vector<double>& row, bool sampled = false);
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string spatial_trajectory_csv(const SpatialSimulationResult& result, int n);
 /// summary.json: status, the final state and s, extrema (|q̇|, |τ| per joint, √det(J_y J_yᵀ), the

@@ -61,7 +61,10 @@ struct MujocoSpatialRunInfo : MujocoWarningReport {
 /// camera frame's poses and Jacobians (J_y, √det(J_y J_yᵀ), the supply of d), M(q) in V, the images
 /// from the camera frame's pose; s, ξ, u and φ are the controller's, as in SpatialClosedLoop. The
 /// integrals ∫uᵀν, ∫‖z‖², ∫‖w‖², ∫xᵀBw by the trapezoidal rule over the steps. Contact is unilateral
-/// on this plant whatever the scenario's wall says. Events as simulate() gives them.
+/// on this plant whatever the scenario's wall says. Events as simulate() gives them. With `sensing`,
+/// the sampled loop (docs/three-d.md, "The sampled loop"): SpatialSampledController ticks at step
+/// ends (the control period a whole number of steps, else std::invalid_argument), frame j is
+/// captured at the first step at or after t_j from MuJoCo's camera pose, its torque held in ctrl.
 SpatialSimulationResult simulate_mujoco(const SpatialScenario& scenario, MujocoSpatialModel& plant,
                                         const SpatialClosedLoop& loop, MujocoSpatialRunInfo* info = nullptr);
 

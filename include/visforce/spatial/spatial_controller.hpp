@@ -51,8 +51,18 @@ class SpatialController {
   void update(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
               const Eigen::Vector3d& p_o, const Eigen::Vector2d& v_o, const Eigen::Vector3d& F,
               SpatialControllerOutput& out) const noexcept;
+  /// The update from the sensors' errors, as the sampled controller forms them: s_F from the force
+  /// reading, s_c from a frame (WallTask::frame_image_error); e_R, J_y and K from the encoders' (q, q̇);
+  /// F is the force in the law's −J_t,vᵀF term. out.task's image fields are the target plane's point's.
+  void update_from_measurements(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& dq, double s_F, const Eigen::Vector2d& s_c,
+                                const Eigen::Vector2d& v_o, const Eigen::Vector3d& F,
+                                SpatialControllerOutput& out) const noexcept;
 
  private:
+  // The law from out.task (s and the task at q, q̇ already in it).
+  void law(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+           const Eigen::Vector2d& v_o, const Eigen::Vector3d& F, SpatialControllerOutput& out) const noexcept;
   WallTask task_;
   SpatialControllerParameters p_;
   Vector6d K_Fc_;

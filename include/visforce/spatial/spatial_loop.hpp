@@ -13,6 +13,7 @@
 
 #include "visforce/core/target.hpp"
 #include "visforce/sim/events.hpp"
+#include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
 #include "visforce/spatial/spatial_controller.hpp"
 
@@ -60,6 +61,9 @@ struct SpatialSample {
   double uv_integral = 0, z_energy = 0, w_energy = 0, supply_w_integral = 0;
   double manipulability = 0;  ///< √det(J_y J_yᵀ) of the plant (its rows in m/rad and 1/rad)
   bool in_contact = true;
+  /// The sampled loop's: the s its last tick at or before t used, and t_k − t_j of that tick's frame.
+  Vector6d s_used = Vector6d::Zero();
+  double frame_age = 0;
 };
 
 /// q (n), q̇ (n), ∫uᵀν, ∫‖z‖², ∫‖w‖², ∫xᵀBw.
@@ -92,11 +96,23 @@ class SpatialClosedLoop {
   SpatialState initial_state(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq0) const;
 
   void rhs(const SpatialState& x, SpatialState& dxdt, double t, SpatialLoopWorkspace& w) const noexcept;
+  /// The sampled loop's: the plant under the held torque `tau` (n entries). The integrals are the
+  /// continuous law's, from the true state (docs/sampled-loop.md): ∫uᵀν and ∫xᵀBw then no longer
+  /// close Lemma 1's equality, and the residual measures what sampling costs.
+  void rhs(const SpatialState& x, SpatialState& dxdt, double t, const Eigen::VectorXd& tau,
+           SpatialLoopWorkspace& w) const noexcept;
   /// All quantities at (t, x). Allocates (the sample's vectors): output samples only.
   void evaluate(double t, const SpatialState& x, SpatialLoopWorkspace& w, SpatialSample& out) const noexcept;
+  /// The same under the held torque `tau`, which the sample's tau reports.
+  void evaluate(double t, const SpatialState& x, const Eigen::VectorXd& tau, SpatialLoopWorkspace& w,
+                SpatialSample& out) const noexcept;
 
  private:
-  void core(double t, const SpatialState& x, SpatialLoopWorkspace& w) const noexcept;
+  void core(double t, const SpatialState& x, SpatialLoopWorkspace& w, const Eigen::VectorXd* held) const noexcept;
+  void derivative(const SpatialState& x, SpatialState& dxdt, double t, SpatialLoopWorkspace& w,
+                  const Eigen::VectorXd* held) const noexcept;
+  void fill(double t, const SpatialState& x, SpatialLoopWorkspace& w, const Eigen::VectorXd* held,
+            SpatialSample& out) const noexcept;
   WallTask plant_;
   SpatialPlantParameters p_;
   SpatialController controller_;
@@ -110,6 +126,7 @@ struct SpatialSimulationResult {
   double final_time = 0;
   std::uint64_t steps = 0;
   RunStatus status = RunStatus::ok;
+  std::optional<SensingReport> sensing;  ///< the sampled loop's counts (simulate_sampled)
 };
 
 /// The ends of the segments a run is integrated over: the breakpoints of the target's motion and the

@@ -10,6 +10,7 @@
 
 #include "visforce/core/robot_description.hpp"
 #include "visforce/sim/mujoco_options.hpp"
+#include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
 #include "visforce/spatial/spatial_loop.hpp"
 
@@ -35,6 +36,10 @@ struct SpatialScenario {
   /// simulation.mujoco_timestep and mujoco_integrator.
   SimulationPlant plant_kind = SimulationPlant::analytic;
   MujocoOptions mujoco;
+  /// `sensing`: the sampled loop (spatial_sampled_simulation.hpp); absent, the continuous one.
+  std::optional<SensingOptions> sensing;
+  /// sensing.torque_limit, one per joint (+inf: none), with `sensing`.
+  Eigen::VectorXd torque_limit;
 };
 
 /// The scenario's loop: the arm loaded from its URDF, the plant's task and the controller's the same.
@@ -42,7 +47,7 @@ struct SpatialScenario {
 SpatialClosedLoop make_spatial_loop(const SpatialScenario& scenario);
 /// (q(0), q̇(0)) and zero integrals.
 SpatialState spatial_initial_state(const SpatialScenario& scenario, const SpatialClosedLoop& loop);
-/// The run the scenario describes, on the analytic plant.
+/// The run the scenario describes, on the analytic plant: sampled with `sensing`.
 SpatialSimulationResult simulate(const SpatialScenario& scenario, const SpatialClosedLoop& loop);
 
 }  // namespace visforce

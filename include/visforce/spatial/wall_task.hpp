@@ -79,6 +79,11 @@ class WallTask {
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                 const Eigen::Vector3d& p_o, WallTaskData& data) const noexcept;
 
+  /// s_c of a camera frame: its image f [px] turned into the virtual image by the rotation homography
+  /// with the camera's pose at capture, c = rotate_image(f, R_c, R_d, λ), and scaled by the height
+  /// h = n_oᵀ(p_c − p_w,o) at capture: (h/z_d) c − c_d. Equals s_c of evaluate() for the exact image.
+  Eigen::Vector2d frame_image_error(const Eigen::Vector2d& f, const FramePose& camera) const noexcept;
+
   /// B_o (6 × 2): ṡ's response to the target's velocity v_o in the plane's directions (x_d, y_d).
   Eigen::Matrix<double, 6, 2> target_input() const;
 

@@ -1,0 +1,60 @@
+#pragma once
+// The three-dimensional controller as it runs on hardware: the semantics of `sensing`
+// (docs/sampled-loop.md) with SpatialController's law (docs/three-d.md, "The sampled loop"). Each frame
+// is turned into s_c with the encoders latched with it; at each tick t_k it takes the newest frame
+// that has arrived and the force sensor's normal reading, e_R from the encoders, computes τ_k, clips
+// it to the joints' limits and holds it until t_{k+1}.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "visforce/sim/sampled_sensors.hpp"
+#include "visforce/sim/sensing.hpp"
+#include "visforce/spatial/spatial_controller.hpp"
+
+namespace visforce {
+
+/// What the controller did at one tick. TickTiming's s_used holds the force error alone
+/// (s_used[0]); `s` is the whole error the tick used.
+struct SpatialTickResult : TickTiming {
+  Eigen::VectorXd tau;                 ///< τ_k after clipping, held until t_{k+1}
+  SpatialControllerOutput controller;  ///< the update itself, τ before clipping
+  Vector6d s = Vector6d::Zero();       ///< (F̃_n − F_d, s_c of the frame in use, e_R(q_k))
+};
+
+class SpatialSampledController {
+ public:
+  /// `torque_limit`: one limit per joint, > 0 (+inf: none); sensing.torque_limit is not used. Throws
+  /// std::invalid_argument as check(SensingOptions) does, and naming sensing.torque_limit when it
+  /// does not have one positive entry per joint. Reserves what a run of `duration` [s] needs.
+  SpatialSampledController(const SpatialController& controller, const SensingOptions& sensing,
+                           const Eigen::VectorXd& torque_limit, double duration);
+
+  const SpatialController& controller() const { return controller_; }
+  const SampledSensors& sensors() const { return sensors_; }
+  const Eigen::VectorXd& torque_limit() const { return limit_; }
+
+  void reset();
+  /// Frame j = next_frame() from the true image f(t_j) [px] and the encoders' q(t_j): the sensors'
+  /// noise, quantisation and dropout, then s_c with the camera's pose at q(t_j) in the controller's
+  /// model. `found` false (a rendered camera lost the target) makes the frame lost.
+  void capture(const Eigen::Vector2d& f, const Eigen::Ref<const Eigen::VectorXd>& q, bool found = true) noexcept;
+  /// Tick k = next_tick() at t_k from the exact q, q̇, the true wall force F(t_k) (the force sensor
+  /// reads its normal component nᵀF) and the target's velocity v_o(t_k), which the known loop's ṡ
+  /// uses.
+  const SpatialTickResult& tick(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                const Eigen::Vector3d& F, const Eigen::Vector2d& v_o) noexcept;
+  const SpatialTickResult& last_tick() const { return last_; }
+  /// s_c of frame j as the controller formed it at capture.
+  const Eigen::Vector2d& frame_error(std::uint64_t j) const { return frame_error_[j]; }
+
+ private:
+  SpatialController controller_;
+  SampledSensors sensors_;
+  Eigen::VectorXd limit_;
+  SpatialTickResult last_;
+  std::vector<Eigen::Vector2d> frame_error_;
+  RobotData scratch_;  // the controller's model at a capture
+};
+
+}  // namespace visforce
