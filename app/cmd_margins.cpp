@@ -11,6 +11,11 @@
 #include "visforce/analysis/margins.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/analysis/spatial_margins.hpp"
+#include "visforce/io/spatial_output.hpp"
+#include "visforce/io/spatial_scenario_file.hpp"
+#endif
 
 namespace visforce::cli {
 namespace {
@@ -22,12 +27,13 @@ std::string ms(const Margin& m, double rate) {
   return text;
 }
 
-// margins_map.csv, margins.json and the lines on stdout, for the two-link arm's report or a chain's.
-template <class Report>
-int write_margins(const Scenario& sc, const std::filesystem::path& dir, const Report& r) {
+// margins_map.csv, margins.json and the lines on stdout, for the two-link arm's report, a chain's or
+// a three-dimensional scenario's; `resolved` the scenario as --dump-scenario writes it.
+template <class Sc, class Report>
+int write_margins(const Sc& sc, const nlohmann::ordered_json& resolved, const std::filesystem::path& dir, const Report& r) {
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "margins_map.csv", margins_map_csv(r.map));
-  write_file_atomically(dir / "margins.json", margins_json(sc, r, scenario_to_json(sc)).dump(2) + "\n");
+  write_file_atomically(dir / "margins.json", margins_json(sc, r, resolved).dump(2) + "\n");
   const Monodromy& m = r.at_operating_point;
   std::cout << sc.name << ": rho = " << format_short(m.rho) << " ("
             << (m.rho < 1 ? "locally stable" : "unstable") << "), decay rate " << format_short(m.decay_rate, 4)
@@ -63,6 +69,23 @@ Command add_margins(CLI::App& app) {
   o->add_to(cmd);
   cmd->footer("Example: visforce margins scenarios/camera_30hz.yaml --out out/margins\nExit status: 0 locally stable (rho < 1); 4 not (margins.json written); 2 bad input; 1 a file (docs/command-line.md)");
   return {cmd, [o] {
+#if VISFORCE_HAS_URDF
+            if (names_spatial_task(o->file)) {
+              const SpatialScenario sc = load_spatial_scenario_file(o->file, o->sets);
+              if (o->dumped(sc)) return kOk;
+              const std::filesystem::path dir = o->output_dir(sc.name);
+              ProgressLine line("margins: map", "cells");
+              ProgressCallback progress;
+              if (line.shown()) progress = [&line](const WorkProgress& p) { line.update(p.done, p.total); };
+              try {
+                const SpatialMarginsReport r = spatial_margins(sc, progress);
+                line.finish();
+                return write_margins(sc, spatial_scenario_to_json(sc), dir, r);
+              } catch (const std::invalid_argument& e) {
+                throw BadInput(e.what());
+              }
+            }
+#endif
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;
             const std::filesystem::path dir = o->output_dir(sc.name);
@@ -74,13 +97,13 @@ Command add_margins(CLI::App& app) {
               if (sc.urdf_arm) {
                 const ChainMarginsReport r = chain_margins(sc, progress);
                 line.finish();
-                return write_margins(sc, dir, r);
+                return write_margins(sc, scenario_to_json(sc), dir, r);
               }
 #endif
               require_closed_form_arm(sc, "visforce margins");
               const MarginsReport r = margins(sc, progress);
               line.finish();
-              return write_margins(sc, dir, r);
+              return write_margins(sc, scenario_to_json(sc), dir, r);
             } catch (const std::invalid_argument& e) {
               throw BadInput(e.what());
             }

@@ -47,6 +47,7 @@ set(VISFORCE_TESTS
   analysis/test_tune_chain
   analysis/test_spatial_region_search
   analysis/test_spatial_certify
+  analysis/test_spatial_margins
   io/test_output
   io/test_overrides
   io/test_run_data

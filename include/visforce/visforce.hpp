@@ -78,6 +78,7 @@
 #include "visforce/analysis/margins.hpp"      // `visforce margins`: ρ, delay margins, maps
 #include "visforce/analysis/spatial_region_search.hpp"  // Theorem 2 in 3-D over a joint box: a seeded multi-start search (VISFORCE_HAS_URDF)
 #include "visforce/analysis/spatial_certify.hpp"  // certify of a three-dimensional scenario: along its runs and over a joint box (VISFORCE_HAS_URDF)
+#include "visforce/analysis/spatial_margins.hpp"  // margins of the three-dimensional sampled loop: its equilibrium, monodromy and margins (VISFORCE_HAS_URDF)
 #include "visforce/analysis/chain_margins.hpp" // the margins on a URDF arm, the self-motion left out (VISFORCE_HAS_URDF)
 
 // io: scenario files, run outputs, run folders.

@@ -8,6 +8,6 @@ endif()
 visforce_layer(analysis
   SOURCES dissipation.cpp two_channel.cpp certificate.cpp worst_case.cpp certify.cpp tune.cpp gamma_map.cpp equilibrium.cpp
           monodromy.cpp chain_linearisation.cpp margins.cpp margins_output.cpp tune_margin.cpp tune_json.cpp
-          observer_steady_state.cpp spatial_region_search.cpp spatial_certify.cpp
+          observer_steady_state.cpp spatial_region_search.cpp spatial_certify.cpp spatial_linearisation.cpp
   PUBLIC visforce::core visforce::sim nlohmann_json::nlohmann_json
   PRIVATE ${analysis_private})

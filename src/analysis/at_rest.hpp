@@ -1,6 +1,11 @@
 #pragma once
 // What the two-link arm's linearisation (equilibrium.cpp) and a chain's (chain_linearisation.cpp)
 // share: the loop they are about, the differences' step, the observer's part.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/format.hpp"
 #include "visforce/core/target_observer.hpp"
 #include "visforce/sim/scenario.hpp"
 
@@ -17,6 +22,19 @@ inline Scenario at_rest(const Scenario& sc) {
   r.plant.disturbance = Disturbance{};
   r.has_disturbance = false;
   return r;
+}
+
+/// Gauss–Newton towards an equilibrium (a chain's, the three-dimensional loop's) stops when a step no
+/// longer lowers the residual, or after this many steps; a step longer than kMaxGaussNewtonStep
+/// [rad or m] is shortened to it, so that a far start does not jump branches.
+inline constexpr int kMaxGaussNewtonSteps = 100;
+inline constexpr double kMaxGaussNewtonStep = 0.2;
+
+/// "(v0, v1, ...)" with format_short: a joint vector in a message.
+inline std::string vector_text(const Eigen::VectorXd& v) {
+  std::string out = "(";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format_short(v[i]);
+  return out + ")";
 }
 
 /// Central differences: the step h = 1e-6 of each variable's scale balances the truncation error

@@ -20,31 +20,9 @@
 namespace visforce {
 namespace {
 
-// Gauss–Newton on the task residual stops when a step no longer lowers it, or after this many.
-constexpr int kMaxGaussNewtonSteps = 100;
-// A step longer than this [rad or m] is shortened to it, so that a far start does not jump
-// branches.
-constexpr double kMaxGaussNewtonStep = 0.2;
-
-std::string vector_text(const Eigen::VectorXd& v) {
-  std::string out = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format_short(v[i]);
-  return out + ")";
-}
-
-// An orthonormal basis of the complement of span V (N × d, d >= 1 orthonormal columns).
-Eigen::MatrixXd complement(const Eigen::MatrixXd& V) {
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(V);
-  const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(V.rows(), V.rows());
-  return Q.rightCols(V.rows() - V.cols());
-}
-
-// The self-motion's basis in the linearisation's state (δq, δq̇, …) of `size` entries.
-Eigen::MatrixXd self_motion_columns(const ChainEquilibrium& e, Eigen::Index size) {
-  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(size, e.self_motion.cols());
-  V.topRows(e.self_motion.rows()) = e.self_motion;
-  return V;
-}
+using analysis_detail::kMaxGaussNewtonStep;
+using analysis_detail::kMaxGaussNewtonSteps;
+using analysis_detail::vector_text;
 
 }  // namespace
 
@@ -241,49 +219,14 @@ ChainSampledLinearisation linearise_chain_sampled_loop(const Scenario& scenario,
 }
 
 Monodromy monodromy(const ChainSampledLinearisation& L, const SensingOptions& s) {
-  Monodromy out = analysis_detail::monodromy_of(L, s);
-  const Eigen::Index d = L.x_star.self_motion.cols();
-  if (d == 0) {
-    analysis_detail::set_spectrum(out, analysis_detail::by_modulus(out.Phi));
-    return out;
-  }
-  const Eigen::MatrixXd V = self_motion_columns(L.x_star, out.Phi.rows());
-  out.self_motion = static_cast<int>(d);
-  out.self_motion_residual = (out.Phi * V - V).cwiseAbs().maxCoeff();
-  // Φ V = V: in the basis [V W], W the complement, Φ is block triangular, and its other eigenvalues
-  // are those of Wᵀ Φ W.
-  const Eigen::MatrixXd W = complement(V);
-  analysis_detail::set_spectrum(out, analysis_detail::by_modulus(W.transpose() * out.Phi * W));
-  return out;
+  return analysis_detail::monodromy_on_quotient(L, s);
 }
 
 std::vector<std::complex<double>> chain_continuous_eigenvalues(const Scenario& scenario) {
   const ChainEquilibrium e = chain_equilibrium(scenario);
   const ChainClosedLoop loop = make_chain_loop(analysis_detail::at_rest(scenario));
-  const int n = loop.dof(), nx = 2 * n;
-  ChainLoopWorkspace w = loop.make_workspace();
-  const ChainState x0 = loop.initial_state(e.q, Eigen::VectorXd::Zero(n));
-  Eigen::MatrixXd J(nx, nx);
-  ChainState dp(x0.size()), dm(x0.size());
-  for (int i = 0; i < nx; ++i) {
-    ChainState xp = x0, xm = x0;
-    const double h = analysis_detail::kDefaultStep * std::max(1.0, std::abs(x0[static_cast<std::size_t>(i)]));
-    xp[static_cast<std::size_t>(i)] += h;
-    xm[static_cast<std::size_t>(i)] -= h;
-    loop.rhs(xp, dp, 0.0, w);
-    loop.rhs(xm, dm, 0.0, w);
-    for (int r = 0; r < nx; ++r) J(r, i) = (dp[static_cast<std::size_t>(r)] - dm[static_cast<std::size_t>(r)]) / (2 * h);
-  }
-  // J V = 0 on the self-motion: the other eigenvalues are those of Wᵀ J W.
-  Eigen::MatrixXd reduced = J;
-  if (e.self_motion.cols() > 0) {
-    const Eigen::MatrixXd W = complement(self_motion_columns(e, nx));
-    reduced = W.transpose() * J * W;
-  }
-  const Eigen::EigenSolver<Eigen::MatrixXd> solver(reduced, false);
-  std::vector<std::complex<double>> out(solver.eigenvalues().begin(), solver.eigenvalues().end());
-  std::sort(out.begin(), out.end(), [](auto a, auto b) { return a.real() > b.real() || (a.real() == b.real() && a.imag() > b.imag()); });
-  return out;
+  return analysis_detail::continuous_eigenvalues_of(loop, loop.initial_state(e.q, Eigen::VectorXd::Zero(loop.dof())),
+                                                    e.self_motion);
 }
 
 }  // namespace visforce

@@ -13,6 +13,7 @@
 #include "core/tsan.hpp"
 #include "visforce/analysis/chain_margins.hpp"
 #include "visforce/analysis/margins.hpp"
+#include "visforce/analysis/spatial_margins.hpp"
 
 namespace visforce {
 namespace {
@@ -164,11 +165,26 @@ MarginsMap margins_map(const ChainSampledLinearisation& lin, const SensingOption
                        const ProgressCallback& progress) {
   return margins_map_of(lin, sensing, o, progress);
 }
+
+Margin camera_delay_margin(const SpatialSampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+  return camera_delay_margin_of(lin, sensing, max_latency);
+}
+Margin force_delay_margin(const SpatialSampledLinearisation& lin, const SensingOptions& sensing, double max_latency) {
+  return force_delay_margin_of(lin, sensing, max_latency);
+}
+Margin control_rate_margin(const SpatialSampledLinearisation& lin, const SensingOptions& sensing, std::vector<double> rates) {
+  return control_rate_margin_of(lin, sensing, std::move(rates));
+}
+MarginsMap margins_map(const SpatialSampledLinearisation& lin, const SensingOptions& sensing, const MarginsOptions& o,
+                       const ProgressCallback& progress) {
+  return margins_map_of(lin, sensing, o, progress);
+}
 #endif
 
 namespace {
 
-void check_margins_scenario(const Scenario& sc) {
+template <class Sc>
+void check_margins_scenario(const Sc& sc) {
   if (!sc.sensing) {
     throw std::invalid_argument("sensing: missing: the margins are those of the sampled loop (add a sensing section)");
   }
@@ -178,8 +194,8 @@ void check_margins_scenario(const Scenario& sc) {
   }
 }
 
-template <class Lin>
-BasicMarginsReport<Lin> report_of(const Scenario& sc, Lin lin, std::vector<std::complex<double>> continuous,
+template <class Sc, class Lin>
+BasicMarginsReport<Lin> report_of(const Sc& sc, Lin lin, std::vector<std::complex<double>> continuous,
                                   const ProgressCallback& progress) {
   const MarginsOptions o = sc.margins.value_or(MarginsOptions{});
   BasicMarginsReport<Lin> r;
@@ -206,6 +222,12 @@ ChainMarginsReport chain_margins(const Scenario& sc, const ProgressCallback& pro
   check_margins_scenario(sc);
   ChainSampledLinearisation lin = linearise_chain_sampled_loop(sc);
   return report_of(sc, std::move(lin), chain_continuous_eigenvalues(sc), progress);
+}
+
+SpatialMarginsReport spatial_margins(const SpatialScenario& sc, const ProgressCallback& progress) {
+  check_margins_scenario(sc);
+  SpatialSampledLinearisation lin = linearise_spatial_sampled_loop(sc);
+  return report_of(sc, std::move(lin), spatial_continuous_eigenvalues(sc), progress);
 }
 #endif
 

@@ -9,6 +9,7 @@
 #include "core/format.hpp"
 #include "visforce/analysis/chain_margins.hpp"
 #include "visforce/analysis/margins.hpp"
+#include "visforce/analysis/spatial_margins.hpp"
 #include "visforce/version.hpp"
 
 namespace visforce {
@@ -56,8 +57,8 @@ J observer_json(const ObserverLin& o, double rate) {
 }
 
 // margins.json's keys in order: `equilibrium` the arm's, `after_dimension` adds a chain's own.
-template <class Report, class Extra>
-J margins_json_of(const Scenario& sc, const Report& r, const J& resolved, J equilibrium, const Extra& after_dimension) {
+template <class Sc, class Report, class Extra>
+J margins_json_of(const Sc& sc, const Report& r, const J& resolved, J equilibrium, const Extra& after_dimension) {
   const SensingOptions& s = *sc.sensing;
   const Monodromy& m = r.at_operating_point;
   J j;
@@ -91,6 +92,18 @@ J margins_json_of(const Scenario& sc, const Report& r, const J& resolved, J equi
 
 J pair_json(const Vec2& v) { return {v[0], v[1]}; }
 
+// margins.json's `self_motion` of an arm with one: its dimension and basis, |Φ V − V| and the rest's.
+auto self_motion_json(const Eigen::MatrixXd& self_motion, const Monodromy& m) {
+  return [&self_motion, &m](J& j) {
+    J basis = J::array();
+    for (Eigen::Index c = 0; c < self_motion.cols(); ++c) basis.push_back(vector_list(self_motion.col(c)));
+    j["self_motion"] = {{"dimension", self_motion.cols()},
+                        {"basis", basis},
+                        {"residual", m.self_motion_residual},
+                        {"transversal_dimension", m.Phi.rows() - self_motion.cols()}};
+  };
+}
+
 }  // namespace
 
 nlohmann::ordered_json margins_json(const Scenario& sc, const MarginsReport& r, const nlohmann::ordered_json& resolved) {
@@ -106,15 +119,17 @@ nlohmann::ordered_json margins_json(const Scenario& sc, const ChainMarginsReport
                    {"p_cam", pair_json(e.p_cam)},  {"p_wo", pair_json(e.p_wo)},
                    {"tau", vector_list(e.tau)}, {"manipulability", e.manipulability},
                    {"residual", e.residual},  {"gauss_newton_steps", e.iterations}};
-  const Monodromy& m = r.at_operating_point;
-  return margins_json_of(sc, r, resolved, std::move(equilibrium), [&](J& j) {
-    J basis = J::array();
-    for (Eigen::Index c = 0; c < e.self_motion.cols(); ++c) basis.push_back(vector_list(e.self_motion.col(c)));
-    j["self_motion"] = {{"dimension", e.self_motion.cols()},
-                        {"basis", basis},
-                        {"residual", m.self_motion_residual},
-                        {"transversal_dimension", m.Phi.rows() - e.self_motion.cols()}};
-  });
+  return margins_json_of(sc, r, resolved, std::move(equilibrium), self_motion_json(e.self_motion, r.at_operating_point));
+}
+
+nlohmann::ordered_json margins_json(const SpatialScenario& sc, const SpatialMarginsReport& r,
+                                    const nlohmann::ordered_json& resolved) {
+  const SpatialEquilibrium& e = r.linearisation.x_star;
+  J equilibrium = {{"q", vector_list(e.q)},         {"p_tool", vector_list(e.p_tool)},
+                   {"p_cam", vector_list(e.p_cam)}, {"p_o", vector_list(e.p_o)},
+                   {"tau", vector_list(e.tau)},     {"manipulability", e.manipulability},
+                   {"residual", e.residual},        {"gauss_newton_steps", e.iterations}};
+  return margins_json_of(sc, r, resolved, std::move(equilibrium), self_motion_json(e.self_motion, r.at_operating_point));
 }
 #endif
 

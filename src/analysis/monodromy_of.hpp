@@ -16,8 +16,10 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "analysis/at_rest.hpp"
 #include "visforce/analysis/margins.hpp"
 
 namespace visforce::analysis_detail {
@@ -82,6 +84,11 @@ template <class Lin>
 Monodromy monodromy_of(const Lin& L, const SensingOptions& s) {
   constexpr int NX = std::decay_t<decltype(L.A)>::RowsAtCompileTime;
   constexpr int NU = std::decay_t<decltype(L.B)>::ColsAtCompileTime;
+  // What a frame measures: one number in the plane (c_y), s_c ∈ R² in three dimensions. A frame's
+  // rows of the state have that many entries each.
+  constexpr int NC = std::decay_t<decltype(L.C_c)>::RowsAtCompileTime;
+  using FrameRows = Eigen::Matrix<double, NC, Eigen::Dynamic, Eigen::RowMajor>;
+  const long nc = static_cast<long>(L.C_c.rows());
   Monodromy out;
   out.period = sampling_period(s);
   const std::uint64_t Nt = out.period.ticks, Nf = out.period.frames;
@@ -118,19 +125,21 @@ Monodromy monodromy_of(const Lin& L, const SensingOptions& s) {
   const long first_frame = std::min(j0, 0L);
   const long first_posterior = std::min(j0, -1L);
   const long mo = ob ? -first_posterior : 0;
-  const long n = nx + m + 2 * nf + no * mo;
-  const long posterior_column = nx + m + 2 * nf;
+  const long n = nx + nc * m + 2 * nf + no * mo;
+  const long posterior_column = nx + nc * m + 2 * nf;
 
   RowMatrix X = RowMatrix::Zero(nx, n);
   X.leftCols(nx).setIdentity();
-  std::vector<Eigen::RowVectorXd> frames(static_cast<std::size_t>(Nf + static_cast<std::uint64_t>(-first_frame)),
-                                         Eigen::RowVectorXd::Zero(n));
-  for (long j = first_frame; j < 0; ++j) frames[static_cast<std::size_t>(j - first_frame)](nx + (j - first_frame)) = 1.0;
+  std::vector<FrameRows> frames(static_cast<std::size_t>(Nf + static_cast<std::uint64_t>(-first_frame)),
+                                 FrameRows::Zero(nc, n));
+  for (long j = first_frame; j < 0; ++j) {
+    for (long r = 0; r < nc; ++r) frames[static_cast<std::size_t>(j - first_frame)](r, nx + nc * (j - first_frame) + r) = 1.0;
+  }
   std::vector<RowMatrix> y(static_cast<std::size_t>(nf) + Nt, RowMatrix::Zero(2, n));
   for (long k = -nf; k < 0; ++k) {
     RowMatrix& r = y[static_cast<std::size_t>(k + nf)];
-    r(0, nx + m + 2 * (k + nf)) = 1.0;
-    r(1, nx + m + 2 * (k + nf) + 1) = 1.0;
+    r(0, nx + nc * m + 2 * (k + nf)) = 1.0;
+    r(1, nx + nc * m + 2 * (k + nf) + 1) = 1.0;
   }
 
   std::vector<RowMatrix> posteriors;
@@ -185,8 +194,10 @@ Monodromy monodromy_of(const Lin& L, const SensingOptions& s) {
   // The same quantities one period later: δx, frames [j0 + Nf, Nf − 1], y_{Nt−nf} … y_{Nt−1}.
   Eigen::MatrixXd Phi(n, n);
   Phi.topRows(nx) = X;
-  for (long i = 0; i < m; ++i) Phi.row(nx + i) = frames[static_cast<std::size_t>(j0 + static_cast<long>(Nf) + i - first_frame)];
-  for (long i = 0; i < nf; ++i) Phi.middleRows(nx + m + 2 * i, 2) = y[static_cast<std::size_t>(static_cast<long>(Nt) - nf + i + nf)];
+  for (long i = 0; i < m; ++i) {
+    Phi.middleRows(nx + nc * i, nc) = frames[static_cast<std::size_t>(j0 + static_cast<long>(Nf) + i - first_frame)];
+  }
+  for (long i = 0; i < nf; ++i) Phi.middleRows(nx + nc * m + 2 * i, 2) = y[static_cast<std::size_t>(static_cast<long>(Nt) - nf + i + nf)];
   for (long i = 0; i < mo; ++i) Phi.middleRows(posterior_column + no * i, no) = posterior(first_posterior + static_cast<long>(Nf) + i);
   out.Phi = Phi;
   return out;
@@ -197,6 +208,71 @@ inline void set_spectrum(Monodromy& m, std::vector<std::complex<double>> eigenva
   m.eigenvalues = std::move(eigenvalues);
   m.rho = m.eigenvalues.empty() ? 0.0 : std::abs(m.eigenvalues.front());
   m.decay_rate = -std::log(m.rho) / m.period.period;
+}
+
+/// An orthonormal basis of the complement of span V (N × d, d >= 1 orthonormal columns).
+inline Eigen::MatrixXd complement(const Eigen::MatrixXd& V) {
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(V);
+  const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(V.rows(), V.rows());
+  return Q.rightCols(V.rows() - V.cols());
+}
+
+/// The self-motion's basis `self_motion` (n × d, in δq) in a state (δq, δq̇, …) of `size` entries.
+inline Eigen::MatrixXd self_motion_columns(const Eigen::MatrixXd& self_motion, Eigen::Index size) {
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(size, self_motion.cols());
+  V.topRows(self_motion.rows()) = self_motion;
+  return V;
+}
+
+/// Φ of a linearisation at an equilibrium whose x_star.self_motion spans the equilibria's manifold
+/// (a chain's, the three-dimensional loop's): its eigenvalues, ρ and decay rate on the quotient by it.
+template <class Lin>
+Monodromy monodromy_on_quotient(const Lin& L, const SensingOptions& s) {
+  Monodromy out = monodromy_of(L, s);
+  const Eigen::Index d = L.x_star.self_motion.cols();
+  if (d == 0) {
+    set_spectrum(out, by_modulus(out.Phi));
+    return out;
+  }
+  const Eigen::MatrixXd V = self_motion_columns(L.x_star.self_motion, out.Phi.rows());
+  out.self_motion = static_cast<int>(d);
+  out.self_motion_residual = (out.Phi * V - V).cwiseAbs().maxCoeff();
+  // Φ V = V: in the basis [V W], W the complement, Φ is block triangular, and its other eigenvalues
+  // are those of Wᵀ Φ W.
+  const Eigen::MatrixXd W = complement(V);
+  set_spectrum(out, by_modulus(W.transpose() * out.Phi * W));
+  return out;
+}
+
+/// Eigenvalues of a continuous loop's Jacobian in (q, q̇) at the state x0 (its first 2n entries; the
+/// rest are integrals), by central differences of loop.rhs, on the quotient by `self_motion` (n × d),
+/// by decreasing real part.
+template <class Loop, class State>
+std::vector<std::complex<double>> continuous_eigenvalues_of(const Loop& loop, const State& x0,
+                                                            const Eigen::MatrixXd& self_motion) {
+  const int nx = 2 * loop.dof();
+  auto w = loop.make_workspace();
+  Eigen::MatrixXd J(nx, nx);
+  State dp(x0.size()), dm(x0.size());
+  for (int i = 0; i < nx; ++i) {
+    State xp = x0, xm = x0;
+    const double h = kDefaultStep * std::max(1.0, std::abs(x0[static_cast<std::size_t>(i)]));
+    xp[static_cast<std::size_t>(i)] += h;
+    xm[static_cast<std::size_t>(i)] -= h;
+    loop.rhs(xp, dp, 0.0, w);
+    loop.rhs(xm, dm, 0.0, w);
+    for (int r = 0; r < nx; ++r) J(r, i) = (dp[static_cast<std::size_t>(r)] - dm[static_cast<std::size_t>(r)]) / (2 * h);
+  }
+  // J V = 0 on the self-motion: the other eigenvalues are those of Wᵀ J W.
+  Eigen::MatrixXd reduced = J;
+  if (self_motion.cols() > 0) {
+    const Eigen::MatrixXd W = complement(self_motion_columns(self_motion, nx));
+    reduced = W.transpose() * J * W;
+  }
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(reduced, false);
+  std::vector<std::complex<double>> out(solver.eigenvalues().begin(), solver.eigenvalues().end());
+  std::sort(out.begin(), out.end(), [](auto a, auto b) { return a.real() > b.real() || (a.real() == b.real() && a.imag() > b.imag()); });
+  return out;
 }
 
 }  // namespace visforce::analysis_detail

@@ -93,6 +93,9 @@ void read_worst_case(Section& analysis, WorstCaseOptions& o) {
   s.finish();
 }
 
+
+}  // namespace
+
 // analysis.margins: the map and the ranges of `visforce margins`; kept only when given, so that a
 // scenario without it dumps as before.
 void read_margins(Section& analysis, Scenario& sc) {
@@ -137,8 +140,6 @@ void read_margins(Section& analysis, Scenario& sc) {
   s.finish();
   sc.margins = o;
 }
-
-}  // namespace
 
 bool read_analysis(Section& top, Scenario& sc) {
   Section s(top.get("analysis"), "analysis", top.problems(),

@@ -52,6 +52,15 @@ nlohmann::ordered_json simulation_json(const SimulationOptions& o, SimulationPla
           {"mujoco_integrator", to_string(mujoco.integrator)}};
 }
 
+nlohmann::ordered_json margins_options_json(const MarginsOptions& m) {
+  return {{"rates", {m.rates[0], m.rates[1]}},
+          {"n_rates", m.n_rates},
+          {"latencies", {m.latencies[0], m.latencies[1]}},
+          {"n_latencies", m.n_latencies},
+          {"max_latency", m.max_latency},
+          {"control_rates", m.control_rates}};
+}
+
 nlohmann::ordered_json sensing_json(const SensingOptions& s, const Eigen::VectorXd& torque_limit) {
   using J = nlohmann::ordered_json;
   // .inf as a string: JSON has no infinity, and "inf" reads back as .inf from YAML too.
@@ -158,15 +167,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
                             {"force_amplitude", w.force_amplitude},
                             {"cycles", w.cycles},
                             {"min_duration", w.min_duration}};
-  if (sc.margins) {
-    const MarginsOptions& m = *sc.margins;
-    analysis["margins"] = {{"rates", pair(m.rates)},
-                           {"n_rates", m.n_rates},
-                           {"latencies", pair(m.latencies)},
-                           {"n_latencies", m.n_latencies},
-                           {"max_latency", m.max_latency},
-                           {"control_rates", m.control_rates}};
-  }
+  if (sc.margins) analysis["margins"] = scenario_io::margins_options_json(*sc.margins);
   j["analysis"] = analysis;
   if (sc.sensing) {
     const Vec2& pair_limit = sc.sensing->torque_limit;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "visforce/core/target.hpp"
+#include "visforce/sim/analysis_settings.hpp"
 #include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
@@ -15,6 +16,8 @@ nlohmann::ordered_json target_motion_json(const TargetMotion& motion);
 /// simulation: every key, in the file format's order.
 nlohmann::ordered_json simulation_json(const SimulationOptions& options, SimulationPlant plant, const MujocoOptions& mujoco);
 
+/// analysis.margins.
+nlohmann::ordered_json margins_options_json(const MarginsOptions& margins);
 /// The resolved `sensing` section, torque_limit one entry per joint (the two-link arm's pair).
 nlohmann::ordered_json sensing_json(const SensingOptions& sensing, const Eigen::VectorXd& torque_limit);
 

@@ -55,6 +55,8 @@ void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf);
 bool read_analysis(Section& top, Scenario& sc);
 /// sensing; after simulation, whose duration bounds the number of frames and ticks.
 void read_sensing(Section& top, Scenario& sc);
+/// analysis.margins into sc.margins, only when given (`analysis` is the analysis section).
+void read_margins(Section& analysis, Scenario& sc);
 /// camera.source: rendered: the rules that need `sensing` (read before), and camera.image_size's
 /// default, kDefaultRenderedImageSize. Nothing for the model camera.
 void read_rendered_camera(Section& top, Scenario& sc);

@@ -263,7 +263,8 @@ void read_analysis(Section& top, SpatialScenario& sc, int n) {
             {{"eps_xi", kNoUnit, "the diagonal of eps_xi, one entry per joint (Theorem 2's z)"},
              {"eps_s", kNoUnit, "the diagonal of eps_s: force, image x, image y, orientation x, y, z"},
              {"gamma", kNoUnit, "gamma of Theorem 2"},
-             {"region", kNoUnit, "the joint box certify searches"}},
+             {"region", kNoUnit, "the joint box certify searches"},
+             {"margins", kNoUnit, "the map and the ranges of visforce margins (absent: their defaults, not dumped)"}},
             false);
   sc.weights.eps_xi = Eigen::VectorXd::Ones(n);
   if (auto v = joints(s, "eps_xi", n, false, {kPositive})) sc.weights.eps_xi = *v;
@@ -272,6 +273,9 @@ void read_analysis(Section& top, SpatialScenario& sc, int n) {
   }
   if (auto v = s.number("gamma", Default::text("none"), {kPositive})) sc.gamma = *v;
   read_region(s, sc, n);
+  Scenario planar;  // the planar reader of analysis.margins: its keys are the same
+  scenario_io::read_margins(s, planar);
+  sc.margins = planar.margins;
   s.finish();
 }
 

@@ -99,8 +99,8 @@ Scenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                {"sensing", kNoUnit, "the loop as it runs on hardware (absent: the paper's continuous loop)"}});
   if (!top.present()) return sc;
   if (root.IsMap() && root["task"].IsDefined()) {
-    problems.push_back("task: a three-dimensional scenario (docs/three-d.md): visforce run, validate and certify "
-                       "read it; this command does not yet");
+    problems.push_back("task: a three-dimensional scenario (docs/three-d.md): visforce run, validate, certify, "
+                       "margins and export-mjcf read it; this command does not yet");
     return sc;
   }
   // The order matters where a section's defaults or rules depend on another's values.

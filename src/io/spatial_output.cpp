@@ -202,6 +202,7 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   }
   region["starts"] = sc.region_starts;
   analysis["region"] = region;
+  if (sc.margins) analysis["margins"] = scenario_io::margins_options_json(*sc.margins);
   j["analysis"] = analysis;
   if (sc.sensing) j["sensing"] = scenario_io::sensing_json(*sc.sensing, sc.torque_limit);
   return j;

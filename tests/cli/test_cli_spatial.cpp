@@ -59,7 +59,7 @@ TEST_F(CliSpatial, ValidateNamesItAndTheOtherCommandsRefuseIt) {
   const CliResult bad = run({"validate", scenario_path("panda_wall"), "--set", "task.wall.stiffness=-5"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("task.wall.stiffness = -5: must be > 0"), std::string::npos) << bad.err;
-  for (const char* command : {"margins", "tune"}) {
+  for (const char* command : {"tune"}) {
     const CliResult r = run({command, scenario_path("panda_wall"), "--out", "x"});
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_NE(r.err.find("task: a three-dimensional scenario"), std::string::npos) << command << ": " << r.err;
@@ -102,6 +102,29 @@ TEST_F(CliSpatial, RunsTheSampledLoopWithSensing) {
   EXPECT_EQ(s["sensing"].value("ticks", 0), 501);
   EXPECT_EQ(s["sensing"].value("frames_captured", 0), 16);
   EXPECT_EQ(s["resolved_scenario"]["sensing"]["torque_limit"][4], 12.0);
+}
+
+// margins of the sampled loop: exit 0 when rho < 1, 4 when not, margins.json with the self-motion
+// (tests/analysis/test_spatial_margins.cpp checks the numbers); without sensing, exit 2.
+TEST_F(CliSpatial, MarginsGateOnTheMonodromy) {
+  const std::vector<std::string> small{"--set", "analysis.margins={n_rates: 2, n_latencies: 2, max_latency: 0.05, control_rates: [1000]}"};
+  const auto margins = [&](const std::string& rate, const std::string& out) {
+    std::vector<std::string> args{"margins", scenario_path("panda_wall"), "--set",
+                                  "sensing={control_rate: " + rate + ", camera: {rate: 30, latency: 0.033}}", "--out", out};
+    args.insert(args.end(), small.begin(), small.end());
+    return run(args);
+  };
+  const CliResult ok = margins("1000", "m1");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("self-motion: 1 eigenvalue at 1 left out"), std::string::npos) << ok.out;
+  const Json j = Json::parse(read_text(work() / "m1" / "margins.json"));
+  EXPECT_EQ(j["self_motion"].value("dimension", 0), 1);
+  EXPECT_EQ(j["equilibrium"]["q"].size(), 7u);
+  EXPECT_LT(j.value("rho", 2.0), 1.0);
+  EXPECT_EQ(margins("250", "m2").status, 4);
+  const CliResult none = run({"margins", scenario_path("panda_wall"), "--out", "m3"});
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("sensing: missing"), std::string::npos) << none.err;
 }
 
 TEST_F(CliSpatial, CertifyGatesOnItsVerdictAndWritesTheCertificate) {

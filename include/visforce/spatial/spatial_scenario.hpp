@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "visforce/core/robot_description.hpp"
+#include "visforce/sim/analysis_settings.hpp"
 #include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
@@ -40,6 +41,8 @@ struct SpatialScenario {
   std::optional<SensingOptions> sensing;
   /// sensing.torque_limit, one per joint (+inf: none), with `sensing`.
   Eigen::VectorXd torque_limit;
+  /// analysis.margins: the ranges and the map of `visforce margins` (absent: their defaults).
+  std::optional<MarginsOptions> margins;
 };
 
 /// The scenario's loop: the arm loaded from its URDF, the plant's task and the controller's the same.
