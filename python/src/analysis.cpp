@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -23,6 +25,10 @@
 #endif
 #include "visforce/analysis/chain_margins.hpp"
 #include "visforce/analysis/margins.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/analysis/spatial_margins.hpp"
+#include "visforce/io/spatial_output.hpp"
+#endif
 #include "visforce/analysis/tune.hpp"
 #include "visforce/io/scenario_file.hpp"
 
@@ -57,6 +63,23 @@ py::dict map_columns(const MarginsMap& map) {
   d["latency"] = array_of(latency);
   d["rho"] = array_of(rho);
   return d;
+}
+
+// (margins.json's tree, margins_map.csv's columns) of `compute(each)`, which returns the tree and the
+// map, with the GIL released while it runs and `progress` told of each cell.
+template <class Compute>
+py::tuple margins_result(const py::object& progress, const Compute& compute) {
+  MarginsMap map;
+  nlohmann::ordered_json j;
+  PythonProgress told(progress);
+  {
+    py::gil_scoped_release free;
+    ProgressCallback each;
+    if (told.given()) each = [&told](const WorkProgress& p) { told(p.done, p.total); };
+    std::tie(j, map) = compute(each);
+  }
+  told.raise_if_failed();
+  return py::make_tuple(to_python(j), map_columns(map));
 }
 
 // tradeoff.csv's columns (K_xi1..K_xin, K_p1..K_pn on n joints); delay_margin NaN where the margin
@@ -128,30 +151,30 @@ void bind_analysis(py::module_& m) {
   m.def(
       "_margins",
       [](const Scenario& sc, const py::object& progress) {
-        MarginsMap map;
-        nlohmann::ordered_json j;
-        PythonProgress told(progress);
-        {
-          py::gil_scoped_release free;
-          ProgressCallback each;
-          if (told.given()) each = [&told](const WorkProgress& p) { told(p.done, p.total); };
+        return margins_result(progress, [&sc](const ProgressCallback& each) {
 #if VISFORCE_HAS_URDF
           if (sc.urdf_arm) {
             const ChainMarginsReport r = chain_margins(sc, each);
-            j = margins_json(sc, r, scenario_to_json(sc));
-            map = r.map;
-          } else
-#endif
-          {
-            const MarginsReport r = margins(sc, each);
-            j = margins_json(sc, r, scenario_to_json(sc));
-            map = r.map;
+            return std::pair(margins_json(sc, r, scenario_to_json(sc)), r.map);
           }
-        }
-        told.raise_if_failed();
-        return py::make_tuple(to_python(j), map_columns(map));
+#endif
+          const MarginsReport r = margins(sc, each);
+          return std::pair(margins_json(sc, r, scenario_to_json(sc)), r.map);
+        });
       },
       py::arg("scenario"), py::arg("progress") = py::none(), "(margins.json's tree, margins_map.csv's columns); use visforce.margins.");
+#if VISFORCE_HAS_URDF
+  m.def(
+      "_margins",
+      [](const SpatialScenario& sc, const py::object& progress) {
+        return margins_result(progress, [&sc](const ProgressCallback& each) {
+          const SpatialMarginsReport r = spatial_margins(sc, each);
+          return std::pair(margins_json(sc, r, spatial_scenario_to_json(sc)), r.map);
+        });
+      },
+      py::arg("scenario"), py::arg("progress") = py::none(),
+      "A three-dimensional scenario's (margins.json's tree, margins_map.csv's columns); use visforce.margins.");
+#endif
 
   m.def(
       "_tune",

@@ -12,32 +12,48 @@
 #include "visforce/io/output.hpp"
 #include "visforce/config.hpp"
 #include "visforce/io/run_data.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/spatial/spatial_scenario.hpp"
+#endif
 #if VISFORCE_HAS_MUJOCO
 #include "visforce/mujoco/mujoco_plant.hpp"
+#if VISFORCE_HAS_URDF
+#include "visforce/mujoco/mujoco_spatial_plant.hpp"
+#endif
 #endif
 #include "visforce/report/plot.hpp"
 
 namespace visforce::python {
 
-void bind_export(py::module_& m) {
-  m.def(
-      "_export_mjcf",
-      [](const Scenario& sc, const std::optional<std::filesystem::path>& path) {
+namespace {
+
+// `visforce export-mjcf`'s text of a planar or a three-dimensional scenario, written atomically to
+// `path` when given.
+template <class Sc>
+std::string export_text(const Sc& sc, const std::optional<std::filesystem::path>& path) {
 #if !VISFORCE_HAS_MUJOCO
-        // The wall's contact stiffness comes from MuJoCo's compiled model (docs/building.md).
-        (void)sc;
-        (void)path;
-        throw py::value_error("export_mjcf needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)");
+  // The wall's contact stiffness comes from MuJoCo's compiled model (docs/building.md).
+  (void)sc;
+  (void)path;
+  throw py::value_error("export_mjcf needs visforce built with VISFORCE_WITH_MUJOCO=ON (this build has it OFF)");
 #else
-        py::gil_scoped_release free;
-        // Compiled by MuJoCo before it is returned or written, as `visforce export-mjcf` does.
-        std::string xml = export_mjcf(sc);
-        if (path) write_file_atomically(*path, xml);
-        return xml;
+  py::gil_scoped_release free;
+  // Compiled by MuJoCo before it is returned or written, as `visforce export-mjcf` does.
+  std::string xml = export_mjcf(sc);
+  if (path) write_file_atomically(*path, xml);
+  return xml;
 #endif
-      },
-      py::arg("scenario"), py::arg("path") = py::none(),
-      "The MJCF text of `visforce export-mjcf`, written atomically to `path` when given; use visforce.export_mjcf.");
+}
+
+}  // namespace
+
+void bind_export(py::module_& m) {
+  m.def("_export_mjcf", &export_text<Scenario>, py::arg("scenario"), py::arg("path") = py::none(),
+        "The MJCF text of `visforce export-mjcf`, written atomically to `path` when given; use visforce.export_mjcf.");
+#if VISFORCE_HAS_URDF
+  m.def("_export_mjcf", &export_text<SpatialScenario>, py::arg("scenario"), py::arg("path") = py::none(),
+        "A three-dimensional scenario's MJCF text (`visforce export-mjcf`); use visforce.export_mjcf.");
+#endif
 
   m.def(
       "_plot",

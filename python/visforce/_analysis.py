@@ -14,7 +14,7 @@ from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple, Unio
 import numpy as np
 
 from . import _visforce
-from ._analysis_results import ChainMarginsReport, MarginsReport, TuneResult
+from ._analysis_results import ChainMarginsReport, MarginsReport, SpatialMarginsReport, TuneResult
 from ._certificate_results import Certificate, ChainCertificate, SpatialCertificate
 from ._scenario_arg import ScenarioLike, SpatialScenario, as_scenario
 
@@ -79,7 +79,9 @@ def certify(
     return ChainCertificate.from_dict(tree) if "not_covered" in tree else Certificate.from_dict(tree)
 
 
-def margins(scenario: ScenarioLike, progress: Optional[Callable[[int, int], Any]] = None) -> Union[MarginsReport, ChainMarginsReport]:
+def margins(
+    scenario: ScenarioLike, progress: Optional[Callable[[int, int], Any]] = None
+) -> Union[MarginsReport, ChainMarginsReport, SpatialMarginsReport]:
     """Local stability of the sampled loop at its equilibrium, as `visforce margins` reports it: the
     monodromy's spectral radius, the camera and force sensor delay margins, the control rate margin
     and rho over camera rates x latencies (docs/margins.md).
@@ -87,12 +89,17 @@ def margins(scenario: ScenarioLike, progress: Optional[Callable[[int, int], Any]
     scenario: a Scenario or a scenario file's path, with a `sensing` section. progress: called as
     progress(done, total) after each cell of the map, one call at a time.
 
-    Returns a MarginsReport, or for a scenario whose arm is a URDF (arm.urdf) a ChainMarginsReport,
+    Returns a MarginsReport, for a three-dimensional scenario (a SpatialScenario, or a file with a
+    task section: docs/three-d.md) a SpatialMarginsReport, or for a scenario whose arm is a URDF
+    (arm.urdf) a ChainMarginsReport,
     whose to_dict() equals margins.json, with margins_map.csv's columns as `.map`. The GIL is released
     while it computes. Raises ValueError for a scenario without a `sensing` section, on the MuJoCo
     plant, or whose equilibrium or sampling period cannot be formed.
     """
-    tree, rho_map = _visforce._margins(as_scenario(scenario, what="visforce.margins"), _progress(progress))
+    resolved = as_scenario(scenario, spatial=True)
+    tree, rho_map = _visforce._margins(resolved, _progress(progress))
+    if SpatialScenario is not None and isinstance(resolved, SpatialScenario):
+        return SpatialMarginsReport.from_dict(tree, map=rho_map)
     # A URDF arm's margins.json has the chain's equilibrium and its self-motion.
     record = ChainMarginsReport if "self_motion" in tree else MarginsReport
     return record.from_dict(tree, map=rho_map)

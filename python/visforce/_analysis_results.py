@@ -226,6 +226,53 @@ class ChainMarginsReport(MarginsReport):
         return super().__repr__().replace("<visforce.MarginsReport", "<visforce.ChainMarginsReport", 1)
 
 
+@dataclasses.dataclass(frozen=True)
+class SpatialEquilibrium(Record):
+    """The sampled loop's equilibrium in three dimensions (visforce/analysis/spatial_margins.hpp):
+    the target at rest, s = 0, reached by Gauss-Newton from initial.q.
+
+    Attributes:
+
+    q, tau
+        One entry per joint [rad], [N m].
+    p_tool, p_cam, p_o
+        The tool's and the camera's origins and the target there [m], each (x, y, z) in the base frame.
+    manipulability
+        sqrt(det(J_y J_y^T)) there.
+    residual, gauss_newton_steps
+        The largest abs(s) there [N, px, 1] and the Gauss-Newton steps from initial.q that reached it.
+    """
+
+    q: Optional[List[float]] = None
+    p_tool: Optional[List[float]] = None
+    p_cam: Optional[List[float]] = None
+    p_o: Optional[List[float]] = None
+    tau: Optional[List[float]] = None
+    manipulability: Optional[float] = None
+    residual: Optional[float] = None
+    gauss_newton_steps: Optional[int] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class SpatialMarginsReport(MarginsReport):
+    """margins.json of `visforce margins` of a three-dimensional scenario, as visforce.margins returns
+    it (docs/three-d.md, "Margins"): MarginsReport's fields, with equilibrium a SpatialEquilibrium and
+    self_motion a SelfMotion (n - 6 directions: one on a 7-joint arm).
+
+    scenario, visforce_version, period, period_ticks, period_frames, camera, force_sensor,
+    control_rate, control_rate_margin, control_rate_reason, observer (None: no observer in three
+    dimensions yet), resolved_scenario and map are MarginsReport's; state_dimension is the whole
+    monodromy's (two states per pending frame, which carries s_c); rho, stable, decay_rate,
+    eigenvalues and continuous_eigenvalues are those transversal to the self-motion.
+    """
+
+    equilibrium: Optional[SpatialEquilibrium] = nested(SpatialEquilibrium)
+    self_motion: Optional[SelfMotion] = nested(SelfMotion)
+
+    def __repr__(self) -> str:
+        return super().__repr__().replace("<visforce.MarginsReport", "<visforce.SpatialMarginsReport", 1)
+
+
 # --- tune.json -----------------------------------------------------------------------------------
 
 

@@ -18,7 +18,7 @@ FIGURES = tuple(_visforce._figure_names())
 def export_mjcf(scenario: ScenarioLike, path: Optional[PathLike] = None) -> str:
     """The scenario's plant as an MJCF model (MuJoCo XML), as `visforce export-mjcf` writes it.
 
-    scenario: a Scenario or a scenario file's path. path: when given, the file the text is written
+    scenario: a Scenario, a SpatialScenario (docs/three-d.md, "On MuJoCo") or a scenario file's path. path: when given, the file the text is written
     to, through a temporary name and a rename (so a reader never sees half a file, and a failed
     write leaves nothing under the name). The model is compiled by MuJoCo before it is returned.
 
@@ -28,7 +28,7 @@ def export_mjcf(scenario: ScenarioLike, path: Optional[PathLike] = None) -> str:
     """
     if path is not None and not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path = {path!r}: must be a str, an os.PathLike or None")
-    return _visforce._export_mjcf(as_scenario(scenario, what="visforce.export_mjcf"), None if path is None else os.fspath(path))
+    return _visforce._export_mjcf(as_scenario(scenario, spatial=True), None if path is None else os.fspath(path))
 
 
 def _names(value, name: str) -> List[str]:

@@ -1,5 +1,6 @@
 """The scenario argument every call takes: a Scenario, or the path of a scenario file; for
-visforce.run and visforce.certify also a SpatialScenario (docs/three-d.md)."""
+visforce.run, visforce.certify, visforce.margins and visforce.export_mjcf also a SpatialScenario
+(docs/three-d.md)."""
 
 import os
 from typing import Union
@@ -27,7 +28,7 @@ def as_scenario(scenario: ScenarioLike, spatial: bool = False, what: str = "this
     if is_spatial:
         if not spatial:
             raise ValueError(f"{what} does not take a three-dimensional scenario yet (docs/three-d.md): "
-                             "visforce.run and visforce.certify do")
+                             "visforce.run, visforce.certify, visforce.margins and visforce.export_mjcf do")
         if SpatialScenario is None:
             raise ValueError("a three-dimensional scenario needs visforce built with VISFORCE_WITH_URDF=ON")
         return scenario if isinstance(scenario, SpatialScenario) else SpatialScenario.load(scenario)

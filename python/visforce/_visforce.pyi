@@ -269,7 +269,7 @@ def _certify(
     progress: Optional[Callable[[int, int], Any]] = None,
 ) -> Dict[str, Any]: ...
 def _margins(
-    scenario: Scenario, progress: Optional[Callable[[int, int], Any]] = None
+    scenario: Union[Scenario, SpatialScenario], progress: Optional[Callable[[int, int], Any]] = None
 ) -> Tuple[Dict[str, Any], Dict[str, npt.NDArray[np.float64]]]: ...
 def _tune(
     scenario: Scenario,
@@ -285,7 +285,7 @@ def _tune(
 
 # --- files ---------------------------------------------------------------------------------------
 
-def _export_mjcf(scenario: Scenario, path: Optional[Union[str, os.PathLike[str]]] = None) -> str: ...
+def _export_mjcf(scenario: Union[Scenario, SpatialScenario], path: Optional[Union[str, os.PathLike[str]]] = None) -> str: ...
 def _plot(
     folders: Sequence[Union[str, os.PathLike[str]]],
     out: Union[str, os.PathLike[str]],

@@ -59,6 +59,18 @@ def test_the_vectors_are_the_columns_side_by_side(scenarios):
         run.s[0, 0] = 1.0  # read-only: the run's record
 
 
+def test_margins_equal_the_command_lines_margins(scenarios, tmp_path):
+    path = scenarios / "panda_wall.yaml"
+    sets = {"sensing": "{control_rate: 1000, camera: {rate: 30, latency: 0.033}}",
+            "analysis.margins": "{n_rates: 2, n_latencies: 2, max_latency: 0.05, control_rates: [1000]}"}
+    run_cli("margins", path, *[a for k, v in sets.items() for a in ("--set", f"{k}={v}")], "--out", tmp_path / "cli")
+    m = visforce.margins(visforce.SpatialScenario.load(path, overrides=sets))
+    assert isinstance(m, visforce.SpatialMarginsReport)
+    assert m.to_dict() == read_json(tmp_path / "cli" / "margins.json")
+    assert m.stable and m.self_motion.dimension == 1 and len(m.equilibrium.p_o) == 3
+    assert m.map["rho"].shape == (4,)
+
+
 def test_certify_equals_the_command_lines_certificate(scenarios, tmp_path):
     path = scenarios / "panda_wall.yaml"
     cli = run_cli("certify", path, *SHORT_SETS, "--out", tmp_path / "cli")
@@ -82,7 +94,14 @@ def test_a_path_is_read_as_the_kind_of_scenario_it_holds(scenarios):
     assert "task.wall.stiffness = -1: must be > 0" in str(e.value)
 
 
-@pytest.mark.parametrize("call", ["margins", "tune", "run_many"])
+def test_export_mjcf_writes_the_command_lines_model(scenarios, tmp_path):
+    path = scenarios / "panda_wall.yaml"
+    cli = run_cli("export-mjcf", path, "--out", "-")
+    assert visforce.export_mjcf(path) == cli.stdout
+    assert '<site name="camera_frame"' in cli.stdout
+
+
+@pytest.mark.parametrize("call", ["tune", "run_many"])
 def test_the_calls_that_do_not_take_one_yet_say_so(scenarios, call):
     path = scenarios / "panda_wall.yaml"
     fn = getattr(visforce, call)
