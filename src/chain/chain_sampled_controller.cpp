@@ -1,10 +1,6 @@
 #include "visforce/chain/chain_sampled_controller.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
-
-#include "core/format.hpp"
 
 namespace visforce {
 
@@ -15,17 +11,7 @@ ChainSampledController::ChainSampledController(const ChainController& controller
       limit_(torque_limit),
       last_{TickTiming{}, Eigen::VectorXd::Zero(controller_.arm().dof()), controller_.make_output(), TargetEstimate{}},
       scratch_(controller_.arm().make_data()) {
-  const int n = controller_.arm().dof();
-  if (limit_.size() != n) {
-    throw std::invalid_argument("sensing.torque_limit: has " + std::to_string(limit_.size()) +
-                                " entries: the arm has " + std::to_string(n) + " joints");
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!(limit_[i] > 0)) {
-      throw std::invalid_argument("sensing.torque_limit[" + std::to_string(i) + "] = " + format_shortest(limit_[i]) +
-                                  ": must be > 0 (.inf: no limit)");
-    }
-  }
+  check_torque_limits(limit_, controller_.arm().dof());
   const ChainControllerParameters& p = controller_.parameters();
   if (p.target_velocity == TargetVelocity::estimated) {
     const SensingOptions& so = sensors_.sensing();

@@ -36,7 +36,8 @@ class SpatialContinuous {
         jac_rot_(3, n_),
         J_y_(6, n_),
         M_(n_, n_),
-        deficit_(n_) {
+        deficit_(n_),
+        product_(n_) {
     integrals_.fill(0.0);
   }
 
@@ -91,7 +92,8 @@ class SpatialContinuous {
     const WallTaskParameters& cp = loop_.controller().task().parameters();
     const double s_F = o.s[0];
     const Eigen::Vector2d s_c = o.s.segment<2>(1);
-    o.V = 0.5 * o.xi.dot(M_ * o.xi) + g.k_F / (2.0 * cp.stiffness) * s_F * s_F +
+    product_.noalias() = M_ * o.xi;  // into the workspace: a MuJoCo step allocates nothing here
+    o.V = 0.5 * o.xi.dot(product_) + g.k_F / (2.0 * cp.stiffness) * s_F * s_F +
           cp.reference_depth / (2.0 * cp.focal_length) * s_c.dot(g.K_c.cwiseProduct(s_c)) + g.k_R * o.phi;
     o.uv = out_.u_xi.dot(out_.xi) - out_.JtKs.dot(out_.u_d);
     o.z_norm = std::sqrt(eps.eps_xi.cwiseProduct(o.xi).squaredNorm() + eps.eps_s.cwiseProduct(o.s).squaredNorm());
@@ -101,7 +103,8 @@ class SpatialContinuous {
       const Vector6d Bv = loop_.controller().task().target_input() * o.v_o;
       deficit_.noalias() = out_.task.J_y.transpose() * loop_.controller().K_Fc().cwiseProduct(Bv);
       deficit_ = g.K_p.cwiseProduct(deficit_);
-      supply -= o.xi.dot(out_.task.robot.M * deficit_);
+      product_.noalias() = out_.task.robot.M * deficit_;
+      supply -= o.xi.dot(product_);
     }
     o.supply_w = supply;
     return o.q.allFinite() && o.dq.allFinite() && o.tau.allFinite() && o.s.allFinite() && o.xi.allFinite() &&
@@ -169,7 +172,7 @@ class SpatialContinuous {
   RowJacobian jac_tool_, jac_cam_, jac_rot_;
   TaskJacobian6 J_y_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_;
-  Eigen::VectorXd deficit_;
+  Eigen::VectorXd deficit_, product_;  // K_p J_yᵀK_Fc B_o v_o, and M times a vector
   SpatialSample s_;
   double image_depth_ = 0, penetration_ = 0;
   std::array<double, 4> integrals_{}, prev_{};

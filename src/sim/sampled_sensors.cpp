@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "core/format.hpp"
 
 namespace visforce {
 
@@ -105,6 +109,19 @@ const CameraFrame& SampledSensors::read(const Vec2& F, double desired_force, dou
   report_.max_frame_age = std::max(report_.max_frame_age, r.frame_age);
   r.s_used << r.F_reading[0] - desired_force, fr.c_y - desired_image;
   return fr;
+}
+
+void check_torque_limits(const Eigen::VectorXd& limit, int n) {
+  if (limit.size() != n) {
+    throw std::invalid_argument("sensing.torque_limit: has " + std::to_string(limit.size()) +
+                                " entries: the arm has " + std::to_string(n) + " joints");
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!(limit[i] > 0)) {
+      throw std::invalid_argument("sensing.torque_limit[" + std::to_string(i) + "] = " + format_shortest(limit[i]) +
+                                  ": must be > 0 (.inf: no limit)");
+    }
+  }
 }
 
 void update_observer(const SampledSensors& sensors, const TickTiming& r, TargetObserver& observer,

@@ -1,9 +1,5 @@
 #include "visforce/spatial/spatial_sampled_controller.hpp"
 
-#include <stdexcept>
-#include <string>
-
-#include "core/format.hpp"
 
 namespace visforce {
 
@@ -14,17 +10,7 @@ SpatialSampledController::SpatialSampledController(const SpatialController& cont
       limit_(torque_limit),
       last_{TickTiming{}, Eigen::VectorXd::Zero(controller.dof()), controller.make_output(), Vector6d::Zero()},
       scratch_(controller.task().model().make_data()) {
-  const int n = controller_.dof();
-  if (limit_.size() != n) {
-    throw std::invalid_argument("sensing.torque_limit: has " + std::to_string(limit_.size()) +
-                                " entries: the arm has " + std::to_string(n) + " joints");
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!(limit_[i] > 0)) {
-      throw std::invalid_argument("sensing.torque_limit[" + std::to_string(i) + "] = " + format_shortest(limit_[i]) +
-                                  ": must be > 0 (.inf: no limit)");
-    }
-  }
+  check_torque_limits(limit_, controller_.dof());
   frame_error_.reserve(sensors_.frame_capacity());
   reset();
 }

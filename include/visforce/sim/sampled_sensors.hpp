@@ -116,6 +116,10 @@ class SampledSensors {
 void update_observer(const SampledSensors& sensors, const TickTiming& r, TargetObserver& observer,
                      std::uint64_t& observed) noexcept;
 
+/// Throws std::invalid_argument naming sensing.torque_limit when `limit` has not one entry per joint
+/// of an arm of n joints, or an entry is not > 0 (+inf: no limit).
+void check_torque_limits(const Eigen::VectorXd& limit, int n);
+
 /// Clips each τ_i to ±limit_i into `clipped`; true when some |τ_i| exceeded its limit.
 template <class Tau, class Limit>
 bool clip_torque(const Tau& tau, const Limit& limit, Tau& clipped) noexcept {
