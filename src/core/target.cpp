@@ -11,7 +11,64 @@ void add_breakpoint(double t, double duration, std::vector<double>& out) {
   if (t > 0.0 && t < duration) out.push_back(t);
 }
 
+// R(a) v: the plane's rotation by a.
+Vec2 rotated(double a, const Vec2& v) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+}
+
+// The segment in effect at t (the last one once the path has ended); nullptr before the path starts.
+const PathSegment* segment_at(const std::vector<PathSegment>& segments, double start, double t) {
+  if (segments.empty() || t < start) return nullptr;
+  for (const PathSegment& s : segments) {
+    if (t < s.start_time + s.duration) return &s;
+  }
+  return &segments.back();
+}
+
 }  // namespace
+
+Vec2 PathSegment::position_at(double t) const {
+  const double tau = std::min(t - start_time, duration);
+  switch (kind) {
+    case PathSegmentKind::rest:
+      return start_position;
+    case PathSegmentKind::line:
+      return start_position + velocity * tau;
+    case PathSegmentKind::circle: {
+      const Vec2 c = start_position + centre;
+      return c + rotated(angular_velocity * tau, start_position - c);
+    }
+  }
+  return start_position;
+}
+
+Vec2 PathSegment::velocity_at(double t) const {
+  if (t >= start_time + duration) return Vec2::Zero();
+  switch (kind) {
+    case PathSegmentKind::rest:
+      return Vec2::Zero();
+    case PathSegmentKind::line:
+      return velocity;
+    case PathSegmentKind::circle: {
+      // d/dt R(ω τ) r = ω R(ω τ + π/2) r.
+      const Vec2 r = rotated(angular_velocity * (t - start_time), -centre);
+      return angular_velocity * Vec2(-r[1], r[0]);
+    }
+  }
+  return Vec2::Zero();
+}
+
+void TargetMotion::resolve_path() {
+  double t = start;
+  Vec2 p = position;
+  for (PathSegment& s : segments) {
+    s.start_time = t;
+    s.start_position = p;
+    p = s.position_at(t + s.duration);
+    t += s.duration;
+  }
+}
 
 Vec2 TargetMotion::position_at(double t) const {
   switch (kind) {
@@ -25,6 +82,10 @@ Vec2 TargetMotion::position_at(double t) const {
     }
     case TargetMotionKind::sine:
       return position + amplitude * std::sin(2.0 * std::numbers::pi * frequency * t);
+    case TargetMotionKind::path: {
+      const PathSegment* s = segment_at(segments, start, t);
+      return s ? s->position_at(t) : position;
+    }
   }
   return position;
 }
@@ -39,11 +100,20 @@ Vec2 TargetMotion::velocity_at(double t) const {
       const double w = 2.0 * std::numbers::pi * frequency;
       return amplitude * (w * std::cos(w * t));
     }
+    case TargetMotionKind::path: {
+      const PathSegment* s = segment_at(segments, start, t);
+      return s ? s->velocity_at(t) : Vec2::Zero();
+    }
   }
   return Vec2::Zero();
 }
 
 void TargetMotion::breakpoints(double duration, std::vector<double>& out) const {
+  if (kind == TargetMotionKind::path) {
+    add_breakpoint(start, duration, out);
+    for (const PathSegment& s : segments) add_breakpoint(s.start_time + s.duration, duration, out);
+    return;
+  }
   if (kind != TargetMotionKind::line) return;
   add_breakpoint(interval[0], duration, out);
   add_breakpoint(interval[1], duration, out);

@@ -36,6 +36,19 @@ nlohmann::ordered_json target_motion_json(const TargetMotion& m) {
   } else if (m.kind == TargetMotionKind::sine) {
     target["amplitude"] = pair(m.amplitude);
     target["frequency"] = m.frequency;
+  } else if (m.kind == TargetMotionKind::path) {
+    target["start"] = m.start;
+    nlohmann::ordered_json segments = nlohmann::ordered_json::array();
+    for (const PathSegment& p : m.segments) {
+      nlohmann::ordered_json seg = {{"motion", to_string(p.kind)}, {"duration", p.duration}};
+      if (p.kind == PathSegmentKind::line) seg["velocity"] = pair(p.velocity);
+      if (p.kind == PathSegmentKind::circle) {
+        seg["centre"] = pair(p.centre);
+        seg["angular_velocity"] = p.angular_velocity;
+      }
+      segments.push_back(seg);
+    }
+    target["segments"] = segments;
   }
   return target;
 }

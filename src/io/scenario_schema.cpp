@@ -15,15 +15,26 @@
 namespace visforce {
 namespace {
 
+// The child `name` of `node`; "key[]" is the first item of the list at key (made a list of one map
+// when it is not a list).
+YAML::Node child(YAML::Node node, const std::string& name) {
+  if (name.size() < 2 || name.compare(name.size() - 2, 2, "[]") != 0) return node[name];
+  YAML::Node list = node[name.substr(0, name.size() - 2)];
+  if (!list.IsSequence() || list.size() == 0) {
+    list = YAML::Node(YAML::NodeType::Sequence);
+    list.push_back(YAML::Node(YAML::NodeType::Map));
+  }
+  return list[0];
+}
+
 // The node at the dotted `path` of `root`, made (with its parents) when absent.
 YAML::Node node_at(YAML::Node root, const std::string& path) {
   YAML::Node node = root;
   std::string::size_type start = 0;
   for (std::string::size_type dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1) {
-    node.reset(node[path.substr(start, dot - start)]);
+    node.reset(child(node, path.substr(start, dot - start)));
   }
-  YAML::Node leaf = node[path.substr(start)];
-  return leaf;
+  return child(node, path.substr(start));
 }
 
 void read(const YAML::Node& tree) {
@@ -116,7 +127,13 @@ std::vector<SchemaEntry> scenario_schema() {
     for (const SchemaEntry& e : records) {
       if (std::find(in_skeleton.begin(), in_skeleton.end(), e.path) != in_skeleton.end()) continue;
       in_skeleton.push_back(e.path);
-      node_at(skeleton, e.path) = YAML::Node(YAML::NodeType::Map);
+      YAML::Node value(YAML::NodeType::Map);
+      // A list of sections ("key[]" holds its items' keys) is a list of one empty map.
+      if (e.type == scenario_io::kListOfSections) {
+        value = YAML::Node(YAML::NodeType::Sequence);
+        value.push_back(YAML::Node(YAML::NodeType::Map));
+      }
+      node_at(skeleton, e.path) = value;
     }
     after = size_of(records);
   }

@@ -38,9 +38,23 @@ bool parses_as_number(const std::string& s) {
 
 thread_local std::vector<SchemaEntry>* recording = nullptr;
 
+// `path` with each list index "[k]" written "[]": the schema has one entry for all items of a list.
+std::string without_indices(const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    out += path[i];
+    if (path[i] != '[') continue;
+    std::size_t j = i + 1;
+    while (j < path.size() && path[j] >= '0' && path[j] <= '9') ++j;
+    if (j > i + 1 && j < path.size() && path[j] == ']') i = j - 1;
+  }
+  return out;
+}
+
 // The record of `path`, made when first met; nullptr when nothing records.
-SchemaEntry* record_of(const std::string& path) {
+SchemaEntry* record_of(const std::string& indexed_path) {
   if (recording == nullptr) return nullptr;
+  const std::string path = without_indices(indexed_path);
   for (SchemaEntry& e : *recording) {
     if (e.path == path) return &e;
   }
@@ -65,6 +79,8 @@ Default::Default(const std::vector<double>& v) : value_(nlohmann::ordered_json::
   text_ += "]";
 }
 
+bool schema_recording() { return recording != nullptr; }
+
 SchemaRecorder::SchemaRecorder(std::vector<SchemaEntry>& out) : previous_(recording) { recording = &out; }
 SchemaRecorder::~SchemaRecorder() { recording = previous_; }
 
@@ -88,6 +104,10 @@ Section::Section(const YAML::Node& node, std::string path, Problems& problems, s
       if (e->type.empty()) {
         e->type = "section";
         e->default_text = required ? "required" : "optional";
+      }
+      // An item of a list of sections ("key[]") is described by its list.
+      if (e->description.empty() && e->path.size() > 2 && e->path.compare(e->path.size() - 2, 2, "[]") == 0) {
+        e->description = "each item of " + e->path.substr(0, e->path.size() - 2);
       }
     }
     for (const Key& k : keys) {

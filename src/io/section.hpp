@@ -29,6 +29,9 @@ std::string show(const YAML::Node& n);
 
 /// The unit of a value that has none: a name, a count, a choice, a section.
 inline constexpr const char* kNoUnit = "";
+/// The type a list of sections records (Section::note): its items are sections at "key[i]", recorded
+/// for the schema as "key[]".
+inline constexpr const char* kListOfSections = "list of sections";
 
 /// A key as its section declares it. All three are required: a key without a unit (or kNoUnit) or a
 /// description does not compile.
@@ -88,6 +91,10 @@ class SchemaRecorder {
  private:
   std::vector<SchemaEntry>* previous_;
 };
+
+/// A SchemaRecorder is alive on this thread: a reader whose items hang on another key's choice reads
+/// them anyway, so that the schema's discovery meets their keys.
+bool schema_recording();
 
 class Section {
  public:

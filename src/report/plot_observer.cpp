@@ -5,29 +5,13 @@
 
 #include "report/plot_detail.hpp"
 #include "visforce/core/target.hpp"
+#include "visforce/io/scenario_file.hpp"
 
 namespace visforce::plot_detail {
 namespace {
 
-// The target's motion as the run's resolved scenario gives it (target: motion, position, velocity,
-// interval, amplitude, frequency), for its exact velocity.
-TargetMotion target_of(const RunData& r) {
-  const auto& t = r.resolved().at("target");
-  const auto pair = [&](const char* key, Vec2 fallback) {
-    if (!t.contains(key) || !t[key].is_array() || t[key].size() != 2) return fallback;
-    return Vec2(t[key][0].get<double>(), t[key][1].get<double>());
-  };
-  TargetMotion m;
-  const std::string kind = t.value("motion", std::string("static"));
-  m.kind = kind == "line" ? TargetMotionKind::line : kind == "sine" ? TargetMotionKind::sine : TargetMotionKind::static_target;
-  m.position = pair("position", m.position);
-  m.velocity = pair("velocity", m.velocity);
-  const Vec2 interval = pair("interval", Vec2(0, 0));
-  m.interval = {interval[0], interval[1]};
-  m.amplitude = pair("amplitude", m.amplitude);
-  m.frequency = t.value("frequency", 0.0);
-  return m;
-}
+// The target's motion as the run's resolved scenario gives it, for its exact velocity.
+TargetMotion target_of(const RunData& r) { return target_motion_of(r.resolved().at("target")); }
 
 }  // namespace
 

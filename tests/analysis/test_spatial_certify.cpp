@@ -75,9 +75,20 @@ TEST(SpatialCertify, TheVerdictFollowsGammaAcrossTheRunsGammaMin) {
   EXPECT_GE(c.loops[0].P_min_eig, 0);
 }
 
-TEST(SpatialCertify, TheDefaultBoxHoldsBothRunsWithinTheLimitsAndTheSearchStaysInIt) {
+TEST(SpatialCertify, TheFilesBoxIsTheOneSearched) {
   const SpatialCertificate& c = at_20();
   const SpatialScenario sc = panda();
+  ASSERT_TRUE(sc.region_lower && sc.region_upper);
+  EXPECT_EQ(c.region_lower, *sc.region_lower);
+  EXPECT_EQ(c.region_upper, *sc.region_upper);
+}
+
+TEST(SpatialCertify, TheDefaultBoxHoldsBothRunsWithinTheLimitsAndTheSearchStaysInIt) {
+  // Without analysis.region.joints: the runs' ranges, widened.
+  SpatialScenario sc = panda();
+  sc.region_lower.reset();
+  sc.region_upper.reset();
+  const SpatialCertificate c = certify_spatial(sc);
   const RobotModel arm = RobotModel::from_urdf(sc.robot);
   for (int i = 0; i < 7; ++i) {
     const JointLimits& l = arm.limits()[static_cast<std::size_t>(i)];

@@ -111,6 +111,79 @@ TEST(TargetMotion, VelocityIsDerivativeOfPositionAwayFromBreakpoints) {
   }
 }
 
+// At rest until 1 s, a line, a quarter turn, a pause, a full turn the other way.
+TargetMotion path_target() {
+  TargetMotion m;
+  m.kind = TargetMotionKind::path;
+  m.position = Vec2(0.3, 0.145);
+  m.start = 1.0;
+  PathSegment line{PathSegmentKind::line, 2.0};
+  line.velocity = Vec2(0.0, 0.04);
+  PathSegment quarter{PathSegmentKind::circle, std::numbers::pi / 2 / 1.5};
+  quarter.centre = Vec2(0.02, 0.0);
+  quarter.angular_velocity = 1.5;
+  PathSegment pause{PathSegmentKind::rest, 0.5};
+  PathSegment turn{PathSegmentKind::circle, 2 * std::numbers::pi / 2.0};
+  turn.centre = Vec2(0.0, -0.03);
+  turn.angular_velocity = -2.0;
+  m.segments = {line, quarter, pause, turn};
+  m.resolve_path();
+  return m;
+}
+
+TEST(TargetMotion, PathRestsThenRunsItsSegmentsFromEachOnesEnd) {
+  const TargetMotion m = path_target();
+  expect_near(m.position_at(0.0), m.position, kPositionTolerance);
+  expect_near(m.position_at(0.999), m.position, kPositionTolerance);
+  EXPECT_TRUE(m.velocity_at(0.5).isZero(0.0));
+  // The line: 8 cm along y in its 2 s.
+  const Vec2 line_end = m.position + Vec2(0.0, 0.08);
+  expect_near(m.position_at(3.0), line_end, kPositionTolerance);
+  // The quarter turn counterclockwise about line_end + (0.02, 0): from the centre's -x side to its -y side.
+  const Vec2 c1 = line_end + Vec2(0.02, 0.0);
+  const double t_quarter_end = 3.0 + std::numbers::pi / 3.0;
+  expect_near(m.position_at(t_quarter_end), c1 + Vec2(0.0, -0.02), kPositionTolerance);
+  for (double t = 3.0; t < t_quarter_end; t += 0.05) {
+    EXPECT_NEAR((m.position_at(t) - c1).norm(), 0.02, kPositionTolerance) << "on the circle at t = " << t;
+  }
+  // The pause, then a full turn back to where it began, where the target rests.
+  const double t_turn = t_quarter_end + 0.5;
+  expect_near(m.position_at(t_turn - 0.25), c1 + Vec2(0.0, -0.02), kPositionTolerance);
+  EXPECT_TRUE(m.velocity_at(t_turn - 0.25).isZero(0.0));
+  const double t_end = t_turn + std::numbers::pi;
+  expect_near(m.position_at(t_end), c1 + Vec2(0.0, -0.02), kPositionTolerance);
+  expect_near(m.position_at(t_end + 10.0), c1 + Vec2(0.0, -0.02), kPositionTolerance);
+  EXPECT_TRUE(m.velocity_at(t_end + 1.0).isZero(0.0));
+  // Halfway round the full turn it is a diameter away, on the far side of its centre.
+  const Vec2 c2 = c1 + Vec2(0.0, -0.02) + Vec2(0.0, -0.03);
+  expect_near(m.position_at(t_turn + std::numbers::pi / 2.0), c2 + Vec2(0.0, -0.03), kPositionTolerance);
+  // Speeds |ω| r: 1.5 · 0.02 on the quarter, 2 · 0.03 on the turn, and the quarter's turning sense.
+  EXPECT_NEAR(m.velocity_at(3.2).norm(), 0.03, kPositionTolerance);
+  EXPECT_NEAR(m.velocity_at(t_turn + 1.0).norm(), 0.06, kPositionTolerance);
+  EXPECT_LT(m.velocity_at(3.0)[1], 0.0) << "counterclockwise from the centre's -x side moves along -y";
+}
+
+TEST(TargetMotion, PathVelocityIsTheDerivativeOfItsPositionAndItsBreakpointsAreItsJoints) {
+  const TargetMotion m = path_target();
+  const std::vector<double> b = breakpoints_of(m, 20.0);
+  const double tq = 3.0 + std::numbers::pi / 3.0;
+  const std::vector<double> expected{1.0, 3.0, tq, tq + 0.5, tq + 0.5 + std::numbers::pi};
+  ASSERT_EQ(b.size(), expected.size());
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_NEAR(b[i], expected[i], 1e-15) << i;
+  // A run shorter than the path keeps the joints inside it.
+  EXPECT_EQ(breakpoints_of(m, 3.5).size(), 2u);
+  std::mt19937 gen(62);
+  std::uniform_real_distribution<double> time(0.0, 12.0);
+  auto position = [&](double s) { return m.position_at(s); };
+  for (int i = 0; i < 300; ++i) {
+    const double t = time(gen);
+    if (std::any_of(b.begin(), b.end(), [&](double k) { return std::abs(t - k) < 1e-3; })) continue;
+    expect_near(m.velocity_at(t), fd::derivative(position, t), kVelocityTolerance);
+  }
+  // The right-hand limit at a joint: the next segment's velocity.
+  EXPECT_EQ(m.velocity_at(3.0), m.segments[1].velocity_at(3.0));
+}
+
 TEST(TargetDisturbance, ActsOnHalfOpenInterval) {
   Disturbance d;
   d.force = Vec2(3.0, -1.0);

@@ -3,10 +3,13 @@
 // resolved YAML's round trip in test_scenario_dump.cpp.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -165,6 +168,22 @@ const BadCase kBadCases[] = {
     {"amplitude_with_line", "  motion: static\n", "  motion: line\n  velocity: [0.0, 0.05]\n  amplitude: [0.0, 0.01]\n", {}, "target.amplitude", "only allowed with motion: sine"},
     {"sine_zero_frequency", "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.01]\n  frequency: 0\n", {}, "target.frequency = 0", "must be > 0"},
     {"sine_without_frequency", "  motion: static\n", "  motion: sine\n  amplitude: [0.0, 0.01]\n", {}, "target.frequency", "missing"},
+    // the path target and its segments
+    {"path_without_segments", "  motion: static\n", "  motion: path\n", {}, "target.segments", "missing (required with motion: path)"},
+    {"path_empty_segments", "  motion: static\n", "  motion: path\n  segments: []\n", {}, "target.segments", "must be a list of one or more segments"},
+    {"path_segments_a_map", "  motion: static\n", "  motion: path\n  segments: {motion: line}\n", {}, "target.segments", "must be a list of one or more segments"},
+    {"start_with_static", "  motion: static\n", "  motion: static\n  start: 1.0\n", {}, "target.start", "only allowed with motion: path"},
+    {"path_negative_start", "  motion: static\n", "  motion: path\n  start: -1\n  segments: [{motion: static, duration: 1}]\n", {}, "target.start = -1", "must be >= 0"},
+    {"segment_without_motion", "  motion: static\n", "  motion: path\n  segments: [{duration: 1}]\n", {}, "target.segments[0].motion", "missing"},
+    {"segment_unknown_motion", "  motion: static\n", "  motion: path\n  segments: [{motion: spiral, duration: 1}]\n", {}, "target.segments[0].motion = spiral", "must be one of static | line | circle"},
+    {"segment_zero_duration", "  motion: static\n", "  motion: path\n  segments: [{motion: static, duration: 1}, {motion: line, velocity: [0, 1], duration: 0}]\n", {}, "target.segments[1].duration = 0", "must be > 0"},
+    {"segment_line_without_velocity", "  motion: static\n", "  motion: path\n  segments: [{motion: line, duration: 1}]\n", {}, "target.segments[0].velocity", "missing"},
+    {"segment_line_with_centre", "  motion: static\n", "  motion: path\n  segments: [{motion: line, velocity: [0, 1], duration: 1, centre: [0, 1]}]\n", {}, "target.segments[0].centre", "only allowed with motion: circle"},
+    {"segment_circle_zero_centre", "  motion: static\n", "  motion: path\n  segments: [{motion: circle, centre: [0, 0], angular_velocity: 1, turns: 1}]\n", {}, "target.segments[0].centre = [0, 0]", "must not be [0, 0]"},
+    {"segment_circle_zero_rate", "  motion: static\n", "  motion: path\n  segments: [{motion: circle, centre: [0, 0.1], angular_velocity: 0, turns: 1}]\n", {}, "target.segments[0].angular_velocity = 0", "must not be 0"},
+    {"segment_circle_turns_and_duration", "  motion: static\n", "  motion: path\n  segments: [{motion: circle, centre: [0, 0.1], angular_velocity: 1, turns: 1, duration: 2}]\n", {}, "target.segments[0].duration = 2", "exactly one of duration and turns"},
+    {"segment_circle_neither", "  motion: static\n", "  motion: path\n  segments: [{motion: circle, centre: [0, 0.1], angular_velocity: 1}]\n", {}, "target.segments[0].duration", "missing (required: or turns"},
+    {"segment_unknown_key", "  motion: static\n", "  motion: path\n  segments: [{motion: static, duration: 1, speed: 2}]\n", {}, "target.segments[0].speed", "unknown key"},
     // Assumption 1 at q(0)
     {"singular_stretched_q0", "  q: [1.5707963267948966, -1.5707963267948966]\n", "  q: [0.5, 0.0]\n", {}, "initial.q = [0.5, 0]", "Assumption 1"},
     {"singular_folded_q0", "  q: [1.5707963267948966, -1.5707963267948966]\n", "  q: [0.5, 3.141592653589793]\n", {}, "initial.q", "det J_p"},
@@ -217,13 +236,36 @@ TEST(ScenarioErrors, AllProblemsOfAFileAreReportedTogether) {
   EXPECT_EQ(problems.size(), 5u) << joined(problems);
 }
 
+// A path's segments chain from the target's position; a circle's turns are its duration, which the
+// dump writes and reads back.
+TEST(ScenarioTarget, APathsCircleTurnsAreItsDurationAndTheDumpReadsBack) {
+  const std::string yaml = mutate(kFull, "  motion: static\n",
+                                  "  motion: path\n  start: 0.5\n  segments:\n"
+                                  "    - {motion: line, velocity: [0.0, 0.04], duration: 2.0}\n"
+                                  "    - {motion: circle, centre: [0.03, 0.0], angular_velocity: -1.25, turns: 2}\n");
+  const Scenario sc = load_scenario_text(yaml);
+  const TargetMotion& m = sc.plant.target;
+  ASSERT_EQ(m.kind, TargetMotionKind::path);
+  ASSERT_EQ(m.segments.size(), 2u);
+  EXPECT_EQ(m.segments[1].duration, 4.0 * std::numbers::pi / 1.25);
+  EXPECT_EQ(m.segments[1].start_time, 2.5);
+  EXPECT_EQ(m.segments[1].start_position, m.position + Vec2(0.0, 0.08));
+  const Scenario again = load_scenario_text(scenario_to_yaml(sc));
+  ASSERT_EQ(again.plant.target.segments.size(), 2u);
+  for (double t : {0.0, 0.7, 2.5, 3.3, 9.0, 20.0}) {
+    EXPECT_EQ(again.plant.target.position_at(t), m.position_at(t)) << t;
+    EXPECT_EQ(again.plant.target.velocity_at(t), m.velocity_at(t)) << t;
+  }
+}
+
 // The list of an unknown key's message is the section's whole format, whatever was read: with a
 // static target the line's and the sine's keys are still allowed names (with their motion).
 TEST(ScenarioErrors, UnknownKeyListsEveryKeyOfTheSection) {
   const auto problems = problems_of(mutate(kFull, "  motion: static\n", "  motion: static\n  speed: [0, 1]\n"));
   ASSERT_EQ(problems.size(), 1u) << joined(problems);
   EXPECT_TRUE(has_problem(problems, "target.speed",
-                          "unknown key (expected one of: motion, position, velocity, interval, amplitude, frequency, appearance)"))
+                          "unknown key (expected one of: motion, position, velocity, interval, amplitude, frequency, start, segments, "
+                          "appearance)"))
       << joined(problems);
 }
 

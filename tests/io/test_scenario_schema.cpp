@@ -40,8 +40,15 @@ YAML::Node at_path(const YAML::Node& root, const std::string& path) {
   for (;;) {
     const auto dot = path.find('.', start);
     const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node.IsMap() || !node[part]) return YAML::Node(YAML::NodeType::Undefined);
-    node = node[part];
+    // "key[]": the first item of the list at key.
+    const bool item = part.size() > 2 && part.compare(part.size() - 2, 2, "[]") == 0;
+    const std::string name = item ? part.substr(0, part.size() - 2) : part;
+    if (!node.IsMap() || !node[name]) return YAML::Node(YAML::NodeType::Undefined);
+    node = node[name];
+    if (item) {
+      if (!node.IsSequence() || node.size() == 0) return YAML::Node(YAML::NodeType::Undefined);
+      node = node[0];
+    }
     if (dot == std::string::npos) return node;
     start = dot + 1;
   }
@@ -68,6 +75,12 @@ const std::vector<std::string> kSampledSets = {"target.motion=sine", "target.amp
                                                "target.frequency=0.5", "camera.source=rendered", "sensing={}",
                                                "controller.target_velocity=estimated"};
 
+// The path target, one segment of each motion.
+const std::vector<std::string> kPathSets = {
+    "target.motion=path",
+    "target.segments=[{motion: circle, centre: [0.01, 0], angular_velocity: 2, duration: 1}, {motion: line, "
+    "velocity: [0, 0.05], duration: 1}, {motion: static, duration: 1}]"};
+
 struct Variant {
   const char* name;
   std::string text;
@@ -75,7 +88,8 @@ struct Variant {
 };
 const std::vector<Variant> kVariants = {{"minimal", kMinimal, {}},
                                         {"estimated", kEstimated, kEstimatedSets},
-                                        {"sampled", kMinimal, kSampledSets}};
+                                        {"sampled", kMinimal, kSampledSets},
+                                        {"path", kMinimal, kPathSets}};
 
 // The input as given (the file and its overrides), and the dump of it.
 struct Read {
@@ -156,7 +170,9 @@ TEST(ScenarioSchema, EveryKeyHasATypeADefaultADescriptionAndAUnitOrNone) {
   EXPECT_EQ(entry(schema, "sensing.camera").type, "section");
   EXPECT_EQ(entry(schema, "wall.stiffness").unit, "N/m");
   EXPECT_EQ(entry(schema, "name").unit, "");
-  EXPECT_EQ(entry(schema, "target.motion").type, "one of static | line | sine");
+  EXPECT_EQ(entry(schema, "target.motion").type, "one of static | line | sine | path");
+  EXPECT_EQ(entry(schema, "target.segments").type, "list of sections");
+  EXPECT_EQ(entry(schema, "target.segments[].motion").type, "one of static | line | circle");
   EXPECT_EQ(entry(schema, "analysis.worst_case.frequencies").type, "whole number in [1, 10000]");
   EXPECT_EQ(entry(schema, "controller.desired_force").default_text, "required");
 }
@@ -171,6 +187,7 @@ std::string breaking(const std::string& rule) {
     return "-1";
   }
   if (starts("must be a whole number of pixels")) return "1.5";
+  if (starts("must not be 0")) return "0";
   if (starts("must be a whole number") && rule.find(" in [") != std::string::npos) {
     return std::to_string(std::stod(rule.substr(rule.find(" in [") + 5)) - 1);
   }
@@ -200,6 +217,14 @@ const std::map<std::string, Breach> kBreaches = {
     {"target.amplitude", {{"target.motion=static", "target.amplitude=[0, 1]"}, "target.amplitude"}},
     {"target.frequency", {{"target.motion=static", "target.frequency=1"}, "target.frequency"}},
     {"controller.image", {{"controller.image=predicted"}, "controller.image", {}, 0}},
+    {"target.start", {{"target.motion=static", "target.start=1"}, "target.start"}},
+    {"target.segments", {{"target.motion=static", "target.segments=[]"}, "target.segments"}},
+    {"target.segments[].velocity",
+     {{"target.segments[0].velocity=[0, 1]"}, "target.segments[0].velocity", {}, 3}},
+    {"target.segments[].angular_velocity",
+     {{"target.segments[1].angular_velocity=1"}, "target.segments[1].angular_velocity", {}, 3}},
+    {"target.segments[].turns", {{"target.segments[1].turns=1"}, "target.segments[1].turns", {}, 3}},
+    {"target.segments[].duration", {{"target.segments[0].turns=1"}, "target.segments[0].duration", {}, 3}},
     {"controller.observer.initial_acceleration_std",
      {{"controller.observer.model=cv", "controller.observer.initial_acceleration_std=5"},
       "controller.observer.initial_acceleration_std"}},
@@ -220,6 +245,21 @@ const std::map<std::string, Breach> kBreaches = {
      {{"sensing.force_sensor.latency=0.0005"}, "sensing.force_sensor.latency"}},
 };
 
+// The rules of a key with more than one rule that needs other keys: by key and rule.
+const std::map<std::pair<std::string, std::string>, Breach> kRuleBreaches = {
+    {{"target.segments[].centre", "only allowed with motion: circle"},
+     {{"target.segments[1].centre=[0, 1]"}, "target.segments[1].centre", {}, 3}},
+    {{"target.segments[].centre", "must not be [0, 0] (its length is the circle's radius)"},
+     {{"target.segments[0].centre=[0, 0]"}, "target.segments[0].centre", {}, 3}},
+};
+
+// "key[]" (a list's items in the schema) as its first item "key[0]", in an override or a message.
+std::string first_item(std::string path) {
+  const std::string::size_type key_end = path.find('=');
+  for (std::string::size_type at; (at = path.find("[]")) != std::string::npos && at < key_end;) path.replace(at, 2, "[0]");
+  return path;
+}
+
 // A rule held by several keys of one shape, broken the same way for each.
 Breach shared_breach(const SchemaEntry& e, const std::string& rule) {
   if (rule == "is empty: must satisfy lo <= hi") return {{e.path + "=[2, 1]"}, e.path};
@@ -233,12 +273,15 @@ Breach shared_breach(const SchemaEntry& e, const std::string& rule) {
   return {};
 }
 
-// The variant whose dump holds `path` first (the keys of one motion or loop need it), else the minimal.
+// The variant whose dump holds `path` first (the keys of one motion or loop need it), else the one
+// that holds its section (a key the dump resolves away, as a circle's turns), else the minimal.
 const Variant& variant_for(const std::string& path) {
-  for (const Variant& v : kVariants) {
-    if (at_path(read(v).dumped, path).IsDefined()) return v;
+  for (std::string p = path;; p = p.substr(0, p.rfind('.'))) {
+    for (const Variant& v : kVariants) {
+      if (at_path(read(v).dumped, p).IsDefined()) return v;
+    }
+    if (p.find('.') == std::string::npos) return kVariants[0];
   }
-  return kVariants[0];
 }
 
 // A valid list for `path` in `v`, to break one element of: the dump's, else the default.
@@ -282,9 +325,13 @@ TEST(ScenarioSchema, EachRuleIsTheTextTheValidatorPrintsForABreach) {
         } else {
           b = {{e.path + "=" + value}, e.path};
         }
+      } else if (kRuleBreaches.count({e.path, rule})) {
+        b = kRuleBreaches.at({e.path, rule});
       } else if (b = shared_breach(e, rule); b.sets.empty() && kBreaches.count(e.path)) {
         b = kBreaches.at(e.path);
       }
+      for (std::string& set : b.sets) set = first_item(set);
+      b.problem_key = first_item(b.problem_key);
       if (b.variant >= 0) v = &kVariants[b.variant];
       ASSERT_FALSE(b.sets.empty()) << e.path << ": no breach known for the rule \"" << recorded << "\"";
       std::string expected = rule;

@@ -44,6 +44,10 @@ Scenario load_scenario_text(const std::string& yaml, const std::vector<std::stri
 /// Throws ScenarioError for a bad base.
 std::string resolve_scenario_bases(const std::string& text, const std::string& path);
 
+/// The target's motion from a resolved scenario's `target` section (as summary.json holds it), read
+/// and validated as the loader reads it. Throws ScenarioError listing every problem.
+TargetMotion target_motion_of(const nlohmann::ordered_json& target);
+
 /// The resolved scenario as a tree, in the order of the file format.
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 /// Every key path a scenario file may hold ("sensing.camera.latency"), sections and their keys, as
