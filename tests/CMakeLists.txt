@@ -24,6 +24,7 @@ set(VISFORCE_TESTS
   spatial/test_wall_task
   spatial/test_spatial_loop
   spatial/test_spatial_sampled
+  spatial/test_spatial_observer
   spatial/test_spatial_dissipation
   paper/test_lemma1
   paper/test_theorem1

@@ -39,12 +39,13 @@ SpatialRunHandle run_spatial(const SpatialScenario& sc) {
   h.result = std::make_shared<const SpatialSimulationResult>(std::move(run.simulation));
   h.summary = std::make_shared<const nlohmann::ordered_json>(std::move(run.summary));
   const bool sampled = h.result->sensing.has_value();
-  h.columns = spatial_trajectory_columns(h.loop->dof(), sampled);
+  const bool estimated = h.result->estimated;
+  h.columns = spatial_trajectory_columns(h.loop->dof(), sampled, estimated);
   const std::size_t n = h.result->samples.size(), m = h.columns.size();
   auto table = std::make_shared<std::vector<double>>(n * m);
   std::vector<double> row;
   for (std::size_t k = 0; k < n; ++k) {
-    spatial_trajectory_row(h.result->samples[k], row, sampled);
+    spatial_trajectory_row(h.result->samples[k], row, sampled, estimated);
     for (std::size_t j = 0; j < m; ++j) (*table)[j * n + k] = row[j];
   }
   h.table = std::move(table);

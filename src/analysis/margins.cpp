@@ -226,6 +226,12 @@ ChainMarginsReport chain_margins(const Scenario& sc, const ProgressCallback& pro
 
 SpatialMarginsReport spatial_margins(const SpatialScenario& sc, const ProgressCallback& progress) {
   check_margins_scenario(sc);
+  // The linearisation has no observer states: the estimated loop's margins would be another loop's.
+  if (sc.controller.target_velocity == TargetVelocity::estimated) {
+    throw std::invalid_argument(
+        "controller.target_velocity = estimated: the three-dimensional margins are of the known and unknown loops "
+        "(the linearisation does not hold the observer's states yet)");
+  }
   SpatialSampledLinearisation lin = linearise_spatial_sampled_loop(sc);
   return report_of(sc, std::move(lin), spatial_continuous_eigenvalues(sc), progress);
 }

@@ -19,6 +19,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 SpatialScenario with_loop(const SpatialScenario& sc, TargetVelocity loop) {
   SpatialScenario s = sc;
   s.controller.target_velocity = loop;
+  s.controller.image = ImageSource::frame;  // the known and unknown loops have no prediction
   return s;
 }
 

@@ -8,13 +8,7 @@
 
 namespace visforce::scenario_io {
 
-namespace {
-
-// controller.observer: used by target_velocity: estimated alone; each number finite and > 0;
-// initial_acceleration_std only with the ca model, rate only without `sensing`: a key that would
-// change nothing is refused, as a misspelt one is. `sampled` says whether the scenario has a
-// `sensing` section, which is read after this one: the caller asks the tree.
-void read_observer(Section& controller, ControllerParameters& c, bool target_velocity_read, bool sampled) {
+void read_observer(Section& controller, ObserverLoop c, bool target_velocity_read, bool sampled, bool spatial) {
   const YAML::Node node = controller.get("observer");
   Section s(node, "controller.observer", controller.problems(),
             {{"model", kNoUnit, "cv: constant velocity, ca: constant acceleration, per axis"},
@@ -38,6 +32,14 @@ void read_observer(Section& controller, ControllerParameters& c, bool target_vel
     }
   }
   ObserverParameters& o = c.observer;
+  // In three dimensions the plane is known and the observer takes the sampled loop's frames: depth and
+  // rate would change nothing. Their rules are recorded only there (the schema is the planar format's).
+  if (spatial) {
+    const std::string known_plane = s.rule("depth", "not in three dimensions: the target plane is known (task.target_plane)");
+    const std::string frames = s.rule("rate", "not in three dimensions: the observer takes the camera's frames (sensing.camera.rate)");
+    if (s.has("depth")) s.problem("depth", show(s.get("depth")), known_plane);
+    if (s.has("rate")) s.problem("rate", show(s.get("rate")), frames);
+  }
   const std::optional<MotionModel> model = s.choice("model", o.model);
   if (model) o.model = *model;
   // Section::number already refuses what is not a finite number.
@@ -50,7 +52,7 @@ void read_observer(Section& controller, ControllerParameters& c, bool target_vel
                                                    "z_hat_wo / lambda"))) {
     o.measurement_noise = *v;
   }
-  if (const auto v = positive_number("depth", Default::text("camera.depth"))) o.depth = *v;
+  if (const auto v = positive_number("depth", Default::text("camera.depth")); v && !spatial) o.depth = *v;
   if (const auto v = positive_number("initial_velocity_std", o.initial_velocity_std)) o.initial_velocity_std = *v;
   const std::string ca_only =
       s.rule("initial_acceleration_std", "applies to model ca only (cv has no acceleration in its state)");
@@ -63,14 +65,12 @@ void read_observer(Section& controller, ControllerParameters& c, bool target_vel
   }
   const std::string without_sensing =
       s.rule("rate", "applies only without sensing (with it the camera's rate is sensing.camera.rate)");
-  if (const auto v = positive_number("rate", o.rate)) {
+  if (const auto v = positive_number("rate", o.rate); v && !spatial) {
     o.rate = *v;
     if (sampled) s.problem("rate", format_shortest(*v), without_sensing);
   }
   s.finish();
 }
-
-}  // namespace
 
 void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf) {
   const std::size_t before = top.problems().size();
@@ -100,7 +100,7 @@ void read_controller(Section& top, ControllerParameters& c, UrdfArm* urdf) {
   const auto target_velocity = s.choice("target_velocity", c.target_velocity);
   if (target_velocity) c.target_velocity = *target_velocity;
   if (auto i = s.choice("image", c.image)) c.image = *i;
-  read_observer(s, c, target_velocity.has_value(), top.has("sensing"));
+  read_observer(s, {c.target_velocity, c.image, c.observer}, target_velocity.has_value(), top.has("sensing"), false);
   s.finish();
   // The controller's own checks of what this section holds. Its model is still the default one
   // here (the copy of the plant's is made later and checked with the plant's sections). It runs

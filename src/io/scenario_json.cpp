@@ -53,6 +53,17 @@ nlohmann::ordered_json target_motion_json(const TargetMotion& m) {
   return target;
 }
 
+nlohmann::ordered_json observer_json(const ObserverParameters& ob, bool with_rate) {
+  nlohmann::ordered_json observer = {{"model", to_string(ob.model)}, {"process_noise", process_noise_of(ob)}};
+  if (ob.measurement_noise) observer["measurement_noise"] = *ob.measurement_noise;
+  if (ob.depth) observer["depth"] = *ob.depth;
+  observer["initial_velocity_std"] = ob.initial_velocity_std;
+  // Each only where it acts: the reader refuses them elsewhere.
+  if (ob.model == MotionModel::ca) observer["initial_acceleration_std"] = ob.initial_acceleration_std;
+  if (with_rate) observer["rate"] = ob.rate;
+  return observer;
+}
+
 nlohmann::ordered_json simulation_json(const SimulationOptions& o, SimulationPlant plant, const MujocoOptions& mujoco) {
   return {{"duration", o.duration},
           {"output_rate", o.output_rate},
@@ -145,15 +156,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& sc) {
   // Only the estimated loop has these: the other loops' dumps stay as they were.
   if (c.target_velocity == TargetVelocity::estimated) {
     j["controller"]["image"] = to_string(c.image);
-    const ObserverParameters& ob = c.observer;
-    J observer = {{"model", to_string(ob.model)}, {"process_noise", process_noise_of(ob)}};
-    if (ob.measurement_noise) observer["measurement_noise"] = *ob.measurement_noise;
-    if (ob.depth) observer["depth"] = *ob.depth;
-    observer["initial_velocity_std"] = ob.initial_velocity_std;
-    // Each only where it acts: the reader refuses them elsewhere.
-    if (ob.model == MotionModel::ca) observer["initial_acceleration_std"] = ob.initial_acceleration_std;
-    if (!sc.sensing) observer["rate"] = ob.rate;
-    j["controller"]["observer"] = observer;
+    j["controller"]["observer"] = scenario_io::observer_json(c.observer, !sc.sensing);
   }
   j["initial"] = urdf ? J{{"q", vector(urdf->q0)}, {"dq", vector(urdf->dq0)}}
                       : J{{"q", pair(sc.q0)}, {"dq", pair(sc.dq0)}};

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "visforce/core/target.hpp"
+#include "visforce/core/target_observer.hpp"
 #include "visforce/sim/analysis_settings.hpp"
 #include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/sensing.hpp"
@@ -19,6 +20,8 @@ nlohmann::ordered_json simulation_json(const SimulationOptions& options, Simulat
 /// analysis.margins.
 nlohmann::ordered_json margins_options_json(const MarginsOptions& margins);
 /// The resolved `sensing` section, torque_limit one entry per joint (the two-link arm's pair).
+/// controller.observer as the dump writes it; `with_rate` for the continuous loop's frames.
+nlohmann::ordered_json observer_json(const ObserverParameters& observer, bool with_rate);
 nlohmann::ordered_json sensing_json(const SensingOptions& sensing, const Eigen::VectorXd& torque_limit);
 
 }  // namespace visforce::scenario_io

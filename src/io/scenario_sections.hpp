@@ -44,6 +44,19 @@ void read_wall(Section& top, WallParameters& w);      // wall
 /// simulation; after the wall, which the MuJoCo plant constrains.
 void read_simulation(Section& top, Scenario& sc);
 /// target and disturbance; after simulation: their default intervals span the duration.
+/// What controller.observer is judged against, and where it is read into.
+struct ObserverLoop {
+  TargetVelocity target_velocity;
+  ImageSource image;
+  ObserverParameters& observer;
+};
+/// controller.observer: used by target_velocity: estimated alone; each number finite and > 0;
+/// initial_acceleration_std only with the ca model, rate only without `sensing`: a key that would
+/// change nothing is refused, as a misspelt one is; image: predicted needs estimated. `sampled` says
+/// whether the scenario has a `sensing` section, which is read after this one: the caller asks the
+/// tree. `spatial`: the three-dimensional loop's, which refuses depth and rate.
+void read_observer(Section& controller, ObserverLoop loop, bool target_velocity_read, bool sampled, bool spatial);
+
 void read_target(Section& top, Scenario& sc);
 void read_disturbance(Section& top, Scenario& sc);
 /// [t0, t1) at `interval` (0 <= t0 < t1); all of [0, duration] when absent.

@@ -206,21 +206,25 @@ void read_controller(Section& top, SpatialScenario& sc, int n) {
              {"k_F", kNoUnit, "K_Fc's force entry"},
              {"K_c", kNoUnit, "K_Fc's two image entries"},
              {"k_R", kNoUnit, "K_Fc's orientation entry"},
-             {"target_velocity", kNoUnit, "known: s-dot with the target's velocity; unknown: without it"}});
+             {"target_velocity", kNoUnit,
+              "known: s-dot with the target's velocity; unknown: without it; estimated: the observer's (with sensing)"},
+             {"image", kNoUnit, "the s_c of the estimated loop: frame, the camera's; predicted, the observer's"},
+             {"observer", kNoUnit, "the target observer of target_velocity: estimated"}});
   SpatialControllerParameters& c = sc.controller;
   if (auto v = joints(s, "K_xi", n, true, {kPositive})) c.K_xi = *v;
   if (auto v = joints(s, "K_p", n, true, {kPositive})) c.K_p = *v;
   c.k_F = s.number("k_F", c.k_F, {kPositive});
   if (auto v = s.pair("K_c", Vec2(c.K_c[0], c.K_c[1]), {kPositive})) c.K_c = Eigen::Vector2d((*v)[0], (*v)[1]);
   c.k_R = s.number("k_R", c.k_R, {kPositive});
-  const std::string rule = s.rule("target_velocity", "must be known or unknown (the observer is the planar loop's so far)");
-  if (auto v = s.choice("target_velocity", c.target_velocity)) {
-    if (*v == TargetVelocity::estimated) {
-      s.problem("target_velocity", to_string(*v), rule);
-    } else {
-      c.target_velocity = *v;
-    }
+  const std::string rule = s.rule("target_velocity", "must be known or unknown without sensing (the observer takes the sampled loop's frames)");
+  const auto target_velocity = s.choice("target_velocity", c.target_velocity);
+  if (target_velocity) {
+    c.target_velocity = *target_velocity;
+    if (*target_velocity == TargetVelocity::estimated && !top.has("sensing")) s.problem("target_velocity", "estimated", rule);
   }
+  if (auto i = s.choice("image", c.image)) c.image = *i;
+  scenario_io::read_observer(s, {c.target_velocity, c.image, c.observer}, target_velocity.has_value(), top.has("sensing"),
+                             true);
   s.finish();
 }
 

@@ -23,7 +23,7 @@ nlohmann::ordered_json plane_json(const Plane& p) { return {{"normal", vector_js
 
 }  // namespace
 
-std::vector<std::string> spatial_trajectory_columns(int n, bool sampled) {
+std::vector<std::string> spatial_trajectory_columns(int n, bool sampled, bool estimated) {
   std::vector<std::string> c{"t"};
   io_detail::joint_columns(c, "q", n);
   io_detail::joint_columns(c, "dq", n);
@@ -40,10 +40,13 @@ std::vector<std::string> spatial_trajectory_columns(int n, bool sampled) {
       c.push_back(name);
     }
   }
+  if (sampled && estimated) {
+    for (const char* name : {"xo_hat", "yo_hat", "zo_hat", "vxo_hat", "vyo_hat", "vzo_hat"}) c.push_back(name);
+  }
   return c;
 }
 
-void spatial_trajectory_row(const SpatialSample& s, std::vector<double>& row, bool sampled) {
+void spatial_trajectory_row(const SpatialSample& s, std::vector<double>& row, bool sampled, bool estimated) {
   row.clear();
   const auto put = [&](const auto& v) {
     for (Eigen::Index i = 0; i < v.size(); ++i) row.push_back(v[i]);
@@ -69,19 +72,23 @@ void spatial_trajectory_row(const SpatialSample& s, std::vector<double>& row, bo
     put(s.s_used);
     row.push_back(s.frame_age);
   }
+  if (sampled && estimated) {
+    put(s.p_o_hat);
+    put(s.v_o_hat);
+  }
   for (double& v : row) v += 0.0;  // −0 as 0, as every trajectory.csv prints it
 }
 
 std::string spatial_trajectory_csv(const SpatialSimulationResult& r, int n) {
   std::string out;
   const bool sampled = r.sensing.has_value();
-  const std::vector<std::string> columns = spatial_trajectory_columns(n, sampled);
+  const std::vector<std::string> columns = spatial_trajectory_columns(n, sampled, r.estimated);
   for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
   out += '\n';
   std::vector<double> row;
   row.reserve(columns.size());
   for (const SpatialSample& s : r.samples) {
-    spatial_trajectory_row(s, row, sampled);
+    spatial_trajectory_row(s, row, sampled, r.estimated);
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) out += ',';
       append_exact(out, row[i]);
@@ -190,6 +197,10 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   const SpatialControllerParameters& c = sc.controller;
   j["controller"] = {{"K_xi", vector_json(c.K_xi)}, {"K_p", vector_json(c.K_p)}, {"k_F", c.k_F},
                      {"K_c", vector_json(c.K_c)},   {"k_R", c.k_R},      {"target_velocity", to_string(c.target_velocity)}};
+  if (c.target_velocity == TargetVelocity::estimated) {
+    j["controller"]["image"] = to_string(c.image);
+    j["controller"]["observer"] = scenario_io::observer_json(c.observer, false);
+  }
   j["initial"] = {{"q", vector_json(sc.q0)}, {"dq", vector_json(sc.dq0)}};
   j["simulation"] = scenario_io::simulation_json(sc.simulation, sc.plant_kind, sc.mujoco);
   J analysis = {{"eps_xi", vector_json(sc.weights.eps_xi)}, {"eps_s", vector_json(sc.weights.eps_s)}};

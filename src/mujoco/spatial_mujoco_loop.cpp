@@ -213,6 +213,7 @@ class SpatialSampled {
     s.tau = tau_;
     s.s_used = sampled_.last_tick().s;
     s.frame_age = sampled_.last_tick().frame_age;
+    sampled_.estimate_in_world(s.p_o_hat, s.v_o_hat);
   }
   bool finite() const { return finite_ && tau_.allFinite(); }
   void accumulate() { base_.accumulate(); }
@@ -242,6 +243,9 @@ SpatialSimulationResult simulate_mujoco(const SpatialScenario& sc, MujocoSpatial
     throw std::invalid_argument("the loop's arm has " + std::to_string(loop.dof()) + " joints, the MuJoCo model's " +
                                 std::to_string(P.dof()));
   }
+  if (!sc.sensing && loop.controller().parameters().target_velocity == TargetVelocity::estimated) {
+    throw std::invalid_argument(kEstimatedNeedsSampling);
+  }
   SpatialSimulationResult r;
   MujocoSpatialRunInfo info;
   const SimulationOptions& o = sc.simulation;
@@ -259,6 +263,7 @@ SpatialSimulationResult simulate_mujoco(const SpatialScenario& sc, MujocoSpatial
     SpatialSampled sampled(sc, hooks, loop, watcher);
     ok = mujoco_detail::run_segments<true>(sampled, P, o, sc.mujoco.timestep, ends, watcher, info, r.steps, start);
     r.sensing = sampled.sampled().sensors().report();
+    r.estimated = sampled.sampled().observer().has_value();
     SampledEventWatch::finish(r.events, r.sensing);
   } else {
     ok = mujoco_detail::run_segments<false>(hooks, P, o, sc.mujoco.timestep, ends, watcher, info, r.steps, start);

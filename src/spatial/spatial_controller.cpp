@@ -31,8 +31,8 @@ SpatialController::SpatialController(WallTask task, const SpatialControllerParam
   check_gain(p.K_c[0], "K_c[0]");
   check_gain(p.K_c[1], "K_c[1]");
   check_gain(p.k_R, "k_R");
-  if (p.target_velocity == TargetVelocity::estimated) {
-    throw std::invalid_argument("target_velocity = estimated: the three-dimensional loop takes known or unknown");
+  if (p.image == ImageSource::predicted && p.target_velocity != TargetVelocity::estimated) {
+    throw std::invalid_argument("image = predicted: needs target_velocity = estimated (the prediction is the observer's)");
   }
   K_Fc_ << p.k_F, p.K_c[0], p.K_c[1], p.k_R, p.k_R, p.k_R;
 }
@@ -73,7 +73,7 @@ void SpatialController::law(const Eigen::Ref<const Eigen::VectorXd>& q, const Ei
   out.K_Fc_s = K_Fc_.cwiseProduct(d.s);
   out.JtKs.noalias() = d.J_y.transpose() * out.K_Fc_s;
   out.u_d = p_.K_p.cwiseProduct(out.JtKs);
-  const Eigen::Vector2d v = p_.target_velocity == TargetVelocity::known ? v_o : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d v = p_.target_velocity == TargetVelocity::unknown ? Eigen::Vector2d::Zero() : v_o;
   out.ds.noalias() = -d.K * (d.J_y * dq);
   out.ds.noalias() += task_.target_input() * v;
   out.du_d.noalias() = d.dJ_y.transpose() * out.K_Fc_s;

@@ -195,6 +195,9 @@ std::vector<double> segment_ends(const SpatialPlantParameters& p, double duratio
 
 SpatialSimulationResult simulate(const SpatialClosedLoop& loop, const SpatialState& x0, const SimulationOptions& o) {
   check(o);
+  if (loop.controller().parameters().target_velocity == TargetVelocity::estimated) {
+    throw std::invalid_argument(kEstimatedNeedsSampling);
+  }
   if (x0.size() != static_cast<std::size_t>(2 * loop.dof() + 4)) {
     throw std::invalid_argument("the initial state has " + std::to_string(x0.size()) + " entries: the loop's has " +
                                 std::to_string(2 * loop.dof() + 4) + " (q, dq and the four integrals)");

@@ -63,6 +63,7 @@ class SpatialSampledRun {
       r_.final_state = last_recorded_;
     }
     r_.sensing = sampled_.sensors().report();
+    r_.estimated = sampled_.observer().has_value();
     SampledEventWatch::finish(r_.events, r_.sensing);
   }
 
@@ -76,6 +77,7 @@ class SpatialSampledRun {
     loop_.evaluate(t, x, tau_, w_, s);
     s.s_used = sampled_.last_tick().s;
     s.frame_age = sampled_.last_tick().frame_age;
+    sampled_.estimate_in_world(s.p_o_hat, s.v_o_hat);
     if (!(s.q.allFinite() && s.dq.allFinite() && s.ddq.allFinite() && s.s.allFinite() && std::isfinite(s.V) &&
           std::isfinite(s.uv) && std::isfinite(s.z_norm))) {
       return fail(t, EventKind::non_finite, "a torque, error or storage value became non-finite");

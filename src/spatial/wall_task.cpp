@@ -80,6 +80,17 @@ Eigen::Vector2d WallTask::frame_image_error(const Eigen::Vector2d& f, const Fram
   return (h / p_.reference_depth) * rotate_image(f, camera.R, p_.R_d, p_.focal_length) - p_.desired_image;
 }
 
+Eigen::Vector2d WallTask::frame_target(const Eigen::Vector2d& f, const FramePose& camera) const noexcept {
+  const Eigen::Vector3d r = camera.p - p_.target_plane.point;
+  const double h = p_.target_plane.normal.dot(r);
+  return p_.R_d.leftCols<2>().transpose() * r + (h / p_.focal_length) * rotate_image(f, camera.R, p_.R_d, p_.focal_length);
+}
+
+Eigen::Vector2d WallTask::target_image_error(const Eigen::Vector2d& u, const FramePose& camera) const noexcept {
+  const Eigen::Vector2d camera_at = p_.R_d.leftCols<2>().transpose() * (camera.p - p_.target_plane.point);
+  return (p_.focal_length / p_.reference_depth) * (u - camera_at) - p_.desired_image;
+}
+
 Eigen::Vector3d WallTask::skew_part(const Eigen::Matrix3d& R) noexcept {
   return 0.5 * Eigen::Vector3d(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
 }

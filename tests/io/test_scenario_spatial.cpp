@@ -135,6 +135,28 @@ TEST(ScenarioSpatial, ReadsTheSensingSectionWithOneTorqueLimitPerJoint) {
   EXPECT_EQ(back.torque_limit, urdf.torque_limit);
 }
 
+// The estimated loop with sensing: its observer section is the planar one's but for depth and rate;
+// the dump writes it with the image source and reads back to the same scenario.
+TEST(ScenarioSpatial, ReadsTheEstimatedLoopsObserverAndDumpsIt) {
+  const SpatialScenario sc = load_spatial_scenario_file(
+      kPanda, {"sensing={camera: {rate: 30, latency: 0.033}}", "controller.target_velocity=estimated",
+               "controller.image=predicted", "controller.observer={model: ca, process_noise: 0.02}"});
+  EXPECT_EQ(sc.controller.target_velocity, TargetVelocity::estimated);
+  EXPECT_EQ(sc.controller.image, ImageSource::predicted);
+  EXPECT_EQ(sc.controller.observer.model, MotionModel::ca);
+  EXPECT_EQ(sc.controller.observer.process_noise, 0.02);
+  const nlohmann::ordered_json tree = spatial_scenario_to_json(sc);
+  EXPECT_EQ(tree["controller"]["image"], "predicted");
+  EXPECT_FALSE(tree["controller"]["observer"].contains("rate"));
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "visforce_spatial_observer_dump.yaml";
+  std::ofstream(file) << scenario_yaml_of(tree);
+  const SpatialScenario back = load_spatial_scenario_file(file.string());
+  std::filesystem::remove(file);
+  EXPECT_EQ(spatial_scenario_to_json(back), tree);
+  // The known loop's dump has neither.
+  EXPECT_FALSE(spatial_scenario_to_json(load_spatial_scenario_file(kPanda))["controller"].contains("observer"));
+}
+
 TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
   struct Case {
     std::string set, key, rule;
@@ -149,7 +171,13 @@ TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
       {"task.colour=1", "task.colour", "unknown key"},
       {"controller.K_xi=[1,2]", "controller.K_xi", "7"},
       {"controller.k_R=0", "controller.k_R = 0", "must be > 0"},
-      {"controller.target_velocity=estimated", "controller.target_velocity = estimated", "must be known or unknown"},
+      {"controller.target_velocity=estimated", "controller.target_velocity = estimated",
+       "must be known or unknown without sensing"},
+      {"controller.image=predicted", "controller.image = predicted", "needs controller.target_velocity = estimated"},
+      {"controller.observer={depth: 0.1}", "controller.observer.depth = 0.1", "the target plane is known"},
+      {"controller.observer={rate: 30}", "controller.observer.rate = 30", "sensing.camera.rate"},
+      {"controller.observer={model: cv, initial_acceleration_std: 5}", "controller.observer.initial_acceleration_std",
+       "applies to model ca only"},
       {"simulation.mujoco_timestep=0", "simulation.mujoco_timestep = 0", "must be in (0, 0.01] s"},
       {"arm.tip=panda_link99", "arm.tip = panda_link99", "panda_link99"},
       {"arm.gravity=-1", "arm.gravity = -1", "-Z_w"},

@@ -164,17 +164,23 @@ TEST(MujocoSpatialPlant, Lemma1ClosesWithADisturbanceOnTheUnknownLoop) {
   EXPECT_LT(std::abs(f.V - V0 - f.uv_integral - f.supply_w_integral), 1e-3 * V0);
 }
 
-// In the sampled loop both plants hold the same torque from the same sensors' semantics (1 kHz
-// control, 30 Hz camera with 33 ms of latency), so they differ by MuJoCo's integration of the plant
-// alone: measured 3.5e-5 rad and 0.0059 N m over 10 s, the bounds below are three times those over
-// 1.5 s. The frame counts are the same.
-TEST(MujocoSpatialPlant, ItsSampledLoopIsTheAnalyticPlantsSampledLoop) {
+// panda_wall's first 1.5 s at a 1 kHz controller and a 30 Hz camera 33 ms late, with the Panda's limits.
+SpatialScenario sampled_panda() {
   SpatialScenario sc = panda(1.5);
   SensingOptions o;
   o.camera.rate = 30;
   o.camera.latency = 0.033;
   sc.sensing = o;
   sc.torque_limit = (Eigen::VectorXd(7) << 87, 87, 87, 87, 12, 12, 12).finished();
+  return sc;
+}
+
+// In the sampled loop both plants hold the same torque from the same sensors' semantics (1 kHz
+// control, 30 Hz camera with 33 ms of latency), so they differ by MuJoCo's integration of the plant
+// alone: measured 3.5e-5 rad and 0.0059 N m over 10 s, the bounds below are three times those over
+// 1.5 s. The frame counts are the same.
+TEST(MujocoSpatialPlant, ItsSampledLoopIsTheAnalyticPlantsSampledLoop) {
+  SpatialScenario sc = sampled_panda();
   const SpatialClosedLoop loop = make_spatial_loop(sc);
   const MujocoSpatialRun run = run_on_mujoco(sc, loop);
   ASSERT_EQ(run.result.status, RunStatus::ok);
@@ -189,6 +195,31 @@ TEST(MujocoSpatialPlant, ItsSampledLoopIsTheAnalyticPlantsSampledLoop) {
   sc.mujoco.timestep = 3e-4;  // 1 ms is not a whole number of 0.3 ms steps
   MujocoSpatialModel P(sc);
   EXPECT_THROW((void)simulate_mujoco(sc, P, loop), std::invalid_argument);
+}
+
+// The estimated loop on MuJoCo: the same observer on frames captured at the same ticks, so its
+// estimate follows the analytic plant's as closely as the camera's poses do. Measured over 1.5 s:
+// 3.3e-5 rad, 9.3e-6 m between the two estimates, 0.17 N m. The torque differs more than the known
+// loop's (below 0.02): a 9e-6 m difference of two frames 33 ms apart is 3e-4 m/s in v̂_o, and τ
+// takes v̂_o through M K_p J_yᵀK_Fc B_o. The bounds are twice the measured values.
+TEST(MujocoSpatialPlant, ItsEstimatedLoopIsTheAnalyticPlantsEstimatedLoop) {
+  SpatialScenario sc = sampled_panda();
+  sc.controller.target_velocity = TargetVelocity::estimated;
+  sc.controller.image = ImageSource::predicted;
+  const SpatialClosedLoop loop = make_spatial_loop(sc);
+  const MujocoSpatialRun run = run_on_mujoco(sc, loop);
+  ASSERT_EQ(run.result.status, RunStatus::ok);
+  ASSERT_TRUE(run.result.estimated && run.analytic.estimated);
+  const SpatialPlantDifference dif = compare_runs(run.result, run.analytic);
+  EXPECT_LT(dif.max_abs_dq, 7e-5);
+  EXPECT_LT(dif.max_abs_dtau, 0.35);
+  double dp = 0;
+  ASSERT_EQ(run.result.samples.size(), run.analytic.samples.size());
+  for (std::size_t k = 0; k < run.result.samples.size(); ++k) {
+    dp = std::max(dp, (run.result.samples[k].p_o_hat - run.analytic.samples[k].p_o_hat).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(dp, 2e-5);
+  EXPECT_GT(run.result.samples.back().p_o_hat.norm(), 0.5) << "the estimate is a point of the wall";
 }
 
 // The WAM's light wrist makes its loop faster than the Panda's, and the held torque's O(h) error

@@ -49,6 +49,18 @@ def test_a_mujoco_run_equals_the_command_lines_files(scenarios, tmp_path):
         assert filecmp.cmp(tmp_path / "cli" / f, tmp_path / "py" / f, shallow=False), f
 
 
+def test_an_estimated_run_equals_the_command_lines_files(scenarios, tmp_path):
+    path = scenarios / "panda_wall.yaml"
+    sets = {"simulation.duration": 0.5, "sensing": "{camera: {rate: 30, latency: 0.033}}",
+            "controller.target_velocity": "estimated", "controller.image": "predicted"}
+    run_cli("run", path, *[a for k, v in sets.items() for a in ("--set", f"{k}={v}")], "--out", tmp_path / "cli")
+    run = visforce.run(visforce.SpatialScenario.load(path, overrides=sets))
+    assert run.columns[-6:] == ["xo_hat", "yo_hat", "zo_hat", "vxo_hat", "vyo_hat", "vzo_hat"]
+    run.write(tmp_path / "py")
+    for f in ("trajectory.csv", "summary.json"):
+        assert filecmp.cmp(tmp_path / "cli" / f, tmp_path / "py" / f, shallow=False), f
+
+
 def test_the_vectors_are_the_columns_side_by_side(scenarios):
     run = visforce.run(visforce.SpatialScenario.load(scenarios / "panda_wall.yaml", overrides=SHORT))
     assert run.s.shape == (201, 6) and run.q.shape == (201, 7) and run.F.shape == (201, 3)

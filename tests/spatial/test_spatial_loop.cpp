@@ -127,8 +127,17 @@ TEST(SpatialLoop, RefusesGainsNamingTheRule) {
   g = gains(TargetVelocity::known);
   g.k_R = -1.0;
   EXPECT_EQ(refusal(g), "k_R = -1: must be finite and > 0");
-  g = gains(TargetVelocity::estimated);
-  EXPECT_NE(refusal(g).find("target_velocity = estimated"), std::string::npos);
+  g = gains(TargetVelocity::known);
+  g.image = ImageSource::predicted;
+  EXPECT_NE(refusal(g).find("image = predicted: needs target_velocity = estimated"), std::string::npos);
+  // The estimated loop is a controller of the sampled loop; its continuous run refuses it.
+  const SpatialClosedLoop estimated = test::loop(TargetVelocity::estimated, test::moving());
+  try {
+    (void)simulate(estimated, estimated.initial_state(test::ready(), Eigen::VectorXd::Zero(7)), test::options(0.1));
+    ADD_FAILURE() << "the continuous estimated loop ran";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), kEstimatedNeedsSampling);
+  }
 }
 
 }  // namespace

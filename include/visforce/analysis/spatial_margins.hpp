@@ -73,7 +73,7 @@ MarginsMap margins_map(const SpatialSampledLinearisation& lin, const SensingOpti
 
 using SpatialMarginsReport = BasicMarginsReport<SpatialSampledLinearisation>;
 /// `visforce margins` of a three-dimensional scenario. Throws std::invalid_argument without
-/// `sensing`, on the MuJoCo plant, and as spatial_equilibrium().
+/// `sensing`, on the MuJoCo plant, for the estimated loop, and as spatial_equilibrium().
 SpatialMarginsReport spatial_margins(const SpatialScenario& scenario, const ProgressCallback& progress = {});
 
 /// margins.json: the planar file's keys, with the equilibrium's q, τ, p_tool, p_cam, p_o, and

@@ -19,10 +19,12 @@ namespace visforce {
 /// disturbance), fx, fy (the real image), cx, cy (the virtual image), h (the camera's height above
 /// the target plane), phi, sF, scx, scy, eRx, eRy, eRz, xi1..xin, ud1..udn, tau1..taun, V, uv,
 /// supply_w, z, manipulability; a sampled run's (`sensing`) then sF_used, scx_used, scy_used,
-/// eRx_used, eRy_used, eRz_used (the s of the last tick) and frame_age.
-std::vector<std::string> spatial_trajectory_columns(int n, bool sampled = false);
+/// eRx_used, eRy_used, eRz_used (the s of the last tick) and frame_age; the estimated loop's then
+/// xo_hat, yo_hat, zo_hat, vxo_hat, vyo_hat, vzo_hat (the last tick's estimate in Σ_w).
+std::vector<std::string> spatial_trajectory_columns(int n, bool sampled = false, bool estimated = false);
 /// One sample's row of that table, into `row`: the values the text prints, −0 as +0.
-void spatial_trajectory_row(const SpatialSample& sample, std::vector<double>& row, bool sampled = false);
+void spatial_trajectory_row(const SpatialSample& sample, std::vector<double>& row, bool sampled = false,
+                            bool estimated = false);
 /// trajectory.csv: the header, then one row per sample, numbers with 17 significant digits.
 std::string spatial_trajectory_csv(const SpatialSimulationResult& result, int n);
 /// summary.json: status, the final state and s, extrema (|q̇|, |τ| per joint, √det(J_y J_yᵀ), the

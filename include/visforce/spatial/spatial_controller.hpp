@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "visforce/core/controller.hpp"
+#include "visforce/core/target_observer.hpp"
 #include "visforce/spatial/wall_task.hpp"
 
 namespace visforce {
@@ -17,8 +18,13 @@ struct SpatialControllerParameters {
   Eigen::Vector2d K_c{1.0, 1.0};  ///< K_Fc's image entries
   double k_R = 1.0;           ///< K_Fc's orientation entry, one number (docs/three-d.md, Lemma 1)
   /// known: ṡ with the target's velocity v_o (the loop of Theorem 2); unknown: with v_o = 0, the
-  /// implementable loop.
+  /// implementable loop; estimated: with the target observer's v̂_o, in the sampled loop alone
+  /// (SpatialSampledController runs the observer; docs/three-d.md, "The target observer").
   TargetVelocity target_velocity = TargetVelocity::known;
+  /// The estimated loop's image: the frame's s_c, or (predicted) the observer's target predicted to
+  /// the tick, seen from the camera's pose at the tick.
+  ImageSource image = ImageSource::frame;
+  ObserverParameters observer;  ///< the estimated loop's; `depth` and `rate` are not used in 3-D
 };
 
 /// What one update computes; made by SpatialController::make_output(), filled without allocating.
@@ -36,7 +42,8 @@ struct SpatialControllerOutput {
 class SpatialController {
  public:
   /// Throws std::invalid_argument naming the gain when K_ξ or K_p has not n entries or one is not
-  /// finite and > 0, when k_F, K_c or k_R is not, or for target_velocity estimated.
+  /// finite and > 0, when k_F, K_c or k_R is not, or for image predicted without target_velocity
+  /// estimated.
   SpatialController(WallTask task, const SpatialControllerParameters& parameters);
 
   const WallTask& task() const { return task_; }
@@ -46,7 +53,8 @@ class SpatialController {
   const Vector6d& K_Fc() const { return K_Fc_; }
   SpatialControllerOutput make_output() const;
 
-  /// τ at (q, q̇) with the target at p_o moving at v_o (read only by the known loop) and the measured
+  /// τ at (q, q̇) with the target at p_o moving at v_o (read by the known and estimated loops, not the
+  /// unknown one: the estimated loop's caller passes its estimate) and the measured
   /// wall force F on the tool [N].
   void update(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
               const Eigen::Vector3d& p_o, const Eigen::Vector2d& v_o, const Eigen::Vector3d& F,

@@ -64,6 +64,9 @@ struct SpatialSample {
   /// The sampled loop's: the s its last tick at or before t used, and t_k − t_j of that tick's frame.
   Vector6d s_used = Vector6d::Zero();
   double frame_age = 0;
+  /// The estimated loop's: its last tick's estimate of the target, p̂_o and v̂_o in Σ_w [m, m/s]
+  /// (zero before the first frame).
+  Eigen::Vector3d p_o_hat = Eigen::Vector3d::Zero(), v_o_hat = Eigen::Vector3d::Zero();
 };
 
 /// q (n), q̇ (n), ∫uᵀν, ∫‖z‖², ∫‖w‖², ∫xᵀBw.
@@ -127,15 +130,22 @@ struct SpatialSimulationResult {
   std::uint64_t steps = 0;
   RunStatus status = RunStatus::ok;
   std::optional<SensingReport> sensing;  ///< the sampled loop's counts (simulate_sampled)
+  bool estimated = false;  ///< the estimated loop's run: its samples carry p̂_o and v̂_o
 };
 
 /// The ends of the segments a run is integrated over: the breakpoints of the target's motion and the
 /// disturbance's interval in (0, duration), and the duration (sim's segment_ends).
 std::vector<double> segment_ends(const SpatialPlantParameters& parameters, double duration);
 
+/// Why a continuous run refuses the estimated loop: its observer takes frames, which only the sampled
+/// loop has.
+inline constexpr const char* kEstimatedNeedsSampling =
+    "target_velocity = estimated: the three-dimensional observer runs on the sampled loop's frames (give `sensing`)";
+
 /// Simulates the loop from x0 with sim's integrators (dopri5 or RK4, segments at the target's and the
 /// disturbance's breakpoints). Throws as check() does for invalid options and when x0 has not 2n + 4
-/// entries; a failing integration becomes an event.
+/// entries, and for the estimated loop (kEstimatedNeedsSampling); a failing integration becomes an
+/// event.
 SpatialSimulationResult simulate(const SpatialClosedLoop& loop, const SpatialState& x0, const SimulationOptions& options);
 
 }  // namespace visforce

@@ -84,6 +84,15 @@ class WallTask {
   /// h = n_oᵀ(p_c − p_w,o) at capture: (h/z_d) c − c_d. Equals s_c of evaluate() for the exact image.
   Eigen::Vector2d frame_image_error(const Eigen::Vector2d& f, const FramePose& camera) const noexcept;
 
+  /// The target the frame f [px] shows, in the target plane's coordinates Tᵀ(p_o − point): the ray
+  /// through f from the camera's pose at capture meets the known plane there,
+  /// Tᵀ(p_c − point) + (h/λ) c with c the virtual image of f and h the camera's height. The target
+  /// observer's measurement (docs/three-d.md, "The target observer").
+  Eigen::Vector2d frame_target(const Eigen::Vector2d& f, const FramePose& camera) const noexcept;
+  /// s_c of a target at plane coordinates u seen from `camera`: (λ/z_d)(u − Tᵀ(p_c − point)) − c_d, the
+  /// image error evaluate() gives for that target (the predicted image of the estimated loop).
+  Eigen::Vector2d target_image_error(const Eigen::Vector2d& u, const FramePose& camera) const noexcept;
+
   /// B_o (6 × 2): ṡ's response to the target's velocity v_o in the plane's directions (x_d, y_d).
   Eigen::Matrix<double, 6, 2> target_input() const;
 
