@@ -228,8 +228,9 @@ images:
 	./$(BUILD)/visforce plot out/three_link_planar --out out/three_link_planar/figures
 	cp out/three_link_planar/figures/arm_strobe.png docs/images/three_link_strobe.png
 	./$(BUILD)/visforce run scenarios/panda_wall.yaml --out out/panda_wall
-	./$(BUILD)/visforce plot out/panda_wall --figures s --out out/panda_wall/figures
+	./$(BUILD)/visforce plot out/panda_wall --figures s,arm --out out/panda_wall/figures
 	cp out/panda_wall/figures/fig5_s.png docs/images/panda_wall_s.png
+	cp out/panda_wall/figures/arm_strobe.png docs/images/panda_wall_strobe.png
 
 # The manual (docs/, scripts/docs.sh): one HTML site in $(BUILD)/docs/html/, with the command-line,
 # C++ and Python references generated from the code and the tutorial notebook executed afresh;

@@ -4,10 +4,49 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "visforce/config.hpp"
 #include "visforce/report/plot.hpp"
+#if VISFORCE_HAS_VISION
+#if VISFORCE_HAS_URDF
+#include "visforce/io/spatial_scenario_file.hpp"
+#include "visforce/vision/arm_video.hpp"
+#endif
+#endif
 
 namespace visforce::cli {
 namespace {
+
+#if VISFORCE_HAS_VISION && VISFORCE_HAS_URDF
+// A three-dimensional run's arm, rendered from its resolved scenario and trajectory.csv's t, q and
+// the target's (xo, yo, zo).
+std::vector<std::filesystem::path> spatial_arm(const RunData& r, const std::filesystem::path& dir, const std::string& stem) {
+  const SpatialScenario sc = load_spatial_scenario_text(r.resolved().dump());
+  const CsvTable& c = r.trajectory;
+  const int n = static_cast<int>(sc.q0.size());
+  std::vector<std::size_t> q_columns;
+  for (int i = 1; i <= n; ++i) q_columns.push_back(c.column("q" + std::to_string(i)));
+  const std::size_t ct = c.column("t"), cx = c.column("xo"), cy = c.column("yo"), cz = c.column("zo");
+  SpatialArmTrack track;
+  for (std::size_t k = 0; k < c.rows(); ++k) {
+    const auto t = c.number(k, ct), x = c.number(k, cx), y = c.number(k, cy), z = c.number(k, cz);
+    if (!t || !x || !y || !z) continue;
+    Eigen::VectorXd q(n);
+    bool finite = true;
+    for (int i = 0; i < n; ++i) {
+      const auto v = c.number(k, q_columns[static_cast<std::size_t>(i)]);
+      finite = finite && v.has_value();
+      q[i] = v.value_or(0.0);
+    }
+    if (!finite) continue;
+    track.t.push_back(*t);
+    track.q.push_back(q);
+    track.p_o.emplace_back(*x, *y, *z);
+  }
+  if (track.t.empty()) throw BadInput("--figures arm: " + r.folder + "/trajectory.csv has no finite sample");
+  write_spatial_arm_figures(sc, track, dir, stem);
+  return {dir / (stem + ".gif"), dir / (stem + ".mp4"), dir / (stem + "_strobe.png")};
+}
+#endif
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
@@ -51,6 +90,9 @@ Command add_plot(CLI::App& app) {
             }
             if (p.formats.empty()) throw BadInput("--format: give png, svg or both");
             p.figures = split_list(o->figures);
+#if VISFORCE_HAS_VISION && VISFORCE_HAS_URDF
+            p.spatial_arm = spatial_arm;
+#endif
             const auto files = plot_folders({o->dirs.begin(), o->dirs.end()}, p);
             std::size_t figures = 0;
             for (const auto& f : files) {

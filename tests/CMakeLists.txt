@@ -74,6 +74,7 @@ set(VISFORCE_TESTS
   vision/test_camera_video
   vision/test_lens
   vision/test_scene_renderer
+  vision/test_spatial_scene_renderer
   vision/test_rendered_camera
   vision/test_target_detector
   vision/test_vision_allocation

@@ -111,6 +111,10 @@
 #include "visforce/vision/target_detector.hpp"  // TargetDetector: the target in the pixels
 #include "visforce/vision/rendered_camera.hpp"  // camera.source: rendered
 #include "visforce/vision/camera_video.hpp"     // camera.mp4, camera.gif
+#if VISFORCE_HAS_URDF
+#include "visforce/vision/spatial_scene_renderer.hpp"  // SpatialSceneRenderer: the 3-D scene's pictures
+#include "visforce/vision/arm_video.hpp"               // the 3-D arm from outside: arm.mp4, arm_strobe.png
+#endif
 #endif
 
 // run: the one entry that picks the plant.

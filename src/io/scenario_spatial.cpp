@@ -384,4 +384,14 @@ SpatialScenario load_spatial_scenario_file(const std::string& path, const std::v
   return sc;
 }
 
+SpatialScenario load_spatial_scenario_text(const std::string& yaml, const std::vector<std::string>& overrides) {
+  bool has_base = false;
+  const scenario_io::BaseOrigin origin{"the scenario text", std::nullopt, std::nullopt};
+  const YAML::Node root = scenario_io::merged_tree([&] { return YAML::Load(yaml); }, origin, overrides, has_base);
+  Problems problems;
+  SpatialScenario sc = parse(root, problems, has_base, origin.directory);
+  if (!problems.empty()) throw ScenarioError(problems);
+  return sc;
+}
+
 }  // namespace visforce

@@ -56,7 +56,25 @@ Frames frames_of(const mjModel* urdf, const RobotDescription& r) {
   return f;
 }
 
-std::string spatial_mjcf_text(const SpatialScenario& sc, const mjModel* urdf, const Frames& f, int dof, double S) {
+// The arm's links for a picture: a capsule from each body's origin to each child's, and from the
+// tip's to the tool frame, massless and without contact (inertiafromgeom is false), in the arm's
+// group that the eye-in-hand view hides.
+void add_link_shapes(const mjModel* urdf, const Frames& f, std::vector<std::string>& inside) {
+  constexpr const char* kLink = "\" size=\"0.035\" rgba=\"0.25 0.3 0.42 1\" contype=\"0\" conaffinity=\"0\" group=\"";
+  const std::string group = std::to_string(kArmGeomGroup) + "\"/>\n";
+  const auto capsule = [&](int b, const Eigen::Vector3d& to) {
+    if (to.norm() < 1e-3) return;  // a frame at its parent's origin: nothing to draw
+    inside[static_cast<std::size_t>(b)] += "      <geom type=\"capsule\" fromto=\"0 0 0 " + vec3(to) + kLink + group;
+  };
+  for (int c = 1; c < urdf->nbody; ++c) {
+    const int b = urdf->body_parentid[c];
+    if (b > 0) capsule(b, Eigen::Vector3d(urdf->body_pos[3 * c], urdf->body_pos[3 * c + 1], urdf->body_pos[3 * c + 2]));
+  }
+  capsule(f.tip_body, f.tool.translation());
+}
+
+std::string spatial_mjcf_text(const SpatialScenario& sc, const mjModel* urdf, const Frames& f, int dof, double S,
+                              bool link_shapes = false) {
   const RobotDescription& r = sc.robot;
   const WallTaskParameters& p = sc.task;
   const Eigen::Vector3d& n = p.wall.normal;
@@ -76,7 +94,16 @@ std::string spatial_mjcf_text(const SpatialScenario& sc, const mjModel* urdf, co
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   x += mujoco_detail::mjcf_option(sc.mujoco, r.gravity[0], r.gravity[1], r.gravity[2]);
   x += mujoco_detail::mjcf_visual(kDefaultRenderedImageSize);
+  if (link_shapes) {
+    // A picture's light sky and floor (the eye-in-hand view hides the floor with the arm's group).
+    x += "  <asset>\n    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"1 1 1\" rgb2=\"0.8 0.85 0.9\" "
+         "width=\"64\" height=\"64\"/>\n  </asset>\n";
+  }
   x += "  <worldbody>\n";
+  if (link_shapes) {
+    x += "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.01\" rgba=\"1 1 1 1\" contype=\"0\" "
+         "conaffinity=\"0\" group=\"" + std::to_string(kArmGeomGroup) + "\"/>\n";
+  }
   x += "    <!-- from the free side of the wall, along -n -->\n";
   x += "    <light name=\"light\" directional=\"true\" pos=\"" + vec3(p.wall.point + 2.0 * n) + "\" dir=\"" + vec3(-n) +
        "\" ambient=\"0.3 0.3 0.3\" diffuse=\"0.7 0.7 0.7\" specular=\"0 0 0\" castshadow=\"false\"/>\n";
@@ -97,6 +124,7 @@ std::string spatial_mjcf_text(const SpatialScenario& sc, const mjModel* urdf, co
   const Eigen::Vector3d cam_x = Rc.col(0), cam_y = -Rc.col(1);
   cam += mujoco_detail::mjcf_camera("      ", vec3(f.camera.translation()), vec3(cam_x) + " " + vec3(cam_y),
                                     p.focal_length, kDefaultRenderedImageSize);
+  if (link_shapes) add_link_shapes(urdf, f, inside);
   for (int b = 1; b < urdf->nbody; ++b) {
     if (urdf->body_parentid[b] == 0) mujoco_detail::write_body(x, urdf, b, 0, inside);
   }
@@ -114,13 +142,14 @@ std::string spatial_mjcf_text(const SpatialScenario& sc, const mjModel* urdf, co
 
 }  // namespace
 
-MujocoSpatialModel::MujocoSpatialModel(const SpatialScenario& sc) {
+MujocoSpatialModel::MujocoSpatialModel(const SpatialScenario& sc, bool link_shapes) {
   const RobotModel arm = RobotModel::from_urdf(sc.robot);
   n_ = arm.dof();
   const MjModelPtr urdf = mujoco_detail::compile_urdf(sc.robot, n_, arm.joint_names());
   const Frames f = frames_of(urdf.get(), sc.robot);
   const mjModel* m = urdf.get();
-  build([&](double S) { return spatial_mjcf_text(sc, m, f, n_, S); }, sc.task.stiffness, body_name(m, f.tip_body));
+  build([&](double S) { return spatial_mjcf_text(sc, m, f, n_, S, link_shapes); }, sc.task.stiffness,
+        body_name(m, f.tip_body));
   camera_site_ = id_of(model(), mjOBJ_SITE, "camera_frame");
   if (model()->nu != n_) throw std::runtime_error("MuJoCo model of the URDF arm: one motor per joint expected");
 }
@@ -152,5 +181,7 @@ Eigen::Vector3d MujocoSpatialModel::wall_force() const {
 }
 
 std::string export_mjcf(const SpatialScenario& sc) { return MujocoSpatialModel(sc).xml(); }
+
+std::string spatial_scene_mjcf(const SpatialScenario& sc) { return MujocoSpatialModel(sc, true).xml(); }
 
 }  // namespace visforce

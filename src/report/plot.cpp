@@ -334,7 +334,9 @@ std::vector<std::filesystem::path> plot_runs_unchecked(const std::vector<RunData
   if (spatial && !std::all_of(runs.begin(), runs.end(), is_spatial)) {
     throw std::invalid_argument("three-dimensional and planar runs cannot share figures: plot them apart");
   }
-  const auto planar_only = [](const std::string& f) { return f == "arm" || f == "gamma_map" || f == "observer"; };
+  const auto planar_only = [&](const std::string& f) {
+    return (f == "arm" && !o.spatial_arm) || f == "gamma_map" || f == "observer";
+  };
   const bool any_map = std::any_of(runs.begin(), runs.end(), [](const RunData& r) {
     return r.gamma_map("known").has_value() || r.gamma_map("unknown").has_value();
   });
@@ -355,6 +357,10 @@ std::vector<std::filesystem::path> plot_runs_unchecked(const std::vector<RunData
   }
   for (const std::string& f : figures) {
     if (has_data(f)) continue;
+    if (spatial && f == "arm") {
+      throw std::invalid_argument("--figures arm: a three-dimensional arm is rendered by MuJoCo, and this plot has no "
+                                  "renderer (PlotOptions::spatial_arm: visforce plot's, built with VISFORCE_WITH_VISION)");
+    }
     if (spatial && planar_only(f)) {
       throw std::invalid_argument("--figures " + f + ": not drawn for a three-dimensional run yet (docs/three-d.md)");
     }
@@ -391,7 +397,14 @@ std::vector<std::filesystem::path> plot_runs_unchecked(const std::vector<RunData
         plot_image_plane_camera(rs, o, written);
       }
     }
-    if (f == "arm") plot_arm(rs, o, written);
+    if (f == "arm" && spatial) {
+      for (const RunData& r : runs) {
+        const std::string stem = runs.size() == 1 ? "arm" : "arm__" + safe_file_name(r.folder);
+        for (const auto& file : o.spatial_arm(r, o.out_dir, stem)) written.push_back(file);
+      }
+    } else if (f == "arm") {
+      plot_arm(rs, o, written);
+    }
     if (f == "gamma_map") plot_gamma_map(rs, o, written);
     if (f == "sampling_map") plot_sampling_map(rs, sweeps, o, written);
     if (f == "stability_map") plot_stability_map(margins, sweeps, o, written);

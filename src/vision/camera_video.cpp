@@ -2,21 +2,11 @@
 // ffmpeg process into camera.mp4 (and the PNG sequence), then camera.gif from the mp4.
 #include "visforce/vision/camera_video.hpp"
 
-#include <fcntl.h>
-#include <pthread.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,10 +15,9 @@
 
 #include "core/format.hpp"
 #include "visforce/core/camera.hpp"
-#include "visforce/io/file_error.hpp"
-#include "visforce/io/temp_files.hpp"
 #include "visforce/vision/lens.hpp"
 #include "visforce/vision/scene_renderer.hpp"
+#include "vision/ffmpeg.hpp"
 
 
 namespace visforce {
@@ -60,135 +49,6 @@ void label(cv::Mat& m, const std::string& text, cv::Point at, const cv::Scalar& 
   cv::putText(m, text, at, cv::FONT_HERSHEY_SIMPLEX, kScale, kHalo, 4, cv::LINE_AA);
   cv::putText(m, text, at, cv::FONT_HERSHEY_SIMPLEX, kScale, colour, 1, cv::LINE_AA);
 }
-
-// --- ffmpeg as a child process ------------------------------------------------------------------
-
-std::string tail_of(const std::filesystem::path& log, std::size_t max_lines = 6) {
-  std::ifstream in(log);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  std::string out;
-  const std::size_t first = lines.size() > max_lines ? lines.size() - max_lines : 0;
-  for (std::size_t i = first; i < lines.size(); ++i) out += (out.empty() ? "" : "; ") + lines[i];
-  return out.empty() ? "no message" : out;
-}
-
-std::string command_text(const std::vector<std::string>& args) {
-  std::string s = "ffmpeg";
-  for (const std::string& a : args) s += " " + a;
-  return s;
-}
-
-/// ffmpeg started with `args`, its stdin a pipe when `with_input`, its stderr into `log`; SIGPIPE is
-/// blocked on this thread while the pipe is written so that an ffmpeg that died is an error, not a
-/// signal.
-class Ffmpeg {
- public:
-  Ffmpeg(std::vector<std::string> args, const std::filesystem::path& log, bool with_input, const std::string& what)
-      : args_(std::move(args)), log_(log), what_(what) {
-    std::vector<std::string> all{"ffmpeg"};
-    all.insert(all.end(), args_.begin(), args_.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    int fds[2] = {-1, -1};
-    if (with_input && ::pipe2(fds, O_CLOEXEC) != 0) {
-      throw std::runtime_error("cannot make a pipe to ffmpeg for " + what_ + ": " + std::strerror(errno));
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    if (with_input) posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
-    else posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    const std::string log_name = log_.string();
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, log_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    // killed by the CLI's SIGINT / SIGTERM handler
-    const int rc = spawn_registered_child(pid_, "ffmpeg", &actions, argv.data(), registered_);
-    posix_spawn_file_actions_destroy(&actions);
-    if (with_input) ::close(fds[0]);
-    if (rc != 0) {
-      if (with_input) ::close(fds[1]);
-      const std::string message = "cannot start ffmpeg, which writes " + what_ + ": " + std::strerror(rc) +
-                                  " (install it: the Debian package ffmpeg)";
-      if (rc == ENOENT) throw FfmpegUnavailable(message);
-      throw std::runtime_error(message);
-    }
-    in_ = with_input ? fds[1] : -1;
-  }
-  ~Ffmpeg() {
-    if (in_ >= 0) ::close(in_);
-    if (pid_ > 0) {
-      int status = 0;
-      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
-    }
-  }
-  Ffmpeg(const Ffmpeg&) = delete;
-  Ffmpeg& operator=(const Ffmpeg&) = delete;
-
-  /// Writes all of `data`; false when ffmpeg no longer reads (it failed: finish() says why).
-  bool write(const std::uint8_t* data, std::size_t n) {
-    sigset_t pipe_signal, old;
-    sigemptyset(&pipe_signal);
-    sigaddset(&pipe_signal, SIGPIPE);
-    pthread_sigmask(SIG_BLOCK, &pipe_signal, &old);
-    bool ok = true;
-    while (n > 0) {
-      const ssize_t w = ::write(in_, data, n);
-      if (w < 0) {
-        if (errno == EINTR) continue;
-        ok = false;
-        break;
-      }
-      data += w;
-      n -= static_cast<std::size_t>(w);
-    }
-    if (!ok) {
-      // Take the SIGPIPE the failed write raised, so that it is not delivered when unblocked.
-      const timespec zero{0, 0};
-      sigtimedwait(&pipe_signal, nullptr, &zero);
-    }
-    pthread_sigmask(SIG_SETMASK, &old, nullptr);
-    return ok;
-  }
-
-  /// Closes the input and waits; throws std::runtime_error naming the command when ffmpeg failed.
-  void finish() {
-    if (in_ >= 0) ::close(in_);
-    in_ = -1;
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0) {
-      if (errno != EINTR) throw std::runtime_error("waiting for ffmpeg (" + what_ + "): " + std::strerror(errno));
-    }
-    pid_ = -1;
-    registered_.reset();
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
-    const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                              : "signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    // Its own message says why (a full disk: "File too large", "No space left on device").
-    throw FileError("write", what_, "ffmpeg failed (" + how + "): " + tail_of(log_) + "; the command was: " +
-                                        command_text(args_));
-  }
-
- private:
-  std::vector<std::string> args_;
-  std::filesystem::path log_;
-  std::string what_;
-  pid_t pid_ = -1;
-  int in_ = -1;
-  std::optional<ChildGuard> registered_;
-};
-
-/// The temporary files of one video, removed unless committed.
-struct Temporaries {
-  std::vector<std::filesystem::path> paths;
-  ~Temporaries() {
-    std::error_code ec;
-    for (const auto& p : paths) std::filesystem::remove_all(p, ec);
-  }
-};
 
 }  // namespace
 
@@ -271,28 +131,8 @@ void write_camera_video_of(const Scenario& sc, const std::vector<Record>& frames
   const std::array<double, 2> size = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
   const int w = static_cast<int>(size[0]), h = static_cast<int>(size[1]);
   const std::string rate = format_shortest(sc.sensing->camera.rate);
-  const std::string pid = std::to_string(::getpid());
-  const std::filesystem::path mp4 = dir / "camera.mp4", gif = dir / "camera.gif", pngs = dir / "camera";
-  const std::filesystem::path mp4_tmp = dir / ("camera.mp4.tmp." + pid), gif_tmp = dir / ("camera.gif.tmp." + pid),
-                              pngs_tmp = dir / ("camera.tmp." + pid), log = dir / ("camera.ffmpeg.log.tmp." + pid);
-  Temporaries temporaries{{mp4_tmp, gif_tmp, pngs_tmp, log}};
-  // The files (not the frames' folder) are removed by the CLI's SIGINT / SIGTERM handler too.
-  const TempFileGuard registered[] = {TempFileGuard(mp4_tmp), TempFileGuard(gif_tmp), TempFileGuard(log)};
-  if (save_frames) std::filesystem::create_directories(pngs_tmp);
-
-  // One process: raw RGB frames in; H.264 (yuv420p wants even sides: padded) and the PNGs out.
-  std::vector<std::string> args = {"-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", std::to_string(w) + "x" + std::to_string(h),
-                                   "-r", rate, "-i", "-",
-                                   "-map", "0", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
-                                   "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-                                   "-f", "mp4", mp4_tmp.string()};
-  if (save_frames) {
-    for (const char* a : {"-map", "0", "-f", "image2", "-start_number", "0"}) args.emplace_back(a);
-    args.push_back((pngs_tmp / "frame_%04d.png").string());
-  }
+  vision_detail::VideoFiles video(dir, "camera", w, h, rate, save_frames);
   {
-    Ffmpeg encoder(args, log, true, mp4.string());
     SceneRenderer renderer(sc);
     if (renderer.width() != w || renderer.height() != h) {
       throw std::logic_error("write_camera_video: the renderer's frames are not camera.image_size");
@@ -302,29 +142,10 @@ void write_camera_video_of(const Scenario& sc, const std::vector<Record>& frames
       const RgbImage& rendered = renderer.render(fr.q, fr.p_wo);
       std::copy(rendered.data.begin(), rendered.data.end(), frame.data.begin());
       annotate_frame_at(frame, sc, fr, image_rotation(fr));
-      if (!encoder.write(frame.data.data(), frame.data.size())) break;
+      if (!video.write(frame)) break;
     }
-    encoder.finish();
   }
-  // The report's GIF: 320 px wide (or the image's width when smaller), one palette for the whole clip.
-  const int gif_width = std::min(w, 320);
-  const std::string filter = "scale=" + std::to_string(gif_width) +
-                             ":-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse";
-  {
-    Ffmpeg gif_maker({"-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-i", mp4_tmp.string(), "-vf", filter, "-loop", "0",
-                      "-f", "gif", gif_tmp.string()},
-                     log, false, gif.string());
-    gif_maker.finish();
-  }
-  const auto commit = [](const std::filesystem::path& from, const std::filesystem::path& to) {
-    if (::rename(from.c_str(), to.c_str()) != 0) throw FileError("write", to, errno);
-  };
-  commit(mp4_tmp, mp4);
-  commit(gif_tmp, gif);
-  if (save_frames) {
-    std::filesystem::remove_all(pngs);
-    commit(pngs_tmp, pngs);
-  }
+  video.finish();
 }
 
 }  // namespace visforce

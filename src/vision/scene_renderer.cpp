@@ -21,6 +21,7 @@
 #include "visforce/mujoco/mujoco_handlers.hpp"
 #include "visforce/mujoco/mujoco_plant.hpp"
 #include "visforce/vision/lens.hpp"
+#include "vision/offscreen_scene.hpp"
 
 namespace visforce {
 namespace {
@@ -34,16 +35,6 @@ int id_of(const mjModel* m, int type, const char* name) {
   return id;
 }
 
-// MuJoCo's GL loader (run by mjr_makeContext) keeps its state in globals: contexts made or freed on
-// two threads at once (a sweep's runs) corrupted its heap ("double free", seen under ASan). Making
-// and freeing are serialised; rendering on a context of one's own needs no lock. Its table of GL
-// entry points, which every frame calls through, is filled once per process by the first context
-// (MuJoCo 2.2.2: 506 eglGetProcAddress calls for the first mjr_makeContext, none for later ones),
-// so later contexts made under this lock do not rewrite it while other threads render.
-std::mutex& gl_setup_mutex() {
-  static std::mutex m;
-  return m;
-}
 
 std::array<int, 2> image_size(const Scenario& sc) {
   const std::array<double, 2> s = sc.plant.camera.image_size.value_or(kDefaultRenderedImageSize);
@@ -76,16 +67,9 @@ struct SceneRenderer::Impl {
   int margin = 0;             // rendered on each side beyond it, for the lens to draw from
   int render_width, render_height;
   double focal_length, depth;
-  std::unique_ptr<GlContext> gl;
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
-  mjvScene scene;
-  mjvOption option;
-  mjvCamera camera;
-  mjrContext context;
+  vision_detail::OffscreenScene view;
   int mocap = -1;
-  int dof = 0;                          // qpos's entries: the arm's joints
-  std::vector<unsigned char> readback;  // MuJoCo's rows, from the bottom
+  int dof = 0;     // qpos's entries: the arm's joints
   RgbImage ideal;                       // the pinhole view, rows from the top (render size)
   RgbImage out;                         // the camera's image
   // The lens as a bilinear resampling, out(u, v) = Σ w_i ideal(s + offset_i): for each output
@@ -95,7 +79,6 @@ struct SceneRenderer::Impl {
   std::vector<std::int64_t> source;
   std::vector<std::array<float, 4>> weights;
   bool distorted = false;
-  bool has_scene = false, has_context = false;
 
   // The ideal pixel each distorted one shows: (u_d − c)/λ undistorted by OpenCV's iteration, run
   // long enough that its residual is far below the bilinear interpolation's own error.
@@ -132,14 +115,6 @@ struct SceneRenderer::Impl {
     distorted = true;
   }
 
-  ~Impl() {
-    const std::lock_guard<std::mutex> lock(gl_setup_mutex());
-    if (gl) gl->make_current();
-    if (has_context) mjr_freeContext(&context);
-    if (has_scene) mjv_freeScene(&scene);
-    if (d) mj_deleteData(d);
-    if (m) mj_deleteModel(m);
-  }
 };
 
 SceneRenderer::SceneRenderer(const Scenario& sc, GlBackend backend) : impl_(std::make_unique<Impl>()) {
@@ -152,55 +127,33 @@ SceneRenderer::SceneRenderer(const Scenario& sc, GlBackend backend) : impl_(std:
   if (!is_pinhole(sc.vision.distortion)) r.build_lens_map(sc.vision.distortion);
   r.render_width = w + 2 * r.margin;
   r.render_height = h + 2 * r.margin;
-  mjv_defaultScene(&r.scene);
-  mjr_defaultContext(&r.context);
 
   const std::string xml = scene_mjcf(sc);  // before the lock: a URDF arm's takes three compiles
 
-  const std::lock_guard<std::mutex> lock(gl_setup_mutex());
-  r.gl = std::make_unique<GlContext>(backend, r.render_width, r.render_height);
+  vision_detail::OffscreenScene& v = r.view;
+  const std::lock_guard<std::mutex> lock(vision_detail::gl_setup_mutex());
+  v.gl = std::make_unique<GlContext>(backend, r.render_width, r.render_height);
   const mujoco_detail::HandlerScope handlers;
-  r.m = compile_mjcf(xml);
-  r.dof = r.m->nq;
-  r.d = mj_makeData(r.m);
-  if (!r.d) throw std::runtime_error("MuJoCo: cannot allocate the rendered camera's scene data");
-  const int cam = id_of(r.m, mjOBJ_CAMERA, "eye_in_hand");
-  r.mocap = r.m->body_mocapid[id_of(r.m, mjOBJ_BODY, "target")];
+  v.m = compile_mjcf(xml);
+  r.dof = v.m->nq;
+  v.d = mj_makeData(v.m);
+  if (!v.d) throw std::runtime_error("MuJoCo: cannot allocate the rendered camera's scene data");
+  const int cam = id_of(v.m, mjOBJ_CAMERA, "eye_in_hand");
+  r.mocap = v.m->body_mocapid[id_of(v.m, mjOBJ_BODY, "target")];
   // The render's own size, with the lens's margin, at the same λ: tan(fovy / 2) = (H' / 2) / λ.
-  r.m->cam_fovy[cam] = 2.0 * std::atan(0.5 * r.render_height / r.focal_length) * 180.0 / std::numbers::pi;
-  r.m->vis.global.offwidth = r.render_width;
-  r.m->vis.global.offheight = r.render_height;
+  v.m->cam_fovy[cam] = 2.0 * std::atan(0.5 * r.render_height / r.focal_length) * 180.0 / std::numbers::pi;
+  v.m->vis.global.offwidth = r.render_width;
+  v.m->vis.global.offheight = r.render_height;
   // Clipping planes 5 mm and 50 m from the camera (MuJoCo scales them by the model's extent): the
   // arm's own geoms at the camera are hidden by their group anyway.
-  r.m->vis.map.znear = static_cast<float>(0.005 / r.m->stat.extent);
-  r.m->vis.map.zfar = static_cast<float>(50.0 / r.m->stat.extent);
+  v.m->vis.map.znear = static_cast<float>(0.005 / v.m->stat.extent);
+  v.m->vis.map.zfar = static_cast<float>(50.0 / v.m->stat.extent);
 
-  mjv_defaultOption(&r.option);
-  r.option.geomgroup[kArmGeomGroup] = 0;
-  for (int i = 0; i < mjNGROUP; ++i) r.option.sitegroup[i] = 0;
-  mjv_defaultCamera(&r.camera);
-  r.camera.type = mjCAMERA_FIXED;
-  r.camera.fixedcamid = cam;
-  mjv_makeScene(r.m, &r.scene, 100);
-  r.has_scene = true;
-  r.scene.flags[mjRND_SHADOW] = 0;
-  r.scene.flags[mjRND_REFLECTION] = 0;
-  r.scene.flags[mjRND_SKYBOX] = 0;
-  r.scene.flags[mjRND_FOG] = 0;
-  r.scene.flags[mjRND_HAZE] = 0;
-  mjr_makeContext(r.m, &r.context, mjFONTSCALE_100);
-  r.has_context = true;
-  if (r.context.offWidth < r.render_width || r.context.offHeight < r.render_height) {
-    throw RenderingUnavailable("MuJoCo's offscreen buffer is " + std::to_string(r.context.offWidth) + " x " +
-                               std::to_string(r.context.offHeight) + ", not the " + std::to_string(r.render_width) +
-                               " x " + std::to_string(r.render_height) + " the camera needs");
-  }
-  mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
-  if (r.context.currentBuffer != mjFB_OFFSCREEN) {
-    throw RenderingUnavailable("MuJoCo could not select its offscreen framebuffer on the " +
-                               std::string(to_string(backend)) + " context (" + r.gl->renderer() + ")");
-  }
-  r.readback.assign(static_cast<std::size_t>(r.render_width) * r.render_height * 3, 0);
+  v.option.geomgroup[kArmGeomGroup] = 0;
+  for (int i = 0; i < mjNGROUP; ++i) v.option.sitegroup[i] = 0;
+  v.camera.type = mjCAMERA_FIXED;
+  v.camera.fixedcamid = cam;
+  v.make(r.render_width, r.render_height, 100, false, backend);
   r.ideal = RgbImage(r.render_width, r.render_height);
   r.out = RgbImage(w, h);
 }
@@ -209,31 +162,22 @@ SceneRenderer::~SceneRenderer() = default;
 
 int SceneRenderer::width() const { return impl_->width; }
 int SceneRenderer::height() const { return impl_->height; }
-const GlContext& SceneRenderer::context() const { return *impl_->gl; }
+const GlContext& SceneRenderer::context() const { return *impl_->view.gl; }
 int SceneRenderer::dof() const { return impl_->dof; }
 
 const RgbImage& SceneRenderer::render(const Eigen::Ref<const Eigen::VectorXd>& q, const Vec2& p_wo) noexcept {
   Impl& r = *impl_;
-  r.gl->make_current();
+  vision_detail::OffscreenScene& view = r.view;
+  view.gl->make_current();
   // Both MJCFs have exactly the arm's hinges, in the chain's order (MujocoChainModel checks it).
-  for (int i = 0; i < r.dof; ++i) r.d->qpos[i] = q[i];
-  r.d->mocap_pos[3 * r.mocap + 0] = p_wo[0];
-  r.d->mocap_pos[3 * r.mocap + 1] = p_wo[1];
-  r.d->mocap_pos[3 * r.mocap + 2] = -r.depth - kTargetDiscHalfHeight;
-  mj_kinematics(r.m, r.d);
-  mj_camlight(r.m, r.d);
-  mjv_updateScene(r.m, r.d, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
-  const mjrRect viewport{0, 0, r.render_width, r.render_height};
-  mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
-  mjr_render(viewport, &r.scene, &r.context);
-  mjr_readPixels(r.readback.data(), nullptr, viewport, &r.context);
-  // GL's rows start at the bottom; the pixel convention's at the top.
+  for (int i = 0; i < r.dof; ++i) view.d->qpos[i] = q[i];
+  view.d->mocap_pos[3 * r.mocap + 0] = p_wo[0];
+  view.d->mocap_pos[3 * r.mocap + 1] = p_wo[1];
+  view.d->mocap_pos[3 * r.mocap + 2] = -r.depth - kTargetDiscHalfHeight;
+  mj_kinematics(view.m, view.d);
+  mj_camlight(view.m, view.d);
   RgbImage& flipped = r.distorted ? r.ideal : r.out;
-  const std::size_t row = static_cast<std::size_t>(r.render_width) * 3;
-  for (int v = 0; v < r.render_height; ++v) {
-    std::memcpy(flipped.data.data() + static_cast<std::size_t>(v) * row,
-                r.readback.data() + static_cast<std::size_t>(r.render_height - 1 - v) * row, row);
-  }
+  view.render(r.render_width, r.render_height, flipped.data.data());
   if (r.distorted) {
     const std::uint8_t* in = r.ideal.data.data();
     std::uint8_t* out = r.out.data.data();

@@ -26,7 +26,7 @@ DEPS = {
     "analysis": ["core", "sim", "robot", "chain", "spatial"],
     "io": ["core", "sim", "robot", "chain", "spatial"],
     "mujoco": ["core", "sim", "io", "robot", "chain", "spatial"],
-    "vision": ["core", "sim", "io", "mujoco"],
+    "vision": ["core", "sim", "io", "robot", "spatial", "mujoco"],
     "run": ["core", "sim", "io", "robot", "chain", "spatial", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run", "robot", "chain"],
     "report": ["core", "sim", "io", "robot"],

@@ -72,6 +72,24 @@ TEST_F(CliTest, RenderedRunWritesTheCameraFiles) {
   EXPECT_TRUE(s["sensing"].contains("frames_target_lost"));
 }
 
+#if VISFORCE_HAS_URDF
+// visforce plot of a three-dimensional run draws its arm from outside with MuJoCo: arm.mp4, arm.gif
+// and arm_strobe.png, listed with the other figures.
+TEST_F(CliTest, PlotOfAThreeDimensionalRunRendersItsArm) {
+  const CliResult r = run({"run", scenario_path("panda_wall"), "--out", "pw", "--set", "simulation.duration=0.3"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CliResult p = run({"plot", (work() / "pw").string(), "--figures", "arm,s", "--format", "png", "--out", "fig"});
+  ASSERT_EQ(p.status, 0) << p.err;
+  const fs::path fig = work() / "fig";
+  expect_no_temporary_files(fig);
+  EXPECT_EQ(read_text(fig / "arm.mp4").substr(4, 4), "ftyp");
+  EXPECT_EQ(head(fig / "arm.gif", 6), "GIF89a");
+  EXPECT_EQ(head(fig / "arm_strobe.png", 4), "\x89PNG");
+  EXPECT_NE(p.out.find("arm_strobe.png"), std::string::npos) << p.out;
+  EXPECT_TRUE(fs::exists(fig / "fig5_s.png"));
+}
+#endif
+
 // Without --save-frames: no camera/ folder.
 #if VISFORCE_HAS_URDF
 // A URDF arm's rendered run writes the same files; camera.csv has a column per joint, and the run

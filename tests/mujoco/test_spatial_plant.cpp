@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "robot/robot_fixtures.hpp"
 #include "visforce/io/spatial_scenario_file.hpp"
@@ -162,6 +163,36 @@ TEST(MujocoSpatialPlant, Lemma1ClosesWithADisturbanceOnTheUnknownLoop) {
   const double V0 = r.samples.front().V;
   EXPECT_GT(std::abs(f.supply_w_integral), 1e-2) << "the disturbance and the target must supply energy";
   EXPECT_LT(std::abs(f.V - V0 - f.uv_integral - f.supply_w_integral), 1e-3 * V0);
+}
+
+// The pictures' scene adds massless capsules without contact, a floor and a sky: its dynamics are the
+// plant's. At seeded states M(q) and the bias forces of the two compiled models are equal to the bit,
+// and the plant's MJCF itself is what it was (no capsule in it).
+TEST(MujocoSpatialPlant, ThePicturesSceneHasThePlantsDynamics) {
+  const SpatialScenario sc = panda(1.0);
+  MujocoSpatialModel plant(sc), scene(sc, true);
+  EXPECT_EQ(plant.xml().find("capsule"), std::string::npos);
+  EXPECT_NE(scene.xml().find("capsule"), std::string::npos);
+  ASSERT_EQ(plant.model()->nv, scene.model()->nv);
+  const int nv = plant.model()->nv;
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0);
+  std::vector<mjtNum> Ma(static_cast<std::size_t>(nv * nv)), Mb(Ma.size());
+  for (int k = 0; k < 5; ++k) {
+    Eigen::VectorXd q(nv), dq(nv);
+    for (int i = 0; i < nv; ++i) {
+      q[i] = angle(gen);
+      dq[i] = angle(gen);
+    }
+    plant.set_state(q, dq);
+    scene.set_state(q, dq);
+    mj_forward(plant.model(), plant.data());
+    mj_forward(scene.model(), scene.data());
+    mj_fullM(plant.model(), Ma.data(), plant.data()->qM);
+    mj_fullM(scene.model(), Mb.data(), scene.data()->qM);
+    EXPECT_EQ(Ma, Mb) << k;
+    for (int i = 0; i < nv; ++i) EXPECT_EQ(plant.data()->qfrc_bias[i], scene.data()->qfrc_bias[i]) << k;
+  }
 }
 
 // panda_wall's first 1.5 s at a 1 kHz controller and a 30 Hz camera 33 ms late, with the Panda's limits.

@@ -3,6 +3,7 @@
 // apart, the torques against the URDF's effort limits, and the refusals (planar figures, mixing).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -94,8 +95,21 @@ TEST(PlotSpatial, PlanarFiguresAndMixedFoldersAreRefused) {
     plot_folders({run}, o);
     FAIL() << "arm drawn for a three-dimensional run";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--figures arm: not drawn for a three-dimensional run"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--figures arm: a three-dimensional arm is rendered by MuJoCo"), std::string::npos)
+        << e.what();
   }
+  // With a renderer, arm is drawn by it, once per run, stem "arm" for one run, and its files listed.
+  std::vector<std::string> stems;
+  o.spatial_arm = [&](const RunData& r, const fs::path& out, const std::string& stem) {
+    EXPECT_TRUE(r.spatial);
+    EXPECT_EQ(out, o.out_dir);
+    stems.push_back(stem);
+    return std::vector<fs::path>{out / (stem + ".gif")};
+  };
+  const auto written = plot_folders({run}, o);
+  EXPECT_EQ(stems, std::vector<std::string>{"arm"});
+  EXPECT_NE(std::find(written.begin(), written.end(), o.out_dir / "arm.gif"), written.end());
+  o.spatial_arm = nullptr;
   ASSERT_EQ(testing::cli({"run", kSpatialScenarios + "paper_stability.yaml", "--out", "ps", "--set", "simulation.duration=0.1"}, dir), 0);
   o.figures = {};
   try {

@@ -31,7 +31,9 @@ class MujocoSpatialModel : public MujocoScene {
   /// chain's (in its order), a joint has damping, friction, armature or a reference position, or the
   /// base link is not fixed at MuJoCo's world origin; std::runtime_error with MuJoCo's message when
   /// the URDF or the model does not compile.
-  explicit MujocoSpatialModel(const SpatialScenario& scenario);
+  /// `link_shapes`: the arm's links drawn as capsules (massless, without contact, in kArmGeomGroup),
+  /// for pictures of the arm; its dynamics are the same.
+  explicit MujocoSpatialModel(const SpatialScenario& scenario, bool link_shapes = false);
 
   int dof() const { return n_; }
   int camera_site() const { return camera_site_; }
@@ -48,6 +50,9 @@ class MujocoSpatialModel : public MujocoScene {
 
 /// The MJCF of a three-dimensional scenario's plant (what `visforce export-mjcf` writes).
 std::string export_mjcf(const SpatialScenario& scenario);
+/// The same with the arm's links drawn (MujocoSpatialModel's link_shapes): the scene its pictures are
+/// rendered from.
+std::string spatial_scene_mjcf(const SpatialScenario& scenario);
 
 /// What a MuJoCo run of the three-dimensional loop adds to its SpatialSimulationResult.
 struct MujocoSpatialRunInfo : MujocoWarningReport {

@@ -4,6 +4,7 @@
 // its subfolder gnuplot/, NAME.gp (the script, kept so that it can be restyled and run again there)
 // and NAME__*.dat (the data it reads).
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,10 +46,19 @@ const std::vector<std::string>& figure_names();
 /// The file name (without extension) of a figure, e.g. "fig4_xi" for "xi".
 std::string figure_file(const std::string& figure);
 
+/// Draws one three-dimensional run's arm as STEM.mp4, STEM.gif and STEM_strobe.png into a folder
+/// and returns the files written.
+using SpatialArmFigures =
+    std::function<std::vector<std::filesystem::path>(const RunData& run, const std::filesystem::path& dir, const std::string& stem)>;
+
 struct PlotOptions {
   std::filesystem::path out_dir = ".";  ///< the figures; their scripts and data go to out_dir/gnuplot
   std::vector<FigureFormat> formats{FigureFormat::png, FigureFormat::svg};
   std::vector<std::string> figures;  ///< empty: every figure the runs have the data for
+  /// `arm` of three-dimensional runs, which MuJoCo renders (the command line passes the vision
+  /// layer's); absent, `arm` is not drawn for them. STEM is "arm", or "arm__FOLDER" for each of
+  /// several runs.
+  SpatialArmFigures spatial_arm;
 };
 
 /// A sweep's folder read back: the sweep.csv that `visforce sweep` wrote, cells as written.
