@@ -35,6 +35,9 @@ target:
   segments:
     - {motion: line, velocity: [0.0, 0.04], duration: 2.0}
     - {motion: circle, centre: [0.03, 0.0], angular_velocity: -1.3333333333333333, turns: 1}
+  # The disc the rendered camera sees (camera.source: rendered): 4 mm, some 107 px across at the
+  # camera's 7.5 cm, so that it stays inside a 640 x 480 picture while the image error lasts.
+  appearance: {radius: 0.004}
 # Gains under which the tool keeps its contact and every torque stays below the Panda's limits (87 and
 # 12 N m): its largest is 31 N m, on joint 3. The force's share of V is small at these gains
 # ((k_F/2k_e) s_F^2), so its error decays slowly with the orientation's (docs/three-d.md, "Runs"); at

@@ -113,6 +113,7 @@
 #include "visforce/vision/camera_video.hpp"     // camera.mp4, camera.gif
 #if VISFORCE_HAS_URDF
 #include "visforce/vision/spatial_scene_renderer.hpp"  // SpatialSceneRenderer: the 3-D scene's pictures
+#include "visforce/vision/spatial_rendered_camera.hpp"  // camera.source: rendered in 3-D
 #include "visforce/vision/arm_video.hpp"               // the 3-D arm from outside: arm.mp4, arm_strobe.png
 #endif
 #endif

@@ -322,6 +322,28 @@ void read_initial(Section& top, SpatialScenario& sc, const RobotModel& arm, cons
   }
 }
 
+// camera: source and image_size. λ is task.focal_length; the lens is a pinhole.
+void read_camera(Section& top, SpatialScenario& sc) {
+  Section s(top.get("camera"), "camera", top.problems(),
+            {{"source", kNoUnit, "model: the task's image; rendered: MuJoCo's picture from the flange camera, the disc found in it"},
+             {"image_size", "px", "the rendered picture's width and height"}},
+            false);
+  if (auto v = s.choice("source", sc.camera_source)) sc.camera_source = *v;
+  const std::string whole = s.rule("image_size", "must be a whole number of pixels in [16, 4096]");
+  if (auto v = s.pair("image_size", Default(sc.image_size))) {
+    for (int i = 0; i < 2; ++i) {
+      const double side = (*v)[static_cast<std::size_t>(i)];
+      if (!(side >= 16 && side <= 4096 && side == std::floor(side))) {
+        s.problem("image_size[" + std::to_string(i) + "]", format_shortest(side), whole);
+      }
+    }
+    sc.image_size = *v;
+  }
+  const std::string needs = s.rule("source", "rendered: needs sensing (frames are rendered at the camera's rate)");
+  if (sc.camera_source == CameraSource::rendered && !top.has("sensing")) s.problem("source", "rendered", needs);
+  s.finish();
+}
+
 SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                       const std::optional<std::filesystem::path>& directory) {
   SpatialScenario sc;
@@ -335,6 +357,7 @@ SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
                {"initial", kNoUnit, "the initial state"},
                {"simulation", kNoUnit, "how the run is integrated and written"},
                {"sensing", kNoUnit, "the loop as it runs on hardware: control rate, camera, force sensor, torque limits"},
+               {"camera", kNoUnit, "where the frames come from: the model's image, or rendered by MuJoCo"},
                {"analysis", kNoUnit, "the output weights and gamma of Theorem 2"}});
   scenario_io::read_name(top, sc.name, has_base);
   const std::optional<RobotModel> arm = read_arm(top, sc, directory);
@@ -347,6 +370,15 @@ SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
   sc.mujoco = planar.mujoco;
   scenario_io::read_target(top, planar);
   sc.plant.target = planar.plant.target;
+  sc.target_radius = planar.vision.appearance.radius;
+  // The disc of the three-dimensional scene is red (spatial_target_appearance()): a colour given
+  // would change nothing.
+  const YAML::Node target = root.IsMap() ? root["target"] : YAML::Node();
+  const YAML::Node appearance = target.IsDefined() && target.IsMap() ? target["appearance"] : YAML::Node();
+  if (appearance.IsDefined() && appearance.IsMap() && appearance["colour"].IsDefined()) {
+    problems.push_back("target.appearance.colour = " + scenario_io::show(appearance["colour"]) +
+                       ": not in three dimensions (the disc is red, 0.9 0.1 0.1)");
+  }
   read_disturbance(top, sc);
   if (arm) {
     read_controller(top, sc, arm->dof());
@@ -360,6 +392,7 @@ SpatialScenario parse(const YAML::Node& root, Problems& problems, bool has_base,
     sc.sensing = planar.sensing;
     if (sc.sensing) sc.torque_limit = planar.urdf_arm->torque_limit;
   }
+  read_camera(top, sc);
   top.finish();
   if (arm && problems.empty()) {
     try {

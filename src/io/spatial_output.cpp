@@ -162,6 +162,7 @@ void write_spatial_run(const SpatialSimulationResult& r, int n, const nlohmann::
                        const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / "trajectory.csv", spatial_trajectory_csv(r, n));
+  if (!r.camera_frames.empty()) write_file_atomically(dir / "camera.csv", camera_csv(r.camera_frames, static_cast<std::size_t>(n)));
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 }
 
@@ -190,6 +191,7 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
                {"desired_force", p.desired_force},
                {"desired_image", vector_json(p.desired_image)}};
   j["target"] = scenario_io::target_motion_json(sc.plant.target);
+  if (sc.target_radius != 0.01) j["target"]["appearance"] = {{"radius", sc.target_radius}};
   const SpatialDisturbance& d = sc.plant.disturbance;
   if (d.force != Eigen::Vector3d::Zero()) {
     j["disturbance"] = {{"force", vector_json(d.force)}, {"interval", {d.interval[0], d.interval[1]}}, {"frequency", d.frequency}};
@@ -216,6 +218,10 @@ nlohmann::ordered_json spatial_scenario_to_json(const SpatialScenario& sc) {
   if (sc.margins) analysis["margins"] = scenario_io::margins_options_json(*sc.margins);
   j["analysis"] = analysis;
   if (sc.sensing) j["sensing"] = scenario_io::sensing_json(*sc.sensing, sc.torque_limit);
+  // Only a rendered camera's: the model camera's dumps stay as they were.
+  if (sc.camera_source == CameraSource::rendered) {
+    j["camera"] = {{"source", to_string(sc.camera_source)}, {"image_size", {sc.image_size[0], sc.image_size[1]}}};
+  }
   return j;
 }
 

@@ -24,9 +24,6 @@ using mujoco_detail::id_of;
 using mujoco_detail::mjcf_vec3;
 using mujoco_detail::MjModelPtr;
 
-/// The target disc's radius [m]: about 40 px across at the Panda scenario's 0.25 m height.
-constexpr double kSpatialTargetRadius = 0.01;
-
 std::string vec3(const Eigen::Vector3d& v) { return mjcf_vec3(v[0], v[1], v[2]); }
 
 std::string quat_of(const Eigen::Matrix3d& R) {
@@ -131,7 +128,7 @@ std::string spatial_mjcf_text(const SpatialScenario& sc, const mjModel* urdf, co
   x += "    <!-- the target: a disc whose face lies on the wall's rest surface; moved each step -->\n";
   const Eigen::Vector3d p_o = target_position(p, sc.plant.target, 0.0) - kTargetDiscHalfHeight * n;
   x += "    <body name=\"target\" mocap=\"true\" pos=\"" + vec3(p_o) + "\" zaxis=\"" + vec3(n) + "\">\n";
-  x += "      <geom name=\"target\" type=\"cylinder\" size=\"" + format_exact(kSpatialTargetRadius) + " " +
+  x += "      <geom name=\"target\" type=\"cylinder\" size=\"" + format_exact(sc.target_radius) + " " +
        format_exact(kTargetDiscHalfHeight) + "\" rgba=\"0.9 0.1 0.1 1\" contype=\"0\" conaffinity=\"0\"/>\n";
   x += "    </body>\n";
   x += "  </worldbody>\n";

@@ -35,8 +35,10 @@ struct SpatialHeldSegment {
 class SpatialSampledRun {
  public:
   SpatialSampledRun(const SpatialClosedLoop& loop, const SpatialState& x0, const SimulationOptions& o,
-                    const SensingOptions& sensing, const Eigen::VectorXd& limit, SpatialSimulationResult& r)
+                    const SensingOptions& sensing, const Eigen::VectorXd& limit, SpatialSimulationResult& r,
+                    FrameSource* source)
       : loop_(loop),
+        source_(source),
         o_(o),
         r_(r),
         w_(loop.make_workspace()),
@@ -49,6 +51,7 @@ class SpatialSampledRun {
         xs_(x0),
         tau_(Eigen::VectorXd::Zero(loop.dof())) {
     r_.samples.reserve(n_samples_);
+    if (source_) r_.camera_frames.reserve(sampled_.sensors().frame_capacity());
   }
 
   void run() {
@@ -112,12 +115,32 @@ class SpatialSampledRun {
     const bool tick = next_tick_time() <= t + tol;
     if (!capture && !tick) return true;
     loop_.evaluate(t, x_, tau_, w_, now_);
-    while (next_capture_time() <= t + tol) sampled_.capture(now_.image, now_.q);
+    while (next_capture_time() <= t + tol) take_frame(t);
     if (!tick) return true;
     const SpatialTickResult& k = sampled_.tick(now_.q, now_.dq, now_.F, now_.v_o);
     tau_ = k.tau;
     events_.watch(k, k.controller.tau);
     return true;
+  }
+
+  // Frame j: the model's image, or the source's capture from the state at t (t_j to the schedule's
+  // tolerance).
+  void take_frame(double t) {
+    if (!source_) {
+      sampled_.capture(now_.image, now_.q);
+      return;
+    }
+    const WallTaskParameters& task = loop_.plant().parameters();
+    const Eigen::Vector2d u = task.R_d.leftCols<2>().transpose() * (now_.p_o - task.target_plane.point);
+    ChainCameraFrameRecord fr;
+    fr.j = sampled_.sensors().next_frame();
+    fr.t = sampled_.sensors().capture_time(fr.j);
+    fr.q = now_.q;
+    fr.p_wo = Vec2(u[0], u[1]);
+    fr.f_model = Vec2(now_.image[0], now_.image[1]);
+    fr.capture = source_->capture(fr.j, t, now_.q, fr.p_wo, fr.f_model);
+    sampled_.capture(Eigen::Vector2d(fr.capture.f[0], fr.capture.f[1]), now_.q, fr.capture.found);
+    r_.camera_frames.push_back(std::move(fr));
   }
 
   bool record_due(double t) {
@@ -134,6 +157,7 @@ class SpatialSampledRun {
   }
 
   const SpatialClosedLoop& loop_;
+  FrameSource* source_;
   const SimulationOptions& o_;
   SpatialSimulationResult& r_;
   SpatialLoopWorkspace w_;
@@ -156,7 +180,7 @@ class SpatialSampledRun {
 
 SpatialSimulationResult simulate_sampled(const SpatialClosedLoop& loop, const SpatialState& x0,
                                          const SimulationOptions& o, const SensingOptions& sensing,
-                                         const Eigen::VectorXd& torque_limit) {
+                                         const Eigen::VectorXd& torque_limit, FrameSource* source) {
   check(o);
   check(sensing);
   if (x0.size() != static_cast<std::size_t>(2 * loop.dof() + 4)) {
@@ -166,7 +190,7 @@ SpatialSimulationResult simulate_sampled(const SpatialClosedLoop& loop, const Sp
   SpatialSimulationResult r;
   r.final_state = x0;
   {
-    SpatialSampledRun run(loop, x0, o, sensing, torque_limit, r);
+    SpatialSampledRun run(loop, x0, o, sensing, torque_limit, r, source);
     integrate::run_to_end(run, r);
   }
   return r;

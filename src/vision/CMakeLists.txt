@@ -5,7 +5,7 @@ set(vision_sources gl_context.cpp offscreen_scene.cpp scene_renderer.cpp lens.cp
     camera_video.cpp)
 set(vision_public visforce::core visforce::sim)
 if(VISFORCE_WITH_URDF)
-  list(APPEND vision_sources spatial_scene_renderer.cpp arm_video.cpp)
+  list(APPEND vision_sources spatial_scene_renderer.cpp spatial_rendered_camera.cpp arm_video.cpp)
   list(APPEND vision_public visforce::robot visforce::spatial)
 endif()
 visforce_layer(vision

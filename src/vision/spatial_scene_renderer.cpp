@@ -110,6 +110,7 @@ SpatialSceneRenderer::~SpatialSceneRenderer() = default;
 int SpatialSceneRenderer::width() const { return impl_->width; }
 int SpatialSceneRenderer::height() const { return impl_->height; }
 int SpatialSceneRenderer::dof() const { return impl_->dof; }
+const GlContext& SpatialSceneRenderer::context() const { return *impl_->view.gl; }
 
 const RgbImage& SpatialSceneRenderer::render(const Eigen::Ref<const Eigen::VectorXd>& q,
                                              const Eigen::Vector3d& p_o) noexcept {

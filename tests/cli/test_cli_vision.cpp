@@ -88,6 +88,31 @@ TEST_F(CliTest, PlotOfAThreeDimensionalRunRendersItsArm) {
   EXPECT_NE(p.out.find("arm_strobe.png"), std::string::npos) << p.out;
   EXPECT_TRUE(fs::exists(fig / "fig5_s.png"));
 }
+
+// A three-dimensional run on the rendered camera writes camera.csv (a row per frame, a column per
+// joint) and the detection's summary; on the MuJoCo plant it is refused with exit 2, naming why.
+TEST_F(CliTest, ThreeDimensionalRenderedRunWritesItsFrames) {
+  const std::vector<std::string> rendered = {"--set", "simulation.duration=0.2", "--set", "sensing={camera: {rate: 30}}",
+                                             "--set", "camera.source=rendered"};
+  std::vector<std::string> args = {"run", scenario_path("panda_wall"), "--out", "pr"};
+  args.insert(args.end(), rendered.begin(), rendered.end());
+  const CliResult r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = work() / "pr";
+  expect_no_temporary_files(dir);
+  const std::string csv = read_text(dir / "camera.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), visforce::camera_csv_header(7));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 7) << csv;
+  const Json s = read_summary(dir / "summary.json");
+  EXPECT_EQ(s["camera"]["source"], "rendered");
+  EXPECT_EQ(s["camera"]["detection"]["frames_found"], 7);
+  args.insert(args.end(), {"--set", "simulation.plant=mujoco"});
+  args[3] = "pm";
+  const CliResult m = run(args);
+  EXPECT_EQ(m.status, 2) << m.err;
+  EXPECT_NE(m.err.find("runs on the analytic plant so far"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(work() / "pm" / "summary.json"));
+}
 #endif
 
 // Without --save-frames: no camera/ folder.

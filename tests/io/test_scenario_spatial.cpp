@@ -1,6 +1,7 @@
 // A three-dimensional scenario (task: {space: spatial}, docs/three-d.md): the shipped Panda scenario
 // resolved (R_d from the wall's normal and image_x, the defaults that are the camera's at q(0)), the
 // dump read back to the same scenario, and each refusal naming its key, value and rule.
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -157,6 +158,25 @@ TEST(ScenarioSpatial, ReadsTheEstimatedLoopsObserverAndDumpsIt) {
   EXPECT_FALSE(spatial_scenario_to_json(load_spatial_scenario_file(kPanda))["controller"].contains("observer"));
 }
 
+// The rendered camera's section and the disc's radius: read, dumped only when they are not the
+// defaults, and read back to the same scenario.
+TEST(ScenarioSpatial, ReadsTheRenderedCameraAndDumpsIt) {
+  const SpatialScenario sc = load_spatial_scenario_file(
+      kPanda, {"sensing={camera: {rate: 30}}", "camera={source: rendered, image_size: [800, 600]}"});
+  EXPECT_EQ(sc.camera_source, CameraSource::rendered);
+  EXPECT_EQ(sc.image_size, (std::array<double, 2>{800, 600}));
+  EXPECT_EQ(sc.target_radius, 0.004) << "panda_wall's disc";
+  const nlohmann::ordered_json tree = spatial_scenario_to_json(sc);
+  EXPECT_EQ(tree["camera"]["source"], "rendered");
+  EXPECT_EQ(tree["target"]["appearance"]["radius"], 0.004);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "visforce_spatial_camera_dump.yaml";
+  std::ofstream(file) << scenario_yaml_of(tree);
+  const SpatialScenario back = load_spatial_scenario_file(file.string());
+  std::filesystem::remove(file);
+  EXPECT_EQ(spatial_scenario_to_json(back), tree);
+  EXPECT_FALSE(spatial_scenario_to_json(load_spatial_scenario_file(kPanda)).contains("camera"));
+}
+
 TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
   struct Case {
     std::string set, key, rule;
@@ -174,6 +194,12 @@ TEST(ScenarioSpatial, EachRefusalNamesItsKeyValueAndRule) {
       {"controller.target_velocity=estimated", "controller.target_velocity = estimated",
        "must be known or unknown without sensing"},
       {"controller.image=predicted", "controller.image = predicted", "needs controller.target_velocity = estimated"},
+      {"camera.source=rendered", "camera.source = rendered", "needs sensing"},
+      {"camera.source=painted", "camera.source = painted", "must be one of model | rendered"},
+      {"camera.image_size=[8, 480]", "camera.image_size[0] = 8", "whole number of pixels in [16, 4096]"},
+      {"camera.focal_length=500", "camera.focal_length", "unknown key"},
+      {"target.appearance={colour: [0, 1, 0]}", "target.appearance.colour", "not in three dimensions"},
+      {"target.appearance={radius: 0}", "target.appearance.radius = 0", "must be > 0"},
       {"controller.observer={depth: 0.1}", "controller.observer.depth = 0.1", "the target plane is known"},
       {"controller.observer={rate: 30}", "controller.observer.rate = 30", "sensing.camera.rate"},
       {"controller.observer={model: cv, initial_acceleration_std: 5}", "controller.observer.initial_acceleration_std",

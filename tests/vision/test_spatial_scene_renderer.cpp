@@ -1,8 +1,11 @@
-// Pictures of the three-dimensional scene (vision/spatial_scene_renderer.hpp, vision/arm_video.hpp):
-// the flange camera's view puts the target disc where the task's image of it says, the same pose gives
-// the same bytes, the outside view shows the arm and the target, and the arm's figures are written.
+// Pictures of the three-dimensional scene (vision/spatial_scene_renderer.hpp, vision/arm_video.hpp,
+// vision/spatial_rendered_camera.hpp): the flange camera's view puts the target disc where the task's
+// camera model says, the same pose gives the same bytes, the outside view shows the arm and the
+// target, the loop closed on the rendered pixels follows the model camera's, and the arm's figures
+// are written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,7 +18,9 @@
 #if VISFORCE_HAS_URDF
 #include "visforce/io/spatial_scenario_file.hpp"
 #include "visforce/spatial/spatial_loop.hpp"
+#include "visforce/spatial/spatial_sampled_simulation.hpp"
 #include "visforce/vision/arm_video.hpp"
+#include "visforce/vision/spatial_rendered_camera.hpp"
 #include "visforce/vision/spatial_scene_renderer.hpp"
 #endif
 
@@ -54,7 +59,7 @@ constexpr int kWide = 1280, kHigh = 960;
 const Eigen::Vector2d kCentre(0.5 * (kWide - 1), 0.5 * (kHigh - 1));
 
 Eigen::Vector2d rim_centroid(const SpatialScenario& sc, const FramePose& camera, const Eigen::Vector3d& p_o) {
-  constexpr double kRadius = 0.01;  // the disc of spatial_model.cpp's MJCF
+  const double kRadius = sc.target_radius;  // the MJCF's disc
   constexpr int kRim = 720;
   std::vector<Eigen::Vector2d> rim;
   for (int k = 0; k < kRim; ++k) {
@@ -75,11 +80,13 @@ Eigen::Vector2d rim_centroid(const SpatialScenario& sc, const FramePose& camera,
   return {cu / (3 * area), cv / (3 * area)};
 }
 
-// At q(0) and at seeded joint offsets, with the target where the run puts it and 3 mm away: the
+// At q(0) and at seeded joint offsets, with the target where the run puts it and 3 mm away (a 1 cm
+// disc, radius set here, for a large blob): the
 // rendered disc's binary centroid is the pinhole model's within 0.2 px (measured: 0.05 px, the rim's
 // pixelisation and the renderer's anti-aliasing; a half-pixel error of the convention would fail).
 TEST(SpatialSceneRenderer, TheDiscLandsWhereTheTasksCameraPutsIt) {
-  const SpatialScenario sc = panda();
+  SpatialScenario sc = panda();
+  sc.target_radius = 0.01;
   const SpatialClosedLoop loop = make_spatial_loop(sc);
   const WallTask& task = loop.plant();
   WallTaskData d = task.make_data();
@@ -124,7 +131,8 @@ TEST(SpatialSceneRenderer, TheSamePoseGivesTheSameBytes) {
 // From outside the arm's links (dark blue), the target (red) and the light background are all in the
 // picture, and the flange camera's view shows neither the arm nor the floor.
 TEST(SpatialSceneRenderer, TheOutsideViewShowsTheArmAndTheTarget) {
-  const SpatialScenario sc = panda();
+  SpatialScenario sc = panda();
+  sc.target_radius = 0.01;  // a few pixels' disc from 1.8 m
   const Eigen::Vector3d p_o = target_position(sc.task, sc.plant.target, 0.0);
   const auto count = [](const RgbImage& im, auto&& is) {
     int n = 0;
@@ -145,6 +153,42 @@ TEST(SpatialSceneRenderer, TheOutsideViewShowsTheArmAndTheTarget) {
   SpatialSceneRenderer eye(sc, SpatialView::eye_in_hand, 640, 480);
   EXPECT_EQ(count(eye.render(sc.q0, p_o), arm), 0);
   EXPECT_THROW(SpatialSceneRenderer(sc, SpatialView::outside, 8, 480), std::invalid_argument);
+}
+
+// The loop closed on the pixels: panda_wall's first 1.5 s at 1 kHz with a 30 Hz camera 33 ms late, its
+// frames rendered and the 4 mm disc found in them, against the same loop on the task's image. Every
+// frame is found, its image within 1 px of the model's (measured over 10 s: mean 0.17, max 0.40 px,
+// the disc's perspective shift and its rim's pixels), and the two runs' joints within 2e-4 rad
+// (measured 9e-5 over these 1.5 s, 1.8e-4 over 10 s).
+TEST(SpatialRenderedCamera, TheLoopOnThePixelsIsTheModelCamerasLoop) {
+  SpatialScenario sc = panda();
+  sc.simulation.duration = 1.5;
+  SensingOptions o;
+  o.camera.rate = 30;
+  o.camera.latency = 0.033;
+  sc.sensing = o;
+  sc.torque_limit = Eigen::VectorXd::Constant(7, INFINITY);
+  const SpatialClosedLoop loop = make_spatial_loop(sc);
+  SpatialRenderedCamera camera(sc);
+  const SpatialState x0 = spatial_initial_state(sc, loop);
+  const SpatialSimulationResult rendered = simulate_sampled(loop, x0, sc.simulation, o, sc.torque_limit, &camera);
+  const SpatialSimulationResult model = simulate_sampled(loop, x0, sc.simulation, o, sc.torque_limit);
+  ASSERT_EQ(rendered.status, RunStatus::ok);
+  ASSERT_EQ(rendered.camera_frames.size(), 46u);
+  EXPECT_TRUE(model.camera_frames.empty());
+  double worst_f = 0;
+  for (const ChainCameraFrameRecord& f : rendered.camera_frames) {
+    EXPECT_TRUE(f.capture.found) << f.j;
+    worst_f = std::max(worst_f, (f.capture.f - f.f_model).norm());
+  }
+  EXPECT_LT(worst_f, 1.0);
+  ASSERT_EQ(rendered.samples.size(), model.samples.size());
+  double dq = 0;
+  for (std::size_t k = 0; k < model.samples.size(); ++k) {
+    dq = std::max(dq, (rendered.samples[k].q - model.samples[k].q).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(dq, 2e-4);
+  EXPECT_GT(dq, 0.0) << "the frames are the pictures', not the model's";
 }
 
 // 0.4 s of poses: 11 frames at 25 per second (0 … 0.4 s), the GIF and the strobe's PNG, and nothing

@@ -13,6 +13,7 @@
 
 #include "visforce/core/target.hpp"
 #include "visforce/sim/events.hpp"
+#include "visforce/sim/frame_source.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
 #include "visforce/spatial/spatial_controller.hpp"
@@ -131,6 +132,9 @@ struct SpatialSimulationResult {
   RunStatus status = RunStatus::ok;
   std::optional<SensingReport> sensing;  ///< the sampled loop's counts (simulate_sampled)
   bool estimated = false;  ///< the estimated loop's run: its samples carry p̂_o and v̂_o
+  /// A rendered camera's frames (simulate_sampled with a FrameSource): q and p_wo at capture, p_wo
+  /// the target's plane coordinates (θ unused).
+  std::vector<ChainCameraFrameRecord> camera_frames;
 };
 
 /// The ends of the segments a run is integrated over: the breakpoints of the target's motion and the

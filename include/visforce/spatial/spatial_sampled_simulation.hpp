@@ -5,6 +5,7 @@
 // every breakpoint of the target motion and the disturbance.
 #include <Eigen/Core>
 
+#include "visforce/sim/frame_source.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/spatial/spatial_loop.hpp"
 
@@ -14,9 +15,12 @@ namespace visforce {
 /// `torque_limit` (one per joint). Throws as check() does for invalid options and as
 /// SpatialSampledController for the limits; a failing integration becomes an event. The result's
 /// `sensing` holds the counts; each sample's tau is the torque held at its time, s_used and
-/// frame_age those of the last tick at or before it.
+/// frame_age those of the last tick at or before it. With a `source` (a rendered camera) frame j is
+/// its capture from the true state at t_j (the joint angles and the target's plane coordinates),
+/// the detected image in place of the model's, a lost target a lost frame; the result's
+/// camera_frames lists them.
 SpatialSimulationResult simulate_sampled(const SpatialClosedLoop& loop, const SpatialState& x0,
                                          const SimulationOptions& options, const SensingOptions& sensing,
-                                         const Eigen::VectorXd& torque_limit);
+                                         const Eigen::VectorXd& torque_limit, FrameSource* source = nullptr);
 
 }  // namespace visforce

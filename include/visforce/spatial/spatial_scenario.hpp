@@ -3,6 +3,7 @@
 // the target's motion in its plane, a disturbance on the tool, the law's gains, the output weights of
 // Theorem 2, the initial state and how to simulate it, as plain data. io/spatial_scenario_file.hpp
 // reads it from a file with `task: {space: spatial, ...}`.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "visforce/sim/mujoco_options.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/sim/simulation.hpp"
+#include "visforce/sim/vision_options.hpp"
 #include "visforce/spatial/spatial_loop.hpp"
 
 namespace visforce {
@@ -43,6 +45,12 @@ struct SpatialScenario {
   Eigen::VectorXd torque_limit;
   /// analysis.margins: the ranges and the map of `visforce margins` (absent: their defaults).
   std::optional<MarginsOptions> margins;
+  /// camera.source: the model's image, or frames rendered from the flange camera by MuJoCo and the
+  /// target disc found in their pixels (the vision layer's; with `sensing`).
+  CameraSource camera_source = CameraSource::model;
+  std::array<double, 2> image_size = kDefaultRenderedImageSize;  ///< camera.image_size [px]
+  /// target.appearance.radius: the target disc's [m] (the MJCF's disc; its colour is fixed, red).
+  double target_radius = 0.01;
 };
 
 /// The scenario's loop: the arm loaded from its URDF, the plant's task and the controller's the same.

@@ -32,6 +32,7 @@ class SpatialSceneRenderer {
   int width() const;
   int height() const;
   int dof() const;
+  const GlContext& context() const;
 
   /// Poses the scene (q → qpos, the target disc's face at p_o in Σ_w, mj_kinematics), renders it and
   /// reads it back, rows from the top. The image stays valid until the next call. Allocates nothing
