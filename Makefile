@@ -49,7 +49,15 @@ $(BUILD)/CMakeCache.txt:
 build: deps-build+reproduce $(BUILD)/CMakeCache.txt
 	$(STAGE) "release: build" cmake --build $(BUILD) -j$(JOBS)
 
+# ctest starts the tests it knows to be longest first, from Testing/Temporary/CTestCostData.txt: a
+# fresh build folder has none, and a long test met last keeps one core busy while the other idles
+# (57 s of the sanitizer stage's 397). tests/ctest-costs/ holds the times of an earlier CI run as a
+# first schedule; ctest's own file replaces it after the first run. Stale times only change the order.
+seed_costs = mkdir -p $(1)/Testing/Temporary && test -f $(1)/Testing/Temporary/CTestCostData.txt || \
+  cp tests/ctest-costs/$(2).txt $(1)/Testing/Temporary/CTestCostData.txt
+
 test: deps-build+test build
+	@$(call seed_costs,$(BUILD),release)
 	$(STAGE) "release: tests" ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a second build folder;
@@ -71,6 +79,7 @@ test-sanitize: deps-build+test+sanitize
 	  -DVISFORCE_TEST_REPRODUCTIONS=OFF -DVISFORCE_INSTALL=OFF \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS="$(SANITIZE_TEST_FLAGS)"
 	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
+	@$(call seed_costs,build-sanitize,sanitize)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  $(STAGE) "sanitize: tests" ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
