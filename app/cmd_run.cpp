@@ -18,14 +18,14 @@ namespace {
 
 #if VISFORCE_HAS_URDF
 // A three-dimensional scenario (task: {space: spatial}): its loop on the plant it names.
-int run_spatial(const ScenarioOptions& o) {
+int run_spatial(const ScenarioOptions& o, bool save_frames) {
   const SpatialScenario sc = load_spatial_scenario_file(o.file, o.sets);
   if (o.dumped(sc)) return kOk;
   const std::filesystem::path dir = o.output_dir(sc.name);
   const SpatialClosedLoop loop = make_spatial_loop(sc);
   const SpatialRunResult result = run_spatial_scenario(sc, loop);
   const SpatialSimulationResult& run = result.simulation;
-  write_spatial_run(run, loop.dof(), result.summary, dir);
+  write_spatial_run_folder(sc, loop, result, dir, save_frames);
   for (const auto& e : run.events) {
     std::cerr << "event at t = " << format_short(e.t) << " s: " << to_string(e.kind) << ": " << e.detail << "\n";
   }
@@ -51,7 +51,7 @@ Command add_run(CLI::App& app) {
                 "camera.source: rendered: also write every annotated frame as camera/frame_NNNN.png");
   return {cmd, [o] {
 #if VISFORCE_HAS_URDF
-            if (names_spatial_task(o->file)) return run_spatial(*o);
+            if (names_spatial_task(o->file)) return run_spatial(*o, o->save_frames);
 #endif
             const Scenario sc = load_scenario_file(o->file, o->sets);
             if (o->dumped(sc)) return kOk;

@@ -7,6 +7,8 @@
 #include "visforce/io/spatial_output.hpp"
 #include "visforce/mujoco/mujoco_spatial_plant.hpp"
 
+#include "visforce/spatial/spatial_sampled_simulation.hpp"
+
 namespace visforce {
 namespace {
 
@@ -66,12 +68,15 @@ nlohmann::ordered_json mujoco_spatial_summary(const SpatialScenario& sc, const S
                                              std::move(cmp));
 }
 
-MujocoSpatialRun run_on_mujoco(const SpatialScenario& sc, const SpatialClosedLoop& loop) {
+MujocoSpatialRun run_on_mujoco(const SpatialScenario& sc, const SpatialClosedLoop& loop, FrameSource* source,
+                               FrameSource* twin_source) {
   MujocoSpatialRun run;
   MujocoSpatialModel plant(sc);
   MujocoSpatialRunInfo info;
-  run.result = simulate_mujoco(sc, plant, loop, &info);
-  run.analytic = simulate(sc, loop);
+  run.result = simulate_mujoco(sc, plant, loop, &info, source);
+  run.analytic = sc.sensing && twin_source ? simulate_sampled(loop, spatial_initial_state(sc, loop), sc.simulation,
+                                                              *sc.sensing, sc.torque_limit, twin_source)
+                                           : simulate(sc, loop);
   run.summary = mujoco_spatial_summary(sc, loop, plant, run.result, info, run.analytic);
   return run;
 }

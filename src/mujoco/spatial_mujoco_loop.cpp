@@ -186,12 +186,17 @@ class SpatialContinuous {
 class SpatialSampled {
  public:
   SpatialSampled(const SpatialScenario& sc, SpatialContinuous& base, const SpatialClosedLoop& loop,
-                 AssumptionMonitor& watcher)
+                 AssumptionMonitor& watcher, FrameSource* source, std::vector<ChainCameraFrameRecord>& frames)
       : base_(base),
+        task_(loop.plant().parameters()),
+        source_(source),
+        frames_(frames),
         n_(loop.dof()),
         sampled_(loop.controller(), *sc.sensing, sc.torque_limit, sc.simulation.duration),
         events_(*sc.sensing, sc.torque_limit, watcher),
-        tau_(Eigen::VectorXd::Zero(n_)) {}
+        tau_(Eigen::VectorXd::Zero(n_)) {
+    if (source_) frames_.reserve(sampled_.sensors().frame_capacity());
+  }
 
   const SpatialSampledController& sampled() const { return sampled_; }
 
@@ -201,7 +206,13 @@ class SpatialSampled {
     const double tol = kScheduleTolerance;
     const SpatialSample& now = base_.last();
     const SampledSensors& sensors = sampled_.sensors();
-    while (sensors.capture_time(sensors.next_frame()) <= t + tol) sampled_.capture(now.image, now.q);
+    while (sensors.capture_time(sensors.next_frame()) <= t + tol) {
+      if (source_) {
+        sampled_.capture_from(*source_, now.q, target_coordinates(task_, now.p_o), now.image, frames_);
+      } else {
+        sampled_.capture(now.image, now.q);
+      }
+    }
     if (sensors.tick_time(sensors.next_tick()) > t + tol) return true;
     const SpatialTickResult& k = sampled_.tick(now.q, now.dq, now.F, now.v_o);
     tau_ = k.tau;
@@ -225,6 +236,9 @@ class SpatialSampled {
 
  private:
   SpatialContinuous& base_;
+  const WallTaskParameters& task_;  // the plant's: the target's plane coordinates for the source
+  FrameSource* source_;
+  std::vector<ChainCameraFrameRecord>& frames_;
   const int n_;
   SpatialSampledController sampled_;
   SampledEventWatch events_;
@@ -235,7 +249,7 @@ class SpatialSampled {
 }  // namespace
 
 SpatialSimulationResult simulate_mujoco(const SpatialScenario& sc, MujocoSpatialModel& P, const SpatialClosedLoop& loop,
-                                        MujocoSpatialRunInfo* info_out) {
+                                        MujocoSpatialRunInfo* info_out, FrameSource* source) {
   const mujoco_detail::HandlerScope handlers;
   take_mujoco_warnings();
   check(sc.simulation);
@@ -260,7 +274,7 @@ SpatialSimulationResult simulate_mujoco(const SpatialScenario& sc, MujocoSpatial
     if (const std::string problem = mujoco_timestep_problem(*sc.sensing, sc.mujoco.timestep); !problem.empty()) {
       throw std::invalid_argument(problem);
     }
-    SpatialSampled sampled(sc, hooks, loop, watcher);
+    SpatialSampled sampled(sc, hooks, loop, watcher, source, r.camera_frames);
     ok = mujoco_detail::run_segments<true>(sampled, P, o, sc.mujoco.timestep, ends, watcher, info, r.steps, start);
     r.sensing = sampled.sampled().sensors().report();
     r.estimated = sampled.sampled().observer().has_value();

@@ -20,6 +20,10 @@ Eigen::Vector3d target_position(const WallTaskParameters& task, const TargetMoti
   return task.target_plane.point + task.R_d.col(0) * uv[0] + task.R_d.col(1) * uv[1];
 }
 
+Eigen::Vector2d target_coordinates(const WallTaskParameters& task, const Eigen::Vector3d& p_o) {
+  return task.R_d.leftCols<2>().transpose() * (p_o - task.target_plane.point);
+}
+
 SpatialClosedLoop::SpatialClosedLoop(WallTask plant, const SpatialPlantParameters& parameters,
                                      SpatialController controller, SpatialOutputWeights weights)
     : plant_(std::move(plant)), p_(parameters), controller_(std::move(controller)), weights_(std::move(weights)) {

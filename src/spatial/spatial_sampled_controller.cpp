@@ -47,6 +47,20 @@ void SpatialSampledController::capture(const Eigen::Vector2d& f, const Eigen::Re
   }
 }
 
+void SpatialSampledController::capture_from(FrameSource& source, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const Eigen::Vector2d& u, const Eigen::Vector2d& f_model,
+                                            std::vector<ChainCameraFrameRecord>& frames) noexcept {
+  ChainCameraFrameRecord fr;
+  fr.j = sensors_.next_frame();
+  fr.t = sensors_.capture_time(fr.j);
+  fr.q = q;  // the one allocation a frame makes, for its record
+  fr.p_wo = Vec2(u[0], u[1]);
+  fr.f_model = Vec2(f_model[0], f_model[1]);
+  fr.capture = source.capture(fr.j, fr.t, q, fr.p_wo, fr.f_model);
+  capture(Eigen::Vector2d(fr.capture.f[0], fr.capture.f[1]), q, fr.capture.found);
+  frames.push_back(std::move(fr));
+}
+
 const SpatialTickResult& SpatialSampledController::tick(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                         const Eigen::Ref<const Eigen::VectorXd>& dq,
                                                         const Eigen::Vector3d& F, const Eigen::Vector2d& v_o) noexcept {

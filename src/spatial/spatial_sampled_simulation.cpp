@@ -115,7 +115,7 @@ class SpatialSampledRun {
     const bool tick = next_tick_time() <= t + tol;
     if (!capture && !tick) return true;
     loop_.evaluate(t, x_, tau_, w_, now_);
-    while (next_capture_time() <= t + tol) take_frame(t);
+    while (next_capture_time() <= t + tol) take_frame();
     if (!tick) return true;
     const SpatialTickResult& k = sampled_.tick(now_.q, now_.dq, now_.F, now_.v_o);
     tau_ = k.tau;
@@ -123,24 +123,14 @@ class SpatialSampledRun {
     return true;
   }
 
-  // Frame j: the model's image, or the source's capture from the state at t (t_j to the schedule's
-  // tolerance).
-  void take_frame(double t) {
-    if (!source_) {
+  // Frame j: the model's image, or the source's capture from the state now.
+  void take_frame() {
+    if (source_) {
+      sampled_.capture_from(*source_, now_.q, target_coordinates(loop_.plant().parameters(), now_.p_o), now_.image,
+                            r_.camera_frames);
+    } else {
       sampled_.capture(now_.image, now_.q);
-      return;
     }
-    const WallTaskParameters& task = loop_.plant().parameters();
-    const Eigen::Vector2d u = task.R_d.leftCols<2>().transpose() * (now_.p_o - task.target_plane.point);
-    ChainCameraFrameRecord fr;
-    fr.j = sampled_.sensors().next_frame();
-    fr.t = sampled_.sensors().capture_time(fr.j);
-    fr.q = now_.q;
-    fr.p_wo = Vec2(u[0], u[1]);
-    fr.f_model = Vec2(now_.image[0], now_.image[1]);
-    fr.capture = source_->capture(fr.j, t, now_.q, fr.p_wo, fr.f_model);
-    sampled_.capture(Eigen::Vector2d(fr.capture.f[0], fr.capture.f[1]), now_.q, fr.capture.found);
-    r_.camera_frames.push_back(std::move(fr));
   }
 
   bool record_due(double t) {

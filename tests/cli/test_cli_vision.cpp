@@ -90,7 +90,8 @@ TEST_F(CliTest, PlotOfAThreeDimensionalRunRendersItsArm) {
 }
 
 // A three-dimensional run on the rendered camera writes camera.csv (a row per frame, a column per
-// joint) and the detection's summary; on the MuJoCo plant it is refused with exit 2, naming why.
+// joint), its video and the detection's summary, on either plant; on MuJoCo's its analytic twin renders its own
+// frames, and the two agree as the model camera's runs do (MujocoSpatialPlant's bounds).
 TEST_F(CliTest, ThreeDimensionalRenderedRunWritesItsFrames) {
   const std::vector<std::string> rendered = {"--set", "simulation.duration=0.2", "--set", "sensing={camera: {rate: 30}}",
                                              "--set", "camera.source=rendered"};
@@ -103,15 +104,20 @@ TEST_F(CliTest, ThreeDimensionalRenderedRunWritesItsFrames) {
   const std::string csv = read_text(dir / "camera.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), visforce::camera_csv_header(7));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 7) << csv;
+  EXPECT_EQ(read_text(dir / "camera.mp4").substr(4, 4), "ftyp");
+  EXPECT_EQ(head(dir / "camera.gif", 6), "GIF89a");
   const Json s = read_summary(dir / "summary.json");
   EXPECT_EQ(s["camera"]["source"], "rendered");
   EXPECT_EQ(s["camera"]["detection"]["frames_found"], 7);
   args.insert(args.end(), {"--set", "simulation.plant=mujoco"});
   args[3] = "pm";
   const CliResult m = run(args);
-  EXPECT_EQ(m.status, 2) << m.err;
-  EXPECT_NE(m.err.find("runs on the analytic plant so far"), std::string::npos) << m.err;
-  EXPECT_FALSE(fs::exists(work() / "pm" / "summary.json"));
+  ASSERT_EQ(m.status, 0) << m.err;
+  const std::string mujoco_csv = read_text(work() / "pm" / "camera.csv");
+  EXPECT_EQ(std::count(mujoco_csv.begin(), mujoco_csv.end(), '\n'), 1 + 7) << mujoco_csv;
+  const Json ms = read_summary(work() / "pm" / "summary.json");
+  EXPECT_EQ(ms["camera"]["detection"]["frames_found"], 7);
+  EXPECT_LT(ms["comparison_with_analytic"]["max_abs_dq"].get<double>(), 1e-4);
 }
 #endif
 

@@ -70,8 +70,11 @@ struct MujocoSpatialRunInfo : MujocoWarningReport {
 /// the sampled loop (docs/three-d.md, "The sampled loop"): SpatialSampledController ticks at step
 /// ends (the control period a whole number of steps, else std::invalid_argument), frame j is
 /// captured at the first step at or after t_j from MuJoCo's camera pose, its torque held in ctrl.
+/// With a `source` (a rendered camera, with `sensing`) frame j is its capture from MuJoCo's state at
+/// that step, as simulate_sampled() takes it; the result's camera_frames lists them.
 SpatialSimulationResult simulate_mujoco(const SpatialScenario& scenario, MujocoSpatialModel& plant,
-                                        const SpatialClosedLoop& loop, MujocoSpatialRunInfo* info = nullptr);
+                                        const SpatialClosedLoop& loop, MujocoSpatialRunInfo* info = nullptr,
+                                        FrameSource* source = nullptr);
 
 /// The largest differences between two runs of the three-dimensional loop on their common samples.
 struct SpatialPlantDifference {
@@ -100,7 +103,10 @@ struct MujocoSpatialRun {
   SpatialSimulationResult analytic;
   nlohmann::ordered_json summary;
 };
-MujocoSpatialRun run_on_mujoco(const SpatialScenario& scenario, const SpatialClosedLoop& loop);
+/// With a rendered camera each run renders its own frames: `source` MuJoCo's, `twin_source` the
+/// analytic twin's (both or neither).
+MujocoSpatialRun run_on_mujoco(const SpatialScenario& scenario, const SpatialClosedLoop& loop,
+                               FrameSource* source = nullptr, FrameSource* twin_source = nullptr);
 
 }  // namespace visforce
 #endif

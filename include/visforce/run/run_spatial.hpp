@@ -1,6 +1,7 @@
 #pragma once
 // The one way to run a three-dimensional scenario: on the plant simulation.plant names, the analytic
 // (KDL) one or MuJoCo's, with summary.json's content. Built with VISFORCE_WITH_URDF.
+#include <filesystem>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,11 @@ struct SpatialRunResult {
 /// build has no mujoco layer, std::invalid_argument when MuJoCo's model of the URDF is not the chain's
 /// arm (mujoco_spatial_plant.hpp).
 SpatialRunResult run_spatial_scenario(const SpatialScenario& scenario, const SpatialClosedLoop& loop);
+
+/// The run folder: trajectory.csv and summary.json (write_spatial_run), and a rendered run's
+/// camera.csv, camera.mp4 and camera.gif (camera/ with save_frames).
+void write_spatial_run_folder(const SpatialScenario& scenario, const SpatialClosedLoop& loop,
+                              const SpatialRunResult& result, const std::filesystem::path& dir, bool save_frames);
 
 }  // namespace visforce
 #endif

@@ -39,6 +39,8 @@ struct SpatialPlantParameters {
 
 /// The target's point p_o(t) = target_plane.point + T position_at(t) in Σ_w [m].
 Eigen::Vector3d target_position(const WallTaskParameters& task, const TargetMotion& target, double t);
+/// The target plane's coordinates of a point p_o: Tᵀ(p_o − target_plane.point) [m].
+Eigen::Vector2d target_coordinates(const WallTaskParameters& task, const Eigen::Vector3d& p_o);
 
 /// Weights of z = [ε_ξ ξ; ε_s s] (Theorem 2): ε_ξ has n entries, ε_s six.
 struct SpatialOutputWeights {

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "visforce/core/target_observer.hpp"
+#include "visforce/sim/frame_source.hpp"
 #include "visforce/sim/sampled_sensors.hpp"
 #include "visforce/sim/sensing.hpp"
 #include "visforce/spatial/spatial_controller.hpp"
@@ -48,6 +49,12 @@ class SpatialSampledController {
   /// (WallTask::frame_target), the observer's measurement at t_j. `found` false (a rendered camera
   /// lost the target) makes the frame lost.
   void capture(const Eigen::Vector2d& f, const Eigen::Ref<const Eigen::VectorXd>& q, bool found = true) noexcept;
+  /// Frame j = next_frame() from `source` (a rendered camera) posed at the true state at t_j: q and
+  /// the target's plane coordinates u, the model's image f_model beside it; the source's image in
+  /// place of the model's (capture()), and the frame's record appended to `frames` (reserved:
+  /// sensors().frame_capacity()).
+  void capture_from(FrameSource& source, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector2d& u,
+                    const Eigen::Vector2d& f_model, std::vector<ChainCameraFrameRecord>& frames) noexcept;
   /// Tick k = next_tick() at t_k from the exact q, q̇, the true wall force F(t_k) (the force sensor
   /// reads its normal component nᵀF) and the target's velocity v_o(t_k), which the known loop's ṡ
   /// uses. The estimated loop first updates its observer with the frames arrived since the last tick

@@ -2,6 +2,9 @@
 // camera.source: rendered in three dimensions (docs/three-d.md, "The rendered camera"): each frame is
 // the flange camera's picture (SpatialSceneRenderer's eye-in-hand view) of the true state at t_j, and
 // the target disc is found in its pixels (TargetDetector); the sampled loop takes it from there.
+#include <filesystem>
+#include <vector>
+
 #include "visforce/sim/frame_source.hpp"
 #include "visforce/spatial/spatial_scenario.hpp"
 #include "visforce/vision/spatial_scene_renderer.hpp"
@@ -32,5 +35,13 @@ class SpatialRenderedCamera final : public FrameSource {
   TargetDetector detector_;
   const RgbImage* last_ = nullptr;
 };
+
+/// What a user sees of a three-dimensional rendered run: each frame re-rendered from its record (the
+/// pose at capture), the detected centroid crossed and "t = … s" (with "target lost") drawn on it,
+/// encoded into camera.mp4 and camera.gif in `dir`, and with save_frames camera/frame_NNNN.png; every
+/// file under a temporary name until complete. Throws FfmpegUnavailable without ffmpeg,
+/// std::invalid_argument without frames or `sensing`.
+void write_spatial_camera_video(const SpatialScenario& scenario, const std::vector<ChainCameraFrameRecord>& frames,
+                                const std::filesystem::path& dir, bool save_frames);
 
 }  // namespace visforce
