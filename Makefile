@@ -73,6 +73,12 @@ test: deps-build+test build
 # they made its compile 1.6 times as long (docs/ci.md). The libraries keep every check.
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
 SANITIZE_TEST_FLAGS = -fno-sanitize=null,alignment,object-size
+# Five tests whose time is one computation repeated (a gain search, a sweep killed twenty times, a
+# worst-case search, a certified box): 114 s of the stage's 824 s of CPU. Under the sanitizers their
+# code runs in the tests of the same parts that stay (TuneChain's other four, ChainCertify,
+# SweepTest.KilledAndRestarted, WorstCaseChain on the two-link arm, the CLI's other URDF-arm
+# commands); make test runs all five (docs/ci.md).
+SANITIZE_SKIP = ^(CliUrdfArm\.TuneWritesEachJointsGainsAndTheTunedScenarioCertifies|CliUrdfArm\.CertifyGatesOnTheKnownLoopsCertificate|SweepTest\.TwentyKillsAndResumesEndWithTheUninterruptedSweep|WorstCaseChain\.OnTheThreeLinkArmTheLowerBoundStaysBelowTheCertifiedGamma|TuneChain\.TheDelayMarginIsChainMarginsOfTheTunedScenarioAndKeepsItsBounds)$$
 test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
@@ -82,7 +88,7 @@ test-sanitize: deps-build+test+sanitize
 	@$(call seed_costs,build-sanitize,sanitize)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	  $(STAGE) "sanitize: tests" ctest --test-dir build-sanitize --output-on-failure -j$(JOBS)
+	  $(STAGE) "sanitize: tests" ctest --test-dir build-sanitize --output-on-failure -j$(JOBS) -E '$(SANITIZE_SKIP)'
 
 # The tests of the parallel parts (tests/CMakeLists.txt's VISFORCE_TSAN_TESTS: sweeps, the stress test,
 # the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
