@@ -35,6 +35,8 @@ if(DEFINED VISFORCE_PYTHON)
   unset(VISFORCE_PYTHON)
 endif()
 option(VISFORCE_WITH_PYTHON "Build the Python package visforce when pybind11, Python 3's headers and numpy are found" ON)
+option(VISFORCE_WITH_VIEW
+  "Build visforce view, the local web viewer (needs libcpp-httplib-dev, libjs-three, libjs-dygraphs)" ON)
 if(VISFORCE_WITH_VISION AND NOT VISFORCE_WITH_MUJOCO)
   message(FATAL_ERROR "visforce: VISFORCE_WITH_VISION=ON needs VISFORCE_WITH_MUJOCO=ON (the rendered camera renders "
                       "with MuJoCo's offscreen renderer); configure with -DVISFORCE_WITH_VISION=OFF too, or with MuJoCo")
@@ -97,8 +99,9 @@ include(cmake/visforce_layer.cmake)
 include(cmake/visforce_package.cmake)
 
 configure_file(include/visforce/version.hpp.in ${PROJECT_BINARY_DIR}/generated/visforce/version.hpp @ONLY)
-# 1 or 0 for each optional layer: VISFORCE_HAS_URDF, VISFORCE_HAS_MUJOCO, VISFORCE_HAS_VISION.
-foreach(layer IN ITEMS URDF MUJOCO VISION)
+# 1 or 0 for each optional layer: VISFORCE_HAS_URDF, VISFORCE_HAS_MUJOCO, VISFORCE_HAS_VISION,
+# VISFORCE_HAS_VIEW.
+foreach(layer IN ITEMS URDF MUJOCO VISION VIEW)
   if(VISFORCE_WITH_${layer})
     set(VISFORCE_HAS_${layer} 1)
   else()
@@ -107,7 +110,7 @@ foreach(layer IN ITEMS URDF MUJOCO VISION)
 endforeach()
 configure_file(include/visforce/config.hpp.in ${PROJECT_BINARY_DIR}/generated/visforce/config.hpp @ONLY)
 message(STATUS "visforce: VISFORCE_WITH_URDF=${VISFORCE_WITH_URDF} VISFORCE_WITH_MUJOCO=${VISFORCE_WITH_MUJOCO} VISFORCE_WITH_VISION=${VISFORCE_WITH_VISION} "
-               "VISFORCE_WITH_PYTHON=${VISFORCE_WITH_PYTHON}")
+               "VISFORCE_WITH_PYTHON=${VISFORCE_WITH_PYTHON} VISFORCE_WITH_VIEW=${VISFORCE_WITH_VIEW}")
 
 add_subdirectory(src)
 
@@ -118,10 +121,13 @@ get_property(visforce_layers GLOBAL PROPERTY VISFORCE_LAYERS)
 target_link_libraries(visforce INTERFACE ${visforce_layers})
 
 add_executable(visforce_cli
-  app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_margins.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp app/cmd_schema.cpp)
+  app/main.cpp app/cmd_run.cpp app/cmd_certify.cpp app/cmd_margins.cpp app/cmd_tune.cpp app/cmd_export_mjcf.cpp app/cmd_sweep.cpp app/cmd_plot.cpp app/cmd_report.cpp app/cmd_schema.cpp app/cmd_view.cpp)
 set_target_properties(visforce_cli PROPERTIES OUTPUT_NAME visforce)
 visforce_unity(visforce_cli)
 target_link_libraries(visforce_cli PRIVATE visforce CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(VISFORCE_WITH_VIEW)
+  target_link_libraries(visforce_cli PRIVATE visforce_view)
+endif()
 
 # The Python package (python/), its own layer on the public API of all the others.
 if(VISFORCE_WITH_PYTHON)

@@ -73,12 +73,16 @@ test: deps-build+test build
 # they made its compile 1.6 times as long (docs/ci.md). The libraries keep every check.
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
 SANITIZE_TEST_FLAGS = -fno-sanitize=null,alignment,object-size
-# Five tests whose time is one computation repeated (a gain search, a sweep killed twenty times, a
-# worst-case search, a certified box): 114 s of the stage's 824 s of CPU. Under the sanitizers their
-# code runs in the tests of the same parts that stay (TuneChain's other four, ChainCertify,
-# SweepTest.KilledAndRestarted, WorstCaseChain on the two-link arm, the CLI's other URDF-arm
-# commands); make test runs all five (docs/ci.md).
-SANITIZE_SKIP = ^(CliUrdfArm\.TuneWritesEachJointsGainsAndTheTunedScenarioCertifies|CliUrdfArm\.CertifyGatesOnTheKnownLoopsCertificate|SweepTest\.TwentyKillsAndResumesEndWithTheUninterruptedSweep|WorstCaseChain\.OnTheThreeLinkArmTheLowerBoundStaysBelowTheCertifiedGamma|TuneChain\.TheDelayMarginIsChainMarginsOfTheTunedScenarioAndKeepsItsBounds)$$
+# Tests left out of the sanitizer stage (docs/ci.md); make test runs them all. Five whose time is one
+# computation repeated (a gain search, a sweep killed twenty times, a worst-case search, a certified
+# box: 114 s of the stage's 824 s of CPU), whose code runs in the tests of the same parts that stay
+# (TuneChain's other four, ChainCertify, SweepTest.KilledAndRestarted, WorstCaseChain on the two-link
+# arm, the CLI's other URDF-arm commands). Six whose time is another program's, which the sanitizers
+# do not see (gnuplot drawing every figure and the arm's GIF, Mesa's llvmpipe rendering a URDF arm's
+# runs; 66 s of CPU), whose code of ours runs in the other Plot and RenderedCamera tests; and
+# TuneChain's γ sample, a second tune of the same arm. The browser test (view.browser) is not built
+# there: its time is Chromium's.
+SANITIZE_SKIP = ^(CliUrdfArm\.TuneWritesEachJointsGainsAndTheTunedScenarioCertifies|CliUrdfArm\.CertifyGatesOnTheKnownLoopsCertificate|SweepTest\.TwentyKillsAndResumesEndWithTheUninterruptedSweep|WorstCaseChain\.OnTheThreeLinkArmTheLowerBoundStaysBelowTheCertifiedGamma|TuneChain\.TheDelayMarginIsChainMarginsOfTheTunedScenarioAndKeepsItsBounds|Plot\.EveryFigureIsAValidPngAndSvgOfItsSize|Plot\.ArmGifIsAnAnimationWithAFrameEveryTwentyFifthOfASecond|ReportUrdfArm\.EmbedsEveryFigurePlotDrewAndNamesTheArm|RenderedCamera\.OnAThreeLinkArmMujocosLoopOnRenderedFramesFollowsTheTarget|RenderedCamera\.OnTheTwoLinkUrdfMujocosRenderedRunIsTheClosedFormArmsOne|RenderedCamera\.OnTheTwoLinkUrdfTheRenderedRunIsTheClosedFormArmsOne|TuneChain\.ItsGammasAreCertifysOverTheSameSample)$$
 test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
@@ -92,11 +96,13 @@ test-sanitize: deps-build+test+sanitize
 
 # The tests of the parallel parts (tests/CMakeLists.txt's VISFORCE_TSAN_TESTS: sweeps, the stress test,
 # the worst-case search, the margins map) under ThreadSanitizer, in a third build folder that builds
-# only them; without the Python package, for the same reason as above. A report fails its test.
+# only them; without the Python package, for the same reason as above, and without the vision layer
+# and the viewer, which none of them uses. A report fails its test.
 # Compiled with clang, linked with lld: it builds in half GCC's time and its runs are faster too.
 test-tsan: deps-build+test+sanitize
 	CC=clang CXX=clang++ $(STAGE) "tsan: configure" cmake -S . -B build-tsan $(call generator,build-tsan) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_TSAN=ON -DVISFORCE_WITH_PYTHON=OFF -DVISFORCE_WITH_VISION=OFF \
+	  -DVISFORCE_WITH_VIEW=OFF $(LLD_FLAGS) \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 	$(STAGE) "tsan: build" cmake --build build-tsan -j$(JOBS)
 	TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \
@@ -115,7 +121,7 @@ test-slurm: deps-build+slurm $(BUILD)/CMakeCache.txt
 # and the installed package's; the other layers compile to the same code as in make test's build,
 # whose tests they keep (the whole minimal suite built 3.7 times as long, docs/ci.md). Everything at
 # -O1: the configuration is what is checked, and -O3's code is make test's.
-MINIMAL_FLAGS = -DVISFORCE_WITH_URDF=OFF -DVISFORCE_WITH_MUJOCO=OFF -DVISFORCE_WITH_VISION=OFF -DVISFORCE_WITH_PYTHON=OFF \
+MINIMAL_FLAGS = -DVISFORCE_WITH_URDF=OFF -DVISFORCE_WITH_MUJOCO=OFF -DVISFORCE_WITH_VISION=OFF -DVISFORCE_WITH_PYTHON=OFF -DVISFORCE_WITH_VIEW=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON \
   -DCMAKE_DISABLE_FIND_PACKAGE_orocos_kdl=ON -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON -DVISFORCE_TEST_LAYERS=run,cli,sweep
 test-minimal: deps-build+test
@@ -246,6 +252,7 @@ images:
 	./$(BUILD)/visforce plot out/panda_wall --figures s,arm --out out/panda_wall/figures
 	cp out/panda_wall/figures/fig5_s.png docs/images/panda_wall_s.png
 	cp out/panda_wall/figures/arm_strobe.png docs/images/panda_wall_strobe.png
+	/usr/bin/python3 scripts/view_screenshot.py $(BUILD)/visforce scenarios/camera_30hz.yaml docs/images/view_camera_30hz.png
 
 # The manual (docs/, scripts/docs.sh): one HTML site in $(BUILD)/docs/html/, with the command-line,
 # C++ and Python references generated from the code and the tutorial notebook executed afresh;

@@ -70,5 +70,6 @@ Command add_sweep_merge(CLI::App& app);
 Command add_plot(CLI::App& app);
 Command add_report(CLI::App& app);
 Command add_schema(CLI::App& app);
+Command add_view(CLI::App& app);
 
 }  // namespace visforce::cli

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   app.footer("Example: visforce run scenarios/paper_stability.yaml --out out/paper_stability\n"
              "Each command's --help has its own example; exit statuses and shared options: docs/command-line.md");
   app.set_version_flag("--version", std::string(visforce::kVersion));
-  const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app), add_schema(app)};
+  const std::vector<Command> commands = {add_run(app), add_validate(app), add_certify(app), add_margins(app), add_tune(app), add_export_mjcf(app), add_sweep(app), add_sweep_merge(app), add_plot(app), add_report(app), add_schema(app), add_view(app)};
   // Before the command (visforce --quiet sweep ...) or after it (visforce sweep ... --quiet).
   app.add_flag("--quiet", quiet, "no progress line (one is drawn on stderr only when it is a terminal)");
   for (const Command& c : commands) {

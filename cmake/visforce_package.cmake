@@ -77,7 +77,8 @@ function(visforce_install)
     DESTINATION ${VISFORCE_CMAKE_DIR})
   # The public headers of the layers built: an optional layer left out (VISFORCE_WITH_URDF,
   # VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION) installs no header, library or component.
-  set(unbuilt_headers "")
+  # The viewer's headers are the command's (src/view), not the installed API's.
+  set(unbuilt_headers PATTERN view EXCLUDE)
   foreach(optional IN ITEMS robot chain mujoco vision)
     if(NOT optional IN_LIST layers)
       list(APPEND unbuilt_headers PATTERN ${optional} EXCLUDE)

@@ -6,6 +6,9 @@
 #     fuzz.<name> replays its committed corpus and regression inputs, so that `make test` checks
 #     every finding ever fixed without libFuzzer.
 set(VISFORCE_FUZZ_TARGETS scenario override sensing observer sweep_file journal run_folder)
+if(TARGET visforce_view_request)
+  list(APPEND VISFORCE_FUZZ_TARGETS view_request)
+endif()
 
 if(VISFORCE_FUZZ)
   # The part of the sweep layer that reads sweep files and journals: the rest of the layer (the
@@ -45,6 +48,8 @@ foreach(name IN LISTS VISFORCE_FUZZ_TARGETS)
     target_link_libraries(${target} PRIVATE ${fuzz_sweep} yaml-cpp)
   elseif(name STREQUAL "run_folder")
     target_link_libraries(${target} PRIVATE visforce::report)
+  elseif(name STREQUAL "view_request")
+    target_link_libraries(${target} PRIVATE visforce_view_request)
   endif()
   if(NOT VISFORCE_FUZZ)
     add_test(NAME fuzz.${name}

@@ -14,6 +14,8 @@ import xml.etree.ElementTree as ET
 
 # The layers in the order they depend on each other (docs/architecture.md).
 LAYERS = ["core", "robot", "sim", "chain", "spatial", "analysis", "io", "mujoco", "vision", "run", "sweep", "report"]
+# The command's own libraries, whose headers are not installed: not the library's API (docs/viewer.md).
+NOT_INSTALLED = {"view"}
 MEMBER_DIRECTIVES = {"function": "doxygenfunction", "enum": "doxygenenum", "typedef": "doxygentypedef",
                      "variable": "doxygenvariable", "define": "doxygendefine"}
 
@@ -85,7 +87,7 @@ def main():
         sys.exit(__doc__)
     include, xml_dir = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     found = sorted(p.name for p in (include / "visforce").iterdir() if p.is_dir())
-    unknown = [d for d in found if d not in LAYERS]
+    unknown = [d for d in found if d not in LAYERS and d not in NOT_INSTALLED]
     if unknown:
         sys.exit(f"docs_cpp_reference: layers {unknown} are not in LAYERS: add them in dependency order")
     files, members = compounds(xml_dir)

@@ -9,7 +9,7 @@
 #   scripts/fuzz.sh dict                     regenerate fuzz/visforce.dict from the sources (scripts/fuzz-dict.py)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(scenario override sensing observer sweep_file journal run_folder)
+targets=(scenario override sensing observer sweep_file journal run_folder view_request)
 
 # The options of every run: a hang is an input that takes over 1 s; the inputs found go to the build
 # folder's corpus, the committed corpus and regressions are read only.

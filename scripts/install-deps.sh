@@ -32,6 +32,8 @@ build=(
   libopencv-imgproc-dev libopencv-calib3d-dev  # the detector: threshold, components, moments, undistortPoints
   ffmpeg                 # visforce run with a rendered camera: camera.mp4 (H.264) and camera.gif
   pybind11-dev python3-dev python3-numpy  # the Python package (python/; VISFORCE_WITH_PYTHON): the extension and its arrays
+  libcpp-httplib-dev     # visforce view: the local web server (VISFORCE_WITH_VIEW)
+  libjs-three libjs-dygraphs  # visforce view: the page's arm (three.js) and plots (dygraphs), installed beside it
 )
 # reproduce: make reproduce runs the visforce command alone, whose tools are build's; nothing more.
 reproduce=()
@@ -45,9 +47,11 @@ test=(
   python3-matplotlib     # examples/python/: the figures (run by tests/python/test_examples.py)
   python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib-inline  # the tutorial notebook, run by tests/python (and make docs)
 )
-# browser: pages opened headless, by test (report.html, every image loaded) and by docs.
+# browser: pages opened headless, by test (report.html, every image loaded; visforce view's page driven
+# by tests/view/) and by docs.
 browser=(
   chromium
+  python3-selenium chromium-driver  # WebDriver: tests/view/ and make test-docs drive headless Chromium
 )
 # sanitize: make test-tsan's compiler, and the linker of make test-sanitize's and test-tsan's builds.
 sanitize=(
@@ -70,7 +74,6 @@ docs=(
   python3-breathe        # doxygen's XML in Sphinx
   python3-sphinx-rtd-theme  # the site's theme (Debian's furo loads its assets from /javascript/, absent offline)
   jupyter-nbconvert      # the executed notebook as a page
-  python3-selenium chromium-driver  # make test-docs: every page opened in headless Chromium (browser's)
 )
 # bench: make bench.
 bench=(

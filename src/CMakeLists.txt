@@ -21,3 +21,7 @@ endif()
 add_subdirectory(run)
 add_subdirectory(sweep)
 add_subdirectory(report)
+# The web viewer (VISFORCE_WITH_VIEW): a library of the command, not a layer of the installed API.
+if(VISFORCE_WITH_VIEW)
+  add_subdirectory(view)
+endif()

@@ -107,6 +107,8 @@ set(VISFORCE_TESTS
   cli/test_cli_schema
   cli/test_cli_urdf_arm
   cli/test_cli_spatial
+  view/test_view_api
+  view/test_view_server
 )
 
 # These share one costly result between their tests (the paper scenarios' certificates, with
@@ -150,6 +152,9 @@ if(NOT VISFORCE_WITH_MUJOCO)
 endif()
 if(NOT VISFORCE_WITH_VISION)
   list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^vision/|^cli/test_cli_vision$")
+endif()
+if(NOT VISFORCE_WITH_VIEW)
+  list(FILTER VISFORCE_TESTS EXCLUDE REGEX "^view/")
 endif()
 # Only the test folders named (make test-minimal's: the tests whose code differs without the optional
 # layers; docs/building.md). Empty: all of them.
@@ -214,6 +219,10 @@ foreach(name IN LISTS test_executables)
     target_link_libraries(${name} PRIVATE visforce_deps::opencv_core visforce_deps::opencv_imgproc
                                           visforce_deps::opencv_calib3d)
   endif()
+  # The viewer's tests call its library and, for the server's, cpp-httplib's client.
+  if(layer STREQUAL "view")
+    target_link_libraries(${name} PRIVATE visforce_view PkgConfig::VISFORCE_HTTPLIB)
+  endif()
   # The dump test reads its fixture's key paths with yaml-cpp, which io keeps private.
   if(layer STREQUAL "io")
     target_link_libraries(${name} PRIVATE yaml-cpp)
@@ -267,4 +276,21 @@ set_tests_properties(scripts.install_deps PROPERTIES LABELS scripts TIMEOUT 60)
 # The Python package's tests (pytest), when the package is built.
 if(TARGET visforce_python)
   add_subdirectory(python)
+endif()
+
+# visforce view's page in headless Chromium and its server under load (tests/view/), with the
+# system's interpreter, whose Debian packages hold selenium. Under the sanitizers the load test
+# alone (its server is the sanitized command; the browser test's time is Chromium's), for 10 s.
+if(TARGET visforce_view)
+  set(view_tests load)
+  if(NOT VISFORCE_SANITIZE)
+    list(APPEND view_tests browser)
+  endif()
+  foreach(name IN LISTS view_tests)
+    add_test(NAME view.${name}
+      COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_${name}.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(view.${name} PROPERTIES LABELS view TIMEOUT 600
+      ENVIRONMENT "VISFORCE_CLI=$<TARGET_FILE:visforce_cli>;VISFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;VISFORCE_VIEW_LOAD_SECONDS=10")
+  endforeach()
 endif()

@@ -30,7 +30,11 @@ DEPS = {
     "run": ["core", "sim", "io", "robot", "chain", "spatial", "mujoco", "vision"],
     "sweep": ["core", "sim", "analysis", "io", "run", "robot", "chain"],
     "report": ["core", "sim", "io", "robot"],
+    # visforce view's server: on everything that computes; a library of the command, not installed.
+    "view": ["core", "sim", "analysis", "io", "run", "robot", "chain", "spatial", "mujoco", "vision"],
 }
+# Layers built for the command and the Python package but not installed: the umbrella leaves them out.
+UNINSTALLED_LAYERS = {"view"}
 # Private headers another layer may include: the one number printer (any of core's), the
 # integrators that the planar chain's and the spatial loop's simulations share with sim's (a template
 # on Boost.Odeint, kept out of the public headers), and the rendered frames' list that every sampled
@@ -48,7 +52,7 @@ UMBRELLA_PATH = "include/" + UMBRELLA_HEADER
 # The optional layers (CMake's VISFORCE_WITH_URDF, VISFORCE_WITH_MUJOCO, VISFORCE_WITH_VISION): outside
 # its own layer, a header of one is included only under `#if VISFORCE_HAS_<...>`, so that a build
 # without it compiles. vision, built only with mujoco (a configure error otherwise), includes mujoco freely.
-OPTIONAL_LAYERS = {"robot": "VISFORCE_HAS_URDF", "chain": "VISFORCE_HAS_URDF", "spatial": "VISFORCE_HAS_URDF", "mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION"}
+OPTIONAL_LAYERS = {"robot": "VISFORCE_HAS_URDF", "chain": "VISFORCE_HAS_URDF", "spatial": "VISFORCE_HAS_URDF", "mujoco": "VISFORCE_HAS_MUJOCO", "vision": "VISFORCE_HAS_VISION", "view": "VISFORCE_HAS_VIEW"}
 CONDITIONAL_RE = re.compile(r"^\s*#\s*(if|ifdef|ifndef|elif|else|endif)\b\s*(.*?)\s*$")
 
 SOURCE_SUFFIXES = {".cpp", ".hpp", ".h", ".in"}
@@ -90,8 +94,11 @@ THIRD_PARTY = [
     # app/ links nlohmann_json itself, and the public headers it includes carry it anyway.
     ("nlohmann-json", ("nlohmann/",),
      lambda k, l, p: None if (k in ("public", "source")
-                              and l in ("analysis", "io", "run", "mujoco", "sweep", "report")) or k in ("app", "python")
+                              and l in ("analysis", "io", "run", "mujoco", "sweep", "report", "view")) or k in ("app", "python")
      else "<nlohmann/...> not in core, sim or the version/umbrella headers"),
+    ("cpp-httplib", ("httplib.h",),
+     lambda k, l, p: None if (k == "source" and l == "view")
+     else "<httplib.h> only in src/view"),
     ("CLI11", ("CLI/",),
      lambda k, l, p: None if k == "app" else "<CLI/...> only in app/"),
     ("pybind11", ("pybind11/",),
@@ -237,6 +244,8 @@ def check_umbrella(root, out):
     included = {m.group(2) for m in map(INCLUDE_RE.match, strip_comments(umbrella.read_text(encoding="utf-8")).splitlines()) if m}
     count = 0
     for header in sorted((root / "include" / "visforce").glob("*/*.hpp")):
+        if header.parent.name in UNINSTALLED_LAYERS:
+            continue
         name = header.relative_to(root / "include").as_posix()
         if name not in included:
             print(f"include/{UMBRELLA_HEADER}: does not include the public header \"{name}\"", file=out)

@@ -134,7 +134,7 @@ TEST_F(CliTest, EveryHelpHasAnExample) {
       commands.push_back(line.substr(2, line.find(' ', 2) - 2));
     }
   }
-  EXPECT_EQ(commands.size(), 11u) << root.out;
+  EXPECT_EQ(commands.size(), 12u) << root.out;
   for (const std::string& c : commands) {
     const CliResult r = run({c, "--help"});
     EXPECT_EQ(r.status, 0) << c << ": " << r.err;
@@ -142,6 +142,26 @@ TEST_F(CliTest, EveryHelpHasAnExample) {
     EXPECT_NE(r.out.find("\nExit status: 0 "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--quiet"), std::string::npos) << c << " takes --quiet";
   }
+  EXPECT_TRUE(listing().empty());
+}
+
+}  // namespace
+
+namespace {
+
+// visforce view refuses what it cannot show before it listens: a bad --set with the validator's line,
+// a three-dimensional scenario, a port in use.
+TEST_F(CliTest, ViewRefusesBadInputBeforeItListens) {
+  if (!VISFORCE_HAS_VIEW) GTEST_SKIP() << "built without the viewer (VISFORCE_WITH_VIEW)";
+  const std::string sc = (kScenarios / "camera_30hz.yaml").string();
+  CliResult r = run({"view", sc, "--set", "controller.K_p=[-1,40]"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: controller.K_p[0] = -1: must be > 0\n");
+  r = run({"view", (kScenarios / "panda_wall.yaml").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("a three-dimensional scenario: visforce view draws planar scenarios so far"), std::string::npos) << r.err;
+  r = run({"view", sc, "--port", "70000"});
+  EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_TRUE(listing().empty());
 }
 
