@@ -63,7 +63,7 @@ Command add_view(CLI::App& app) {
   cmd->add_flag("--open", o->open, "open the page in the desktop's browser");
   cmd->footer("Example: visforce view scenarios/camera_30hz.yaml --open\nExit status: 0 the server stopped; 130 "
               "stopped by Ctrl-C; 2 bad input; 1 the address cannot be bound or the page's files read (docs/command-line.md)");
-  return {cmd, [o] {
+  return {cmd, [o]() -> int {
 #if VISFORCE_HAS_VIEW
             const std::string file = o->file.empty() ? default_scenario() : o->file;
             view::ViewLimits limits;
@@ -89,6 +89,7 @@ Command add_view(CLI::App& app) {
             if (o->open) open_browser(server->url());
             return server->serve() ? kOk : kFileError;
 #else
+            (void)o;
             throw BadInput("visforce view: this visforce was built without the viewer (VISFORCE_WITH_VIEW=OFF)");
 #endif
           }};

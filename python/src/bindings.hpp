@@ -44,5 +44,6 @@ void bind_blocks(py::module_& m);    // TwoLinkArm, Camera, Wall, PassivityContr
 void bind_export(py::module_& m);    // export_mjcf, plot
 void bind_renamed(py::module_& m);   // _refuse_keywords, for visforce/_renamed.py
 void bind_spatial(py::module_& m);   // SpatialScenario, and run and certify of one
+void bind_view(py::module_& m);      // _Viewer, for visforce/_view.py (with VISFORCE_WITH_VIEW)
 
 }  // namespace visforce::python

@@ -18,6 +18,7 @@ PYBIND11_MODULE(_visforce, m) {
   visforce::python::bind_export(m);
   visforce::python::bind_renamed(m);
   visforce::python::bind_spatial(m);
+  visforce::python::bind_view(m);
   // The public classes and exceptions under the name users import them by (visforce.Scenario, not
   // visforce._visforce.Scenario): in help(), in tracebacks and in pickles.
   for (const auto& item : m.attr("__dict__").cast<pybind11::dict>()) {

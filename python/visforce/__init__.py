@@ -11,8 +11,9 @@ the long calls release the GIL. Classes, methods and fields have the C++ API's n
     run.summary["empirical_l2_gain"]
 
 Scenarios: Scenario, ScenarioError. Runs: run, run_many, Run. Analysis: certify (Certificate),
-margins (MarginsReport), tune (TuneResult), sweep (SweepTable). Files: export_mjcf, plot. Building
-blocks for a loop of one's own: TwoLinkArm, Camera, Wall, PassivityController.
+margins (MarginsReport), tune (TuneResult), sweep (SweepTable). Files: export_mjcf, plot. The
+viewer's page: view (Viewer). Building blocks for a loop of one's own: TwoLinkArm, Camera, Wall,
+PassivityController.
 """
 
 from ._visforce import (  # noqa: F401
@@ -61,6 +62,7 @@ from ._certificate_results import SpatialCertificate  # noqa: F401
 from ._export import FIGURES, export_mjcf, plot  # noqa: F401
 from ._scenario_arg import SpatialScenario  # noqa: F401
 from ._sweep import SweepTable, sweep  # noqa: F401
+from ._view import Viewer, view  # noqa: F401
 from . import _renamed
 
 _renamed.install(globals())
@@ -114,6 +116,8 @@ __all__ = [
     "export_mjcf",
     "plot",
     "FIGURES",
+    "view",
+    "Viewer",
     "TwoLinkArm",
     "Camera",
     "Wall",

@@ -24,14 +24,17 @@ configure_file(${VISFORCE_DYGRAPH_CSS} ${web_root}/lib/dygraph.min.css COPYONLY)
 # The request's reading alone, on io: the fuzz target links it without the layers that compute.
 add_library(visforce_view_request STATIC view_request.cpp)
 visforce_unity(visforce_view_request)
+set_target_properties(visforce_view_request PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(visforce_view_request PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(visforce_view_request PUBLIC visforce::io nlohmann_json::nlohmann_json)
 
 add_library(visforce_view STATIC view_api.cpp view_controls.cpp view_server.cpp)
 visforce_unity(visforce_view)
+set_target_properties(visforce_view PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the Python module links it
 target_include_directories(visforce_view PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated
                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(visforce_view PRIVATE VISFORCE_VIEW_BUILD_ROOT="${web_root}")
+target_compile_definitions(visforce_view PRIVATE VISFORCE_VIEW_BUILD_ROOT="${web_root}"
+                                                 VISFORCE_VIEW_INSTALL_ROOT="${CMAKE_INSTALL_FULL_DATADIR}/visforce/view")
 target_link_libraries(visforce_view PUBLIC visforce visforce_view_request nlohmann_json::nlohmann_json
                                     PRIVATE PkgConfig::VISFORCE_HTTPLIB)
 

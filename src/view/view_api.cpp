@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -64,15 +65,19 @@ Reply answer(Work&& work) {
 
 ViewApi::ViewApi(const std::filesystem::path& scenario_file, const std::vector<std::string>& overrides,
                  ViewLimits limits)
+    : ViewApi(
+          [&] {
+            if (names_spatial_task(scenario_file.string())) {
+              throw std::invalid_argument(scenario_file.string() +
+                                          ": a three-dimensional scenario: visforce view draws planar scenarios so far");
+            }
+            return load_scenario_file(scenario_file.string(), overrides);  // every problem, as validate
+          }(),
+          limits) {}
+
+ViewApi::ViewApi(const Scenario& sc, ViewLimits limits)
     : limits_(limits), work_(std::clamp(limits.max_concurrent_work, 1, 64)) {
-  if (names_spatial_task(scenario_file.string())) {
-    throw std::invalid_argument(scenario_file.string() +
-                                ": a three-dimensional scenario: visforce view draws planar scenarios so far");
-  }
-  const Scenario sc = load_scenario_file(scenario_file.string(), overrides);  // every problem, as validate
-  if (sc.urdf_arm) {
-    throw std::invalid_argument(scenario_file.string() + ": arm.urdf: visforce view draws the two-link arm so far");
-  }
+  if (sc.urdf_arm) throw std::invalid_argument(sc.name + ": arm.urdf: visforce view draws the two-link arm so far");
   // The resolved scenario (its bases, --set and the defaults): the text every request overrides.
   base_ = scenario_to_yaml(sc);
 }
@@ -152,6 +157,32 @@ Reply ViewApi::margins(std::string_view body) const {
     }
     out["max_latency"] = max_latency;
     return json_reply(200, out);
+  });
+}
+
+Reply ViewApi::map(std::string_view body) const {
+  return answer([&] {
+    const Scenario sc = load_scenario_text(base_, request_overrides(body, limits_));
+    if (!sc.sensing) return json_reply(200, json{{"sampled", false}});
+    require_analytic_plant(sc, "the stability map");
+    WorkSlot slot(work_);
+    const SampledLinearisation lin = linearise_sampled_loop(sc);
+    const MarginsMap m = margins_map(lin, *sc.sensing, sc.margins.value_or(MarginsOptions{}));
+    json rho = json::array();
+    for (std::size_t i = 0; i < m.rates.size(); ++i) {
+      json row = json::array();
+      for (std::size_t j = 0; j < m.latencies.size(); ++j) {
+        const double r = m.rho[i * m.latencies.size() + j];
+        row.push_back(std::isfinite(r) ? json(r) : json(nullptr));
+      }
+      rho.push_back(row);
+    }
+    return json_reply(200, json{{"sampled", true},
+                                {"rates", m.rates},
+                                {"latencies", m.latencies},
+                                {"rho", rho},
+                                {"rate", sc.sensing->camera.rate},
+                                {"latency", sc.sensing->camera.latency}});
   });
 }
 

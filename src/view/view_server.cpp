@@ -7,16 +7,21 @@
 #include <array>
 #include <fstream>
 #include <map>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
+#include "visforce/report/plot.hpp"
 #include "visforce/run/run_scenario.hpp"
 #include "visforce/run/write_run.hpp"
 
 #ifndef VISFORCE_VIEW_BUILD_ROOT
 #define VISFORCE_VIEW_BUILD_ROOT ""
+#endif
+#ifndef VISFORCE_VIEW_INSTALL_ROOT
+#define VISFORCE_VIEW_INSTALL_ROOT ""
 #endif
 
 namespace visforce::view {
@@ -67,14 +72,21 @@ bool safe_name(const std::string& name) {
 }  // namespace
 
 std::filesystem::path default_web_root() {
+  // Beside the running program (an installed visforce moved with its prefix), where it was
+  // installed (the Python package's interpreter runs from elsewhere), or the build tree.
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "visforce" / "view";
-  if (!ec && std::filesystem::exists(installed / "index.html")) return installed;
-  const std::filesystem::path built = VISFORCE_VIEW_BUILD_ROOT;
-  if (!built.empty() && std::filesystem::exists(built / "index.html")) return built;
-  throw std::runtime_error("visforce view: the page's files are in neither " + installed.string() + " nor " +
-                           built.string());
+  std::vector<std::filesystem::path> places;
+  if (!ec) places.push_back(exe.parent_path().parent_path() / "share" / "visforce" / "view");
+  for (const char* p : {VISFORCE_VIEW_INSTALL_ROOT, VISFORCE_VIEW_BUILD_ROOT}) {
+    if (*p != '\0') places.emplace_back(p);
+  }
+  std::string tried;
+  for (const auto& p : places) {
+    if (std::filesystem::exists(p / "index.html")) return p;
+    tried += (tried.empty() ? "" : ", ") + p.string();
+  }
+  throw std::runtime_error("visforce view: the page's files are in none of " + tried);
 }
 
 struct ViewServer::Impl {
@@ -98,9 +110,9 @@ Reply ViewServer::Impl::save(std::string_view body) const {
     return {400, "application/json", json{{"problems", {"request: must be a JSON object"}}}.dump()};
   }
   const std::string what = request.value("what", std::string("scenario"));
-  if (what != "scenario" && what != "run") {
+  if (what != "scenario" && what != "run" && what != "figures") {
     return {400, "application/json",
-            json{{"problems", {"request.what = " + what + ": must be scenario or run"}}}.dump()};
+            json{{"problems", {"request.what = " + what + ": must be scenario, run or figures"}}}.dump()};
   }
   request.erase("what");
   const std::string inner = request.dump();
@@ -116,9 +128,16 @@ Reply ViewServer::Impl::save(std::string_view body) const {
       written = options.out_dir / (name + ".yaml");
       write_file_atomically(written, yaml);
     } else {
+      // The run folder, as visforce run writes it; with its figures, as visforce plot draws them.
       const Scenario sc = load_scenario_text(yaml);
       written = options.out_dir / name;
       write_run(sc, run_scenario(sc), written);
+      if (what == "figures") {
+        PlotOptions plot;
+        plot.out_dir = written / "figures";
+        plot_folders({written}, plot);
+        written = plot.out_dir;
+      }
     }
     return {200, "application/json", json{{"written", written.string()}}.dump()};
   } catch (const ScenarioError& e) {
@@ -162,6 +181,7 @@ ViewServer::ViewServer(std::shared_ptr<const ViewApi> api, ServerOptions options
   s.server.Post("/api/validate", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->validate(req.body)); });
   s.server.Post("/api/run", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->run(req.body)); });
   s.server.Post("/api/margins", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->margins(req.body)); });
+  s.server.Post("/api/map", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->map(req.body)); });
   s.server.Post("/api/certify", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->certify(req.body)); });
   s.server.Post("/api/save", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.save(req.body)); });
   s.server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {

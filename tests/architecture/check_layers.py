@@ -31,7 +31,7 @@ DEPS = {
     "sweep": ["core", "sim", "analysis", "io", "run", "robot", "chain"],
     "report": ["core", "sim", "io", "robot"],
     # visforce view's server: on everything that computes; a library of the command, not installed.
-    "view": ["core", "sim", "analysis", "io", "run", "robot", "chain", "spatial", "mujoco", "vision"],
+    "view": ["core", "sim", "analysis", "io", "run", "report", "robot", "chain", "spatial", "mujoco", "vision"],
 }
 # Layers built for the command and the Python package but not installed: the umbrella leaves them out.
 UNINSTALLED_LAYERS = {"view"}

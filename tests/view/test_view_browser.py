@@ -13,6 +13,7 @@ import time
 import pytest
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
@@ -184,6 +185,31 @@ def test_a_saved_scenario_passes_validate_and_is_the_dumped_one(page):
     dumped = subprocess.run(args, capture_output=True, text=True, check=True).stdout
     with open(path) as f:
         assert f.read() == dumped
+
+
+def test_a_click_on_the_stability_map_moves_the_operating_point_there(page):
+    wait_for(page, "return visforceView.map && visforceView.map.sampled")
+    m = page.execute_script("return visforceView.map")
+    nr, nl = len(m["rates"]), len(m["latencies"])
+    i, j = 2, nl // 2  # a cell inside the map, not the operating point's
+    canvas = page.find_element(By.ID, "map")
+    width, height = canvas.size["width"], canvas.size["height"]
+    left, right, top, bottom = 48, 70, 8, 30  # the page's MAP_MARGIN
+    cw, ch = (width - left - right) / nl, (height - top - bottom) / nr
+    x, y = left + (j + 0.5) * cw, top + (nr - 1 - i + 0.5) * ch
+    runs = page.execute_script("return visforceView.runs")
+    ActionChains(page).move_to_element_with_offset(canvas, x - width / 2, y - height / 2).click().perform()
+    settle(page, runs)
+    assert page.execute_script("return visforceView.overrides.get('sensing.camera.rate')") == str(m["rates"][i]).removesuffix(".0")
+    # The map is drawn again around the new operating point, the cell clicked, whose ρ the margins
+    # at that point are (the same monodromy).
+    wait_for(page, f"return visforceView.map && visforceView.map.rate == {m['rates'][i]}"
+                   f" && visforceView.map.latency == {m['latencies'][j]}")
+    wait_for(page, "return visforceView.margins && visforceView.margins.sampled")
+    rho = page.execute_script("return visforceView.margins.rho")
+    assert rho == m["rho"][i][j]
+    slider_value = page.find_element(By.CSS_SELECTOR, ".control[data-key='sensing.camera.latency'] input[type=number]")
+    assert float(slider_value.get_attribute("value")) == m["latencies"][j]
 
 
 def test_scrubbing_moves_the_arm_and_the_cursor(page):

@@ -169,6 +169,15 @@ TEST(ViewServer, SavesOnlyIntoItsOutFolderUnderTheScenariosName) {
   ASSERT_EQ(run->status, 200) << run->body;
   EXPECT_TRUE(fs::exists(out / "camera_30hz" / "trajectory.csv"));
   EXPECT_TRUE(fs::exists(out / "camera_30hz" / "summary.json"));
+  // With its figures, as visforce plot draws them.
+  auto figures = s.client().Post("/api/save", R"({"set": ["simulation.duration=0.5"], "what": "figures"})", "application/json");
+  ASSERT_TRUE(figures);
+  ASSERT_EQ(figures->status, 200) << figures->body;
+  EXPECT_EQ(json::parse(figures->body)["written"], (out / "camera_30hz" / "figures").string());
+  EXPECT_TRUE(fs::exists(out / "camera_30hz" / "figures" / "fig5_s.png"));
+  auto unknown = s.client().Post("/api/save", R"({"what": "everything"})", "application/json");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 400);
   fs::remove_all(out);
 }
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "visforce/sim/scenario.hpp"
 #include "visforce/view/view_limits.hpp"
 
 namespace visforce::view {
@@ -36,6 +37,9 @@ class ViewApi {
   /// does not draw yet.
   explicit ViewApi(const std::filesystem::path& scenario_file, const std::vector<std::string>& overrides = {},
                    ViewLimits limits = {});
+  /// The same for a scenario already loaded (the Python package's visforce.view): requests override
+  /// its dump (scenario_to_yaml). Throws std::invalid_argument for a URDF arm.
+  explicit ViewApi(const Scenario& scenario, ViewLimits limits = {});
 
   /// GET /api/scenario: the scenario's name, its YAML (as --dump-scenario writes it), its tree,
   /// and the controls the page offers (controls()).
@@ -48,6 +52,11 @@ class ViewApi {
   /// POST /api/margins: ρ, the decay rate and the camera delay margin at the operating point
   /// (analysis/margins.hpp) of a scenario with `sensing`; `{"sampled": false}` without it.
   Reply margins(std::string_view body) const;
+  /// POST /api/map: ρ over camera rate × latency (margins_map, analysis/margins.hpp) on the ranges
+  /// of analysis.margins or their defaults, with the operating point: {rates, latencies, rho (by
+  /// rate, then latency; null where a cell has no period), rate, latency}; `{"sampled": false}`
+  /// without `sensing`.
+  Reply map(std::string_view body) const;
   /// POST /api/certify: Theorem 2's certificate over analysis.region (analysis/certify.hpp), without
   /// the worst-case search, as certificate.json holds it.
   Reply certify(std::string_view body) const;

@@ -16,6 +16,7 @@ const View = {
   lastPayloadBytes: null,
   margins: null,
   certificate: null,
+  map: null,          // POST /api/map's answer
   problems: [],
   time: 0,
   playing: true,
@@ -67,7 +68,7 @@ function changed() {
   // The verdicts (margins, certificate) wait until the changes pause: a slider's drag runs at
   // every step, and they would take the cores from the next run.
   clearTimeout(verdictTimer);
-  for (const route of ['margins', 'certify']) if (pending[route]) pending[route].abort();
+  for (const route of ['margins', 'certify', 'map']) if (pending[route]) pending[route].abort();
   requestRun();
 }
 
@@ -145,6 +146,7 @@ async function requestVerdicts() {
   } catch (e) {
     if (e.name === 'AbortError') return;
   }
+  requestMap(body);
   try {
     const c = await post('certify', body);
     const cj = await c.json();
@@ -302,6 +304,136 @@ function drawVerdicts(h) {
   }
 }
 
+// ---- the stability map ------------------------------------------------------------------------
+
+// The map's cells: rates (log-spaced) upwards, latencies (evenly spaced) rightwards.
+const MAP_MARGIN = {left: 48, right: 70, top: 8, bottom: 30};
+
+async function requestMap(body) {
+  let res;
+  try {
+    res = await post('map', body);
+  } catch (e) {
+    if (e.name === 'AbortError') return;
+    throw e;
+  }
+  const m = await res.json();
+  View.map = res.ok ? m : null;
+  $('map-note').textContent = !res.ok ? (m.problems || [m.error]).join('; ') :
+    (m.sampled ? 'click a cell to run it there; ○ the operating point, the line ρ = 1' :
+                 'a continuous loop: no camera rate or latency (add a sensing section)');
+  drawMap();
+}
+
+function mapGeometry() {
+  const cv = $('map');
+  const m = View.map;
+  const w = cv.width - MAP_MARGIN.left - MAP_MARGIN.right, h = cv.height - MAP_MARGIN.top - MAP_MARGIN.bottom;
+  const nr = m.rates.length, nl = m.latencies.length;
+  return {cv, m, w, h, nr, nl, cw: w / nl, ch: h / nr};
+}
+
+function rhoColour(r) {
+  if (r === null) return '#bbbbbb';
+  if (r >= 1) {
+    const a = Math.min(1, (r - 1) / 0.5);
+    return `rgb(${Math.round(230 - 60 * a)}, ${Math.round(80 - 60 * a)}, ${Math.round(70 - 50 * a)})`;
+  }
+  // 0 → blue-green, 1 → pale yellow.
+  return `rgb(${Math.round(40 + 210 * r)}, ${Math.round(120 + 110 * r)}, ${Math.round(140 - 20 * r)})`;
+}
+
+function drawMap() {
+  const cv = $('map');
+  const ctx = cv.getContext('2d');
+  ctx.clearRect(0, 0, cv.width, cv.height);
+  if (!View.map || !View.map.sampled) return;
+  const g = mapGeometry();
+  for (let i = 0; i < g.nr; ++i) {
+    for (let j = 0; j < g.nl; ++j) {
+      ctx.fillStyle = rhoColour(g.m.rho[i][j]);
+      ctx.fillRect(MAP_MARGIN.left + j * g.cw, MAP_MARGIN.top + (g.nr - 1 - i) * g.ch, Math.ceil(g.cw), Math.ceil(g.ch));
+    }
+  }
+  // ρ = 1: the edges between a stable cell and an unstable one.
+  ctx.strokeStyle = '#111';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  const unstable = (i, j) => g.m.rho[i][j] === null || g.m.rho[i][j] >= 1;
+  for (let i = 0; i < g.nr; ++i) {
+    for (let j = 0; j < g.nl; ++j) {
+      const x = MAP_MARGIN.left + j * g.cw, y = MAP_MARGIN.top + (g.nr - 1 - i) * g.ch;
+      if (j + 1 < g.nl && unstable(i, j) !== unstable(i, j + 1)) { ctx.moveTo(x + g.cw, y); ctx.lineTo(x + g.cw, y + g.ch); }
+      if (i + 1 < g.nr && unstable(i, j) !== unstable(i + 1, j)) { ctx.moveTo(x, y); ctx.lineTo(x + g.cw, y); }
+    }
+  }
+  ctx.stroke();
+  // Axes.
+  ctx.fillStyle = '#222';
+  ctx.font = '11px sans-serif';
+  ctx.textAlign = 'right';
+  for (let i = 0; i < g.nr; i += Math.max(1, Math.floor(g.nr / 6))) {
+    ctx.fillText(g.m.rates[i] + ' Hz', MAP_MARGIN.left - 4, MAP_MARGIN.top + (g.nr - 0.5 - i) * g.ch + 4);
+  }
+  ctx.textAlign = 'center';
+  for (let j = 0; j < g.nl; j += Math.max(1, Math.floor(g.nl / 6))) {
+    ctx.fillText((1000 * g.m.latencies[j]).toFixed(0) + ' ms', MAP_MARGIN.left + (j + 0.5) * g.cw, cv.height - 12);
+  }
+  ctx.fillText('camera latency', MAP_MARGIN.left + g.w / 2, cv.height - 1);
+  // The colour scale.
+  for (let k = 0; k <= 20; ++k) {
+    ctx.fillStyle = rhoColour(1.5 * (20 - k) / 20);
+    ctx.fillRect(cv.width - MAP_MARGIN.right + 14, MAP_MARGIN.top + k * g.h / 21, 12, g.h / 21 + 1);
+  }
+  ctx.fillStyle = '#222';
+  ctx.textAlign = 'left';
+  ctx.fillText('ρ 1.5', cv.width - MAP_MARGIN.right + 30, MAP_MARGIN.top + 8);
+  ctx.fillText('1', cv.width - MAP_MARGIN.right + 30, MAP_MARGIN.top + g.h / 3 + 4);
+  ctx.fillText('0', cv.width - MAP_MARGIN.right + 30, MAP_MARGIN.top + g.h);
+  // The operating point, where it falls among the cells' centres.
+  const p = mapPoint(g, View.map.rate, View.map.latency);
+  ctx.strokeStyle = '#000';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.arc(p.x, p.y, 6, 0, 2 * Math.PI);
+  ctx.stroke();
+}
+
+// A (rate, latency)'s place on the map: linear in latency, linear in log rate between the centres.
+function mapPoint(g, rate, latency) {
+  const l0 = g.m.latencies[0], l1 = g.m.latencies[g.nl - 1];
+  const r0 = Math.log(g.m.rates[0]), r1 = Math.log(g.m.rates[g.nr - 1]);
+  const fj = g.nl > 1 ? (latency - l0) / (l1 - l0) * (g.nl - 1) : 0;
+  const fi = g.nr > 1 ? (Math.log(rate) - r0) / (r1 - r0) * (g.nr - 1) : 0;
+  return {x: MAP_MARGIN.left + (fj + 0.5) * g.cw, y: MAP_MARGIN.top + (g.nr - 0.5 - fi) * g.ch};
+}
+
+function setControl(key, value) {
+  View.overrides.set(key, String(value));
+  const div = document.querySelector('.control[data-key="' + CSS.escape(key) + '"]');
+  if (!div) return;
+  const c = View.scenario.controls.find((x) => x.key === key);
+  div.querySelector('input[type=number]').value = String(value);
+  div.querySelector('input[type=range]').value = toSlider(c, value);
+}
+
+function bindMap() {
+  $('map').addEventListener('click', (ev) => {
+    if (!View.map || !View.map.sampled) return;
+    const g = mapGeometry();
+    const r = g.cv.getBoundingClientRect();
+    const x = (ev.clientX - r.left) * g.cv.width / r.width - MAP_MARGIN.left;
+    const y = (ev.clientY - r.top) * g.cv.height / r.height - MAP_MARGIN.top;
+    const j = Math.floor(x / g.cw), i = g.nr - 1 - Math.floor(y / g.ch);
+    if (i < 0 || i >= g.nr || j < 0 || j >= g.nl) return;
+    changeStart = performance.now();
+    setControl('sensing.camera.rate', g.m.rates[i]);
+    setControl('sensing.camera.latency', g.m.latencies[j]);
+    View.mapClicked = {rate: g.m.rates[i], latency: g.m.latencies[j], rho: g.m.rho[i][j]};
+    changed();
+  });
+}
+
 // ---- plots -------------------------------------------------------------------------------------
 
 // The figures visforce plot draws, as panels of columns against t.
@@ -402,6 +534,8 @@ function drawPlots() {
     const data = plotData(g, lo, hi);
     const options = {labels: ['t'].concat(g.spec.labels), legend: 'always', animatedZooms: false, logscale: id === 'z',
                      strokeWidth: 1.2, colors: ['#1d3557', '#e63946'], dateWindow: null,
+                     axes: {y: {axisLabelWidth: 56,
+                                axisLabelFormatter: (v) => (id === 'z' ? Number(v).toExponential(0) : String(Number(v.toPrecision(4))))}},
                      clickCallback: (e, x) => setTime(x), drawCallback: () => placeCursor(g),
                      zoomCallback: (x0, x1) => {
                        // Zoomed in: the samples of the window, reduced again to its width.
@@ -579,6 +713,10 @@ function setTime(t) {
 
 let lastFrame = null;
 function tick(now) {
+  // A run in flight shows how long it has taken; the next change cancels it (its answer is dropped).
+  if (!$('busy').hidden && changeStart !== null) {
+    $('busy').textContent = 'running… ' + ((now - changeStart) / 1000).toFixed(1) + ' s';
+  }
   if (View.run && View.playing && lastFrame !== null) {
     const c = View.run.columns.t;
     const T = c[c.length - 1] || 0;
@@ -617,12 +755,14 @@ function bindSave() {
     a.click();
   });
   const onServer = (what) => async () => {
+    $('save-result').textContent = 'saving…';
     const res = await post('save', {set: overrideList(), what});
     const body = await res.json();
     $('save-result').textContent = res.ok ? 'written: ' + body.written : (body.problems || [body.error]).join('\n');
   };
   $('save-server').addEventListener('click', onServer('scenario'));
   $('save-run').addEventListener('click', onServer('run'));
+  $('save-figures').addEventListener('click', onServer('figures'));
   $('reset').addEventListener('click', () => {
     View.overrides.clear();
     View.extra = [];
@@ -646,6 +786,7 @@ function bindSave() {
 async function start() {
   buildPlots();
   bindPlayer();
+  bindMap();
   bindSave();
   const res = await fetch('api/scenario');
   View.scenario = await res.json();
