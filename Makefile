@@ -80,9 +80,11 @@ SANITIZE_TEST_FLAGS = -fno-sanitize=null,alignment,object-size
 # arm, the CLI's other URDF-arm commands). Six whose time is another program's, which the sanitizers
 # do not see (gnuplot drawing every figure and the arm's GIF, Mesa's llvmpipe rendering a URDF arm's
 # runs; 66 s of CPU), whose code of ours runs in the other Plot and RenderedCamera tests; and
-# TuneChain's γ sample, a second tune of the same arm. The browser test (view.browser) is not built
-# there: its time is Chromium's.
-SANITIZE_SKIP = ^(CliUrdfArm\.TuneWritesEachJointsGainsAndTheTunedScenarioCertifies|CliUrdfArm\.CertifyGatesOnTheKnownLoopsCertificate|SweepTest\.TwentyKillsAndResumesEndWithTheUninterruptedSweep|WorstCaseChain\.OnTheThreeLinkArmTheLowerBoundStaysBelowTheCertifiedGamma|TuneChain\.TheDelayMarginIsChainMarginsOfTheTunedScenarioAndKeepsItsBounds|Plot\.EveryFigureIsAValidPngAndSvgOfItsSize|Plot\.ArmGifIsAnAnimationWithAFrameEveryTwentyFifthOfASecond|ReportUrdfArm\.EmbedsEveryFigurePlotDrewAndNamesTheArm|RenderedCamera\.OnAThreeLinkArmMujocosLoopOnRenderedFramesFollowsTheTarget|RenderedCamera\.OnTheTwoLinkUrdfMujocosRenderedRunIsTheClosedFormArmsOne|RenderedCamera\.OnTheTwoLinkUrdfTheRenderedRunIsTheClosedFormArmsOne|TuneChain\.ItsGammasAreCertifysOverTheSameSample)$$
+# TuneChain's γ sample, a second tune of the same arm; report.html opened in Chromium (Chromium's
+# time; the report's writing runs in the other Report tests) and a second sweep refused on a folder
+# in use (its time is the first sweep's runs, the sweep tests' own). The browser test (view.browser)
+# is not built there: its time is Chromium's.
+SANITIZE_SKIP = ^(CliUrdfArm\.TuneWritesEachJointsGainsAndTheTunedScenarioCertifies|CliUrdfArm\.CertifyGatesOnTheKnownLoopsCertificate|SweepTest\.TwentyKillsAndResumesEndWithTheUninterruptedSweep|WorstCaseChain\.OnTheThreeLinkArmTheLowerBoundStaysBelowTheCertifiedGamma|TuneChain\.TheDelayMarginIsChainMarginsOfTheTunedScenarioAndKeepsItsBounds|Plot\.EveryFigureIsAValidPngAndSvgOfItsSize|Plot\.ArmGifIsAnAnimationWithAFrameEveryTwentyFifthOfASecond|ReportUrdfArm\.EmbedsEveryFigurePlotDrewAndNamesTheArm|RenderedCamera\.OnAThreeLinkArmMujocosLoopOnRenderedFramesFollowsTheTarget|RenderedCamera\.OnTheTwoLinkUrdfMujocosRenderedRunIsTheClosedFormArmsOne|RenderedCamera\.OnTheTwoLinkUrdfTheRenderedRunIsTheClosedFormArmsOne|TuneChain\.ItsGammasAreCertifysOverTheSameSample|Report\.HtmlOpensInChromiumWithEveryImageLoaded|SweepTest\.ASecondSweepOnAFolderInUseIsRefusedAtOnce)$$
 test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \

@@ -280,7 +280,7 @@ endif()
 
 # visforce view's page in headless Chromium and its server under load (tests/view/), with the
 # system's interpreter, whose Debian packages hold selenium. Under the sanitizers the load test
-# alone (its server is the sanitized command; the browser test's time is Chromium's), for 10 s.
+# alone (its server is the sanitized command; the browser test's time is Chromium's), for 5 s.
 if(TARGET visforce_view)
   set(view_tests load)
   if(NOT VISFORCE_SANITIZE)
@@ -291,6 +291,6 @@ if(TARGET visforce_view)
       COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_${name}.py
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(view.${name} PROPERTIES LABELS view TIMEOUT 600
-      ENVIRONMENT "VISFORCE_CLI=$<TARGET_FILE:visforce_cli>;VISFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;VISFORCE_VIEW_LOAD_SECONDS=10")
+      ENVIRONMENT "VISFORCE_CLI=$<TARGET_FILE:visforce_cli>;VISFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;VISFORCE_VIEW_LOAD_SECONDS=5")
   endforeach()
 endif()

@@ -53,6 +53,11 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
+// JSON text; invalid UTF-8 (a value echoed in a message) replaced, never thrown.
+std::string text_of(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+Reply json_answer(int status, const json& body) { return {status, "application/json", text_of(body)}; }
+
 void send(httplib::Response& res, const Reply& reply) {
   res.status = reply.status;
   res.set_content(reply.body, reply.content_type.c_str());
@@ -101,26 +106,23 @@ struct ViewServer::Impl {
 
 Reply ViewServer::Impl::save(std::string_view body) const {
   if (options.out_dir.empty()) {
-    return {403, "application/json",
-            json{{"error", "saving on the server needs visforce view --out DIR; the page's download needs none"}}.dump()};
+    return json_answer(403, json{{"error", "saving on the server needs visforce view --out DIR; the page's download needs none"}});
   }
   // {"set": [...], "what": "scenario" | "run"}: `what` is read here, the rest is the API's request.
   json request = json::parse(body.begin(), body.end(), nullptr, false);
   if (request.is_discarded() || !request.is_object()) {
-    return {400, "application/json", json{{"problems", {"request: must be a JSON object"}}}.dump()};
+    return json_answer(400, json{{"problems", {"request: must be a JSON object"}}});
   }
   const std::string what = request.value("what", std::string("scenario"));
   if (what != "scenario" && what != "run" && what != "figures") {
-    return {400, "application/json",
-            json{{"problems", {"request.what = " + what + ": must be scenario, run or figures"}}}.dump()};
+    return json_answer(400, json{{"problems", {"request.what = " + what + ": must be scenario, run or figures"}}});
   }
   request.erase("what");
-  const std::string inner = request.dump();
+  const std::string inner = text_of(request);
   try {
     const auto [name, yaml] = api->resolved_yaml(inner);
     if (!safe_name(name)) {
-      return {400, "application/json",
-              json{{"problems", {"name = " + name + ": a saved file's name must be letters, digits, _, - and ."}}}.dump()};
+      return json_answer(400, json{{"problems", {"name = " + name + ": a saved file's name must be letters, digits, _, - and ."}}});
     }
     std::filesystem::create_directories(options.out_dir);
     std::filesystem::path written;
@@ -139,11 +141,11 @@ Reply ViewServer::Impl::save(std::string_view body) const {
         written = plot.out_dir;
       }
     }
-    return {200, "application/json", json{{"written", written.string()}}.dump()};
+    return json_answer(200, json{{"written", written.string()}});
   } catch (const ScenarioError& e) {
-    return {400, "application/json", json{{"problems", e.problems()}}.dump()};
+    return json_answer(400, json{{"problems", e.problems()}});
   } catch (const std::exception& e) {
-    return {500, "application/json", json{{"error", e.what()}}.dump()};
+    return json_answer(500, json{{"error", e.what()}});
   }
 }
 
@@ -166,7 +168,7 @@ ViewServer::ViewServer(std::shared_ptr<const ViewApi> api, ServerOptions options
       const auto f = s.files.find(req.path);
       if (f == s.files.end() && req.path.rfind("/api/", 0) != 0) {
         res.status = 404;
-        res.set_content(json{{"error", "no such page: " + req.path}}.dump(), "application/json");
+        res.set_content(text_of(json{{"error", "no such page: " + req.path}}), "application/json");
         return httplib::Server::HandlerResponse::Handled;
       }
       if (f != s.files.end()) {
@@ -181,13 +183,14 @@ ViewServer::ViewServer(std::shared_ptr<const ViewApi> api, ServerOptions options
   s.server.Post("/api/validate", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->validate(req.body)); });
   s.server.Post("/api/run", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->run(req.body)); });
   s.server.Post("/api/margins", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->margins(req.body)); });
+  s.server.Post("/api/frame", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->frame(req.body)); });
   s.server.Post("/api/map", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->map(req.body)); });
   s.server.Post("/api/certify", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.api->certify(req.body)); });
   s.server.Post("/api/save", [&s](const httplib::Request& req, httplib::Response& res) { send(res, s.save(req.body)); });
   s.server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
     std::string why = res.status == 413 ? "request: larger than the viewer takes" : "no such route: " + req.path;
-    res.set_content(json{{"error", why}}.dump(), "application/json");
+    res.set_content(text_of(json{{"error", why}}), "application/json");
   });
   s.server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "internal error";
@@ -198,7 +201,7 @@ ViewServer::ViewServer(std::shared_ptr<const ViewApi> api, ServerOptions options
     } catch (...) {
     }
     res.status = 500;
-    res.set_content(json{{"error", what}}.dump(), "application/json");
+    res.set_content(text_of(json{{"error", what}}), "application/json");
   });
 
   s.port = s.options.port == 0 ? s.server.bind_to_any_port(s.options.host)

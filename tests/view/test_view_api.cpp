@@ -7,6 +7,7 @@
 #include <string>
 
 #include "visforce/analysis/margins.hpp"
+#include "visforce/config.hpp"
 #include "visforce/io/output.hpp"
 #include "visforce/io/scenario_file.hpp"
 #include "visforce/run/run_scenario.hpp"
@@ -119,6 +120,8 @@ TEST(ViewApi, AMalformedRequestIsRefusedByWhatItBreaks) {
             std::string::npos);
   EXPECT_NE(problems(std::string(201, ' ')).find("request: 201 bytes: must be at most 200"), std::string::npos);
   EXPECT_NE(problems(R"({"set": ["no_equals_sign"]})").find("no_equals_sign"), std::string::npos);
+  // Bytes that are not UTF-8 are not JSON.
+  EXPECT_NE(problems("{\"set\": [\"controller.K_p=\xff\xfe\"]}").find("request: must be a JSON object"), std::string::npos);
   // An empty body is no override: the file's scenario.
   EXPECT_EQ(api.validate("").status, 200);
 }
@@ -193,6 +196,133 @@ TEST(ViewApi, EveryControlIsAKeyTheValidatorTakesAcrossItsRange) {
 TEST(ViewApi, ScenariosThePageDoesNotDrawAreRefusedAtStart) {
   EXPECT_THROW(ViewApi(scenario_path("panda_wall")), std::invalid_argument);
   EXPECT_THROW(ViewApi(scenario_path("camera_30hz"), {"controller.K_p=[-1,1]"}), ScenarioError);
+}
+
+}  // namespace
+}  // namespace visforce::view
+
+namespace visforce::view {
+namespace {
+
+using test::scenario_path;
+
+// The frame the page shows is the one the detector saw: rendered again from a frame's pose, its
+// red disc's centroid is the run's detected centroid of that frame.
+TEST(ViewApiFrame, AFramesImageIsTheOneItsDetectionCameFrom) {
+  if (!VISFORCE_HAS_VISION) GTEST_SKIP() << "built without the vision layer";
+  const ViewApi api(scenario_path("vision_30hz"));
+  const Reply run = api.run(R"({"set": ["simulation.duration=0.5"]})");
+  if (run.status == 503) GTEST_SKIP() << "no GL context here: " << run.body;
+  ASSERT_EQ(run.status, 200) << run.body;
+  const Payload p = parse(run.body);
+  const json& f = p.header["camera_frames"];
+  ASSERT_GE(f["t"].size(), 10u);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{7}, f["t"].size() - 1}) {
+    ASSERT_EQ(f["found"][i], 1) << i;
+    const Reply frame = api.frame(json{{"q", {f["q1"][i], f["q2"][i]}}, {"p_wo", {f["xo"][i], f["yo"][i]}}}.dump());
+    ASSERT_EQ(frame.status, 200) << frame.body;
+    ASSERT_EQ(frame.body.substr(0, 8), "VFFRAME1");
+    std::uint32_t size[2];
+    std::memcpy(size, frame.body.data() + 8, 8);
+    EXPECT_EQ(size[0], 640u);
+    EXPECT_EQ(size[1], 480u);
+    ASSERT_EQ(frame.body.size(), 16 + 3 * std::size_t{size[0]} * size[1]);
+    // The red pixels' centroid, as a reader of the image finds it (red well above green and blue).
+    double su = 0, sv = 0, n = 0;
+    for (std::uint32_t v = 0; v < size[1]; ++v) {
+      for (std::uint32_t u = 0; u < size[0]; ++u) {
+        const auto* px = reinterpret_cast<const unsigned char*>(frame.body.data() + 16 + 3 * (v * size[0] + u));
+        if (px[0] > 128 && px[1] < 100 && px[2] < 100) {
+          su += u;
+          sv += v;
+          n += 1;
+        }
+      }
+    }
+    ASSERT_GT(n, 20) << "no red disc in frame " << i;
+    // 0.5 px: the detector thresholds the same pixels but weighs its own mask (docs/vision.md),
+    // and the centroid of pixel centres against its sub-pixel one.
+    EXPECT_NEAR(su / n, f["u"][i].get<double>(), 0.5) << i;
+    EXPECT_NEAR(sv / n, f["v"][i].get<double>(), 0.5) << i;
+  }
+  // A bad pose is refused by what it breaks.
+  const Reply bad = api.frame(R"({"q": [1], "p_wo": "x"})");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_NE(bad.body.find("request.q: must be a list of two finite numbers"), std::string::npos) << bad.body;
+  EXPECT_NE(bad.body.find("request.p_wo: must be a list of two finite numbers"), std::string::npos) << bad.body;
+}
+
+}  // namespace
+}  // namespace visforce::view
+
+namespace visforce::view {
+namespace {
+
+using test::scenario_path;
+
+// Hostile requests: each refused with 400 and a line naming what it breaks, and nothing run. The
+// loader's own table is tests/cli/test_cli_bad_input.cpp's; these are what a request adds (any
+// text in a value, values YAML reads as special numbers, sizes at the limits).
+struct HostileRequest {
+  const char* description;
+  std::vector<std::string> sets;
+  const char* message;
+};
+
+void PrintTo(const HostileRequest& h, std::ostream* os) { *os << h.description; }
+
+class ViewApiHostile : public ::testing::TestWithParam<HostileRequest> {};
+
+TEST_P(ViewApiHostile, IsRefusedByWhatItBreaks) {
+  static const ViewApi api(scenario_path("camera_30hz"));
+  for (const auto& route : {&ViewApi::run, &ViewApi::validate, &ViewApi::margins, &ViewApi::map, &ViewApi::certify}) {
+    const Reply r = (api.*route)(json{{"set", GetParam().sets}}.dump());
+    EXPECT_EQ(r.status, 400) << r.body;
+    EXPECT_NE(r.body.find(GetParam().message), std::string::npos) << r.body;
+  }
+}
+
+const HostileRequest kHostile[] = {
+    {"nan_duration", {"simulation.duration=.nan"}, "simulation.duration"},
+    {"infinite_duration", {"simulation.duration=.inf"}, "simulation.duration"},
+    {"huge_output_rate", {"simulation.output_rate=1e300"}, "simulation.output_rate"},
+    {"nested_value", {"controller.K_p=[[[[[[1]]]]]]"}, "controller.K_p"},
+    {"mapping_for_a_number", {"controller.desired_force={a: 1}"}, "controller.desired_force"},
+    {"unknown_section", {"shell.command=rm -rf /"}, "shell: unknown key"},
+    {"empty_key", {"=1"}, "not a key path"},
+    {"yaml_alias_bomb", {"controller.K_p=&a [*a, *a]"}, "controller.K_p"},
+    {"long_value", {"controller.K_p=[" + std::string(20000, '9') + ",1]"}, "controller.K_p"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Table, ViewApiHostile, ::testing::ValuesIn(kHostile),
+                         [](const auto& info) { return std::string(info.param.description); });
+
+}  // namespace
+}  // namespace visforce::view
+
+namespace visforce::view {
+namespace {
+
+using test::scenario_path;
+
+// A run of a page's session that a later generation of the same session has overtaken is not run;
+// other sessions and requests without one are not affected.
+TEST(ViewApiSession, ALaterGenerationSupersedesAnEarlierOne) {
+  const ViewApi api(scenario_path("camera_30hz"));
+  const auto run = [&](const json& extra) {
+    json body{{"set", {"simulation.duration=0.2"}}};
+    body.update(extra);
+    return api.run(body.dump()).status;
+  };
+  EXPECT_EQ(run({{"session", "page-a"}, {"generation", 5}}), 200);
+  EXPECT_EQ(run({{"session", "page-a"}, {"generation", 3}}), 409);  // older than the 5 seen
+  EXPECT_EQ(run({{"session", "page-a"}, {"generation", 5}}), 200);  // the same generation again
+  EXPECT_EQ(run({{"session", "page-b"}, {"generation", 1}}), 200);  // another page
+  EXPECT_EQ(run(json::object()), 200);                             // no session
+  const Reply bad = api.run(R"({"session": "page-a", "generation": -1})");
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_NE(bad.body.find("request.session, request.generation"), std::string::npos) << bad.body;
+  EXPECT_EQ(api.run(R"({"session": "page-c"})").status, 400);
 }
 
 }  // namespace

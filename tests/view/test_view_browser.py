@@ -245,3 +245,25 @@ def test_latency_from_a_change_to_the_redrawn_plots(name):
             assert console_errors(d) == []
         finally:
             d.quit()
+
+
+def test_a_rendered_camera_shows_the_frame_in_use_when_paused():
+    with ViewServer(scenario("vision_30hz"), "--set", "simulation.duration=1") as server:
+        d = browser()
+        try:
+            d.get(server.url)
+            wait_for(d, "return window.visforceView && visforceView.ready", timeout=60)
+            assert d.find_element(By.ID, "rendered").is_displayed()
+            d.find_element(By.ID, "play").click()  # pause
+            d.execute_script("const s = document.getElementById('scrub'); s.value = 500; s.dispatchEvent(new Event('input'))")
+            # The frame in use at t = 0.5 s: the last captured at or before it.
+            frames = d.execute_script("return visforceView.run.header.camera_frames")
+            t = d.execute_script("return visforceView.time")
+            expected = max(i for i, tj in enumerate(frames["t"]) if tj <= t)
+            wait_for(d, f"return visforceView.frameShown === {expected}", timeout=60)
+            assert non_background_pixels(d, "document.getElementById('camera-frame')") > 1000
+            note = d.find_element(By.ID, "frame-note").text
+            assert note.startswith(f"frame {frames['j'][expected]} captured at t = ")
+            assert console_errors(d) == []
+        finally:
+            d.quit()

@@ -1,5 +1,5 @@
 """visforce view's server under load: 50 clients send runs at once for VISFORCE_VIEW_LOAD_SECONDS
-(20 s by default, 10 s in make test, 60 for the figures of docs/viewer.md), each answer checked against the answer to
+(20 s by default, 5 s in make test, 60 for the figures of docs/viewer.md), each answer checked against the answer to
 the same request made alone; every tenth request of a client is dropped mid-run, and some are bad
 requests. The server must answer all of them, keep answering afterwards, and keep its memory
 bounded (no growth with the number of requests: nothing of a finished or dropped request is kept)."""

@@ -4,7 +4,10 @@
 // command line would compute for that scenario: a run's columns and summary, the margins at the
 // operating point, a certificate. The server (view_server.hpp) only moves these bytes.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <semaphore>
 #include <string>
 #include <string_view>
@@ -47,7 +50,11 @@ class ViewApi {
   /// POST /api/validate: 200 with the resolved YAML, or 400 with the validator's problems.
   Reply validate(std::string_view body) const;
   /// POST /api/run: the run of the scenario with the request's overrides as run_payload's bytes,
-  /// or 400 with the problems (bad JSON, a bad override, a limit).
+  /// or 400 with the problems (bad JSON, a bad override, a limit). A request may carry its page's
+  /// `session` (a string of at most 64 characters) and a `generation` (a whole number that grows
+  /// with each of its requests): a run still waiting for a slot of work when a later generation of
+  /// its session has arrived is not run, and gets 409, so that a slider's drag leaves no queue of
+  /// stale runs behind it.
   Reply run(std::string_view body) const;
   /// POST /api/margins: ρ, the decay rate and the camera delay margin at the operating point
   /// (analysis/margins.hpp) of a scenario with `sensing`; `{"sampled": false}` without it.
@@ -57,6 +64,12 @@ class ViewApi {
   /// rate, then latency; null where a cell has no period), rate, latency}; `{"sampled": false}`
   /// without `sensing`.
   Reply map(std::string_view body) const;
+  /// POST /api/frame: the eye-in-hand camera's image of the scene posed at {"q": [q1, q2],
+  /// "p_wo": [x, y]} (a frame's pose from camera_frames), rendered by the vision layer's
+  /// SceneRenderer as the rendered camera renders it: "VFFRAME1", width and height (uint32,
+  /// little-endian), then width × height × 3 bytes of RGB, rows from the top. 503 when no GL
+  /// context can be made or the build has no vision layer.
+  Reply frame(std::string_view body) const;
   /// POST /api/certify: Theorem 2's certificate over analysis.region (analysis/certify.hpp), without
   /// the worst-case search, as certificate.json holds it.
   Reply certify(std::string_view body) const;
@@ -70,9 +83,14 @@ class ViewApi {
   const ViewLimits& limits() const { return limits_; }
 
  private:
+  /// Whether a later generation of `session` than `generation` has arrived; registers this one.
+  bool superseded(const std::string& session, std::uint64_t generation, bool register_it) const;
+
   std::string base_;
   ViewLimits limits_;
   mutable std::counting_semaphore<64> work_;
+  mutable std::mutex latest_mutex_;
+  mutable std::map<std::string, std::uint64_t> latest_;  ///< each session's latest generation
 };
 
 /// The controls the page shows for a resolved scenario tree (scenario_to_json): one per number a
@@ -82,7 +100,8 @@ class ViewApi {
 nlohmann::ordered_json controls(const nlohmann::ordered_json& tree);
 
 /// A run's payload: kRunPayloadMagic, the header's length (uint32, little-endian), the header
-/// (JSON: name, columns, rows, status, summary, yaml) padded with spaces to a multiple of 8 bytes,
+/// (JSON: name, columns, rows, status, wall_ms, summary, yaml, and for a rendered camera
+/// camera_frames: camera.csv's columns as lists) padded with spaces to a multiple of 8 bytes,
 /// then `column_major`: the columns one after another, each of the header's `rows` little-endian
 /// doubles, the values trajectory.csv reads back as.
 std::string run_payload(const nlohmann::ordered_json& header, const std::vector<double>& column_major);

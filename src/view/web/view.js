@@ -35,6 +35,9 @@ function overrideList() {
 }
 
 const pending = {};  // route -> AbortController of its request in flight
+// This page's session: a queued run of an older generation is dropped by the server (409).
+const session = Array.from(crypto.getRandomValues(new Uint8Array(12)), (b) => b.toString(16).padStart(2, '0')).join('');
+let generation = 0;
 async function post(route, body) {
   if (pending[route]) pending[route].abort();
   const ctl = new AbortController();
@@ -77,12 +80,13 @@ async function requestRun() {
   $('busy').hidden = false;
   let res;
   try {
-    res = await post('run', {set: overrideList()});
+    res = await post('run', {set: overrideList(), session, generation: ++generation});
   } catch (e) {
     if (e.name === 'AbortError') return;  // a newer change took its place
     showError('the server does not answer: ' + e.message);
     return;
   }
+  if (res.status === 409) return;  // superseded: a later change's run is on its way
   if (res.status === 400) {
     const body = await res.json();
     showProblems(body.problems);
@@ -691,11 +695,102 @@ function drawCamera(k) {
   ctx.fill();
   ctx.fillStyle = '#ddd';
   ctx.font = '12px sans-serif';
-  ctx.fillText('f_y = ' + c.fy[k].toFixed(1) + ' px   (dashed: desired c_d)', 8, 16);
+  let text = 'f_y = ' + c.fy[k].toFixed(1) + ' px   (dashed: desired c_d)';
+  const frames = View.run.header.camera_frames;
+  if (frames) {
+    // The rendered camera: the detected image of the frame in use (+), beside the model's (●).
+    const fi = frameAt(frames, View.time);
+    if (fi >= 0 && frames.found[fi]) {
+      ctx.strokeStyle = '#00ff66';
+      ctx.lineWidth = 2;
+      const x = u(frames.fy[fi]);
+      ctx.beginPath();
+      ctx.moveTo(x - 9, h / 2); ctx.lineTo(x + 9, h / 2);
+      ctx.moveTo(x, h / 2 - 9); ctx.lineTo(x, h / 2 + 9);
+      ctx.stroke();
+      text += '   + detected ' + frames.fy[fi].toFixed(1) + ' px';
+    }
+    // The frame itself is rendered on request (a GL context and a render on the server): shown
+    // when paused or scrubbed, not at every frame of the animation.
+    if (!View.playing) showFrame(fi);
+    else if (frameRequest.shown < 0) $('frame-note').textContent = 'pause to see the rendered frame in use';
+  }
+  ctx.fillText(text, 8, 16);
+}
+
+// ---- the rendered camera's frames --------------------------------------------------------------
+
+// The frame in use at `time`: the last one captured at or before it (camera_frames' t ascend).
+function frameAt(frames, time) {
+  let lo = -1, hi = frames.t.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (frames.t[mid] <= time) lo = mid; else hi = mid - 1;
+  }
+  return lo;
+}
+
+const frameRequest = {inFlight: false, shown: -1, wanted: -1};
+function showFrame(fi) {
+  frameRequest.wanted = fi;
+  if (frameRequest.inFlight || fi === frameRequest.shown || fi < 0) return;
+  const f = View.run.header.camera_frames;
+  frameRequest.inFlight = true;
+  const body = {set: overrideList(), q: [f.q1[fi], f.q2[fi]], p_wo: [f.xo[fi], f.yo[fi]]};
+  fetch('api/frame', {method: 'POST', body: JSON.stringify(body), headers: {'Content-Type': 'application/json'}})
+    .then(async (res) => {
+      if (!res.ok) {
+        const e = await res.json().catch(() => ({error: res.statusText}));
+        $('frame-note').textContent = e.error || (e.problems || []).join('; ');
+        return;
+      }
+      drawFrame(await res.arrayBuffer(), fi, f);
+    })
+    .catch(() => {})
+    .finally(() => {
+      frameRequest.inFlight = false;
+      if (View.run && View.run.header.camera_frames && frameRequest.wanted !== frameRequest.shown) {
+        showFrame(frameRequest.wanted);
+      }
+    });
+}
+
+// "VFFRAME1", width, height (uint32), then RGB rows from the top: drawn with the detector's centroid.
+function drawFrame(buffer, fi, f) {
+  const dv = new DataView(buffer);
+  const w = dv.getUint32(8, true), h = dv.getUint32(12, true);
+  const rgb = new Uint8Array(buffer, 16, w * h * 3);
+  const cv = $('camera-frame');
+  cv.width = w;
+  cv.height = h;
+  const ctx = cv.getContext('2d');
+  const img = ctx.createImageData(w, h);
+  for (let i = 0, o = 0; i < rgb.length; i += 3, o += 4) {
+    img.data[o] = rgb[i];
+    img.data[o + 1] = rgb[i + 1];
+    img.data[o + 2] = rgb[i + 2];
+    img.data[o + 3] = 255;
+  }
+  ctx.putImageData(img, 0, 0);
+  if (f.found[fi]) {
+    ctx.strokeStyle = '#00ff66';
+    ctx.lineWidth = 2;
+    const u = f.u[fi], v = f.v[fi];
+    ctx.beginPath();
+    ctx.moveTo(u - 12, v); ctx.lineTo(u + 12, v);
+    ctx.moveTo(u, v - 12); ctx.lineTo(u, v + 12);
+    ctx.stroke();
+  }
+  frameRequest.shown = fi;
+  View.frameShown = fi;
+  $('frame-note').textContent = 'frame ' + f.j[fi] + ' captured at t = ' + f.t[fi].toFixed(3) + ' s: ' +
+    (f.found[fi] ? 'target found at (' + f.u[fi].toFixed(1) + ', ' + f.v[fi].toFixed(1) + ') px (+)' : 'no target found');
 }
 
 function drawRun() {
   derived(View.run);
+  $('rendered').hidden = !View.run.header.camera_frames;
+  frameRequest.shown = -1;
   drawPlots();
   drawVerdicts(View.run.header);
   const T = View.run.columns.t[View.run.columns.t.length - 1] || 0;
