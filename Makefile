@@ -72,6 +72,10 @@ test: deps-build+test build
 # alignment, object-size: ASan reports a null dereference and an access out of bounds at run time);
 # they made its compile 1.6 times as long (docs/ci.md). The libraries keep every check.
 LLD_FLAGS = -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
+# The sanitizer build's executables are not position-independent (-no-pie): a PIE's start under ASan
+# spent half its 0.15 s in the dynamic loader's relocations (and their page faults), and every test
+# of the stage is a process of its own, with the command's processes beside them (docs/ci.md).
+SANITIZE_LINK_FLAGS = -DCMAKE_EXE_LINKER_FLAGS="-fuse-ld=lld -no-pie" -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
 SANITIZE_TEST_FLAGS = -fno-sanitize=null,alignment,object-size
 # Tests left out of the sanitizer stage (docs/ci.md); make test runs them all. Five whose time is one
 # computation repeated (a gain search, a sweep killed twenty times, a worst-case search, a certified
@@ -87,7 +91,7 @@ SANITIZE_TEST_FLAGS = -fno-sanitize=null,alignment,object-size
 SANITIZE_SKIP = ^(CliUrdfArm\.TuneWritesEachJointsGainsAndTheTunedScenarioCertifies|CliUrdfArm\.CertifyGatesOnTheKnownLoopsCertificate|SweepTest\.TwentyKillsAndResumesEndWithTheUninterruptedSweep|WorstCaseChain\.OnTheThreeLinkArmTheLowerBoundStaysBelowTheCertifiedGamma|TuneChain\.TheDelayMarginIsChainMarginsOfTheTunedScenarioAndKeepsItsBounds|Plot\.EveryFigureIsAValidPngAndSvgOfItsSize|Plot\.ArmGifIsAnAnimationWithAFrameEveryTwentyFifthOfASecond|ReportUrdfArm\.EmbedsEveryFigurePlotDrewAndNamesTheArm|RenderedCamera\.OnAThreeLinkArmMujocosLoopOnRenderedFramesFollowsTheTarget|RenderedCamera\.OnTheTwoLinkUrdfMujocosRenderedRunIsTheClosedFormArmsOne|RenderedCamera\.OnTheTwoLinkUrdfTheRenderedRunIsTheClosedFormArmsOne|TuneChain\.ItsGammasAreCertifysOverTheSameSample|Report\.HtmlOpensInChromiumWithEveryImageLoaded|SweepTest\.ASecondSweepOnAFolderInUseIsRefusedAtOnce)$$
 test-sanitize: deps-build+test+sanitize
 	$(STAGE) "sanitize: configure" cmake -S . -B build-sanitize $(call generator,build-sanitize) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(LLD_FLAGS) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISFORCE_SANITIZE=ON -DVISFORCE_WITH_PYTHON=OFF $(SANITIZE_LINK_FLAGS) \
 	  -DVISFORCE_TEST_REPRODUCTIONS=OFF -DVISFORCE_INSTALL=OFF \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DVISFORCE_TEST_CXX_FLAGS="$(SANITIZE_TEST_FLAGS)"
 	$(STAGE) "sanitize: build" cmake --build build-sanitize -j$(JOBS)
